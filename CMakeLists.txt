@@ -1,0 +1,46 @@
+cmake_minimum_required(VERSION 3.25)
+project(stabgeom VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Exact verification of claims about the geometry of stability domains")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(STABGEOM_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(STABGEOM_BUILD_BENCH "Build the Google Benchmark programs" ON)
+set(STABGEOM_SANITIZE "" CACHE STRING
+    "Comma-separated sanitizers for every target, e.g. address,undefined")
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+if(STABGEOM_SANITIZE)
+  add_compile_options(-fsanitize=${STABGEOM_SANITIZE} -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${STABGEOM_SANITIZE})
+endif()
+
+include(cmake/Dependencies.cmake)
+include(cmake/Version.cmake)
+
+# Warnings for our own targets only.
+add_library(stabgeom_warnings INTERFACE)
+# -Wno-restrict: GCC 12 reports false positives inside std::string's operator+ (GCC PR 105329).
+target_compile_options(stabgeom_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wno-restrict)
+
+add_subdirectory(geom)
+add_subdirectory(cli)
+
+if(STABGEOM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(STABGEOM_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,2 @@
+add_executable(hurwitz_bench hurwitz_bench.cpp)
+target_link_libraries(hurwitz_bench PRIVATE stabgeom_geom benchmark::benchmark stabgeom_warnings)

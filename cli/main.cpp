@@ -1,0 +1,46 @@
+// The stabgeom executable: parses options and calls the layers, nothing more.
+//
+// Exit codes: 0 the command ran; 2 bad input (message on stderr, nothing on stdout).
+#include <iostream>
+#include <sstream>
+
+#include "cli/commands.hpp"
+#include "geom/error.hpp"
+#include "stabgeom/build_info.hpp"
+
+namespace {
+constexpr int kExitBadInput = 2;
+}
+
+int main(int argc, char** argv) {
+  CLI::App app{"stabgeom: exact verification of claims about stability domains"};
+  app.set_version_flag("--version", std::string("stabgeom ") + stabgeom::build::version + " (" +
+                                        stabgeom::build::git_hash + ")");
+  app.require_subcommand(1);
+  stabgeom::cli::Action action;
+  stabgeom::cli::add_hurwitz_command(app, action);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "stabgeom: " << e.what() << " [bad-usage]\n";
+    return kExitBadInput;
+  }
+
+  // Buffer the output: on an error nothing is half-written to stdout.
+  std::ostringstream out;
+  try {
+    const int rc = action(out);
+    std::cout << out.str();
+    return rc;
+  } catch (const stabgeom::Error& e) {
+    std::cerr << "stabgeom: " << e.what() << '\n';
+    return kExitBadInput;
+  }
+}

@@ -1,0 +1,28 @@
+# Every dependency is a Debian package found with find_package; nothing is downloaded.
+# tools/install-deps.sh installs them.
+
+find_package(CGAL 5.5 REQUIRED)           # libcgal-dev; also puts FindGMP & co. on the module path
+find_package(GMP REQUIRED)                # CGAL's FindGMP
+find_package(GMPXX REQUIRED)              # CGAL's FindGMPXX
+find_package(MPFR REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 2 REQUIRED)
+
+# Debian ships two NLoptConfig.cmake files (C and C++ builds); pin the C++ one.
+find_package(NLopt 2.7 REQUIRED CONFIG
+             PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/nlopt_cxx NO_DEFAULT_PATH)
+
+if(STABGEOM_BUILD_TESTS)
+  find_package(Catch2 2 REQUIRED)
+  include(Catch)
+endif()
+if(STABGEOM_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+endif()
+
+# Exact rationals: GMP's C++ interface.
+add_library(stabgeom_gmp INTERFACE)
+target_include_directories(stabgeom_gmp SYSTEM INTERFACE ${GMP_INCLUDE_DIR} ${GMPXX_INCLUDE_DIR})
+target_link_libraries(stabgeom_gmp INTERFACE ${GMPXX_LIBRARIES} ${GMP_LIBRARIES})

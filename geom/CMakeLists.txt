@@ -1,0 +1,13 @@
+# stabgeom_geom: the mathematics. Knows nothing of claims, NLopt or reports,
+# and must not link them.
+add_library(stabgeom_geom
+  error.cpp
+  rational.cpp
+  polynomial.cpp
+  hurwitz_exact.cpp
+  hurwitz_float.cpp
+)
+target_include_directories(stabgeom_geom PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(stabgeom_geom
+  PUBLIC stabgeom_gmp
+  PRIVATE CGAL::CGAL Eigen3::Eigen stabgeom_warnings)

@@ -1,0 +1,88 @@
+// Hurwitz stability: where the roots of a real polynomial lie relative to the imaginary axis.
+//
+// Every test here answers the same question: how many roots (with multiplicity) lie in
+// the open right half-plane, on the imaginary axis, and in the open left half-plane.
+// P is Hurwitz (stable) iff all of its roots lie in the open left half-plane.
+//
+// Conventions, shared by every test:
+//  - leading zero coefficients are not roots "at infinity": the degree is the true degree
+//    of the polynomial (Polynomial trims them; the double versions skip them);
+//  - the sign of the leading coefficient does not matter (P and -P have the same roots);
+//  - a non-zero constant has no roots and counts as Hurwitz: {0, 0, 0};
+//  - the zero polynomial has no root count: Error id "zero-polynomial".
+//
+// Which test to use:
+//  - count_roots_certified: the default. An interval Routh scheme answers when every sign
+//    it uses is certain; otherwise it falls back to the exact test. Never wrong.
+//  - count_roots_fraction_free / count_roots_rational: exact, every degenerate case.
+//  - count_roots_floating / count_roots_eigen: plain floating point, for comparison only;
+//    they can be wrong near the boundary (and are, see tests/geom/hurwitz_test.cpp).
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "geom/polynomial.hpp"
+
+namespace stabgeom::geom {
+
+struct RootCounts {
+  int rhp = 0;   // open right half-plane
+  int axis = 0;  // imaginary axis, s = 0 included
+  int lhp = 0;   // open left half-plane
+
+  int degree() const noexcept { return rhp + axis + lhp; }
+  bool is_hurwitz() const noexcept { return rhp == 0 && axis == 0; }
+  friend bool operator==(const RootCounts&, const RootCounts&) = default;
+};
+
+// Largest degree the floating, Eigen and interval tests take (their scratch space is on
+// the stack); the exact tests have no such limit.
+inline constexpr int kMaxFloatingDegree = 128;
+
+// Exact, over the integers (coefficients scaled to a primitive integer polynomial).
+// Routh's scheme is the Euclidean algorithm on the even and odd parts of P(jω); it is run
+// here as a generalised Sturm chain with primitive pseudo-remainders (fraction-free), so
+// that a zero in the first column (a degree drop by more than one) and an all-zero row (a
+// common factor: roots symmetric about the origin, axis roots among them) are ordinary
+// cases, not ε-tricks. The common factor's real roots in ω, counted with multiplicity by
+// Sturm chains of its successive gcds with its derivative, are the axis roots.
+// Cost: O(n^2) big-integer operations per chain, times the largest axis multiplicity.
+RootCounts count_roots_fraction_free(const Polynomial& p);
+
+// Exact, the same algorithm over the rationals (field division, no scaling).
+RootCounts count_roots_rational(const Polynomial& p);
+
+// Interval enclosures of a polynomial's coefficients, built once so that repeated
+// certified tests pay no conversion. `usable` is false when a coefficient is outside the
+// normal double range or the degree exceeds kMaxFloatingDegree; the test then goes exact.
+struct IntervalView {
+  explicit IntervalView(const Polynomial& p);
+  std::vector<double> lo, hi;  // ascending
+  bool usable = true;
+};
+
+struct CertifiedCounts {
+  RootCounts counts;
+  bool exact_fallback = false;  // true when the interval filter could not decide a sign
+};
+
+// Certified fast test: the regular Routh scheme in interval arithmetic
+// (CGAL::Interval_nt); when a first-column entry's sign is not certain (an exact zero, a
+// degenerate case, or too little precision) it answers with count_roots_fraction_free.
+// Precondition for the two-argument form: `view` was built from `p`.
+CertifiedCounts count_roots_certified(const Polynomial& p);
+CertifiedCounts count_roots_certified(const Polynomial& p, const IntervalView& view);
+
+// The certified test's verdict alone.
+bool is_hurwitz(const Polynomial& p);
+
+// Plain floating Routh array, in place (no allocation): ε for a zero first-column entry,
+// the auxiliary polynomial's derivative for an all-zero row. Coefficients ascending.
+RootCounts count_roots_floating(std::span<const double> ascending);
+
+// Eigenvalues of the companion matrix (Eigen); a root with |Re| <= 1e-8 (1 + |root|)
+// counts as on the axis. Coefficients ascending.
+RootCounts count_roots_eigen(std::span<const double> ascending);
+
+}  // namespace stabgeom::geom

@@ -1,0 +1,188 @@
+// The floating root-count tests and the certified interval filter.
+#include <CGAL/Interval_nt.h>
+
+#include <Eigen/Eigenvalues>
+#include <array>
+#include <cmath>
+#include <utility>
+
+#include "geom/error.hpp"
+#include "geom/hurwitz.hpp"
+
+namespace stabgeom::geom {
+namespace {
+
+constexpr int kRowCapacity = kMaxFloatingDegree / 2 + 2;
+
+[[noreturn]] void zero_polynomial() {
+  fail("zero-polynomial", "", "", "the zero polynomial has no root count",
+       "a polynomial with a non-zero coefficient");
+}
+
+[[noreturn]] void too_large(int n) {
+  fail("degree-too-large", "", std::to_string(n), "the floating tests take degrees up to " +
+       std::to_string(kMaxFloatingDegree), "an exact test (count_roots_fraction_free)");
+}
+
+// The non-zero-root part of a double coefficient list: [first, last] with a[first] and
+// a[last] the lowest and highest non-zero coefficients.
+struct Trimmed {
+  const double* a;  // a[0] != 0, a[n] != 0
+  int n;
+  int zeros;
+};
+
+Trimmed trim_doubles(std::span<const double> c) {
+  std::size_t hi = c.size();
+  while (hi > 0 && c[hi - 1] == 0.0) --hi;
+  if (hi == 0) zero_polynomial();
+  std::size_t lo = 0;
+  while (c[lo] == 0.0) ++lo;
+  const int n = static_cast<int>(hi - 1 - lo);
+  if (n > kMaxFloatingDegree) too_large(n);
+  return {c.data() + lo, n, static_cast<int>(lo)};
+}
+
+template <class T>
+int sign_of(const T& x) {
+  return x > 0 ? 1 : (x < 0 ? -1 : 0);
+}
+
+}  // namespace
+
+RootCounts count_roots_floating(std::span<const double> ascending) {
+  const Trimmed t = trim_doubles(ascending);
+  const int n = t.n;
+  if (n == 0) return {0, t.zeros, 0};
+  // Two rows, filled only as far as they are used: no allocation, no clearing.
+  std::array<double, kRowCapacity> buf0, buf1;
+  double* upper = buf0.data();  // row k-1
+  double* lower = buf1.data();  // row k
+  const int width = n / 2 + 1;
+  for (int j = 0; j < width; ++j) {
+    upper[j] = t.a[n - 2 * j];
+    lower[j] = n - 2 * j - 1 >= 0 ? t.a[n - 2 * j - 1] : 0.0;
+  }
+
+  int changes = 0, changes_before_aux = -1, aux_order = 0;
+  int prev = sign_of(upper[0]);
+  for (int row = 1; row <= n; ++row) {
+    if (lower[0] == 0.0) {
+      bool all_zero = true;
+      for (int j = 1; j < width; ++j) all_zero = all_zero && lower[j] == 0.0;
+      if (all_zero) {
+        // The row above holds the auxiliary polynomial of order n - row + 1: use its derivative.
+        const int order = n - row + 1;
+        for (int j = 0; j < width; ++j) lower[j] = upper[j] * (order - 2 * j);
+        if (changes_before_aux < 0) {
+          changes_before_aux = changes;
+          aux_order = order;
+        }
+      }
+      if (lower[0] == 0.0) {
+        double scale = 0;
+        for (int k = 0; k <= n; ++k) scale = std::fmax(scale, std::fabs(t.a[k]));
+        lower[0] = 1e-12 * scale;  // the ε of the textbook rule
+      }
+    }
+    const int s = sign_of(lower[0]);
+    changes += s != prev;
+    prev = s;
+    const double q = upper[0] / lower[0];
+    for (int j = 0; j + 1 < width; ++j) upper[j] = upper[j + 1] - q * lower[j + 1];
+    upper[width - 1] = 0.0;
+    std::swap(upper, lower);
+  }
+  int axis = 0;
+  if (changes_before_aux >= 0) axis = aux_order - 2 * (changes - changes_before_aux);
+  return {changes, axis + t.zeros, n - changes - axis};
+}
+
+RootCounts count_roots_eigen(std::span<const double> ascending) {
+  const Trimmed t = trim_doubles(ascending);
+  const int n = t.n;
+  if (n == 0) return {0, t.zeros, 0};
+  Eigen::MatrixXd companion = Eigen::MatrixXd::Zero(n, n);
+  for (int i = 1; i < n; ++i) companion(i, i - 1) = 1.0;
+  for (int i = 0; i < n; ++i) companion(i, n - 1) = -t.a[i] / t.a[n];
+  const Eigen::VectorXcd roots = Eigen::EigenSolver<Eigen::MatrixXd>(companion, false).eigenvalues();
+  RootCounts r{0, t.zeros, 0};
+  for (const auto& z : roots) {
+    if (std::fabs(z.real()) <= 1e-8 * (1.0 + std::abs(z))) ++r.axis;
+    else if (z.real() > 0) ++r.rhp;
+    else ++r.lhp;
+  }
+  return r;
+}
+
+IntervalView::IntervalView(const Polynomial& p) {
+  const auto c = p.coefficients();
+  lo.resize(c.size());
+  hi.resize(c.size());
+  usable = p.degree() <= kMaxFloatingDegree;
+  for (std::size_t k = 0; k < c.size() && usable; ++k) usable = to_enclosure(c[k], lo[k], hi[k]);
+}
+
+namespace {
+
+using Interval = CGAL::Interval_nt<false>;  // needs rounding towards +inf: see the guard below
+
+// The regular Routh scheme in intervals. True, with `out` set, when every first-column
+// entry has a certain sign; false when some entry's interval contains zero (or is not
+// finite), which covers every degenerate case: those have an exact zero there.
+bool routh_interval(const IntervalView& v, RootCounts& out) {
+  std::size_t first = 0;
+  const std::size_t last = v.lo.size() - 1;
+  while (v.lo[first] == 0.0 && v.hi[first] == 0.0) ++first;  // exact zeros: roots at s = 0
+  const int n = static_cast<int>(last - first);
+  if (n == 0) {
+    out = {0, static_cast<int>(first), 0};
+    return true;
+  }
+  CGAL::Protect_FPU_rounding<true> guard;  // Interval_nt<false> assumes upward rounding
+  std::array<Interval, kRowCapacity> buf0, buf1;
+  Interval* upper = buf0.data();
+  Interval* lower = buf1.data();
+  const int width = n / 2 + 1;
+  auto coeff = [&](int k) { return Interval(v.lo[first + k], v.hi[first + k]); };
+  for (int j = 0; j < width; ++j) {
+    upper[j] = coeff(n - 2 * j);
+    lower[j] = n - 2 * j - 1 >= 0 ? coeff(n - 2 * j - 1) : Interval(0);
+  }
+  auto certain_sign = [](const Interval& x) {
+    if (!(std::isfinite(x.inf()) && std::isfinite(x.sup()))) return 0;
+    return x.inf() > 0 ? 1 : (x.sup() < 0 ? -1 : 0);
+  };
+  int prev = certain_sign(upper[0]);
+  int changes = 0;
+  for (int row = 1; row <= n; ++row) {
+    const int s = certain_sign(lower[0]);
+    if (s == 0) return false;
+    changes += s != prev;
+    prev = s;
+    const Interval q = upper[0] / lower[0];
+    for (int j = 0; j + 1 < width; ++j) upper[j] = upper[j + 1] - q * lower[j + 1];
+    upper[width - 1] = Interval(0);
+    std::swap(upper, lower);
+  }
+  out = {changes, static_cast<int>(first), n - changes};
+  return true;
+}
+
+}  // namespace
+
+CertifiedCounts count_roots_certified(const Polynomial& p, const IntervalView& view) {
+  if (p.is_zero()) zero_polynomial();
+  RootCounts r;
+  if (view.usable && routh_interval(view, r)) return {r, false};
+  return {count_roots_fraction_free(p), true};
+}
+
+CertifiedCounts count_roots_certified(const Polynomial& p) {
+  if (p.is_zero()) zero_polynomial();
+  return count_roots_certified(p, IntervalView(p));
+}
+
+bool is_hurwitz(const Polynomial& p) { return count_roots_certified(p).counts.is_hurwitz(); }
+
+}  // namespace stabgeom::geom

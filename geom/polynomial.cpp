@@ -1,0 +1,106 @@
+#include "geom/polynomial.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <string>
+
+namespace stabgeom::geom {
+namespace {
+const Q kZero{0};
+}
+
+Polynomial::Polynomial(std::vector<Q> ascending) : c_(std::move(ascending)) { trim(); }
+
+Polynomial Polynomial::monomial(const Q& c, int k) {
+  assert(k >= 0);
+  std::vector<Q> v(static_cast<std::size_t>(k) + 1);
+  v.back() = c;
+  return Polynomial(std::move(v));
+}
+
+void Polynomial::trim() {
+  while (!c_.empty() && sgn(c_.back()) == 0) c_.pop_back();
+}
+
+const Q& Polynomial::operator[](int k) const {
+  assert(k >= 0);
+  return k <= degree() ? c_[static_cast<std::size_t>(k)] : kZero;
+}
+
+Q Polynomial::evaluate(const Q& s) const {
+  Q acc = 0;
+  for (auto it = c_.rbegin(); it != c_.rend(); ++it) acc = acc * s + *it;
+  return acc;
+}
+
+Polynomial Polynomial::derivative() const {
+  std::vector<Q> d;
+  for (std::size_t k = 1; k < c_.size(); ++k) d.push_back(c_[k] * static_cast<unsigned long>(k));
+  return Polynomial(std::move(d));
+}
+
+Polynomial Polynomial::reflected() const {
+  std::vector<Q> r = c_;
+  for (std::size_t k = 1; k < r.size(); k += 2) r[k] = -r[k];
+  return Polynomial(std::move(r));
+}
+
+std::vector<double> Polynomial::to_doubles() const {
+  std::vector<double> d;
+  d.reserve(c_.size());
+  for (const Q& q : c_) d.push_back(to_double(q));
+  return d;
+}
+
+Polynomial operator+(const Polynomial& a, const Polynomial& b) {
+  std::vector<Q> r(std::max(a.c_.size(), b.c_.size()));
+  for (std::size_t k = 0; k < r.size(); ++k) {
+    if (k < a.c_.size()) r[k] += a.c_[k];
+    if (k < b.c_.size()) r[k] += b.c_[k];
+  }
+  return Polynomial(std::move(r));
+}
+
+Polynomial operator-(const Polynomial& a, const Polynomial& b) { return a + Q(-1) * b; }
+
+Polynomial operator*(const Polynomial& a, const Polynomial& b) {
+  if (a.is_zero() || b.is_zero()) return {};
+  std::vector<Q> r(a.c_.size() + b.c_.size() - 1);
+  for (std::size_t i = 0; i < a.c_.size(); ++i)
+    for (std::size_t j = 0; j < b.c_.size(); ++j) r[i + j] += a.c_[i] * b.c_[j];
+  return Polynomial(std::move(r));
+}
+
+Polynomial operator*(const Q& c, const Polynomial& p) {
+  std::vector<Q> r = p.c_;
+  for (Q& q : r) q *= c;
+  return Polynomial(std::move(r));
+}
+
+Polynomial parse_polynomial(std::span<const std::string> ascending, std::string_view place) {
+  std::vector<Q> c;
+  c.reserve(ascending.size());
+  for (std::size_t k = 0; k < ascending.size(); ++k)
+    c.push_back(parse_rational(ascending[k],
+                               std::string(place) + " c" + std::to_string(k)));
+  return Polynomial(std::move(c));
+}
+
+std::string to_string(const Polynomial& p) {
+  if (p.is_zero()) return "0";
+  std::string out;
+  for (int k = 0; k <= p.degree(); ++k) {
+    const Q& c = p[k];
+    if (sgn(c) == 0) continue;
+    const bool neg = sgn(c) < 0;
+    const Q a = abs(c);
+    if (!out.empty()) out += neg ? " - " : " + ";
+    else if (neg) out += "-";
+    const bool unit = a == 1 && k > 0;
+    if (!unit) out += stabgeom::to_string(a);
+    if (k > 0) out += (unit ? "" : "*") + std::string("s") + (k > 1 ? "^" + std::to_string(k) : "");
+  }
+  return out;
+}
+
+}  // namespace stabgeom::geom

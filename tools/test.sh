@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# All tests: sets everything up, builds, runs the suite with ctest, then again under
+# AddressSanitizer and UndefinedBehaviorSanitizer (skip that pass with STABGEOM_NO_SANITIZE=1).
+#   bash tools/test.sh
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+jobs=$(nproc 2>/dev/null || echo 2)
+
+bash "$root/tools/build.sh" "$root/build"
+ctest --test-dir "$root/build" -j"$jobs" --output-on-failure
+
+if [[ "${STABGEOM_NO_SANITIZE:-0}" != 1 ]]; then
+  echo "== the same suite under ASan + UBSan =="
+  # RelWithDebInfo at -O1: asserts stay on (no NDEBUG), stacks stay readable.
+  bash "$root/tools/build.sh" "$root/build-asan" -DSTABGEOM_SANITIZE=address,undefined \
+       -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
+       -DSTABGEOM_BUILD_BENCH=OFF
+  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
+    ctest --test-dir "$root/build-asan" -j"$jobs" --output-on-failure
+fi
