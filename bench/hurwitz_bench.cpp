@@ -78,9 +78,14 @@ void BM_Rational(benchmark::State& s) {
   run(s, [](const Instance& x) { return geom::count_roots_rational(x.exact).is_hurwitz(); });
 }
 void BM_Certified(benchmark::State& s) {
-  run(s, [](const Instance& x) {
-    return geom::count_roots_certified(x.exact, x.view).counts.is_hurwitz();
+  int fallbacks = 0, tests = 0;
+  run(s, [&](const Instance& x) {
+    const auto r = geom::count_roots_certified(x.exact, x.view);
+    fallbacks += r.exact_fallback;
+    ++tests;
+    return r.counts.is_hurwitz();
   });
+  s.counters["fallback_share"] = static_cast<double>(fallbacks) / tests;
 }
 void BM_Floating(benchmark::State& s) {
   run(s, [](const Instance& x) { return geom::count_roots_floating(x.floating).is_hurwitz(); });

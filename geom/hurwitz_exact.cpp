@@ -189,35 +189,42 @@ RootCounts count_nonzero_roots(const Poly<typename Ring::T>& a) {
 bool routh_fraction_free_regular(const Poly<Z>& a, RootCounts& out) {
   const int n = degree(a);
   const auto width = static_cast<std::size_t>(n / 2 + 1);
-  Poly<Z> upper(width), lower(width);  // rows m-2 and m-1
+  // Scratch rows kept per thread: their integers keep their limbs from call to call.
+  thread_local Poly<Z> upper, lower;  // rows m-1 and m
+  if (upper.size() < width) {
+    upper.resize(width);
+    lower.resize(width);
+  }
   for (std::size_t j = 0; j < width; ++j) {
     const int k = n - 2 * static_cast<int>(j);
     upper[j] = a[static_cast<std::size_t>(k)];
     if (k >= 1) lower[j] = a[static_cast<std::size_t>(k - 1)];
+    else lower[j] = 0;
   }
-  std::vector<int> delta_sign{1};  // sgn Δ0, Δ1, ...
-  std::vector<Z> delta{Z(1)};      // Δ0, Δ1, ... (only Δ(m-3) is read)
-  int changes = 0, rho_sign = 1;   // ρ0 = a_n > 0
-  Z t;
+  thread_local Z delta_before, delta_last, head, t;  // Δ(m-2), Δ(m-1)
+  delta_before = 1;
+  delta_last = 1;
+  int changes = 0, rho_sign = 1;  // ρ0 = a_n > 0
   for (int m = 1;; ++m) {
-    // lower is row m: its first entry is Δm.
+    // lower is row m: its first entry is Δm; ρm = Δm / Δ(m-1).
     const int d = sgn(lower[0]);
     if (d == 0) return false;
-    delta_sign.push_back(d);
-    delta.push_back(lower[0]);
-    const int rho = d * delta_sign[static_cast<std::size_t>(m - 1)];
+    const int rho = d * sgn(delta_last);
     changes += rho != rho_sign;
     rho_sign = rho;
     if (m == n) break;
-    const Z& divisor = m >= 2 ? delta[static_cast<std::size_t>(m - 2)] : delta[0];
-    const Z head = upper[0];  // upper[0] is overwritten first
+    // Row m+1 divides by Δ(m-2); then Δ(m-1), Δm become the two last.
+    const Z& divisor = delta_before;
+    head = upper[0];  // upper[0] is overwritten first
     for (std::size_t j = 0; j + 1 < width; ++j) {
-      t = lower[0] * upper[j + 1];
-      t -= head * lower[j + 1];
+      mpz_mul(t.get_mpz_t(), lower[0].get_mpz_t(), upper[j + 1].get_mpz_t());
+      mpz_submul(t.get_mpz_t(), head.get_mpz_t(), lower[j + 1].get_mpz_t());
       assert(mpz_divisible_p(t.get_mpz_t(), divisor.get_mpz_t()));
       mpz_divexact(upper[j].get_mpz_t(), t.get_mpz_t(), divisor.get_mpz_t());
     }
     upper[width - 1] = 0;
+    std::swap(delta_before, delta_last);
+    delta_last = lower[0];
     std::swap(upper, lower);
   }
   out = {changes, 0, n - changes};
@@ -248,9 +255,12 @@ RootCounts count_roots_fraction_free(const Polynomial& p) {
   // Scale by the lcm of the denominators: a positive integer, the roots unchanged.
   Z lcm = 1;
   for (const Q& c : p.coefficients()) mpz_lcm(lcm.get_mpz_t(), lcm.get_mpz_t(), c.get_den_mpz_t());
-  Poly<Z> a;
-  a.reserve(p.coefficients().size());
-  for (const Q& c : p.coefficients()) a.push_back(c.get_num() * (lcm / c.get_den()));
+  Poly<Z> a(p.coefficients().size());
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    const Q& c = p.coefficients()[k];
+    mpz_divexact(a[k].get_mpz_t(), lcm.get_mpz_t(), c.get_den_mpz_t());
+    a[k] *= c.get_num();
+  }
   const int zeros = strip_zero_roots(a);
   IntegerRing::normalise(a);
   RootCounts r;
