@@ -24,7 +24,7 @@ std::vector<Instance> make_set(int degree) {
   std::mt19937_64 rng(1000 + static_cast<unsigned>(degree));
   auto uniform = [&](int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); };
   // -> Q: gmpxx expressions must not outlive their operands (auto would dangle).
-  auto positive = [&]() -> Q { return Q(uniform(1, 64), uniform(1, 16)) / 8; };
+  auto positive = [&]() -> Q { return stabgeom::fraction(uniform(1, 64), uniform(1, 16)) / 8; };
   std::vector<Instance> set;
   for (int i = 0; i < 64; ++i) {
     const bool all_left = i % 2 == 0;  // half stable by construction

@@ -26,3 +26,10 @@ endif()
 add_library(stabgeom_gmp INTERFACE)
 target_include_directories(stabgeom_gmp SYSTEM INTERFACE ${GMP_INCLUDE_DIR} ${GMPXX_INCLUDE_DIR})
 target_link_libraries(stabgeom_gmp INTERFACE ${GMPXX_LIBRARIES} ${GMP_LIBRARIES})
+
+# CGAL's algebraic kernels (Arr_algebraic_segment_traits_2) run on GMP + MPFI.
+find_package(MPFI REQUIRED)
+add_library(stabgeom_cgal_algebraic INTERFACE)
+target_include_directories(stabgeom_cgal_algebraic SYSTEM INTERFACE ${MPFI_INCLUDE_DIR})
+target_compile_definitions(stabgeom_cgal_algebraic INTERFACE CGAL_USE_GMP=1 CGAL_USE_MPFR=1 CGAL_USE_MPFI=1)
+target_link_libraries(stabgeom_cgal_algebraic INTERFACE CGAL::CGAL ${MPFI_LIBRARIES} ${MPFR_LIBRARIES} ${GMP_LIBRARIES})

@@ -6,8 +6,10 @@ add_library(stabgeom_geom
   polynomial.cpp
   hurwitz_exact.cpp
   hurwitz_float.cpp
+  section.cpp
+  region_exact.cpp
 )
 target_include_directories(stabgeom_geom PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(stabgeom_geom
   PUBLIC stabgeom_gmp
-  PRIVATE CGAL::CGAL Eigen3::Eigen stabgeom_warnings)
+  PRIVATE CGAL::CGAL stabgeom_cgal_algebraic Eigen3::Eigen stabgeom_warnings)

@@ -9,7 +9,10 @@ namespace {
 const Q kZero{0};
 }
 
-Polynomial::Polynomial(std::vector<Q> ascending) : c_(std::move(ascending)) { trim(); }
+Polynomial::Polynomial(std::vector<Q> ascending) : c_(std::move(ascending)) {
+  for (Q& q : c_) q.canonicalize();  // a defence: GMP assumes reduced fractions
+  trim();
+}
 
 Polynomial Polynomial::monomial(const Q& c, int k) {
   assert(k >= 0);
@@ -75,6 +78,40 @@ Polynomial operator*(const Q& c, const Polynomial& p) {
   std::vector<Q> r = p.c_;
   for (Q& q : r) q *= c;
   return Polynomial(std::move(r));
+}
+
+void divide(const Polynomial& a, const Polynomial& b, Polynomial& quotient, Polynomial& remainder) {
+  assert(!b.is_zero());
+  std::vector<Q> r(a.coefficients().begin(), a.coefficients().end());
+  const int db = b.degree();
+  std::vector<Q> q(static_cast<std::size_t>(std::max(0, a.degree() - db + 1)));
+  const Q& lb = b.leading();
+  for (int k = a.degree(); k >= db; --k) {
+    const Q f = r[static_cast<std::size_t>(k)] / lb;
+    if (sgn(f) == 0) continue;
+    q[static_cast<std::size_t>(k - db)] = f;
+    for (int i = 0; i <= db; ++i) r[static_cast<std::size_t>(k - db + i)] -= f * b[i];
+  }
+  quotient = Polynomial(std::move(q));
+  remainder = Polynomial(std::move(r));
+}
+
+Polynomial gcd(const Polynomial& a, const Polynomial& b) {
+  Polynomial x = a, y = b, q, r;
+  while (!y.is_zero()) {
+    divide(x, y, q, r);
+    x = std::move(y);
+    y = std::move(r);
+  }
+  if (x.is_zero()) return x;
+  return Q(Q(1) / x.leading()) * x;
+}
+
+Polynomial exact_quotient(const Polynomial& a, const Polynomial& b) {
+  Polynomial q, r;
+  divide(a, b, q, r);
+  assert(r.is_zero());
+  return q;
 }
 
 Polynomial parse_polynomial(std::span<const std::string> ascending, std::string_view place) {

@@ -43,6 +43,13 @@ class Polynomial {
   std::vector<Q> c_;
 };
 
+// Division with remainder over Q: a = q b + r, deg r < deg b. Precondition: b non-zero.
+void divide(const Polynomial& a, const Polynomial& b, Polynomial& quotient, Polynomial& remainder);
+// The monic greatest common divisor (zero only when both are zero).
+Polynomial gcd(const Polynomial& a, const Polynomial& b);
+// a / b where b divides a exactly (asserted).
+Polynomial exact_quotient(const Polynomial& a, const Polynomial& b);
+
 // Parses ascending coefficients, each with parse_rational; `place` names the list and
 // coefficient k is reported as "<place> ck" (e.g. "hurwitz coefficient c3").
 Polynomial parse_polynomial(std::span<const std::string> ascending, std::string_view place);

@@ -24,6 +24,14 @@ inline constexpr long kMaxDecimalExponent = 100000;     // |e| in 1e<e>
 // is not of that form, "zero-denominator" for n/0, "number-too-large" past the limits.
 Q parse_rational(std::string_view text, std::string_view place);
 
+// num/den in lowest terms. (mpq_class(num, den) does not reduce, and GMP's arithmetic
+// assumes reduced operands: build fractions with this.) Precondition: den != 0.
+inline Q fraction(long num, long den) {
+  Q q(num, den);
+  q.canonicalize();
+  return q;
+}
+
 // The canonical text form: "p/q", or "p" when q = 1. parse_rational reads it back.
 std::string to_string(const Q& q);
 

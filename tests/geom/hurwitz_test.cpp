@@ -56,7 +56,7 @@ struct Gen {
   std::mt19937_64 rng;
   explicit Gen(std::uint64_t seed) : rng(seed) {}
   int uniform(int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); }
-  Q positive() { return Q(uniform(1, 64), uniform(1, 16)); }
+  Q positive() { return stabgeom::fraction(uniform(1, 64), uniform(1, 16)); }
   bool coin() { return uniform(0, 1) == 1; }
 };
 

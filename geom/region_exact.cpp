@@ -1,0 +1,230 @@
+// The only translation unit that includes CGAL's algebraic arrangement headers (they cost
+// about a minute to compile): everything else sees region.hpp.
+#include <CGAL/Arr_algebraic_segment_traits_2.h>
+#include <CGAL/Arr_batched_point_location.h>
+#include <CGAL/Arr_point_location_result.h>
+#include <CGAL/Arrangement_2.h>
+#include <CGAL/Gmpq.h>
+#include <CGAL/Gmpz.h>
+
+#include <algorithm>
+#include <map>
+#include <stdexcept>
+
+#include "geom/region.hpp"
+
+namespace stabgeom::geom {
+namespace {
+
+using Integer = CGAL::Gmpz;
+using Traits = CGAL::Arr_algebraic_segment_traits_2<Integer>;
+using Arrangement = CGAL::Arrangement_2<Traits>;
+using P1 = CGAL::Polynomial<Integer>;        // in k1 (or in one variable)
+using P2 = Traits::Polynomial_2;             // in k1 (inner) and k2 (outer)
+using P3 = CGAL::Polynomial<P2>;             // in x (outer) over Z[k1, k2]
+using AK1 = Traits::Algebraic_kernel_d_1;
+using Real = Traits::Algebraic_real_1;
+using Bound = Traits::Bound;                 // CGAL::Gmpq
+
+Integer to_cgal(const Z& z) { return Integer(z.get_mpz_t()); }
+Bound to_bound(const Q& q) { return Bound(q.get_mpq_t()); }
+Q from_bound(const Bound& b) { return Q(b.mpq()); }
+
+// Positive integer multiple clearing every denominator of the given polynomials.
+Z common_denominator(std::initializer_list<const Polynomial*> ps) {
+  Z l = 1;
+  for (const Polynomial* p : ps)
+    for (const Q& c : p->coefficients()) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), c.get_den_mpz_t());
+  return l;
+}
+
+Integer scaled(const Q& c, const Z& l) { return to_cgal(c.get_num() * (l / c.get_den())); }
+
+const P2& k1_var() {
+  static const P2 v(P1(Integer(0), Integer(1)));
+  return v;
+}
+const P2& k2_var() {
+  static const P2 v(P1(Integer(0)), P1(Integer(1)));
+  return v;
+}
+
+// a(x) + k1 b(x) + k2 c(x) as a polynomial in x over Z[k1, k2], times a positive integer.
+P3 linear_in_k(const Polynomial& a, const Polynomial& b, const Polynomial& c) {
+  const Z l = common_denominator({&a, &b, &c});
+  const int n = std::max({a.degree(), b.degree(), c.degree(), 0});
+  std::vector<P2> coeffs;
+  for (int t = 0; t <= n; ++t)
+    coeffs.push_back(P2(P1(scaled(a[t], l))) + P2(P1(scaled(b[t], l))) * k1_var() +
+                     P2(P1(scaled(c[t], l))) * k2_var());
+  return P3(coeffs.begin(), coeffs.end());
+}
+
+P3 constant_in_k(const Polynomial& g) {
+  const Z l = common_denominator({&g});
+  std::vector<P2> coeffs;
+  for (int t = 0; t <= g.degree(); ++t) coeffs.push_back(P2(P1(scaled(g[t], l))));
+  return P3(coeffs.begin(), coeffs.end());
+}
+
+P2 line_polynomial(const Line& line) {
+  const Polynomial a({line.c}), b({line.a}), c({line.b});
+  return linear_in_k(a, b, c)[0];
+}
+
+P2 square_free(const P2& f) { return CGAL::Polynomial_traits_d<P2>::Make_square_free()(f); }
+
+bool depends_on_k(const P2& f) { return CGAL::total_degree(f) > 0; }
+
+// The implicit equations of all boundary pieces.
+std::vector<P2> boundary_polynomials(const DDecomposition& dd) {
+  std::vector<P2> out;
+  auto add = [&](const P2& f) {
+    if (f.is_zero() || !depends_on_k(f)) return;
+    const P2 g = square_free(f);
+    for (const P2& h : out)
+      if (h == g) return;
+    out.push_back(g);
+  };
+  if (dd.has_curve()) {
+    const Polynomial zero;
+    // d(x) k1 - n1(x) and d(x) k2 - n2(x): k = n/d on the curve.
+    const P3 e1 = linear_in_k(Q(-1) * dd.n1, dd.d, zero);
+    const P3 e2 = linear_in_k(Q(-1) * dd.n2, zero, dd.d);
+    add(CGAL::resultant(e1, e2));
+  }
+  for (const SingularLines& s : dd.singular)
+    add(CGAL::resultant(linear_in_k(s.r0, s.r1, s.r2), constant_in_k(s.at)));
+  if (dd.zero_root) add(line_polynomial(*dd.zero_root));
+  if (dd.infinite_root) add(line_polynomial(*dd.infinite_root));
+  return out;
+}
+
+// f(r, k2) as a univariate integer polynomial in k2 (times a positive rational).
+P1 restrict_to_vertical(const P2& f, const Bound& r) {
+  std::vector<Bound> c;
+  for (int i = 0; i <= f.degree(); ++i) c.push_back(f[i].evaluate(r));
+  Z l = 1;
+  for (const Bound& b : c) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), mpq_denref(b.mpq()));
+  std::vector<Integer> z;
+  for (const Bound& b : c) {
+    Q q = from_bound(b);
+    z.push_back(to_cgal(q.get_num() * (l / q.get_den())));
+  }
+  return P1(z.begin(), z.end());
+}
+
+std::vector<Real> real_roots(const AK1& ak, const P1& p) {
+  std::vector<Real> roots;
+  if (CGAL::degree(p) <= 0) return roots;
+  ak.solve_1_object()(p, false, std::back_inserter(roots));
+  return roots;
+}
+
+void sort_unique(std::vector<Real>& v) {
+  std::sort(v.begin(), v.end());
+  v.erase(std::unique(v.begin(), v.end()), v.end());
+}
+
+// Rationals strictly between consecutive values, and one beyond each end (integers, so
+// that the samples stay small).
+std::vector<Bound> separating_rationals(const AK1& ak, const std::vector<Real>& sorted) {
+  if (sorted.empty()) return {Bound(0)};
+  auto integer_bound = [](const Bound& b, bool below) {
+    Z z;
+    if (below) mpz_fdiv_q(z.get_mpz_t(), mpq_numref(b.mpq()), mpq_denref(b.mpq()));
+    else mpz_cdiv_q(z.get_mpz_t(), mpq_numref(b.mpq()), mpq_denref(b.mpq()));
+    return Bound(Integer(z.get_mpz_t()));
+  };
+  std::vector<Bound> out;
+  out.push_back(integer_bound(sorted.front().low(), true) - Bound(1));
+  for (std::size_t i = 0; i + 1 < sorted.size(); ++i)
+    out.push_back(ak.bound_between_1_object()(sorted[i], sorted[i + 1]));
+  out.push_back(integer_bound(sorted.back().high(), false) + Bound(1));
+  return out;
+}
+
+}  // namespace
+
+RegionTopology region_topology(const Section& section) {
+  RegionTopology t;
+  const DDecomposition dd = decompose(section);
+  if (dd.never_stable) {
+    t.never_stable = dd.never_stable;
+    return t;
+  }
+  const std::vector<P2> polys = boundary_polynomials(dd);
+  t.curves = static_cast<int>(polys.size());
+
+  Traits traits;
+  Arrangement arr(&traits);
+  const auto make_curve = traits.construct_curve_2_object();
+  std::vector<Traits::Curve_2> curves;
+  for (const P2& f : polys) curves.push_back(make_curve(f));
+  CGAL::insert(arr, curves.begin(), curves.end());
+  t.vertices = static_cast<int>(arr.number_of_vertices());
+  t.edges = static_cast<int>(arr.number_of_edges());
+  t.faces = static_cast<int>(arr.number_of_faces());
+
+  // Critical abscissae: finite vertices, and roots of each curve's leading coefficient in
+  // k2 (vertical asymptotes and vertical components).
+  const AK1 ak;
+  std::vector<Real> critical;
+  for (auto v = arr.vertices_begin(); v != arr.vertices_end(); ++v)
+    if (!v->is_at_open_boundary()) critical.push_back(v->point().x());
+  for (const P2& f : polys)
+    for (const Real& r : real_roots(ak, f[f.degree()])) critical.push_back(r);
+  sort_unique(critical);
+
+  // Sample points, generated in xy-lexicographic order so that the batched sweep reports
+  // them in the same order.
+  std::vector<PointQ> samples;
+  std::vector<Traits::Point_2> points;
+  auto make_point = traits.construct_point_2_object();
+  for (const Bound& r : separating_rationals(ak, critical)) {
+    std::vector<Real> crossings;
+    for (const P2& f : polys)
+      for (const Real& y : real_roots(ak, restrict_to_vertical(f, r))) crossings.push_back(y);
+    sort_unique(crossings);
+    for (const Bound& y : separating_rationals(ak, crossings)) {
+      samples.push_back({from_bound(r), from_bound(y)});
+      points.push_back(make_point(Real(r), Real(y)));
+    }
+  }
+  t.samples = static_cast<int>(samples.size());
+
+  using Result = CGAL::Arr_point_location_result<Arrangement>;
+  std::vector<std::pair<Traits::Point_2, Result::Type>> located;
+  CGAL::locate(arr, points.begin(), points.end(), std::back_inserter(located));
+  if (located.size() != samples.size()) throw std::logic_error("region_topology: lost samples");
+
+  // Faces in the order of their first sample: deterministic.
+  std::map<const void*, int> face_index;
+  std::vector<bool> face_stable;
+  for (std::size_t i = 0; i < located.size(); ++i) {
+    if (located[i].first.x() != Real(to_bound(samples[i].first)))
+      throw std::logic_error("region_topology: the sweep reordered the samples");
+    const auto* face = boost::get<Arrangement::Face_const_handle>(&located[i].second);
+    if (!face) throw std::logic_error("region_topology: a sample fell on a curve");
+    const bool stable = section.is_stable_at(samples[i].first, samples[i].second);
+    auto [it, inserted] = face_index.emplace(&**face, static_cast<int>(face_stable.size()));
+    if (inserted) {
+      face_stable.push_back(stable);
+      if (stable) {
+        t.component_witnesses.push_back(samples[i]);
+        t.component_unbounded.push_back((*face)->is_unbounded());
+      }
+    } else if (face_stable[static_cast<std::size_t>(it->second)] != stable) {
+      throw std::logic_error("region_topology: one face holds stable and unstable samples");
+    }
+  }
+  if (face_stable.size() != arr.number_of_faces())
+    throw std::logic_error("region_topology: a face got no sample");
+  t.components = static_cast<int>(t.component_witnesses.size());
+  t.empty = t.components == 0;
+  t.unbounded = std::find(t.component_unbounded.begin(), t.component_unbounded.end(), true) !=
+                t.component_unbounded.end();
+  return t;
+}
+
+}  // namespace stabgeom::geom

@@ -1,0 +1,149 @@
+#include "geom/section.hpp"
+
+#include <cassert>
+
+#include "geom/error.hpp"
+#include "geom/hurwitz.hpp"
+
+namespace stabgeom::geom {
+namespace {
+
+// P(jω) = R(x) + jω I(x), x = ω²: R = c0 - c2 x + c4 x^2 - ..., I = c1 - c3 x + c5 x^2 - ...
+void split_on_axis(const Polynomial& p, Polynomial& re, Polynomial& im) {
+  std::vector<Q> r, i;
+  for (int k = 0; k <= p.degree(); ++k) {
+    const bool negate = (k / 2) % 2 == 1;
+    std::vector<Q>& target = k % 2 == 0 ? r : i;
+    target.push_back(negate ? Q(-p[k]) : p[k]);
+  }
+  re = Polynomial(std::move(r));
+  im = Polynomial(std::move(i));
+}
+
+std::optional<Line> line_of(const Q& c0, const Q& c1, const Q& c2) {
+  if (sgn(c1) == 0 && sgn(c2) == 0) return std::nullopt;
+  return Line{c1, c2, c0};
+}
+
+bool has_positive_root(const Polynomial& g) {
+  // Sturm count on (0, inf): g's distinct roots there.
+  if (g.degree() <= 0) return false;
+  std::vector<Polynomial> chain{g, g.derivative()};
+  while (!chain.back().is_zero()) {
+    Polynomial q, r;
+    divide(chain[chain.size() - 2], chain.back(), q, r);
+    chain.push_back(Q(-1) * r);
+  }
+  chain.pop_back();
+  auto variations = [&](bool at_zero) {
+    int v = 0, prev = 0;
+    for (const auto& f : chain) {
+      const int s = at_zero ? sgn(f[0]) : sgn(f.leading());
+      if (s == 0) continue;
+      if (prev != 0 && s != prev) ++v;
+      prev = s;
+    }
+    return v;
+  };
+  // A root at 0 itself is not positive; V(0) counts with zero entries skipped, which is
+  // the standard rule when g(0) != 0; when g(0) = 0, divide the root out first.
+  if (sgn(g[0]) == 0) {
+    std::vector<Q> c(g.coefficients().begin() + 1, g.coefficients().end());
+    return has_positive_root(Polynomial(std::move(c)));
+  }
+  return variations(true) - variations(false) > 0;
+}
+
+}  // namespace
+
+Section Section::coefficient_plane(std::span<const Q> coefficients, int i, int j) {
+  const int n = static_cast<int>(coefficients.size()) - 1;
+  if (!(0 <= i && i < j && j <= n))
+    fail("bad-plane", "plane", "a" + std::to_string(i) + ",a" + std::to_string(j),
+         "the plane must name two different coefficients of the polynomial, lower first",
+         "ai,aj with 0 <= i < j <= " + std::to_string(n));
+  std::vector<Q> fixed(coefficients.begin(), coefficients.end());
+  fixed[static_cast<std::size_t>(i)] = 0;
+  fixed[static_cast<std::size_t>(j)] = 0;
+  Section s;
+  s.p0 = Polynomial(std::move(fixed));
+  s.p1 = Polynomial::monomial(Q(1), i);
+  s.p2 = Polynomial::monomial(Q(1), j);
+  s.k1_name = "a" + std::to_string(i);
+  s.k2_name = "a" + std::to_string(j);
+  return s;
+}
+
+int Section::degree() const { return std::max({p0.degree(), p1.degree(), p2.degree()}); }
+
+Polynomial Section::at(const Q& k1, const Q& k2) const { return p0 + k1 * p1 + k2 * p2; }
+
+bool Section::is_stable_at(const Q& k1, const Q& k2) const {
+  const Polynomial p = at(k1, k2);
+  if (p.degree() != degree()) return false;
+  return is_hurwitz(p);
+}
+
+std::optional<PointQ> DDecomposition::curve_point(const Q& x) const {
+  if (!has_curve()) return std::nullopt;
+  const Q den = d.evaluate(x);
+  if (sgn(den) == 0) return std::nullopt;
+  return PointQ{n1.evaluate(x) / den, n2.evaluate(x) / den};
+}
+
+DDecomposition decompose(const Section& s) {
+  const int n = s.degree();
+  DDecomposition dd;
+  if (n < 0) fail("degenerate-section", "section", "", "all three polynomials are zero", "a non-zero polynomial");
+  // p1, p2 must span a plane: otherwise the section is a line, not 2-D.
+  {
+    const int m = std::max(s.p1.degree(), s.p2.degree());
+    bool dependent = true;
+    for (int a = 0; a <= m && dependent; ++a)
+      for (int b = a + 1; b <= m && dependent; ++b)
+        dependent = sgn(s.p1[a] * s.p2[b] - s.p1[b] * s.p2[a]) == 0;
+    if (dependent)
+      fail("degenerate-section", "section", "", "p1 and p2 are linearly dependent, so the section is not 2-D",
+           "linearly independent p1 and p2");
+  }
+
+  dd.zero_root = line_of(s.p0[0], s.p1[0], s.p2[0]);
+  if (!dd.zero_root && sgn(s.p0[0]) == 0) dd.never_stable = "P(0) = 0 for every point: a root at s = 0";
+  dd.infinite_root = line_of(s.p0[n], s.p1[n], s.p2[n]);
+
+  Polynomial re0, im0, re1, im1, re2, im2;
+  split_on_axis(s.p0, re0, im0);
+  split_on_axis(s.p1, re1, im1);
+  split_on_axis(s.p2, re2, im2);
+  const Polynomial det = re1 * im2 - re2 * im1;
+  const Polynomial m1 = re2 * im0 - re0 * im2;  // k1 * det
+  const Polynomial m2 = re0 * im1 - re1 * im0;  // k2 * det
+
+  // Where the system is singular and consistent: all three minors vanish.
+  Polynomial g = gcd(gcd(det, m1), m2);
+  if (g.is_zero())
+    fail("degenerate-section", "section", "",
+         "the crossing system is singular at every frequency, so the boundary is not a curve",
+         "a section whose D-decomposition is a curve or finitely many lines");
+  if (!det.is_zero()) {
+    dd.d = exact_quotient(det, g);
+    dd.n1 = exact_quotient(m1, g);
+    dd.n2 = exact_quotient(m2, g);
+  }
+  if (g.degree() > 0) {
+    // Lines from the real row where (re1, re2) does not vanish, else from the imaginary row.
+    const Polynomial g_im = gcd(gcd(g, re1), re2);
+    const Polynomial g_re = exact_quotient(g, g_im);
+    if (g_re.degree() > 0) dd.singular.push_back({g_re, re0, re1, re2});
+    if (g_im.degree() > 0) {
+      const Polynomial g_zero = gcd(gcd(g_im, im1), im2);  // the whole matrix vanishes
+      const Polynomial g_line = exact_quotient(g_im, g_zero);
+      if (g_line.degree() > 0) dd.singular.push_back({g_line, im0, im1, im2});
+      if (g_zero.degree() > 0 && has_positive_root(gcd(gcd(g_zero, re0), im0)))
+        dd.never_stable = "P(jω0) = 0 for every point at some ω0 > 0: a root on the axis";
+    }
+  }
+  return dd;
+}
+
+}  // namespace stabgeom::geom

@@ -1,0 +1,77 @@
+// Affine 2-D sections of coefficient space and their D-decomposition.
+//
+// A section is P(s; k1, k2) = p0(s) + k1 p1(s) + k2 p2(s) with rational polynomials; the
+// plane of two coefficients (ai, aj) is the section p1 = s^i, p2 = s^j. Its degree N is
+// the largest degree of p0, p1, p2; a point (k1, k2) is *stable* when P has degree N there
+// and is Hurwitz. (Where the coefficient of s^N vanishes a root has gone to infinity: that
+// line is a boundary of its own, and no point on it counts as stable.)
+//
+// The D-decomposition: the boundary of the stable set lies in the union of
+//  - the D-curve, where a root crosses the axis at s = ±jω, ω > 0. With x = ω² and
+//    P(jω) = R(x) + jω I(x) for each of p0, p1, p2, the crossing condition is the linear
+//    system R1 k1 + R2 k2 = -R0, I1 k1 + I2 k2 = -I0, solved by Cramer's rule:
+//    k1 = n1(x)/d(x), k2 = n2(x)/d(x), polynomials in x (the curve is even in ω);
+//  - the singular lines: at x0 > 0 where the system has rank one and is consistent, a whole
+//    line of the plane has the root jω0 (for same-parity planes such as (a0, a2) there is
+//    no curve, d ≡ 0, and these lines are the whole boundary);
+//  - the line P(0) = 0 (a root at s = 0) and the line where the coefficient of s^N vanishes.
+#pragma once
+
+#include <optional>
+#include <span>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "geom/polynomial.hpp"
+
+namespace stabgeom::geom {
+
+using PointQ = std::pair<Q, Q>;
+
+struct Section {
+  Polynomial p0, p1, p2;
+  std::string k1_name = "k1", k2_name = "k2";
+
+  // The (ai, aj) plane, i < j, of the polynomial with ascending `coefficients` (their
+  // entries at i and j are ignored). The degree N is coefficients.size() - 1, so aj may be
+  // the leading coefficient. Throws Error "bad-plane" unless 0 <= i < j <= N.
+  static Section coefficient_plane(std::span<const Q> coefficients, int i, int j);
+
+  int degree() const;
+  Polynomial at(const Q& k1, const Q& k2) const;
+  // Degree N at (k1, k2) and Hurwitz; decided exactly (certified test).
+  bool is_stable_at(const Q& k1, const Q& k2) const;
+};
+
+// a k1 + b k2 + c = 0, not both a and b zero.
+struct Line {
+  Q a, b, c;
+  friend bool operator==(const Line&, const Line&) = default;
+};
+
+// Lines r0(x0) + k1 r1(x0) + k2 r2(x0) = 0 at the positive roots x0 of `at`.
+struct SingularLines {
+  Polynomial at, r0, r1, r2;
+};
+
+struct DDecomposition {
+  // The D-curve for x in (0, inf): (k1, k2) = (n1(x), n2(x)) / d(x); no common factor.
+  // All three are zero when the system is singular for every x (no curve).
+  Polynomial n1, n2, d;
+  std::vector<SingularLines> singular;
+  std::optional<Line> zero_root;      // P(0) = 0; absent when P(0) does not depend on k
+  std::optional<Line> infinite_root;  // coefficient of s^N = 0; absent when constant
+  // Set when no point of the section can be stable, with the reason.
+  std::optional<std::string> never_stable;
+
+  bool has_curve() const { return !d.is_zero(); }
+  // The curve point at rational x > 0; empty where d(x) = 0.
+  std::optional<PointQ> curve_point(const Q& x) const;
+};
+
+// Throws Error "degenerate-section" when p1 and p2 are linearly dependent (no 2-D section)
+// or when the crossing system is singular at every frequency (the boundary is not a curve).
+DDecomposition decompose(const Section& section);
+
+}  // namespace stabgeom::geom
