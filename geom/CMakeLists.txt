@@ -7,6 +7,7 @@ add_library(stabgeom_geom
   hurwitz_exact.cpp
   hurwitz_float.cpp
   section.cpp
+  roots.cpp
   region_exact.cpp
 )
 target_include_directories(stabgeom_geom PUBLIC ${PROJECT_SOURCE_DIR})

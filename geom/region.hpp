@@ -23,6 +23,7 @@
 // degree about n/2 in each coordinate.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -42,6 +43,27 @@ struct RegionTopology {
   int curves = 0, vertices = 0, edges = 0, faces = 0, samples = 0;
 };
 
+// The exact region: the arrangement, its faces classified, and exact membership queries.
+class ExactRegion {
+ public:
+  explicit ExactRegion(const Section& section);
+  ~ExactRegion();
+  ExactRegion(ExactRegion&&) noexcept;
+  ExactRegion& operator=(ExactRegion&&) noexcept;
+
+  const Section& section() const;
+  const RegionTopology& topology() const;
+  // Whether each point lies in the stable set, answered by locating it in the arrangement
+  // (a point on a curve is not stable). Shares nothing with the stability test except the
+  // face classification, so tests compare the two.
+  std::vector<bool> contains(const std::vector<PointQ>& points) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// ExactRegion(section).topology().
 RegionTopology region_topology(const Section& section);
 
 }  // namespace stabgeom::geom

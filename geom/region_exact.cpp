@@ -144,21 +144,53 @@ std::vector<Bound> separating_rationals(const AK1& ak, const std::vector<Real>& 
   return out;
 }
 
+using Result = CGAL::Arr_point_location_result<Arrangement>;
+
+// Locates points given in xy-lexicographic order; the batched sweep reports them in that
+// order, which is checked.
+std::vector<const void*> locate_sorted(const Arrangement& arr, const std::vector<PointQ>& pts) {
+  Traits traits;
+  auto make_point = traits.construct_point_2_object();
+  std::vector<Traits::Point_2> points;
+  points.reserve(pts.size());
+  for (const auto& p : pts) points.push_back(make_point(Real(to_bound(p.first)), Real(to_bound(p.second))));
+  std::vector<std::pair<Traits::Point_2, Result::Type>> located;
+  CGAL::locate(arr, points.begin(), points.end(), std::back_inserter(located));
+  if (located.size() != pts.size()) throw std::logic_error("ExactRegion: the sweep lost points");
+  std::vector<const void*> faces;
+  faces.reserve(pts.size());
+  for (std::size_t i = 0; i < located.size(); ++i) {
+    if (located[i].first.x() != Real(to_bound(pts[i].first)))
+      throw std::logic_error("ExactRegion: the sweep reordered the points");
+    const auto* face = boost::get<Arrangement::Face_const_handle>(&located[i].second);
+    faces.push_back(face ? static_cast<const void*>(&**face) : nullptr);
+  }
+  return faces;
+}
+
 }  // namespace
 
-RegionTopology region_topology(const Section& section) {
-  RegionTopology t;
+struct ExactRegion::Impl {
+  Section section;
+  RegionTopology topology;
+  Traits traits;
+  Arrangement arr{&traits};
+  std::map<const void*, bool> face_stable;
+};
+
+ExactRegion::ExactRegion(const Section& section) : impl_(std::make_unique<Impl>()) {
+  impl_->section = section;
+  RegionTopology& t = impl_->topology;
   const DDecomposition dd = decompose(section);
   if (dd.never_stable) {
     t.never_stable = dd.never_stable;
-    return t;
+    return;
   }
   const std::vector<P2> polys = boundary_polynomials(dd);
   t.curves = static_cast<int>(polys.size());
 
-  Traits traits;
-  Arrangement arr(&traits);
-  const auto make_curve = traits.construct_curve_2_object();
+  Arrangement& arr = impl_->arr;
+  const auto make_curve = impl_->traits.construct_curve_2_object();
   std::vector<Traits::Curve_2> curves;
   for (const P2& f : polys) curves.push_back(make_curve(f));
   CGAL::insert(arr, curves.begin(), curves.end());
@@ -176,55 +208,65 @@ RegionTopology region_topology(const Section& section) {
     for (const Real& r : real_roots(ak, f[f.degree()])) critical.push_back(r);
   sort_unique(critical);
 
-  // Sample points, generated in xy-lexicographic order so that the batched sweep reports
-  // them in the same order.
+  // Sample points in xy-lexicographic order.
   std::vector<PointQ> samples;
-  std::vector<Traits::Point_2> points;
-  auto make_point = traits.construct_point_2_object();
   for (const Bound& r : separating_rationals(ak, critical)) {
     std::vector<Real> crossings;
     for (const P2& f : polys)
       for (const Real& y : real_roots(ak, restrict_to_vertical(f, r))) crossings.push_back(y);
     sort_unique(crossings);
-    for (const Bound& y : separating_rationals(ak, crossings)) {
-      samples.push_back({from_bound(r), from_bound(y)});
-      points.push_back(make_point(Real(r), Real(y)));
-    }
+    for (const Bound& y : separating_rationals(ak, crossings)) samples.push_back({from_bound(r), from_bound(y)});
   }
   t.samples = static_cast<int>(samples.size());
-
-  using Result = CGAL::Arr_point_location_result<Arrangement>;
-  std::vector<std::pair<Traits::Point_2, Result::Type>> located;
-  CGAL::locate(arr, points.begin(), points.end(), std::back_inserter(located));
-  if (located.size() != samples.size()) throw std::logic_error("region_topology: lost samples");
+  const std::vector<const void*> faces = locate_sorted(arr, samples);
 
   // Faces in the order of their first sample: deterministic.
-  std::map<const void*, int> face_index;
-  std::vector<bool> face_stable;
-  for (std::size_t i = 0; i < located.size(); ++i) {
-    if (located[i].first.x() != Real(to_bound(samples[i].first)))
-      throw std::logic_error("region_topology: the sweep reordered the samples");
-    const auto* face = boost::get<Arrangement::Face_const_handle>(&located[i].second);
-    if (!face) throw std::logic_error("region_topology: a sample fell on a curve");
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    if (!faces[i]) throw std::logic_error("ExactRegion: a sample fell on a curve");
     const bool stable = section.is_stable_at(samples[i].first, samples[i].second);
-    auto [it, inserted] = face_index.emplace(&**face, static_cast<int>(face_stable.size()));
+    auto [it, inserted] = impl_->face_stable.emplace(faces[i], stable);
     if (inserted) {
-      face_stable.push_back(stable);
       if (stable) {
         t.component_witnesses.push_back(samples[i]);
-        t.component_unbounded.push_back((*face)->is_unbounded());
+        t.component_unbounded.push_back(static_cast<const Arrangement::Face*>(faces[i])->is_unbounded());
       }
-    } else if (face_stable[static_cast<std::size_t>(it->second)] != stable) {
-      throw std::logic_error("region_topology: one face holds stable and unstable samples");
+    } else if (it->second != stable) {
+      throw std::logic_error("ExactRegion: one face holds stable and unstable samples");
     }
   }
-  if (face_stable.size() != arr.number_of_faces())
-    throw std::logic_error("region_topology: a face got no sample");
+  if (impl_->face_stable.size() != arr.number_of_faces())
+    throw std::logic_error("ExactRegion: a face got no sample");
   t.components = static_cast<int>(t.component_witnesses.size());
   t.empty = t.components == 0;
   t.unbounded = std::find(t.component_unbounded.begin(), t.component_unbounded.end(), true) !=
                 t.component_unbounded.end();
-  return t;
 }
+
+ExactRegion::~ExactRegion() = default;
+ExactRegion::ExactRegion(ExactRegion&&) noexcept = default;
+ExactRegion& ExactRegion::operator=(ExactRegion&&) noexcept = default;
+
+const Section& ExactRegion::section() const { return impl_->section; }
+const RegionTopology& ExactRegion::topology() const { return impl_->topology; }
+
+std::vector<bool> ExactRegion::contains(const std::vector<PointQ>& points) const {
+  std::vector<bool> out(points.size(), false);
+  if (impl_->topology.never_stable) return out;
+  std::vector<std::size_t> order(points.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return points[a] < points[b]; });
+  std::vector<PointQ> sorted;
+  for (std::size_t i : order) sorted.push_back(points[i]);
+  // Equal points would be reported once; locate distinct ones.
+  sorted.erase(std::unique(sorted.begin(), sorted.end()), sorted.end());
+  const std::vector<const void*> faces = locate_sorted(impl_->arr, sorted);
+  for (std::size_t i = 0, k = 0; i < order.size(); ++i) {
+    while (sorted[k] != points[order[i]]) ++k;
+    out[order[i]] = faces[k] && impl_->face_stable.at(faces[k]);
+  }
+  return out;
+}
+
+RegionTopology region_topology(const Section& section) { return ExactRegion(section).topology(); }
 
 }  // namespace stabgeom::geom

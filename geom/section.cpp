@@ -4,6 +4,10 @@
 
 #include "geom/error.hpp"
 #include "geom/hurwitz.hpp"
+#include "geom/roots.hpp"
+
+#include <algorithm>
+#include <cmath>
 
 namespace stabgeom::geom {
 namespace {
@@ -144,6 +148,122 @@ DDecomposition decompose(const Section& s) {
     }
   }
   return dd;
+}
+
+std::vector<std::pair<Q, Q>> critical_frequencies(const DDecomposition& dd, const Q& width) {
+  std::vector<std::pair<Q, Q>> out;
+  if (!dd.has_curve()) return out;
+  const Polynomial t1 = dd.n1.derivative() * dd.d - dd.n1 * dd.d.derivative();
+  const Polynomial t2 = dd.n2.derivative() * dd.d - dd.n2 * dd.d.derivative();
+  for (const Polynomial* p : {&dd.d, &dd.n1, &dd.n2, &t1, &t2})
+    if (p->degree() > 0)
+      for (const auto& r : isolate_positive_roots(*p, width)) out.push_back(r);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::vector<CurveBranch> sample_dcurve(const DDecomposition& dd, const SamplingOptions& options) {
+  std::vector<CurveBranch> branches;
+  if (!dd.has_curve()) return branches;
+  const auto critical = critical_frequencies(dd, fraction(1, 1 << 20));
+  Q x_hi = 1;
+  for (const auto& c : critical) x_hi = std::max(x_hi, Q(2 * c.second));
+  const auto poles = isolate_positive_roots(dd.d, fraction(1, 1 << 20));
+
+  // Initial abscissae: the interval ends of the critical points and a uniform grid.
+  std::vector<Q> xs;
+  for (int k = 1; k <= 32; ++k) xs.push_back(x_hi * fraction(k, 32));
+  for (const auto& c : critical) {
+    xs.push_back(c.first);
+    xs.push_back(c.second);
+  }
+  // Near x = 0 the curve starts at its x = 0 limit (on the zero-root line when defined).
+  for (int k = 1; k <= 10; ++k) xs.push_back(Q(x_hi / (Z(1) << (4 * k))));
+  std::sort(xs.begin(), xs.end());
+  xs.erase(std::unique(xs.begin(), xs.end()), xs.end());
+  xs.erase(std::remove_if(xs.begin(), xs.end(), [](const Q& x) { return sgn(x) <= 0; }), xs.end());
+
+  auto in_pole = [&](const Q& x) {
+    for (const auto& p : poles)
+      if (p.first <= x && x <= p.second) return true;
+    return false;
+  };
+  auto usable = [&](const std::optional<PointQ>& p) {
+    return p && std::fabs(to_double(p->first)) <= options.clip && std::fabs(to_double(p->second)) <= options.clip;
+  };
+
+  // Points and branch breaks in x order.
+  struct Sample {
+    Q x;
+    PointQ p;
+  };
+  std::vector<std::vector<Sample>> raw(1);
+  for (const Q& x : xs) {
+    const auto p = in_pole(x) ? std::nullopt : dd.curve_point(x);
+    if (!usable(p)) {
+      if (!raw.back().empty()) raw.emplace_back();
+      continue;
+    }
+    // A pole between two consecutive samples breaks the branch too.
+    if (!raw.back().empty()) {
+      const Q& prev = raw.back().back().x;
+      for (const auto& pole : poles)
+        if (prev < pole.second && pole.first < x) {
+          raw.emplace_back();
+          break;
+        }
+    }
+    raw.back().push_back({x, *p});
+  }
+
+  auto diag = [&] {
+    double x0 = HUGE_VAL, x1 = -HUGE_VAL, y0 = HUGE_VAL, y1 = -HUGE_VAL;
+    for (const auto& b : raw)
+      for (const auto& s : b) {
+        const double u = to_double(s.p.first), v = to_double(s.p.second);
+        x0 = std::min(x0, u), x1 = std::max(x1, u), y0 = std::min(y0, v), y1 = std::max(y1, v);
+      }
+    return x0 <= x1 ? std::hypot(x1 - x0, y1 - y0) : 1.0;
+  };
+  std::size_t total = 0;
+  for (const auto& b : raw) total += b.size();
+  const double tol = options.tolerance * std::max(diag(), 1e-300);
+  bool refined = true;
+  while (refined && total < static_cast<std::size_t>(options.max_points)) {
+    refined = false;
+    for (auto& b : raw) {
+      std::vector<Sample> next;
+      for (std::size_t i = 0; i < b.size(); ++i) {
+        next.push_back(b[i]);
+        if (i + 1 == b.size() || total >= static_cast<std::size_t>(options.max_points)) continue;
+        const Q xm = (b[i].x + b[i + 1].x) / 2;
+        const auto pm = in_pole(xm) ? std::nullopt : dd.curve_point(xm);
+        if (!usable(pm)) continue;
+        const double ax = to_double(b[i].p.first), ay = to_double(b[i].p.second);
+        const double bx = to_double(b[i + 1].p.first), by = to_double(b[i + 1].p.second);
+        const double mx = to_double(pm->first), my = to_double(pm->second);
+        const double len = std::hypot(bx - ax, by - ay);
+        const double dev = len > 0 ? std::fabs((bx - ax) * (my - ay) - (by - ay) * (mx - ax)) / len
+                                   : std::hypot(mx - ax, my - ay);
+        if (dev > tol || len > 50 * tol) {
+          next.push_back({xm, *pm});
+          ++total;
+          refined = true;
+        }
+      }
+      b = std::move(next);
+    }
+  }
+  for (auto& b : raw) {
+    if (b.size() < 2) continue;
+    CurveBranch out;
+    for (auto& s : b) {
+      out.x.push_back(s.x);
+      out.points.push_back(s.p);
+    }
+    branches.push_back(std::move(out));
+  }
+  return branches;
 }
 
 }  // namespace stabgeom::geom

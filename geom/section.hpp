@@ -70,6 +70,28 @@ struct DDecomposition {
   std::optional<PointQ> curve_point(const Q& x) const;
 };
 
+// Exact points of the D-curve at rational x > 0, in branches separated by the poles
+// (roots of d). Breakpoints come first: the positive roots of d, n1, n2 and of the
+// numerators of dk1/dx and dk2/dx (axis crossings and tangencies) are isolated exactly and
+// both ends of each isolating interval are sampled; then segments whose midpoint leaves
+// the chord by more than `tolerance` times the diagonal of the samples so far are halved,
+// up to `max_points`. Points with a coordinate beyond `clip` in absolute value end a
+// branch (the curve runs off to an asymptote or to infinity).
+struct CurveBranch {
+  std::vector<Q> x;
+  std::vector<PointQ> points;
+};
+struct SamplingOptions {
+  int max_points = 2000;
+  double tolerance = 2e-3;
+  double clip = 1e6;
+};
+std::vector<CurveBranch> sample_dcurve(const DDecomposition& dd, const SamplingOptions& options);
+
+// The positive x of the curve's special points (poles, axis crossings, tangencies), as
+// isolating intervals of width <= width.
+std::vector<std::pair<Q, Q>> critical_frequencies(const DDecomposition& dd, const Q& width);
+
 // Throws Error "degenerate-section" when p1 and p2 are linearly dependent (no 2-D section)
 // or when the crossing system is singular at every frequency (the boundary is not a curve).
 DDecomposition decompose(const Section& section);

@@ -1,8 +1,12 @@
 #include <catch2/catch.hpp>
 
 #include "geom/error.hpp"
-#include "geom/region.hpp"
+#include <random>
 
+#include "geom/region.hpp"
+#include "tests/support/seed.hpp"
+
+using stabgeom::fraction;
 using stabgeom::Q;
 using stabgeom::geom::Polynomial;
 using stabgeom::geom::Section;
@@ -94,4 +98,89 @@ TEST_CASE("bad planes and degenerate sections are errors", "[geom][region][error
   CHECK_THROWS_WITH(plane({Q(1), Q(1), Q(1)}, 0, 3), Catch::Contains("[bad-plane]"));
   CHECK_THROWS_WITH(geom::decompose(section({Q(1)}, {Q(1), Q(1)}, {Q(2), Q(2)})),
                     Catch::Contains("linearly dependent"));
+}
+
+TEST_CASE("exact membership agrees with the stability test on 10^4 random points per instance",
+          "[geom][region][random]") {
+  std::mt19937_64 rng(stabgeom::test::seed() + 10);
+  auto coord = [&](int span) {
+    return stabgeom::fraction(std::uniform_int_distribution<long>(-span * 256, span * 256)(rng), 256);
+  };
+  struct Instance {
+    const char* name;
+    Section s;
+    int span;
+  };
+  const std::vector<Instance> instances{
+      {"n=3 (a0,a1)", plane({Q(0), Q(0), Q(2), Q(1)}, 0, 1), 3},
+      {"n=4 (a0,a1)", plane({Q(0), Q(0), Q(1), Q(1), Q(1)}, 0, 1), 1},
+      {"n=6 (a0,a1)", plane({Q(0), Q(0), Q(60), Q(54), Q(28), Q(8), Q(1)}, 0, 1), 80},
+      {"n=5 (a1,a2)", plane({Q(1), Q(0), Q(0), Q(4), Q(3), Q(1)}, 1, 2), 6},
+      {"k1 + k2 s + k1 s^2", section({}, {Q(1), Q(0), Q(1)}, {Q(0), Q(1)}), 2},
+      {"n=3 (a0,a2)", plane({Q(0), Q(1), Q(0), Q(1)}, 0, 2), 3},
+  };
+  for (const auto& inst : instances) {
+    INFO(inst.name);
+    const geom::ExactRegion region(inst.s);
+    std::vector<stabgeom::geom::PointQ> pts;
+    for (int i = 0; i < 10000; ++i) pts.push_back({coord(inst.span), coord(inst.span)});
+    const std::vector<bool> inside = region.contains(pts);
+    int stable = 0, disagreements = 0;
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      const bool exact = inst.s.is_stable_at(pts[i].first, pts[i].second);
+      stable += exact;
+      if (exact != inside[i]) {
+        ++disagreements;
+        UNSCOPED_INFO("point " << pts[i].first << ", " << pts[i].second << ": stable " << exact);
+      }
+    }
+    CHECK(disagreements == 0);
+    CHECK(stable > 0);  // the box is not all outside: the check means something
+  }
+}
+
+TEST_CASE("sampled D-curve points lie exactly on the closed-form boundary", "[geom][region][sampling]") {
+  // n = 4: a1 a2 a3 = a0 a3^2 + a1^2 a4 on the curve; n = 3: a0 a3 = a1 a2.
+  const std::vector<Q> c4{Q(0), Q(0), Q(3), fraction(5, 2), Q(2)};
+  const auto dd4 = geom::decompose(plane(c4, 0, 1));
+  const auto b4 = geom::sample_dcurve(dd4, {});
+  REQUIRE(b4.size() == 1);
+  CHECK(b4[0].points.size() > 20);
+  for (const auto& [a0, a1] : b4[0].points) CHECK(a1 * c4[2] * c4[3] == a0 * c4[3] * c4[3] + a1 * a1 * c4[4]);
+  const std::vector<Q> c3{Q(0), Q(0), fraction(7, 3), Q(2)};
+  const auto b3 = geom::sample_dcurve(geom::decompose(plane(c3, 0, 1)), {});
+  REQUIRE(b3.size() == 1);
+  for (const auto& [a0, a1] : b3[0].points) CHECK(a0 * c3[3] == a1 * c3[2]);
+  // The x are increasing, and the sampling respects its budget.
+  const auto dense = geom::sample_dcurve(dd4, {.max_points = 300});
+  std::size_t total = 0;
+  for (const auto& b : dense) {
+    total += b.points.size();
+    for (std::size_t i = 1; i < b.x.size(); ++i) CHECK(b.x[i - 1] < b.x[i]);
+  }
+  CHECK(total <= 300);
+}
+
+TEST_CASE("a D-curve with a pole is sampled in two branches", "[geom][region][sampling]") {
+  // p0 = 1 + 2s + 3s^2 + s^3, p1 = 1 + s, p2 = s^2 - s: R1 = 1, I1 = 1, R2 = -x, I2 = -1,
+  // so d = R1 I2 - R2 I1 = x - 1, while k1 d = R2 I0 - R0 I2 = x^2 - 5x + 1 is not zero at
+  // x = 1: a pole (an asymptote) at x = 1.
+  const Section s = section({Q(1), Q(2), Q(3), Q(1)}, {Q(1), Q(1)}, {Q(0), Q(-1), Q(1)});
+  const auto dd = geom::decompose(s);
+  REQUIRE(dd.has_curve());
+  CHECK(sgn(dd.d.evaluate(Q(1))) == 0);
+  const auto branches = geom::sample_dcurve(dd, {});
+  CHECK(branches.size() == 2);
+  for (const auto& b : branches)
+    for (std::size_t i = 0; i < b.x.size(); ++i) {
+      // Each sample is a crossing: P(j sqrt(x)) = 0 means R and I vanish at x.
+      const auto& [k1, k2] = b.points[i];
+      const Polynomial p = s.at(k1, k2);
+      Q re = 0, im = 0, xp = 1;
+      for (int k = 0; k <= p.degree(); k += 2, xp *= -b.x[i]) re += p[k] * xp;
+      xp = 1;
+      for (int k = 1; k <= p.degree(); k += 2, xp *= -b.x[i]) im += p[k] * xp;
+      CHECK(sgn(re) == 0);
+      CHECK(sgn(im) == 0);
+    }
 }
