@@ -1,2 +1,4 @@
 add_executable(hurwitz_bench hurwitz_bench.cpp)
 target_link_libraries(hurwitz_bench PRIVATE stabgeom_geom benchmark::benchmark stabgeom_warnings)
+add_executable(region_bench region_bench.cpp)
+target_link_libraries(region_bench PRIVATE stabgeom_geom benchmark::benchmark stabgeom_warnings)

@@ -14,5 +14,6 @@ inline constexpr int kMaxInputDegree = 200;
 using Action = std::function<int(std::ostream& out)>;
 
 void add_hurwitz_command(CLI::App& app, Action& action);
+void add_region_command(CLI::App& app, Action& action);
 
 }  // namespace stabgeom::cli

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   stabgeom::cli::Action action;
   stabgeom::cli::add_hurwitz_command(app, action);
+  stabgeom::cli::add_region_command(app, action);
 
   try {
     app.parse(argc, argv);

@@ -9,6 +9,7 @@ add_library(stabgeom_geom
   section.cpp
   roots.cpp
   region_exact.cpp
+  region_summary.cpp
 )
 target_include_directories(stabgeom_geom PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(stabgeom_geom

@@ -30,32 +30,7 @@ std::optional<Line> line_of(const Q& c0, const Q& c1, const Q& c2) {
 }
 
 bool has_positive_root(const Polynomial& g) {
-  // Sturm count on (0, inf): g's distinct roots there.
-  if (g.degree() <= 0) return false;
-  std::vector<Polynomial> chain{g, g.derivative()};
-  while (!chain.back().is_zero()) {
-    Polynomial q, r;
-    divide(chain[chain.size() - 2], chain.back(), q, r);
-    chain.push_back(Q(-1) * r);
-  }
-  chain.pop_back();
-  auto variations = [&](bool at_zero) {
-    int v = 0, prev = 0;
-    for (const auto& f : chain) {
-      const int s = at_zero ? sgn(f[0]) : sgn(f.leading());
-      if (s == 0) continue;
-      if (prev != 0 && s != prev) ++v;
-      prev = s;
-    }
-    return v;
-  };
-  // A root at 0 itself is not positive; V(0) counts with zero entries skipped, which is
-  // the standard rule when g(0) != 0; when g(0) = 0, divide the root out first.
-  if (sgn(g[0]) == 0) {
-    std::vector<Q> c(g.coefficients().begin() + 1, g.coefficients().end());
-    return has_positive_root(Polynomial(std::move(c)));
-  }
-  return variations(true) - variations(false) > 0;
+  return g.degree() > 0 && !isolate_positive_roots(g, Q(1)).empty();
 }
 
 }  // namespace
@@ -227,7 +202,8 @@ std::vector<CurveBranch> sample_dcurve(const DDecomposition& dd, const SamplingO
   };
   std::size_t total = 0;
   for (const auto& b : raw) total += b.size();
-  const double tol = options.tolerance * std::max(diag(), 1e-300);
+  const double tol =
+      options.tolerance * (options.reference_size > 0 ? options.reference_size : std::max(diag(), 1e-300));
   bool refined = true;
   while (refined && total < static_cast<std::size_t>(options.max_points)) {
     refined = false;

@@ -82,9 +82,12 @@ struct CurveBranch {
   std::vector<PointQ> points;
 };
 struct SamplingOptions {
-  int max_points = 2000;
+  int max_points = 4000;
   double tolerance = 2e-3;
   double clip = 1e6;
+  // When positive, the tolerance is relative to this length (say, the plotted window's
+  // diagonal) instead of the diagonal of the samples.
+  double reference_size = 0;
 };
 std::vector<CurveBranch> sample_dcurve(const DDecomposition& dd, const SamplingOptions& options);
 

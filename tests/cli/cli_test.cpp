@@ -135,13 +135,118 @@ TEST_CASE("the README's stabgeom examples print what the README says", "[cli][re
     if (!in_block) continue;
     if (line.rfind("$ stabgeom ", 0) == 0) {
       finish();
-      std::string cmd = line.substr(11);
-      cmd = cmd.substr(0, cmd.find('#'));
-      std::istringstream words(cmd);
-      for (std::string w; words >> w;) args.push_back(w);
+      // Shell words: white space separates, double quotes group, '#' starts a comment.
+      std::string word;
+      bool quoted = false, in_word = false;
+      for (char c : line.substr(11)) {
+        if (c == '"') {
+          quoted = !quoted;
+          in_word = true;
+        } else if (!quoted && c == '#') {
+          break;
+        } else if (!quoted && (c == ' ' || c == '\t')) {
+          if (in_word) args.push_back(word);
+          word.clear();
+          in_word = false;
+        } else {
+          word += c;
+          in_word = true;
+        }
+      }
+      if (in_word) args.push_back(word);
     } else if (!args.empty()) {
       expected += line + "\n";
     }
   }
   CHECK(examples >= 2);
+}
+
+TEST_CASE("stabgeom region --json reports the exact topology of a coefficient plane", "[cli][region]") {
+  // n = 4, a2 = a3 = a4 = 1: 0 < a0 < a1 - a1^2, one bounded component.
+  const auto r = stabgeom_cli({"region", "--plane", "a0,a1", "--coeffs", "_,_,1,1,1", "--json"});
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["empty"] == false);
+  CHECK(j["components"] == 1);
+  CHECK(j["unbounded"] == false);
+  CHECK(j["convex"].is_null());  // sampling proves nothing
+  CHECK(j["convexity"]["strength"] == "sampled");
+  CHECK(j["certificate"]["kind"] == "stable-witnesses");
+  CHECK(j["bbox"]["strength"] == "sampled");
+  // The witness re-checks as stable with the printed command.
+  const std::string recheck = j["certificate"]["components"][0]["recheck"];
+  std::vector<std::string> args;
+  std::istringstream words(recheck.substr(std::string("stabgeom ").size()));
+  for (std::string w; words >> w;) args.push_back(w);
+  args.insert(args.begin() + 1, "--json");
+  const auto h = stabgeom_cli(args);
+  REQUIRE(h.exit_code == 0);
+  CHECK(nlohmann::json::parse(h.out)["stable"] == true);
+}
+
+TEST_CASE("stabgeom region certifies non-convexity and counts two components", "[cli][region]") {
+  const auto r = stabgeom_cli({"region", "--section", "0;1,0,1;0,1", "--json"});
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["components"] == 2);
+  CHECK(j["unbounded"] == true);
+  CHECK(j["bbox"].is_null());
+  CHECK(j["convex"] == false);
+  CHECK(j["convexity"]["strength"] == "certificate");
+  CHECK(j["convexity"]["certificate"]["unstable_between"] == nlohmann::json::array({"0", "0"}));
+}
+
+TEST_CASE("stabgeom region says empty with its certificate", "[cli][region]") {
+  const auto r = stabgeom_cli({"region", "--plane", "a0,a1", "--coeffs", "_,_,0,1", "--json"});
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["empty"] == true);
+  CHECK(j["components"] == 0);
+  CHECK(j["certificate"]["kind"] == "no-stable-face");
+}
+
+TEST_CASE("stabgeom region --svg writes a plot with the curve and the region", "[cli][region]") {
+  const std::string path = "region_test_plot.svg";
+  std::remove(path.c_str());
+  const auto r = stabgeom_cli({"region", "--plane", "a0,a1", "--coeffs", "_,_,60,54,28,8,1", "--svg", path});
+  REQUIRE(r.exit_code == 0);
+  std::ifstream in(path);
+  REQUIRE(in);
+  const std::string svg((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  CHECK(svg.rfind("<svg ", 0) == 0);
+  CHECK(svg.find("class=\"dcurve\"") != std::string::npos);
+  CHECK(svg.find("class=\"region\"") != std::string::npos);
+  CHECK(svg.find("class=\"witness\"") != std::string::npos);
+  CHECK(svg.find(">a0</text>") != std::string::npos);
+  // Same input, same bytes.
+  const std::string again = "region_test_plot_again.svg";
+  REQUIRE(stabgeom_cli({"region", "--plane", "a0,a1", "--coeffs", "_,_,60,54,28,8,1", "--svg", again}).exit_code == 0);
+  std::ifstream in2(again);
+  const std::string svg2((std::istreambuf_iterator<char>(in2)), std::istreambuf_iterator<char>());
+  CHECK(svg == svg2);
+}
+
+TEST_CASE("stabgeom region rejects bad input with exit code 2", "[cli][region][errors]") {
+  check_bad_input({"region", "--plane", "a1,a1", "--coeffs", "1,2,3"},
+                  "--plane: the first index must be the lower one (read \"a1,a1\"; expected ai,aj with i < j) [bad-plane]");
+  check_bad_input({"region", "--plane", "a0,a5", "--coeffs", "_,1,2"},
+                  "plane: the plane must name two different coefficients of the polynomial, lower first (read "
+                  "\"a0,a5\"; expected ai,aj with 0 <= i < j <= 2) [bad-plane]");
+  check_bad_input({"region", "--plane", "a0,a1", "--coeffs", "_,_,x,1"},
+                  "--coeffs c2: unexpected character 'x' (read \"x\"; expected an exact rational such as -7, 3/2, "
+                  "0.125, .5, 1e-3 or 2.5e+4) [bad-number]");
+  check_bad_input({"region", "--section", "1;2"},
+                  "--section: a section has three polynomials (read \"1;2\"; expected \"p0;p1;p2\", each c0,c1,...) "
+                  "[bad-section]");
+  check_bad_input({"region", "--section", "1;1,1;2,2"},
+                  "section: p1 and p2 are linearly dependent, so the section is not 2-D (expected linearly "
+                  "independent p1 and p2) [degenerate-section]");
+  check_bad_input({"region", "--coeffs", "1,2"},
+                  "region: give exactly one of --plane and --section (expected --plane ai,aj --coeffs ... or "
+                  "--section \"p0;p1;p2\") [bad-usage]");
+  // Nothing half-written: a failing run leaves no SVG behind.
+  const std::string path = "region_test_never.svg";
+  std::remove(path.c_str());
+  CHECK(stabgeom_cli({"region", "--section", "1;2", "--svg", path}).exit_code == 2);
+  CHECK_FALSE(std::ifstream(path).good());
 }

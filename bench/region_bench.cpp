@@ -1,0 +1,60 @@
+// The exact region and the exact D-curve sampling.
+//   build/bench/region_bench --benchmark_min_time=0.5
+// Instances: the (a0, a1) plane with a2..an of (s + 1)^n, for n = 6 and 10 (non-empty:
+// (a0, a1) = (1, n) is stable there).
+#include <benchmark/benchmark.h>
+
+#include "geom/region.hpp"
+#include "geom/section.hpp"
+
+namespace geom = stabgeom::geom;
+using stabgeom::Q;
+
+namespace {
+
+// `variant` perturbs a2 by variant/1009, so that every iteration meets new curves: CGAL's
+// curve kernel caches analyses, and a repeated curve would measure the cache.
+geom::Section binomial_plane(int n, long variant = 0) {
+  std::vector<Q> c;
+  Q b = 1;
+  for (int k = 0; k <= n; ++k) {
+    c.push_back(b);
+    b = b * (n - k) / (k + 1);
+  }
+  c[2] += stabgeom::fraction(variant, 1009);
+  return geom::Section::coefficient_plane(c, 0, 1);
+}
+
+void BM_ExactTopology(benchmark::State& state) {
+  int components = 0;
+  long variant = 0;
+  for (auto _ : state) {
+    const auto t = geom::region_topology(binomial_plane(static_cast<int>(state.range(0)), ++variant));
+    components = t.components;
+    benchmark::DoNotOptimize(components);
+  }
+  state.counters["components"] = components;
+}
+
+void BM_SampleDCurve(benchmark::State& state) {
+  const geom::Section s = binomial_plane(10);
+  const auto dd = geom::decompose(s);
+  geom::SamplingOptions o;
+  o.max_points = static_cast<int>(state.range(0));
+  o.tolerance = 1e-12;  // never satisfied: the budget decides the count
+  std::size_t points = 0;
+  for (auto _ : state) {
+    points = 0;
+    for (const auto& b : geom::sample_dcurve(dd, o)) points += b.points.size();
+    benchmark::DoNotOptimize(points);
+  }
+  state.counters["points"] = static_cast<double>(points);
+  state.counters["ns_per_point"] = benchmark::Counter(static_cast<double>(points) * static_cast<double>(state.iterations()),
+                                                      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+}  // namespace
+
+BENCHMARK(BM_ExactTopology)->Arg(6)->Arg(10)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SampleDCurve)->Arg(100)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
+BENCHMARK_MAIN();

@@ -1,0 +1,206 @@
+// stabgeom region --plane ai,aj --coeffs c0,...,cn | --section "p0;p1;p2"
+//                 [--json] [--svg FILE] [--grid N] [--seed S]
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <fstream>
+#include <ostream>
+#include <sstream>
+
+#include "cli/commands.hpp"
+#include "geom/error.hpp"
+#include "geom/region_summary.hpp"
+#include "reports/svg.hpp"
+
+namespace stabgeom::cli {
+namespace {
+
+struct RegionOptions {
+  std::string plane, coeffs, section, svg;
+  bool json = false;
+  int grid = 64;
+  std::uint64_t seed = 1;
+};
+
+std::vector<std::string> split(const std::string& s, char sep) {
+  std::vector<std::string> out;
+  std::string cur;
+  std::istringstream in(s);
+  while (std::getline(in, cur, sep)) out.push_back(cur);
+  if (!s.empty() && s.back() == sep) out.push_back("");
+  return out;
+}
+
+int parse_index(const std::string& token, const std::string& place) {
+  std::string t = token;
+  if (!t.empty() && (t[0] == 'a' || t[0] == 'A')) t = t.substr(1);
+  if (t.empty() || t.size() > 4 || t.find_first_not_of("0123456789") != std::string::npos)
+    fail("bad-plane", place, token, "not a coefficient index", "ai or i, e.g. a0 or 0");
+  return std::stoi(t);
+}
+
+geom::Section section_from(const RegionOptions& o) {
+  if (o.plane.empty() == o.section.empty())
+    fail("bad-usage", "region", "", "give exactly one of --plane and --section", "--plane ai,aj --coeffs ... or --section \"p0;p1;p2\"");
+  if (!o.plane.empty()) {
+    const auto ij = split(o.plane, ',');
+    if (ij.size() != 2) fail("bad-plane", "--plane", o.plane, "a plane names two coefficients", "ai,aj such as a0,a1");
+    const int i = parse_index(ij[0], "--plane"), j = parse_index(ij[1], "--plane");
+    if (o.coeffs.empty()) fail("bad-usage", "--plane", o.plane, "--plane needs --coeffs", "--coeffs c0,...,cn");
+    const auto tokens = split(o.coeffs, ',');
+    if (static_cast<int>(tokens.size()) - 1 > kMaxInputDegree)
+      fail("degree-too-large", "--coeffs", std::to_string(tokens.size() - 1), "the degree is beyond the limit",
+           "degree <= " + std::to_string(kMaxInputDegree));
+    std::vector<Q> c;
+    for (std::size_t k = 0; k < tokens.size(); ++k) {
+      const bool coordinate = static_cast<int>(k) == i || static_cast<int>(k) == j;
+      c.push_back(coordinate && tokens[k] == "_" ? Q(0) : parse_rational(tokens[k], "--coeffs c" + std::to_string(k)));
+    }
+    if (i >= j) fail("bad-plane", "--plane", o.plane, "the first index must be the lower one", "ai,aj with i < j");
+    if (sgn(c.back()) == 0 && j != static_cast<int>(c.size()) - 1)
+      fail("zero-polynomial", "--coeffs", o.coeffs, "the leading coefficient is zero", "a non-zero cn, or the plane's aj = an");
+    return geom::Section::coefficient_plane(c, i, j);
+  }
+  const auto parts = split(o.section, ';');
+  if (parts.size() != 3)
+    fail("bad-section", "--section", o.section, "a section has three polynomials", "\"p0;p1;p2\", each c0,c1,...");
+  geom::Section s;
+  geom::Polynomial* targets[] = {&s.p0, &s.p1, &s.p2};
+  for (int k = 0; k < 3; ++k) {
+    const auto tokens = split(parts[static_cast<std::size_t>(k)], ',');
+    if (static_cast<int>(tokens.size()) - 1 > kMaxInputDegree)
+      fail("degree-too-large", "--section p" + std::to_string(k), std::to_string(tokens.size() - 1),
+           "the degree is beyond the limit", "degree <= " + std::to_string(kMaxInputDegree));
+    *targets[k] = geom::parse_polynomial(tokens, "--section p" + std::to_string(k));
+  }
+  return s;
+}
+
+nlohmann::ordered_json point_json(const geom::PointQ& p) { return {to_string(p.first), to_string(p.second)}; }
+
+nlohmann::ordered_json coefficients_json(const geom::Polynomial& p) {
+  auto a = nlohmann::ordered_json::array();
+  for (const Q& c : p.coefficients()) a.push_back(to_string(c));
+  return a;
+}
+
+// The command that re-checks a point's stability on its own, or why none is needed.
+std::string hurwitz_command(const geom::Section& s, const geom::PointQ& p) {
+  const geom::Polynomial q = s.at(p.first, p.second);
+  if (q.degree() != s.degree())
+    return "none needed: the degree drops to " + std::to_string(q.degree()) + " < " + std::to_string(s.degree()) +
+           " (the coefficient of s^" + std::to_string(s.degree()) + " vanishes)";
+  std::string cmd = "stabgeom hurwitz --";
+  for (int k = 0; k <= q.degree(); ++k) cmd += " " + to_string(q[k]);
+  return cmd;
+}
+
+// Writes to a temporary file and renames it: a failure leaves nothing half-written.
+void write_file(const std::string& path, const std::string& content) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    out << content;
+    if (!out.flush()) {
+      std::remove(tmp.c_str());
+      fail("cannot-write", "--svg", path, "the file cannot be written", "a writable path");
+    }
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    fail("cannot-write", "--svg", path, "the file cannot be written", "a writable path");
+  }
+}
+
+int run_region(const RegionOptions& o, std::ostream& out) {
+  if (o.grid < 4 || o.grid > 1024) fail("bad-usage", "--grid", std::to_string(o.grid), "out of range", "4 <= N <= 1024");
+  const geom::Section s = section_from(o);
+  geom::SummaryOptions so;
+  so.grid = o.grid;
+  so.seed = o.seed;
+  const geom::RegionSummary r = geom::summarise_region(s, so);
+  const auto& t = r.topology;
+  const std::string svg = o.svg.empty() ? "" : reports::region_svg(s, r);
+
+  nlohmann::ordered_json j;
+  j["section"] = {{"p0", coefficients_json(s.p0)}, {"p1", coefficients_json(s.p1)}, {"p2", coefficients_json(s.p2)},
+                  {"k1", s.k1_name}, {"k2", s.k2_name}, {"degree", s.degree()}};
+  j["empty"] = t.empty;
+  j["components"] = t.components;
+  j["unbounded"] = t.unbounded;
+  j["convex"] = r.nonconvexity ? nlohmann::ordered_json(false) : nlohmann::ordered_json(nullptr);
+  nlohmann::ordered_json conv;
+  conv["strength"] = r.nonconvexity ? "certificate" : (t.empty ? "vacuous" : "sampled");
+  conv["segments_checked"] = r.segments_checked;
+  conv["seed"] = o.seed;
+  if (r.nonconvexity) {
+    const auto& n = *r.nonconvexity;
+    conv["certificate"] = {{"stable_p", point_json(n.p)}, {"stable_q", point_json(n.q)}, {"t", to_string(n.t)},
+                           {"unstable_between", point_json(n.between)},
+                           {"recheck_unstable", hurwitz_command(s, n.between)}};
+  } else {
+    conv["note"] = t.empty ? "an empty set is convex" : "no violation found; convexity is not proved by sampling";
+  }
+  j["convexity"] = conv;
+  nlohmann::ordered_json cert;
+  if (t.never_stable) {
+    cert = {{"kind", "never-stable"}, {"reason", *t.never_stable}};
+  } else if (t.empty) {
+    cert = {{"kind", "no-stable-face"}, {"faces", t.faces}, {"samples", t.samples}};
+  } else {
+    auto pts = nlohmann::ordered_json::array();
+    for (std::size_t k = 0; k < t.component_witnesses.size(); ++k)
+      pts.push_back({{"point", point_json(t.component_witnesses[k])},
+                     {"unbounded", static_cast<bool>(t.component_unbounded[k])},
+                     {"recheck", hurwitz_command(s, t.component_witnesses[k])}});
+    cert = {{"kind", "stable-witnesses"}, {"components", pts}};
+  }
+  j["certificate"] = cert;
+  if (r.bbox && !t.unbounded)
+    j["bbox"] = {{"k1", {to_string(r.bbox->k1_lo), to_string(r.bbox->k1_hi)}},
+                 {"k2", {to_string(r.bbox->k2_lo), to_string(r.bbox->k2_hi)}},
+                 {"strength", "sampled"},
+                 {"grid", r.grid}};
+  else
+    j["bbox"] = nullptr;
+  j["view"] = {{"k1", {to_string(r.view.k1_lo), to_string(r.view.k1_hi)}},
+               {"k2", {to_string(r.view.k2_lo), to_string(r.view.k2_hi)}}};
+  j["arrangement"] = {{"curves", t.curves}, {"vertices", t.vertices}, {"edges", t.edges}, {"faces", t.faces},
+                      {"samples", t.samples}, {"strength", "exact"}};
+
+  if (!o.svg.empty()) write_file(o.svg, svg);
+  if (o.json) {
+    out << j.dump(2) << '\n';
+    return 0;
+  }
+  out << s.k1_name << ", " << s.k2_name << " section of degree " << s.degree() << '\n';
+  if (t.never_stable) out << "empty: " << *t.never_stable << '\n';
+  else if (t.empty) out << "empty: no stable face among " << t.faces << " faces (exact)\n";
+  else
+    out << t.components << " component(s), " << (t.unbounded ? "unbounded" : "bounded") << " (exact)\n";
+  for (const auto& w : t.component_witnesses)
+    out << "  stable witness (" << to_string(w.first) << ", " << to_string(w.second) << "): " << hurwitz_command(s, w) << '\n';
+  if (r.nonconvexity)
+    out << "not convex: (" << to_string(r.nonconvexity->between.first) << ", " << to_string(r.nonconvexity->between.second)
+        << ") is unstable between two stable points (exact certificate)\n";
+  else if (!t.empty)
+    out << "convexity: no violation in " << r.segments_checked << " sampled segments (not a proof)\n";
+  return 0;
+}
+
+}  // namespace
+
+void add_region_command(CLI::App& app, Action& action) {
+  auto o = std::make_shared<RegionOptions>();
+  CLI::App* sub = app.add_subcommand("region", "The stability region in a plane of two coefficients or a 2-D section");
+  sub->add_option("--plane", o->plane, "Two coefficients as coordinates, e.g. a0,a1");
+  sub->add_option("--coeffs", o->coeffs, "c0,...,cn ascending; the entries at the plane's indices may be _");
+  sub->add_option("--section", o->section, "\"p0;p1;p2\": P = p0 + k1 p1 + k2 p2, each c0,c1,... ascending");
+  sub->add_flag("--json", o->json, "Print JSON: empty, components, convex, certificate, bbox, unbounded, ...");
+  sub->add_option("--svg", o->svg, "Write an SVG plot of the region to FILE");
+  sub->add_option("--grid", o->grid, "Exact grid resolution of the sampled picture, bbox and convexity pool")->capture_default_str();
+  sub->add_option("--seed", o->seed, "Seed of the convexity search")->capture_default_str();
+  sub->callback([o, &action] { action = [o](std::ostream& out) { return run_region(*o, out); }; });
+}
+
+}  // namespace stabgeom::cli

@@ -1,0 +1,158 @@
+#include "geom/region_summary.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+namespace stabgeom::geom {
+namespace {
+
+// A rational close to v with a power-of-two denominator: short to print, exact to use.
+Q round_to(double v, int bits) {
+  const double scale = std::ldexp(1.0, bits);
+  Q q(static_cast<long>(std::llround(v * scale)));
+  q /= Z(1) << bits;
+  return q;
+}
+
+Box view_of(const Section& section, const RegionTopology& t, const DDecomposition& dd) {
+  std::vector<PointQ> pts = t.component_witnesses;
+  if (dd.has_curve())
+    for (const auto& c : critical_frequencies(dd, fraction(1, 1 << 10))) {
+      for (const Q& x : {c.first, c.second})
+        if (sgn(x) > 0)
+          if (auto p = dd.curve_point(x)) pts.push_back(*p);
+    }
+  if (auto p = dd.curve_point(fraction(1, 1 << 20))) pts.push_back(*p);
+  (void)section;
+  if (pts.empty()) return {Q(-1), Q(1), Q(-1), Q(1)};
+  double x0 = HUGE_VAL, x1 = -HUGE_VAL, y0 = HUGE_VAL, y1 = -HUGE_VAL;
+  for (const auto& [a, b] : pts) {
+    const double u = to_double(a), v = to_double(b);
+    if (!std::isfinite(u) || !std::isfinite(v) || std::fabs(u) > 1e12 || std::fabs(v) > 1e12) continue;
+    x0 = std::min(x0, u), x1 = std::max(x1, u), y0 = std::min(y0, v), y1 = std::max(y1, v);
+  }
+  if (!(x0 <= x1)) return {Q(-1), Q(1), Q(-1), Q(1)};
+  double w = x1 - x0, h = y1 - y0;
+  const double s = std::max({w, h, 1e-9 * std::max(std::fabs(x0), std::fabs(y0)), 1e-12});
+  w = std::max(w, 0.2 * s);
+  h = std::max(h, 0.2 * s);
+  const double cx = (x0 + x1) / 2, cy = (y0 + y1) / 2;
+  const int bits = std::max(0, 20 - static_cast<int>(std::ceil(std::log2(std::max(w, h)))));
+  return {round_to(cx - 0.65 * w, bits), round_to(cx + 0.65 * w, bits), round_to(cy - 0.65 * h, bits),
+          round_to(cy + 0.65 * h, bits)};
+}
+
+std::optional<NonConvexity> check_segment(const Section& s, const PointQ& p, const PointQ& q, int steps) {
+  for (int i = 1; i < steps; ++i) {
+    const Q t = fraction(i, steps);
+    const PointQ m{p.first + t * (q.first - p.first), p.second + t * (q.second - p.second)};
+    if (!s.is_stable_at(m.first, m.second)) return NonConvexity{p, q, m, t};
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+RegionSummary summarise_region(const Section& section, const SummaryOptions& o) {
+  RegionSummary r;
+  const ExactRegion region(section);
+  r.topology = region.topology();
+  const DDecomposition dd = decompose(section);
+  r.view = view_of(section, r.topology, dd);
+  if (r.topology.never_stable) return r;
+
+  // The grid: cell centres of a grid x grid partition of the view; membership exact.
+  r.grid = o.grid;
+  auto fill_grid = [&] {
+    r.grid_points.clear();
+    const Q dx = (r.view.k1_hi - r.view.k1_lo) / o.grid, dy = (r.view.k2_hi - r.view.k2_lo) / o.grid;
+    for (int j = 0; j < o.grid; ++j)
+      for (int i = 0; i < o.grid; ++i)
+        r.grid_points.push_back({r.view.k1_lo + dx * (2 * i + 1) / 2, r.view.k2_lo + dy * (2 * j + 1) / 2});
+    r.grid_stable = region.contains(r.grid_points);
+  };
+  auto stable_bbox = [&]() -> std::optional<Box> {
+    std::optional<Box> b;
+    for (std::size_t k = 0; k < r.grid_points.size(); ++k) {
+      if (!r.grid_stable[k]) continue;
+      const auto& p = r.grid_points[k];
+      if (!b) b = Box{p.first, p.first, p.second, p.second};
+      b->k1_lo = std::min(b->k1_lo, p.first), b->k1_hi = std::max(b->k1_hi, p.first);
+      b->k2_lo = std::min(b->k2_lo, p.second), b->k2_hi = std::max(b->k2_hi, p.second);
+    }
+    return b;
+  };
+  auto touches_border = [&] {
+    for (int j = 0; j < o.grid; ++j)
+      for (int i = 0; i < o.grid; ++i)
+        if ((i == 0 || j == 0 || i == o.grid - 1 || j == o.grid - 1) &&
+            r.grid_stable[static_cast<std::size_t>(j * o.grid + i)])
+          return true;
+    return false;
+  };
+  auto around = [&](const Box& b, double factor) {
+    const double x0 = to_double(b.k1_lo), x1 = to_double(b.k1_hi), y0 = to_double(b.k2_lo), y1 = to_double(b.k2_hi);
+    const double s = std::max({x1 - x0, y1 - y0, 1e-9});
+    const double w = std::max(x1 - x0, 0.3 * s) * factor, h = std::max(y1 - y0, 0.3 * s) * factor;
+    const double cx = (x0 + x1) / 2, cy = (y0 + y1) / 2;
+    const int bits = std::max(0, 20 - static_cast<int>(std::ceil(std::log2(std::max(w, h)))));
+    return Box{round_to(cx - w / 2, bits), round_to(cx + w / 2, bits), round_to(cy - h / 2, bits), round_to(cy + h / 2, bits)};
+  };
+  fill_grid();
+  if (!r.topology.empty && !r.topology.unbounded) {
+    // Fit the view to the bounded region: zoom in on the witnesses when the grid missed
+    // the region, widen while the region touches the border, then frame it.
+    if (!stable_bbox()) {
+      const auto& w = r.topology.component_witnesses;
+      Box b{w[0].first, w[0].first, w[0].second, w[0].second};
+      for (const auto& p : w)
+        b = {std::min(b.k1_lo, p.first), std::max(b.k1_hi, p.first), std::min(b.k2_lo, p.second), std::max(b.k2_hi, p.second)};
+      // A box of 1/16 of the witnesses' magnitude around them, to be widened.
+      double m = 1;
+      for (const auto& p : w) m = std::max({m, std::fabs(to_double(p.first)), std::fabs(to_double(p.second))});
+      const Q half = round_to(m / 32, std::max(0, 20 - static_cast<int>(std::ceil(std::log2(m)))));
+      r.view = around(Box{b.k1_lo - half, b.k1_hi + half, b.k2_lo - half, b.k2_hi + half}, 1);
+      fill_grid();
+    }
+    for (int round = 0; round < 40 && touches_border(); ++round) {
+      r.view = around(r.view, 2);
+      fill_grid();
+    }
+    if (auto b = stable_bbox()) {
+      r.view = around(*b, 1.3);
+      fill_grid();
+    }
+  }
+  r.bbox = stable_bbox();
+  {
+    // Sample the curve finely where it is seen.
+    SamplingOptions so = o.sampling;
+    const double w = to_double(r.view.k1_hi - r.view.k1_lo), h = to_double(r.view.k2_hi - r.view.k2_lo);
+    so.reference_size = std::hypot(w, h);
+    so.clip = std::max(so.clip, 1e3 * so.reference_size);
+    r.curve = sample_dcurve(dd, so);
+  }
+  std::vector<PointQ> stable = r.topology.component_witnesses;
+  for (std::size_t k = 0; k < r.grid_points.size(); ++k)
+    if (r.grid_stable[k]) stable.push_back(r.grid_points[k]);
+
+  // Non-convexity: segments between components first (one of their points must be
+  // unstable), then seeded random pairs of stable points.
+  const auto& w = r.topology.component_witnesses;
+  for (std::size_t i = 0; i + 1 < w.size() && !r.nonconvexity; ++i) {
+    ++r.segments_checked;
+    r.nonconvexity = check_segment(section, w[i], w[i + 1], 256);
+  }
+  std::mt19937_64 rng(o.seed);
+  for (int k = 0; k < o.segments && !r.nonconvexity && stable.size() >= 2; ++k) {
+    std::uniform_int_distribution<std::size_t> pick(0, stable.size() - 1);
+    const std::size_t a = pick(rng), b = pick(rng);
+    if (a == b) continue;
+    ++r.segments_checked;
+    r.nonconvexity = check_segment(section, stable[a], stable[b], 8);
+  }
+  return r;
+}
+
+}  // namespace stabgeom::geom
