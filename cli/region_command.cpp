@@ -156,13 +156,27 @@ int run_region(const RegionOptions& o, std::ostream& out) {
     cert = {{"kind", "stable-witnesses"}, {"components", pts}};
   }
   j["certificate"] = cert;
-  if (r.bbox && !t.unbounded)
+  auto extreme_json = [](const geom::ExtremeValue& e) {
+    return nlohmann::ordered_json{{"value", e.value},
+                                  {"interval", {to_string(e.lo), to_string(e.hi)}},
+                                  {"at", {e.at_k1, e.at_k2}}};
+  };
+  if (t.box) {
+    const auto& b = *t.box;
+    j["bbox"] = {{"k1", {to_string(b.k1_inf.lo), to_string(b.k1_sup.hi)}},
+                 {"k2", {to_string(b.k2_inf.lo), to_string(b.k2_sup.hi)}},
+                 {"strength", "exact"},
+                 {"note", "an outer enclosure: each end within 2^-40 relative of the exact extreme"}};
+    j["inf"] = {{"k1", extreme_json(b.k1_inf)}, {"k2", extreme_json(b.k2_inf)}};
+    j["sup"] = {{"k1", extreme_json(b.k1_sup)}, {"k2", extreme_json(b.k2_sup)}};
+  } else if (r.bbox && !t.unbounded) {
     j["bbox"] = {{"k1", {to_string(r.bbox->k1_lo), to_string(r.bbox->k1_hi)}},
                  {"k2", {to_string(r.bbox->k2_lo), to_string(r.bbox->k2_hi)}},
                  {"strength", "sampled"},
                  {"grid", r.grid}};
-  else
+  } else {
     j["bbox"] = nullptr;
+  }
   j["view"] = {{"k1", {to_string(r.view.k1_lo), to_string(r.view.k1_hi)}},
                {"k2", {to_string(r.view.k2_lo), to_string(r.view.k2_hi)}}};
   j["arrangement"] = {{"curves", t.curves}, {"vertices", t.vertices}, {"edges", t.edges}, {"faces", t.faces},
@@ -178,6 +192,9 @@ int run_region(const RegionOptions& o, std::ostream& out) {
   else if (t.empty) out << "empty: no stable face among " << t.faces << " faces (exact)\n";
   else
     out << t.components << " component(s), " << (t.unbounded ? "unbounded" : "bounded") << " (exact)\n";
+  if (t.box)
+    out << "  " << s.k1_name << " in [" << t.box->k1_inf.value << ", " << t.box->k1_sup.value << "], " << s.k2_name
+        << " in [" << t.box->k2_inf.value << ", " << t.box->k2_sup.value << "] (exact extremes, rounded)\n";
   for (const auto& w : t.component_witnesses)
     out << "  stable witness (" << to_string(w.first) << ", " << to_string(w.second) << "): " << hurwitz_command(s, w) << '\n';
   if (r.nonconvexity)

@@ -32,6 +32,22 @@
 
 namespace stabgeom::geom {
 
+// An extreme value of a coordinate over the (bounded) region: an algebraic number inside
+// [lo, hi] (width <= 2^-40 relative), approached at the boundary point (at_k1, at_k2).
+struct ExtremeValue {
+  Q lo, hi;
+  double value = 0;
+  double at_k1 = 0, at_k2 = 0;
+};
+
+// Exact bounding box of a bounded, non-empty region: the infimum and supremum of each
+// coordinate. Faces are bounded by x-monotone arcs, so the extremes of k1 over a face are
+// attained at vertices; the extremes of k2 come from the same arrangement with the
+// coordinates swapped.
+struct ExactBox {
+  ExtremeValue k1_inf, k1_sup, k2_inf, k2_sup;
+};
+
 struct RegionTopology {
   bool empty = true;
   int components = 0;       // connected components of the stable set
@@ -39,6 +55,7 @@ struct RegionTopology {
   std::vector<PointQ> component_witnesses;  // one stable rational point per component
   std::vector<bool> component_unbounded;
   std::optional<std::string> never_stable;  // why no point can be stable, when known upfront
+  std::optional<ExactBox> box;              // when non-empty and bounded
   // Size of the exact computation, for reports and benchmarks.
   int curves = 0, vertices = 0, edges = 0, faces = 0, samples = 0;
 };

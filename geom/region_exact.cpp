@@ -168,6 +168,90 @@ std::vector<const void*> locate_sorted(const Arrangement& arr, const std::vector
   return faces;
 }
 
+struct Classified {
+  std::map<const void*, bool> face_stable;
+  std::vector<PointQ> witnesses;  // one per stable face, in the section's coordinates
+  std::vector<bool> unbounded;
+  int samples = 0;
+};
+
+// Samples every face of `arr` (built from `polys`) and classifies it. With `swapped`, the
+// arrangement's x is the section's k2.
+Classified classify(const Arrangement& arr, const std::vector<P2>& polys, const Section& section, bool swapped) {
+  // Critical abscissae: finite vertices, and roots of each curve's leading coefficient in
+  // y (vertical asymptotes and vertical components).
+  const AK1 ak;
+  std::vector<Real> critical;
+  for (auto v = arr.vertices_begin(); v != arr.vertices_end(); ++v)
+    if (!v->is_at_open_boundary()) critical.push_back(v->point().x());
+  for (const P2& f : polys)
+    for (const Real& r : real_roots(ak, f[f.degree()])) critical.push_back(r);
+  sort_unique(critical);
+
+  // Sample points in xy-lexicographic order.
+  std::vector<PointQ> samples;
+  for (const Bound& r : separating_rationals(ak, critical)) {
+    std::vector<Real> crossings;
+    for (const P2& f : polys)
+      for (const Real& y : real_roots(ak, restrict_to_vertical(f, r))) crossings.push_back(y);
+    sort_unique(crossings);
+    for (const Bound& y : separating_rationals(ak, crossings)) samples.push_back({from_bound(r), from_bound(y)});
+  }
+  const std::vector<const void*> faces = locate_sorted(arr, samples);
+
+  // Faces in the order of their first sample: deterministic.
+  Classified c;
+  c.samples = static_cast<int>(samples.size());
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    if (!faces[i]) throw std::logic_error("ExactRegion: a sample fell on a curve");
+    const PointQ k = swapped ? PointQ{samples[i].second, samples[i].first} : samples[i];
+    const bool stable = section.is_stable_at(k.first, k.second);
+    auto [it, inserted] = c.face_stable.emplace(faces[i], stable);
+    if (inserted) {
+      if (stable) {
+        c.witnesses.push_back(k);
+        c.unbounded.push_back(static_cast<const Arrangement::Face*>(faces[i])->is_unbounded());
+      }
+    } else if (it->second != stable) {
+      throw std::logic_error("ExactRegion: one face holds stable and unstable samples");
+    }
+  }
+  if (c.face_stable.size() != arr.number_of_faces()) throw std::logic_error("ExactRegion: a face got no sample");
+  return c;
+}
+
+ExtremeValue extreme_of(const Arrangement::Vertex& v, bool swapped) {
+  const AK1 ak;
+  const auto [lo, hi] = ak.approximate_relative_1_object()(v.point().x(), 40);
+  const auto xy = v.point().to_double();
+  ExtremeValue e;
+  e.lo = from_bound(lo);
+  e.hi = from_bound(hi);
+  e.value = to_double((e.lo + e.hi) / 2);
+  e.at_k1 = swapped ? xy.second : xy.first;
+  e.at_k2 = swapped ? xy.first : xy.second;
+  return e;
+}
+
+// The vertices of least and greatest x on the boundaries of the stable faces (all bounded).
+std::pair<ExtremeValue, ExtremeValue> x_extremes(const Arrangement& arr, const Classified& c, bool swapped) {
+  const Arrangement::Vertex* lo = nullptr;
+  const Arrangement::Vertex* hi = nullptr;
+  for (auto f = arr.faces_begin(); f != arr.faces_end(); ++f) {
+    if (!c.face_stable.at(&*f) || f->is_unbounded()) continue;
+    auto he = f->outer_ccb(), first = he;
+    do {
+      const Arrangement::Vertex& v = *he->source();
+      if (!lo || v.point().x() < lo->point().x()) lo = &v;
+      if (!hi || v.point().x() > hi->point().x()) hi = &v;
+    } while (++he != first);
+  }
+  if (!lo) throw std::logic_error("ExactRegion: no vertex on a bounded stable face");
+  return {extreme_of(*lo, swapped), extreme_of(*hi, swapped)};
+}
+
+P2 transposed(const P2& f) { return CGAL::Polynomial_traits_d<P2>::Swap()(f, 0, 1); }
+
 }  // namespace
 
 struct ExactRegion::Impl {
@@ -198,48 +282,34 @@ ExactRegion::ExactRegion(const Section& section) : impl_(std::make_unique<Impl>(
   t.edges = static_cast<int>(arr.number_of_edges());
   t.faces = static_cast<int>(arr.number_of_faces());
 
-  // Critical abscissae: finite vertices, and roots of each curve's leading coefficient in
-  // k2 (vertical asymptotes and vertical components).
-  const AK1 ak;
-  std::vector<Real> critical;
-  for (auto v = arr.vertices_begin(); v != arr.vertices_end(); ++v)
-    if (!v->is_at_open_boundary()) critical.push_back(v->point().x());
-  for (const P2& f : polys)
-    for (const Real& r : real_roots(ak, f[f.degree()])) critical.push_back(r);
-  sort_unique(critical);
-
-  // Sample points in xy-lexicographic order.
-  std::vector<PointQ> samples;
-  for (const Bound& r : separating_rationals(ak, critical)) {
-    std::vector<Real> crossings;
-    for (const P2& f : polys)
-      for (const Real& y : real_roots(ak, restrict_to_vertical(f, r))) crossings.push_back(y);
-    sort_unique(crossings);
-    for (const Bound& y : separating_rationals(ak, crossings)) samples.push_back({from_bound(r), from_bound(y)});
-  }
-  t.samples = static_cast<int>(samples.size());
-  const std::vector<const void*> faces = locate_sorted(arr, samples);
-
-  // Faces in the order of their first sample: deterministic.
-  for (std::size_t i = 0; i < samples.size(); ++i) {
-    if (!faces[i]) throw std::logic_error("ExactRegion: a sample fell on a curve");
-    const bool stable = section.is_stable_at(samples[i].first, samples[i].second);
-    auto [it, inserted] = impl_->face_stable.emplace(faces[i], stable);
-    if (inserted) {
-      if (stable) {
-        t.component_witnesses.push_back(samples[i]);
-        t.component_unbounded.push_back(static_cast<const Arrangement::Face*>(faces[i])->is_unbounded());
-      }
-    } else if (it->second != stable) {
-      throw std::logic_error("ExactRegion: one face holds stable and unstable samples");
-    }
-  }
-  if (impl_->face_stable.size() != arr.number_of_faces())
-    throw std::logic_error("ExactRegion: a face got no sample");
+  Classified c = classify(arr, polys, section, false);
+  t.samples = c.samples;
+  t.component_witnesses = c.witnesses;
+  t.component_unbounded = c.unbounded;
+  impl_->face_stable = std::move(c.face_stable);
   t.components = static_cast<int>(t.component_witnesses.size());
   t.empty = t.components == 0;
   t.unbounded = std::find(t.component_unbounded.begin(), t.component_unbounded.end(), true) !=
                 t.component_unbounded.end();
+
+  if (!t.empty && !t.unbounded) {
+    Classified here{impl_->face_stable, {}, {}, 0};
+    const auto [k1_inf, k1_sup] = x_extremes(arr, here, false);
+    // The same curves with k1 and k2 swapped: its x-extremes are the k2-extremes.
+    std::vector<P2> swapped_polys;
+    std::vector<Traits::Curve_2> swapped_curves;
+    for (const P2& f : polys) {
+      swapped_polys.push_back(transposed(f));
+      swapped_curves.push_back(make_curve(swapped_polys.back()));
+    }
+    Arrangement swapped_arr(&impl_->traits);
+    CGAL::insert(swapped_arr, swapped_curves.begin(), swapped_curves.end());
+    const Classified sc = classify(swapped_arr, swapped_polys, section, true);
+    if (static_cast<int>(sc.witnesses.size()) != t.components)
+      throw std::logic_error("ExactRegion: the swapped arrangement disagrees on the components");
+    const auto [k2_inf, k2_sup] = x_extremes(swapped_arr, sc, true);
+    t.box = ExactBox{k1_inf, k1_sup, k2_inf, k2_sup};
+  }
 }
 
 ExactRegion::~ExactRegion() = default;

@@ -172,7 +172,9 @@ TEST_CASE("stabgeom region --json reports the exact topology of a coefficient pl
   CHECK(j["convex"].is_null());  // sampling proves nothing
   CHECK(j["convexity"]["strength"] == "sampled");
   CHECK(j["certificate"]["kind"] == "stable-witnesses");
-  CHECK(j["bbox"]["strength"] == "sampled");
+  CHECK(j["bbox"]["strength"] == "exact");
+  CHECK(j["sup"]["k1"]["value"] == Approx(0.25));
+  CHECK(j["sup"]["k2"]["value"] == Approx(1.0));
   // The witness re-checks as stable with the printed command.
   const std::string recheck = j["certificate"]["components"][0]["recheck"];
   std::vector<std::string> args;
