@@ -2,6 +2,8 @@ add_executable(stabgeom
   main.cpp
   hurwitz_command.cpp
   region_command.cpp
+  curve_command.cpp
+  section_options.cpp
 )
 target_include_directories(stabgeom PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(stabgeom PRIVATE stabgeom_geom stabgeom_reports CLI11::CLI11 nlohmann_json::nlohmann_json

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   stabgeom::cli::Action action;
   stabgeom::cli::add_hurwitz_command(app, action);
   stabgeom::cli::add_region_command(app, action);
+  stabgeom::cli::add_curve_command(app, action);
 
   try {
     app.parse(argc, argv);

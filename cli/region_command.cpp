@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "cli/commands.hpp"
+#include "cli/section_options.hpp"
 #include "geom/error.hpp"
 #include "geom/region_summary.hpp"
 #include "reports/svg.hpp"
@@ -15,66 +16,12 @@
 namespace stabgeom::cli {
 namespace {
 
-struct RegionOptions {
-  std::string plane, coeffs, section, svg;
+struct RegionOptions : SectionOptions {
+  std::string svg;
   bool json = false;
   int grid = 64;
   std::uint64_t seed = 1;
 };
-
-std::vector<std::string> split(const std::string& s, char sep) {
-  std::vector<std::string> out;
-  std::string cur;
-  std::istringstream in(s);
-  while (std::getline(in, cur, sep)) out.push_back(cur);
-  if (!s.empty() && s.back() == sep) out.push_back("");
-  return out;
-}
-
-int parse_index(const std::string& token, const std::string& place) {
-  std::string t = token;
-  if (!t.empty() && (t[0] == 'a' || t[0] == 'A')) t = t.substr(1);
-  if (t.empty() || t.size() > 4 || t.find_first_not_of("0123456789") != std::string::npos)
-    fail("bad-plane", place, token, "not a coefficient index", "ai or i, e.g. a0 or 0");
-  return std::stoi(t);
-}
-
-geom::Section section_from(const RegionOptions& o) {
-  if (o.plane.empty() == o.section.empty())
-    fail("bad-usage", "region", "", "give exactly one of --plane and --section", "--plane ai,aj --coeffs ... or --section \"p0;p1;p2\"");
-  if (!o.plane.empty()) {
-    const auto ij = split(o.plane, ',');
-    if (ij.size() != 2) fail("bad-plane", "--plane", o.plane, "a plane names two coefficients", "ai,aj such as a0,a1");
-    const int i = parse_index(ij[0], "--plane"), j = parse_index(ij[1], "--plane");
-    if (o.coeffs.empty()) fail("bad-usage", "--plane", o.plane, "--plane needs --coeffs", "--coeffs c0,...,cn");
-    const auto tokens = split(o.coeffs, ',');
-    if (static_cast<int>(tokens.size()) - 1 > kMaxInputDegree)
-      fail("degree-too-large", "--coeffs", std::to_string(tokens.size() - 1), "the degree is beyond the limit",
-           "degree <= " + std::to_string(kMaxInputDegree));
-    std::vector<Q> c;
-    for (std::size_t k = 0; k < tokens.size(); ++k) {
-      const bool coordinate = static_cast<int>(k) == i || static_cast<int>(k) == j;
-      c.push_back(coordinate && tokens[k] == "_" ? Q(0) : parse_rational(tokens[k], "--coeffs c" + std::to_string(k)));
-    }
-    if (i >= j) fail("bad-plane", "--plane", o.plane, "the first index must be the lower one", "ai,aj with i < j");
-    if (sgn(c.back()) == 0 && j != static_cast<int>(c.size()) - 1)
-      fail("zero-polynomial", "--coeffs", o.coeffs, "the leading coefficient is zero", "a non-zero cn, or the plane's aj = an");
-    return geom::Section::coefficient_plane(c, i, j);
-  }
-  const auto parts = split(o.section, ';');
-  if (parts.size() != 3)
-    fail("bad-section", "--section", o.section, "a section has three polynomials", "\"p0;p1;p2\", each c0,c1,...");
-  geom::Section s;
-  geom::Polynomial* targets[] = {&s.p0, &s.p1, &s.p2};
-  for (int k = 0; k < 3; ++k) {
-    const auto tokens = split(parts[static_cast<std::size_t>(k)], ',');
-    if (static_cast<int>(tokens.size()) - 1 > kMaxInputDegree)
-      fail("degree-too-large", "--section p" + std::to_string(k), std::to_string(tokens.size() - 1),
-           "the degree is beyond the limit", "degree <= " + std::to_string(kMaxInputDegree));
-    *targets[k] = geom::parse_polynomial(tokens, "--section p" + std::to_string(k));
-  }
-  return s;
-}
 
 nlohmann::ordered_json point_json(const geom::PointQ& p) { return {to_string(p.first), to_string(p.second)}; }
 
@@ -114,7 +61,7 @@ void write_file(const std::string& path, const std::string& content) {
 
 int run_region(const RegionOptions& o, std::ostream& out) {
   if (o.grid < 4 || o.grid > 1024) fail("bad-usage", "--grid", std::to_string(o.grid), "out of range", "4 <= N <= 1024");
-  const geom::Section s = section_from(o);
+  const geom::Section s = section_from(o, "region");
   geom::SummaryOptions so;
   so.grid = o.grid;
   so.seed = o.seed;
@@ -210,9 +157,7 @@ int run_region(const RegionOptions& o, std::ostream& out) {
 void add_region_command(CLI::App& app, Action& action) {
   auto o = std::make_shared<RegionOptions>();
   CLI::App* sub = app.add_subcommand("region", "The stability region in a plane of two coefficients or a 2-D section");
-  sub->add_option("--plane", o->plane, "Two coefficients as coordinates, e.g. a0,a1");
-  sub->add_option("--coeffs", o->coeffs, "c0,...,cn ascending; the entries at the plane's indices may be _");
-  sub->add_option("--section", o->section, "\"p0;p1;p2\": P = p0 + k1 p1 + k2 p2, each c0,c1,... ascending");
+  add_section_options(*sub, *o);
   sub->add_flag("--json", o->json, "Print JSON: empty, components, convex, certificate, bbox, unbounded, ...");
   sub->add_option("--svg", o->svg, "Write an SVG plot of the region to FILE");
   sub->add_option("--grid", o->grid, "Exact grid resolution of the sampled picture, bbox and convexity pool")->capture_default_str();

@@ -10,8 +10,18 @@ add_library(stabgeom_geom
   roots.cpp
   region_exact.cpp
   region_summary.cpp
+  curve.cpp
+  curve_exact.cpp
 )
 target_include_directories(stabgeom_geom PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(stabgeom_geom
   PUBLIC stabgeom_gmp
   PRIVATE CGAL::CGAL stabgeom_cgal_algebraic Eigen3::Eigen stabgeom_warnings)
+
+if(STABGEOM_SANITIZE)
+  # CGAL 5.5's algebraic kernel copies members of default-constructed reps before they are
+  # ever set (Curve_analysis_2_rep's Degeneracy_strategy enum, the bool flags of
+  # Status_line_CA_1 and Status_line_CPA_1), which UBSan's enum and bool checks report
+  # inside CGAL's headers. Only those checks, only in the two files that include them.
+  set_source_files_properties(region_exact.cpp curve_exact.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=enum,bool)
+endif()

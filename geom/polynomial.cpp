@@ -123,7 +123,7 @@ Polynomial parse_polynomial(std::span<const std::string> ascending, std::string_
   return Polynomial(std::move(c));
 }
 
-std::string to_string(const Polynomial& p) {
+std::string to_string(const Polynomial& p, std::string_view var) {
   if (p.is_zero()) return "0";
   std::string out;
   for (int k = 0; k <= p.degree(); ++k) {
@@ -135,7 +135,7 @@ std::string to_string(const Polynomial& p) {
     else if (neg) out += "-";
     const bool unit = a == 1 && k > 0;
     if (!unit) out += stabgeom::to_string(a);
-    if (k > 0) out += (unit ? "" : "*") + std::string("s") + (k > 1 ? "^" + std::to_string(k) : "");
+    if (k > 0) out += (unit ? "" : "*") + std::string(var) + (k > 1 ? "^" + std::to_string(k) : "");
   }
   return out;
 }

@@ -54,7 +54,7 @@ Polynomial exact_quotient(const Polynomial& a, const Polynomial& b);
 // coefficient k is reported as "<place> ck" (e.g. "hurwitz coefficient c3").
 Polynomial parse_polynomial(std::span<const std::string> ascending, std::string_view place);
 
-// "1 + 2*s - 3/2*s^3", for messages and reports.
-std::string to_string(const Polynomial& p);
+// "1 + 2*s - 3/2*s^3", for messages and reports, in the variable `var`.
+std::string to_string(const Polynomial& p, std::string_view var = "s");
 
 }  // namespace stabgeom::geom

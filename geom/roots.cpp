@@ -33,6 +33,12 @@ int count(const std::vector<Polynomial>& s, const Q& a, const Q& b) { return var
 
 }  // namespace
 
+int count_real_roots(const Polynomial& p, const Q& a, const Q& b) {
+  assert(!p.is_zero() && a < b);
+  if (p.degree() <= 0) return 0;
+  return count(sturm_sequence(exact_quotient(p, gcd(p, p.derivative()))), a, b);
+}
+
 Q cauchy_bound(const Polynomial& p) {
   assert(p.degree() >= 0);
   Q m = 0;

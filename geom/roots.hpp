@@ -19,6 +19,9 @@ std::vector<std::pair<Q, Q>> isolate_real_roots(const Polynomial& p, const Q& lo
 // The distinct positive real roots, isolated to `width`, below the Cauchy bound.
 std::vector<std::pair<Q, Q>> isolate_positive_roots(const Polynomial& p, const Q& width);
 
+// The number of distinct real roots in (a, b]. Precondition: p non-zero, a < b.
+int count_real_roots(const Polynomial& p, const Q& a, const Q& b);
+
 // |roots| < 1 + max |a_k / a_n|.
 Q cauchy_bound(const Polynomial& p);
 

@@ -252,3 +252,36 @@ TEST_CASE("stabgeom region rejects bad input with exit code 2", "[cli][region][e
   CHECK(stabgeom_cli({"region", "--section", "1;2", "--svg", path}).exit_code == 2);
   CHECK_FALSE(std::ifstream(path).good());
 }
+
+TEST_CASE("stabgeom curve --json lists the special points of the D-curve", "[cli][curve]") {
+  // n = 4: the parabola (a0, a1) = (x - x^2, x): no double point, no cusp, no inflection,
+  // one vertical tangent (its vertex) at x = 1/2.
+  const auto r = stabgeom_cli({"curve", "--plane", "a0,a1", "--coeffs", "_,_,1,1,1", "--json"});
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["self_intersections"].empty());
+  CHECK(j["overlap"] == false);
+  CHECK(j["cusps"].empty());
+  CHECK(j["inflections"].empty());
+  REQUIRE(j["vertical_tangents"].size() == 1);
+  CHECK(j["vertical_tangents"][0]["x"]["value"] == Approx(0.5));
+  CHECK(j["curve"]["a0"] == "(x - x^2) / (1)");
+}
+
+TEST_CASE("stabgeom curve reports inflections with isolating intervals", "[cli][curve]") {
+  // n = 6, a2..a6 = 1, 3, 1, 1, 1: a0 = x - x^2 + x^3, a1 = 3x - x^2, so
+  // w = a0' a1'' - a1' a0'' = -2(1 - 2x + 3x^2) - (3 - 2x)(6x - 2) = 6x^2 - 18x + 4,
+  // with two positive simple roots (9 ± sqrt 57) / 6.
+  const auto r = stabgeom_cli({"curve", "--plane", "a0,a1", "--coeffs", "_,_,1,3,1,1,1", "--json"});
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["inflections"].size() == 2);
+  for (const auto& p : j["inflections"]) CHECK(p["x"]["interval"].size() == 2);
+  CHECK(j["arc_curvature_signs"].size() == 3);
+}
+
+TEST_CASE("stabgeom curve rejects a section without a D-curve", "[cli][curve][errors]") {
+  check_bad_input({"curve", "--plane", "a0,a2", "--coeffs", "_,1,_,1"},
+                  "curve: this section has no D-curve: its boundary is made of lines only (expected a section "
+                  "whose crossing system is not singular at every frequency) [no-curve]");
+}

@@ -1,0 +1,21 @@
+// The options that name a section, shared by the commands that take one:
+//   --plane ai,aj --coeffs c0,...,cn   or   --section "p0;p1;p2"
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <string>
+
+#include "geom/section.hpp"
+
+namespace stabgeom::cli {
+
+struct SectionOptions {
+  std::string plane, coeffs, section;
+};
+
+void add_section_options(CLI::App& sub, SectionOptions& o);
+
+// The section the options name; Error (exit 2) on bad input, naming the option.
+geom::Section section_from(const SectionOptions& o, const std::string& command);
+
+}  // namespace stabgeom::cli

@@ -1,0 +1,264 @@
+// Self-intersections of rational parametric curves, with CGAL's bivariate algebraic
+// kernel. One of the few translation units that pay for CGAL's algebraic headers.
+#include <CGAL/Algebraic_kernel_d_1.h>
+#include <CGAL/Algebraic_kernel_d/Algebraic_curve_kernel_2.h>
+#include <CGAL/Gmpq.h>
+#include <CGAL/Gmpz.h>
+#include <CGAL/Polynomial.h>
+#include <CGAL/Polynomial_traits_d.h>
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+
+#include "geom/curve.hpp"
+
+namespace stabgeom::geom {
+namespace {
+
+using Integer = CGAL::Gmpz;
+using AK1 = CGAL::Algebraic_kernel_d_1<Integer>;
+using AK2 = CGAL::Algebraic_curve_kernel_2<AK1>;
+using P1 = CGAL::Polynomial<Integer>;
+using P2 = AK2::Polynomial_2;  // inner variable s = t1 + t2, outer p = t1 t2
+using Real = AK1::Algebraic_real_1;
+using Bound = AK1::Bound;
+
+Z common_denominator(std::initializer_list<const Polynomial*> ps) {
+  Z l = 1;
+  for (const Polynomial* p : ps)
+    for (const Q& c : p->coefficients()) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), c.get_den_mpz_t());
+  return l;
+}
+
+P2 constant(const Z& z) { return P2(P1(Integer(z.get_mpz_t()))); }
+const P2& s_var() {
+  static const P2 v(P1(Integer(0), Integer(1)));
+  return v;
+}
+const P2& p_var() {
+  static const P2 v(P1(Integer(0)), P1(Integer(1)));
+  return v;
+}
+
+// h_m(t1, t2) = (t1^(m+1) - t2^(m+1)) / (t1 - t2) in s and p: h0 = 1, h1 = s,
+// h_m = s h_(m-1) - p h_(m-2).
+std::vector<P2> complete_symmetric(int m) {
+  std::vector<P2> h{P2(1), s_var()};
+  while (static_cast<int>(h.size()) <= m) h.push_back(s_var() * h[h.size() - 1] - p_var() * h[h.size() - 2]);
+  return h;
+}
+
+// (f(t1) g(t2) - f(t2) g(t1)) / (t1 - t2) in s and p, times a positive integer:
+// the sum over i > j of (f_i g_j - f_j g_i) p^j h_(i-j-1).
+P2 symmetric_quotient(const Polynomial& f, const Polynomial& g) {
+  const Z l = common_denominator({&f, &g});
+  const int n = std::max(f.degree(), g.degree());
+  const auto h = complete_symmetric(std::max(n, 1));
+  P2 out(0);
+  P2 p_power(1);
+  for (int j = 0; j <= n; ++j) {
+    for (int i = j + 1; i <= n; ++i) {
+      const Q c = (f[i] * g[j] - f[j] * g[i]) * l * l;
+      if (sgn(c) == 0) continue;
+      assert(c.get_den() == 1);
+      out += constant(c.get_num()) * p_power * h[static_cast<std::size_t>(i - j - 1)];
+    }
+    p_power *= p_var();
+  }
+  return out;
+}
+
+// d(t1) d(t2) in s and p, with power sums q_k = t1^k + t2^k: q0 = 2, q1 = s,
+// q_k = s q_(k-1) - p q_(k-2).
+P2 symmetric_product(const Polynomial& d) {
+  const Z l = common_denominator({&d});
+  const int n = d.degree();
+  std::vector<P2> q{P2(2), s_var()};
+  while (static_cast<int>(q.size()) <= n) q.push_back(s_var() * q[q.size() - 1] - p_var() * q[q.size() - 2]);
+  std::vector<P2> p_pow{P2(1)};
+  for (int k = 1; k <= n; ++k) p_pow.push_back(p_pow.back() * p_var());
+  P2 out(0);
+  for (int i = 0; i <= n; ++i)
+    for (int j = i; j <= n; ++j) {
+      const Q c = d[i] * d[j] * l * l;
+      if (sgn(c) == 0) continue;
+      // i == j: d_i^2 p^i; i < j: d_i d_j p^i q_(j-i).
+      out += constant(c.get_num()) * p_pow[static_cast<std::size_t>(i)] *
+             (i == j ? P2(1) : q[static_cast<std::size_t>(j - i)]);
+    }
+  return out;
+}
+
+Polynomial to_polynomial(const P1& p) {
+  std::vector<Q> c;
+  for (int i = 0; i <= p.degree(); ++i) c.push_back(Q(mpz_class(p[i].mpz())));
+  return Polynomial(std::move(c));
+}
+
+Q from_bound(const Bound& b) { return Q(b.mpq()); }
+
+// A rational known to be an integer.
+Z integer(const Q& q) {
+  assert(q.get_den() == 1);
+  return q.get_num();
+}
+
+P2 square_free(const P2& f) { return CGAL::Polynomial_traits_d<P2>::Make_square_free()(f); }
+
+// f with one variable fixed to a rational, as an integer polynomial in the other (times a
+// positive rational): fix the inner variable s, or the outer p.
+P1 scaled_univariate(const std::vector<Q>& coefficients) {
+  Z l = 1;
+  for (const Q& q : coefficients) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), q.get_den_mpz_t());
+  std::vector<Integer> z;
+  for (const Q& q : coefficients) z.push_back(Integer(integer(Q(q * l)).get_mpz_t()));
+  return P1(z.begin(), z.end());
+}
+P1 fix_s(const P2& f, const Q& s) {
+  std::vector<Q> c;
+  for (int k = 0; k <= f.degree(); ++k) c.push_back(from_bound(f[k].evaluate(Bound(s.get_mpq_t()))));
+  return scaled_univariate(c);
+}
+P1 fix_p(const P2& f, const Q& p) {
+  std::vector<Q> c;
+  Q pk = 1;
+  for (int k = 0; k <= f.degree(); ++k, pk *= p)
+    for (int i = 0; i <= f[k].degree(); ++i) {
+      if (static_cast<int>(c.size()) <= i) c.resize(static_cast<std::size_t>(i) + 1);
+      c[static_cast<std::size_t>(i)] += Q(mpz_class(f[k][i].mpz())) * pk;
+    }
+  return scaled_univariate(c);
+}
+
+// The sign of f at r. (CGAL 5.5's Sign_at_2 answers for the curve of f as it normalises
+// it, which may be -f: its sign can come out flipped. Its zero test is sound; the sign is
+// taken here from interval evaluation of f itself on ever finer boxes around r.)
+CGAL::Sign sign_at(const AK2& ak, const P2& f, const AK2::Algebraic_real_2& r) {
+  if (f.is_zero()) return CGAL::ZERO;
+  if (ak.is_zero_at_2_object()(f, r)) return CGAL::ZERO;
+  const auto approx_x = ak.approximate_absolute_x_2_object();
+  const auto approx_y = ak.approximate_absolute_y_2_object();
+  CGAL::internal::Interval_evaluate_2<P2, Bound> evaluate;
+  for (long prec = 4;; prec *= 2) {
+    const auto x = approx_x(r, prec);
+    const auto y = approx_y(r, prec);
+    const auto iv = evaluate(f, CGAL::make_array(x.first, x.second, y.first, y.second));
+    const CGAL::Sign lo = CGAL::sign(iv.first);
+    if (lo == CGAL::sign(iv.second) && lo != CGAL::ZERO) return lo;
+  }
+}
+
+struct Condition {
+  P2 f;
+  bool nonzero_only;  // f != 0 rather than f > 0
+};
+
+}  // namespace
+
+SelfIntersections find_self_intersections(const ParametricCurve& c) {
+  SelfIntersections out;
+  const P2 ex = symmetric_quotient(c.nx, c.d);
+  const P2 ey = symmetric_quotient(c.ny, c.d);
+
+  // Where a solution (s, p) is a double point: t1, t2 real and distinct, in the range,
+  // away from poles.
+  std::vector<Condition> conditions;
+  conditions.push_back({s_var() * s_var() - P2(4) * p_var(), false});
+  {
+    const Q lo = c.t_lo;
+    const Z den = lo.get_den();
+    // (t1 - lo)(t2 - lo) = p - lo s + lo^2 > 0 and t1 + t2 - 2 lo > 0, times den^2, den.
+    conditions.push_back({constant(Z(den * den)) * p_var() - constant(integer(Q(lo * den * den))) * s_var() +
+                              constant(integer(Q(lo * lo * den * den))), false});
+    conditions.push_back({constant(den) * s_var() - constant(integer(Q(2 * lo * den))), false});
+  }
+  if (c.t_hi) {
+    const Q hi = *c.t_hi;
+    const Z den = hi.get_den();
+    conditions.push_back({constant(Z(den * den)) * p_var() - constant(integer(Q(hi * den * den))) * s_var() +
+                              constant(integer(Q(hi * hi * den * den))), false});
+    conditions.push_back({constant(integer(Q(2 * hi * den))) - constant(den) * s_var(), false});
+  }
+  conditions.push_back({symmetric_product(c.d), true});
+
+  const AK1 ak1;
+  const AK2 ak;
+  auto valid_on_line = [&](bool fixed_is_s, const Q& value, const Real& other) {
+    for (const Condition& k : conditions) {
+      const P1 u = fixed_is_s ? fix_s(k.f, value) : fix_p(k.f, value);
+      const CGAL::Sign sg = CGAL::degree(u) < 0 ? CGAL::ZERO : ak1.sign_at_1_object()(u, other);
+      if (k.nonzero_only ? sg == CGAL::ZERO : sg != CGAL::POSITIVE) return false;
+    }
+    return true;
+  };
+
+  if (ex.is_zero() || ey.is_zero()) {
+    // A constant coordinate: every pair with equal other coordinate is a double point,
+    // and the curve retraces a segment of a line.
+    out.overlap = true;
+    return out;
+  }
+  const P2 g = CGAL::Polynomial_traits_d<P2>::Gcd_up_to_constant_factor()(ex, ey);
+  P2 a = ex, b = ey;
+  if (CGAL::total_degree(g) > 0) {
+    a = CGAL::integral_division(ex, g);
+    b = CGAL::integral_division(ey, g);
+    // Infinitely many double points when the common factor has a real point where the
+    // conditions hold (then a whole arc of them, the conditions being open): look along
+    // rational lines s = const and p = const, exactly.
+    const P2 gs = square_free(g);
+    const double lo = to_double(c.t_lo), hi = c.t_hi ? to_double(*c.t_hi) : lo + 8;
+    for (int k = 1; k <= 64 && !out.overlap; ++k) {
+      const Q s = Q(c.t_lo * 2) + Q(Q(hi - lo) * 2) * fraction(k, 65);
+      const Q p = Q(-Q(hi - lo) * (hi - lo)) + Q(Q(hi - lo) * (hi - lo) * 2) * fraction(k, 65) + Q(lo * hi);
+      for (bool fixed_is_s : {true, false}) {
+        const Q value = fixed_is_s ? s : p;
+        const P1 u = fixed_is_s ? fix_s(gs, value) : fix_p(gs, value);
+        if (CGAL::degree(u) <= 0) continue;
+        std::vector<Real> roots;
+        ak1.solve_1_object()(u, false, std::back_inserter(roots));
+        for (const Real& r : roots)
+          if (valid_on_line(fixed_is_s, value, r)) out.overlap = true;
+      }
+    }
+  }
+  if (CGAL::total_degree(a) == 0 || CGAL::total_degree(b) == 0) return out;
+  a = square_free(a);
+  b = square_free(b);
+
+  const P2 tangency = symmetric_quotient(c.nx.derivative() * c.d - c.nx * c.d.derivative(),
+                                         c.ny.derivative() * c.d - c.ny * c.d.derivative());
+  std::vector<std::pair<AK2::Algebraic_real_2, unsigned int>> solutions;
+  ak.solve_2_object()(a, b, std::back_inserter(solutions));
+  for (const auto& [r, mult] : solutions) {
+    (void)mult;
+    bool ok = true;
+    for (const Condition& k : conditions) {
+      const CGAL::Sign sg = sign_at(ak, k.f, r);
+      if (k.nonzero_only ? sg == CGAL::ZERO : sg != CGAL::POSITIVE) ok = false;
+    }
+    if (!ok) continue;
+    SelfIntersection si;
+    const Real sr = r.x();
+    si.sum = AlgebraicNumber{to_polynomial(sr.polynomial()), from_bound(sr.low()), from_bound(sr.high())};
+    const auto [sd, pd] = r.to_double();
+    si.product = pd;
+    const double root = std::sqrt(std::max(0.0, sd * sd - 4 * pd));
+    si.t1 = (sd - root) / 2;
+    si.t2 = (sd + root) / 2;
+    auto eval = [&](const Polynomial& q) {
+      double v = 0;
+      for (int k = q.degree(); k >= 0; --k) v = v * si.t1 + to_double(q[k]);
+      return v;
+    };
+    si.x = eval(c.nx) / eval(c.d);
+    si.y = eval(c.ny) / eval(c.d);
+    si.tangential = !tangency.is_zero() && sign_at(ak, tangency, r) == CGAL::ZERO;
+    out.points.push_back(si);
+  }
+  std::sort(out.points.begin(), out.points.end(), [](const auto& u, const auto& v) { return u.t1 < v.t1; });
+  return out;
+}
+
+}  // namespace stabgeom::geom
