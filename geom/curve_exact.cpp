@@ -1,10 +1,5 @@
 // Self-intersections of rational parametric curves, with CGAL's bivariate algebraic
 // kernel. One of the few translation units that pay for CGAL's algebraic headers.
-#include <CGAL/Algebraic_kernel_d_1.h>
-#include <CGAL/Algebraic_kernel_d/Algebraic_curve_kernel_2.h>
-#include <CGAL/Gmpq.h>
-#include <CGAL/Gmpz.h>
-#include <CGAL/Polynomial.h>
 #include <CGAL/Polynomial_traits_d.h>
 
 #include <algorithm>
@@ -12,34 +7,15 @@
 #include <cmath>
 
 #include "geom/curve.hpp"
+#include "geom/detail/cgal_bridge.hpp"
 
 namespace stabgeom::geom {
 namespace {
 
-using Integer = CGAL::Gmpz;
-using AK1 = CGAL::Algebraic_kernel_d_1<Integer>;
-using AK2 = CGAL::Algebraic_curve_kernel_2<AK1>;
-using P1 = CGAL::Polynomial<Integer>;
-using P2 = AK2::Polynomial_2;  // inner variable s = t1 + t2, outer p = t1 t2
-using Real = AK1::Algebraic_real_1;
-using Bound = AK1::Bound;
-
-Z common_denominator(std::initializer_list<const Polynomial*> ps) {
-  Z l = 1;
-  for (const Polynomial* p : ps)
-    for (const Q& c : p->coefficients()) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), c.get_den_mpz_t());
-  return l;
-}
-
-P2 constant(const Z& z) { return P2(P1(Integer(z.get_mpz_t()))); }
-const P2& s_var() {
-  static const P2 v(P1(Integer(0), Integer(1)));
-  return v;
-}
-const P2& p_var() {
-  static const P2 v(P1(Integer(0)), P1(Integer(1)));
-  return v;
-}
+using namespace detail;
+// P2's inner variable is s = t1 + t2, its outer one p = t1 t2.
+const P2& s_var() { return first_var(); }
+const P2& p_var() { return second_var(); }
 
 // h_m(t1, t2) = (t1^(m+1) - t2^(m+1)) / (t1 - t2) in s and p: h0 = 1, h1 = s,
 // h_m = s h_(m-1) - p h_(m-2).
@@ -95,8 +71,6 @@ Polynomial to_polynomial(const P1& p) {
   for (int i = 0; i <= p.degree(); ++i) c.push_back(Q(mpz_class(p[i].mpz())));
   return Polynomial(std::move(c));
 }
-
-Q from_bound(const Bound& b) { return Q(b.mpq()); }
 
 // A rational known to be an integer.
 Z integer(const Q& q) {

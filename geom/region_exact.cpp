@@ -4,50 +4,29 @@
 #include <CGAL/Arr_batched_point_location.h>
 #include <CGAL/Arr_point_location_result.h>
 #include <CGAL/Arrangement_2.h>
-#include <CGAL/Gmpq.h>
-#include <CGAL/Gmpz.h>
 
 #include <algorithm>
 #include <map>
 #include <stdexcept>
+#include <type_traits>
 
+#include "geom/detail/cgal_bridge.hpp"
 #include "geom/region.hpp"
 
 namespace stabgeom::geom {
 namespace {
 
-using Integer = CGAL::Gmpz;
+using namespace detail;
 using Traits = CGAL::Arr_algebraic_segment_traits_2<Integer>;
 using Arrangement = CGAL::Arrangement_2<Traits>;
-using P1 = CGAL::Polynomial<Integer>;        // in k1 (or in one variable)
-using P2 = Traits::Polynomial_2;             // in k1 (inner) and k2 (outer)
-using P3 = CGAL::Polynomial<P2>;             // in x (outer) over Z[k1, k2]
-using AK1 = Traits::Algebraic_kernel_d_1;
-using Real = Traits::Algebraic_real_1;
-using Bound = Traits::Bound;                 // CGAL::Gmpq
-
-Integer to_cgal(const Z& z) { return Integer(z.get_mpz_t()); }
-Bound to_bound(const Q& q) { return Bound(q.get_mpq_t()); }
-Q from_bound(const Bound& b) { return Q(b.mpq()); }
-
-// Positive integer multiple clearing every denominator of the given polynomials.
-Z common_denominator(std::initializer_list<const Polynomial*> ps) {
-  Z l = 1;
-  for (const Polynomial* p : ps)
-    for (const Q& c : p->coefficients()) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), c.get_den_mpz_t());
-  return l;
-}
+using P3 = CGAL::Polynomial<P2>;  // in x (outer) over Z[k1, k2]
+static_assert(std::is_same_v<Traits::Polynomial_2, P2>);
+static_assert(std::is_same_v<Traits::Algebraic_real_1, Real>);
 
 Integer scaled(const Q& c, const Z& l) { return to_cgal(c.get_num() * (l / c.get_den())); }
 
-const P2& k1_var() {
-  static const P2 v(P1(Integer(0), Integer(1)));
-  return v;
-}
-const P2& k2_var() {
-  static const P2 v(P1(Integer(0)), P1(Integer(1)));
-  return v;
-}
+const P2& k1_var() { return first_var(); }
+const P2& k2_var() { return second_var(); }
 
 // a(x) + k1 b(x) + k2 c(x) as a polynomial in x over Z[k1, k2], times a positive integer.
 P3 linear_in_k(const Polynomial& a, const Polynomial& b, const Polynomial& c) {
