@@ -22,6 +22,8 @@ if(STABGEOM_SANITIZE)
   # CGAL 5.5's algebraic kernel copies members of default-constructed reps before they are
   # ever set (Curve_analysis_2_rep's Degeneracy_strategy enum, the bool flags of
   # Status_line_CA_1 and Status_line_CPA_1), which UBSan's enum and bool checks report
-  # inside CGAL's headers. Only those checks, only in the two files that include them.
-  set_source_files_properties(region_exact.cpp curve_exact.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=enum,bool)
+  # inside CGAL's headers; and its DCEL iterators downcast base records to Vertex, which
+  # the vptr check reports. Only those checks, only in the two files that include them.
+  set_source_files_properties(region_exact.cpp curve_exact.cpp PROPERTIES COMPILE_OPTIONS
+                              -fno-sanitize=enum,bool,vptr)
 endif()

@@ -123,6 +123,13 @@ CGAL::Sign sign_at(const AK2& ak, const P2& f, const AK2::Algebraic_real_2& r) {
   }
 }
 
+// One kernel for the process. Each Algebraic_curve_kernel_2 object owns caches that its
+// destructor does not free, so a kernel per call would leak them; this one lives on.
+const AK2& kernel() {
+  static const AK2* const k = new AK2();
+  return *k;
+}
+
 struct Condition {
   P2 f;
   bool nonzero_only;  // f != 0 rather than f > 0
@@ -157,7 +164,7 @@ SelfIntersections find_self_intersections(const ParametricCurve& c) {
   conditions.push_back({symmetric_product(c.d), true});
 
   const AK1 ak1;
-  const AK2 ak;
+  const AK2& ak = kernel();
   auto valid_on_line = [&](bool fixed_is_s, const Q& value, const Real& other) {
     for (const Condition& k : conditions) {
       const P1 u = fixed_is_s ? fix_s(k.f, value) : fix_p(k.f, value);

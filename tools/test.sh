@@ -16,5 +16,6 @@ if [[ "${STABGEOM_NO_SANITIZE:-0}" != 1 ]]; then
        -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
        -DSTABGEOM_BUILD_BENCH=OFF
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
+    LSAN_OPTIONS=suppressions="$root/tools/lsan.supp":print_suppressions=0 \
     ctest --test-dir "$root/build-asan" -j"$jobs" --output-on-failure
 fi
