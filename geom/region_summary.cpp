@@ -15,7 +15,8 @@ Q round_to(double v, int bits) {
   return q;
 }
 
-Box view_of(const Section& section, const RegionTopology& t, const DDecomposition& dd) {
+// A window around the witnesses and the curve's special points.
+Box view_of(const RegionTopology& t, const DDecomposition& dd) {
   std::vector<PointQ> pts = t.component_witnesses;
   if (dd.has_curve())
     for (const auto& c : critical_frequencies(dd, fraction(1, 1 << 10))) {
@@ -24,7 +25,6 @@ Box view_of(const Section& section, const RegionTopology& t, const DDecompositio
           if (auto p = dd.curve_point(x)) pts.push_back(*p);
     }
   if (auto p = dd.curve_point(fraction(1, 1 << 20))) pts.push_back(*p);
-  (void)section;
   if (pts.empty()) return {Q(-1), Q(1), Q(-1), Q(1)};
   double x0 = HUGE_VAL, x1 = -HUGE_VAL, y0 = HUGE_VAL, y1 = -HUGE_VAL;
   for (const auto& [a, b] : pts) {
@@ -59,7 +59,7 @@ RegionSummary summarise_region(const Section& section, const SummaryOptions& o) 
   const ExactRegion region(section);
   r.topology = region.topology();
   const DDecomposition dd = decompose(section);
-  r.view = view_of(section, r.topology, dd);
+  r.view = view_of(r.topology, dd);
   if (r.topology.never_stable) return r;
 
   // The grid: cell centres of a grid x grid partition of the view; membership exact.
