@@ -108,8 +108,8 @@ int run_region(const RegionOptions& o, std::ostream& out) {
                                   {"interval", {to_string(e.lo), to_string(e.hi)}},
                                   {"at", {e.at_k1, e.at_k2}}};
   };
-  if (t.box) {
-    const auto& b = *t.box;
+  if (r.exact_box) {
+    const auto& b = *r.exact_box;
     j["bbox"] = {{"k1", {to_string(b.k1_inf.lo), to_string(b.k1_sup.hi)}},
                  {"k2", {to_string(b.k2_inf.lo), to_string(b.k2_sup.hi)}},
                  {"strength", "exact"},
@@ -139,9 +139,10 @@ int run_region(const RegionOptions& o, std::ostream& out) {
   else if (t.empty) out << "empty: no stable face among " << t.faces << " faces (exact)\n";
   else
     out << t.components << " component(s), " << (t.unbounded ? "unbounded" : "bounded") << " (exact)\n";
-  if (t.box)
-    out << "  " << s.k1_name << " in [" << t.box->k1_inf.value << ", " << t.box->k1_sup.value << "], " << s.k2_name
-        << " in [" << t.box->k2_inf.value << ", " << t.box->k2_sup.value << "] (exact extremes, rounded)\n";
+  if (r.exact_box)
+    out << "  " << s.k1_name << " in [" << r.exact_box->k1_inf.value << ", " << r.exact_box->k1_sup.value << "], "
+        << s.k2_name << " in [" << r.exact_box->k2_inf.value << ", " << r.exact_box->k2_sup.value
+        << "] (exact extremes, rounded)\n";
   for (const auto& w : t.component_witnesses)
     out << "  stable witness (" << to_string(w.first) << ", " << to_string(w.second) << "): " << hurwitz_command(s, w) << '\n';
   if (r.nonconvexity)

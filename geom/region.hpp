@@ -55,7 +55,6 @@ struct RegionTopology {
   std::vector<PointQ> component_witnesses;  // one stable rational point per component
   std::vector<bool> component_unbounded;
   std::optional<std::string> never_stable;  // why no point can be stable, when known upfront
-  std::optional<ExactBox> box;              // when non-empty and bounded
   // Size of the exact computation, for reports and benchmarks.
   int curves = 0, vertices = 0, edges = 0, faces = 0, samples = 0;
 };
@@ -69,7 +68,12 @@ class ExactRegion {
   ExactRegion& operator=(ExactRegion&&) noexcept;
 
   const Section& section() const;
+  const DDecomposition& decomposition() const;
   const RegionTopology& topology() const;
+  // The exact box when the region is non-empty and bounded. Computed on each call: it
+  // builds a second arrangement (the swapped curves), which costs about as much again
+  // as the topology, so the topology alone does not pay for it.
+  std::optional<ExactBox> exact_box() const;
   // Whether each point lies in the stable set, answered by locating it in the arrangement
   // (a point on a curve is not stable). Shares nothing with the stability test except the
   // face classification, so tests compare the two.

@@ -213,11 +213,12 @@ ExtremeValue extreme_of(const Arrangement::Vertex& v, bool swapped) {
 }
 
 // The vertices of least and greatest x on the boundaries of the stable faces (all bounded).
-std::pair<ExtremeValue, ExtremeValue> x_extremes(const Arrangement& arr, const Classified& c, bool swapped) {
+std::pair<ExtremeValue, ExtremeValue> x_extremes(const Arrangement& arr, const std::map<const void*, bool>& face_stable,
+                                                 bool swapped) {
   const Arrangement::Vertex* lo = nullptr;
   const Arrangement::Vertex* hi = nullptr;
   for (auto f = arr.faces_begin(); f != arr.faces_end(); ++f) {
-    if (!c.face_stable.at(&*f) || f->is_unbounded()) continue;
+    if (!face_stable.at(&*f) || f->is_unbounded()) continue;
     auto he = f->outer_ccb(), first = he;
     do {
       const Arrangement::Vertex& v = *he->source();
@@ -235,6 +236,8 @@ P2 transposed(const P2& f) { return CGAL::Polynomial_traits_d<P2>::Swap()(f, 0, 
 
 struct ExactRegion::Impl {
   Section section;
+  DDecomposition dd;
+  std::vector<P2> polys;  // the implicit boundary curves
   RegionTopology topology;
   Traits traits;
   Arrangement arr{&traits};
@@ -244,12 +247,14 @@ struct ExactRegion::Impl {
 ExactRegion::ExactRegion(const Section& section) : impl_(std::make_unique<Impl>()) {
   impl_->section = section;
   RegionTopology& t = impl_->topology;
-  const DDecomposition dd = decompose(section);
+  impl_->dd = decompose(section);
+  const DDecomposition& dd = impl_->dd;
   if (dd.never_stable) {
     t.never_stable = dd.never_stable;
     return;
   }
-  const std::vector<P2> polys = boundary_polynomials(dd);
+  impl_->polys = boundary_polynomials(dd);
+  const std::vector<P2>& polys = impl_->polys;
   t.curves = static_cast<int>(polys.size());
 
   Arrangement& arr = impl_->arr;
@@ -271,24 +276,27 @@ ExactRegion::ExactRegion(const Section& section) : impl_(std::make_unique<Impl>(
   t.unbounded = std::find(t.component_unbounded.begin(), t.component_unbounded.end(), true) !=
                 t.component_unbounded.end();
 
-  if (!t.empty && !t.unbounded) {
-    Classified here{impl_->face_stable, {}, {}, 0};
-    const auto [k1_inf, k1_sup] = x_extremes(arr, here, false);
-    // The same curves with k1 and k2 swapped: its x-extremes are the k2-extremes.
-    std::vector<P2> swapped_polys;
-    std::vector<Traits::Curve_2> swapped_curves;
-    for (const P2& f : polys) {
-      swapped_polys.push_back(transposed(f));
-      swapped_curves.push_back(make_curve(swapped_polys.back()));
-    }
-    Arrangement swapped_arr(&impl_->traits);
-    CGAL::insert(swapped_arr, swapped_curves.begin(), swapped_curves.end());
-    const Classified sc = classify(swapped_arr, swapped_polys, section, true);
-    if (static_cast<int>(sc.witnesses.size()) != t.components)
-      throw std::logic_error("ExactRegion: the swapped arrangement disagrees on the components");
-    const auto [k2_inf, k2_sup] = x_extremes(swapped_arr, sc, true);
-    t.box = ExactBox{k1_inf, k1_sup, k2_inf, k2_sup};
+}
+
+std::optional<ExactBox> ExactRegion::exact_box() const {
+  const RegionTopology& t = impl_->topology;
+  if (t.empty || t.unbounded) return std::nullopt;
+  const auto [k1_inf, k1_sup] = x_extremes(impl_->arr, impl_->face_stable, false);
+  // The same curves with k1 and k2 swapped: its x-extremes are the k2-extremes.
+  const auto make_curve = impl_->traits.construct_curve_2_object();
+  std::vector<P2> swapped_polys;
+  std::vector<Traits::Curve_2> swapped_curves;
+  for (const P2& f : impl_->polys) {
+    swapped_polys.push_back(transposed(f));
+    swapped_curves.push_back(make_curve(swapped_polys.back()));
   }
+  Arrangement swapped_arr(&impl_->traits);
+  CGAL::insert(swapped_arr, swapped_curves.begin(), swapped_curves.end());
+  const Classified sc = classify(swapped_arr, swapped_polys, impl_->section, true);
+  if (static_cast<int>(sc.witnesses.size()) != t.components)
+    throw std::logic_error("ExactRegion: the swapped arrangement disagrees on the components");
+  const auto [k2_inf, k2_sup] = x_extremes(swapped_arr, sc.face_stable, true);
+  return ExactBox{k1_inf, k1_sup, k2_inf, k2_sup};
 }
 
 ExactRegion::~ExactRegion() = default;
@@ -296,6 +304,7 @@ ExactRegion::ExactRegion(ExactRegion&&) noexcept = default;
 ExactRegion& ExactRegion::operator=(ExactRegion&&) noexcept = default;
 
 const Section& ExactRegion::section() const { return impl_->section; }
+const DDecomposition& ExactRegion::decomposition() const { return impl_->dd; }
 const RegionTopology& ExactRegion::topology() const { return impl_->topology; }
 
 std::vector<bool> ExactRegion::contains(const std::vector<PointQ>& points) const {

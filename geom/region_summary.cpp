@@ -58,7 +58,9 @@ RegionSummary summarise_region(const Section& section, const SummaryOptions& o) 
   RegionSummary r;
   const ExactRegion region(section);
   r.topology = region.topology();
-  const DDecomposition dd = decompose(section);
+  r.decomposition = region.decomposition();
+  r.exact_box = region.exact_box();
+  const DDecomposition& dd = r.decomposition;
   r.view = view_of(r.topology, dd);
   if (r.topology.never_stable) return r;
 

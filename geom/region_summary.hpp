@@ -29,6 +29,8 @@ struct NonConvexity {
 
 struct RegionSummary {
   RegionTopology topology;
+  DDecomposition decomposition;
+  std::optional<ExactBox> exact_box;  // when non-empty and bounded
   Box view;                         // the plotted window (contains every feature found)
   int grid = 0;                     // grid x grid sample points in `view`
   std::vector<PointQ> grid_points;  // row-major, k2 from low to high

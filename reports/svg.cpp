@@ -126,7 +126,7 @@ std::string region_svg(const geom::Section& section, const geom::RegionSummary& 
     }
     o += "\"/>\n";
   }
-  const geom::DDecomposition dd = geom::decompose(section);
+  const geom::DDecomposition& dd = s.decomposition;
   auto draw_line = [&](double a, double b, double c, const char* cls, const char* colour) {
     double seg[4];
     if (clip_line(a, b, c, f, seg))

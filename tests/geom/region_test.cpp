@@ -188,9 +188,9 @@ TEST_CASE("a D-curve with a pole is sampled in two branches", "[geom][region][sa
 TEST_CASE("the exact box of a bounded region holds its extreme values", "[geom][region]") {
   // n = 4, a2 = a3 = a4 = 1: 0 < a0 < a1 - a1^2, so a0 ranges over (0, 1/4), with sup
   // a0 = 1/4 at a1 = 1/2, and a1 over (0, 1).
-  const auto t = geom::region_topology(plane({Q(0), Q(0), Q(1), Q(1), Q(1)}, 0, 1));
-  REQUIRE(t.box);
-  const auto& b = *t.box;
+  const auto box = geom::ExactRegion(plane({Q(0), Q(0), Q(1), Q(1), Q(1)}, 0, 1)).exact_box();
+  REQUIRE(box);
+  const auto& b = *box;
   auto holds = [](const geom::ExtremeValue& e, const Q& v) { return e.lo <= v && v <= e.hi; };
   CHECK(holds(b.k1_inf, Q(0)));
   CHECK(holds(b.k1_sup, fraction(1, 4)));
@@ -199,6 +199,6 @@ TEST_CASE("the exact box of a bounded region holds its extreme values", "[geom][
   CHECK(b.k1_sup.at_k2 == Approx(0.5).margin(1e-9));
   CHECK(b.k1_sup.hi - b.k1_sup.lo < fraction(1, 1000000));
   // Unbounded and empty regions have no box.
-  CHECK_FALSE(geom::region_topology(plane({Q(0), Q(0), Q(2), Q(1)}, 0, 1)).box);
-  CHECK_FALSE(geom::region_topology(plane({Q(0), Q(0), Q(0), Q(1)}, 0, 1)).box);
+  CHECK_FALSE(geom::ExactRegion(plane({Q(0), Q(0), Q(2), Q(1)}, 0, 1)).exact_box());
+  CHECK_FALSE(geom::ExactRegion(plane({Q(0), Q(0), Q(0), Q(1)}, 0, 1)).exact_box());
 }
