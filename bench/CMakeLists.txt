@@ -1,6 +1,8 @@
 add_executable(hurwitz_bench hurwitz_bench.cpp)
 target_link_libraries(hurwitz_bench PRIVATE stabgeom_geom benchmark::benchmark stabgeom_warnings)
 add_executable(region_bench region_bench.cpp)
+target_include_directories(region_bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(region_bench PRIVATE stabgeom_geom benchmark::benchmark stabgeom_warnings)
 add_executable(curve_bench curve_bench.cpp)
+target_include_directories(curve_bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(curve_bench PRIVATE stabgeom_geom benchmark::benchmark stabgeom_warnings)

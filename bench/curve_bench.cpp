@@ -4,6 +4,7 @@
 // Each iteration perturbs a2 by k/1009 so that CGAL's caches do not answer for it.
 #include <benchmark/benchmark.h>
 
+#include "bench/support/instances.hpp"
 #include "geom/curve.hpp"
 
 namespace geom = stabgeom::geom;
@@ -12,14 +13,7 @@ using stabgeom::Q;
 namespace {
 
 geom::ParametricCurve binomial_curve(int n, long variant) {
-  std::vector<Q> c;
-  Q b = 1;
-  for (int k = 0; k <= n; ++k) {
-    c.push_back(b);
-    b = b * (n - k) / (k + 1);
-  }
-  c[2] += stabgeom::fraction(variant, 1009);
-  return geom::as_parametric(geom::decompose(geom::Section::coefficient_plane(c, 0, 1)));
+  return geom::as_parametric(geom::decompose(stabgeom::bench::binomial_plane(n, variant)));
 }
 
 void BM_AnalyseCurve(benchmark::State& state) {

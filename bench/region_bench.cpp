@@ -6,24 +6,14 @@
 
 #include "geom/region.hpp"
 #include "geom/section.hpp"
+#include "bench/support/instances.hpp"
 
 namespace geom = stabgeom::geom;
 using stabgeom::Q;
 
 namespace {
 
-// `variant` perturbs a2 by variant/1009, so that every iteration meets new curves: CGAL's
-// curve kernel caches analyses, and a repeated curve would measure the cache.
-geom::Section binomial_plane(int n, long variant = 0) {
-  std::vector<Q> c;
-  Q b = 1;
-  for (int k = 0; k <= n; ++k) {
-    c.push_back(b);
-    b = b * (n - k) / (k + 1);
-  }
-  c[2] += stabgeom::fraction(variant, 1009);
-  return geom::Section::coefficient_plane(c, 0, 1);
-}
+using stabgeom::bench::binomial_plane;
 
 void BM_ExactTopology(benchmark::State& state) {
   int components = 0;

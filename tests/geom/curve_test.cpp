@@ -1,15 +1,16 @@
 #include <catch2/catch.hpp>
 
 #include "geom/curve.hpp"
+#include "tests/support/polynomials.hpp"
 
 using stabgeom::fraction;
 using stabgeom::Q;
 using stabgeom::geom::ParametricCurve;
 using stabgeom::geom::Polynomial;
 namespace geom = stabgeom::geom;
+using stabgeom::test::poly;
 
 namespace {
-Polynomial poly(std::initializer_list<Q> c) { return Polynomial(std::vector<Q>(c)); }
 const Polynomial one = poly({Q(1)});
 const Polynomial t_ = poly({Q(0), Q(1)});
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include "geom/error.hpp"
 #include "geom/hurwitz.hpp"
+#include "tests/support/polynomials.hpp"
 #include "tests/support/seed.hpp"
 
 using stabgeom::Q;
@@ -11,10 +12,10 @@ using stabgeom::geom::CertifiedCounts;
 using stabgeom::geom::Polynomial;
 using stabgeom::geom::RootCounts;
 namespace geom = stabgeom::geom;
+using stabgeom::test::poly;
 
 namespace {
 
-Polynomial poly(std::initializer_list<Q> ascending) { return Polynomial(std::vector<Q>(ascending)); }
 Polynomial power(const Polynomial& p, int k) {
   Polynomial r = poly({Q(1)});
   for (int i = 0; i < k; ++i) r = r * p;
