@@ -5,6 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include "geom/region.hpp"
+#include "geom/region_geometry.hpp"
 #include "geom/section.hpp"
 #include "bench/support/instances.hpp"
 
@@ -43,8 +44,57 @@ void BM_SampleDCurve(benchmark::State& state) {
                                                       benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
+// The boundary structure on top of a built region: breakpoints, one located point per
+// D-curve piece, the boundary walks.
+void BM_BoundaryStructure(benchmark::State& state) {
+  const geom::ExactRegion region(binomial_plane(static_cast<int>(state.range(0))));
+  std::size_t pieces = 0;
+  for (auto _ : state) {
+    const auto b = region.boundary();
+    pieces = b.pieces.size();
+    benchmark::DoNotOptimize(pieces);
+  }
+  state.counters["pieces"] = static_cast<double>(pieces);
+}
+
+// Exact convexity from the boundary structure (arcs and corners).
+void BM_ExactConvexity(benchmark::State& state) {
+  const geom::ExactRegion region(binomial_plane(static_cast<int>(state.range(0))));
+  const auto b = region.boundary();
+  int corners = 0;
+  for (auto _ : state) {
+    const auto v = geom::decide_convexity(region.section(), region.decomposition(), region.topology(), b);
+    corners = v.corners;
+    benchmark::DoNotOptimize(corners);
+  }
+  state.counters["corners"] = corners;
+}
+
+// The polygonal region with about range(1) vertices, and its exact area.
+void BM_PolygonalRegion(benchmark::State& state) {
+  const geom::ExactRegion region(binomial_plane(static_cast<int>(state.range(0))));
+  const auto b = region.boundary();
+  const geom::PolygonOptions o{static_cast<int>(state.range(1))};
+  std::size_t vertices = 0;
+  for (auto _ : state) {
+    const auto polys = geom::polygonal_region(region.decomposition(), b, o);
+    vertices = 0;
+    for (const auto& loop : polys.at(0)->loops) vertices += loop.size();
+    benchmark::DoNotOptimize(vertices);
+  }
+  state.counters["vertices"] = static_cast<double>(vertices);
+  state.counters["ns_per_vertex"] =
+      benchmark::Counter(static_cast<double>(vertices) * static_cast<double>(state.iterations()),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
 }  // namespace
 
+BENCHMARK(BM_BoundaryStructure)->Arg(6)->Arg(10)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ExactConvexity)->Arg(6)->Arg(10)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PolygonalRegion)
+    ->Args({6, 100})->Args({6, 1000})->Args({6, 10000})->Args({6, 100000})->Args({10, 10000})
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ExactTopology)->Arg(6)->Arg(10)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SampleDCurve)->Arg(100)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

@@ -75,18 +75,32 @@ int run_region(const RegionOptions& o, std::ostream& out) {
   j["empty"] = t.empty;
   j["components"] = t.components;
   j["unbounded"] = t.unbounded;
-  j["convex"] = r.nonconvexity ? nlohmann::ordered_json(false) : nlohmann::ordered_json(nullptr);
+  const geom::ConvexityVerdict& cv = r.convexity;
+  if (cv.convex) j["convex"] = *cv.convex;
+  else if (r.nonconvexity) j["convex"] = false;
+  else j["convex"] = nullptr;
   nlohmann::ordered_json conv;
-  conv["strength"] = r.nonconvexity ? "certificate" : (t.empty ? "vacuous" : "sampled");
+  // exact: decided from the boundary structure; certificate: only the sampled search's
+  // certificate decides; sampled: nothing decided, no violation found.
+  conv["strength"] = cv.convex ? "exact" : r.nonconvexity ? "certificate" : "sampled";
+  conv["reason"] = cv.reason;
+  if (cv.where) conv["where"] = {cv.where->first, cv.where->second};
+  conv["arcs"] = cv.arcs;
+  conv["corners"] = cv.corners;
+  conv["undecided_corners"] = cv.undecided_corners;
   conv["segments_checked"] = r.segments_checked;
   conv["seed"] = o.seed;
   if (r.nonconvexity) {
     const auto& n = *r.nonconvexity;
     conv["certificate"] = {{"stable_p", point_json(n.p)}, {"stable_q", point_json(n.q)}, {"t", to_string(n.t)},
                            {"unstable_between", point_json(n.between)},
+                           {"recheck_stable_p", hurwitz_command(s, n.p)},
+                           {"recheck_stable_q", hurwitz_command(s, n.q)},
                            {"recheck_unstable", hurwitz_command(s, n.between)}};
-  } else {
-    conv["note"] = t.empty ? "an empty set is convex" : "no violation found; convexity is not proved by sampling";
+  } else if (cv.convex == false) {
+    conv["note"] = "not convex (exact); no rational certificate was constructed";
+  } else if (!cv.convex) {
+    conv["note"] = "not decided exactly; no violation found by sampling (not a proof)";
   }
   j["convexity"] = conv;
   nlohmann::ordered_json cert;
@@ -124,6 +138,28 @@ int run_region(const RegionOptions& o, std::ostream& out) {
   } else {
     j["bbox"] = nullptr;
   }
+  auto polys = nlohmann::ordered_json::array();
+  double total_area = 0;
+  bool area_known = !t.empty && !t.unbounded;
+  for (const auto& p : r.polygons) {
+    if (!p) {
+      polys.push_back(nullptr);
+      area_known = false;
+      continue;
+    }
+    std::size_t n = 0;
+    for (const auto& loop : p->loops) n += loop.size();
+    polys.push_back({{"vertices", n},
+                     {"loops", p->loops.size()},
+                     {"area", p->area ? nlohmann::ordered_json(to_string(*p->area)) : nlohmann::ordered_json(nullptr)},
+                     {"area_approx", p->area_approx},
+                     {"vertices_on_boundary", p->on_boundary}});
+    total_area += p->area_approx;
+  }
+  j["polygons"] = polys;
+  if (area_known) j["area"] = total_area;
+  else if (t.empty) j["area"] = 0.0;
+  else j["area"] = nullptr;
   j["view"] = {{"k1", {to_string(r.view.k1_lo), to_string(r.view.k1_hi)}},
                {"k2", {to_string(r.view.k2_lo), to_string(r.view.k2_hi)}}};
   j["arrangement"] = {{"curves", t.curves}, {"vertices", t.vertices}, {"edges", t.edges}, {"faces", t.faces},
@@ -145,11 +181,15 @@ int run_region(const RegionOptions& o, std::ostream& out) {
         << "] (exact extremes, rounded)\n";
   for (const auto& w : t.component_witnesses)
     out << "  stable witness (" << to_string(w.first) << ", " << to_string(w.second) << "): " << hurwitz_command(s, w) << '\n';
+  if (cv.convex == true && !t.empty) out << "convex (exact): " << cv.reason << '\n';
+  if (cv.convex == false) out << "not convex (exact): " << cv.reason << '\n';
   if (r.nonconvexity)
-    out << "not convex: (" << to_string(r.nonconvexity->between.first) << ", " << to_string(r.nonconvexity->between.second)
-        << ") is unstable between two stable points (exact certificate)\n";
-  else if (!t.empty)
-    out << "convexity: no violation in " << r.segments_checked << " sampled segments (not a proof)\n";
+    out << "  certificate: (" << to_string(r.nonconvexity->between.first) << ", "
+        << to_string(r.nonconvexity->between.second) << ") is unstable between two stable points\n";
+  if (!cv.convex && !r.nonconvexity)
+    out << "convexity: not decided exactly (" << cv.reason << "); no violation in " << r.segments_checked
+        << " sampled segments (not a proof)\n";
+  if (area_known) out << "  area " << total_area << " (polygon with exact vertices on the boundary)\n";
   return 0;
 }
 

@@ -64,6 +64,37 @@ geom::Section section_from(const SectionOptions& o, const std::string& command) 
   return s;
 }
 
+geom::ParametricCurve parametric_from(const std::string& spec, const std::string& range) {
+  const auto parts = split(spec, ';');
+  if (parts.size() != 2 && parts.size() != 3)
+    fail("bad-curve", "--parametric", spec, "a curve has two or three polynomials", "\"X;Y\" or \"X;Y;D\", each c0,c1,...");
+  static const char* const names[] = {"X", "Y", "D"};
+  geom::Polynomial polys[3] = {{}, {}, geom::Polynomial({Q(1)})};
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    const auto tokens = split(parts[k], ',');
+    const std::string place = std::string("--parametric ") + names[k];
+    if (static_cast<int>(tokens.size()) - 1 > kMaxInputDegree)
+      fail("degree-too-large", place, std::to_string(tokens.size() - 1), "the degree is beyond the limit",
+           "degree <= " + std::to_string(kMaxInputDegree));
+    polys[k] = geom::parse_polynomial(tokens, place);
+  }
+  if (polys[2].is_zero())
+    fail("zero-denominator", "--parametric D", parts.size() == 3 ? parts[2] : "", "the denominator is the zero polynomial",
+         "a non-zero D");
+  // A constant point: X D' - X' D and Y D' - Y' D both vanish identically.
+  const auto speed = [&](const geom::Polynomial& f) { return f.derivative() * polys[2] - f * polys[2].derivative(); };
+  if (speed(polys[0]).is_zero() && speed(polys[1]).is_zero())
+    fail("degenerate-curve", "--parametric", spec, "the curve is a single point", "X / D or Y / D not constant");
+  if (range.empty()) fail("bad-usage", "--parametric", spec, "--parametric needs --range", "--range lo,hi (hi may be inf)");
+  const auto ends = split(range, ',');
+  if (ends.size() != 2) fail("bad-range", "--range", range, "a range has two ends", "lo,hi such as -1,1 or 0,inf");
+  geom::ParametricCurve c{polys[0], polys[1], polys[2], parse_rational(ends[0], "--range lo"), std::nullopt};
+  if (ends[1] != "inf") {
+    c.t_hi = parse_rational(ends[1], "--range hi");
+    if (!(c.t_lo < *c.t_hi)) fail("bad-range", "--range", range, "the range is empty or inverted", "lo < hi");
+  }
+  return c;
+}
 
 void add_section_options(CLI::App& sub, SectionOptions& o) {
   sub.add_option("--plane", o.plane, "Two coefficients as coordinates, e.g. a0,a1");

@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <string>
 
+#include "geom/curve.hpp"
 #include "geom/section.hpp"
 
 namespace stabgeom::cli {
@@ -17,5 +18,10 @@ void add_section_options(CLI::App& sub, SectionOptions& o);
 
 // The section the options name; Error (exit 2) on bad input, naming the option.
 geom::Section section_from(const SectionOptions& o, const std::string& command);
+
+// A plane parametric curve from --parametric "X;Y[;D]" (ascending coefficients in t;
+// the point is (X, Y) / D, D = 1 when absent) and --range lo,hi (hi may be inf). Error
+// (exit 2) on bad input, naming the option.
+geom::ParametricCurve parametric_from(const std::string& spec, const std::string& range);
 
 }  // namespace stabgeom::cli

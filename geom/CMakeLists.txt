@@ -10,8 +10,10 @@ add_library(stabgeom_geom
   roots.cpp
   region_exact.cpp
   region_summary.cpp
+  region_geometry.cpp
   curve.cpp
   curve_exact.cpp
+  polyline.cpp
 )
 target_include_directories(stabgeom_geom PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(stabgeom_geom

@@ -63,8 +63,11 @@ struct CurveAnalysis {
 CurveAnalysis analyse_curve(const ParametricCurve& c);
 
 struct SelfIntersection {
-  AlgebraicNumber sum;   // s = t1 + t2, exact
-  double product = 0;    // p = t1 t2, rounded
+  AlgebraicNumber sum;      // s = t1 + t2, exact
+  AlgebraicNumber product;  // p = t1 t2, exact
+  // t1 < t2 are the roots of t^2 - s t + p: certified rational enclosures [lo, hi] of
+  // width <= 2^-40 (1 + |t|), derived from the exact s and p (refinable through them).
+  Q t1_lo, t1_hi, t2_lo, t2_hi;
   double t1 = 0, t2 = 0, x = 0, y = 0;  // rounded
   bool tangential = false;  // the two branches touch (parallel tangents)
 };

@@ -130,6 +130,53 @@ const AK2& kernel() {
   return *k;
 }
 
+// Rational bounds lo <= sqrt(v) <= hi for rational v >= 0, within 2^-bits relative.
+std::pair<Q, Q> sqrt_bounds(const Q& v, int bits) {
+  if (sgn(v) <= 0) return {Q(0), Q(0)};
+  // sqrt(n / d) = sqrt(n d) / d; scale by 4^bits and take integer square roots.
+  Z m = v.get_num() * v.get_den();
+  m <<= 2 * bits;
+  Z r;
+  mpz_sqrt(r.get_mpz_t(), m.get_mpz_t());
+  const Z scale = v.get_den() << bits;
+  auto ratio = [&](const Z& num) {
+    Q q(num, scale);
+    q.canonicalize();
+    return q;
+  };
+  const Q lo = ratio(r);
+  const Q hi = r * r == m ? lo : ratio(Z(r + 1));
+  return {lo, hi};
+}
+
+// Enclosures of t1 < t2 = (s -+ sqrt(s^2 - 4p)) / 2 from the solution (s, p), refined until
+// they are narrow (s^2 > 4p is known for the solutions kept, so this terminates).
+void enclose_parameters(const AK2& ak, const AK2::Algebraic_real_2& r, SelfIntersection& si) {
+  const auto approx_x = ak.approximate_absolute_x_2_object();
+  const auto approx_y = ak.approximate_absolute_y_2_object();
+  for (long prec = 64;; prec *= 2) {
+    const auto sx = approx_x(r, prec);
+    const auto py = approx_y(r, prec);
+    const Q s_lo = from_bound(sx.first), s_hi = from_bound(sx.second);
+    const Q p_lo = from_bound(py.first), p_hi = from_bound(py.second);
+    // s^2 over [s_lo, s_hi], then the discriminant's bounds.
+    const Q a = s_lo * s_lo, b = s_hi * s_hi;
+    Q sq_lo = std::min(a, b), sq_hi = std::max(a, b);
+    if (sgn(s_lo) <= 0 && sgn(s_hi) >= 0) sq_lo = 0;
+    const Q disc_lo = sq_lo - 4 * p_hi, disc_hi = sq_hi - 4 * p_lo;
+    if (sgn(disc_lo) <= 0) continue;
+    const auto [root_lo, unused_hi] = sqrt_bounds(disc_lo, static_cast<int>(prec));
+    const auto [unused_lo, root_hi] = sqrt_bounds(disc_hi, static_cast<int>(prec));
+    (void)unused_hi, (void)unused_lo;
+    si.t1_lo = (s_lo - root_hi) / 2, si.t1_hi = (s_hi - root_lo) / 2;
+    si.t2_lo = (s_lo + root_lo) / 2, si.t2_hi = (s_hi + root_hi) / 2;
+    auto narrow = [](const Q& lo, const Q& hi) {
+      return to_double(hi - lo) <= std::ldexp(1.0, -40) * (1 + std::fabs(to_double(lo)));
+    };
+    if (narrow(si.t1_lo, si.t1_hi) && narrow(si.t2_lo, si.t2_hi)) return;
+  }
+}
+
 struct Condition {
   P2 f;
   bool nonzero_only;  // f != 0 rather than f > 0
@@ -223,18 +270,29 @@ SelfIntersections find_self_intersections(const ParametricCurve& c) {
     SelfIntersection si;
     const Real sr = r.x();
     si.sum = AlgebraicNumber{to_polynomial(sr.polynomial()), from_bound(sr.low()), from_bound(sr.high())};
-    const auto [sd, pd] = r.to_double();
-    si.product = pd;
-    const double root = std::sqrt(std::max(0.0, sd * sd - 4 * pd));
-    si.t1 = (sd - root) / 2;
-    si.t2 = (sd + root) / 2;
-    auto eval = [&](const Polynomial& q) {
-      double v = 0;
-      for (int k = q.degree(); k >= 0; --k) v = v * si.t1 + to_double(q[k]);
-      return v;
-    };
-    si.x = eval(c.nx) / eval(c.d);
-    si.y = eval(c.ny) / eval(c.d);
+    const Real pr = r.y();
+    si.product = AlgebraicNumber{to_polynomial(pr.polynomial()), from_bound(pr.low()), from_bound(pr.high())};
+    enclose_parameters(ak, r, si);
+    si.t1 = to_double((si.t1_lo + si.t1_hi) / 2);
+    si.t2 = to_double((si.t2_lo + si.t2_hi) / 2);
+    // Simple rationals inside the enclosures that meet exactly are the parameters
+    // themselves (the enclosures isolate the pair): then t1, t2 and the point are exact.
+    {
+      const Q r1 = simplest_between(si.t1_lo, si.t1_hi), r2 = simplest_between(si.t2_lo, si.t2_hi);
+      const Q d1 = c.d.evaluate(r1), d2 = c.d.evaluate(r2);
+      if (sgn(d1) != 0 && sgn(d2) != 0 && Q(c.nx.evaluate(r1) / d1) == Q(c.nx.evaluate(r2) / d2) &&
+          Q(c.ny.evaluate(r1) / d1) == Q(c.ny.evaluate(r2) / d2)) {
+        si.t1_lo = si.t1_hi = r1;
+        si.t2_lo = si.t2_hi = r2;
+        si.t1 = to_double(r1);
+        si.t2 = to_double(r2);
+      }
+    }
+    // The point, from a rational inside t1's enclosure (exact there, then rounded).
+    const Q t1 = (si.t1_lo + si.t1_hi) / 2;
+    const Q den = c.d.evaluate(t1);
+    si.x = to_double(Q(c.nx.evaluate(t1) / den));
+    si.y = to_double(Q(c.ny.evaluate(t1) / den));
     si.tangential = !tangency.is_zero() && sign_at(ak, tangency, r) == CGAL::ZERO;
     out.points.push_back(si);
   }

@@ -102,6 +102,18 @@ Q parse_rational(std::string_view text, std::string_view place) {
   return q;
 }
 
+Q simplest_between(const Q& lo, const Q& hi) {
+  if (sgn(lo) <= 0 && sgn(hi) >= 0) return Q(0);
+  if (sgn(hi) < 0) return Q(-simplest_between(Q(-hi), Q(-lo)));
+  // 0 < lo <= hi: the integer part, then the simplest of the reciprocal interval.
+  Z fl;
+  mpz_fdiv_q(fl.get_mpz_t(), lo.get_num_mpz_t(), lo.get_den_mpz_t());
+  if (Q(fl) == lo) return lo;
+  if (Q(fl + 1) <= hi) return Q(fl + 1);
+  const Q inner = simplest_between(Q(1 / Q(hi - fl)), Q(1 / Q(lo - fl)));
+  return Q(fl) + 1 / inner;
+}
+
 std::string to_string(const Q& q) { return q.get_str(10); }
 
 double to_double(const Q& q) { return q.get_d(); }

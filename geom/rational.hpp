@@ -32,6 +32,10 @@ inline Q fraction(long num, long den) {
   return q;
 }
 
+// The rational with the least denominator (then the least |numerator|) in the closed
+// interval [lo, hi], by continued fractions. Precondition: lo <= hi.
+Q simplest_between(const Q& lo, const Q& hi);
+
 // The canonical text form: "p/q", or "p" when q = 1. parse_rational reads it back.
 std::string to_string(const Q& q);
 

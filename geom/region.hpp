@@ -59,6 +59,61 @@ struct RegionTopology {
   int curves = 0, vertices = 0, edges = 0, faces = 0, samples = 0;
 };
 
+// How the D-curve (x in (0, inf)) meets the stable set. The curve is cut at breakpoints:
+// x = 0, its poles, its vertical and horizontal tangents and singular points, its
+// inflections, its crossings with the boundary lines, and its double points. Between two
+// consecutive breakpoints a piece meets no other boundary piece and does not turn, so it
+// borders the same faces all along; one rational point of each piece is located exactly
+// in the arrangement to find them.
+struct Breakpoint {
+  Q lo, hi;         // the breakpoint lies in [lo, hi] (lo == hi: exactly that rational)
+  Polynomial poly;  // its only root in [lo, hi]; zero when only the enclosure is known
+                    // (double points, whose parameter comes from two-variable solving)
+};
+
+struct CurvePiece {
+  int lo_break = 0;    // the piece is the open arc between breakpoints lo_break and
+  int hi_break = -1;   // hi_break (-1: x -> infinity)
+  Q lo, mid;           // rational parameters inside it: lo just above breakpoint lo_break,
+  std::optional<Q> hi; // hi just below breakpoint hi_break (absent at infinity)
+  // The stable component on the left and on the right of the direction of increasing x
+  // (-1: that side is unstable).
+  int left = -1, right = -1;
+  int curvature = 0;  // the sign of X'Y'' - Y'X'' on the piece: +1 turns left, -1 right
+};
+
+// One step along the boundary of a stable component, with the component on its left.
+struct BoundaryItem {
+  enum class Kind {
+    piece,     // a D-curve piece, walked forward (increasing x) or backward
+    line,      // a segment of a boundary line with rational coefficients
+    other,     // a segment of an irrational singular line (or a curve not recognised)
+    infinity,  // the boundary passes through infinity (unbounded component)
+  };
+  Kind kind = Kind::piece;
+  int piece = -1;
+  bool forward = true;
+  std::optional<Line> line;
+  // For lines: rational points on the line, within about 2^-50 of the segment's ends; for
+  // other: rational approximations of the ends.
+  PointQ from, to;
+};
+
+struct ComponentBoundary {
+  std::vector<std::vector<BoundaryItem>> loops;  // the outer loop first, then the holes
+  bool slit = false;        // some boundary arc has this component on both sides
+  int isolated_points = 0;  // isolated boundary points inside the component
+};
+
+struct BoundaryStructure {
+  std::vector<Breakpoint> breaks;  // sorted; breaks[0] is x = 0
+  std::vector<CurvePiece> pieces;  // sorted by x
+  std::vector<ComponentBoundary> components;  // as in RegionTopology::component_witnesses
+  // Set when the structure could not be built, with the reason (then the vectors are
+  // empty): the curve retraces itself, or a piece's point fell on a vertex repeatedly.
+  std::optional<std::string> unsupported;
+};
+
 // The exact region: the arrangement, its faces classified, and exact membership queries.
 class ExactRegion {
  public:
@@ -78,6 +133,9 @@ class ExactRegion {
   // (a point on a curve is not stable). Shares nothing with the stability test except the
   // face classification, so tests compare the two.
   std::vector<bool> contains(const std::vector<PointQ>& points) const;
+  // How the D-curve borders the stable components, and the components' boundary loops.
+  // Computed on each call (a few point locations and univariate root isolations).
+  BoundaryStructure boundary() const;
 
  private:
   struct Impl;

@@ -11,7 +11,9 @@
 #include <type_traits>
 
 #include "geom/detail/cgal_bridge.hpp"
+#include "geom/curve.hpp"
 #include "geom/region.hpp"
+#include "geom/roots.hpp"
 
 namespace stabgeom::geom {
 namespace {
@@ -149,6 +151,7 @@ std::vector<const void*> locate_sorted(const Arrangement& arr, const std::vector
 
 struct Classified {
   std::map<const void*, bool> face_stable;
+  std::vector<const void*> component_faces;  // the stable faces, in witness order
   std::vector<PointQ> witnesses;  // one per stable face, in the section's coordinates
   std::vector<bool> unbounded;
   int samples = 0;
@@ -189,6 +192,7 @@ Classified classify(const Arrangement& arr, const std::vector<P2>& polys, const 
     if (inserted) {
       if (stable) {
         c.witnesses.push_back(k);
+        c.component_faces.push_back(faces[i]);
         c.unbounded.push_back(static_cast<const Arrangement::Face*>(faces[i])->is_unbounded());
       }
     } else if (it->second != stable) {
@@ -242,6 +246,7 @@ struct ExactRegion::Impl {
   Traits traits;
   Arrangement arr{&traits};
   std::map<const void*, bool> face_stable;
+  std::vector<const void*> component_faces;
 };
 
 ExactRegion::ExactRegion(const Section& section) : impl_(std::make_unique<Impl>()) {
@@ -271,6 +276,7 @@ ExactRegion::ExactRegion(const Section& section) : impl_(std::make_unique<Impl>(
   t.component_witnesses = c.witnesses;
   t.component_unbounded = c.unbounded;
   impl_->face_stable = std::move(c.face_stable);
+  impl_->component_faces = std::move(c.component_faces);
   t.components = static_cast<int>(t.component_witnesses.size());
   t.empty = t.components == 0;
   t.unbounded = std::find(t.component_unbounded.begin(), t.component_unbounded.end(), true) !=
@@ -321,6 +327,337 @@ std::vector<bool> ExactRegion::contains(const std::vector<PointQ>& points) const
   for (std::size_t i = 0, k = 0; i < order.size(); ++i) {
     while (sorted[k] != points[order[i]]) ++k;
     out[order[i]] = faces[k] && impl_->face_stable.at(faces[k]);
+  }
+  return out;
+}
+
+namespace {
+
+// ---- The D-curve's breakpoints and pieces (BoundaryStructure) ----
+
+Polynomial square_free_part(const Polynomial& p) { return exact_quotient(p, gcd(p, p.derivative())); }
+
+Polynomial to_rational(const P1& p) {
+  std::vector<Q> c;
+  for (int i = 0; i <= p.degree(); ++i) c.push_back(Q(mpz_class(p[i].mpz())));
+  return Polynomial(std::move(c));
+}
+
+P1 to_integer_poly(const Polynomial& p) {
+  const Z l = common_denominator({&p});
+  std::vector<Integer> z;
+  for (const Q& c : p.coefficients()) z.push_back(scaled(c, l));
+  return P1(z.begin(), z.end());
+}
+
+// The x at which the curve meets the lines r0(x0) + k1 r1(x0) + k2 r2(x0) = 0 of a family
+// (x0 a positive root of `at`): the resultant in x0 of r0(x0) d(x) + r1(x0) n1(x) +
+// r2(x0) n2(x) and at(x0). Zero when the curve lies on such a line.
+Polynomial family_crossings(const DDecomposition& dd, const SingularLines& f) {
+  const int m = std::max({f.r0.degree(), f.r1.degree(), f.r2.degree(), 0});
+  const Z l = common_denominator({&f.r0, &f.r1, &f.r2});
+  std::vector<P1> coeffs;  // in x0 (outer), each a polynomial in x
+  for (int k = 0; k <= m; ++k) {
+    const Polynomial c = Q(f.r0[k] * l) * dd.d + Q(f.r1[k] * l) * dd.n1 + Q(f.r2[k] * l) * dd.n2;
+    coeffs.push_back(c.is_zero() ? P1(0) : to_integer_poly(c));
+  }
+  std::vector<P1> at;
+  const P1 a = to_integer_poly(f.at);
+  for (int k = 0; k <= a.degree(); ++k) at.push_back(P1(a[k]));
+  const P2 e(coeffs.begin(), coeffs.end()), g(at.begin(), at.end());
+  return to_rational(CGAL::resultant(e, g));
+}
+
+bool holds_root(const Breakpoint& b, const Polynomial& g) {
+  if (g.degree() <= 0) return false;
+  if (b.lo == b.hi) return sgn(g.evaluate(b.lo)) == 0;
+  return count_real_roots(g, b.lo, b.hi) > 0;
+}
+
+// Halves the isolating interval of b (which has a defining polynomial).
+void refine(Breakpoint& b) {
+  if (b.lo == b.hi) return;
+  const Q m = (b.lo + b.hi) / 2;
+  if (sgn(b.poly.evaluate(m)) == 0) b.lo = b.hi = m;
+  else if (count_real_roots(b.poly, b.lo, m) > 0) b.hi = m;
+  else b.lo = m;
+}
+
+// Sorted, pairwise disjoint (with gaps) breakpoints from possibly overlapping ones: two
+// intervals that overlap either hold a common root (merged) or are refined apart; an
+// enclosure without polynomial swallows what it overlaps.
+std::vector<Breakpoint> disjoint(std::vector<Breakpoint> bs) {
+  auto by_lo = [](const Breakpoint& a, const Breakpoint& b) { return a.lo < b.lo || (a.lo == b.lo && a.hi < b.hi); };
+  for (bool changed = true; changed;) {
+    changed = false;
+    std::sort(bs.begin(), bs.end(), by_lo);
+    for (std::size_t i = 0; i + 1 < bs.size() && !changed; ++i) {
+      Breakpoint& a = bs[i];
+      Breakpoint& b = bs[i + 1];
+      if (b.lo > a.hi) continue;
+      changed = true;
+      if (a.poly.is_zero() || b.poly.is_zero()) {
+        a.lo = std::min(a.lo, b.lo);
+        a.hi = std::max(a.hi, b.hi);
+        a.poly = Polynomial();
+        bs.erase(bs.begin() + static_cast<long>(i) + 1);
+        break;
+      }
+      const Polynomial g = gcd(a.poly, b.poly);
+      Breakpoint common{std::max(a.lo, b.lo), std::min(a.hi, b.hi), g};
+      const bool same = common.lo == common.hi ? sgn(g.evaluate(common.lo)) == 0
+                                               : common.lo < common.hi && holds_root(common, g);
+      if (same && holds_root(a, g) && holds_root(b, g)) {
+        a = common;
+        bs.erase(bs.begin() + static_cast<long>(i) + 1);
+      } else {
+        refine(a);
+        refine(b);
+      }
+    }
+  }
+  return bs;
+}
+
+std::vector<Breakpoint> curve_breakpoints(const DDecomposition& dd, const Q& width, std::optional<std::string>& unsupported) {
+  const Polynomial gx = dd.n1.derivative() * dd.d - dd.n1 * dd.d.derivative();
+  const Polynomial gy = dd.n2.derivative() * dd.d - dd.n2 * dd.d.derivative();
+  const Polynomial w = gx * gy.derivative() - gy * gx.derivative();
+  std::vector<Polynomial> polys{dd.d, gx, gy, w};
+  for (const auto& line : {dd.zero_root, dd.infinite_root})
+    if (line) polys.push_back(line->a * dd.n1 + line->b * dd.n2 + line->c * dd.d);
+  for (const SingularLines& f : dd.singular) polys.push_back(family_crossings(dd, f));
+
+  std::vector<Breakpoint> bs;
+  for (const Polynomial& p : polys) {
+    if (p.degree() <= 0) continue;
+    const Polynomial sf = square_free_part(p);
+    for (const auto& [lo, hi] : isolate_positive_roots(sf, width)) bs.push_back({lo, hi, sf});
+  }
+  const SelfIntersections si = find_self_intersections(as_parametric(dd));
+  if (si.overlap) unsupported = "the D-curve retraces itself";
+  for (const SelfIntersection& p : si.points) {
+    bs.push_back({p.t1_lo, p.t1_hi, Polynomial()});
+    bs.push_back({p.t2_lo, p.t2_hi, Polynomial()});
+  }
+  bs = disjoint(std::move(bs));
+  // x = 0 first: the curve's end (the zero-root line, in coefficient planes).
+  while (!bs.empty() && sgn(bs.front().lo) <= 0) {
+    if (bs.front().poly.is_zero() || bs.front().lo == bs.front().hi) {
+      bs.erase(bs.begin());  // at or below 0: not on the curve's range
+      continue;
+    }
+    refine(bs.front());
+    if (sgn(bs.front().hi) <= 0) bs.erase(bs.begin());
+  }
+  bs.insert(bs.begin(), Breakpoint{Q(0), Q(0), Polynomial({Q(0), Q(1)})});
+  return bs;
+}
+
+Q simple_between(const Q& a, const Q& b) { return (a + b) / 2; }
+
+}  // namespace
+
+BoundaryStructure ExactRegion::boundary() const {
+  BoundaryStructure out;
+  const Impl& im = *impl_;
+  const DDecomposition& dd = im.dd;
+  if (im.topology.never_stable) return out;
+  out.components.resize(im.component_faces.size());
+  std::map<const void*, int> component_of;
+  for (std::size_t c = 0; c < im.component_faces.size(); ++c) component_of[im.component_faces[c]] = static_cast<int>(c);
+  auto component = [&](Arrangement::Face_const_handle f) {
+    const auto it = component_of.find(&*f);
+    return it == component_of.end() ? -1 : it->second;
+  };
+
+  const auto canonical = [](const P2& f) { return CGAL::Polynomial_traits_d<P2>::Canonicalize()(f); };
+  std::optional<P2> curve_poly;
+  if (dd.has_curve()) curve_poly = canonical(im.polys.front());
+  std::vector<std::pair<P2, Line>> lines;
+  for (const auto& line : {dd.zero_root, dd.infinite_root})
+    if (line) lines.push_back({canonical(line_polynomial(*line)), *line});
+
+  // Pieces, and which edge each lies on.
+  std::map<const void*, std::vector<int>> pieces_on_edge;
+  auto edge_key = [](Arrangement::Halfedge_const_handle h) {
+    return std::min(static_cast<const void*>(&*h), static_cast<const void*>(&*h->twin()));
+  };
+  const Polynomial gx = dd.n1.derivative() * dd.d - dd.n1 * dd.d.derivative();
+  if (dd.has_curve()) {
+    out.breaks = curve_breakpoints(dd, Q(fraction(1, 1 << 18) * fraction(1, 1 << 18)), out.unsupported);
+    if (out.unsupported) {
+      out.breaks.clear();
+      return out;
+    }
+    const Polynomial gy = dd.n2.derivative() * dd.d - dd.n2 * dd.d.derivative();
+    const Polynomial w = gx * gy.derivative() - gy * gx.derivative();
+    for (std::size_t k = 0; k < out.breaks.size(); ++k) {
+      CurvePiece p;
+      p.lo_break = static_cast<int>(k);
+      p.lo = out.breaks[k].hi;
+      if (k + 1 < out.breaks.size()) {
+        p.hi_break = static_cast<int>(k + 1);
+        p.hi = out.breaks[k + 1].lo;
+        p.mid = simple_between(p.lo, *p.hi);
+      } else {
+        p.mid = 2 * p.lo + 1;
+      }
+      p.curvature = w.is_zero() ? 0 : sgn(w.evaluate(p.mid));
+      out.pieces.push_back(p);
+    }
+    // Locate one point of each piece (moving it off vertices, which are finitely many).
+    std::vector<int> pending(out.pieces.size());
+    for (std::size_t i = 0; i < pending.size(); ++i) pending[i] = static_cast<int>(i);
+    for (int attempt = 0; !pending.empty(); ++attempt) {
+      if (attempt == 16) {
+        out.unsupported = "a point of a D-curve piece kept falling on arrangement vertices";
+        out.pieces.clear();
+        out.breaks.clear();
+        return out;
+      }
+      std::vector<std::pair<PointQ, int>> pts;
+      for (int i : pending) pts.push_back({*dd.curve_point(out.pieces[static_cast<std::size_t>(i)].mid), i});
+      std::sort(pts.begin(), pts.end());
+      std::vector<PointQ> sorted;
+      for (const auto& q : pts) sorted.push_back(q.first);
+      Traits traits;
+      auto make_point = traits.construct_point_2_object();
+      std::vector<Traits::Point_2> cgal_points;
+      for (const auto& q : sorted) cgal_points.push_back(make_point(Real(to_bound(q.first)), Real(to_bound(q.second))));
+      std::vector<std::pair<Traits::Point_2, Result::Type>> located;
+      CGAL::locate(im.arr, cgal_points.begin(), cgal_points.end(), std::back_inserter(located));
+      if (located.size() != pts.size()) throw std::logic_error("ExactRegion: the sweep lost points");
+      std::vector<int> again;
+      for (std::size_t k = 0; k < located.size(); ++k) {
+        CurvePiece& p = out.pieces[static_cast<std::size_t>(pts[k].second)];
+        const auto* he = boost::get<Arrangement::Halfedge_const_handle>(&located[k].second);
+        if (!he) {
+          if (boost::get<Arrangement::Face_const_handle>(&located[k].second))
+            throw std::logic_error("ExactRegion: a D-curve point is inside a face");
+          again.push_back(pts[k].second);  // on a vertex: try another point of the piece
+          p.mid = p.hi ? simple_between(p.mid, *p.hi) : 2 * p.mid + 1;
+          continue;
+        }
+        const bool increasing_k1 = sgn(gx.evaluate(p.mid)) > 0;
+        const bool agree = increasing_k1 == ((*he)->direction() == CGAL::ARR_LEFT_TO_RIGHT);
+        const auto left = agree ? (*he)->face() : (*he)->twin()->face();
+        const auto right = agree ? (*he)->twin()->face() : (*he)->face();
+        p.left = component(left);
+        p.right = component(right);
+        pieces_on_edge[edge_key(*he)].push_back(pts[k].second);
+      }
+      pending = std::move(again);
+    }
+  }
+
+  // The boundary loops of each component, walked with the component on the left.
+  auto rational_near = [](double v) { return Q(v); };
+  for (std::size_t c = 0; c < im.component_faces.size(); ++c) {
+    const auto* f = static_cast<const Arrangement::Face*>(im.component_faces[c]);
+    ComponentBoundary& cb = out.components[c];
+    cb.isolated_points = static_cast<int>(f->number_of_isolated_vertices());
+    auto walk = [&](Arrangement::Ccb_halfedge_const_circulator first) {
+      std::vector<BoundaryItem> loop;
+      auto he = first;
+      do {
+        Arrangement::Halfedge_const_handle h = he;
+        if (h->is_fictitious()) {
+          if (loop.empty() || loop.back().kind != BoundaryItem::Kind::infinity)
+            loop.push_back({BoundaryItem::Kind::infinity});
+          continue;
+        }
+        if (&*h->twin()->face() == f) cb.slit = true;
+        const bool l2r = h->direction() == CGAL::ARR_LEFT_TO_RIGHT;
+        const auto mapped = pieces_on_edge.find(edge_key(h));
+        if (mapped != pieces_on_edge.end()) {
+          std::vector<int> ps = mapped->second;
+          for (int i : ps) {
+            const CurvePiece& p = out.pieces[static_cast<std::size_t>(i)];
+            const bool forward = (sgn(gx.evaluate(p.mid)) > 0) == l2r;
+            if ((forward ? p.left : p.right) != static_cast<int>(c))
+              throw std::logic_error("ExactRegion: a boundary piece has its component on the wrong side");
+          }
+          const bool forward = (sgn(gx.evaluate(out.pieces[static_cast<std::size_t>(ps.front())].mid)) > 0) == l2r;
+          std::sort(ps.begin(), ps.end());
+          if (!forward) std::reverse(ps.begin(), ps.end());
+          for (int i : ps) {
+            BoundaryItem item;
+            item.kind = BoundaryItem::Kind::piece;
+            item.piece = i;
+            item.forward = forward;
+            loop.push_back(item);
+          }
+          continue;
+        }
+        const P2 support = canonical(h->curve().curve().polynomial_2());
+        if (curve_poly && support == *curve_poly) continue;  // the rest of a piece located elsewhere
+        const bool source_finite = !h->source()->is_at_open_boundary();
+        const bool target_finite = !h->target()->is_at_open_boundary();
+        BoundaryItem item;
+        item.kind = BoundaryItem::Kind::other;
+        for (const auto& [poly, line] : lines)
+          if (support == poly) {
+            item.kind = BoundaryItem::Kind::line;
+            item.line = line;
+          }
+        // Direction along h: +k1 when left to right (upward for vertical segments).
+        auto on_line = [&](const PointQ& q) -> PointQ {
+          if (!item.line) return q;
+          const Line& L = *item.line;
+          if (abs(L.b) >= abs(L.a)) return {q.first, Q(-(L.a * q.first + L.c) / L.b)};
+          return {Q(-(L.b * q.second + L.c) / L.a), q.second};
+        };
+        auto approx = [&](Arrangement::Vertex_const_handle v) {
+          const auto xy = v->point().to_double();
+          return PointQ{rational_near(xy.first), rational_near(xy.second)};
+        };
+        if (!source_finite && !target_finite) {
+          if (loop.empty() || loop.back().kind != BoundaryItem::Kind::infinity)
+            loop.push_back({BoundaryItem::Kind::infinity});
+          continue;
+        }
+        PointQ dir{Q(1), Q(0)};
+        if (item.line) {
+          const Line& L = *item.line;
+          dir = sgn(L.b) == 0 ? PointQ{Q(0), Q(1)} : PointQ{Q(1), Q(-L.a / L.b)};
+        }
+        if (!l2r) dir = {-dir.first, -dir.second};
+        const Q far = Q(1 << 20);
+        if (source_finite) item.from = on_line(approx(h->source()));
+        if (target_finite) item.to = on_line(approx(h->target()));
+        if (!source_finite) item.from = {item.to.first - far * dir.first, item.to.second - far * dir.second};
+        if (!target_finite) item.to = {item.from.first + far * dir.first, item.from.second + far * dir.second};
+        if (!source_finite && (loop.empty() || loop.back().kind != BoundaryItem::Kind::infinity))
+          loop.push_back({BoundaryItem::Kind::infinity});
+        loop.push_back(item);
+        if (!target_finite) loop.push_back({BoundaryItem::Kind::infinity});
+      } while (++he != first);
+      // Lines split by vertices where other curves touch from outside: one item per run.
+      std::vector<BoundaryItem> merged;
+      for (const BoundaryItem& it : loop) {
+        if (!merged.empty() && it.kind == BoundaryItem::Kind::line && merged.back().kind == BoundaryItem::Kind::line &&
+            merged.back().line == it.line) {
+          merged.back().to = it.to;
+          continue;
+        }
+        if (!merged.empty() && it.kind == BoundaryItem::Kind::infinity && merged.back().kind == it.kind) continue;
+        merged.push_back(it);
+      }
+      // The loop is cyclic: join a run split across its start.
+      if (merged.size() > 1 && merged.front().kind == BoundaryItem::Kind::line &&
+          merged.back().kind == BoundaryItem::Kind::line && merged.front().line == merged.back().line) {
+        merged.front().from = merged.back().from;
+        merged.pop_back();
+      }
+      if (merged.size() > 1 && merged.front().kind == BoundaryItem::Kind::infinity &&
+          merged.back().kind == BoundaryItem::Kind::infinity)
+        merged.pop_back();
+      return merged;
+    };
+    if (f->has_outer_ccb()) cb.loops.push_back(walk(f->outer_ccb()));
+    else cb.loops.emplace_back();
+    for (auto h = f->inner_ccbs_begin(); h != f->inner_ccbs_end(); ++h) cb.loops.push_back(walk(*h));
   }
   return out;
 }

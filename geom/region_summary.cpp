@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <stdexcept>
 
 namespace stabgeom::geom {
 namespace {
@@ -62,7 +63,10 @@ RegionSummary summarise_region(const Section& section, const SummaryOptions& o) 
   r.exact_box = region.exact_box();
   const DDecomposition& dd = r.decomposition;
   r.view = view_of(r.topology, dd);
+  r.boundary = region.boundary();
+  r.convexity = decide_convexity(section, dd, r.topology, r.boundary);
   if (r.topology.never_stable) return r;
+  r.polygons = polygonal_region(dd, r.boundary, o.polygon);
 
   // The grid: cell centres of a grid x grid partition of the view; membership exact.
   r.grid = o.grid;
@@ -121,7 +125,12 @@ RegionSummary summarise_region(const Section& section, const SummaryOptions& o) 
       r.view = around(r.view, 2);
       fill_grid();
     }
-    if (auto b = stable_bbox()) {
+    if (r.exact_box) {
+      // The exact extremes frame it best: thin spikes and cusps escape any grid.
+      const ExactBox& e = *r.exact_box;
+      r.view = around(Box{e.k1_inf.lo, e.k1_sup.hi, e.k2_inf.lo, e.k2_sup.hi}, 1.15);
+      fill_grid();
+    } else if (auto b = stable_bbox()) {
       r.view = around(*b, 1.3);
       fill_grid();
     }
@@ -154,6 +163,9 @@ RegionSummary summarise_region(const Section& section, const SummaryOptions& o) 
     ++r.segments_checked;
     r.nonconvexity = check_segment(section, stable[a], stable[b], 8);
   }
+  if (r.nonconvexity && r.convexity.convex == true)
+    throw std::logic_error("summarise_region: a non-convexity certificate for a region decided convex");
+  if (r.convexity.certificate) r.nonconvexity = r.convexity.certificate;
   return r;
 }
 

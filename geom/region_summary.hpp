@@ -4,7 +4,9 @@
 // exact (region.hpp); the bounding box and the grid picture are sampled on a rational grid
 // whose membership is exact per point; non-convexity is a certificate (two stable rational
 // points and an unstable rational point between them, each re-checked by the exact
-// stability test); convexity itself is only "no violation found" here.
+// stability test); convexity is decided exactly from the boundary structure when every
+// corner settles (region_geometry.hpp), and the sampled search runs beside it as a
+// cross-check (a certificate against an exact "convex" is an internal error).
 #pragma once
 
 #include <array>
@@ -14,17 +16,13 @@
 #include <vector>
 
 #include "geom/region.hpp"
+#include "geom/region_geometry.hpp"
 #include "geom/section.hpp"
 
 namespace stabgeom::geom {
 
 struct Box {
   Q k1_lo, k1_hi, k2_lo, k2_hi;
-};
-
-struct NonConvexity {
-  PointQ p, q, between;  // p, q stable, between = p + t (q - p) unstable
-  Q t;
 };
 
 struct RegionSummary {
@@ -36,14 +34,20 @@ struct RegionSummary {
   std::vector<PointQ> grid_points;  // row-major, k2 from low to high
   std::vector<bool> grid_stable;
   std::optional<Box> bbox;          // of the stable grid points; absent when none
+  BoundaryStructure boundary;
+  ConvexityVerdict convexity;   // decided exactly where possible (region_geometry.hpp)
+  // A non-convexity certificate: the exact verdict's, or else one found by the sampled
+  // search (seeded random segments between stable grid points).
   std::optional<NonConvexity> nonconvexity;
   int segments_checked = 0;
+  std::vector<std::optional<ComponentPolygon>> polygons;  // per component; bounded ones
   std::vector<CurveBranch> curve;   // exact D-curve samples for plotting
 };
 
 struct SummaryOptions {
   int grid = 64;
   int segments = 2000;
+  PolygonOptions polygon;
   std::uint64_t seed = 1;
   SamplingOptions sampling;
 };

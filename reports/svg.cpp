@@ -80,21 +80,41 @@ std::string region_svg(const geom::Section& section, const geom::RegionSummary& 
       "<clipPath id=\"plot\"><rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\"/></clipPath>\n",
       kLeft, kTop, kWidth - kLeft - kRight, kHeight - kTop - kBottom);
 
-  // The stable set: grid cells, merged along rows.
-  o += "<g clip-path=\"url(#plot)\" fill=\"#9ecae1\" stroke=\"none\" shape-rendering=\"crispEdges\" class=\"region\">\n";
+  // The stable set: the exact polygons when every component is bounded, else the exact
+  // grid's cells, merged along rows.
+  bool polygons = !s.polygons.empty();
+  for (const auto& p : s.polygons) polygons = polygons && p.has_value();
   const int g = s.grid;
-  const double cw = (f.x1 - f.x0) / std::max(g, 1), ch = (f.y1 - f.y0) / std::max(g, 1);
-  for (int j = 0; j < g; ++j)
-    for (int i = 0; i < g; ++i) {
-      if (!s.grid_stable[static_cast<std::size_t>(j * g + i)]) continue;
-      int k = i;
-      while (k + 1 < g && s.grid_stable[static_cast<std::size_t>(j * g + k + 1)]) ++k;
-      const double x = f.x0 + i * cw, y = f.y0 + (j + 1) * ch;
-      o += fmt::format("<rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\"/>\n", f.px(x), f.py(y),
-                       f.px(x + (k - i + 1) * cw) - f.px(x), f.py(f.y0) - f.py(f.y0 + ch));
-      i = k;
+  if (polygons) {
+    o += "<g clip-path=\"url(#plot)\" fill=\"#9ecae1\" stroke=\"none\" fill-rule=\"evenodd\" class=\"region\">\n";
+    for (const auto& p : s.polygons) {
+      o += "<path d=\"";
+      for (const auto& loop : p->loops) {
+        char cmd = 'M';
+        for (const auto& [a, c] : loop) {
+          o += fmt::format("{}{:.2f},{:.2f} ", cmd, f.px(to_double(a)), f.py(to_double(c)));
+          cmd = 'L';
+        }
+        o += "Z ";
+      }
+      o += "\"/>\n";
     }
-  o += "</g>\n";
+    o += "</g>\n";
+  } else {
+    o += "<g clip-path=\"url(#plot)\" fill=\"#9ecae1\" stroke=\"none\" shape-rendering=\"crispEdges\" class=\"region\">\n";
+    const double cw = (f.x1 - f.x0) / std::max(g, 1), ch = (f.y1 - f.y0) / std::max(g, 1);
+    for (int j = 0; j < g; ++j)
+      for (int i = 0; i < g; ++i) {
+        if (!s.grid_stable[static_cast<std::size_t>(j * g + i)]) continue;
+        int k = i;
+        while (k + 1 < g && s.grid_stable[static_cast<std::size_t>(j * g + k + 1)]) ++k;
+        const double x = f.x0 + i * cw, y = f.y0 + (j + 1) * ch;
+        o += fmt::format("<rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\"/>\n", f.px(x), f.py(y),
+                         f.px(x + (k - i + 1) * cw) - f.px(x), f.py(f.y0) - f.py(f.y0 + ch));
+        i = k;
+      }
+    o += "</g>\n";
+  }
 
   // Axes frame, ticks, labels.
   o += fmt::format("<rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\" fill=\"none\" stroke=\"black\"/>\n",
@@ -159,9 +179,10 @@ std::string region_svg(const geom::Section& section, const geom::RegionSummary& 
                      f.px(to_double(n.between.first)), f.py(to_double(n.between.second)));
   }
   // Legend.
-  o += fmt::format("<text x=\"{:.2f}\" y=\"18\">stable set (shaded, {}x{} exact grid), D-curve (red), "
+  const std::string fill = polygons ? std::string("exact polygon") : fmt::format("{}x{} exact grid", g, g);
+  o += fmt::format("<text x=\"{:.2f}\" y=\"18\">stable set (shaded: {}), D-curve (red), "
                    "lines (dashed), witnesses (blue)</text>\n",
-                   kLeft, g, g);
+                   kLeft, fill);
   o += "</svg>\n";
   return o;
 }

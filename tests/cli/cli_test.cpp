@@ -169,8 +169,15 @@ TEST_CASE("stabgeom region --json reports the exact topology of a coefficient pl
   CHECK(j["empty"] == false);
   CHECK(j["components"] == 1);
   CHECK(j["unbounded"] == false);
-  CHECK(j["convex"].is_null());  // sampling proves nothing
-  CHECK(j["convexity"]["strength"] == "sampled");
+  CHECK(j["convex"] == true);  // decided exactly from the boundary structure
+  CHECK(j["convexity"]["strength"] == "exact");
+  CHECK(j["convexity"]["undecided_corners"] == 0);
+  // The polygon: vertices on the boundary, area below the exact 1/6 (a parabolic
+  // segment: the integral of a0 da1 = x - x^2 over x in (0, 1)) and close to it.
+  REQUIRE(j["polygons"].size() == 1);
+  CHECK(j["polygons"][0]["vertices_on_boundary"] == true);
+  CHECK(j["area"].get<double>() < 1.0 / 6);
+  CHECK(j["area"].get<double>() == Approx(1.0 / 6).epsilon(1e-3));
   CHECK(j["certificate"]["kind"] == "stable-witnesses");
   CHECK(j["bbox"]["strength"] == "exact");
   CHECK(j["sup"]["k1"]["value"] == Approx(0.25));
@@ -194,7 +201,8 @@ TEST_CASE("stabgeom region certifies non-convexity and counts two components", "
   CHECK(j["unbounded"] == true);
   CHECK(j["bbox"].is_null());
   CHECK(j["convex"] == false);
-  CHECK(j["convexity"]["strength"] == "certificate");
+  CHECK(j["convexity"]["strength"] == "exact");  // two components
+  CHECK(j["area"].is_null());
   CHECK(j["convexity"]["certificate"]["unstable_between"] == nlohmann::json::array({"0", "0"}));
 }
 
@@ -265,7 +273,62 @@ TEST_CASE("stabgeom curve --json lists the special points of the D-curve", "[cli
   CHECK(j["inflections"].empty());
   REQUIRE(j["vertical_tangents"].size() == 1);
   CHECK(j["vertical_tangents"][0]["x"]["value"] == Approx(0.5));
+  CHECK(j["vertical_tangents"][0]["location"] == "boundary");  // the vertex M1 bounds the region
   CHECK(j["curve"]["a0"] == "(x - x^2) / (1)");
+}
+
+TEST_CASE("stabgeom curve locates special points relative to the region", "[cli][curve]") {
+  // n = 5, a2 = a3 = 10, a4 = 5, a5 = 1: a0 = 10x - 5x^2, a1 = 10x - x^2. The region is
+  // bounded by the arc x in (0, 2); the horizontal tangent at x = 5 lies beyond it.
+  const auto r = stabgeom_cli({"curve", "--plane", "a0,a1", "--coeffs", "_,_,10,10,5,1", "--json"});
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  REQUIRE(j["vertical_tangents"].size() == 1);
+  REQUIRE(j["horizontal_tangents"].size() == 1);
+  CHECK(j["vertical_tangents"][0]["location"] == "boundary");
+  CHECK(j["horizontal_tangents"][0]["location"] == "outside");
+}
+
+TEST_CASE("stabgeom curve --parametric analyses any rational curve", "[cli][curve]") {
+  // The nodal cubic (t^2 - 1, t^3 - t): one double point at t = -1, 1 (the origin), no cusp.
+  const auto r = stabgeom_cli({"curve", "--parametric", "-1,0,1;0,-1,0,1", "--range", "-2,2", "--json"});
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  REQUIRE(j["self_intersections"].size() == 1);
+  const auto& p = j["self_intersections"][0];
+  CHECK(p["t1"] == Approx(-1));
+  CHECK(p["t2"] == Approx(1));
+  CHECK(p["location"].is_null());  // no region for a free curve
+  CHECK(p["t1_plus_t2"]["value"] == Approx(0).margin(1e-12));
+  CHECK(j["cusps"].empty());
+  // The semicubical parabola (t^2, t^3) has its cusp at t = 0; (t, t^2) / (1 + t^2) is
+  // a rational-function curve.
+  const auto c = stabgeom_cli({"curve", "--parametric", "0,0,1;0,0,0,1", "--range", "-1,1", "--json"});
+  REQUIRE(c.exit_code == 0);
+  CHECK(nlohmann::json::parse(c.out)["cusps"].size() == 1);
+  const auto q = stabgeom_cli({"curve", "--parametric", "0,1;0,0,1;1,0,1", "--range", "0,inf", "--json"});
+  REQUIRE(q.exit_code == 0);
+  CHECK(nlohmann::json::parse(q.out)["poles"].empty());
+}
+
+TEST_CASE("stabgeom curve --parametric rejects bad curves and ranges", "[cli][curve][errors]") {
+  check_bad_input({"curve", "--parametric", "0,1;0,0,1"},
+                  "--parametric: --parametric needs --range (read \"0,1;0,0,1\"; expected --range lo,hi (hi may be "
+                  "inf)) [bad-usage]");
+  check_bad_input({"curve", "--parametric", "0,1;0,0,1", "--range", "1,1"},
+                  "--range: the range is empty or inverted (read \"1,1\"; expected lo < hi) [bad-range]");
+  check_bad_input({"curve", "--parametric", "0,1;0,0,1;0", "--range", "0,1"},
+                  "--parametric D: the denominator is the zero polynomial (read \"0\"; expected a non-zero D) "
+                  "[zero-denominator]");
+  check_bad_input({"curve", "--parametric", "1;2", "--range", "0,1"},
+                  "--parametric: the curve is a single point (read \"1;2\"; expected X / D or Y / D not constant) "
+                  "[degenerate-curve]");
+  check_bad_input({"curve", "--parametric", "0,1", "--range", "0,1"},
+                  "--parametric: a curve has two or three polynomials (read \"0,1\"; expected \"X;Y\" or \"X;Y;D\", "
+                  "each c0,c1,...) [bad-curve]");
+  check_bad_input({"curve", "--parametric", "0,1;0,x", "--range", "0,1"},
+                  "--parametric Y c1: unexpected character 'x' (read \"x\"; expected an exact rational such as -7, "
+                  "3/2, 0.125, .5, 1e-3 or 2.5e+4) [bad-number]");
 }
 
 TEST_CASE("stabgeom curve reports inflections with isolating intervals", "[cli][curve]") {

@@ -1,3 +1,3 @@
 stabgeom_add_test(geom_test
-  SOURCES rational_test.cpp polynomial_test.cpp hurwitz_test.cpp region_test.cpp roots_test.cpp curve_test.cpp
+  SOURCES rational_test.cpp polynomial_test.cpp hurwitz_test.cpp region_test.cpp region_geometry_test.cpp roots_test.cpp curve_test.cpp curve_sweep_test.cpp
   LIBS stabgeom_geom)

@@ -84,3 +84,29 @@ TEST_CASE("to_enclosure encloses the exact value and refuses out-of-range values
   CHECK_FALSE(stabgeom::to_enclosure(parse("1e-400"), lo, hi));
   CHECK_FALSE(stabgeom::to_enclosure(parse("1e400"), lo, hi));
 }
+
+TEST_CASE("simplest_between finds the least denominator in an interval", "[rational]") {
+  using stabgeom::fraction;
+  using stabgeom::simplest_between;
+  CHECK(simplest_between(fraction(1, 3), fraction(1, 2)) == fraction(1, 2));
+  CHECK(simplest_between(fraction(3, 10), fraction(4, 10)) == fraction(1, 3));
+  CHECK(simplest_between(fraction(-4, 10), fraction(-3, 10)) == fraction(-1, 3));
+  CHECK(simplest_between(fraction(-1, 7), fraction(5, 3)) == 0);
+  CHECK(simplest_between(fraction(22, 7), fraction(22, 7)) == fraction(22, 7));
+  CHECK(simplest_between(Q(3), fraction(7, 2)) == 3);
+  // pi's convergent 355/113 is the simplest in a tight interval around it.
+  CHECK(simplest_between(fraction(3141592, 1000000), fraction(3141593, 1000000)) == fraction(355, 113));
+  // Brute force on small intervals: no smaller denominator fits.
+  for (long a = -30; a <= 30; ++a)
+    for (long w = 1; w <= 5; ++w) {
+      const Q lo = fraction(a, 17), hi = fraction(a + w, 19);
+      if (hi < lo) continue;
+      const Q r = simplest_between(lo, hi);
+      CHECK(lo <= r);
+      CHECK(r <= hi);
+      bool smaller = false;
+      for (long d = 1; d < r.get_den().get_si(); ++d)
+        for (long n = -40 * d; n <= 40 * d; ++n) smaller = smaller || (lo <= fraction(n, d) && fraction(n, d) <= hi);
+      CHECK_FALSE(smaller);
+    }
+}
