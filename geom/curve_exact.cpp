@@ -177,6 +177,68 @@ void enclose_parameters(const AK2& ak, const AK2::Algebraic_real_2& r, SelfInter
   }
 }
 
+// Rationals strictly between consecutive sorted reals, and one beyond each end.
+std::vector<Q> between(const AK1& ak, std::vector<Real> v) {
+  std::sort(v.begin(), v.end());
+  v.erase(std::unique(v.begin(), v.end()), v.end());
+  if (v.empty()) return {Q(0)};
+  std::vector<Q> out;
+  out.push_back(from_bound(v.front().low()) - 1);
+  for (std::size_t i = 0; i + 1 < v.size(); ++i) out.push_back(from_bound(ak.bound_between_1_object()(v[i], v[i + 1])));
+  out.push_back(from_bound(v.back().high()) + 1);
+  return out;
+}
+
+void add_roots(const AK1& ak, const P1& u, std::vector<Real>& out) {
+  if (CGAL::degree(u) > 0) ak.solve_1_object()(u, false, std::back_inserter(out));
+}
+
+// Whether the curve f(s, p) = 0 has a real point where `valid` holds, for conditions that
+// are open sets bounded by the curves `bounds`: such points fill an arc, which meets a
+// vertical line s = const between the critical s-values (where f's fibre changes or meets
+// a bound) — or, on a component that is itself a vertical line s = s0, a horizontal line
+// p = const between the p-values where the bounds cross it. Exact: every line is rational
+// and every point on it an isolated algebraic number.
+template <typename Valid>
+bool has_valid_point(const P2& f, const std::vector<P2>& bounds, const Valid& valid) {
+  const AK1 ak;
+  using PT = CGAL::Polynomial_traits_d<P2>;
+  // Non-vertical components: sweep in s.
+  if (f.degree() > 0) {
+    std::vector<Real> critical;
+    add_roots(ak, f[f.degree()], critical);
+    add_roots(ak, CGAL::resultant(f, CGAL::differentiate(f)), critical);
+    for (const P2& c : bounds) {
+      const P1 r = CGAL::resultant(f, c);
+      if (!r.is_zero()) add_roots(ak, r, critical);
+    }
+    for (const Q& s : between(ak, critical)) {
+      std::vector<Real> roots;
+      add_roots(ak, fix_s(f, s), roots);
+      for (const Real& p : roots)
+        if (valid(true, s, p)) return true;
+    }
+  }
+  // Vertical components s = s0: the content of f in p. Sweep in p along them.
+  const P1 h = PT::Univariate_content_up_to_constant_factor()(f);
+  if (CGAL::degree(h) > 0) {
+    const P2 hs = P2(h);  // h(s) as a bivariate polynomial constant in p
+    const P2 hs_swapped = PT::Swap()(hs, 0, 1);
+    std::vector<Real> critical;
+    for (const P2& c : bounds) {
+      const P1 r = CGAL::resultant(PT::Swap()(c, 0, 1), hs_swapped);  // in p
+      if (!r.is_zero()) add_roots(ak, r, critical);
+    }
+    for (const Q& p : between(ak, critical)) {
+      std::vector<Real> roots;
+      add_roots(ak, h, roots);
+      for (const Real& s0 : roots)
+        if (valid(false, p, s0)) return true;
+    }
+  }
+  return false;
+}
+
 struct Condition {
   P2 f;
   bool nonzero_only;  // f != 0 rather than f > 0
@@ -233,23 +295,12 @@ SelfIntersections find_self_intersections(const ParametricCurve& c) {
     a = CGAL::integral_division(ex, g);
     b = CGAL::integral_division(ey, g);
     // Infinitely many double points when the common factor has a real point where the
-    // conditions hold (then a whole arc of them, the conditions being open): look along
-    // rational lines s = const and p = const, exactly.
-    const P2 gs = square_free(g);
-    const double lo = to_double(c.t_lo), hi = c.t_hi ? to_double(*c.t_hi) : lo + 8;
-    for (int k = 1; k <= 64 && !out.overlap; ++k) {
-      const Q s = Q(c.t_lo * 2) + Q(Q(hi - lo) * 2) * fraction(k, 65);
-      const Q p = Q(-Q(hi - lo) * (hi - lo)) + Q(Q(hi - lo) * (hi - lo) * 2) * fraction(k, 65) + Q(lo * hi);
-      for (bool fixed_is_s : {true, false}) {
-        const Q value = fixed_is_s ? s : p;
-        const P1 u = fixed_is_s ? fix_s(gs, value) : fix_p(gs, value);
-        if (CGAL::degree(u) <= 0) continue;
-        std::vector<Real> roots;
-        ak1.solve_1_object()(u, false, std::back_inserter(roots));
-        for (const Real& r : roots)
-          if (valid_on_line(fixed_is_s, value, r)) out.overlap = true;
-      }
-    }
+    // conditions hold (then a whole arc of them, the conditions being open).
+    std::vector<P2> bounds;
+    for (const Condition& k : conditions) bounds.push_back(k.f);
+    out.overlap = has_valid_point(square_free(g), bounds, [&](bool fixed_is_s, const Q& value, const Real& other) {
+      return valid_on_line(fixed_is_s, value, other);
+    });
   }
   if (CGAL::total_degree(a) == 0 || CGAL::total_degree(b) == 0) return out;
   a = square_free(a);

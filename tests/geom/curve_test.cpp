@@ -128,6 +128,22 @@ TEST_CASE("a curve that retraces itself is an overlap, not a count", "[geom][cur
   CHECK_FALSE(geom::find_self_intersections(half).overlap);
 }
 
+TEST_CASE("a short arc run out and back is an overlap, however small", "[geom][curve][self-intersection]") {
+  // The n = 5 (a0, a1) D-curve with a2 = a3 = 77/115, a4 = a5 = 1: both coordinates are
+  // a x - x^2, so the curve runs along a0 = a1 to x = a/2 and back. The double points
+  // (x1 + x2 = a, x1 x2 < a^2 / 4) fill a window of p = x1 x2 narrower than 0.12: an early
+  // version sampled p on a coarse grid and missed it (found by nik22.n5.lemma2.corrected).
+  const Q a = fraction(77, 115);
+  const ParametricCurve c{poly({Q(0), a, Q(-1)}), poly({Q(0), a, Q(-1)}), one, Q(0), std::nullopt};
+  CHECK(geom::find_self_intersections(c).overlap);
+  // A vertical-line factor in (s, p): (t^2 - t, t^2 - t) on (0, 1) retraces about t = 1/2.
+  const ParametricCurve d{poly({Q(0), Q(-1), Q(1)}), poly({Q(0), Q(-1), Q(1)}), one, Q(0), Q(1)};
+  CHECK(geom::find_self_intersections(d).overlap);
+  // Shifted so that the turning point t = 1/2 lies outside (1, 2): no retrace there.
+  const ParametricCurve e{d.nx, d.ny, one, Q(1), Q(2)};
+  CHECK_FALSE(geom::find_self_intersections(e).overlap);
+}
+
 TEST_CASE("a figure-eight's tangential contact is labelled", "[geom][curve][self-intersection]") {
   // Two crossings of the lemniscate-like (t^2 - 1, t (t^2 - 1)^2)... simpler: the curve
   // (t^2, t^3 - t)^: X(t1) = X(t2) gives t2 = -t1; Y(-t) = -Y(t) = Y(t) gives t^3 = t.
