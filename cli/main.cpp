@@ -1,6 +1,7 @@
 // The stabgeom executable: parses options and calls the layers, nothing more.
 //
-// Exit codes: 0 the command ran; 2 bad input (message on stderr, nothing on stdout).
+// Exit codes: 0 the command ran; 2 bad input (message on stderr, nothing on stdout);
+// 70 an internal error (a bug: message on stderr, nothing on stdout).
 #include <iostream>
 #include <sstream>
 
@@ -10,6 +11,7 @@
 
 namespace {
 constexpr int kExitBadInput = 2;
+constexpr int kExitInternal = 70;  // EX_SOFTWARE
 }
 
 int main(int argc, char** argv) {
@@ -21,6 +23,7 @@ int main(int argc, char** argv) {
   stabgeom::cli::add_hurwitz_command(app, action);
   stabgeom::cli::add_region_command(app, action);
   stabgeom::cli::add_curve_command(app, action);
+  stabgeom::cli::add_claims_commands(app, action);
 
   try {
     app.parse(argc, argv);
@@ -44,5 +47,12 @@ int main(int argc, char** argv) {
   } catch (const stabgeom::Error& e) {
     std::cerr << "stabgeom: " << e.what() << '\n';
     return kExitBadInput;
+  } catch (const std::exception& e) {
+    // A bug or a limit of a library, never the user's fault: say so, write nothing.
+    std::cerr << "stabgeom: internal error: " << e.what() << " [internal]\n";
+    return kExitInternal;
+  } catch (...) {
+    std::cerr << "stabgeom: internal error: an unknown exception (from a library) [internal]\n";
+    return kExitInternal;
   }
 }

@@ -303,6 +303,9 @@ SelfIntersections find_self_intersections(const ParametricCurve& c) {
     });
   }
   if (CGAL::total_degree(a) == 0 || CGAL::total_degree(b) == 0) return out;
+  // Both free of p: coprime polynomials in s alone have no common root (and CGAL's
+  // solver, eliminating p, would meet a zero resultant).
+  if (a.degree() == 0 && b.degree() == 0) return out;
   a = square_free(a);
   b = square_free(b);
 

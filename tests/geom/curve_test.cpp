@@ -144,6 +144,19 @@ TEST_CASE("a short arc run out and back is an overlap, however small", "[geom][c
   CHECK_FALSE(geom::find_self_intersections(e).overlap);
 }
 
+TEST_CASE("coordinates quadratic in t give conditions free of t1 t2", "[geom][curve][self-intersection]") {
+  // (2t - t^2, t - t^2): the divided differences are 2 - s and 1 - s, two parallel lines
+  // in (s, p) with no common point. (CGAL's solver met a zero resultant here once: the
+  // n = 5 (a0, a1) D-curve with mu2 = 2.)
+  const ParametricCurve c{poly({Q(0), Q(2), Q(-1)}), poly({Q(0), Q(1), Q(-1)}), one, Q(0), std::nullopt};
+  const auto si = geom::find_self_intersections(c);
+  CHECK(si.points.empty());
+  CHECK_FALSE(si.overlap);
+  // One of them free of p: (2t - t^2, t^3) has s = 2, p = 4, complex t: no double point.
+  const ParametricCurve d{c.nx, poly({Q(0), Q(0), Q(0), Q(1)}), one, Q(-4), Q(4)};
+  CHECK(geom::find_self_intersections(d).points.empty());
+}
+
 TEST_CASE("a figure-eight's tangential contact is labelled", "[geom][curve][self-intersection]") {
   // Two crossings of the lemniscate-like (t^2 - 1, t (t^2 - 1)^2)... simpler: the curve
   // (t^2, t^3 - t)^: X(t1) = X(t2) gives t2 = -t1; Y(-t) = -Y(t) = Y(t) gives t^3 = t.
