@@ -35,6 +35,7 @@ add_library(stabgeom_warnings INTERFACE)
 target_compile_options(stabgeom_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wno-restrict)
 
 add_subdirectory(geom)
+add_subdirectory(proofs)
 add_subdirectory(reports)
 add_subdirectory(cli)
 

@@ -4,7 +4,8 @@ add_executable(stabgeom
   region_command.cpp
   curve_command.cpp
   section_options.cpp
+  claims_command.cpp
 )
 target_include_directories(stabgeom PRIVATE ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(stabgeom PRIVATE stabgeom_geom stabgeom_reports CLI11::CLI11 nlohmann_json::nlohmann_json
+target_link_libraries(stabgeom PRIVATE stabgeom_catalogue stabgeom_proofs stabgeom_geom stabgeom_reports CLI11::CLI11 nlohmann_json::nlohmann_json
                       stabgeom_warnings)

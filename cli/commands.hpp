@@ -16,5 +16,6 @@ using Action = std::function<int(std::ostream& out)>;
 void add_hurwitz_command(CLI::App& app, Action& action);
 void add_region_command(CLI::App& app, Action& action);
 void add_curve_command(CLI::App& app, Action& action);
+void add_claims_commands(CLI::App& app, Action& action);
 
 }  // namespace stabgeom::cli

@@ -12,3 +12,4 @@ endfunction()
 
 add_subdirectory(geom)
 add_subdirectory(cli)
+add_subdirectory(proofs)

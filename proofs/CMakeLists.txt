@@ -1,0 +1,14 @@
+# stabgeom_proofs: the claim model, the exact predicates the claims share, verdicts.
+add_library(stabgeom_proofs
+  claim.cpp
+  predicates.cpp
+  verify.cpp
+)
+target_include_directories(stabgeom_proofs PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(stabgeom_proofs PUBLIC stabgeom_geom PRIVATE stabgeom_warnings)
+
+# The built-in catalogue: one file per claim, each registering itself at start-up. An
+# OBJECT library, because a static library would silently drop files nothing references.
+file(GLOB STABGEOM_CATALOGUE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/catalogue/*.cpp)
+add_library(stabgeom_catalogue OBJECT ${STABGEOM_CATALOGUE_SOURCES})
+target_link_libraries(stabgeom_catalogue PUBLIC stabgeom_proofs PRIVATE stabgeom_warnings)

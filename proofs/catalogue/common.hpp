@@ -1,0 +1,31 @@
+// Shared by the catalogue files: the two source texts and small helpers.
+#pragma once
+
+#include <string>
+
+#include "proofs/claim.hpp"
+#include "proofs/predicates.hpp"
+
+namespace stabgeom::proofs::builtin {
+
+inline const std::string kSourceA = "000_0d285ed1fe5fe2cc.txt (Nikolaev 2022)";
+inline const std::string kSourceB1 = "001_36da8447c8788462.txt (Nikolaev 2023, Hilbert's 16th problem, mod. 1)";
+
+inline Parameter positive(const std::string& name, long lo_num, long lo_den, long hi) {
+  return {name, fraction(lo_num, lo_den), Q(hi)};
+}
+inline Parameter fixed(const std::string& name, const Q& v) { return {name, v, v}; }
+
+inline Truth truth(bool b) { return b ? Truth::yes : Truth::no; }
+
+// The degree n, the first parameter of the claims that range over degrees (an integer).
+inline int degree_of(const Point& p) { return static_cast<int>(p[0].get_num().get_si()); }
+
+// Stable monic polynomials of degree n parametrised completely by their factors: floor(n/2)
+// quadratics s^2 + b_j s + c_j (b_j, c_j > 0: a pair of roots in the open left half-plane,
+// real or complex) and, for odd n, one linear factor s + r (r > 0).
+Coefficients from_factors(int n, const Point& p, std::size_t first);
+// The parameters that from_factors reads, starting at `first`: r, b1, c1, ..., for n up to max_n.
+void add_factor_parameters(std::vector<Parameter>& ps, int max_n);
+
+}  // namespace stabgeom::proofs::builtin

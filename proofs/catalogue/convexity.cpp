@@ -1,0 +1,53 @@
+// nik22.lemma3 (n <= 6) and nik23.thm3_1 (every n): the (a0, a1) region is convex.
+#include "proofs/catalogue/common.hpp"
+
+namespace stabgeom::proofs::builtin {
+namespace {
+
+Evaluation convexity_at(const Point& p) {
+  const int n = degree_of(p);
+  // A stable polynomial's a2..an: its (a0, a1) region is then not empty.
+  const Coefficients a = from_factors(n, p, 1);
+  const PlaneRegion r = plane_region(a, 0, 1, true);
+  Evaluation e;
+  const auto& v = r.convexity;
+  e.conclusion = v.convex ? truth(*v.convex) : Truth::unknown;
+  e.detail = "n = " + std::to_string(n) + ", " + describe(a) + ": " + v.reason + " (" + v.strength + ")";
+  e.witnesses.push_back(region_witness(r, a, 0, 1));
+  if (v.certificate) {
+    auto at = [&](const geom::PointQ& q) {
+      Coefficients b = a;
+      b[0] = q.first, b[1] = q.second;
+      return b;
+    };
+    e.witnesses.push_back(polynomial_witness("stable point p", at(v.certificate->p)));
+    e.witnesses.push_back(polynomial_witness("stable point q", at(v.certificate->q)));
+    e.witnesses.push_back(polynomial_witness("unstable midpoint of p and q", at(v.certificate->between)));
+  }
+  return e;
+}
+
+Claim make(const std::string& id, const std::string& source, const std::string& statement, int max_n) {
+  Claim c;
+  c.id = id;
+  c.source = source;
+  c.statement = statement;
+  c.reading =
+      "For every P (an > 0) whose (a0, a1) region is not empty, that region is convex; decided exactly per instance "
+      "(curvature sign of every boundary arc and turn at every corner). Instances are drawn from stable polynomials, "
+      "whose (a0, a1) point lies in the region, so the region is never empty.";
+  c.parameters.push_back({"n", Q(3), Q(max_n), false, true});
+  add_factor_parameters(c.parameters, max_n);
+  c.normalisation = "an = 1; a2..a(n-1) from a stable polynomial's factors (s + r), (s^2 + b s + c)";
+  c.evaluate = convexity_at;
+  return c;
+}
+
+const bool registered =
+    register_claim(make("nik22.lemma3", kSourceA + ", §6, Lemma 3",
+                        "For n <= 6 the (a0, a1) stability region is a convex set.", 6)) &&
+    register_claim(make("nik23.thm3_1", kSourceB1 + ", §3, Theorem 3.1, Conclusions",
+                        "For every n the (a0, a1) stability region is a convex set.", 10));
+
+}  // namespace
+}  // namespace stabgeom::proofs::builtin

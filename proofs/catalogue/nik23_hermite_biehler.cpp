@@ -1,0 +1,166 @@
+// nik23.kuznetsov-nikolaev, nik23.stmt3_6 and nik23.stmt3_7: properties of stable
+// polynomials and of the derivatives of the Hermite-Biehler polynomials U, V.
+#include "proofs/catalogue/common.hpp"
+
+#include "geom/roots.hpp"
+
+namespace stabgeom::proofs::builtin {
+namespace {
+
+// U(x) = a0 - a2 x + a4 x^2 - ..., V(x) = a1 - a3 x + a5 x^2 - ...
+geom::Polynomial hermite_biehler(const Coefficients& a, std::size_t first) {
+  std::vector<Q> c;
+  for (std::size_t k = first, m = 0; k < a.size(); k += 2, ++m) c.push_back(m % 2 == 0 ? a[k] : Q(-a[k]));
+  return geom::Polynomial(c);
+}
+
+// The distinct real roots of p, as isolating intervals, and whether all roots are real,
+// simple and positive (then there are deg p of them in (0, bound)).
+struct RealRoots {
+  std::vector<std::pair<Q, Q>> roots;
+  bool all_real_positive_simple = false;
+};
+RealRoots real_roots(const geom::Polynomial& p) {
+  RealRoots r;
+  if (p.degree() <= 0) {
+    r.all_real_positive_simple = true;
+    return r;
+  }
+  const Q b = geom::cauchy_bound(p);
+  r.roots = geom::isolate_real_roots(p, Q(-b), b, fraction(1, 1 << 30));
+  int positive = 0;
+  for (const auto& iv : r.roots) positive += sgn(iv.first) >= 0 && sgn(iv.second) > 0 ? 1 : 0;
+  r.all_real_positive_simple = positive == p.degree() && static_cast<int>(r.roots.size()) == p.degree() &&
+                               sgn(p.evaluate(Q(0))) != 0;
+  return r;
+}
+
+// Strict interlacing of two sorted root lists (isolating intervals, refined until apart).
+bool interlace(const geom::Polynomial& p, std::vector<std::pair<Q, Q>> u, const geom::Polynomial& q,
+               std::vector<std::pair<Q, Q>> v) {
+  if (u.size() < v.size()) return interlace(q, v, p, u);
+  if (u.size() > v.size() + 1) return false;
+  // Merge; the sequence must alternate u, v, u, ... A shared root means no strict interlacing.
+  const geom::Polynomial g = geom::gcd(p, q);
+  if (g.degree() > 0 && !geom::isolate_positive_roots(g, fraction(1, 1 << 10)).empty()) return false;
+  std::vector<std::pair<Q, int>> all;
+  // Intervals of different polynomials may overlap at this width; refine both.
+  for (int round = 0; round < 200; ++round) {
+    bool apart = true;
+    for (const auto& a : u)
+      for (const auto& b : v)
+        if (!(a.second < b.first || b.second < a.first)) apart = false;
+    if (apart) break;
+    u = geom::isolate_real_roots(p, Q(-geom::cauchy_bound(p)), geom::cauchy_bound(p),
+                                 Q((u.empty() ? Q(1) : u[0].second - u[0].first) / 4 + fraction(1, 1L << 62)));
+    v = geom::isolate_real_roots(q, Q(-geom::cauchy_bound(q)), geom::cauchy_bound(q),
+                                 Q((v.empty() ? Q(1) : v[0].second - v[0].first) / 4 + fraction(1, 1L << 62)));
+  }
+  for (const auto& a : u) all.push_back({a.second, 0});
+  for (const auto& b : v) all.push_back({b.second, 1});
+  std::sort(all.begin(), all.end());
+  for (std::size_t i = 0; i + 1 < all.size(); ++i)
+    if (all[i].second == all[i + 1].second) return false;
+  return true;
+}
+
+std::vector<Parameter> stable_space(int min_n, int max_n) {
+  std::vector<Parameter> ps{{"n", Q(min_n), Q(max_n), false, true}};
+  add_factor_parameters(ps, max_n);
+  return ps;
+}
+
+Claim kuznetsov() {
+  Claim c;
+  c.id = "nik23.kuznetsov-nikolaev";
+  c.source = kSourceB1 + ", Appendix";
+  c.statement =
+      "Necessary condition of stability: a(k) < mu_k a(k+1) a(k+2) / a(k+3) with mu_k in (0, 1), k = 0 ... n-3 "
+      "(that is, a(k) a(k+3) < a(k+1) a(k+2)).";
+  c.reading = "For every stable P of degree n >= 3 and every k = 0 .. n-3: a(k) a(k+3) < a(k+1) a(k+2).";
+  c.parameters = stable_space(3, 10);
+  c.normalisation = "an = 1; stable polynomials drawn through their factors";
+  c.evaluate = [](const Point& p) {
+    const int n = degree_of(p);
+    const Coefficients a = from_factors(n, p, 1);
+    Evaluation e;
+    e.hypothesis = truth(is_stable(a));
+    e.conclusion = Truth::yes;
+    e.detail = describe(a);
+    for (int k = 0; k + 3 <= n; ++k) {
+      const auto i = static_cast<std::size_t>(k);
+      const Q mu = a[i] * a[i + 3] / (a[i + 1] * a[i + 2]);
+      if (mu >= 1) {
+        e.conclusion = Truth::no;
+        e.detail += "; mu_" + std::to_string(k) + " = a" + std::to_string(k) + " a" + std::to_string(k + 3) + " / (a" +
+                    std::to_string(k + 1) + " a" + std::to_string(k + 2) + ") = " + to_string(mu) + " >= 1";
+      }
+    }
+    e.witnesses.push_back(polynomial_witness("the stable polynomial", a));
+    return e;
+  };
+  return c;
+}
+
+Claim statement_3_6() {
+  Claim c;
+  c.id = "nik23.stmt3_6";
+  c.source = kSourceB1 + ", §3, Statement 3.6";
+  c.statement = "For stable P, Û = -U' and V̂ = -V' have only positive real roots, they interlace, and Û(0) > 0.";
+  c.reading =
+      "Û(x) = a2 - 2 a4 x + 3 a6 x^2 - ... and V̂(x) = a3 - 2 a5 x + ... (3.9). 'Only positive real roots' is read as: "
+      "all roots real, simple and positive; 'interlace' as strict alternation of the two root lists. Decided exactly "
+      "(Sturm sequences).";
+  c.parameters = stable_space(4, 10);
+  c.normalisation = "an = 1; stable polynomials drawn through their factors";
+  c.evaluate = [](const Point& p) {
+    const int n = degree_of(p);
+    const Coefficients a = from_factors(n, p, 1);
+    Evaluation e;
+    e.hypothesis = truth(is_stable(a));
+    const geom::Polynomial uh = Q(-1) * hermite_biehler(a, 0).derivative();
+    const geom::Polynomial vh = Q(-1) * hermite_biehler(a, 1).derivative();
+    const RealRoots ru = real_roots(uh), rv = real_roots(vh);
+    const bool inter = interlace(uh, ru.roots, vh, rv.roots);
+    e.conclusion = truth(ru.all_real_positive_simple && rv.all_real_positive_simple && inter && sgn(uh.evaluate(Q(0))) > 0);
+    e.detail = describe(a) + ": Û = " + geom::to_string(uh, "x") + " (" + std::to_string(ru.roots.size()) +
+               " real roots), V̂ = " + geom::to_string(vh, "x") + " (" + std::to_string(rv.roots.size()) +
+               " real roots), interlacing: " + (inter ? "yes" : "no");
+    e.witnesses.push_back(polynomial_witness("the stable polynomial", a));
+    return e;
+  };
+  return c;
+}
+
+Claim statement_3_7() {
+  Claim c;
+  c.id = "nik23.stmt3_7";
+  c.source = kSourceB1 + ", §3, Statement 3.7";
+  c.statement = "If the (a0, a1) region is non-empty, all roots of da0/dx = 0 and of da1/dx = 0 are positive.";
+  c.reading =
+      "On the D-curve a0(x) = a2 x - a4 x^2 + ..., a1(x) = a3 x - a5 x^2 + ..., so da0/dx = Û and da1/dx = V̂; "
+      "'all roots positive' is read as all roots real and positive.";
+  c.parameters = stable_space(4, 10);
+  c.normalisation = "an = 1; a2..an from stable polynomials (whose (a0, a1) point is in the region)";
+  c.evaluate = [](const Point& p) {
+    const int n = degree_of(p);
+    Coefficients a = from_factors(n, p, 1);
+    const PlaneRegion r = plane_region(a, 0, 1, false);
+    Evaluation e;
+    e.hypothesis = truth(!r.topology.empty);
+    const geom::Polynomial da0 = r.dd.n1.derivative(), da1 = r.dd.n2.derivative();  // d is constant here
+    const RealRoots r0 = real_roots(da0), r1 = real_roots(da1);
+    e.conclusion = truth(r0.all_real_positive_simple && r1.all_real_positive_simple);
+    e.detail = describe(a) + ": da0/dx ~ " + geom::to_string(da0, "x") + " has " + std::to_string(r0.roots.size()) +
+               " of " + std::to_string(da0.degree()) + " roots real, da1/dx ~ " + geom::to_string(da1, "x") + " has " +
+               std::to_string(r1.roots.size()) + " of " + std::to_string(da1.degree());
+    e.witnesses.push_back(region_witness(r, a, 0, 1));
+    return e;
+  };
+  return c;
+}
+
+const bool registered = register_claim(kuznetsov()) && register_claim(statement_3_6()) && register_claim(statement_3_7());
+
+}  // namespace
+}  // namespace stabgeom::proofs::builtin

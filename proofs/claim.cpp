@@ -1,0 +1,93 @@
+#include "proofs/claim.hpp"
+
+#include <algorithm>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+#include "geom/error.hpp"
+
+namespace stabgeom::proofs {
+namespace {
+
+std::vector<Claim>& registry() {
+  static std::vector<Claim> claims;
+  return claims;
+}
+
+}  // namespace
+
+std::string_view to_string(Truth t) {
+  switch (t) {
+    case Truth::yes: return "true";
+    case Truth::no: return "false";
+    case Truth::unknown: return "unknown";
+  }
+  return "unknown";
+}
+
+bool register_claim(Claim claim) {
+  auto& r = registry();
+  for (const Claim& c : r)
+    if (c.id == claim.id) throw std::logic_error("claim registered twice: " + claim.id);
+  r.push_back(std::move(claim));
+  std::sort(r.begin(), r.end(), [](const Claim& a, const Claim& b) { return a.id < b.id; });
+  return true;
+}
+
+const std::vector<Claim>& catalogue() { return registry(); }
+
+const Claim* find_claim(std::string_view id) {
+  for (const Claim& c : registry())
+    if (c.id == id) return &c;
+  return nullptr;
+}
+
+Point parse_point(const Claim& c, std::string_view text, std::string_view place) {
+  std::map<std::string, std::string> given;
+  std::string item;
+  std::istringstream in{std::string(text)};
+  while (std::getline(in, item, ',')) {
+    const auto eq = item.find('=');
+    if (eq == std::string::npos || eq == 0)
+      fail("bad-params", place, item, "not a name=value pair", "name=value,... such as a2=60,a3=54");
+    const std::string name = item.substr(0, eq);
+    if (given.count(name)) fail("bad-params", place, name, "the parameter is given twice", "each parameter once");
+    given[name] = item.substr(eq + 1);
+  }
+  Point p;
+  for (const Parameter& par : c.parameters) {
+    const auto it = given.find(par.name);
+    if (it == given.end()) {
+      if (par.lo == par.hi) {
+        p.values.push_back(par.lo);
+        continue;
+      }
+      fail("bad-params", place, par.name, "the parameter is missing",
+           "a value in [" + to_string(par.lo) + ", " + to_string(par.hi) + "]");
+    }
+    const Q v = parse_rational(it->second, std::string(place) + " " + par.name);
+    if (v < par.lo || v > par.hi)
+      fail("bad-params", std::string(place) + " " + par.name, it->second, "outside the claim's parameter space",
+           "a value in [" + to_string(par.lo) + ", " + to_string(par.hi) + "]");
+    p.values.push_back(v);
+    given.erase(it);
+  }
+  if (!given.empty()) {
+    std::string names;
+    for (const Parameter& par : c.parameters) names += (names.empty() ? "" : ", ") + par.name;
+    fail("bad-params", place, given.begin()->first, "no such parameter in " + c.id, "one of " + names);
+  }
+  return p;
+}
+
+std::string format_point(const Claim& c, const Point& p) {
+  std::string out;
+  for (std::size_t i = 0; i < c.parameters.size(); ++i) {
+    if (!out.empty()) out += ',';
+    out += c.parameters[i].name + "=" + to_string(p[i]);
+  }
+  return out;
+}
+
+}  // namespace stabgeom::proofs

@@ -1,0 +1,102 @@
+// The claim model: one published statement, turned into checks that decide it exactly at
+// rational parameters.
+//
+// A claim holds data and one property. The property is `evaluate`: at a point of the
+// parameter space it decides, in exact arithmetic, whether the hypothesis holds and
+// whether the conclusion holds, and names the witnesses. A point where the hypothesis
+// holds and the conclusion fails is a counterexample. `margin` is the floating guide
+// for searches: larger is closer to a violation (positive: violated, as far as floating
+// point can tell); it never decides anything.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "geom/rational.hpp"
+
+namespace stabgeom::proofs {
+
+// A parameter with an exact closed range [lo, hi]; lo == hi fixes it. Positive ranges
+// are sampled log-uniformly unless `linear`.
+struct Parameter {
+  std::string name;
+  Q lo, hi;
+  bool linear = false;
+  bool integer = false;  // only integers in [lo, hi] (a degree, a count)
+  // The claim's boundary cases for this parameter (the equality of a non-strict
+  // inequality, the threshold of an "iff"): samplers draw them too, in a quarter of the
+  // draws, not only interior points that almost never meet them.
+  std::vector<Q> special = {};
+};
+
+// Exact values of all parameters, in the claim's order.
+struct Point {
+  std::vector<Q> values;
+  const Q& operator[](std::size_t i) const { return values[i]; }
+};
+
+// Three-valued: decided true, decided false, or not decided by the exact checks (and why).
+enum class Truth { yes, no, unknown };
+std::string_view to_string(Truth t);
+using stabgeom::to_string;  // Q's, not hidden by the overload above
+
+// Something a reviewer can re-check on its own: what it is, its exact value, and the
+// command that re-checks it (empty when the evaluation itself is the re-check).
+struct Witness {
+  std::string what;
+  std::string value;
+  std::string recheck;
+};
+
+// A printed formula beside the value computed exactly from the claim's own definitions.
+struct FormulaCheck {
+  std::string name;
+  std::string printed;
+  std::string computed;
+  bool equal = false;
+};
+
+struct Evaluation {
+  Truth hypothesis = Truth::yes;
+  Truth conclusion = Truth::unknown;
+  std::string detail;  // what was computed, in words (and why a Truth is unknown)
+  std::vector<Witness> witnesses;
+  std::vector<FormulaCheck> formulas;
+  bool violated() const { return hypothesis == Truth::yes && conclusion == Truth::no; }
+};
+
+struct Claim {
+  std::string id;         // as in claims/CATALOGUE.md
+  std::string source;     // text file, section, equation
+  std::string statement;  // as printed, in English
+  std::string reading;    // how the statement is read and checked: garbled text, choices
+  std::vector<Parameter> parameters;
+  std::string normalisation;  // how the scale invariance was used to fix parameters
+  std::function<Evaluation(const Point&)> evaluate;
+  std::function<double(const std::vector<double>&)> margin;  // optional
+  // Set when the claim is proved for the whole parameter space, symbolically or by an
+  // exact decision procedure: the argument, in words (sampling then only cross-checks).
+  std::optional<std::string> proof;
+  // For refuted claims with an evident correction: the id of the corrected claim.
+  std::optional<std::string> corrected_by;
+};
+
+// All built-in claims, sorted by id. Claims register themselves (catalogue/*.cpp).
+const std::vector<Claim>& catalogue();
+// The claim with this id, or null.
+const Claim* find_claim(std::string_view id);
+
+// Registration, for catalogue files: `const bool registered = register_claim(make());`.
+bool register_claim(Claim claim);
+
+// Parses "name=value,name=value" into a point of c's space. Every parameter that is not
+// fixed must be given; values are exact rationals inside the ranges. Throws Error
+// (bad-params) naming the parameter otherwise.
+Point parse_point(const Claim& c, std::string_view text, std::string_view place);
+// "name=value,..." for every parameter, readable back by parse_point.
+std::string format_point(const Claim& c, const Point& p);
+
+}  // namespace stabgeom::proofs

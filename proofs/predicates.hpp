@@ -1,0 +1,50 @@
+// Exact building blocks shared by the catalogue's claims: stability, the regions and
+// D-curves of coefficient planes, and the witnesses that re-check them.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "geom/curve.hpp"
+#include "geom/polynomial.hpp"
+#include "geom/region.hpp"
+#include "geom/region_geometry.hpp"
+#include "proofs/claim.hpp"
+
+namespace stabgeom::proofs {
+
+using Coefficients = std::vector<Q>;  // a0, a1, ..., an ascending
+
+geom::Polynomial polynomial(const Coefficients& a);
+// Degree n = a.size() - 1 kept (a.back() != 0) and Hurwitz; exact.
+bool is_stable(const Coefficients& a);
+// "stabgeom hurwitz -- a0 ... an".
+std::string hurwitz_command(const Coefficients& a);
+Witness polynomial_witness(const std::string& what, const Coefficients& a);
+
+// "stabgeom region --plane ai,aj --coeffs ..." (and the same for curve).
+std::string plane_command(const std::string& command, const Coefficients& a, int i, int j);
+
+// The (ai, aj) plane of the coefficients a (entries i, j ignored), its exact region and
+// what the catalogue asks of it.
+struct PlaneRegion {
+  geom::Section section;
+  geom::RegionTopology topology;
+  geom::BoundaryStructure boundary;
+  geom::ConvexityVerdict convexity;
+  geom::DDecomposition dd;
+};
+PlaneRegion plane_region(const Coefficients& a, int i, int j, bool with_convexity);
+// A witness for the region: a stable point (non-empty) or the empty arrangement.
+Witness region_witness(const PlaneRegion& r, const Coefficients& a, int i, int j);
+
+// The D-curve's double points for x in (0, inf) of the (ai, aj) plane.
+geom::SelfIntersections plane_self_intersections(const Coefficients& a, int i, int j);
+
+// P̂(s) = (a2 + 2 a4 s^2 + 3 a6 s^4 + ...) + s (a3 + 2 a5 s^2 + 3 a7 s^4 + ...), degree n - 2.
+Coefficients p_hat(const Coefficients& a);
+
+// "a0 = 1, a1 = 3/2" for details.
+std::string describe(const Coefficients& a);
+
+}  // namespace stabgeom::proofs

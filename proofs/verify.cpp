@@ -1,0 +1,135 @@
+#include "proofs/verify.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "geom/error.hpp"
+
+namespace stabgeom::proofs {
+namespace {
+
+// splitmix64: small, fast, and the same on every platform (unlike the distributions of
+// <random>, whose algorithms the standard leaves open).
+struct SplitMix {
+  std::uint64_t state;
+  std::uint64_t next() {
+    std::uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return z ^ (z >> 31);
+  }
+  double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }  // [0, 1)
+};
+
+std::uint64_t fnv1a(std::string_view s) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (unsigned char c : s) h = (h ^ c) * 0x100000001b3ULL;
+  return h;
+}
+
+// A short rational near v: the simplest one within 2^-12 relative (or of the range's
+// width, for ranges through zero), clamped into [lo, hi].
+Q short_rational(double v, const Parameter& p) {
+  const double w = std::ldexp(std::max(std::fabs(v), to_double(p.hi - p.lo) * 1e-3), -12);
+  Q q = simplest_between(Q(v - w), Q(v + w));
+  return std::clamp(q, p.lo, p.hi);
+}
+
+Point draw(const Claim& c, SplitMix& rng) {
+  Point p;
+  for (const Parameter& par : c.parameters) {
+    if (par.lo == par.hi) {
+      p.values.push_back(par.lo);
+      continue;
+    }
+    const double u = rng.uniform();
+    if (par.integer) {
+      const long lo = par.lo.get_num().get_si(), hi = par.hi.get_num().get_si();
+      p.values.push_back(Q(lo + static_cast<long>(u * static_cast<double>(hi - lo + 1))));
+      continue;
+    }
+    // A parameter with boundary cases sits on one of them in a quarter of the draws.
+    if (!par.special.empty()) {
+      const std::uint64_t r = rng.next();
+      if (r % 4 == 0) {
+        p.values.push_back(par.special[(r / 4) % par.special.size()]);
+        continue;
+      }
+    }
+    double v;
+    if (!par.linear && sgn(par.lo) > 0) {
+      const double a = std::log(to_double(par.lo)), b = std::log(to_double(par.hi));
+      v = std::exp(a + u * (b - a));
+    } else {
+      v = to_double(par.lo) + u * to_double(par.hi - par.lo);
+    }
+    p.values.push_back(short_rational(v, par));
+  }
+  return p;
+}
+
+}  // namespace
+
+std::string check_command(const Claim& claim, const Point& p) {
+  return "stabgeom check " + claim.id + " --params " + format_point(claim, p);
+}
+
+Verdict verify_random(const Claim& claim, const VerifyOptions& o) {
+  Verdict v;
+  v.id = claim.id;
+  v.seed = o.seed;
+  v.budget = o.budget;
+  SplitMix rng{o.seed ^ fnv1a(claim.id)};
+  std::string undecided_reason;
+  for (long k = 0; k < o.budget; ++k) {
+    const Point p = draw(claim, rng);
+    ++v.instances;
+    Evaluation e;
+    try {
+      e = claim.evaluate(p);
+    } catch (const Error& err) {
+      // A point where the claim's objects degenerate: not a counterexample, not decided.
+      e.hypothesis = Truth::unknown;
+      e.detail = err.what();
+    }
+    if (e.hypothesis != Truth::yes) {
+      if (e.hypothesis == Truth::unknown && undecided_reason.empty()) undecided_reason = e.detail;
+      continue;
+    }
+    ++v.hypothesis_held;
+    if (e.conclusion == Truth::unknown) {
+      if (undecided_reason.empty()) undecided_reason = e.detail;
+      continue;
+    }
+    ++v.decided;
+    if (e.conclusion == Truth::no) {
+      v.verdict = "refuted";
+      v.reason = e.detail;
+      v.certificate = Certificate{p, e, check_command(claim, p)};
+      return v;
+    }
+  }
+  if (claim.proof) {
+    v.verdict = "confirmed";
+    v.strength = "proved";
+    v.reason = *claim.proof;
+  } else if (v.decided == 0) {
+    v.verdict = "inconclusive";
+    v.reason = v.hypothesis_held == 0
+                   ? "the hypothesis held at none of the " + std::to_string(v.instances) + " points drawn"
+                   : "the conclusion was decided at none of the points drawn: " + undecided_reason;
+  } else if (v.decided < v.hypothesis_held) {
+    v.verdict = "confirmed";
+    v.strength = "no-counterexample";
+    v.reason = "no counterexample in " + std::to_string(v.instances) + " points drawn; " +
+               std::to_string(v.hypothesis_held - v.decided) + " undecided: " + undecided_reason;
+  } else {
+    v.verdict = "confirmed";
+    v.strength = "exact-instances";
+    v.reason = "the conclusion held, decided exactly, at all " + std::to_string(v.decided) +
+               " points where the hypothesis held (of " + std::to_string(v.instances) + " drawn)";
+  }
+  return v;
+}
+
+}  // namespace stabgeom::proofs

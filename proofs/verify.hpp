@@ -1,0 +1,51 @@
+// Verdicts: a claim judged over its parameter space.
+//
+// The random method (this file) draws seeded points of the parameter space — log-uniform
+// in positive ranges, rounded to the simplest rational within 2^-12 relative so that
+// certificates stay short — and evaluates each exactly. The first point whose exact
+// evaluation violates the claim refutes it. Same claim, seed and budget: same verdict,
+// byte for byte (the generator is splitmix64, the rounding exact).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "proofs/claim.hpp"
+
+namespace stabgeom::proofs {
+
+struct Certificate {
+  Point point;
+  Evaluation evaluation;
+  std::string recheck;  // the command that re-checks it without searching
+};
+
+struct Verdict {
+  std::string id;
+  // "refuted" (with certificate), "confirmed" (with strength), "inconclusive" (reason).
+  std::string verdict;
+  // For confirmed: "proved", "exact-instances" (every instance decided exactly) or
+  // "no-counterexample" (some instances undecided).
+  std::string strength;
+  std::string reason;
+  std::optional<Certificate> certificate;
+  long budget = 0;       // points drawn at most
+  long instances = 0;    // points drawn
+  long hypothesis_held = 0;
+  long decided = 0;      // of those, conclusion decided exactly
+  std::uint64_t seed = 0;
+  std::string method = "random";
+};
+
+struct VerifyOptions {
+  std::uint64_t seed = 1;
+  long budget = 200;
+};
+
+Verdict verify_random(const Claim& claim, const VerifyOptions& options);
+
+// The command that evaluates a claim at a point: "stabgeom check ID --params ...".
+std::string check_command(const Claim& claim, const Point& p);
+
+}  // namespace stabgeom::proofs

@@ -1,0 +1,3 @@
+stabgeom_add_test(proofs_test
+  SOURCES catalogue_test.cpp
+  LIBS stabgeom_catalogue stabgeom_proofs)

@@ -1,0 +1,139 @@
+// The claim model, the built-in catalogue and the random verdicts.
+#include <catch2/catch.hpp>
+
+#include <set>
+
+#include "geom/error.hpp"
+#include "geom/hurwitz.hpp"
+#include "proofs/claim.hpp"
+#include "proofs/predicates.hpp"
+#include "proofs/verify.hpp"
+
+namespace proofs = stabgeom::proofs;
+using stabgeom::fraction;
+using stabgeom::Q;
+
+namespace {
+
+// The ids of ../shared/claims/CATALOGUE.md that the built-in catalogue draws on (the
+// roll-channel and gyro claims have their own issue).
+const std::set<std::string> kCatalogueIds = {
+    "nik22.sup-point", "nik22.bounded", "nik22.n3.region", "nik22.n4.parabola", "nik22.n4.lemma1", "nik22.n5.mu2",
+    "nik22.n5.lemma2", "nik22.n5.a2a1.frequencies", "nik22.n5.a2a1.existence", "nik22.n5.a2a1.curvature",
+    "nik22.n6.lemma2", "nik22.n6.control-points", "nik22.lemma3", "nik23.sec2a.disconnected", "nik23.sec2b.nonconvex",
+    "nik23.thm3_1", "nik23.lemma3_2", "nik23.ineq3_8", "nik23.example2", "nik23.example3", "nik23.stmt3_6",
+    "nik23.stmt3_7", "nik23.lemma3_11", "nik23.hb-phase", "nik23.thm3_3", "nik23.stodola", "nik23.kuznetsov-nikolaev",
+    "nik23.free-coefficient"};
+
+// The catalogue id a (sub-)claim id belongs to: the longest prefix that is one.
+std::string base_id(const std::string& id) {
+  for (std::string s = id;; s = s.substr(0, s.rfind('.'))) {
+    if (kCatalogueIds.count(s)) return s;
+    if (s.find('.') == std::string::npos) return "";
+  }
+}
+
+}  // namespace
+
+TEST_CASE("every built-in claim belongs to a catalogue id and is fully described", "[proofs][catalogue]") {
+  REQUIRE_FALSE(proofs::catalogue().empty());
+  std::set<std::string> seen;
+  for (const auto& c : proofs::catalogue()) {
+    INFO(c.id);
+    CHECK_FALSE(base_id(c.id).empty());
+    CHECK(seen.insert(c.id).second);
+    CHECK_FALSE(c.source.empty());
+    CHECK_FALSE(c.statement.empty());
+    CHECK_FALSE(c.reading.empty());
+    CHECK_FALSE(c.normalisation.empty());
+    CHECK_FALSE(c.parameters.empty());
+    CHECK(c.evaluate);
+    for (const auto& p : c.parameters) CHECK(p.lo <= p.hi);
+    if (c.corrected_by) CHECK(proofs::find_claim(*c.corrected_by) != nullptr);
+  }
+}
+
+TEST_CASE("verdicts are reproducible and certificates re-check", "[proofs][verify]") {
+  for (const auto& c : proofs::catalogue()) {
+    INFO(c.id);
+    const proofs::Verdict a = proofs::verify_random(c, {7, 24});
+    const proofs::Verdict b = proofs::verify_random(c, {7, 24});
+    CHECK(a.verdict == b.verdict);
+    CHECK(a.instances == b.instances);
+    CHECK(a.decided == b.decided);
+    CHECK((a.verdict == "refuted" || a.verdict == "confirmed" || a.verdict == "inconclusive"));
+    CHECK(a.certificate.has_value() == (a.verdict == "refuted"));
+    if (!a.certificate) continue;
+    CHECK(a.certificate->point.values == b.certificate->point.values);
+    // The printed parameters parse back to the same point, which violates the claim again.
+    const std::string params = proofs::format_point(c, a.certificate->point);
+    const proofs::Point p = proofs::parse_point(c, params, "test");
+    CHECK(p.values == a.certificate->point.values);
+    CHECK(c.evaluate(p).violated());
+    CHECK(a.certificate->recheck == "stabgeom check " + c.id + " --params " + params);
+  }
+}
+
+TEST_CASE("the printed Stodola criterion fails on a classic cubic", "[proofs][catalogue]") {
+  // s^3 + s^2 + s + 2: all coefficients positive, a1 a2 = 1 < a0 a3 = 2, unstable.
+  const auto* c = proofs::find_claim("nik23.stodola");
+  REQUIRE(c);
+  const auto e = c->evaluate(proofs::parse_point(*c, "n=3,a0=2,a1=1,a2=1,a3=1,a4=1,a5=1,a6=1,a7=1", "test"));
+  CHECK(e.violated());
+  const auto* fixed = proofs::find_claim("nik23.stodola.corrected");
+  REQUIRE(fixed);
+  CHECK(fixed->proof.has_value());
+}
+
+TEST_CASE("lemma 2 (n = 5) fails in its necessary direction at mu2 = 2", "[proofs][catalogue]") {
+  const auto* c = proofs::find_claim("nik22.n5.lemma2.necessary");
+  REQUIRE(c);
+  // a2 = 2, a3 = 1: the parabola-like curve has no double point, yet mu2 = 2.
+  CHECK(c->evaluate(proofs::parse_point(*c, "a2=2,a3=1", "test")).violated());
+  CHECK_FALSE(c->evaluate(proofs::parse_point(*c, "a2=1/2,a3=1", "test")).violated());
+  // mu2 = 1: the curve retraces itself, a self-intersection; the corrected form holds there.
+  const auto* k = proofs::find_claim("nik22.n5.lemma2.corrected");
+  REQUIRE(k);
+  const auto e = k->evaluate(proofs::parse_point(*k, "a3=77/115,mu2=1", "test"));
+  CHECK(e.conclusion == proofs::Truth::yes);
+}
+
+TEST_CASE("an empty region with a stable P̂ is empty by a floating grid too", "[proofs][catalogue]") {
+  // The instance found by nik23.example3.sufficient (seed 1): P̂ stable, region empty.
+  // Independent of the arrangement: the floating Routh test on a 200 x 200 grid over the
+  // D-curve's box finds no stable point (a grid can miss a thin region, but this checks
+  // that the exact answer is not an artefact of the arrangement).
+  const proofs::Coefficients a{Q(0), Q(0), Q("10766596146731/1517056238880"), Q("1799257781/533962884"),
+                               Q("1689062112895/231875262528"), Q("17137227/38448488"), Q(1)};
+  CHECK(proofs::is_stable(proofs::p_hat(a)));
+  const auto r = proofs::plane_region(a, 0, 1, false);
+  CHECK(r.topology.empty);
+  int stable = 0;
+  for (int i = 1; i < 200; ++i)
+    for (int j = 1; j < 200; ++j) {
+      std::vector<double> c{343.0 * i / 200, 6.4 * j / 200};
+      for (std::size_t k = 2; k < a.size(); ++k) c.push_back(stabgeom::to_double(a[k]));
+      stable += stabgeom::geom::count_roots_floating(c).is_hurwitz() ? 1 : 0;
+    }
+  CHECK(stable == 0);
+  // ... while the printed inequality of Example 3 holds.
+  CHECK(a[2] < a[3] / a[5] * (a[4] - 3 * a[3] * a[6] / (4 * a[5])));
+}
+
+TEST_CASE("bad parameters are errors naming the parameter", "[proofs][errors]") {
+  const auto* c = proofs::find_claim("nik22.n5.lemma2.necessary");
+  REQUIRE(c);
+  CHECK_THROWS_WITH(proofs::parse_point(*c, "a2=2", "--params"),
+                    "--params: the parameter is missing (read \"a3\"; expected a value in [1/16, 16]) [bad-params]");
+  CHECK_THROWS_WITH(proofs::parse_point(*c, "a2=2,a3=100", "--params"),
+                    "--params a3: outside the claim's parameter space (read \"100\"; expected a value in [1/16, 16]) "
+                    "[bad-params]");
+  CHECK_THROWS_WITH(proofs::parse_point(*c, "a2=2,a3=1,b=1", "--params"),
+                    "--params: no such parameter in nik22.n5.lemma2.necessary (read \"b\"; expected one of a2, a3, a4, "
+                    "a5) [bad-params]");
+  CHECK_THROWS_WITH(proofs::parse_point(*c, "a2=2,a2=1", "--params"),
+                    "--params: the parameter is given twice (read \"a2\"; expected each parameter once) [bad-params]");
+  CHECK_THROWS_WITH(proofs::parse_point(*c, "a2", "--params"),
+                    "--params: not a name=value pair (read \"a2\"; expected name=value,... such as a2=60,a3=54) "
+                    "[bad-params]");
+}
