@@ -348,3 +348,71 @@ TEST_CASE("stabgeom curve rejects a section without a D-curve", "[cli][curve][er
                   "curve: this section has no D-curve: its boundary is made of lines only (expected a section "
                   "whose crossing system is not singular at every frequency) [no-curve]");
 }
+
+TEST_CASE("stabgeom list --json lists every claim with its id", "[cli][claims]") {
+  const auto r = stabgeom_cli({"list", "--json"});
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  REQUIRE(j.is_array());
+  CHECK(j.size() >= 20);
+  bool stodola = false;
+  for (const auto& c : j) {
+    CHECK(c["id"].is_string());
+    CHECK(c["statement"].is_string());
+    stodola = stodola || c["id"] == "nik23.stodola";
+  }
+  CHECK(stodola);
+}
+
+TEST_CASE("stabgeom check decides a claim at one point, with witnesses", "[cli][claims]") {
+  // s^3 + s^2 + s + 2 has positive coefficients and is unstable: the printed Stodola
+  // criterion fails there.
+  const auto r = stabgeom_cli({"check", "nik23.stodola", "--params", "n=3,a0=2,a1=1,a2=1,a3=1,a4=1,a5=1,a6=1,a7=1", "--json"});
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["hypothesis"] == "true");
+  CHECK(j["conclusion"] == "false");
+  CHECK(j["violated"] == true);
+  CHECK(j["witnesses"][0]["recheck"] == "stabgeom hurwitz -- 2 1 1 1");
+  check_bad_input({"check", "nik99.nothing", "--params", "a=1"},
+                  "check: no such claim in the catalogue (read \"nik99.nothing\"; expected an id from `stabgeom list`) "
+                  "[unknown-claim]");
+  check_bad_input({"check", "nik22.n5.lemma2.necessary", "--params", "a2=2"},
+                  "--params: the parameter is missing (read \"a3\"; expected a value in [1/16, 16]) [bad-params]");
+}
+
+TEST_CASE("stabgeom verify refutes with a certificate that check reproduces", "[cli][claims]") {
+  const auto r = stabgeom_cli({"verify", "nik22.n5.lemma2.necessary", "nik22.n5.mu2", "--seed", "3", "--budget", "50",
+                               "--json"});
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["seed"] == 3);
+  CHECK(j["budget"] == 50);
+  REQUIRE(j["claims"].size() == 2);
+  const auto& refuted = j["claims"][0];
+  CHECK(refuted["id"] == "nik22.n5.lemma2.necessary");
+  CHECK(refuted["verdict"] == "refuted");
+  CHECK(refuted["corrected_by"] == "nik22.n5.lemma2.corrected");
+  const auto& confirmed = j["claims"][1];
+  CHECK(confirmed["verdict"] == "confirmed");
+  CHECK(confirmed["strength"] == "proved");
+  // The re-check command, run as printed, reports the violation.
+  const std::string cmd = refuted["certificate"]["recheck"];
+  std::vector<std::string> args;
+  std::istringstream words(cmd.substr(std::string("stabgeom ").size()));
+  for (std::string w; words >> w;) args.push_back(w);
+  args.push_back("--json");
+  const auto c = stabgeom_cli(args);
+  REQUIRE(c.exit_code == 0);
+  CHECK(nlohmann::json::parse(c.out)["violated"] == true);
+  // Same seed and budget: the same bytes.
+  CHECK(stabgeom_cli({"verify", "nik22.n5.lemma2.necessary", "nik22.n5.mu2", "--seed", "3", "--budget", "50", "--json"})
+            .out == r.out);
+}
+
+TEST_CASE("stabgeom verify rejects bad usage", "[cli][claims][errors]") {
+  check_bad_input({"verify"}, "verify: give claim ids or --all, not both and not neither (expected verify CLAIM... or "
+                              "verify --all) [bad-usage]");
+  check_bad_input({"verify", "nik23.stodola", "--budget", "0"},
+                  "--budget: out of range (read \"0\"; expected 1 <= N <= 1000000) [bad-usage]");
+}
