@@ -1,0 +1,291 @@
+// The phase and Hermite-Biehler claims of source B1, §3: nik23.ineq3_8, nik23.lemma3_11,
+// nik23.hb-phase and nik23.thm3_3.
+#include "proofs/catalogue/common.hpp"
+
+#include "geom/roots.hpp"
+
+namespace stabgeom::proofs::builtin {
+namespace {
+
+using geom::Polynomial;
+
+// U(x) = a0 - a2 x + a4 x^2 - ..., V(x) = a1 - a3 x + a5 x^2 - ... (x = Omega = omega^2).
+Polynomial hermite_biehler(const Coefficients& a, std::size_t first) {
+  std::vector<Q> c;
+  for (std::size_t k = first, m = 0; k < a.size(); k += 2, ++m) c.push_back(m % 2 == 0 ? a[k] : Q(-a[k]));
+  return Polynomial(c);
+}
+
+// f g' - f' g, the numerator of (arctan(g / f))'.
+Polynomial wronskian(const Polynomial& f, const Polynomial& g) { return g.derivative() * f - g * f.derivative(); }
+
+int distinct_positive_roots(const Polynomial& p) {
+  return p.degree() <= 0 ? 0 : static_cast<int>(geom::isolate_positive_roots(p, fraction(1, 1 << 10)).size());
+}
+
+// w > 0 at every x > 0 (and at 0 when `at_zero`): no positive root and positive at 1.
+bool positive_on_half_line(const Polynomial& w, bool at_zero) {
+  if (w.is_zero()) return false;
+  if (at_zero && sgn(w.evaluate(Q(0))) <= 0) return false;
+  return distinct_positive_roots(w) == 0 && sgn(w.evaluate(Q(1))) > 0;
+}
+
+// Every positive root of p has even multiplicity: p keeps its sign on (0, inf).
+bool no_sign_change(const Polynomial& p) {
+  if (p.degree() <= 0) return true;
+  for (const auto& [lo, hi] : geom::isolate_positive_roots(p, fraction(1, 1 << 10))) {
+    int m = 0;
+    for (Polynomial q = p; !q.is_zero(); q = q.derivative()) {
+      const Polynomial g = geom::gcd(q, p);
+      const bool root = lo == hi ? sgn(q.evaluate(lo)) == 0 : (g.degree() > 0 && geom::count_real_roots(g, lo, hi) > 0);
+      if (!root) break;
+      ++m;
+    }
+    if (m % 2 == 1) return false;
+  }
+  return true;
+}
+
+// ---- the space of P̂ claims (as in nik23.lemma3_2): stable a2..an, each times d_k ----
+
+std::vector<Parameter> hat_space() {
+  std::vector<Parameter> ps{{"n", Q(4), Q(9), false, true}};
+  add_factor_parameters(ps, 9);
+  for (int k = 2; k < 9; ++k) ps.push_back({"d" + std::to_string(k), fraction(1, 2), Q(2)});
+  return ps;
+}
+
+Coefficients hat_coefficients(const Point& p) {
+  const int n = degree_of(p);
+  Coefficients a = from_factors(n, p, 1);
+  const std::size_t first_d = 2 + 2 * 4;
+  for (int k = 2; k < n; ++k) a[static_cast<std::size_t>(k)] *= p[first_d + static_cast<std::size_t>(k - 2)];
+  a[0] = a[1] = 0;
+  return a;
+}
+
+Claim ineq(bool necessary) {
+  Claim c;
+  c.id = necessary ? "nik23.ineq3_8.necessary" : "nik23.ineq3_8.sufficient";
+  c.source = kSourceB1 + ", §3, Lemma 3.5 item 3, eq. (3.8)-(3.9)";
+  c.statement = necessary ? "If P̂ is stable, V̂'(x) Û(x) - V̂(x) Û'(x) > 0."
+                          : "If V̂'(x) Û(x) - V̂(x) Û'(x) > 0, P̂ is stable.";
+  c.reading = "Û = a2 - 2 a4 x + 3 a6 x^2 - ..., V̂ = a3 - 2 a5 x + 3 a7 x^2 - ... (3.9); (3.8) is read as holding "
+              "for every x = Omega >= 0, decided exactly (Sturm sequences). Items 2 and 3 of Lemma 3.5; items 1 and 2 "
+              "are nik23.lemma3_2.";
+  c.parameters = hat_space();
+  c.normalisation = "an = 1; a2..a(n-1) from a stable polynomial's factors, each times d_k in [1/2, 2]";
+  c.evaluate = [necessary](const Point& p) {
+    const Coefficients a = hat_coefficients(p);
+    const Coefficients hat = p_hat(a);
+    const Polynomial uh = Q(-1) * hermite_biehler(a, 0).derivative(), vh = Q(-1) * hermite_biehler(a, 1).derivative();
+    const Polynomial w = wronskian(uh, vh);
+    const bool stable = is_stable(hat), positive = positive_on_half_line(w, true);
+    Evaluation e;
+    e.hypothesis = truth(necessary ? stable : positive);
+    e.conclusion = truth(necessary ? positive : stable);
+    e.detail = describe(a) + ": P̂ is " + (stable ? "stable" : "not stable") + "; V̂'Û - V̂Û' = " +
+               geom::to_string(w, "x") + (positive ? " > 0" : " is not > 0") + " on [0, inf)";
+    e.witnesses.push_back(polynomial_witness("P̂", hat));
+    return e;
+  };
+  return c;
+}
+
+Claim lemma3_11() {
+  Claim c;
+  c.id = "nik23.lemma3_11";
+  c.source = kSourceB1 + ", §3, Lemma 3.11, eq. (3.12)-(3.18)";
+  c.statement = "If P̂ is stable, the D-curve a0 = f(a1) is concave (convex upward) for x in (0, x1), (x2, x3), ... and "
+                "convex for x in (x1, x2), (x3, x4), ..., where x1 < x2 < ... are the roots of da1/dx = 0.";
+  c.reading =
+      "On the (a0, a1) D-curve, f''(a1) = N / (da1/dx)^3 with N = a1' a0'' - a0' a1'' = V̂ Û' - Û V̂'. Since V̂(0) = a3 > 0 "
+      "changes sign at each of its roots, the printed pattern holds iff N keeps the sign -1 on (0, inf) (zeros of even "
+      "multiplicity allowed); decided exactly.";
+  c.parameters = hat_space();
+  c.normalisation = "an = 1; a2..a(n-1) from a stable polynomial's factors, each times d_k in [1/2, 2]";
+  c.evaluate = [](const Point& p) {
+    const Coefficients a = hat_coefficients(p);
+    const Polynomial uh = Q(-1) * hermite_biehler(a, 0).derivative(), vh = Q(-1) * hermite_biehler(a, 1).derivative();
+    // a0' = Û, a1' = V̂ on the curve a0 = a2 x - a4 x^2 + ..., a1 = a3 x - a5 x^2 + ...
+    const Polynomial n = vh * uh.derivative() - uh * vh.derivative();
+    Evaluation e;
+    e.hypothesis = truth(is_stable(p_hat(a)));
+    const bool holds = !n.is_zero() && no_sign_change(n) && sgn(n.evaluate(Q(1))) <= 0 &&
+                       (sgn(n.evaluate(Q(1))) < 0 || sgn(n.evaluate(fraction(1, 2))) < 0);
+    e.conclusion = truth(holds);
+    e.detail = describe(a) + ": N = " + geom::to_string(n, "x") + (holds ? " <= 0" : " changes sign or is positive") +
+               " on (0, inf)";
+    e.witnesses.push_back({"the (a0, a1) D-curve", "", plane_command("curve", a, 0, 1)});
+    return e;
+  };
+  return c;
+}
+
+// ---- Hermite-Biehler and the phase, for stable polynomials ----
+
+std::vector<Parameter> stable_space(int min_n, int max_n, bool flip) {
+  std::vector<Parameter> ps{{"n", Q(min_n), Q(max_n), false, true}};
+  add_factor_parameters(ps, max_n);
+  if (flip) ps.push_back({"flip", Q(0), Q(1), false, true});
+  return ps;
+}
+
+struct Phase {
+  Coefficients a;
+  Polynomial u, v, w;
+  int roots_u = 0, roots_v = 0;
+  bool monotone = false, real_rooted = false, interlacing = false;
+};
+
+// Interlacing of the positive roots of U and V, starting with U: merge their sorted lists.
+bool interlace_starting_with_u(const Polynomial& u, const Polynomial& v) {
+  if (geom::gcd(u, v).degree() > 0) return false;
+  auto roots = [](const Polynomial& p, const Q& width) {
+    return p.degree() <= 0 ? std::vector<std::pair<Q, Q>>{} : geom::isolate_positive_roots(p, width);
+  };
+  for (Q width = fraction(1, 1 << 10);; width /= 1024) {
+    const auto ru = roots(u, width), rv = roots(v, width);
+    std::vector<std::pair<std::pair<Q, Q>, int>> all;
+    for (const auto& r : ru) all.push_back({r, 0});
+    for (const auto& r : rv) all.push_back({r, 1});
+    std::sort(all.begin(), all.end());
+    bool apart = true;
+    for (std::size_t i = 0; i + 1 < all.size(); ++i) apart = apart && all[i].first.second < all[i + 1].first.first;
+    if (!apart) continue;  // distinct roots (no common factor): a finer width separates them
+    for (std::size_t i = 0; i < all.size(); ++i)
+      if (all[i].second != static_cast<int>(i % 2)) return false;
+    return true;
+  }
+}
+
+Phase phase_of(const Coefficients& a) {
+  Phase f;
+  f.a = a;
+  f.u = hermite_biehler(a, 0);
+  f.v = hermite_biehler(a, 1);
+  f.w = wronskian(f.u, f.v);
+  f.roots_u = distinct_positive_roots(f.u);
+  f.roots_v = distinct_positive_roots(f.v);
+  f.monotone = positive_on_half_line(f.w, false);
+  f.real_rooted = f.roots_u == std::max(f.u.degree(), 0) && f.roots_v == std::max(f.v.degree(), 0) &&
+                  geom::gcd(f.u, f.u.derivative()).degree() <= 0 && geom::gcd(f.v, f.v.derivative()).degree() <= 0;
+  f.interlacing = f.real_rooted && interlace_starting_with_u(f.u, f.v);
+  return f;
+}
+
+Coefficients drawn(const Point& p, bool flip) {
+  Coefficients a = from_factors(degree_of(p), p, 1);
+  if (flip && p.values.back() == 1)
+    for (std::size_t k = 1; k < a.size(); k += 2) a[k] = -a[k];  // P(-s) up to sign: U kept, V negated
+  return a;
+}
+
+std::string phase_detail(const Phase& f) {
+  return describe(f.a) + ": U has " + std::to_string(f.roots_u) + " of " + std::to_string(f.u.degree()) +
+         " roots positive, V " + std::to_string(f.roots_v) + " of " + std::to_string(std::max(f.v.degree(), 0)) +
+         "; interlacing " + (f.interlacing ? "yes" : "no") + "; arg(U + jV) " +
+         (f.monotone ? "increasing" : "not increasing") + " on (0, inf)";
+}
+
+Claim hb_phase(int part) {
+  static const char* const ids[] = {"nik23.hb-phase.monotone", "nik23.hb-phase.range", "nik23.hb-phase.range.corrected"};
+  Claim c;
+  c.id = ids[part];
+  c.source = kSourceB1 + ", §3, Stage 2";
+  c.statement =
+      part == 0 ? "For stable P, the argument of the Hermite-Biehler curve U(x) + jV(x) is defined and increases "
+                  "monotonically."
+      : part == 1 ? "For stable P, the argument of U(x) + jV(x) goes from arctan(a1/a0) to pi(n-1)/2."
+                  : "For stable P, the argument of U(x) + jV(x) increases from arctan(a1/a0) through n - 1 axis "
+                    "crossings (the last at pi(n-1)/2) towards n pi/2 (n even) or (n-1) pi/2 + arctan(an/a(n-1)) (n odd).";
+  c.reading =
+      "x = Omega in [0, inf). Monotone: (V'U - VU') > 0 on (0, inf), exactly. Range: with the argument increasing and "
+      "starting in the open first quadrant, each positive root of U or V is one axis crossing; past the last root, at a "
+      "rational x beyond every root, the point (U, V) lies inside the quadrant after k crossings, where the argument "
+      "exceeds k pi/2.";
+  c.parameters = stable_space(2, 10, false);
+  c.normalisation = "an = 1; stable polynomials drawn through their factors";
+  c.evaluate = [part](const Point& p) {
+    const Phase f = phase_of(drawn(p, false));
+    Evaluation e;
+    e.hypothesis = truth(is_stable(f.a));
+    const int n = static_cast<int>(f.a.size()) - 1;
+    const int crossings = f.roots_u + f.roots_v;
+    if (part == 0) e.conclusion = truth(f.monotone);
+    // Increasing through k = n - 1 crossings ends strictly above (n - 1) pi / 2.
+    if (part == 1) e.conclusion = f.monotone ? truth(crossings < n - 1) : Truth::unknown;
+    if (part == 2) e.conclusion = truth(f.monotone && crossings == n - 1);
+    e.detail = phase_detail(f) + "; " + std::to_string(crossings) + " axis crossing(s), so beyond the last root the "
+               "argument lies in (" + std::to_string(crossings) + " pi/2, " + std::to_string(crossings + 1) + " pi/2)";
+    e.witnesses.push_back(polynomial_witness("the stable polynomial", f.a));
+    return e;
+  };
+  if (part == 1) c.corrected_by = "nik23.hb-phase.range.corrected";
+  if (part == 2)
+    c.proof = "By the Hermite-Biehler theorem U and V of a stable P have floor(n/2) and floor((n-1)/2) simple positive "
+              "interlacing roots, so the curve crosses the axes n - 1 times; as x -> inf, (U, V) ~ (lead U x^deg U, lead V "
+              "x^deg V), whose direction is the real axis (n even: angle n pi/2) or angle (n-1) pi/2 + arctan(an/a(n-1)) "
+              "(n odd). Monotonicity is checked exactly per instance.";
+  return c;
+}
+
+Claim thm3_3(int part) {
+  static const char* const ids[] = {"nik23.thm3_3.hb.necessary", "nik23.thm3_3.hb.sufficient",
+                                    "nik23.thm3_3.hb.corrected", "nik23.thm3_3.phase"};
+  Claim c;
+  c.id = ids[part];
+  c.source = kSourceB1 + ", §3, Theorem 3.3";
+  const std::string hb = "U(x) and V(x) have only positive real roots, interlacing (0 < x1 < x2 < ..., U(x1) = U(x3) = "
+                         "... = 0, V(x2) = ... = 0), and U(0) > 0";
+  c.statement = part == 0   ? "If P is stable, then " + hb + "."
+                : part == 1 ? "If " + hb + ", then P is stable (condition 4 as printed)."
+                : part == 2 ? "If " + hb + " and V(0) = a1 > 0, then P is stable."
+                            : "If P is stable, arg P(j omega) is defined and increases monotonically from 0 to n pi/2.";
+  c.reading = "Roots counted as distinct, simple and positive; interlacing exactly by root isolation. Condition 4 as "
+              "printed does not ask for V(0) > 0; instances with the odd coefficients negated (flip = 1: U kept, V "
+              "negated) test exactly that.";
+  c.parameters = stable_space(2, 9, part == 1 || part == 2);
+  c.normalisation = "an = 1; stable polynomials drawn through their factors, optionally with the odd coefficients negated";
+  c.evaluate = [part](const Point& p) {
+    const Coefficients a = drawn(p, part == 1 || part == 2);
+    const Phase f = phase_of(a);
+    const bool hb4 = f.interlacing && sgn(f.u.evaluate(Q(0))) > 0;
+    const bool stable = is_stable(a);
+    Evaluation e;
+    e.detail = phase_detail(f) + "; P is " + (stable ? "stable" : "not stable");
+    if (part == 0) {
+      e.hypothesis = truth(stable);
+      e.conclusion = truth(hb4);
+    } else if (part == 1 || part == 2) {
+      e.hypothesis = truth(hb4 && (part == 1 || sgn(a[1]) > 0));
+      e.conclusion = truth(stable);
+    } else {
+      // The Mikhailov curve u(w) + j v(w), u = U(w^2), v = w V(w^2): increasing phase on
+      // (0, inf) and n - 1 axis crossings, then the limit direction j^n.
+      std::vector<Q> uc(a.size()), vc(a.size());
+      for (std::size_t k = 0; k < a.size(); ++k) {
+        const Q sgn_k = (k / 2) % 2 == 0 ? Q(1) : Q(-1);
+        (k % 2 == 0 ? uc : vc)[k] = sgn_k * a[k];
+      }
+      const Polynomial u(uc), v(vc), w = wronskian(u, v);
+      const Polynomial v_over_w = v.degree() > 0 ? geom::exact_quotient(v, Polynomial({Q(0), Q(1)})) : Polynomial();
+      const int crossings = distinct_positive_roots(u) + distinct_positive_roots(v_over_w);
+      e.hypothesis = truth(stable);
+      e.conclusion = truth(positive_on_half_line(w, false) && crossings == static_cast<int>(a.size()) - 2);
+      e.detail += "; the Mikhailov curve crosses the axes " + std::to_string(crossings) + " time(s) for omega > 0";
+    }
+    e.witnesses.push_back(polynomial_witness("P", a));
+    return e;
+  };
+  if (part == 1) c.corrected_by = "nik23.thm3_3.hb.corrected";
+  return c;
+}
+
+const bool registered = register_claim(ineq(true)) && register_claim(ineq(false)) && register_claim(lemma3_11()) &&
+                        register_claim(hb_phase(0)) && register_claim(hb_phase(1)) && register_claim(hb_phase(2)) &&
+                        register_claim(thm3_3(0)) && register_claim(thm3_3(1)) && register_claim(thm3_3(2)) &&
+                        register_claim(thm3_3(3));
+
+}  // namespace
+}  // namespace stabgeom::proofs::builtin
