@@ -34,6 +34,7 @@ ordered_json claim_json(const proofs::Claim& c) {
                  {"reading", c.reading}, {"parameters", params}, {"normalisation", c.normalisation}};
   if (c.proof) j["proof"] = *c.proof;
   if (c.corrected_by) j["corrected_by"] = *c.corrected_by;
+  if (c.fails_where) j["fails_where"] = *c.fails_where;
   return j;
 }
 
@@ -71,6 +72,7 @@ ordered_json verdict_json(const proofs::Claim& c, const proofs::Verdict& v) {
   j["seed"] = v.seed;
   j["budget"] = v.budget;
   if (c.corrected_by) j["corrected_by"] = *c.corrected_by;
+  if (c.fails_where && v.verdict == "refuted") j["fails_where"] = *c.fails_where;
   return j;
 }
 
@@ -139,6 +141,8 @@ int run_verify(const VerifyOptions& o, std::ostream& out) {
     results.push_back(verdict_json(*c, v));
     text += c->id + ": " + v.verdict + (v.strength.empty() ? "" : " (" + v.strength + ")") + "\n  " + v.reason + '\n';
     if (v.certificate) text += "  re-check: " + v.certificate->recheck + '\n';
+    if (v.verdict == "refuted" && c->fails_where) text += "  fails: " + *c->fails_where + '\n';
+    if (v.verdict == "refuted" && c->corrected_by) text += "  corrected form: " + *c->corrected_by + '\n';
   }
   if (o.json) out << ordered_json{{"seed", o.seed}, {"budget", o.budget}, {"claims", results}}.dump(2) << '\n';
   else out << text;

@@ -80,8 +80,11 @@ struct Claim {
   // Set when the claim is proved for the whole parameter space, symbolically or by an
   // exact decision procedure: the argument, in words (sampling then only cross-checks).
   std::optional<std::string> proof;
-  // For refuted claims with an evident correction: the id of the corrected claim.
+  // For refuted claims with an evident correction: the id of the corrected claim, and
+  // where exactly the printed statement fails, from the claim's own analysis (reported
+  // beside the verdict; the verdict itself comes only from exact evaluation).
   std::optional<std::string> corrected_by;
+  std::optional<std::string> fails_where;
 };
 
 // All built-in claims, sorted by id. Claims register themselves (catalogue/*.cpp).

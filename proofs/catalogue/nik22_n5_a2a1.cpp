@@ -121,7 +121,11 @@ Claim existence(bool necessary) {
     }
     return e;
   };
-  if (!necessary) c.corrected_by = "nik22.n5.a2a1.existence.corrected";
+  if (!necessary) {
+    c.corrected_by = "nik22.n5.a2a1.existence.corrected";
+    c.fails_where = "only on the boundary case a0 = a3^2 a4 / (4 a5^2), where the region has contracted to a point "
+                    "that is not stable; for a0 below the bound it holds";
+  }
   return c;
 }
 

@@ -67,6 +67,8 @@ Claim printed() {
   c.normalisation = "a4 = a5 = 1; x the curve parameter in [1/64, 16]";
   c.evaluate = [](const Point& p) { return evaluate(p, true); };
   c.corrected_by = "nik22.n5.a2a1.curvature.corrected";
+  c.fails_where = "(15) and (16) are right; (14) is not the curvature except at isolated x: K^2 = B1^2 / B2^3, "
+                  "not 4 B1^2 x^2 / B2^2";
   return c;
 }
 

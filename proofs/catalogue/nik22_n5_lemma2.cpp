@@ -82,6 +82,7 @@ Claim necessary() {
     return e;
   };
   c.corrected_by = "nik22.n5.lemma2.corrected";
+  c.fails_where = "for every mu2 > 1: the curve has no double point there either (a double point needs mu2 = 1)";
   return c;
 }
 

@@ -72,7 +72,10 @@ Claim direction(bool necessary) {
     return e;
   };
   if (!necessary) c.proof = kDerivation;
-  if (necessary) c.corrected_by = "nik22.n6.lemma2.corrected";
+  if (necessary) {
+    c.corrected_by = "nik22.n6.lemma2.corrected";
+    c.fails_where = "wherever mu2 + mu3 >= 1 and 4 mu2 + 3 mu3 >= 4: (31) then has no pair of real positive roots";
+  }
   return c;
 }
 

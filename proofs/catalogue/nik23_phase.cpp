@@ -221,7 +221,10 @@ Claim hb_phase(int part) {
     e.witnesses.push_back(polynomial_witness("the stable polynomial", f.a));
     return e;
   };
-  if (part == 1) c.corrected_by = "nik23.hb-phase.range.corrected";
+  if (part == 1) {
+    c.corrected_by = "nik23.hb-phase.range.corrected";
+    c.fails_where = "for every stable P: after its n - 1 axis crossings the argument keeps increasing beyond pi(n-1)/2";
+  }
   if (part == 2)
     c.proof = "By the Hermite-Biehler theorem U and V of a stable P have floor(n/2) and floor((n-1)/2) simple positive "
               "interlacing roots, so the curve crosses the axes n - 1 times; as x -> inf, (U, V) ~ (lead U x^deg U, lead V "
@@ -278,7 +281,10 @@ Claim thm3_3(int part) {
     e.witnesses.push_back(polynomial_witness("P", a));
     return e;
   };
-  if (part == 1) c.corrected_by = "nik23.thm3_3.hb.corrected";
+  if (part == 1) {
+    c.corrected_by = "nik23.thm3_3.hb.corrected";
+    c.fails_where = "where V(0) = a1 < 0, e.g. P(-s) for a stable P: U and V keep their roots, and P is anti-stable";
+  }
   return c;
 }
 

@@ -204,7 +204,10 @@ Claim sec2b_p2(bool printed) {
     e.detail = "the D-curve meets a0 = 0 at " + computed;
     return e;
   };
-  if (printed) c.corrected_by = "nik23.sec2b.nonconvex.p2.corrected";
+  if (printed) {
+    c.corrected_by = "nik23.sec2b.nonconvex.p2.corrected";
+    c.fails_where = "everywhere except where (a3 - a4) a4 = 3 a3^2 / 16: the D-curve meets a0 = 0 at a1 = 3 a3^2 / (16 a5)";
+  }
   else
     c.proof = "a0 = 3 a4 x^2 - (4 a4 a5 / a3) x^3 vanishes for x > 0 only at x = 3 a3 / (4 a5), where a1 = a3 x - a5 x^2 "
               "= 3 a3^2 / (16 a5). (Along a0 = 0 the section is stable iff the quartic a1 + (4 a4 a1 / a3) s + a3 s^2 "

@@ -32,6 +32,7 @@ Claim printed() {
     return e;
   };
   c.corrected_by = "nik23.stodola.corrected";
+  c.fails_where = "for every n >= 3 (for n = 3 wherever a0 a3 >= a1 a2); it holds for n <= 2";
   return c;
 }
 

@@ -1,6 +1,7 @@
 // The claim model, the built-in catalogue and the random verdicts.
 #include <catch2/catch.hpp>
 
+#include <fstream>
 #include <set>
 
 #include "geom/error.hpp"
@@ -136,4 +137,22 @@ TEST_CASE("bad parameters are errors naming the parameter", "[proofs][errors]") 
   CHECK_THROWS_WITH(proofs::parse_point(*c, "a2", "--params"),
                     "--params: not a name=value pair (read \"a2\"; expected name=value,... such as a2=60,a3=54) "
                     "[bad-params]");
+}
+
+TEST_CASE("every counterexample ever found is still a counterexample", "[proofs][regression]") {
+  std::ifstream in(STABGEOM_REGRESSION_FILE);
+  REQUIRE(in.good());
+  int replayed = 0;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    const auto space = line.find(' ');
+    REQUIRE(space != std::string::npos);
+    const std::string id = line.substr(0, space), params = line.substr(space + 1);
+    INFO(line);
+    const auto* c = proofs::find_claim(id);
+    REQUIRE(c);
+    CHECK(c->evaluate(proofs::parse_point(*c, params, "regression")).violated());
+    ++replayed;
+  }
+  CHECK(replayed >= 1);
 }
