@@ -17,18 +17,16 @@ geom::ParametricCurve binomial_curve(int n, long variant) {
 }
 
 void BM_AnalyseCurve(benchmark::State& state) {
-  long variant = 0;
   for (auto _ : state) {
-    const auto a = geom::analyse_curve(binomial_curve(static_cast<int>(state.range(0)), ++variant));
+    const auto a = geom::analyse_curve(binomial_curve(static_cast<int>(state.range(0)), stabgeom::bench::next_variant()));
     benchmark::DoNotOptimize(a.inflections.size());
   }
 }
 
 void BM_SelfIntersections(benchmark::State& state) {
-  long variant = 0;
   std::size_t found = 0;
   for (auto _ : state) {
-    const auto s = geom::find_self_intersections(binomial_curve(static_cast<int>(state.range(0)), ++variant));
+    const auto s = geom::find_self_intersections(binomial_curve(static_cast<int>(state.range(0)), stabgeom::bench::next_variant()));
     found = s.points.size();
     benchmark::DoNotOptimize(found);
   }

@@ -18,9 +18,8 @@ using stabgeom::bench::binomial_plane;
 
 void BM_ExactTopology(benchmark::State& state) {
   int components = 0;
-  long variant = 0;
   for (auto _ : state) {
-    const auto t = geom::region_topology(binomial_plane(static_cast<int>(state.range(0)), ++variant));
+    const auto t = geom::region_topology(binomial_plane(static_cast<int>(state.range(0)), stabgeom::bench::next_variant()));
     components = t.components;
     benchmark::DoNotOptimize(components);
   }
