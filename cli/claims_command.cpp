@@ -8,7 +8,11 @@
 #include "cli/commands.hpp"
 #include "geom/error.hpp"
 #include "proofs/claim.hpp"
+#include "proofs/search.hpp"
 #include "proofs/verify.hpp"
+
+#include <atomic>
+#include <csignal>
 
 namespace stabgeom::cli {
 namespace {
@@ -69,6 +73,12 @@ ordered_json verdict_json(const proofs::Claim& c, const proofs::Verdict& v) {
   j["hypothesis_held"] = v.hypothesis_held;
   j["decided"] = v.decided;
   j["method"] = v.method;
+  if (v.evaluations > 0) j["evaluations"] = v.evaluations;
+  if (v.interrupted) j["interrupted"] = true;
+  if (v.found && v.certificate && v.found->point.values != v.certificate->point.values) {
+    j["found"] = evaluation_json(c, v.found->point, v.found->evaluation);
+    j["found"]["recheck"] = v.found->recheck;
+  }
   j["seed"] = v.seed;
   j["budget"] = v.budget;
   if (c.corrected_by) j["corrected_by"] = *c.corrected_by;
@@ -90,7 +100,14 @@ struct VerifyOptions {
   bool all = false, json = false;
   std::uint64_t seed = 1;
   long budget = 200;
+  std::string method = "search";
+  int threads = 0;
+  double seconds = 0;
 };
+
+// SIGINT / SIGTERM stop the search cleanly: the verdicts keep what was found.
+std::atomic<bool> g_interrupt{false};
+extern "C" void on_interrupt(int) { g_interrupt = true; }
 
 int run_list(const ListOptions& o, std::ostream& out) {
   if (o.json) {
@@ -130,6 +147,15 @@ int run_verify(const VerifyOptions& o, std::ostream& out) {
     fail("bad-usage", "verify", "", "give claim ids or --all, not both and not neither", "verify CLAIM... or verify --all");
   if (o.budget < 1 || o.budget > kMaxBudget)
     fail("bad-usage", "--budget", std::to_string(o.budget), "out of range", "1 <= N <= " + std::to_string(kMaxBudget));
+  if (o.method != "search" && o.method != "random")
+    fail("bad-usage", "--method", o.method, "no such method", "search (the default) or random");
+  if (o.threads < 0 || o.threads > 256)
+    fail("bad-usage", "--threads", std::to_string(o.threads), "out of range", "0 (all cores) <= N <= 256");
+  if (!(o.seconds >= 0) || o.seconds > 1e6)
+    fail("bad-usage", "--seconds", std::to_string(o.seconds), "out of range", "0 (no limit) <= S <= 1e6");
+  g_interrupt = false;
+  std::signal(SIGINT, on_interrupt);
+  std::signal(SIGTERM, on_interrupt);
   std::vector<const proofs::Claim*> claims;
   if (o.all)
     for (const auto& c : proofs::catalogue()) claims.push_back(&c);
@@ -137,14 +163,28 @@ int run_verify(const VerifyOptions& o, std::ostream& out) {
   auto results = ordered_json::array();
   std::string text;
   for (const proofs::Claim* c : claims) {
-    const proofs::Verdict v = proofs::verify_random(*c, {o.seed, o.budget});
+    proofs::Verdict v;
+    if (g_interrupt) {
+      v.id = c->id;
+      v.verdict = "inconclusive";
+      v.reason = "interrupted before this claim was judged";
+      v.seed = o.seed;
+      v.budget = o.budget;
+    } else if (o.method == "random") {
+      v = proofs::verify_random(*c, {o.seed, o.budget});
+    } else {
+      v = proofs::verify_search(*c, {o.seed, o.budget, o.threads, o.seconds, &g_interrupt, !o.json});
+    }
     results.push_back(verdict_json(*c, v));
     text += c->id + ": " + v.verdict + (v.strength.empty() ? "" : " (" + v.strength + ")") + "\n  " + v.reason + '\n';
     if (v.certificate) text += "  re-check: " + v.certificate->recheck + '\n';
     if (v.verdict == "refuted" && c->fails_where) text += "  fails: " + *c->fails_where + '\n';
     if (v.verdict == "refuted" && c->corrected_by) text += "  corrected form: " + *c->corrected_by + '\n';
   }
-  if (o.json) out << ordered_json{{"seed", o.seed}, {"budget", o.budget}, {"claims", results}}.dump(2) << '\n';
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+  if (o.json)
+    out << ordered_json{{"seed", o.seed}, {"budget", o.budget}, {"method", o.method}, {"claims", results}}.dump(2) << '\n';
   else out << text;
   return 0;
 }
@@ -172,7 +212,11 @@ void add_claims_commands(CLI::App& app, Action& action) {
     sub->add_option("claims", o->ids, "Claim ids");
     sub->add_flag("--all", o->all, "Every built-in claim");
     sub->add_option("--seed", o->seed, "Seed of the sampling")->capture_default_str();
-    sub->add_option("--budget", o->budget, "Points drawn per claim at most")->capture_default_str();
+    sub->add_option("--budget", o->budget, "Exact points per claim (and 20x as many margin evaluations)")
+        ->capture_default_str();
+    sub->add_option("--method", o->method, "search (random baseline, then NLopt) or random")->capture_default_str();
+    sub->add_option("--threads", o->threads, "Search threads (0: all cores)")->capture_default_str();
+    sub->add_option("--seconds", o->seconds, "Wall-clock limit per claim for the search (0: none)")->capture_default_str();
     sub->add_flag("--json", o->json, "Print JSON: seed, budget, and per claim id, verdict, strength, certificate, ...");
     sub->callback([o, &action] { action = [o](std::ostream& out) { return run_verify(*o, out); }; });
   }

@@ -1,11 +1,14 @@
 # stabgeom_proofs: the claim model, the exact predicates the claims share, verdicts.
 add_library(stabgeom_proofs
+  certify.cpp
   claim.cpp
   predicates.cpp
+  search.cpp
   verify.cpp
 )
 target_include_directories(stabgeom_proofs PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(stabgeom_proofs PUBLIC stabgeom_geom PRIVATE stabgeom_warnings)
+find_package(Threads REQUIRED)
+target_link_libraries(stabgeom_proofs PUBLIC stabgeom_geom PRIVATE NLopt::nlopt_cxx Threads::Threads Eigen3::Eigen stabgeom_warnings)
 
 # The built-in catalogue: one file per claim, each registering itself at start-up. An
 # OBJECT library, because a static library would silently drop files nothing references.

@@ -1,5 +1,9 @@
 #include "proofs/predicates.hpp"
 
+#include <Eigen/Eigenvalues>
+
+#include <cmath>
+
 #include "geom/hurwitz.hpp"
 
 namespace stabgeom::proofs {
@@ -68,6 +72,18 @@ Coefficients p_hat(const Coefficients& a) {
   Coefficients h;
   for (std::size_t k = 2; k < a.size(); ++k) h.push_back(Q((k - 2) / 2 + 1) * a[k]);
   return h;
+}
+
+double max_real_part(const std::vector<double>& a) {
+  const int n = static_cast<int>(a.size()) - 1;
+  if (n < 1 || a.back() == 0) return HUGE_VAL;
+  Eigen::MatrixXd c = Eigen::MatrixXd::Zero(n, n);
+  for (int i = 1; i < n; ++i) c(i, i - 1) = 1;
+  for (int i = 0; i < n; ++i) c(i, n - 1) = -a[static_cast<std::size_t>(i)] / a.back();
+  const Eigen::VectorXcd roots = c.eigenvalues();
+  double m = -HUGE_VAL;
+  for (int i = 0; i < n; ++i) m = std::max(m, roots[i].real());
+  return m;
 }
 
 std::string describe(const Coefficients& a) {

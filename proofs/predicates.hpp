@@ -44,6 +44,10 @@ geom::SelfIntersections plane_self_intersections(const Coefficients& a, int i, i
 // P̂(s) = (a2 + 2 a4 s^2 + 3 a6 s^4 + ...) + s (a3 + 2 a5 s^2 + 3 a7 s^4 + ...), degree n - 2.
 Coefficients p_hat(const Coefficients& a);
 
+// Floating views for the search's margins (never for verdicts).
+// The largest real part of the roots of a0 + a1 s + ... + an s^n (Eigen, companion matrix).
+double max_real_part(const std::vector<double>& ascending);
+
 // "a0 = 1, a1 = 3/2" for details.
 std::string describe(const Coefficients& a);
 

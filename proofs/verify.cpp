@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "geom/error.hpp"
+#include "proofs/certify.hpp"
 
 namespace stabgeom::proofs {
 namespace {
@@ -74,6 +75,10 @@ std::string check_command(const Claim& claim, const Point& p) {
   return "stabgeom check " + claim.id + " --params " + format_point(claim, p);
 }
 
+Certificate certificate_at(const Claim& claim, const Point& p) {
+  return Certificate{p, claim.evaluate(p), check_command(claim, p)};
+}
+
 Verdict verify_random(const Claim& claim, const VerifyOptions& o) {
   Verdict v;
   v.id = claim.id;
@@ -104,8 +109,9 @@ Verdict verify_random(const Claim& claim, const VerifyOptions& o) {
     ++v.decided;
     if (e.conclusion == Truth::no) {
       v.verdict = "refuted";
-      v.reason = e.detail;
-      v.certificate = Certificate{p, e, check_command(claim, p)};
+      v.found = Certificate{p, e, check_command(claim, p)};
+      v.certificate = certificate_at(claim, shrink(claim, p));
+      v.reason = v.certificate->evaluation.detail;
       return v;
     }
   }

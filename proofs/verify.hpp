@@ -29,14 +29,20 @@ struct Verdict {
   // "no-counterexample" (some instances undecided).
   std::string strength;
   std::string reason;
-  std::optional<Certificate> certificate;
+  std::optional<Certificate> certificate;  // shrunk (certify.hpp)
+  std::optional<Certificate> found;        // as first found, before shrinking
   long budget = 0;       // points drawn at most
   long instances = 0;    // points drawn
   long hypothesis_held = 0;
   long decided = 0;      // of those, conclusion decided exactly
   std::uint64_t seed = 0;
   std::string method = "random";
+  long evaluations = 0;     // margin evaluations of the search
+  bool interrupted = false;
 };
+
+// Certificate for p: the evaluation and the re-check command.
+Certificate certificate_at(const Claim& claim, const Point& p);
 
 struct VerifyOptions {
   std::uint64_t seed = 1;

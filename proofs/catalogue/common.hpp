@@ -25,6 +25,8 @@ inline int degree_of(const Point& p) { return static_cast<int>(p[0].get_num().ge
 // quadratics s^2 + b_j s + c_j (b_j, c_j > 0: a pair of roots in the open left half-plane,
 // real or complex) and, for odd n, one linear factor s + r (r > 0).
 Coefficients from_factors(int n, const Point& p, std::size_t first);
+// The same in doubles, for margins: v holds the parameters as doubles.
+std::vector<double> from_factors(int n, const std::vector<double>& v, std::size_t first);
 // The parameters that from_factors reads, starting at `first`: r, b1, c1, ..., for n up to max_n.
 void add_factor_parameters(std::vector<Parameter>& ps, int max_n);
 

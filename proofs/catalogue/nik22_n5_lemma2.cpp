@@ -82,6 +82,8 @@ Claim necessary() {
     return e;
   };
   c.corrected_by = "nik22.n5.lemma2.corrected";
+  // mu2 - 1: the hypothesis fails only at mu2 = 1, the conclusion wherever mu2 >= 1.
+  c.margin = [](const std::vector<double>& v) { return v[0] * v[3] / (v[1] * v[2]) - 1; };
   c.fails_where = "for every mu2 > 1: the curve has no double point there either (a double point needs mu2 = 1)";
   return c;
 }

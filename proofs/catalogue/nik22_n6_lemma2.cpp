@@ -74,6 +74,12 @@ Claim direction(bool necessary) {
   if (!necessary) c.proof = kDerivation;
   if (necessary) {
     c.corrected_by = "nik22.n6.lemma2.corrected";
+    // Violated where mu2 + mu3 >= 1 although (31) has no pair of positive roots, i.e.
+    // 4 mu2 + 3 mu3 >= 4: the smaller of the two distances.
+    c.margin = [](const std::vector<double>& v) {
+      const double mu2 = v[0] * v[3] / (v[1] * v[2]), mu3 = v[1] * v[4] / (v[2] * v[3]);
+      return std::min(mu2 + mu3 - 1, 4 * mu2 + 3 * mu3 - 4);
+    };
     c.fails_where = "wherever mu2 + mu3 >= 1 and 4 mu2 + 3 mu3 >= 4: (31) then has no pair of real positive roots";
   }
   return c;

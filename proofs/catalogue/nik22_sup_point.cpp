@@ -2,6 +2,8 @@
 // stability domain is bounded, and for odd n every coordinate is below the printed supremum.
 #include "proofs/catalogue/common.hpp"
 
+#include <cmath>
+
 namespace stabgeom::proofs::builtin {
 namespace {
 
@@ -74,6 +76,22 @@ Claim sup_point() {
     e.witnesses.push_back(polynomial_witness("the stable polynomial", a));
     e.witnesses.push_back(polynomial_witness("the polynomial of the printed suprema (on the boundary)", s));
     return e;
+  };
+  // The largest a(k) / printed sup a(k), k <= n - 3, minus 1.
+  c.margin = [](const std::vector<double>& v) {
+    int n = static_cast<int>(v[0]);
+    if (n % 2 == 0) --n;
+    const std::vector<double> a = from_factors(n, v, 1);
+    const int m = (n - 1) / 2;
+    const double w = 2 * a[static_cast<std::size_t>(n - 2)] / ((n - 1) * a[static_cast<std::size_t>(n)]);
+    double best = -HUGE_VAL;
+    for (int k = 0; k + 3 <= n; ++k) {
+      const double lead = k % 2 == 0 ? a[static_cast<std::size_t>(n - 1)] : a[static_cast<std::size_t>(n)];
+      const double sup = std::tgamma(m + 1) / (std::tgamma(k / 2 + 1) * std::tgamma(m - k / 2 + 1)) * lead *
+                         std::pow(w, m - k / 2);
+      best = std::max(best, a[static_cast<std::size_t>(k)] / sup - 1);
+    }
+    return best;
   };
   return c;
 }

@@ -2,6 +2,8 @@
 // polynomials and of the derivatives of the Hermite-Biehler polynomials U, V.
 #include "proofs/catalogue/common.hpp"
 
+#include <cmath>
+
 #include "geom/roots.hpp"
 
 namespace stabgeom::proofs::builtin {
@@ -98,6 +100,17 @@ Claim kuznetsov() {
     }
     e.witnesses.push_back(polynomial_witness("the stable polynomial", a));
     return e;
+  };
+  // The largest a(k) a(k+3) / (a(k+1) a(k+2)), minus 1.
+  c.margin = [](const std::vector<double>& v) {
+    const int n = static_cast<int>(v[0]);
+    const std::vector<double> a = from_factors(n, v, 1);
+    double m = -HUGE_VAL;
+    for (int k = 0; k + 3 <= n; ++k) {
+      const auto i = static_cast<std::size_t>(k);
+      m = std::max(m, a[i] * a[i + 3] / (a[i + 1] * a[i + 2]) - 1);
+    }
+    return m;
   };
   return c;
 }

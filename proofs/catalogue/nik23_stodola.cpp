@@ -32,6 +32,13 @@ Claim printed() {
     return e;
   };
   c.corrected_by = "nik23.stodola.corrected";
+  // The rightmost root: positive when P is unstable (the hypothesis always holds here).
+  c.margin = [](const std::vector<double>& v) {
+    const int n = static_cast<int>(v[0]);
+    std::vector<double> a(v.begin() + 1, v.begin() + 1 + n);
+    a.push_back(1.0);
+    return max_real_part(a);
+  };
   c.fails_where = "for every n >= 3 (for n = 3 wherever a0 a3 >= a1 a2); it holds for n <= 2";
   return c;
 }

@@ -416,3 +416,22 @@ TEST_CASE("stabgeom verify rejects bad usage", "[cli][claims][errors]") {
   check_bad_input({"verify", "nik23.stodola", "--budget", "0"},
                   "--budget: out of range (read \"0\"; expected 1 <= N <= 1000000) [bad-usage]");
 }
+
+TEST_CASE("stabgeom verify --method chooses the engine and checks its options", "[cli][claims]") {
+  const auto s = stabgeom_cli({"verify", "nik23.kuznetsov-nikolaev", "--budget", "10", "--json"});
+  REQUIRE(s.exit_code == 0);
+  const auto js = nlohmann::json::parse(s.out);
+  CHECK(js["method"] == "search");
+  CHECK(js["claims"][0]["method"] == "search");
+  CHECK(js["claims"][0]["evaluations"].get<long>() >= 100);
+  const auto r = stabgeom_cli({"verify", "nik23.kuznetsov-nikolaev", "--budget", "10", "--method", "random", "--json"});
+  REQUIRE(r.exit_code == 0);
+  CHECK(nlohmann::json::parse(r.out)["claims"][0]["method"] == "random");
+  // One thread or two: the same bytes.
+  CHECK(stabgeom_cli({"verify", "nik23.kuznetsov-nikolaev", "--budget", "10", "--threads", "1", "--json"}).out == s.out);
+  CHECK(stabgeom_cli({"verify", "nik23.kuznetsov-nikolaev", "--budget", "10", "--threads", "2", "--json"}).out == s.out);
+  check_bad_input({"verify", "nik23.stodola", "--method", "magic"},
+                  "--method: no such method (read \"magic\"; expected search (the default) or random) [bad-usage]");
+  check_bad_input({"verify", "nik23.stodola", "--threads", "-1"},
+                  "--threads: out of range (read \"-1\"; expected 0 (all cores) <= N <= 256) [bad-usage]");
+}

@@ -1,0 +1,237 @@
+#include "proofs/search.hpp"
+
+#include <nlopt.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <thread>
+#include <unistd.h>
+
+#include "geom/error.hpp"
+#include "proofs/certify.hpp"
+
+namespace stabgeom::proofs {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// The free parameters and the map u in [0, 1] -> value.
+struct Space {
+  std::vector<std::size_t> free;  // indices into the claim's parameters
+  const Claim* claim = nullptr;
+  std::vector<double> values(const std::vector<double>& u) const {
+    std::vector<double> v;
+    for (const auto& p : claim->parameters) v.push_back(to_double(p.lo));
+    for (std::size_t k = 0; k < free.size(); ++k) {
+      const Parameter& p = claim->parameters[free[k]];
+      const double lo = to_double(p.lo), hi = to_double(p.hi), t = std::clamp(u[k], 0.0, 1.0);
+      double x;
+      if (p.integer) x = std::min(hi, std::floor(lo + t * (hi - lo + 1)));
+      else if (!p.linear && lo > 0) x = std::exp(std::log(lo) + t * (std::log(hi) - std::log(lo)));
+      else x = lo + t * (hi - lo);
+      v[free[k]] = x;
+    }
+    return v;
+  }
+};
+
+// One optimisation run: its algorithm, seed, start, and what it found.
+struct Run {
+  nlopt::algorithm algorithm;
+  std::uint64_t seed;
+  long budget;
+  std::vector<double> start;
+  std::vector<std::vector<double>> candidates;  // u with a positive margin, first ones
+  double best = -HUGE_VAL;
+  std::vector<double> best_u;
+  long evaluations = 0;
+};
+
+struct Shared {
+  const Space* space;
+  Run* run;
+  Clock::time_point deadline;
+  bool has_deadline;
+  const std::atomic<bool>* interrupt;
+  std::atomic<long>* total_evaluations;
+  std::atomic<bool>* stop;
+};
+
+double objective(unsigned n, const double* x, double* grad, void* data) {
+  (void)grad;
+  auto* s = static_cast<Shared*>(data);
+  if ((s->interrupt && s->interrupt->load()) || s->stop->load() || (s->has_deadline && Clock::now() > s->deadline))
+    throw nlopt::forced_stop();
+  const std::vector<double> u(x, x + n);
+  double m = -HUGE_VAL;
+  try {
+    m = s->space->claim->margin(s->space->values(u));
+  } catch (const std::exception&) {
+    m = -HUGE_VAL;
+  }
+  if (!std::isfinite(m)) m = -1e300;
+  ++s->run->evaluations;
+  ++*s->total_evaluations;
+  if (m > s->run->best) {
+    s->run->best = m;
+    s->run->best_u = u;
+  }
+  if (m > 0 && s->run->candidates.size() < 8) s->run->candidates.push_back(u);
+  return m;
+}
+
+void execute(Run& run, const Space& space, Shared shared) {
+  shared.run = &run;
+  nlopt::srand(static_cast<unsigned long>(run.seed));
+  const unsigned n = static_cast<unsigned>(space.free.size());
+  nlopt::opt opt(run.algorithm, n);
+  opt.set_lower_bounds(std::vector<double>(n, 0.0));
+  opt.set_upper_bounds(std::vector<double>(n, 1.0));
+  opt.set_max_objective(objective, &shared);
+  opt.set_maxeval(static_cast<int>(std::max(10L, run.budget / 2)));
+  opt.set_stopval(1e-300);  // any positive margin: a candidate to certify
+  if (run.algorithm == nlopt::G_MLSL_LDS) {
+    nlopt::opt local(nlopt::LN_SBPLX, n);
+    local.set_xtol_rel(1e-6);
+    local.set_maxeval(static_cast<int>(std::max(10L, run.budget / 8)));
+    opt.set_local_optimizer(local);
+  }
+  if (run.algorithm == nlopt::GN_ISRES || run.algorithm == nlopt::GN_CRS2_LM)
+    opt.set_population(static_cast<unsigned>(std::max<unsigned>(10 * (n + 1), 20)));
+  std::vector<double> x = run.start;
+  double f = 0;
+  auto optimize = [&](nlopt::opt& o) {
+    try {
+      o.optimize(x, f);
+      return true;
+    } catch (const nlopt::forced_stop&) {
+      return false;
+    } catch (const std::exception&) {
+      return true;  // roundoff limits and the like: keep what the run saw
+    }
+  };
+  // The global phase takes half the run's budget (set above); a local polish from the
+  // best point seen takes the rest, when nothing is found yet.
+  if (!optimize(opt) || !run.candidates.empty() || run.best_u.empty()) return;
+  nlopt::opt polish(nlopt::LN_SBPLX, n);
+  polish.set_lower_bounds(std::vector<double>(n, 0.0));
+  polish.set_upper_bounds(std::vector<double>(n, 1.0));
+  polish.set_max_objective(objective, &shared);
+  polish.set_maxeval(static_cast<int>(std::max(10L, run.budget - run.evaluations)));
+  polish.set_stopval(1e-300);
+  polish.set_xtol_abs(1e-12);
+  polish.set_initial_step(std::vector<double>(n, 1e-2));
+  x = run.best_u;
+  optimize(polish);
+}
+
+}  // namespace
+
+Verdict verify_search(const Claim& claim, const SearchOptions& o) {
+  // The exact random baseline first: its points are decided exactly.
+  Verdict v = verify_random(claim, {o.seed, o.budget});
+  if (v.verdict == "refuted" || !claim.margin || claim.proof) {
+    if (!claim.margin) v.method = "random (no margin)";
+    return v;
+  }
+  v.method = "search";
+  Space space;
+  space.claim = &claim;
+  for (std::size_t i = 0; i < claim.parameters.size(); ++i)
+    if (claim.parameters[i].lo != claim.parameters[i].hi) space.free.push_back(i);
+  if (space.free.empty()) return v;
+
+  // The portfolio, restarted from seeded random points.
+  const nlopt::algorithm portfolio[] = {nlopt::GN_DIRECT_L, nlopt::GN_CRS2_LM, nlopt::GN_ISRES, nlopt::G_MLSL_LDS};
+  const long total = 20 * o.budget;
+  const int starts = 8;
+  std::vector<Run> runs;
+  std::uint64_t state = o.seed * 0x9e3779b97f4a7c15ULL + 0x632be59bd9b4e019ULL;
+  auto next = [&] {
+    state ^= state << 13, state ^= state >> 7, state ^= state << 17;
+    return state;
+  };
+  for (int s = 0; s < starts; ++s) {
+    Run r;
+    r.algorithm = portfolio[s % 4];
+    r.seed = next();
+    r.budget = std::max(20L, total / starts);
+    for (std::size_t k = 0; k < space.free.size(); ++k) r.start.push_back(static_cast<double>(next() >> 11) * 0x1.0p-53);
+    runs.push_back(std::move(r));
+  }
+  std::atomic<long> evaluations{0};
+  std::atomic<bool> stop{false};
+  const auto begin = Clock::now();
+  Shared shared{&space, nullptr, begin + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.seconds)),
+                o.seconds > 0, o.interrupt, &evaluations, &stop};
+  const unsigned threads = o.threads > 0 ? static_cast<unsigned>(o.threads)
+                                         : std::max(1u, std::thread::hardware_concurrency());
+  std::vector<std::thread> pool;
+  for (unsigned t = 0; t < std::min<unsigned>(threads, static_cast<unsigned>(runs.size())); ++t)
+    pool.emplace_back([&, t] {
+      for (std::size_t i = t; i < runs.size(); i += threads) execute(runs[i], space, shared);
+    });
+  // Progress on a terminal, from this thread, while the runs work.
+  const bool live = o.progress && isatty(2);
+  std::atomic<bool> done{false};
+  std::thread ticker;
+  if (live)
+    ticker = std::thread([&] {
+      while (!done.load()) {
+        const double el = std::chrono::duration<double>(Clock::now() - begin).count();
+        const long ev = evaluations.load();
+        const double eta = ev > 0 ? el * (static_cast<double>(total) / static_cast<double>(ev) - 1) : 0;
+        std::fprintf(stderr, "\r%s: %ld/%ld evaluations, %.1f s, about %.0f s left   ", claim.id.c_str(), ev, total, el,
+                     std::max(0.0, eta));
+        std::this_thread::sleep_for(std::chrono::milliseconds(200));
+      }
+    });
+  for (auto& th : pool) th.join();
+  done = true;
+  if (ticker.joinable()) {
+    ticker.join();
+    std::fprintf(stderr, "\r%*s\r", 80, "");
+  }
+  v.evaluations = evaluations.load();
+  v.interrupted = (o.interrupt && o.interrupt->load()) || (o.seconds > 0 && Clock::now() > shared.deadline);
+
+  // Certification, in run order, on this thread (the exact code is not thread-safe).
+  for (const Run& r : runs) {
+    std::vector<std::vector<double>> cands = r.candidates;
+    if (!r.best_u.empty()) cands.push_back(r.best_u);
+    for (const auto& u : cands) {
+      // Coarse rationals first (short certificates), finer ones for narrow violations.
+      for (int bits : {12, 24, 40, 53}) {
+        const Point p = rationalise(claim, space.values(u), bits);
+        Evaluation e;
+        try {
+          e = claim.evaluate(p);
+        } catch (const Error&) {
+          continue;
+        }
+        if (!e.violated()) continue;
+        v.verdict = "refuted";
+        v.strength.clear();
+        v.found = Certificate{p, e, check_command(claim, p)};
+        v.certificate = certificate_at(claim, shrink(claim, p));
+        v.reason = v.certificate->evaluation.detail;
+        return v;
+      }
+    }
+  }
+  double best = -HUGE_VAL;
+  for (const Run& r : runs) best = std::max(best, r.best);
+  if (v.interrupted && v.verdict != "refuted") {
+    v.verdict = "inconclusive";
+    v.strength.clear();
+    v.reason = "interrupted after " + std::to_string(v.evaluations) + " margin evaluations; no certificate yet";
+    return v;
+  }
+  v.reason += "; the NLopt search (" + std::to_string(v.evaluations) + " margin evaluations, best margin " +
+              std::to_string(best) + ") found no candidate that survives the exact check";
+  return v;
+}
+
+}  // namespace stabgeom::proofs

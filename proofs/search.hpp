@@ -1,0 +1,37 @@
+// The counterexample search: NLopt maximises a claim's floating violation margin over its
+// normalised parameter space; every candidate is then rationalised and re-checked by the
+// claim's exact evaluation, which shares nothing with the floating path. Found
+// certificates are shrunk (certify.hpp).
+//
+// The space: each free parameter mapped from u in [0, 1], log-scaled for positive ranges
+// (linear when the parameter says so; integers by floor). The portfolio: GN_DIRECT_L,
+// GN_CRS2_LM, GN_ISRES and G_MLSL_LDS with LN_SBPLX, each restarted from seeded random
+// points, each run with its own nlopt::opt and its own seed (NLopt's generator is
+// thread-local). Runs are spread over threads and merged in run order, so the result
+// depends on the seed and the budget only, not on the thread count — unless the time
+// budget or an interrupt cuts runs short.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+
+#include "proofs/verify.hpp"
+
+namespace stabgeom::proofs {
+
+struct SearchOptions {
+  std::uint64_t seed = 1;
+  long budget = 200;      // exact random points, and 20x as many margin evaluations
+  int threads = 0;        // 0: all cores
+  double seconds = 0;     // wall-clock limit per claim (0: none)
+  // Set asynchronously (a signal handler) to stop cleanly: the verdict keeps what was found.
+  const std::atomic<bool>* interrupt = nullptr;
+  bool progress = false;  // a live line on stderr
+};
+
+// The default method: the seeded random baseline (budget exact points), then, when the
+// claim has a margin, the NLopt search (20 x budget evaluations). Verdict as in verify.hpp,
+// with method "search" (or "random" without a margin) and the search's statistics.
+Verdict verify_search(const Claim& claim, const SearchOptions& options);
+
+}  // namespace stabgeom::proofs

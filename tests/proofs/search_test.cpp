@@ -1,0 +1,95 @@
+// The NLopt search, its certification and the shrinking of certificates.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "proofs/certify.hpp"
+#include "proofs/search.hpp"
+
+namespace proofs = stabgeom::proofs;
+using stabgeom::fraction;
+using stabgeom::Q;
+
+namespace {
+
+// A claim violated only in a narrow window of (x, y): |x - 0.7316| < 1e-4 and y > 0.9,
+// decided exactly on rationals; its margin leads there. Random points almost never land
+// in it; the search should.
+proofs::Claim needle() {
+  proofs::Claim c;
+  c.id = "test.needle";
+  c.source = "test";
+  c.statement = "no point of the window";
+  c.reading = "synthetic";
+  c.parameters = {{"x", Q(0), Q(1), true}, {"y", Q(0), Q(1), true}};
+  c.normalisation = "none";
+  c.evaluate = [](const proofs::Point& p) {
+    proofs::Evaluation e;
+    const Q d = abs(Q(p[0] - fraction(7316, 10000)));
+    e.conclusion = d < fraction(1, 10000) && p[1] > fraction(9, 10) ? proofs::Truth::no : proofs::Truth::yes;
+    e.detail = "x = " + stabgeom::to_string(p[0]);
+    return e;
+  };
+  c.margin = [](const std::vector<double>& v) {
+    return std::min(1e-4 - std::fabs(v[0] - 0.7316), v[1] - 0.9);
+  };
+  return c;
+}
+
+}  // namespace
+
+TEST_CASE("the search finds a narrow counterexample that random points miss", "[proofs][search]") {
+  const proofs::Claim c = needle();
+  const auto random = proofs::verify_random(c, {1, 20});
+  CHECK(random.verdict == "confirmed");  // 20 random points miss a 2e-4 x 0.1 window
+  const auto found = proofs::verify_search(c, {1, 20, 1});
+  INFO(found.reason);
+  REQUIRE(found.verdict == "refuted");
+  CHECK(found.method == "search");
+  REQUIRE(found.certificate);
+  REQUIRE(found.found);
+  CHECK(c.evaluate(found.certificate->point).violated());
+  CHECK(c.evaluate(found.found->point).violated());
+  // Shrunk: no larger denominators than found.
+  for (std::size_t i = 0; i < 2; ++i)
+    CHECK(found.certificate->point[i].get_den() <= found.found->point[i].get_den());
+}
+
+TEST_CASE("the search gives the same verdict with one thread and with two", "[proofs][search]") {
+  const proofs::Claim c = needle();
+  const auto one = proofs::verify_search(c, {5, 20, 1});
+  const auto two = proofs::verify_search(c, {5, 20, 2});
+  CHECK(one.verdict == two.verdict);
+  CHECK(one.evaluations == two.evaluations);
+  REQUIRE(one.certificate.has_value() == two.certificate.has_value());
+  if (one.certificate) CHECK(one.certificate->point.values == two.certificate->point.values);
+}
+
+TEST_CASE("an interrupted search says so and keeps no false certificate", "[proofs][search]") {
+  proofs::Claim c = needle();
+  // A claim that is never violated: the interrupt leaves it inconclusive.
+  c.evaluate = [](const proofs::Point&) {
+    proofs::Evaluation e;
+    e.conclusion = proofs::Truth::yes;
+    return e;
+  };
+  std::atomic<bool> stop{true};
+  const auto v = proofs::verify_search(c, {1, 20, 1, 0, &stop});
+  CHECK(v.verdict == "inconclusive");
+  CHECK(v.interrupted);
+  CHECK_FALSE(v.certificate);
+}
+
+TEST_CASE("shrinking keeps the violation and simplifies each coordinate", "[proofs][search]") {
+  const proofs::Claim c = needle();
+  const proofs::Point p{{Q("7316123/10000000"), Q("987654321/1000000000")}};
+  REQUIRE(c.evaluate(p).violated());
+  const proofs::Point s = proofs::shrink(c, p);
+  CHECK(c.evaluate(s).violated());
+  CHECK(s[1] == 1);  // the simplest y > 9/10 in [0, 1]
+  CHECK(s[0].get_den() < p[0].get_den());
+  // rationalise rounds to the simplest rational within 2^-12 relative, inside the range.
+  const proofs::Point r = proofs::rationalise(c, {0.5000001, 1.7});
+  CHECK(r[0] == fraction(1, 2));
+  CHECK(r[1] == 1);
+}
