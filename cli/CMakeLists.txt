@@ -5,6 +5,7 @@ add_executable(stabgeom
   curve_command.cpp
   section_options.cpp
   claims_command.cpp
+  files.cpp
 )
 target_include_directories(stabgeom PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(stabgeom PRIVATE stabgeom_catalogue stabgeom_proofs stabgeom_geom stabgeom_reports CLI11::CLI11 nlohmann_json::nlohmann_json

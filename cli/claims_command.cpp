@@ -6,6 +6,7 @@
 #include <ostream>
 
 #include "cli/commands.hpp"
+#include "cli/files.hpp"
 #include "geom/error.hpp"
 #include "proofs/claim.hpp"
 #include "proofs/search.hpp"
@@ -103,7 +104,40 @@ struct VerifyOptions {
   std::string method = "search";
   int threads = 0;
   double seconds = 0;
+  std::string checkpoint;
 };
+
+// The checkpoint of a verify run: the options, and each finished claim's JSON and text.
+// Written after every claim (atomically); read back to skip the claims already judged.
+struct Checkpoint {
+  ordered_json done = ordered_json::object();  // id -> {"json": ..., "text": ...}
+};
+
+ordered_json checkpoint_options(const VerifyOptions& o) {
+  return {{"seed", o.seed}, {"budget", o.budget}, {"method", o.method}};
+}
+
+Checkpoint load_checkpoint(const VerifyOptions& o) {
+  Checkpoint cp;
+  std::string content;
+  if (o.checkpoint.empty() || !read_file(o.checkpoint, content)) return cp;
+  ordered_json j;
+  try {
+    j = ordered_json::parse(content);
+  } catch (const nlohmann::json::exception& e) {
+    fail("bad-checkpoint", "--checkpoint", o.checkpoint, std::string("the file is not a checkpoint: ") + e.what(),
+         "a file written by stabgeom verify --checkpoint, or a new path");
+  }
+  if (!j.is_object() || !j.contains("options") || !j.contains("done") || !j["done"].is_object())
+    fail("bad-checkpoint", "--checkpoint", o.checkpoint, "the file is not a checkpoint",
+         "a file written by stabgeom verify --checkpoint, or a new path");
+  if (j["options"] != checkpoint_options(o))
+    fail("bad-checkpoint", "--checkpoint", o.checkpoint,
+         "the checkpoint was written with other options (" + j["options"].dump() + ")",
+         "the same --seed, --budget and --method, or a new path");
+  cp.done = j["done"];
+  return cp;
+}
 
 // SIGINT / SIGTERM stop the search cleanly: the verdicts keep what was found.
 std::atomic<bool> g_interrupt{false};
@@ -162,12 +196,19 @@ int run_verify(const VerifyOptions& o, std::ostream& out) {
   for (const auto& id : o.ids) claims.push_back(&claim_named(id, "verify"));
   auto results = ordered_json::array();
   std::string text;
+  Checkpoint cp = load_checkpoint(o);
   for (const proofs::Claim* c : claims) {
+    if (cp.done.contains(c->id)) {
+      results.push_back(cp.done[c->id]["json"]);
+      text += cp.done[c->id]["text"].get<std::string>();
+      continue;
+    }
     proofs::Verdict v;
     if (g_interrupt) {
       v.id = c->id;
       v.verdict = "inconclusive";
       v.reason = "interrupted before this claim was judged";
+      v.interrupted = true;
       v.seed = o.seed;
       v.budget = o.budget;
     } else if (o.method == "random") {
@@ -175,11 +216,18 @@ int run_verify(const VerifyOptions& o, std::ostream& out) {
     } else {
       v = proofs::verify_search(*c, {o.seed, o.budget, o.threads, o.seconds, &g_interrupt, !o.json});
     }
+    std::string t = c->id + ": " + v.verdict + (v.strength.empty() ? "" : " (" + v.strength + ")") + "\n  " + v.reason + '\n';
+    if (v.certificate) t += "  re-check: " + v.certificate->recheck + '\n';
+    if (v.verdict == "refuted" && c->fails_where) t += "  fails: " + *c->fails_where + '\n';
+    if (v.verdict == "refuted" && c->corrected_by) t += "  corrected form: " + *c->corrected_by + '\n';
     results.push_back(verdict_json(*c, v));
-    text += c->id + ": " + v.verdict + (v.strength.empty() ? "" : " (" + v.strength + ")") + "\n  " + v.reason + '\n';
-    if (v.certificate) text += "  re-check: " + v.certificate->recheck + '\n';
-    if (v.verdict == "refuted" && c->fails_where) text += "  fails: " + *c->fails_where + '\n';
-    if (v.verdict == "refuted" && c->corrected_by) text += "  corrected form: " + *c->corrected_by + '\n';
+    text += t;
+    // A claim cut short is not done: a resumed run judges it again.
+    if (!o.checkpoint.empty() && !v.interrupted) {
+      cp.done[c->id] = {{"json", results.back()}, {"text", t}};
+      write_file(o.checkpoint, ordered_json{{"options", checkpoint_options(o)}, {"done", cp.done}}.dump(1) + "\n",
+                 "--checkpoint");
+    }
   }
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
@@ -217,6 +265,8 @@ void add_claims_commands(CLI::App& app, Action& action) {
     sub->add_option("--method", o->method, "search (random baseline, then NLopt) or random")->capture_default_str();
     sub->add_option("--threads", o->threads, "Search threads (0: all cores)")->capture_default_str();
     sub->add_option("--seconds", o->seconds, "Wall-clock limit per claim for the search (0: none)")->capture_default_str();
+    sub->add_option("--checkpoint", o->checkpoint,
+                    "Record each judged claim in FILE; a rerun with the same options resumes from it");
     sub->add_flag("--json", o->json, "Print JSON: seed, budget, and per claim id, verdict, strength, certificate, ...");
     sub->callback([o, &action] { action = [o](std::ostream& out) { return run_verify(*o, out); }; });
   }

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "cli/commands.hpp"
+#include "cli/files.hpp"
 #include "cli/section_options.hpp"
 #include "geom/error.hpp"
 #include "geom/region_summary.hpp"
@@ -40,23 +41,6 @@ std::string hurwitz_command(const geom::Section& s, const geom::PointQ& p) {
   std::string cmd = "stabgeom hurwitz --";
   for (int k = 0; k <= q.degree(); ++k) cmd += " " + to_string(q[k]);
   return cmd;
-}
-
-// Writes to a temporary file and renames it: a failure leaves nothing half-written.
-void write_file(const std::string& path, const std::string& content) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    out << content;
-    if (!out.flush()) {
-      std::remove(tmp.c_str());
-      fail("cannot-write", "--svg", path, "the file cannot be written", "a writable path");
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    fail("cannot-write", "--svg", path, "the file cannot be written", "a writable path");
-  }
 }
 
 int run_region(const RegionOptions& o, std::ostream& out) {
@@ -165,7 +149,7 @@ int run_region(const RegionOptions& o, std::ostream& out) {
   j["arrangement"] = {{"curves", t.curves}, {"vertices", t.vertices}, {"edges", t.edges}, {"faces", t.faces},
                       {"samples", t.samples}, {"strength", "exact"}};
 
-  if (!o.svg.empty()) write_file(o.svg, svg);
+  if (!o.svg.empty()) write_file(o.svg, svg, "--svg");
   if (o.json) {
     out << j.dump(2) << '\n';
     return 0;

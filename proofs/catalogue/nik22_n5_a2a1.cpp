@@ -2,6 +2,8 @@
 // plane with a0 fixed (Statements 2.1 and 2.2, which print the same condition).
 #include "proofs/catalogue/common.hpp"
 
+#include <cmath>
+
 namespace stabgeom::proofs::builtin {
 namespace {
 
@@ -125,6 +127,8 @@ Claim existence(bool necessary) {
     c.corrected_by = "nik22.n5.a2a1.existence.corrected";
     c.fails_where = "only on the boundary case a0 = a3^2 a4 / (4 a5^2), where the region has contracted to a point "
                     "that is not stable; for a0 below the bound it holds";
+    // The boundary case: the closer r = a0 / bound is to 1, the closer to the violation.
+    c.margin = [](const std::vector<double>& v) { return -std::fabs(v[1] - 1); };
   }
   return c;
 }

@@ -435,3 +435,32 @@ TEST_CASE("stabgeom verify --method chooses the engine and checks its options", 
   check_bad_input({"verify", "nik23.stodola", "--threads", "-1"},
                   "--threads: out of range (read \"-1\"; expected 0 (all cores) <= N <= 256) [bad-usage]");
 }
+
+TEST_CASE("stabgeom verify --checkpoint resumes without changing the result", "[cli][claims]") {
+  const std::string path = "verify_checkpoint_test.json";
+  std::remove(path.c_str());
+  const std::vector<std::string> both{"verify", "nik23.stodola", "nik22.n5.lemma2.necessary", "--budget", "20"};
+  const auto fresh = stabgeom_cli(both);
+  REQUIRE(fresh.exit_code == 0);
+  // A first run judges one claim; the second resumes and judges the other.
+  REQUIRE(stabgeom_cli({"verify", "nik23.stodola", "--budget", "20", "--checkpoint", path}).exit_code == 0);
+  auto resumed_args = both;
+  resumed_args.insert(resumed_args.end(), {"--checkpoint", path});
+  const auto resumed = stabgeom_cli(resumed_args);
+  REQUIRE(resumed.exit_code == 0);
+  CHECK(resumed.out == fresh.out);
+  // Other options: refused, the checkpoint untouched.
+  check_bad_input({"verify", "nik23.stodola", "--budget", "21", "--checkpoint", path},
+                  "--checkpoint: the checkpoint was written with other options ({\"seed\":1,\"budget\":20,\"method\":"
+                  "\"search\"}) (read \"" + path + "\"; expected the same --seed, --budget and --method, or a new path) "
+                  "[bad-checkpoint]");
+  {
+    std::ofstream bad(path);
+    bad << "{not json";
+  }
+  const auto b = stabgeom_cli({"verify", "nik23.stodola", "--checkpoint", path});
+  CHECK(b.exit_code == 2);
+  CHECK(b.out.empty());
+  CHECK(b.err.find("[bad-checkpoint]") != std::string::npos);
+  std::remove(path.c_str());
+}

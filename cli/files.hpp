@@ -1,0 +1,15 @@
+// Files the CLI writes: all or nothing.
+#pragma once
+
+#include <string>
+
+namespace stabgeom::cli {
+
+// Writes to "<path>.tmp" and renames it over path: a failure leaves nothing half-written.
+// Throws Error (cannot-write) naming `option` when the file cannot be written.
+void write_file(const std::string& path, const std::string& content, const std::string& option);
+
+// The whole file, or nullopt-like empty result with ok == false when it cannot be read.
+bool read_file(const std::string& path, std::string& content);
+
+}  // namespace stabgeom::cli
