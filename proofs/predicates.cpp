@@ -1,6 +1,7 @@
 #include "proofs/predicates.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <nlopt.hpp>
 
 #include <cmath>
 
@@ -84,6 +85,56 @@ double max_real_part(const std::vector<double>& a) {
   double m = -HUGE_VAL;
   for (int i = 0; i < n; ++i) m = std::max(m, roots[i].real());
   return m;
+}
+
+double best_stability_margin_a0a1(const std::vector<double>& a) {
+  // The D-curve a0(x) = a2 x - a4 x^2 + ..., a1(x) = a3 x - a5 x^2 + ...: the region lies in
+  // the first quadrant below its positive extent.
+  auto curve = [&](double x, std::size_t first) {
+    double v = 0, p = x;
+    for (std::size_t k = first, m = 0; k < a.size(); k += 2, ++m, p *= x) v += (m % 2 == 0 ? 1 : -1) * a[k] * p;
+    return v;
+  };
+  double A = 0, B = 0;
+  for (int i = 1; i <= 256; ++i) {
+    const double x = std::ldexp(static_cast<double>(i), -5);  // (0, 8]
+    const double u = curve(x, 2), v = curve(x, 3);
+    if (u > 0 && v > 0) A = std::max(A, u), B = std::max(B, v);
+  }
+  if (!(A > 0 && B > 0)) A = B = 1;
+  auto margin = [&](double a0, double a1) {
+    std::vector<double> c = a;
+    c[0] = a0, c[1] = a1;
+    return -max_real_part(c);
+  };
+  double best = -HUGE_VAL, bu = 0.5, bv = 0.5;
+  for (int i = 1; i < 16; ++i)
+    for (int j = 1; j < 16; ++j) {
+      const double m = margin(A * i / 16, B * j / 16);
+      if (m > best) best = m, bu = i / 16.0, bv = j / 16.0;
+    }
+  struct Data {
+    decltype(margin)* f;
+    double A, B;
+  } data{&margin, A, B};
+  nlopt::opt local(nlopt::LN_SBPLX, 2);
+  local.set_lower_bounds({0.0, 0.0});
+  local.set_upper_bounds({1.0, 1.0});
+  local.set_max_objective(
+      [](unsigned, const double* x, double*, void* d) {
+        auto* p = static_cast<Data*>(d);
+        return (*p->f)(p->A * x[0], p->B * x[1]);
+      },
+      &data);
+  local.set_maxeval(60);
+  local.set_xtol_rel(1e-6);
+  std::vector<double> x{bu, bv};
+  double f = best;
+  try {
+    local.optimize(x, f);
+  } catch (const std::exception&) {
+  }
+  return std::max(best, f);
 }
 
 std::string describe(const Coefficients& a) {

@@ -48,6 +48,12 @@ Coefficients p_hat(const Coefficients& a);
 // The largest real part of the roots of a0 + a1 s + ... + an s^n (Eigen, companion matrix).
 double max_real_part(const std::vector<double>& ascending);
 
+// The inner problem of emptiness claims: the best stability margin max over (a0, a1) of
+// -max_real_part(P), searched in the box of the D-curve's positive extent (a 16 x 16 grid,
+// then a local LN_SBPLX polish). Positive: a stable point was found, so the (a0, a1)
+// region is not empty; a floating guide only (never a verdict). Deterministic.
+double best_stability_margin_a0a1(const std::vector<double>& ascending);
+
 // "a0 = 1, a1 = 3/2" for details.
 std::string describe(const Coefficients& a);
 

@@ -34,6 +34,20 @@ Facts facts(const Point& p, int max_n) {
   return f;
 }
 
+// The floating guide: a stable point of the (a0, a1) plane (the inner problem) against
+// P̂'s rightmost root. Necessary direction: violated when the region is non-empty and P̂ is
+// not stable; sufficient: the other way round.
+double margin(const std::vector<double>& v, int max_n, bool necessary) {
+  const int n = static_cast<int>(v[0]);
+  std::vector<double> a = from_factors(n, v, 1);
+  const std::size_t first_d = 2 + 2 * static_cast<std::size_t>(max_n / 2);
+  for (int k = 2; k < n; ++k) a[static_cast<std::size_t>(k)] *= v[first_d + static_cast<std::size_t>(k - 2)];
+  std::vector<double> hat;
+  for (std::size_t k = 2; k < a.size(); ++k) hat.push_back(static_cast<double>((k - 2) / 2 + 1) * a[k]);
+  const double region = best_stability_margin_a0a1(a), hat_root = max_real_part(hat);
+  return necessary ? std::min(region, hat_root) : std::min(-hat_root, -region);
+}
+
 Evaluation base(const Facts& f) {
   Evaluation e;
   e.detail = describe(f.a) + ": the (a0, a1) region is " + (f.nonempty ? "non-empty" : "empty") + " (exact), P̂ = " +
@@ -64,6 +78,7 @@ Claim lemma(bool necessary) {
     e.conclusion = truth(necessary ? f.hat_stable : f.nonempty);
     return e;
   };
+  c.margin = [necessary](const std::vector<double>& v) { return margin(v, 9, necessary); };
   return c;
 }
 
@@ -93,6 +108,7 @@ Claim example(int n, bool necessary) {
     e.conclusion = truth((necessary ? holds : f.nonempty) && printed == f.hat);
     return e;
   };
+  c.margin = [n, necessary](const std::vector<double>& v) { return margin(v, n, necessary); };
   return c;
 }
 
