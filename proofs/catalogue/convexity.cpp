@@ -1,6 +1,8 @@
 // nik22.lemma3 (n <= 6) and nik23.thm3_1 (every n): the (a0, a1) region is convex.
 #include "proofs/catalogue/common.hpp"
 
+#include <cmath>
+
 namespace stabgeom::proofs::builtin {
 namespace {
 
@@ -40,6 +42,39 @@ Claim make(const std::string& id, const std::string& source, const std::string& 
   add_factor_parameters(c.parameters, max_n);
   c.normalisation = "an = 1; a2..a(n-1) from a stable polynomial's factors (s + r), (s^2 + b s + c)";
   c.evaluate = convexity_at;
+  // A convexity defect of the boundary arc x in (0, x*), x* the first positive return of
+  // a0(x) to 0: how far the signed curvature goes against its sign at x -> 0+.
+  c.margin = [](const std::vector<double>& v) {
+    const int n = static_cast<int>(v[0]);
+    const std::vector<double> a = from_factors(n, v, 1);
+    auto eval = [&](std::size_t first, double x, int d) {  // d-th derivative of a0 or a1 (x)
+      double sum = 0;
+      for (std::size_t k = first, m = 1; k < a.size(); k += 2, ++m) {
+        const double sign = (m % 2 == 1) ? 1 : -1, e = static_cast<double>(m);
+        double coef = 1;
+        for (int i = 0; i < d; ++i) coef *= (e - i);
+        if (e - d >= 0) sum += sign * a[k] * coef * std::pow(x, e - d);
+      }
+      return sum;
+    };
+    double xstar = 0;
+    for (int i = 1; i <= 4096 && xstar == 0; ++i) {
+      const double x = std::ldexp(static_cast<double>(i), -8);
+      if (eval(2, x, 0) <= 0) xstar = x;
+    }
+    if (xstar == 0) xstar = 16;
+    double s0 = 0, worst = -HUGE_VAL;
+    for (int i = 1; i < 64; ++i) {
+      const double x = xstar * i / 64;
+      const double u1 = eval(2, x, 1), v1 = eval(3, x, 1), u2 = eval(2, x, 2), v2 = eval(3, x, 2);
+      const double speed = std::hypot(u1, v1);
+      if (!(speed > 0)) continue;
+      const double k = (u1 * v2 - v1 * u2) / (speed * speed * speed);
+      if (s0 == 0) s0 = k > 0 ? 1 : -1;
+      worst = std::max(worst, -s0 * k * xstar);
+    }
+    return worst;
+  };
   return c;
 }
 
