@@ -66,19 +66,11 @@ P2 symmetric_product(const Polynomial& d) {
   return out;
 }
 
-Polynomial to_polynomial(const P1& p) {
-  std::vector<Q> c;
-  for (int i = 0; i <= p.degree(); ++i) c.push_back(Q(mpz_class(p[i].mpz())));
-  return Polynomial(std::move(c));
-}
-
 // A rational known to be an integer.
 Z integer(const Q& q) {
   assert(q.get_den() == 1);
   return q.get_num();
 }
-
-P2 square_free(const P2& f) { return CGAL::Polynomial_traits_d<P2>::Make_square_free()(f); }
 
 // f with one variable fixed to a rational, as an integer polynomial in the other (times a
 // positive rational): fix the inner variable s, or the outer p.
@@ -323,9 +315,9 @@ SelfIntersections find_self_intersections(const ParametricCurve& c) {
     if (!ok) continue;
     SelfIntersection si;
     const Real sr = r.x();
-    si.sum = AlgebraicNumber{to_polynomial(sr.polynomial()), from_bound(sr.low()), from_bound(sr.high())};
+    si.sum = AlgebraicNumber{to_rational(sr.polynomial()), from_bound(sr.low()), from_bound(sr.high())};
     const Real pr = r.y();
-    si.product = AlgebraicNumber{to_polynomial(pr.polynomial()), from_bound(pr.low()), from_bound(pr.high())};
+    si.product = AlgebraicNumber{to_rational(pr.polynomial()), from_bound(pr.low()), from_bound(pr.high())};
     enclose_parameters(ak, r, si);
     si.t1 = to_double((si.t1_lo + si.t1_hi) / 2);
     si.t2 = to_double((si.t2_lo + si.t2_hi) / 2);

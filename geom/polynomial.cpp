@@ -114,6 +114,8 @@ Polynomial exact_quotient(const Polynomial& a, const Polynomial& b) {
   return q;
 }
 
+Polynomial square_free_part(const Polynomial& p) { return exact_quotient(p, gcd(p, p.derivative())); }
+
 Polynomial parse_polynomial(std::span<const std::string> ascending, std::string_view place) {
   std::vector<Q> c;
   c.reserve(ascending.size());

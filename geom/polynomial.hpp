@@ -49,6 +49,8 @@ void divide(const Polynomial& a, const Polynomial& b, Polynomial& quotient, Poly
 Polynomial gcd(const Polynomial& a, const Polynomial& b);
 // a / b where b divides a exactly (asserted).
 Polynomial exact_quotient(const Polynomial& a, const Polynomial& b);
+// p / gcd(p, p'): the same roots, each simple. Precondition: p non-zero.
+Polynomial square_free_part(const Polynomial& p);
 
 // Parses ascending coefficients, each with parse_rational; `place` names the list and
 // coefficient k is reported as "<place> ck" (e.g. "hurwitz coefficient c3").

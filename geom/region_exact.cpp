@@ -53,8 +53,6 @@ P2 line_polynomial(const Line& line) {
   return linear_in_k(a, b, c)[0];
 }
 
-P2 square_free(const P2& f) { return CGAL::Polynomial_traits_d<P2>::Make_square_free()(f); }
-
 bool depends_on_k(const P2& f) { return CGAL::total_degree(f) > 0; }
 
 // The implicit equations of all boundary pieces.
@@ -335,14 +333,6 @@ namespace {
 
 // ---- The D-curve's breakpoints and pieces (BoundaryStructure) ----
 
-Polynomial square_free_part(const Polynomial& p) { return exact_quotient(p, gcd(p, p.derivative())); }
-
-Polynomial to_rational(const P1& p) {
-  std::vector<Q> c;
-  for (int i = 0; i <= p.degree(); ++i) c.push_back(Q(mpz_class(p[i].mpz())));
-  return Polynomial(std::move(c));
-}
-
 P1 to_integer_poly(const Polynomial& p) {
   const Z l = common_denominator({&p});
   std::vector<Integer> z;
@@ -368,11 +358,7 @@ Polynomial family_crossings(const DDecomposition& dd, const SingularLines& f) {
   return to_rational(CGAL::resultant(e, g));
 }
 
-bool holds_root(const Breakpoint& b, const Polynomial& g) {
-  if (g.degree() <= 0) return false;
-  if (b.lo == b.hi) return sgn(g.evaluate(b.lo)) == 0;
-  return count_real_roots(g, b.lo, b.hi) > 0;
-}
+bool holds_root(const Breakpoint& b, const Polynomial& g) { return has_root_in(g, b.lo, b.hi); }
 
 // Halves the isolating interval of b (which has a defining polynomial).
 void refine(Breakpoint& b) {
@@ -420,8 +406,7 @@ std::vector<Breakpoint> disjoint(std::vector<Breakpoint> bs) {
 }
 
 std::vector<Breakpoint> curve_breakpoints(const DDecomposition& dd, const Q& width, std::optional<std::string>& unsupported) {
-  const Polynomial gx = dd.n1.derivative() * dd.d - dd.n1 * dd.d.derivative();
-  const Polynomial gy = dd.n2.derivative() * dd.d - dd.n2 * dd.d.derivative();
+  const auto [gx, gy] = curve_velocity(dd);
   const Polynomial w = gx * gy.derivative() - gy * gx.derivative();
   std::vector<Polynomial> polys{dd.d, gx, gy, w};
   for (const auto& line : {dd.zero_root, dd.infinite_root})
@@ -454,7 +439,7 @@ std::vector<Breakpoint> curve_breakpoints(const DDecomposition& dd, const Q& wid
   return bs;
 }
 
-Q simple_between(const Q& a, const Q& b) { return (a + b) / 2; }
+Q midpoint(const Q& a, const Q& b) { return (a + b) / 2; }
 
 }  // namespace
 
@@ -483,14 +468,13 @@ BoundaryStructure ExactRegion::boundary() const {
   auto edge_key = [](Arrangement::Halfedge_const_handle h) {
     return std::min(static_cast<const void*>(&*h), static_cast<const void*>(&*h->twin()));
   };
-  const Polynomial gx = dd.n1.derivative() * dd.d - dd.n1 * dd.d.derivative();
+  const auto [gx, gy] = curve_velocity(dd);
   if (dd.has_curve()) {
     out.breaks = curve_breakpoints(dd, Q(fraction(1, 1 << 18) * fraction(1, 1 << 18)), out.unsupported);
     if (out.unsupported) {
       out.breaks.clear();
       return out;
     }
-    const Polynomial gy = dd.n2.derivative() * dd.d - dd.n2 * dd.d.derivative();
     const Polynomial w = gx * gy.derivative() - gy * gx.derivative();
     for (std::size_t k = 0; k < out.breaks.size(); ++k) {
       CurvePiece p;
@@ -499,7 +483,7 @@ BoundaryStructure ExactRegion::boundary() const {
       if (k + 1 < out.breaks.size()) {
         p.hi_break = static_cast<int>(k + 1);
         p.hi = out.breaks[k + 1].lo;
-        p.mid = simple_between(p.lo, *p.hi);
+        p.mid = midpoint(p.lo, *p.hi);
       } else {
         p.mid = 2 * p.lo + 1;
       }
@@ -536,7 +520,7 @@ BoundaryStructure ExactRegion::boundary() const {
           if (boost::get<Arrangement::Face_const_handle>(&located[k].second))
             throw std::logic_error("ExactRegion: a D-curve point is inside a face");
           again.push_back(pts[k].second);  // on a vertex: try another point of the piece
-          p.mid = p.hi ? simple_between(p.mid, *p.hi) : 2 * p.mid + 1;
+          p.mid = p.hi ? midpoint(p.mid, *p.hi) : 2 * p.mid + 1;
           continue;
         }
         const bool increasing_k1 = sgn(gx.evaluate(p.mid)) > 0;

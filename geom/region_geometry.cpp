@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 #include "geom/roots.hpp"
 
@@ -13,9 +14,7 @@ using Kind = BoundaryItem::Kind;
 // x' and y' of the D-curve up to the positive factor 1/d^2.
 struct Tangent {
   Polynomial gx, gy;
-  explicit Tangent(const DDecomposition& dd)
-      : gx(dd.n1.derivative() * dd.d - dd.n1 * dd.d.derivative()),
-        gy(dd.n2.derivative() * dd.d - dd.n2 * dd.d.derivative()) {}
+  explicit Tangent(const DDecomposition& dd) { std::tie(gx, gy) = curve_velocity(dd); }
   PointQ at(const Q& x) const { return {gx.evaluate(x), gy.evaluate(x)}; }
 };
 
@@ -40,12 +39,8 @@ Interval evaluate(const Polynomial& p, const Interval& x) {
 // +1, -1, or 0 when the interval holds zero (undecided).
 int certain_sign(const Interval& v) { return sgn(v.lo) > 0 ? 1 : sgn(v.hi) < 0 ? -1 : 0; }
 
-bool holds_root(const Breakpoint& b, const Polynomial& g) {
-  if (g.is_zero()) return true;
-  if (g.degree() <= 0) return false;
-  if (b.lo == b.hi) return sgn(g.evaluate(b.lo)) == 0;
-  return count_real_roots(g, b.lo, b.hi) > 0;
-}
+// Callers pass gcds with a breakpoint's (non-zero) polynomial, never the zero polynomial.
+bool holds_root(const Breakpoint& b, const Polynomial& g) { return has_root_in(g, b.lo, b.hi); }
 
 // The exact sign of q at the breakpoint b (which has a polynomial): zero when b is a root
 // of q; otherwise the sign on an isolating interval of b that q does not vanish on.
@@ -183,6 +178,15 @@ struct Probe {
   PointQ p, inward;  // a boundary point and the unit normal into the component
 };
 
+// The D-curve point at x with the normal on the left of the walk (forward: increasing x).
+std::optional<Probe> curve_probe(const DDecomposition& dd, const Tangent& tg, const Q& x, bool forward) {
+  const auto pt = dd.curve_point(x);
+  if (!pt) return std::nullopt;
+  PointQ t = unit(tg.at(x));
+  if (!forward) t = {-t.first, -t.second};
+  return Probe{*pt, left_normal(t)};
+}
+
 // Points of an item near its start (at_start) or its end, at "distance" s in (0, 1] of the
 // item's range.
 std::optional<Probe> probe(const BoundaryItem& it, const BoundaryStructure& b, const DDecomposition& dd,
@@ -191,12 +195,7 @@ std::optional<Probe> probe(const BoundaryItem& it, const BoundaryStructure& b, c
     const CurvePiece& p = b.pieces[static_cast<std::size_t>(it.piece)];
     const Q hi = p.hi ? *p.hi : Q(p.lo + 1);
     const bool near_lo = at_start == it.forward;
-    const Q x = near_lo ? Q(p.lo + s * (hi - p.lo)) : Q(hi - s * (hi - p.lo));
-    const auto pt = dd.curve_point(x);
-    if (!pt) return std::nullopt;
-    PointQ t = unit(tg.at(x));
-    if (!it.forward) t = {-t.first, -t.second};
-    return Probe{*pt, left_normal(t)};
+    return curve_probe(dd, tg, near_lo ? Q(p.lo + s * (hi - p.lo)) : Q(hi - s * (hi - p.lo)), it.forward);
   }
   if (it.kind == Kind::line) {
     const PointQ d{it.to.first - it.from.first, it.to.second - it.from.second};
@@ -283,14 +282,7 @@ ConvexityVerdict decide_convexity(const Section& section, const DDecomposition& 
       for (int k = 1; k <= 12 && !v.certificate; ++k) {
         const Q hi = p.hi ? *p.hi : Q(p.lo + 1);
         const Q h = (hi - p.lo) * fraction(1, 2) / (Z(1) << k);
-        auto probe_at = [&](const Q& x) -> std::optional<Probe> {
-          const auto pt = dd.curve_point(x);
-          if (!pt) return std::nullopt;
-          PointQ t = unit(tg.at(x));
-          if (!it.forward) t = {-t.first, -t.second};
-          return Probe{*pt, left_normal(t)};
-        };
-        const auto a = probe_at(p.mid - h), c = probe_at(p.mid + h);
+        const auto a = curve_probe(dd, tg, Q(p.mid - h), it.forward), c = curve_probe(dd, tg, Q(p.mid + h), it.forward);
         if (a && c) v.certificate = offset_certificate(section, *a, *c);
       }
     }

@@ -36,7 +36,13 @@ int count(const std::vector<Polynomial>& s, const Q& a, const Q& b) { return var
 int count_real_roots(const Polynomial& p, const Q& a, const Q& b) {
   assert(!p.is_zero() && a < b);
   if (p.degree() <= 0) return 0;
-  return count(sturm_sequence(exact_quotient(p, gcd(p, p.derivative()))), a, b);
+  return count(sturm_sequence(square_free_part(p)), a, b);
+}
+
+bool has_root_in(const Polynomial& p, const Q& lo, const Q& hi) {
+  if (p.degree() <= 0) return false;
+  if (lo == hi) return sgn(p.evaluate(lo)) == 0;
+  return count_real_roots(p, lo, hi) > 0;
 }
 
 Q cauchy_bound(const Polynomial& p) {
@@ -51,7 +57,7 @@ std::vector<std::pair<Q, Q>> isolate_real_roots(const Polynomial& p, const Q& lo
   assert(!p.is_zero() && lo < hi && width > 0);
   std::vector<std::pair<Q, Q>> out;
   if (p.degree() <= 0) return out;
-  const Polynomial sf = exact_quotient(p, gcd(p, p.derivative()));  // square-free part
+  const Polynomial sf = square_free_part(p);  // square-free part
   const auto s = sturm_sequence(sf);
   // Half-open intervals (a, b]: a root at a split point belongs to the left part.
   std::vector<std::pair<Q, Q>> stack{{lo, hi}};

@@ -22,6 +22,10 @@ std::vector<std::pair<Q, Q>> isolate_positive_roots(const Polynomial& p, const Q
 // The number of distinct real roots in (a, b]. Precondition: p non-zero, a < b.
 int count_real_roots(const Polynomial& p, const Q& a, const Q& b);
 
+// Whether p has a root at lo when lo == hi, or in (lo, hi] otherwise (the convention of
+// isolating intervals); false for a constant or zero p. Precondition: lo <= hi.
+bool has_root_in(const Polynomial& p, const Q& lo, const Q& hi);
+
 // |roots| < 1 + max |a_k / a_n|.
 Q cauchy_bound(const Polynomial& p);
 

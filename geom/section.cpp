@@ -125,11 +125,14 @@ DDecomposition decompose(const Section& s) {
   return dd;
 }
 
+std::pair<Polynomial, Polynomial> curve_velocity(const DDecomposition& dd) {
+  return {dd.n1.derivative() * dd.d - dd.n1 * dd.d.derivative(), dd.n2.derivative() * dd.d - dd.n2 * dd.d.derivative()};
+}
+
 std::vector<std::pair<Q, Q>> critical_frequencies(const DDecomposition& dd, const Q& width) {
   std::vector<std::pair<Q, Q>> out;
   if (!dd.has_curve()) return out;
-  const Polynomial t1 = dd.n1.derivative() * dd.d - dd.n1 * dd.d.derivative();
-  const Polynomial t2 = dd.n2.derivative() * dd.d - dd.n2 * dd.d.derivative();
+  const auto [t1, t2] = curve_velocity(dd);
   for (const Polynomial* p : {&dd.d, &dd.n1, &dd.n2, &t1, &t2})
     if (p->degree() > 0)
       for (const auto& r : isolate_positive_roots(*p, width)) out.push_back(r);

@@ -91,6 +91,10 @@ struct SamplingOptions {
 };
 std::vector<CurveBranch> sample_dcurve(const DDecomposition& dd, const SamplingOptions& options);
 
+// The D-curve's velocity up to the positive factor 1/d^2: (n1' d - n1 d', n2' d - n2 d'),
+// so dk1/dx = first / d^2 and dk2/dx = second / d^2.
+std::pair<Polynomial, Polynomial> curve_velocity(const DDecomposition& dd);
+
 // The positive x of the curve's special points (poles, axis crossings, tangencies), as
 // isolating intervals of width <= width.
 std::vector<std::pair<Q, Q>> critical_frequencies(const DDecomposition& dd, const Q& width);

@@ -8,6 +8,7 @@
 #include <CGAL/Gmpq.h>
 #include <CGAL/Gmpz.h>
 #include <CGAL/Polynomial.h>
+#include <CGAL/Polynomial_traits_d.h>
 
 #include <initializer_list>
 
@@ -34,6 +35,15 @@ inline Z common_denominator(std::initializer_list<const Polynomial*> ps) {
     for (const Q& c : p->coefficients()) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), c.get_den_mpz_t());
   return l;
 }
+
+// An integer polynomial as a rational one.
+inline Polynomial to_rational(const P1& p) {
+  std::vector<Q> c;
+  for (int i = 0; i <= p.degree(); ++i) c.push_back(Q(mpz_class(p[i].mpz())));
+  return Polynomial(std::move(c));
+}
+
+inline P2 square_free(const P2& f) { return CGAL::Polynomial_traits_d<P2>::Make_square_free()(f); }
 
 inline P2 constant(const Z& z) { return P2(P1(to_cgal(z))); }
 // The first (inner) and second (outer) variables.
