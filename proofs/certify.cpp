@@ -34,23 +34,22 @@ bool admissible(const Parameter& p, const Q& v) {
 
 }  // namespace
 
+Q rational_near(const Parameter& par, double v, int bits) {
+  Q q;
+  if (par.integer) {
+    q = Q(static_cast<long>(std::floor(v + 0.5)));
+  } else {
+    const double w = std::ldexp(std::max(std::fabs(v), to_double(par.hi - par.lo) * 1e-3), -bits);
+    q = bits >= 53 ? Q(v) : simplest_between(Q(v - w), Q(v + w));
+  }
+  return std::clamp(q, par.lo, par.hi);
+}
+
 Point rationalise(const Claim& c, const std::vector<double>& values, int bits) {
   Point p;
   for (std::size_t i = 0; i < c.parameters.size(); ++i) {
     const Parameter& par = c.parameters[i];
-    if (par.lo == par.hi) {
-      p.values.push_back(par.lo);
-      continue;
-    }
-    const double v = values[i];
-    Q q;
-    if (par.integer) {
-      q = Q(static_cast<long>(std::floor(v + 0.5)));
-    } else {
-      const double w = std::ldexp(std::max(std::fabs(v), to_double(par.hi - par.lo) * 1e-3), -bits);
-      q = bits >= 53 ? Q(v) : simplest_between(Q(v - w), Q(v + w));
-    }
-    p.values.push_back(std::clamp(q, par.lo, par.hi));
+    p.values.push_back(par.lo == par.hi ? par.lo : rational_near(par, values[i], bits));
   }
   return p;
 }

@@ -8,6 +8,10 @@
 
 namespace stabgeom::proofs {
 
+// The simplest rational within 2^-bits relative of v (or of the range's width, for ranges
+// through zero), clamped into [lo, hi]; integers rounded; bits >= 53: v's exact value.
+Q rational_near(const Parameter& p, double v, int bits = 12);
+
 // The simplest rational within 2^-bits relative of each value (integers rounded), clamped
 // into the parameter's range; fixed parameters keep their value. bits >= 53 gives the
 // doubles' exact values.

@@ -1,6 +1,7 @@
 #include "proofs/claim.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -16,6 +17,13 @@ std::vector<Claim>& registry() {
 }
 
 }  // namespace
+
+double parameter_at(const Parameter& p, double u) {
+  const double lo = to_double(p.lo), hi = to_double(p.hi), t = std::clamp(u, 0.0, 1.0);
+  if (p.integer) return std::min(hi, std::floor(lo + t * (hi - lo + 1)));
+  if (!p.linear && lo > 0) return std::exp(std::log(lo) + t * (std::log(hi) - std::log(lo)));
+  return lo + t * (hi - lo);
+}
 
 std::string_view to_string(Truth t) {
   switch (t) {

@@ -32,6 +32,10 @@ struct Parameter {
   std::vector<Q> special = {};
 };
 
+// The value at u in [0, 1] of the parameter's range, as samplers and searches map it:
+// log-uniform for positive ranges unless linear, floor-uniform over the integers.
+double parameter_at(const Parameter& p, double u);
+
 // Exact values of all parameters, in the claim's order.
 struct Point {
   std::vector<Q> values;

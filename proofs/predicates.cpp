@@ -68,6 +68,12 @@ geom::SelfIntersections plane_self_intersections(const Coefficients& a, int i, i
   return geom::find_self_intersections(geom::as_parametric(dd));
 }
 
+geom::Polynomial hermite_biehler(const Coefficients& a, std::size_t first) {
+  std::vector<Q> c;
+  for (std::size_t k = first, m = 0; k < a.size(); k += 2, ++m) c.push_back(m % 2 == 0 ? a[k] : Q(-a[k]));
+  return geom::Polynomial(c);
+}
+
 Coefficients p_hat(const Coefficients& a) {
   // The coefficient of s^(2m) is (m + 1) a(2m + 2), of s^(2m + 1) it is (m + 1) a(2m + 3).
   Coefficients h;

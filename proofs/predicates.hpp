@@ -41,6 +41,10 @@ Witness region_witness(const PlaneRegion& r, const Coefficients& a, int i, int j
 // The D-curve's double points for x in (0, inf) of the (ai, aj) plane.
 geom::SelfIntersections plane_self_intersections(const Coefficients& a, int i, int j);
 
+// The Hermite-Biehler polynomials in x = omega^2: U(x) = a0 - a2 x + a4 x^2 - ... (first = 0)
+// and V(x) = a1 - a3 x + a5 x^2 - ... (first = 1).
+geom::Polynomial hermite_biehler(const Coefficients& a, std::size_t first);
+
 // P̂(s) = (a2 + 2 a4 s^2 + 3 a6 s^4 + ...) + s (a3 + 2 a5 s^2 + 3 a7 s^4 + ...), degree n - 2.
 Coefficients p_hat(const Coefficients& a);
 

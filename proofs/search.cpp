@@ -24,15 +24,7 @@ struct Space {
   std::vector<double> values(const std::vector<double>& u) const {
     std::vector<double> v;
     for (const auto& p : claim->parameters) v.push_back(to_double(p.lo));
-    for (std::size_t k = 0; k < free.size(); ++k) {
-      const Parameter& p = claim->parameters[free[k]];
-      const double lo = to_double(p.lo), hi = to_double(p.hi), t = std::clamp(u[k], 0.0, 1.0);
-      double x;
-      if (p.integer) x = std::min(hi, std::floor(lo + t * (hi - lo + 1)));
-      else if (!p.linear && lo > 0) x = std::exp(std::log(lo) + t * (std::log(hi) - std::log(lo)));
-      else x = lo + t * (hi - lo);
-      v[free[k]] = x;
-    }
+    for (std::size_t k = 0; k < free.size(); ++k) v[free[k]] = parameter_at(claim->parameters[free[k]], u[k]);
     return v;
   }
 };

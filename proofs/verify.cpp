@@ -28,14 +28,6 @@ std::uint64_t fnv1a(std::string_view s) {
   return h;
 }
 
-// A short rational near v: the simplest one within 2^-12 relative (or of the range's
-// width, for ranges through zero), clamped into [lo, hi].
-Q short_rational(double v, const Parameter& p) {
-  const double w = std::ldexp(std::max(std::fabs(v), to_double(p.hi - p.lo) * 1e-3), -12);
-  Q q = simplest_between(Q(v - w), Q(v + w));
-  return std::clamp(q, p.lo, p.hi);
-}
-
 Point draw(const Claim& c, SplitMix& rng) {
   Point p;
   for (const Parameter& par : c.parameters) {
@@ -45,8 +37,7 @@ Point draw(const Claim& c, SplitMix& rng) {
     }
     const double u = rng.uniform();
     if (par.integer) {
-      const long lo = par.lo.get_num().get_si(), hi = par.hi.get_num().get_si();
-      p.values.push_back(Q(lo + static_cast<long>(u * static_cast<double>(hi - lo + 1))));
+      p.values.push_back(Q(static_cast<long>(parameter_at(par, u))));
       continue;
     }
     // A parameter with boundary cases sits on one of them in a quarter of the draws.
@@ -57,14 +48,8 @@ Point draw(const Claim& c, SplitMix& rng) {
         continue;
       }
     }
-    double v;
-    if (!par.linear && sgn(par.lo) > 0) {
-      const double a = std::log(to_double(par.lo)), b = std::log(to_double(par.hi));
-      v = std::exp(a + u * (b - a));
-    } else {
-      v = to_double(par.lo) + u * to_double(par.hi - par.lo);
-    }
-    p.values.push_back(short_rational(v, par));
+    // A short rational: the simplest within 2^-12, so that certificates stay short.
+    p.values.push_back(rational_near(par, parameter_at(par, u)));
   }
   return p;
 }

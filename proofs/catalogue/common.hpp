@@ -1,7 +1,9 @@
 // Shared by the catalogue files: the two source texts and small helpers.
 #pragma once
 
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "proofs/claim.hpp"
 #include "proofs/predicates.hpp"
@@ -29,5 +31,22 @@ Coefficients from_factors(int n, const Point& p, std::size_t first);
 std::vector<double> from_factors(int n, const std::vector<double>& v, std::size_t first);
 // The parameters that from_factors reads, starting at `first`: r, b1, c1, ..., for n up to max_n.
 void add_factor_parameters(std::vector<Parameter>& ps, int max_n);
+
+// n in [min_n, max_n] and the factor parameters: stable monic polynomials of those degrees.
+std::vector<Parameter> stable_space(int min_n, int max_n);
+
+// The same, and factors d2..d(max_n - 1) in [1/2, 2] that scale a2..a(n-1): a2..an near
+// stable ones, so that both empty and non-empty (a0, a1) regions occur. The coefficients
+// (a0 = a1 = 0, exact or in doubles for margins) from such a point.
+std::vector<Parameter> perturbed_stable_space(int min_n, int max_n);
+Coefficients perturbed_stable(const Point& p, int max_n);
+std::vector<double> perturbed_stable(const std::vector<double>& v, int max_n);
+
+// Whether the algebraic number a (the only root of a.poly in (lo, hi], or lo == hi) is v.
+bool equals(const geom::AlgebraicNumber& a, const Q& v);
+
+// The positive roots of p and q merged in increasing order, as labels (0: p, 1: q);
+// nullopt when p and q have a common factor (a shared root: no strict interlacing).
+std::optional<std::vector<int>> merged_positive_roots(const geom::Polynomial& p, const geom::Polynomial& q);
 
 }  // namespace stabgeom::proofs::builtin

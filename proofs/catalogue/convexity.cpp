@@ -38,8 +38,7 @@ Claim make(const std::string& id, const std::string& source, const std::string& 
       "For every P (an > 0) whose (a0, a1) region is not empty, that region is convex; decided exactly per instance "
       "(curvature sign of every boundary arc and turn at every corner). Instances are drawn from stable polynomials, "
       "whose (a0, a1) point lies in the region, so the region is never empty.";
-  c.parameters.push_back({"n", Q(3), Q(max_n), false, true});
-  add_factor_parameters(c.parameters, max_n);
+  c.parameters = stable_space(3, max_n);
   c.normalisation = "an = 1; a2..a(n-1) from a stable polynomial's factors (s + r), (s^2 + b s + c)";
   c.evaluate = convexity_at;
   // A convexity defect of the boundary arc x in (0, x*), x* the first positive return of

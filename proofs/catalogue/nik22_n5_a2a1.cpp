@@ -7,11 +7,6 @@
 namespace stabgeom::proofs::builtin {
 namespace {
 
-bool equals(const geom::AlgebraicNumber& a, const Q& v) {
-  if (a.lo == a.hi) return a.lo == v;
-  return a.lo < v && v <= a.hi && sgn(a.poly.evaluate(v)) == 0;
-}
-
 // a4 = a5 = 1 by the scaling; a0 = r a3^2 a4 / (4 a5^2), so r = 1 is the printed bound.
 std::vector<Parameter> space() {
   std::vector<Parameter> ps{positive("a3", 1, 16, 16), positive("r", 1, 16, 4), fixed("a4", Q(1)), fixed("a5", Q(1))};

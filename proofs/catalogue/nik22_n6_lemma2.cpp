@@ -39,12 +39,6 @@ Witness curve_witness(const Facts& f) {
   return {"the (a0, a1) D-curve", std::to_string(f.si.points.size()) + " double point(s)", plane_command("curve", f.a, 0, 1)};
 }
 
-// Whether the algebraic number a (the only root of a.poly in (lo, hi], or lo == hi) is v.
-bool equals(const geom::AlgebraicNumber& a, const Q& v) {
-  if (a.lo == a.hi) return a.lo == v;
-  return a.lo < v && v <= a.hi && sgn(a.poly.evaluate(v)) == 0;
-}
-
 const std::string kDerivation =
     "(28) / (x2 - x1) gives x1 + x2 = s = a3 / a5; (29) / (x2 - x1) gives a2 - a4 s + a6 (s^2 - x1 x2) = 0, so "
     "x1 x2 = p = (a2 - a4 s + a6 s^2) / a6, and x1, x2 are the two roots of x^2 - s x + p, which is (31) divided "

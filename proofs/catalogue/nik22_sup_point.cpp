@@ -44,8 +44,7 @@ Claim sup_point() {
       "(a(n-1) + an s)(s^2 + w)^((n-1)/2), w = 2 a(n-2) / ((n-1) an) (the n = 5 case is printed separately and agrees). "
       "Checked: every stable P with those three leading coefficients has a(k) < the printed value for k <= n - 3 "
       "(the upper-bound half; that the bounds are approached is not checked here).";
-  c.parameters.push_back({"n", Q(3), Q(11), false, true});
-  add_factor_parameters(c.parameters, 11);
+  c.parameters = stable_space(3, 11);
   c.normalisation = "an = 1; stable polynomials of odd degree drawn through their factors";
   c.evaluate = [](const Point& p) {
     int n = degree_of(p);
@@ -104,8 +103,7 @@ Claim bounded() {
   c.statement = "With the three leading coefficients fixed, the stability domain is a bounded set.";
   c.reading = "For every n: the set of (a0, ..., a(n-3)) making P stable, with a(n-2), a(n-1), an > 0 fixed, is "
               "bounded. Checked per instance against the explicit bound of the proof, exactly (squares compared).";
-  c.parameters.push_back({"n", Q(3), Q(10), false, true});
-  add_factor_parameters(c.parameters, 10);
+  c.parameters = stable_space(3, 10);
   c.normalisation = "an = 1; stable polynomials drawn through their factors";
   c.evaluate = [](const Point& p) {
     const int n = degree_of(p);

@@ -9,13 +9,6 @@
 namespace stabgeom::proofs::builtin {
 namespace {
 
-// U(x) = a0 - a2 x + a4 x^2 - ..., V(x) = a1 - a3 x + a5 x^2 - ...
-geom::Polynomial hermite_biehler(const Coefficients& a, std::size_t first) {
-  std::vector<Q> c;
-  for (std::size_t k = first, m = 0; k < a.size(); k += 2, ++m) c.push_back(m % 2 == 0 ? a[k] : Q(-a[k]));
-  return geom::Polynomial(c);
-}
-
 // The distinct real roots of p, as isolating intervals, and whether all roots are real,
 // simple and positive (then there are deg p of them in (0, bound)).
 struct RealRoots {
@@ -37,39 +30,13 @@ RealRoots real_roots(const geom::Polynomial& p) {
   return r;
 }
 
-// Strict interlacing of two sorted root lists (isolating intervals, refined until apart).
-bool interlace(const geom::Polynomial& p, std::vector<std::pair<Q, Q>> u, const geom::Polynomial& q,
-               std::vector<std::pair<Q, Q>> v) {
-  if (u.size() < v.size()) return interlace(q, v, p, u);
-  if (u.size() > v.size() + 1) return false;
-  // Merge; the sequence must alternate u, v, u, ... A shared root means no strict interlacing.
-  const geom::Polynomial g = geom::gcd(p, q);
-  if (g.degree() > 0 && !geom::isolate_positive_roots(g, fraction(1, 1 << 10)).empty()) return false;
-  std::vector<std::pair<Q, int>> all;
-  // Intervals of different polynomials may overlap at this width; refine both.
-  for (int round = 0; round < 200; ++round) {
-    bool apart = true;
-    for (const auto& a : u)
-      for (const auto& b : v)
-        if (!(a.second < b.first || b.second < a.first)) apart = false;
-    if (apart) break;
-    u = geom::isolate_real_roots(p, Q(-geom::cauchy_bound(p)), geom::cauchy_bound(p),
-                                 Q((u.empty() ? Q(1) : u[0].second - u[0].first) / 4 + fraction(1, 1L << 62)));
-    v = geom::isolate_real_roots(q, Q(-geom::cauchy_bound(q)), geom::cauchy_bound(q),
-                                 Q((v.empty() ? Q(1) : v[0].second - v[0].first) / 4 + fraction(1, 1L << 62)));
-  }
-  for (const auto& a : u) all.push_back({a.second, 0});
-  for (const auto& b : v) all.push_back({b.second, 1});
-  std::sort(all.begin(), all.end());
-  for (std::size_t i = 0; i + 1 < all.size(); ++i)
-    if (all[i].second == all[i + 1].second) return false;
+// Strict interlacing of the positive roots of p and q, either one first.
+bool interlace(const geom::Polynomial& p, const geom::Polynomial& q) {
+  const auto labels = merged_positive_roots(p, q);
+  if (!labels) return false;
+  for (std::size_t i = 0; i + 1 < labels->size(); ++i)
+    if ((*labels)[i] == (*labels)[i + 1]) return false;
   return true;
-}
-
-std::vector<Parameter> stable_space(int min_n, int max_n) {
-  std::vector<Parameter> ps{{"n", Q(min_n), Q(max_n), false, true}};
-  add_factor_parameters(ps, max_n);
-  return ps;
 }
 
 Claim kuznetsov() {
@@ -134,7 +101,7 @@ Claim statement_3_6() {
     const geom::Polynomial uh = Q(-1) * hermite_biehler(a, 0).derivative();
     const geom::Polynomial vh = Q(-1) * hermite_biehler(a, 1).derivative();
     const RealRoots ru = real_roots(uh), rv = real_roots(vh);
-    const bool inter = interlace(uh, ru.roots, vh, rv.roots);
+    const bool inter = interlace(uh, vh);
     e.conclusion = truth(ru.all_real_positive_simple && rv.all_real_positive_simple && inter && sgn(uh.evaluate(Q(0))) > 0);
     e.detail = describe(a) + ": Û = " + geom::to_string(uh, "x") + " (" + std::to_string(ru.roots.size()) +
                " real roots), V̂ = " + geom::to_string(vh, "x") + " (" + std::to_string(rv.roots.size()) +

@@ -5,15 +5,6 @@
 namespace stabgeom::proofs::builtin {
 namespace {
 
-// a2..an of a stable polynomial, a2..a(n-1) each scaled by d_k in [1/2, 2]: empty and
-// non-empty regions both occur.
-std::vector<Parameter> space(int min_n, int max_n) {
-  std::vector<Parameter> ps{{"n", Q(min_n), Q(max_n), false, true}};
-  add_factor_parameters(ps, max_n);
-  for (int k = 2; k < max_n; ++k) ps.push_back({"d" + std::to_string(k), fraction(1, 2), Q(2)});
-  return ps;
-}
-
 struct Facts {
   Coefficients a, hat;
   bool nonempty = false, hat_stable = false;
@@ -21,12 +12,8 @@ struct Facts {
 };
 
 Facts facts(const Point& p, int max_n) {
-  const int n = degree_of(p);
   Facts f;
-  f.a = from_factors(n, p, 1);
-  const std::size_t first_d = 2 + 2 * static_cast<std::size_t>(max_n / 2);
-  for (int k = 2; k < n; ++k) f.a[static_cast<std::size_t>(k)] *= p[first_d + static_cast<std::size_t>(k - 2)];
-  f.a[0] = f.a[1] = 0;
+  f.a = perturbed_stable(p, max_n);
   f.hat = p_hat(f.a);
   f.region = plane_region(f.a, 0, 1, false);
   f.nonempty = !f.region.topology.empty;
@@ -38,10 +25,7 @@ Facts facts(const Point& p, int max_n) {
 // P̂'s rightmost root. Necessary direction: violated when the region is non-empty and P̂ is
 // not stable; sufficient: the other way round.
 double margin(const std::vector<double>& v, int max_n, bool necessary) {
-  const int n = static_cast<int>(v[0]);
-  std::vector<double> a = from_factors(n, v, 1);
-  const std::size_t first_d = 2 + 2 * static_cast<std::size_t>(max_n / 2);
-  for (int k = 2; k < n; ++k) a[static_cast<std::size_t>(k)] *= v[first_d + static_cast<std::size_t>(k - 2)];
+  const std::vector<double> a = perturbed_stable(v, max_n);
   std::vector<double> hat;
   for (std::size_t k = 2; k < a.size(); ++k) hat.push_back(static_cast<double>((k - 2) / 2 + 1) * a[k]);
   const double region = best_stability_margin_a0a1(a), hat_root = max_real_part(hat);
@@ -69,7 +53,7 @@ Claim lemma(bool necessary) {
   c.statement = necessary ? "If the (a0, a1) region is non-empty, the auxiliary polynomial P̂ is stable."
                           : "If the auxiliary polynomial P̂ is stable, the (a0, a1) region is non-empty.";
   c.reading = kReading;
-  c.parameters = space(3, 9);
+  c.parameters = perturbed_stable_space(3, 9);
   c.normalisation = "an = 1; a2..a(n-1) from a stable polynomial's factors, each times d_k in [1/2, 2]";
   c.evaluate = [necessary](const Point& p) {
     const Facts f = facts(p, 9);
@@ -94,7 +78,7 @@ Claim example(int n, bool necessary) {
                                                         : ": if " + ineq + ", the (a0, a1) region is non-empty") +
                 " (P̂ = " + hat + " stable).";
   c.reading = kReading + " The printed P̂ is compared with the definition at every instance.";
-  c.parameters = space(n, n);
+  c.parameters = perturbed_stable_space(n, n);
   c.normalisation = "an = 1; a2..a(n-1) from a stable polynomial's factors, each times d_k in [1/2, 2]";
   c.evaluate = [n, five, necessary, hat](const Point& p) {
     const Facts f = facts(p, n);

@@ -9,13 +9,6 @@ namespace {
 
 using geom::Polynomial;
 
-// U(x) = a0 - a2 x + a4 x^2 - ..., V(x) = a1 - a3 x + a5 x^2 - ... (x = Omega = omega^2).
-Polynomial hermite_biehler(const Coefficients& a, std::size_t first) {
-  std::vector<Q> c;
-  for (std::size_t k = first, m = 0; k < a.size(); k += 2, ++m) c.push_back(m % 2 == 0 ? a[k] : Q(-a[k]));
-  return Polynomial(c);
-}
-
 // f g' - f' g, the numerator of (arctan(g / f))'.
 Polynomial wronskian(const Polynomial& f, const Polynomial& g) { return g.derivative() * f - g * f.derivative(); }
 
@@ -46,23 +39,8 @@ bool no_sign_change(const Polynomial& p) {
   return true;
 }
 
-// ---- the space of P̂ claims (as in nik23.lemma3_2): stable a2..an, each times d_k ----
-
-std::vector<Parameter> hat_space() {
-  std::vector<Parameter> ps{{"n", Q(4), Q(9), false, true}};
-  add_factor_parameters(ps, 9);
-  for (int k = 2; k < 9; ++k) ps.push_back({"d" + std::to_string(k), fraction(1, 2), Q(2)});
-  return ps;
-}
-
-Coefficients hat_coefficients(const Point& p) {
-  const int n = degree_of(p);
-  Coefficients a = from_factors(n, p, 1);
-  const std::size_t first_d = 2 + 2 * 4;
-  for (int k = 2; k < n; ++k) a[static_cast<std::size_t>(k)] *= p[first_d + static_cast<std::size_t>(k - 2)];
-  a[0] = a[1] = 0;
-  return a;
-}
+// The P̂ claims draw from the space of nik23.lemma3_2: stable a2..an, each times d_k.
+const int kHatMaxDegree = 9;
 
 Claim ineq(bool necessary) {
   Claim c;
@@ -73,10 +51,10 @@ Claim ineq(bool necessary) {
   c.reading = "Û = a2 - 2 a4 x + 3 a6 x^2 - ..., V̂ = a3 - 2 a5 x + 3 a7 x^2 - ... (3.9); (3.8) is read as holding "
               "for every x = Omega >= 0, decided exactly (Sturm sequences). Items 2 and 3 of Lemma 3.5; items 1 and 2 "
               "are nik23.lemma3_2.";
-  c.parameters = hat_space();
+  c.parameters = perturbed_stable_space(4, kHatMaxDegree);
   c.normalisation = "an = 1; a2..a(n-1) from a stable polynomial's factors, each times d_k in [1/2, 2]";
   c.evaluate = [necessary](const Point& p) {
-    const Coefficients a = hat_coefficients(p);
+    const Coefficients a = perturbed_stable(p, kHatMaxDegree);
     const Coefficients hat = p_hat(a);
     const Polynomial uh = Q(-1) * hermite_biehler(a, 0).derivative(), vh = Q(-1) * hermite_biehler(a, 1).derivative();
     const Polynomial w = wronskian(uh, vh);
@@ -102,10 +80,10 @@ Claim lemma3_11() {
       "On the (a0, a1) D-curve, f''(a1) = N / (da1/dx)^3 with N = a1' a0'' - a0' a1'' = V̂ Û' - Û V̂'. Since V̂(0) = a3 > 0 "
       "changes sign at each of its roots, the printed pattern holds iff N keeps the sign -1 on (0, inf) (zeros of even "
       "multiplicity allowed); decided exactly.";
-  c.parameters = hat_space();
+  c.parameters = perturbed_stable_space(4, kHatMaxDegree);
   c.normalisation = "an = 1; a2..a(n-1) from a stable polynomial's factors, each times d_k in [1/2, 2]";
   c.evaluate = [](const Point& p) {
-    const Coefficients a = hat_coefficients(p);
+    const Coefficients a = perturbed_stable(p, kHatMaxDegree);
     const Polynomial uh = Q(-1) * hermite_biehler(a, 0).derivative(), vh = Q(-1) * hermite_biehler(a, 1).derivative();
     // a0' = Û, a1' = V̂ on the curve a0 = a2 x - a4 x^2 + ..., a1 = a3 x - a5 x^2 + ...
     const Polynomial n = vh * uh.derivative() - uh * vh.derivative();
@@ -125,8 +103,7 @@ Claim lemma3_11() {
 // ---- Hermite-Biehler and the phase, for stable polynomials ----
 
 std::vector<Parameter> stable_space(int min_n, int max_n, bool flip) {
-  std::vector<Parameter> ps{{"n", Q(min_n), Q(max_n), false, true}};
-  add_factor_parameters(ps, max_n);
+  std::vector<Parameter> ps = builtin::stable_space(min_n, max_n);
   if (flip) ps.push_back({"flip", Q(0), Q(1), false, true});
   return ps;
 }
@@ -138,25 +115,13 @@ struct Phase {
   bool monotone = false, real_rooted = false, interlacing = false;
 };
 
-// Interlacing of the positive roots of U and V, starting with U: merge their sorted lists.
+// Interlacing of the positive roots of U and V, starting with U.
 bool interlace_starting_with_u(const Polynomial& u, const Polynomial& v) {
-  if (geom::gcd(u, v).degree() > 0) return false;
-  auto roots = [](const Polynomial& p, const Q& width) {
-    return p.degree() <= 0 ? std::vector<std::pair<Q, Q>>{} : geom::isolate_positive_roots(p, width);
-  };
-  for (Q width = fraction(1, 1 << 10);; width /= 1024) {
-    const auto ru = roots(u, width), rv = roots(v, width);
-    std::vector<std::pair<std::pair<Q, Q>, int>> all;
-    for (const auto& r : ru) all.push_back({r, 0});
-    for (const auto& r : rv) all.push_back({r, 1});
-    std::sort(all.begin(), all.end());
-    bool apart = true;
-    for (std::size_t i = 0; i + 1 < all.size(); ++i) apart = apart && all[i].first.second < all[i + 1].first.first;
-    if (!apart) continue;  // distinct roots (no common factor): a finer width separates them
-    for (std::size_t i = 0; i < all.size(); ++i)
-      if (all[i].second != static_cast<int>(i % 2)) return false;
-    return true;
-  }
+  const auto labels = merged_positive_roots(u, v);
+  if (!labels) return false;
+  for (std::size_t i = 0; i < labels->size(); ++i)
+    if ((*labels)[i] != static_cast<int>(i % 2)) return false;
+  return true;
 }
 
 Phase phase_of(const Coefficients& a) {

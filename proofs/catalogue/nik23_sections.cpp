@@ -2,6 +2,8 @@
 // stability domain by planes.
 #include "proofs/catalogue/common.hpp"
 
+#include <tuple>
+
 #include "geom/roots.hpp"
 
 namespace stabgeom::proofs::builtin {
@@ -135,8 +137,7 @@ struct CurveB {
 CurveB curve_b(const Point& p) {
   CurveB c;
   c.dd = geom::decompose(section_b(p));
-  c.gx = c.dd.n1.derivative() * c.dd.d - c.dd.n1 * c.dd.d.derivative();
-  c.gy = c.dd.n2.derivative() * c.dd.d - c.dd.n2 * c.dd.d.derivative();
+  std::tie(c.gx, c.gy) = geom::curve_velocity(c.dd);
   return c;
 }
 

@@ -49,8 +49,7 @@ Claim corrected() {
   c.source = kSourceB1 + ", Appendix, \"Stodola criterion\" (corrected)";
   c.statement = "If a real polynomial with an > 0 is stable, all its coefficients are positive (Stodola's necessary condition).";
   c.reading = "The direction the appendix's history paragraph attributes to Stodola.";
-  c.parameters.push_back({"n", Q(1), Q(10), false, true});
-  add_factor_parameters(c.parameters, 10);
+  c.parameters = stable_space(1, 10);
   c.normalisation = "an = 1; stable polynomials drawn through their factors s + r and s^2 + b s + c (r, b, c > 0)";
   c.evaluate = [](const Point& p) {
     const int n = degree_of(p);
