@@ -53,6 +53,11 @@ Evaluation evaluate(const Point& p, bool printed) {
   for (const auto& g : e.formulas) all = all && g.equal;
   e.conclusion = truth(all);
   e.detail = all ? "the printed formulas equal the exact values" : "a printed formula differs from the exact value";
+  // The curve itself, for an independent look at its shape (curvature signs, inflections).
+  const Q &a2 = p[0], &a3 = p[1], &a4 = p[3], &a5 = p[4];
+  e.witnesses.push_back({"the exact K^2 at x = " + to_string(p[2]), to_string(f.k2_exact),
+                         "stabgeom curve --parametric \"0," + to_string(a2) + "," + to_string(Q(-a4)) + ";0," +
+                             to_string(a3) + "," + to_string(Q(-a5)) + "\" --range 0,inf"});
   return e;
 }
 

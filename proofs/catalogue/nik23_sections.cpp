@@ -30,13 +30,13 @@ geom::Section section_a(const Point& p) {
   return s;
 }
 
-std::string section_command(const geom::Section& s) {
+std::string section_command(const geom::Section& s, const std::string& command = "region") {
   auto list = [](const geom::Polynomial& q) {
     std::string out;
     for (const Q& c : q.coefficients()) out += (out.empty() ? "" : ",") + to_string(c);
     return out.empty() ? std::string("0") : out;
   };
-  return "stabgeom region --section \"" + list(s.p0) + ";" + list(s.p1) + ";" + list(s.p2) + "\"";
+  return "stabgeom " + command + " --section \"" + list(s.p0) + ";" + list(s.p1) + ";" + list(s.p2) + "\"";
 }
 
 Claim sec2a() {
@@ -203,6 +203,10 @@ Claim sec2b_p2(bool printed) {
                           equal});
     e.conclusion = truth(equal);
     e.detail = "the D-curve meets a0 = 0 at " + computed;
+    e.witnesses.push_back({"the section's D-curve", "a0 = (" + geom::to_string(cb.dd.n1, "x") + ") / (" +
+                               geom::to_string(cb.dd.d, "x") + "), a1 = (" + geom::to_string(cb.dd.n2, "x") + ") / (" +
+                               geom::to_string(cb.dd.d, "x") + ")",
+                           section_command(section_b(p), "curve")});
     return e;
   };
   if (printed) {

@@ -72,6 +72,8 @@ TEST_CASE("verdicts are reproducible and certificates re-check", "[proofs][verif
     CHECK(p.values == a.certificate->point.values);
     CHECK(c.evaluate(p).violated());
     CHECK(a.certificate->recheck == "stabgeom check " + c.id + " --params " + params);
+    // A reviewer gets something to re-check beyond the claim's own evaluation.
+    CHECK_FALSE(a.certificate->evaluation.witnesses.empty());
   }
 }
 
