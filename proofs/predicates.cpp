@@ -93,6 +93,18 @@ double max_real_part(const std::vector<double>& a) {
   return m;
 }
 
+double max_real_part(const std::vector<std::complex<double>>& a) {
+  const int n = static_cast<int>(a.size()) - 1;
+  if (n < 1 || a.back() == 0.0) return HUGE_VAL;
+  Eigen::MatrixXcd c = Eigen::MatrixXcd::Zero(n, n);
+  for (int i = 1; i < n; ++i) c(i, i - 1) = 1;
+  for (int i = 0; i < n; ++i) c(i, n - 1) = -a[static_cast<std::size_t>(i)] / a.back();
+  const Eigen::VectorXcd roots = c.eigenvalues();
+  double m = -HUGE_VAL;
+  for (int i = 0; i < n; ++i) m = std::max(m, roots[i].real());
+  return m;
+}
+
 double best_stability_margin_a0a1(const std::vector<double>& a) {
   // The D-curve a0(x) = a2 x - a4 x^2 + ..., a1(x) = a3 x - a5 x^2 + ...: the region lies in
   // the first quadrant below its positive extent.

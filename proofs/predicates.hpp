@@ -2,6 +2,7 @@
 // D-curves of coefficient planes, and the witnesses that re-check them.
 #pragma once
 
+#include <complex>
 #include <string>
 #include <vector>
 
@@ -51,6 +52,8 @@ Coefficients p_hat(const Coefficients& a);
 // Floating views for the search's margins (never for verdicts).
 // The largest real part of the roots of a0 + a1 s + ... + an s^n (Eigen, companion matrix).
 double max_real_part(const std::vector<double>& ascending);
+// The same for complex coefficients.
+double max_real_part(const std::vector<std::complex<double>>& ascending);
 
 // The inner problem of emptiness claims: the best stability margin max over (a0, a1) of
 // -max_real_part(P), searched in the box of the D-curve's positive extent (a 16 x 16 grid,

@@ -52,6 +52,13 @@ TEST_CASE("every built-in claim belongs to a catalogue id and is fully described
     for (const auto& p : c.parameters) CHECK(p.lo <= p.hi);
     if (c.corrected_by) CHECK(proofs::find_claim(*c.corrected_by) != nullptr);
   }
+  // ... and every catalogue id is covered by at least one claim.
+  std::set<std::string> covered;
+  for (const auto& c : proofs::catalogue()) covered.insert(base_id(c.id));
+  for (const auto& id : kCatalogueIds) {
+    INFO(id);
+    CHECK(covered.count(id) == 1);
+  }
 }
 
 TEST_CASE("verdicts are reproducible and certificates re-check", "[proofs][verify]") {

@@ -1,0 +1,201 @@
+// Every catalogue claim at hand-picked instances whose answers are derived here, by hand,
+// independently of the claim's code (the derivation is the comment above each check).
+#include <catch2/catch.hpp>
+
+#include <map>
+#include <set>
+
+#include "proofs/claim.hpp"
+#include "proofs/predicates.hpp"
+
+namespace proofs = stabgeom::proofs;
+using proofs::Truth;
+using stabgeom::Q;
+
+namespace {
+
+std::set<std::string> g_checked;  // the claims this file checks, for the coverage test
+
+// The claim's evaluation at the given values; every other free parameter is 1 (or its
+// lower end when 1 is outside its range): the claims ignore the factor parameters above
+// the degree n.
+proofs::Evaluation at(const std::string& id, const std::map<std::string, std::string>& given) {
+  const proofs::Claim* c = proofs::find_claim(id);
+  REQUIRE(c);
+  g_checked.insert(id);
+  std::string text;
+  std::set<std::string> names;
+  for (const auto& p : c->parameters) {
+    names.insert(p.name);
+    const auto it = given.find(p.name);
+    if (p.lo == p.hi) {  // a fixed parameter may be given, at its value
+      if (it != given.end()) CHECK(Q(it->second) == p.lo);
+      continue;
+    }
+    std::string v = it != given.end() ? it->second : (p.lo <= 1 && 1 <= p.hi ? "1" : stabgeom::to_string(p.lo));
+    text += (text.empty() ? "" : ",") + p.name + "=" + v;
+  }
+  for (const auto& [name, value] : given) {
+    INFO(name);
+    CHECK(names.count(name) == 1);
+  }
+  return c->evaluate(proofs::parse_point(*c, text, "instance"));
+}
+
+void expect(const proofs::Evaluation& e, Truth hypothesis, Truth conclusion) {
+  INFO(e.detail);
+  CHECK(e.hypothesis == hypothesis);
+  CHECK(e.conclusion == conclusion);
+}
+
+const Truth yes = Truth::yes, no = Truth::no;
+
+}  // namespace
+
+TEST_CASE("coefficient-plane claims at hand-derived instances", "[proofs][instances]") {
+  // (s + 1)(s^2 + s + 1) = s^3 + 2 s^2 + 2 s + 1: a0 ranges over (0, a1 a2 / a3) = (0, 4).
+  expect(at("nik22.bounded", {{"n", "3"}}), yes, yes);
+  // n = 3: the region {a1 > 0, 0 < a0 < a1 a2 / a3} is a wedge, convex.
+  expect(at("nik23.thm3_1", {{"n", "3"}}), yes, yes);
+  // n = 4: the region 0 < a0 < a1 (a2 a3 - a1 a4) / a3^2 lies under a concave function of a1.
+  expect(at("nik22.lemma3", {{"n", "4"}, {"c2", "2"}}), yes, yes);
+  // s^3 + s^2 + 2 s + 1 is stable (a1 a2 = 2 > a0 a3 = 1) and 0 < 1 < a1 a2 / a3; a0 = 3
+  // gives a1 a2 < a0 a3, unstable, and 3 > 2: outside. Both agree with the printed region.
+  expect(at("nik22.n3.region", {{"a0", "1"}, {"a1", "2"}}), yes, yes);
+  expect(at("nik22.n3.region", {{"a0", "3"}, {"a1", "2"}}), yes, yes);
+  // n = 4: a1 = a3 x is one-to-one in x, no double point; the parabola's printed points are
+  // the roots and vertex of a0 = a2 x - x^2.
+  expect(at("nik22.n4.lemma1", {{"a2", "1"}, {"a3", "1"}}), yes, yes);
+  expect(at("nik22.n4.parabola", {{"a2", "2"}, {"a3", "3"}}), yes, yes);
+  // (s + 1)(s^2 + s + 1)^2 = s^5 + 3 s^4 + 5 s^3 + 5 s^2 + 3 s + 1: a2 a5 = 5 < a3 a4 = 15;
+  // a0 a3 = 5 < 15, a1 a4 = 9 < 25, a2 a5 = 5 < 15.
+  expect(at("nik22.n5.mu2", {}), yes, yes);
+  expect(at("nik23.kuznetsov-nikolaev", {{"n", "5"}}), yes, yes);
+  // Stodola's necessary condition on a stable cubic.
+  expect(at("nik23.stodola.corrected", {{"n", "3"}}), yes, yes);
+  // The same quintic, a3 = 5, a4 = 3: sup a0 = 25 * 3 / 4, sup a1 = 25 / 4, sup a2 = 15, above 1, 3, 5.
+  expect(at("nik22.sup-point", {{"n", "5"}}), yes, yes);
+}
+
+TEST_CASE("n = 5 D-curve claims at hand-derived instances", "[proofs][instances]") {
+  // a2 = 2, a3 = 1, x = 1: a0' = a2 - 2x = 0, a1' = a3 - 2x = -1, a0'' = a1'' = -2, so
+  // K^2 = (a0' a1'' - a1' a0'')^2 / (a0'^2 + a1'^2)^3 = 4. B1 = -2(-2 + 1) = 2, B2 = 5 - 12 + 8 = 1:
+  // the printed (2 B1 x / B2)^2 = 16 differs, the corrected (B1 / B2^(3/2))^2 = 4 agrees.
+  expect(at("nik22.n5.a2a1.curvature", {{"a2", "2"}, {"a3", "1"}, {"x", "1"}}), yes, no);
+  expect(at("nik22.n5.a2a1.curvature.corrected", {{"a2", "2"}, {"a3", "1"}, {"x", "1"}}), yes, yes);
+  // (s + 1/2)(s^2 + s/4 + 1)^2 has a5 = a4 = 1, a3 = 37/16, a0 = 1/2: a stable point of the
+  // (a2, a1) plane at a0 = r a3^2 / 4 with r = 512 / 1369 < 1, so the region is not empty.
+  expect(at("nik22.n5.a2a1.existence.sufficient", {{"a3", "37/16"}, {"r", "512/1369"}}), yes, yes);
+  expect(at("nik22.n5.a2a1.existence.corrected", {{"a3", "37/16"}, {"r", "512/1369"}}), yes, yes);
+  expect(at("nik22.n5.a2a1.existence.necessary", {{"a3", "37/16"}, {"r", "512/1369"}}), yes, yes);
+  // A double point of a1 = a3 x - x^2, a2 = (a0 + x^2) / x has x1 + x2 = a3 and x1 x2 = a0:
+  // the printed x1,2 are the roots of x^2 - a3 x + a0.
+  expect(at("nik22.n5.a2a1.frequencies", {{"a3", "2"}, {"r", "1/2"}}), yes, yes);
+  // mu2 = 1/2: a double point needs x1 + x2 = a3 = 1 (from a1) and x1 + x2 = a2 = 1/2 (from a0).
+  expect(at("nik22.n5.lemma2.sufficient", {{"a2", "1/2"}, {"a3", "1"}}), yes, yes);
+  // mu2 = 2 (a2 = 2, a3 = 1): x1 + x2 = 1 and = 2 at once, no double point, yet mu2 >= 1. The
+  // corrected form (a double point iff mu2 = 1) holds there.
+  expect(at("nik22.n5.lemma2.necessary", {{"a2", "2"}, {"a3", "1"}}), yes, no);
+  expect(at("nik22.n5.lemma2.corrected", {{"a3", "1"}, {"mu2", "2"}}), yes, yes);
+  // mu2 = 1: a0 = a1 = a3 x - x^2, which runs back over itself past x = a3 / 2.
+  expect(at("nik22.n5.lemma2.corrected", {{"a3", "1"}, {"mu2", "1"}}), yes, yes);
+  // Section a1 = a2 a3 / 4, a2 = 4 a1 / a3: a1 = a3 x - x^2, a0 = 4 (a3 x - x^2) x / a3 - x^2. At
+  // x = a3 / 2 both derivatives vanish at (a0, a1) = (a3^2 / 4, a3^2 / 4): the printed cusp.
+  expect(at("nik23.sec2b.nonconvex.cusp", {{"a3", "2"}}), yes, yes);
+  // a0 = 0 at x = 3 a3 / 4, where a1 = 3 a3^2 / 16: at a3 = 2 that is 3/4, not the printed
+  // (a3 - a4) a4 / a5 = 1; at a3 = 4 (a root of 3 a3^2 - 16 a3 + 16) both give 3.
+  expect(at("nik23.sec2b.nonconvex.p2", {{"a3", "2"}}), yes, no);
+  expect(at("nik23.sec2b.nonconvex.p2", {{"a3", "4"}}), yes, yes);
+  expect(at("nik23.sec2b.nonconvex.p2.corrected", {{"a3", "2"}}), yes, yes);
+}
+
+TEST_CASE("n = 6 claims at hand-derived instances", "[proofs][instances]") {
+  // a5 = a6 = 1. A double point of a1 = a3 x - x^2, a0 = a2 x - a4 x^2 + x^3 has s = x1 + x2 = a3
+  // and p = x1 x2 = a3^2 - a4 a3 + a2; it exists iff p > 0 and s^2 > 4 p.
+  // a2 = 1/16, a3 = 1, a4 = 4: p < 0, none; mu2 + mu3 = 1/64 + 1/4 < 1.
+  expect(at("nik22.n6.lemma2.sufficient", {{"a2", "1/16"}, {"a3", "1"}, {"a4", "4"}}), yes, yes);
+  // a2 = 2, a3 = 1, a4 = 2: p = 1, s^2 < 4p, none; yet mu2 + mu3 = 1 + 1/2 >= 1.
+  expect(at("nik22.n6.lemma2.necessary", {{"a2", "2"}, {"a3", "1"}, {"a4", "2"}}), yes, no);
+  expect(at("nik22.n6.lemma2.corrected", {{"a2", "2"}, {"a3", "1"}, {"a4", "2"}}), yes, yes);
+  // a2 = 9/8, a3 = 1, a4 = 2: p = 1/8, s^2 - 4p = 1/2, one double point; mu2 = 9/16, mu3 = 1/2:
+  // mu2 + mu3 > 1 and 4 mu2 + 3 mu3 = 15/4 < 4. (31): mu3 a4^2 (mu2 + mu3 - 1) = 1/8 = p and
+  // mu3 a4 = 1 = s.
+  expect(at("nik22.n6.lemma2.corrected", {{"a2", "9/8"}, {"a3", "1"}, {"a4", "2"}}), yes, yes);
+  expect(at("nik22.n6.lemma2.frequencies", {{"a2", "9/8"}, {"a3", "1"}, {"a4", "2"}}), yes, yes);
+  // B has no printed property to check.
+  CHECK(at("nik22.n6.control-points.B", {{"a4", "2"}}).conclusion == Truth::unknown);
+}
+
+TEST_CASE("auxiliary-polynomial claims at hand-derived instances", "[proofs][instances]") {
+  // d_k = 1: a2..a5 of the stable quintic 3 s^4 + 5 s^3 + 5 s^2 (+ 3 s + 1), whose own (a0, a1)
+  // point is stable, so the region is not empty. P̂ = 5 + 5 s + 6 s^2 + 2 s^3: 5 * 6 > 5 * 2, stable;
+  // a2 = 5 < a3 a4 / a5 = 15. Û = 5 - 6x, V̂ = 5 - 2x: V̂'Û - V̂Û' = 20 > 0, so
+  // N = V̂Û' - ÛV̂' = -20 keeps the sign -1.
+  for (const std::string id : {"nik23.lemma3_2.necessary", "nik23.lemma3_2.sufficient", "nik23.example2.necessary",
+                               "nik23.example2.sufficient", "nik23.ineq3_8.necessary", "nik23.ineq3_8.sufficient",
+                               "nik23.lemma3_11"}) {
+    INFO(id);
+    expect(at(id, {{"n", "5"}}), yes, yes);
+  }
+  // (s^2 + s + 1)^3: a2 = 6, a3 = 7, a4 = 6, a5 = 3: (7/3)(6 - 21/12) = 119/12 > 6.
+  expect(at("nik23.example3.necessary", {{"n", "6"}}), yes, yes);
+  expect(at("nik23.example3.sufficient", {{"n", "6"}}), yes, yes);
+  // Û = 5 - 6x (root 5/6), V̂ = 5 - 2x (root 5/2): positive, simple, interlacing, Û(0) > 0;
+  // da0/dx = Û and da1/dx = V̂ on the D-curve.
+  expect(at("nik23.stmt3_6", {{"n", "5"}}), yes, yes);
+  expect(at("nik23.stmt3_7", {{"n", "5"}}), yes, yes);
+  // n = 6 with a2 = a3(A) a4 - 3 a3(A)^2 / 4 pushed past the vertex A = (a3, a2) = (2, 3) at
+  // a4 = 3: P̂ = a2 + 2 s + 6 s^2 + 2 s^3 + 3 s^4 is stable iff 2 * 6 * 2 > 4 a2 + 12, a2 < 3.
+  const proofs::Coefficients above{Q("51/16"), Q(2), Q(6), Q(2), Q(3)}, below{Q("45/16"), Q(2), Q(6), Q(2), Q(3)};
+  CHECK_FALSE(proofs::is_stable(above));
+  CHECK(proofs::is_stable(below));
+  expect(at("nik22.n6.control-points.A", {{"a4", "3"}, {"eps", "1/16"}}), yes, yes);
+}
+
+TEST_CASE("Hermite-Biehler and phase claims at hand-derived instances", "[proofs][instances]") {
+  // s^2 + s + 1: U = 1 - x, V = 1. V'U - VU' = 1 > 0. The argument starts at pi/4, crosses the
+  // imaginary axis once (x = 1) and tends to pi = n pi / 2, past the printed pi (n - 1) / 2.
+  expect(at("nik23.hb-phase.monotone", {{"n", "2"}}), yes, yes);
+  expect(at("nik23.hb-phase.range", {{"n", "2"}}), yes, no);
+  expect(at("nik23.hb-phase.range.corrected", {{"n", "2"}}), yes, yes);
+  expect(at("nik23.thm3_3.hb.necessary", {{"n", "2"}}), yes, yes);
+  expect(at("nik23.thm3_3.phase", {{"n", "2"}}), yes, yes);
+  // flip = 1: s^2 - s + 1, unstable, with U = 1 - x as before and V = -1 (no roots), U(0) > 0:
+  // the printed conditions hold; the corrected ones ask V(0) = a1 > 0.
+  expect(at("nik23.thm3_3.hb.sufficient", {{"n", "2"}, {"flip", "1"}}), yes, no);
+  expect(at("nik23.thm3_3.hb.corrected", {{"n", "2"}, {"flip", "1"}}), no, no);
+  // s^3 + s^2 + s + 2: positive coefficients, a1 a2 = 1 < a0 a3 = 2, unstable.
+  expect(at("nik23.stodola", {{"n", "3"}, {"a0", "2"}}), yes, no);
+}
+
+TEST_CASE("the free coefficient's complex region at hand-derived instances", "[proofs][instances]") {
+  // n = 2, Q = s^2 + s (factors b1 = c1 = 1, z scaled by P(0) = 1): z + Q is Hurwitz iff
+  // v^2 < a1^2 u (from Re sqrt(a1^2 - 4z) < a1): 1 +- 9/10 i inside, 1 + 11/10 i outside.
+  expect(at("nik23.free-coefficient", {{"n", "2"}, {"u1", "1"}, {"v1", "9/10"}, {"u2", "1"}, {"v2", "-9/10"},
+                                       {"t", "1/2"}}),
+         yes, yes);
+  expect(at("nik23.free-coefficient", {{"n", "2"}, {"u1", "1"}, {"v1", "11/10"}, {"u2", "1"}, {"v2", "0"},
+                                       {"t", "1/2"}}),
+         no, yes);
+  // n = 3, Q = s^3 + 2 s^2 + 2 s ((s + 1)(s^2 + s + 1) - 1): the boundary is u = 2 w^2,
+  // v = w^3 - 2 w, a loop over |w| < sqrt 2 whose turning X'Y'' - Y'X'' = 12 w^2 + 8 never changes
+  // sign. At u = 2 (w = 1) the loop spans |v| < 1: 2 + 9/10 i is stable, 2 + 11/10 i is not.
+  expect(at("nik23.free-coefficient", {{"n", "3"}, {"u1", "2"}, {"v1", "9/10"}, {"u2", "2"}, {"v2", "11/10"},
+                                       {"t", "0"}}),
+         no, yes);
+  expect(at("nik23.free-coefficient", {{"n", "3"}, {"u1", "2"}, {"v1", "9/10"}, {"u2", "2"}, {"v2", "-9/10"},
+                                       {"t", "1"}}),
+         yes, yes);
+}
+
+TEST_CASE("every catalogue id is checked at a hand-derived instance", "[proofs][instances][coverage]") {
+  // Run after the cases above (Catch2 runs test cases in declaration order by default).
+  std::string missing;
+  for (const auto& c : proofs::catalogue())
+    if (!g_checked.count(c.id)) missing += c.id + " ";
+  // Not derived by hand: the components of nik23.sec2a.disconnected's section (its
+  // counterexample is replayed by the regression test), the non-convexity of
+  // nik23.sec2b.nonconvex (region_geometry_test decides the same section with a5 = 1/2 and
+  // re-checks its certificate), and the trace on both sides of A1.
+  CHECK(missing == "nik22.n6.control-points.A1 nik23.sec2a.disconnected nik23.sec2b.nonconvex ");
+}
