@@ -6,3 +6,6 @@ target_link_libraries(region_bench PRIVATE stabgeom_geom benchmark::benchmark st
 add_executable(curve_bench curve_bench.cpp)
 target_include_directories(curve_bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(curve_bench PRIVATE stabgeom_geom benchmark::benchmark stabgeom_warnings)
+add_executable(search_bench search_bench.cpp)
+target_include_directories(search_bench PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(search_bench PRIVATE stabgeom_catalogue stabgeom_proofs benchmark::benchmark stabgeom_warnings)

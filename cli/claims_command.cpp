@@ -75,6 +75,7 @@ ordered_json verdict_json(const proofs::Claim& c, const proofs::Verdict& v) {
   j["decided"] = v.decided;
   j["method"] = v.method;
   if (v.evaluations > 0) j["evaluations"] = v.evaluations;
+  if (v.evaluations_to_certificate >= 0) j["evaluations_to_certificate"] = v.evaluations_to_certificate;
   if (v.interrupted) j["interrupted"] = true;
   if (v.found && v.certificate && v.found->point.values != v.certificate->point.values) {
     j["found"] = evaluation_json(c, v.found->point, v.found->evaluation);

@@ -25,6 +25,14 @@ double parameter_at(const Parameter& p, double u) {
   return lo + t * (hi - lo);
 }
 
+double parameter_u(const Parameter& p, double value) {
+  const double lo = to_double(p.lo), hi = to_double(p.hi);
+  if (!(hi > lo)) return 0;
+  if (p.integer) return std::clamp((value - lo + 0.5) / (hi - lo + 1), 0.0, 1.0);
+  if (!p.linear && lo > 0) return std::clamp(std::log(value / lo) / std::log(hi / lo), 0.0, 1.0);
+  return std::clamp((value - lo) / (hi - lo), 0.0, 1.0);
+}
+
 std::string_view to_string(Truth t) {
   switch (t) {
     case Truth::yes: return "true";

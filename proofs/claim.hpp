@@ -35,6 +35,8 @@ struct Parameter {
 // The value at u in [0, 1] of the parameter's range, as samplers and searches map it:
 // log-uniform for positive ranges unless linear, floor-uniform over the integers.
 double parameter_at(const Parameter& p, double u);
+// Its inverse: the u in [0, 1] at which parameter_at gives `value` (clamped).
+double parameter_u(const Parameter& p, double value);
 
 // Exact values of all parameters, in the claim's order.
 struct Point {
@@ -72,6 +74,16 @@ struct Evaluation {
   bool violated() const { return hypothesis == Truth::yes && conclusion == Truth::no; }
 };
 
+// A boundary manifold of the claim that no single parameter value describes (the equality
+// case of a "<=" between parameters, the threshold of an "iff"): `project` maps a point to
+// a point exactly on it, usually by solving for one parameter, or to nullopt when that
+// falls outside the space. Points on such a manifold have measure zero, so samplers and
+// searches would never meet them on their own.
+struct Boundary {
+  std::string name;
+  std::function<std::optional<Point>(const Point&)> project;
+};
+
 struct Claim {
   std::string id;         // as in claims/CATALOGUE.md
   std::string source;     // text file, section, equation
@@ -81,6 +93,8 @@ struct Claim {
   std::string normalisation;  // how the scale invariance was used to fix parameters
   std::function<Evaluation(const Point&)> evaluate;
   std::function<double(const std::vector<double>&)> margin;  // optional
+  // Drawn in a quarter of the random points, and tried on every search candidate.
+  std::vector<Boundary> boundaries;
   // Set when the claim is proved for the whole parameter space, symbolically or by an
   // exact decision procedure: the argument, in words (sampling then only cross-checks).
   std::optional<std::string> proof;

@@ -3,7 +3,9 @@
 #include <Eigen/Eigenvalues>
 #include <nlopt.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 
 #include "geom/hurwitz.hpp"
 
@@ -105,6 +107,130 @@ double max_real_part(const std::vector<std::complex<double>>& a) {
   return m;
 }
 
+double evaluate(const FloatPoly& p, double x) {
+  double v = 0;
+  for (std::size_t k = p.size(); k-- > 0;) v = v * x + p[k];
+  return v;
+}
+
+FloatPoly derivative(const FloatPoly& p) {
+  FloatPoly d;
+  for (std::size_t k = 1; k < p.size(); ++k) d.push_back(static_cast<double>(k) * p[k]);
+  return d;
+}
+
+FloatPoly hermite_biehler(const std::vector<double>& a, std::size_t first) {
+  FloatPoly p;
+  for (std::size_t k = first, m = 0; k < a.size(); k += 2, ++m) p.push_back(m % 2 == 0 ? a[k] : -a[k]);
+  return p;
+}
+
+namespace {
+
+// Trailing zeros dropped.
+FloatPoly trimmed(FloatPoly p) {
+  while (!p.empty() && p.back() == 0) p.pop_back();
+  return p;
+}
+
+// Cauchy's bound on the moduli of the roots (1 for constants).
+double root_bound(const FloatPoly& p0) {
+  const FloatPoly p = trimmed(p0);
+  double b = 1;
+  for (std::size_t k = 0; k + 1 < p.size(); ++k) b = std::max(b, 1 + std::abs(p[k] / p.back()));
+  return b;
+}
+
+std::vector<std::complex<double>> roots_of(const FloatPoly& p0) {
+  const FloatPoly p = trimmed(p0);
+  const int n = static_cast<int>(p.size()) - 1;
+  std::vector<std::complex<double>> r;
+  if (n < 1) return r;
+  Eigen::MatrixXd c = Eigen::MatrixXd::Zero(n, n);
+  for (int i = 1; i < n; ++i) c(i, i - 1) = 1;
+  for (int i = 0; i < n; ++i) c(i, n - 1) = -p[static_cast<std::size_t>(i)] / p.back();
+  const Eigen::VectorXcd e = c.eigenvalues();
+  for (int i = 0; i < n; ++i) r.push_back(e[i]);
+  return r;
+}
+
+}  // namespace
+
+double min_relative_wronskian(const FloatPoly& f, const FloatPoly& g, bool at_zero) {
+  const FloatPoly df = derivative(f), dg = derivative(g);
+  const double r = 2 * std::max(root_bound(f), root_bound(g));
+  double worst = HUGE_VAL;
+  auto at = [&](double x) {
+    const double a = evaluate(f, x) * evaluate(dg, x), b = evaluate(df, x) * evaluate(g, x);
+    const double scale = std::abs(a) + std::abs(b);
+    worst = std::min(worst, scale > 0 ? (a - b) / scale : 0.0);
+  };
+  if (at_zero) at(0);
+  for (int i = 0; i <= 256; ++i) at(r * std::pow(2.0, -24.0 * (256 - i) / 256));  // 2^-24 R ... R
+  return worst;
+}
+
+namespace {
+
+// The roots of u (label 0) and v (label 1) merged by real part, or minus the worst defect.
+double root_pattern_margin(const FloatPoly& u, const FloatPoly& v, bool alternate) {
+  std::vector<std::pair<double, int>> merged;
+  double largest = 0, defect = 0;
+  for (int which = 0; which < 2; ++which)
+    for (const auto& z : roots_of(which == 0 ? u : v)) {
+      largest = std::max(largest, std::abs(z));
+      merged.push_back({z.real(), which});
+      defect = std::max(defect, std::abs(z.imag()) / std::max(std::abs(z), 1e-300));
+      if (z.real() <= 0) defect = std::max(defect, 1.0);
+    }
+  if (defect > 1e-9) return -defect;
+  std::sort(merged.begin(), merged.end());
+  double gap = merged.empty() ? 1.0 : merged.front().first / largest;
+  for (std::size_t i = 0; i < merged.size(); ++i) {
+    if (alternate && merged[i].second != static_cast<int>(i % 2)) return -1;
+    if (i > 0) gap = std::min(gap, (merged[i].first - merged[i - 1].first) / largest);
+  }
+  return gap;
+}
+
+}  // namespace
+
+double interlacing_margin(const FloatPoly& u, const FloatPoly& v) { return root_pattern_margin(u, v, true); }
+
+double real_positive_roots_margin(const FloatPoly& p) { return root_pattern_margin(p, {}, false); }
+
+double best_in_box(const std::function<double(double, double)>& f, double x_lo, double x_hi, double y_lo,
+                   double y_hi) {
+  if (!(x_lo < x_hi && y_lo < y_hi)) return -HUGE_VAL;
+  auto at = [&](double u, double v) { return f(x_lo + (x_hi - x_lo) * u, y_lo + (y_hi - y_lo) * v); };
+  // The grid, then a local polish from each of its three best points (a thin region can
+  // sit beside the best grid point's basin).
+  std::vector<std::pair<double, std::pair<double, double>>> grid;
+  for (int i = 1; i < 16; ++i)
+    for (int j = 1; j < 16; ++j) grid.push_back({at(i / 16.0, j / 16.0), {i / 16.0, j / 16.0}});
+  std::partial_sort(grid.begin(), grid.begin() + 3, grid.end(),
+                    [](const auto& a, const auto& b) { return a.first > b.first || (a.first == b.first && a.second < b.second); });
+  double best = grid.front().first;
+  for (int k = 0; k < 3; ++k) {
+    nlopt::opt local(nlopt::LN_SBPLX, 2);
+    local.set_lower_bounds({0.0, 0.0});
+    local.set_upper_bounds({1.0, 1.0});
+    local.set_max_objective(
+        [](unsigned, const double* x, double*, void* d) { return (*static_cast<decltype(at)*>(d))(x[0], x[1]); }, &at);
+    local.set_maxeval(60);
+    local.set_xtol_rel(1e-6);
+    local.set_initial_step(1.0 / 32);
+    std::vector<double> x{grid[static_cast<std::size_t>(k)].second.first, grid[static_cast<std::size_t>(k)].second.second};
+    double value = grid[static_cast<std::size_t>(k)].first;
+    try {
+      local.optimize(x, value);
+    } catch (const std::exception&) {
+    }
+    best = std::max(best, value);
+  }
+  return best;
+}
+
 double best_stability_margin_a0a1(const std::vector<double>& a) {
   // The D-curve a0(x) = a2 x - a4 x^2 + ..., a1(x) = a3 x - a5 x^2 + ...: the region lies in
   // the first quadrant below its positive extent.
@@ -120,39 +246,13 @@ double best_stability_margin_a0a1(const std::vector<double>& a) {
     if (u > 0 && v > 0) A = std::max(A, u), B = std::max(B, v);
   }
   if (!(A > 0 && B > 0)) A = B = 1;
-  auto margin = [&](double a0, double a1) {
-    std::vector<double> c = a;
-    c[0] = a0, c[1] = a1;
-    return -max_real_part(c);
-  };
-  double best = -HUGE_VAL, bu = 0.5, bv = 0.5;
-  for (int i = 1; i < 16; ++i)
-    for (int j = 1; j < 16; ++j) {
-      const double m = margin(A * i / 16, B * j / 16);
-      if (m > best) best = m, bu = i / 16.0, bv = j / 16.0;
-    }
-  struct Data {
-    decltype(margin)* f;
-    double A, B;
-  } data{&margin, A, B};
-  nlopt::opt local(nlopt::LN_SBPLX, 2);
-  local.set_lower_bounds({0.0, 0.0});
-  local.set_upper_bounds({1.0, 1.0});
-  local.set_max_objective(
-      [](unsigned, const double* x, double*, void* d) {
-        auto* p = static_cast<Data*>(d);
-        return (*p->f)(p->A * x[0], p->B * x[1]);
+  return best_in_box(
+      [&](double a0, double a1) {
+        std::vector<double> c = a;
+        c[0] = a0, c[1] = a1;
+        return -max_real_part(c);
       },
-      &data);
-  local.set_maxeval(60);
-  local.set_xtol_rel(1e-6);
-  std::vector<double> x{bu, bv};
-  double f = best;
-  try {
-    local.optimize(x, f);
-  } catch (const std::exception&) {
-  }
-  return std::max(best, f);
+      0, A, 0, B);
 }
 
 std::string describe(const Coefficients& a) {

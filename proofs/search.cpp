@@ -31,13 +31,16 @@ struct Space {
 
 // One optimisation run: its algorithm, seed, start, and what it found.
 struct Run {
+  bool scan = false;  // a seeded uniform scan of the margin instead of an NLopt algorithm
   nlopt::algorithm algorithm;
   std::uint64_t seed;
   long budget;
   std::vector<double> start;
   std::vector<std::vector<double>> candidates;  // u with a positive margin, first ones
+  std::vector<long> candidate_at;                // the run's evaluation count at each
   double best = -HUGE_VAL;
   std::vector<double> best_u;
+  long best_at = 0;
   long evaluations = 0;
 };
 
@@ -69,13 +72,41 @@ double objective(unsigned n, const double* x, double* grad, void* data) {
   if (m > s->run->best) {
     s->run->best = m;
     s->run->best_u = u;
+    s->run->best_at = s->run->evaluations;
   }
-  if (m > 0 && s->run->candidates.size() < 8) s->run->candidates.push_back(u);
+  if (m > 0 && s->run->candidates.size() < 8) {
+    s->run->candidates.push_back(u);
+    s->run->candidate_at.push_back(s->run->evaluations);
+  }
   return m;
 }
 
 void execute(Run& run, const Space& space, Shared shared) {
   shared.run = &run;
+  if (run.scan) {
+    // Uniform points, as random sampling draws them (a parameter's boundary cases in a
+    // quarter of the draws) but through the cheap margin; stops at the first positive one
+    // (the other runs still follow, in run order).
+    std::uint64_t x = run.seed | 1;
+    auto next = [&] {
+      x ^= x << 13, x ^= x >> 7, x ^= x << 17;
+      return x;
+    };
+    std::vector<double> u(space.free.size());
+    try {
+      for (long k = 0; k < run.budget && run.candidates.empty(); ++k) {
+        for (std::size_t i = 0; i < u.size(); ++i) {
+          const Parameter& par = space.claim->parameters[space.free[i]];
+          u[i] = static_cast<double>(next() >> 11) * 0x1.0p-53;
+          if (!par.special.empty() && next() % 4 == 0)
+            u[i] = parameter_u(par, to_double(par.special[next() % par.special.size()]));
+        }
+        objective(static_cast<unsigned>(u.size()), u.data(), nullptr, &shared);
+      }
+    } catch (const nlopt::forced_stop&) {
+    }
+    return;
+  }
   nlopt::srand(static_cast<unsigned long>(run.seed));
   const unsigned n = static_cast<unsigned>(space.free.size());
   nlopt::opt opt(run.algorithm, n);
@@ -123,8 +154,12 @@ void execute(Run& run, const Space& space, Shared shared) {
 
 Verdict verify_search(const Claim& claim, const SearchOptions& o) {
   // The exact random baseline first: its points are decided exactly.
-  Verdict v = verify_random(claim, {o.seed, o.budget});
-  if (v.verdict == "refuted" || !claim.margin || claim.proof) {
+  Verdict v = o.baseline ? verify_random(claim, {o.seed, o.budget}) : Verdict{};
+  if (!o.baseline) {
+    v.id = claim.id, v.seed = o.seed, v.budget = o.budget, v.verdict = "confirmed", v.strength = "no-counterexample";
+    v.reason = "search only (no exact baseline)";
+  }
+  if (v.verdict == "refuted" || !claim.margin || (claim.proof && o.baseline)) {
     if (!claim.margin) v.method = "random (no margin)";
     return v;
   }
@@ -145,6 +180,16 @@ Verdict verify_search(const Claim& claim, const SearchOptions& o) {
     state ^= state << 13, state ^= state >> 7, state ^= state << 17;
     return state;
   };
+  {
+    // Run 0: a uniform scan of the margin, an eighth of the budget, so that violations that
+    // are not thin cost about what random sampling pays for them.
+    Run r;
+    r.scan = true;
+    r.algorithm = nlopt::GN_DIRECT_L;  // unused
+    r.seed = next();
+    r.budget = std::max(20L, total / starts);
+    runs.push_back(std::move(r));
+  }
   for (int s = 0; s < starts; ++s) {
     Run r;
     r.algorithm = portfolio[s % 4];
@@ -190,13 +235,22 @@ Verdict verify_search(const Claim& claim, const SearchOptions& o) {
   v.interrupted = (o.interrupt && o.interrupt->load()) || (o.seconds > 0 && Clock::now() > shared.deadline);
 
   // Certification, in run order, on this thread (the exact code is not thread-safe).
+  long before = 0;  // margin evaluations of the runs before this one
   for (const Run& r : runs) {
     std::vector<std::vector<double>> cands = r.candidates;
-    if (!r.best_u.empty()) cands.push_back(r.best_u);
-    for (const auto& u : cands) {
+    std::vector<long> at = r.candidate_at;
+    if (!r.best_u.empty()) cands.push_back(r.best_u), at.push_back(r.best_at);
+    for (std::size_t ci = 0; ci < cands.size(); ++ci) {
+      const auto& u = cands[ci];
       // Coarse rationals first (short certificates), finer ones for narrow violations.
-      for (int bits : {12, 24, 40, 53}) {
-        const Point p = rationalise(claim, space.values(u), bits);
+      // The point itself at several precisions, then its projections onto the boundary
+      // manifolds, where the violations of non-strict claims live.
+      std::vector<Point> tries;
+      for (int bits : {12, 24, 40, 53}) tries.push_back(rationalise(claim, space.values(u), bits));
+      for (const Boundary& b : claim.boundaries)
+        for (int bits : {12, 53})
+          if (auto q = b.project(rationalise(claim, space.values(u), bits))) tries.push_back(*q);
+      for (const Point& p : tries) {
         Evaluation e;
         try {
           e = claim.evaluate(p);
@@ -206,12 +260,14 @@ Verdict verify_search(const Claim& claim, const SearchOptions& o) {
         if (!e.violated()) continue;
         v.verdict = "refuted";
         v.strength.clear();
+        v.evaluations_to_certificate = before + at[ci];
         v.found = Certificate{p, e, check_command(claim, p)};
         v.certificate = certificate_at(claim, shrink(claim, p));
         v.reason = v.certificate->evaluation.detail;
         return v;
       }
     }
+    before += r.evaluations;
   }
   double best = -HUGE_VAL;
   for (const Run& r : runs) best = std::max(best, r.best);
@@ -221,8 +277,10 @@ Verdict verify_search(const Claim& claim, const SearchOptions& o) {
     v.reason = "interrupted after " + std::to_string(v.evaluations) + " margin evaluations; no certificate yet";
     return v;
   }
-  v.reason += "; the NLopt search (" + std::to_string(v.evaluations) + " margin evaluations, best margin " +
-              std::to_string(best) + ") found no candidate that survives the exact check";
+  char best_text[32];
+  std::snprintf(best_text, sizeof best_text, "%.3g", best);
+  v.reason += "; the NLopt search (" + std::to_string(v.evaluations) + " margin evaluations, best margin " + best_text +
+              ") found no candidate that survives the exact check";
   return v;
 }
 

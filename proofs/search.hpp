@@ -4,10 +4,13 @@
 // certificates are shrunk (certify.hpp).
 //
 // The space: each free parameter mapped from u in [0, 1], log-scaled for positive ranges
-// (linear when the parameter says so; integers by floor). The portfolio: GN_DIRECT_L,
+// (linear when the parameter says so; integers by floor). The portfolio: first a seeded
+// uniform scan of the margin (an eighth of the budget: violations that are not thin cost
+// what random sampling pays for them, at the margin's price), then GN_DIRECT_L,
 // GN_CRS2_LM, GN_ISRES and G_MLSL_LDS with LN_SBPLX, each restarted from seeded random
 // points, each run with its own nlopt::opt and its own seed (NLopt's generator is
-// thread-local). Runs are spread over threads and merged in run order, so the result
+// thread-local). Every candidate is certified as rounded and as projected onto each of
+// the claim's boundary manifolds (Claim::boundaries). Runs are spread over threads and merged in run order, so the result
 // depends on the seed and the budget only, not on the thread count — unless the time
 // budget or an interrupt cuts runs short.
 #pragma once
@@ -27,6 +30,9 @@ struct SearchOptions {
   // Set asynchronously (a signal handler) to stop cleanly: the verdict keeps what was found.
   const std::atomic<bool>* interrupt = nullptr;
   bool progress = false;  // a live line on stderr
+  // Run the exact random baseline first (verify's behaviour). Off: the NLopt search alone,
+  // also for proved claims (benchmarks compare the two methods this way).
+  bool baseline = true;
 };
 
 // The default method: the seeded random baseline (budget exact points), then, when the

@@ -51,6 +51,12 @@ Point draw(const Claim& c, SplitMix& rng) {
     // A short rational: the simplest within 2^-12, so that certificates stay short.
     p.values.push_back(rational_near(par, parameter_at(par, u)));
   }
+  // A claim with boundary manifolds: a quarter of the draws moved onto one of them.
+  if (!c.boundaries.empty()) {
+    const std::uint64_t r = rng.next();
+    if (r % 4 == 0)
+      if (auto q = c.boundaries[(r / 4) % c.boundaries.size()].project(p)) return *q;
+  }
   return p;
 }
 

@@ -38,6 +38,9 @@ struct Verdict {
   std::uint64_t seed = 0;
   std::string method = "random";
   long evaluations = 0;     // margin evaluations of the search
+  // For a certificate found by the search: the margin evaluations, counted run by run in
+  // run order, up to the one that proposed it (-1: none). Independent of the thread count.
+  long evaluations_to_certificate = -1;
   bool interrupted = false;
 };
 

@@ -71,6 +71,12 @@ std::vector<double> perturbed_stable(const std::vector<double>& v, int max_n) {
   return a;
 }
 
+std::optional<Point> with_parameter(const std::vector<Parameter>& ps, Point p, std::size_t i, const Q& v) {
+  if (v < ps[i].lo || v > ps[i].hi) return std::nullopt;
+  p.values[i] = v;
+  return p;
+}
+
 bool equals(const geom::AlgebraicNumber& a, const Q& v) {
   if (a.lo == a.hi) return a.lo == v;
   return a.lo < v && v <= a.hi && sgn(a.poly.evaluate(v)) == 0;

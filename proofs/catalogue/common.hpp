@@ -42,6 +42,10 @@ std::vector<Parameter> perturbed_stable_space(int min_n, int max_n);
 Coefficients perturbed_stable(const Point& p, int max_n);
 std::vector<double> perturbed_stable(const std::vector<double>& v, int max_n);
 
+// p with parameter i set to v, or nullopt when v lies outside that parameter's range: for
+// the projections of Claim::boundaries.
+std::optional<Point> with_parameter(const std::vector<Parameter>& ps, Point p, std::size_t i, const Q& v);
+
 // Whether the algebraic number a (the only root of a.poly in (lo, hi], or lo == hi) is v.
 bool equals(const geom::AlgebraicNumber& a, const Q& v);
 

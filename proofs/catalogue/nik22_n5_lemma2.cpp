@@ -31,6 +31,11 @@ Facts facts(const Point& p) {
   return f;
 }
 
+// mu2 = 1: a2 = a3 a4 / a5, the threshold of the "iff".
+std::vector<Boundary> threshold() {
+  return {{"mu2 = 1", [ps = space()](const Point& p) { return with_parameter(ps, p, 0, Q(p[1] * p[2] / p[3])); }}};
+}
+
 Witness curve_witness(const Facts& f) {
   return {"the (a0, a1) D-curve", f.si.overlap ? "retraces itself" : std::to_string(f.si.points.size()) + " double points",
           plane_command("curve", f.a, 0, 1)};
@@ -45,6 +50,7 @@ const std::string kProof =
 Claim sufficient() {
   Claim c;
   c.id = "nik22.n5.lemma2.sufficient";
+  c.boundaries = threshold();
   c.source = kSourceA + ", §3, Lemma 2, eq. (2)-(5)";
   c.statement = "n = 5: if mu2 < 1, the (a0, a1) D-curve a1 = a3 x - a5 x^2, a0 = a2 x - a4 x^2 does not self-intersect.";
   c.reading = "x ranges over [0, inf) as in (4); x = 0 is a single point, so the open range (0, inf) is checked.";
@@ -66,6 +72,7 @@ Claim sufficient() {
 Claim necessary() {
   Claim c;
   c.id = "nik22.n5.lemma2.necessary";
+  c.boundaries = threshold();
   c.source = kSourceA + ", §3, Lemma 2, eq. (2)-(5)";
   c.statement = "n = 5: if the (a0, a1) D-curve (2) does not self-intersect, then mu2 < 1.";
   c.reading = "The \"only if\" half of \"necessary and sufficient\".";

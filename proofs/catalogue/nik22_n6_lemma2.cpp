@@ -35,6 +35,18 @@ Facts facts(const Coefficients& a) {
 
 Coefficients coefficients(const Point& p) { return {Q(0), Q(0), p[0], p[1], p[2], p[3], p[4]}; }
 
+// The thresholds mu2 + mu3 = 1 and 4 mu2 + 3 mu3 = 4, solved for a2:
+// a2 = (a3 a4 / a5)(1 - c a3 a6 / (a4 a5)) with c = 1 and c = 3/4.
+std::vector<Boundary> thresholds() {
+  auto on = [](Q c) {
+    return [c, ps = space()](const Point& p) {
+      const Q &a3 = p[1], &a4 = p[2], &a5 = p[3], &a6 = p[4];
+      return with_parameter(ps, p, 0, Q(a3 * a4 / a5 * (1 - c * a3 * a6 / (a4 * a5))));
+    };
+  };
+  return {{"mu2 + mu3 = 1", on(Q(1))}, {"4 mu2 + 3 mu3 = 4", on(fraction(3, 4))}};
+}
+
 Witness curve_witness(const Facts& f) {
   return {"the (a0, a1) D-curve", std::to_string(f.si.points.size()) + " double point(s)", plane_command("curve", f.a, 0, 1)};
 }
@@ -54,6 +66,7 @@ Claim direction(bool necessary) {
                           : "n = 6: if mu2 + mu3 < 1, the (a0, a1) D-curve (22), (23) does not self-intersect.";
   c.reading = "Double points with 0 < x1 < x2 < inf as in (27); decided exactly (CGAL's algebraic kernel).";
   c.parameters = space();
+  c.boundaries = thresholds();
   c.normalisation = "a5 = a6 = 1 (a(k) -> c lambda^k a(k)); mu2 = a2 / (a3 a4), mu3 = a3 / a4";
   c.evaluate = [necessary](const Point& p) {
     const Facts f = facts(coefficients(p));
@@ -87,6 +100,7 @@ Claim corrected() {
                 "and then in exactly one point.";
   c.reading = "The discriminant of (31), which the printed proof leaves out, adds the second condition.";
   c.parameters = space();
+  c.boundaries = thresholds();
   c.normalisation = "a5 = a6 = 1";
   c.evaluate = [](const Point& p) {
     const Facts f = facts(coefficients(p));

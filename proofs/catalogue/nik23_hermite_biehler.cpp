@@ -109,6 +109,15 @@ Claim statement_3_6() {
     e.witnesses.push_back(polynomial_witness("the stable polynomial", a));
     return e;
   };
+  // Violated where Û(0) <= 0 or the roots of Û, V̂ stop being real, positive, interlacing.
+  c.margin = [](const std::vector<double>& v) {
+    const std::vector<double> a = from_factors(static_cast<int>(v[0]), v, 1);
+    const FloatPoly uh = derivative(hermite_biehler(a, 0)), vh = derivative(hermite_biehler(a, 1));
+    FloatPoly nu = uh, nv = vh;
+    for (double& x : nu) x = -x;
+    for (double& x : nv) x = -x;
+    return -std::min(nu.empty() ? 1.0 : nu[0] / (std::abs(nu[0]) + 1e-300), interlacing_margin(nu, nv));
+  };
   return c;
 }
 
@@ -136,6 +145,12 @@ Claim statement_3_7() {
                std::to_string(r1.roots.size()) + " of " + std::to_string(da1.degree());
     e.witnesses.push_back(region_witness(r, a, 0, 1));
     return e;
+  };
+  // Violated where a root of da0/dx = Û or da1/dx = V̂ leaves the positive real axis.
+  c.margin = [](const std::vector<double>& v) {
+    const std::vector<double> a = from_factors(static_cast<int>(v[0]), v, 1);
+    return -std::min(real_positive_roots_margin(derivative(hermite_biehler(a, 0))),
+                     real_positive_roots_margin(derivative(hermite_biehler(a, 1))));
   };
   return c;
 }

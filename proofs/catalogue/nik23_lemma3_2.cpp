@@ -93,6 +93,16 @@ Claim example(int n, bool necessary) {
     return e;
   };
   c.margin = [n, necessary](const std::vector<double>& v) { return margin(v, n, necessary); };
+  // The equality case of the printed inequality, reached by the scale d2 of a2.
+  const std::size_t d2 = 2 + 2 * static_cast<std::size_t>(n / 2);
+  c.boundaries.push_back({five ? "a2 = a3 a4 / a5" : "a2 = (a3 / a5)(a4 - 3 a3 a6 / (4 a5))",
+                          [n, five, d2, ps = c.parameters](const Point& p) -> std::optional<Point> {
+                            const Coefficients a = perturbed_stable(p, n);
+                            const Q target = five ? Q(a[3] * a[4] / a[5])
+                                                  : Q(a[3] / a[5] * (a[4] - 3 * a[3] * a[6] / (4 * a[5])));
+                            if (sgn(target) <= 0) return std::nullopt;
+                            return with_parameter(ps, p, d2, Q(target / a[2] * p[d2]));
+                          }});
   return c;
 }
 

@@ -4,6 +4,9 @@
 
 #include "geom/roots.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 namespace stabgeom::proofs::builtin {
 namespace {
 
@@ -42,6 +45,18 @@ bool no_sign_change(const Polynomial& p) {
 // The P̂ claims draw from the space of nik23.lemma3_2: stable a2..an, each times d_k.
 const int kHatMaxDegree = 9;
 
+// Floating views for the margins: P̂, Û = -U' and V̂ = -V'.
+std::vector<double> p_hat_floating(const std::vector<double>& a) {
+  std::vector<double> h;
+  for (std::size_t j = 0; j + 2 < a.size(); ++j) h.push_back(static_cast<double>(j / 2 + 1) * a[j + 2]);
+  return h;
+}
+FloatPoly minus_derivative(const FloatPoly& p) {
+  FloatPoly d = derivative(p);
+  for (double& c : d) c = -c;
+  return d;
+}
+
 Claim ineq(bool necessary) {
   Claim c;
   c.id = necessary ? "nik23.ineq3_8.necessary" : "nik23.ineq3_8.sufficient";
@@ -66,6 +81,14 @@ Claim ineq(bool necessary) {
                geom::to_string(w, "x") + (positive ? " > 0" : " is not > 0") + " on [0, inf)";
     e.witnesses.push_back(polynomial_witness("P̂", hat));
     return e;
+  };
+  // The relative Wronskian of (Û, V̂) on [0, inf) against P̂'s rightmost root.
+  c.margin = [necessary](const std::vector<double>& v) {
+    const std::vector<double> a = perturbed_stable(v, kHatMaxDegree);
+    const double w = min_relative_wronskian(minus_derivative(hermite_biehler(a, 0)),
+                                            minus_derivative(hermite_biehler(a, 1)), true);
+    const double root = max_real_part(p_hat_floating(a));
+    return necessary ? std::min(-root, -w) : std::min(w, root);
   };
   return c;
 }
@@ -96,6 +119,13 @@ Claim lemma3_11() {
                " on (0, inf)";
     e.witnesses.push_back({"the (a0, a1) D-curve", "", plane_command("curve", a, 0, 1)});
     return e;
+  };
+  // N = -(V̂'Û - V̂Û'): violated where P̂ is stable and the Wronskian dips below 0.
+  c.margin = [](const std::vector<double>& v) {
+    const std::vector<double> a = perturbed_stable(v, kHatMaxDegree);
+    const double w = min_relative_wronskian(minus_derivative(hermite_biehler(a, 0)),
+                                            minus_derivative(hermite_biehler(a, 1)), false);
+    return std::min(-max_real_part(p_hat_floating(a)), -w);
   };
   return c;
 }
@@ -186,6 +216,11 @@ Claim hb_phase(int part) {
     e.witnesses.push_back(polynomial_witness("the stable polynomial", f.a));
     return e;
   };
+  if (part == 0)
+    c.margin = [](const std::vector<double>& v) {
+      const std::vector<double> a = from_factors(static_cast<int>(v[0]), v, 1);
+      return -min_relative_wronskian(hermite_biehler(a, 0), hermite_biehler(a, 1), false);
+    };
   if (part == 1) {
     c.corrected_by = "nik23.hb-phase.range.corrected";
     c.fails_where = "for every stable P: after its n - 1 axis crossings the argument keeps increasing beyond pi(n-1)/2";
@@ -245,6 +280,21 @@ Claim thm3_3(int part) {
     }
     e.witnesses.push_back(polynomial_witness("P", a));
     return e;
+  };
+  c.margin = [part](const std::vector<double>& v) {
+    std::vector<double> a = from_factors(static_cast<int>(v[0]), v, 1);
+    if ((part == 1 || part == 2) && v.back() >= 1)
+      for (std::size_t k = 1; k < a.size(); k += 2) a[k] = -a[k];
+    const double scale = *std::max_element(a.begin(), a.end(), [](double x, double y) { return std::abs(x) < std::abs(y); });
+    const double conditions = std::min(hermite_biehler(a, 0)[0] / std::abs(scale),
+                                       interlacing_margin(hermite_biehler(a, 0), hermite_biehler(a, 1)));
+    if (part == 0) return std::min(-max_real_part(a), -conditions);
+    if (part == 1) return std::min(conditions, max_real_part(a));
+    if (part == 2) return std::min({conditions, a[1] / std::abs(scale), max_real_part(a)});
+    // The Mikhailov curve u(w) + j v(w): its argument must increase on (0, inf).
+    FloatPoly u(a.size(), 0.0), w(a.size(), 0.0);
+    for (std::size_t k = 0; k < a.size(); ++k) (k % 2 == 0 ? u : w)[k] = ((k / 2) % 2 == 0 ? 1 : -1) * a[k];
+    return std::min(-max_real_part(a), -min_relative_wronskian(u, w, false));
   };
   if (part == 1) {
     c.corrected_by = "nik23.thm3_3.hb.corrected";

@@ -2,6 +2,7 @@
 // stability domain by planes.
 #include "proofs/catalogue/common.hpp"
 
+#include <algorithm>
 #include <tuple>
 
 #include "geom/roots.hpp"
@@ -75,6 +76,21 @@ Claim sec2a() {
           Coefficients(q.coefficients().begin(), q.coefficients().end())));
     }
     return e;
+  };
+  // Violated where the section has stable points on one side of a1crit only: the best
+  // stability margin on each side (inner problems over boxes that hold every stable point:
+  // a2 a5 < a3 a4 and a1 a4 < a2 a3 are necessary), so that the larger is positive and the
+  // smaller negative.
+  c.margin = [](const std::vector<double>& v) {
+    const double a3 = v[0], A0 = v[1], A1 = v[2], A2 = v[3], a4 = v[4], a5 = v[5];
+    const double x0 = A0 / A2, crit = a3 * x0 - a5 * x0 * x0;
+    const double a2_max = a3 * a4 / a5, a1_max = a2_max * a3 / a4;
+    auto stability = [&](double a1, double a2) {
+      return -max_real_part(std::vector<double>{A0 * (a1 / A1 + a2 / A2 - 1), a1, a2, a3, a4, a5});
+    };
+    const double left = best_in_box(stability, 0, std::min(crit, a1_max), 0, a2_max);
+    const double right = best_in_box(stability, std::max(crit, 0.0), a1_max, 0, a2_max);
+    return std::min(std::max(left, right), -std::min(left, right));
   };
   return c;
 }

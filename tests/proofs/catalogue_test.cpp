@@ -1,6 +1,7 @@
 // The claim model, the built-in catalogue and the random verdicts.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <fstream>
 #include <set>
 
@@ -146,6 +147,59 @@ TEST_CASE("bad parameters are errors naming the parameter", "[proofs][errors]") 
   CHECK_THROWS_WITH(proofs::parse_point(*c, "a2", "--params"),
                     "--params: not a name=value pair (read \"a2\"; expected name=value,... such as a2=60,a3=54) "
                     "[bad-params]");
+}
+
+TEST_CASE("boundary projections land exactly on their manifolds", "[proofs][catalogue]") {
+  // Draw many points of each claim with boundaries and project them: every projection that
+  // exists stays in the space and satisfies the manifold's equation exactly.
+  auto mu2 = [](const proofs::Point& p) { return Q(p[0] * p[3] / (p[1] * p[2])); };
+  auto mu3 = [](const proofs::Point& p) { return Q(p[1] * p[4] / (p[2] * p[3])); };
+  int projected = 0;
+  for (const auto& c : proofs::catalogue()) {
+    if (c.boundaries.empty()) continue;
+    INFO(c.id);
+    for (int k = 1; k <= 40; ++k) {
+      proofs::Point p;
+      for (const auto& par : c.parameters)
+        p.values.push_back(par.integer ? par.lo : par.lo + (par.hi - par.lo) * fraction(k, 41));
+      for (const auto& b : c.boundaries) {
+        const auto q = b.project(p);
+        if (!q) continue;
+        ++projected;
+        INFO(b.name);
+        for (std::size_t i = 0; i < q->values.size(); ++i) {
+          CHECK(c.parameters[i].lo <= (*q)[i]);
+          CHECK((*q)[i] <= c.parameters[i].hi);
+        }
+        CHECK_NOTHROW(c.evaluate(*q));
+        if (b.name == "mu2 = 1") CHECK(mu2(*q) == 1);
+        if (b.name == "mu2 + mu3 = 1") CHECK(mu2(*q) + mu3(*q) == 1);
+        if (b.name == "4 mu2 + 3 mu3 = 4") CHECK(4 * mu2(*q) + 3 * mu3(*q) == 4);
+      }
+    }
+  }
+  CHECK(projected > 100);
+}
+
+TEST_CASE("margins are finite and point at the counterexamples", "[proofs][catalogue][search]") {
+  // At each certificate ever found, a claim's margin is not clearly negative: it is the
+  // search's guide to those violations (boundary cases sit at 0).
+  std::ifstream in(STABGEOM_REGRESSION_FILE);
+  REQUIRE(in.good());
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    const auto space = line.find(' ');
+    const auto* c = proofs::find_claim(line.substr(0, space));
+    REQUIRE(c);
+    if (!c->margin) continue;
+    INFO(line);
+    const proofs::Point p = proofs::parse_point(*c, line.substr(space + 1), "regression");
+    std::vector<double> v;
+    for (const Q& x : p.values) v.push_back(stabgeom::to_double(x));
+    const double m = c->margin(v);
+    CHECK(std::isfinite(m));
+    CHECK(m > -1e-6);
+  }
 }
 
 TEST_CASE("every counterexample ever found is still a counterexample", "[proofs][regression]") {

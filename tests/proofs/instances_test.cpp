@@ -52,7 +52,9 @@ const Truth yes = Truth::yes, no = Truth::no;
 
 }  // namespace
 
-TEST_CASE("coefficient-plane claims at hand-derived instances", "[proofs][instances]") {
+namespace {
+
+void coefficient_plane_claims_at_hand_derived_instances() {
   // (s + 1)(s^2 + s + 1) = s^3 + 2 s^2 + 2 s + 1: a0 ranges over (0, a1 a2 / a3) = (0, 4).
   expect(at("nik22.bounded", {{"n", "3"}}), yes, yes);
   // n = 3: the region {a1 > 0, 0 < a0 < a1 a2 / a3} is a wedge, convex.
@@ -77,7 +79,7 @@ TEST_CASE("coefficient-plane claims at hand-derived instances", "[proofs][instan
   expect(at("nik22.sup-point", {{"n", "5"}}), yes, yes);
 }
 
-TEST_CASE("n = 5 D-curve claims at hand-derived instances", "[proofs][instances]") {
+void n_5_d_curve_claims_at_hand_derived_instances() {
   // a2 = 2, a3 = 1, x = 1: a0' = a2 - 2x = 0, a1' = a3 - 2x = -1, a0'' = a1'' = -2, so
   // K^2 = (a0' a1'' - a1' a0'')^2 / (a0'^2 + a1'^2)^3 = 4. B1 = -2(-2 + 1) = 2, B2 = 5 - 12 + 8 = 1:
   // the printed (2 B1 x / B2)^2 = 16 differs, the corrected (B1 / B2^(3/2))^2 = 4 agrees.
@@ -109,7 +111,7 @@ TEST_CASE("n = 5 D-curve claims at hand-derived instances", "[proofs][instances]
   expect(at("nik23.sec2b.nonconvex.p2.corrected", {{"a3", "2"}}), yes, yes);
 }
 
-TEST_CASE("n = 6 claims at hand-derived instances", "[proofs][instances]") {
+void n_6_claims_at_hand_derived_instances() {
   // a5 = a6 = 1. A double point of a1 = a3 x - x^2, a0 = a2 x - a4 x^2 + x^3 has s = x1 + x2 = a3
   // and p = x1 x2 = a3^2 - a4 a3 + a2; it exists iff p > 0 and s^2 > 4 p.
   // a2 = 1/16, a3 = 1, a4 = 4: p < 0, none; mu2 + mu3 = 1/64 + 1/4 < 1.
@@ -126,7 +128,7 @@ TEST_CASE("n = 6 claims at hand-derived instances", "[proofs][instances]") {
   CHECK(at("nik22.n6.control-points.B", {{"a4", "2"}}).conclusion == Truth::unknown);
 }
 
-TEST_CASE("auxiliary-polynomial claims at hand-derived instances", "[proofs][instances]") {
+void auxiliary_polynomial_claims_at_hand_derived_instances() {
   // d_k = 1: a2..a5 of the stable quintic 3 s^4 + 5 s^3 + 5 s^2 (+ 3 s + 1), whose own (a0, a1)
   // point is stable, so the region is not empty. P̂ = 5 + 5 s + 6 s^2 + 2 s^3: 5 * 6 > 5 * 2, stable;
   // a2 = 5 < a3 a4 / a5 = 15. Û = 5 - 6x, V̂ = 5 - 2x: V̂'Û - V̂Û' = 20 > 0, so
@@ -152,7 +154,7 @@ TEST_CASE("auxiliary-polynomial claims at hand-derived instances", "[proofs][ins
   expect(at("nik22.n6.control-points.A", {{"a4", "3"}, {"eps", "1/16"}}), yes, yes);
 }
 
-TEST_CASE("Hermite-Biehler and phase claims at hand-derived instances", "[proofs][instances]") {
+void hermite_biehler_and_phase_claims_at_hand_derived_instances() {
   // s^2 + s + 1: U = 1 - x, V = 1. V'U - VU' = 1 > 0. The argument starts at pi/4, crosses the
   // imaginary axis once (x = 1) and tends to pi = n pi / 2, past the printed pi (n - 1) / 2.
   expect(at("nik23.hb-phase.monotone", {{"n", "2"}}), yes, yes);
@@ -168,7 +170,7 @@ TEST_CASE("Hermite-Biehler and phase claims at hand-derived instances", "[proofs
   expect(at("nik23.stodola", {{"n", "3"}, {"a0", "2"}}), yes, no);
 }
 
-TEST_CASE("the free coefficient's complex region at hand-derived instances", "[proofs][instances]") {
+void the_free_coefficient_s_complex_region_at_hand_derived_instances() {
   // n = 2, Q = s^2 + s (factors b1 = c1 = 1, z scaled by P(0) = 1): z + Q is Hurwitz iff
   // v^2 < a1^2 u (from Re sqrt(a1^2 - 4z) < a1): 1 +- 9/10 i inside, 1 + 11/10 i outside.
   expect(at("nik23.free-coefficient", {{"n", "2"}, {"u1", "1"}, {"v1", "9/10"}, {"u2", "1"}, {"v2", "-9/10"},
@@ -188,8 +190,23 @@ TEST_CASE("the free coefficient's complex region at hand-derived instances", "[p
          yes, yes);
 }
 
+}  // namespace
+
+TEST_CASE("coefficient-plane claims at hand-derived instances", "[proofs][instances]") { coefficient_plane_claims_at_hand_derived_instances(); }
+TEST_CASE("n = 5 D-curve claims at hand-derived instances", "[proofs][instances]") { n_5_d_curve_claims_at_hand_derived_instances(); }
+TEST_CASE("n = 6 claims at hand-derived instances", "[proofs][instances]") { n_6_claims_at_hand_derived_instances(); }
+TEST_CASE("auxiliary-polynomial claims at hand-derived instances", "[proofs][instances]") { auxiliary_polynomial_claims_at_hand_derived_instances(); }
+TEST_CASE("Hermite-Biehler and phase claims at hand-derived instances", "[proofs][instances]") { hermite_biehler_and_phase_claims_at_hand_derived_instances(); }
+TEST_CASE("the free coefficient's complex region at hand-derived instances", "[proofs][instances]") { the_free_coefficient_s_complex_region_at_hand_derived_instances(); }
+
 TEST_CASE("every catalogue id is checked at a hand-derived instance", "[proofs][instances][coverage]") {
-  // Run after the cases above (Catch2 runs test cases in declaration order by default).
+  // Every group again (ctest runs each test case in a process of its own).
+  coefficient_plane_claims_at_hand_derived_instances();
+  n_5_d_curve_claims_at_hand_derived_instances();
+  n_6_claims_at_hand_derived_instances();
+  auxiliary_polynomial_claims_at_hand_derived_instances();
+  hermite_biehler_and_phase_claims_at_hand_derived_instances();
+  the_free_coefficient_s_complex_region_at_hand_derived_instances();
   std::string missing;
   for (const auto& c : proofs::catalogue())
     if (!g_checked.count(c.id)) missing += c.id + " ";

@@ -61,8 +61,53 @@ TEST_CASE("the search gives the same verdict with one thread and with two", "[pr
   const auto two = proofs::verify_search(c, {5, 20, 2});
   CHECK(one.verdict == two.verdict);
   CHECK(one.evaluations == two.evaluations);
+  CHECK(one.evaluations_to_certificate == two.evaluations_to_certificate);
   REQUIRE(one.certificate.has_value() == two.certificate.has_value());
   if (one.certificate) CHECK(one.certificate->point.values == two.certificate->point.values);
+}
+
+TEST_CASE("the search alone reports the evaluations it needed", "[proofs][search]") {
+  const proofs::Claim c = needle();
+  proofs::SearchOptions o;
+  o.seed = 1, o.budget = 20, o.threads = 1, o.baseline = false;
+  const auto v = proofs::verify_search(c, o);
+  REQUIRE(v.verdict == "refuted");
+  CHECK(v.instances == 0);  // no exact random baseline
+  CHECK(v.evaluations_to_certificate > 0);
+  CHECK(v.evaluations_to_certificate <= v.evaluations);
+}
+
+namespace {
+Q on_parabola(const Q& x) { return Q(x * x / 3 + fraction(1, 7919)); }
+}  // namespace
+
+TEST_CASE("a violation that lives on a boundary manifold is found through it", "[proofs][search]") {
+  // Violated only on the parabola y = x^2 / 3 + 1/7919 (measure zero): no random point and no rounded
+  // floating optimum lands on it exactly, but the projection onto it of any point does (its exact points have large denominators,
+  // which the short rationals of samplers and certification never have).
+  proofs::Claim c;
+  c.id = "test.diagonal";
+  c.source = c.statement = c.reading = c.normalisation = "test";
+  c.parameters = {{"x", Q(0), Q(1), true}, {"y", Q(0), Q(1), true}};
+  c.evaluate = [](const proofs::Point& p) {
+    proofs::Evaluation e;
+    e.conclusion = p[1] == on_parabola(p[0]) && p[0] > fraction(1, 2) ? proofs::Truth::no : proofs::Truth::yes;
+    return e;
+  };
+  c.margin = [](const std::vector<double>& v) { return std::min(1e-9 - std::fabs(v[1] - v[0] * v[0] / 3 - 1.0 / 7919), v[0] - 0.5); };
+  CHECK(proofs::verify_search(c, {1, 50, 1}).verdict == "confirmed");
+  c.boundaries.push_back({"y = x^2 / 3 + 1/7919", [](const proofs::Point& p) {
+                            proofs::Point q = p;
+                            q.values[1] = on_parabola(q.values[0]);
+                            return std::optional<proofs::Point>(q);
+                          }});
+  const auto v = proofs::verify_random(c, {1, 50});
+  REQUIRE(v.verdict == "refuted");  // a quarter of the draws sit on the parabola
+  CHECK(v.certificate->point[1] == on_parabola(v.certificate->point[0]));
+  // The search alone reaches it too: its candidates are projected before the exact check.
+  proofs::SearchOptions o;
+  o.seed = 1, o.budget = 50, o.threads = 1, o.baseline = false;
+  CHECK(proofs::verify_search(c, o).verdict == "refuted");
 }
 
 TEST_CASE("an interrupted search says so and keeps no false certificate", "[proofs][search]") {
