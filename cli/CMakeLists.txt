@@ -7,6 +7,6 @@ add_executable(stabgeom
   claims_command.cpp
   files.cpp
 )
-target_include_directories(stabgeom PRIVATE ${CMAKE_BINARY_DIR}/generated)
+target_link_libraries(stabgeom PRIVATE stabgeom_build_info)
 target_link_libraries(stabgeom PRIVATE stabgeom_catalogue stabgeom_proofs stabgeom_geom stabgeom_reports CLI11::CLI11 nlohmann_json::nlohmann_json
                       stabgeom_warnings)

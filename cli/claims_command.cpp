@@ -1,6 +1,6 @@
 // stabgeom list [--json]
-// stabgeom check CLAIM --params name=value,... [--json]
-// stabgeom verify CLAIM... | --all [--seed S] [--budget N] [--json]
+// stabgeom check CLAIM --params name=value,... [--expect holds|violated] [--json]
+// stabgeom verify CLAIM... | --all [--seed S] [--budget N] [--out DIR] [--json]
 #include <nlohmann/json.hpp>
 
 #include <ostream>
@@ -11,14 +11,21 @@
 #include "proofs/claim.hpp"
 #include "proofs/search.hpp"
 #include "proofs/verify.hpp"
+#include "reports/claim_json.hpp"
+#include "reports/report.hpp"
 
 #include <atomic>
+#include <chrono>
+#include <ctime>
 #include <csignal>
 
 namespace stabgeom::cli {
 namespace {
 
 using nlohmann::ordered_json;
+using reports::claim_json;
+using reports::evaluation_json;
+using reports::verdict_json;
 
 // Budgets beyond this are refused: each point costs up to tens of milliseconds.
 constexpr long kMaxBudget = 1000000;
@@ -28,72 +35,13 @@ const proofs::Claim& claim_named(const std::string& id, const std::string& place
   fail("unknown-claim", place, id, "no such claim in the catalogue", "an id from `stabgeom list`");
 }
 
-ordered_json claim_json(const proofs::Claim& c) {
-  auto params = ordered_json::array();
-  for (const auto& p : c.parameters) {
-    ordered_json j{{"name", p.name}, {"lo", to_string(p.lo)}, {"hi", to_string(p.hi)}};
-    if (p.integer) j["integer"] = true;
-    params.push_back(j);
-  }
-  ordered_json j{{"id", c.id},          {"source", c.source},   {"statement", c.statement},
-                 {"reading", c.reading}, {"parameters", params}, {"normalisation", c.normalisation}};
-  if (c.proof) j["proof"] = *c.proof;
-  if (c.corrected_by) j["corrected_by"] = *c.corrected_by;
-  if (c.fails_where) j["fails_where"] = *c.fails_where;
-  return j;
-}
-
-ordered_json evaluation_json(const proofs::Claim& c, const proofs::Point& p, const proofs::Evaluation& e) {
-  ordered_json params;
-  for (std::size_t i = 0; i < c.parameters.size(); ++i) params[c.parameters[i].name] = to_string(p[i]);
-  auto witnesses = ordered_json::array();
-  for (const auto& w : e.witnesses) witnesses.push_back({{"what", w.what}, {"value", w.value}, {"recheck", w.recheck}});
-  auto formulas = ordered_json::array();
-  for (const auto& f : e.formulas)
-    formulas.push_back({{"name", f.name}, {"printed", f.printed}, {"computed", f.computed}, {"equal", f.equal}});
-  ordered_json j{{"params", params},
-                 {"hypothesis", std::string(proofs::to_string(e.hypothesis))},
-                 {"conclusion", std::string(proofs::to_string(e.conclusion))},
-                 {"violated", e.violated()},
-                 {"detail", e.detail},
-                 {"witnesses", witnesses}};
-  if (!formulas.empty()) j["formulas"] = formulas;
-  return j;
-}
-
-ordered_json verdict_json(const proofs::Claim& c, const proofs::Verdict& v) {
-  ordered_json j{{"id", v.id}, {"source", c.source}, {"statement", c.statement}, {"verdict", v.verdict}};
-  if (!v.strength.empty()) j["strength"] = v.strength;
-  j["reason"] = v.reason;
-  if (v.certificate) {
-    j["certificate"] = evaluation_json(c, v.certificate->point, v.certificate->evaluation);
-    j["certificate"]["recheck"] = v.certificate->recheck;
-  }
-  if (v.strength == "exact-instances") j["instances"] = v.decided;
-  j["points_drawn"] = v.instances;
-  j["hypothesis_held"] = v.hypothesis_held;
-  j["decided"] = v.decided;
-  j["method"] = v.method;
-  if (v.evaluations > 0) j["evaluations"] = v.evaluations;
-  if (v.evaluations_to_certificate >= 0) j["evaluations_to_certificate"] = v.evaluations_to_certificate;
-  if (v.interrupted) j["interrupted"] = true;
-  if (v.found && v.certificate && v.found->point.values != v.certificate->point.values) {
-    j["found"] = evaluation_json(c, v.found->point, v.found->evaluation);
-    j["found"]["recheck"] = v.found->recheck;
-  }
-  j["seed"] = v.seed;
-  j["budget"] = v.budget;
-  if (c.corrected_by) j["corrected_by"] = *c.corrected_by;
-  if (c.fails_where && v.verdict == "refuted") j["fails_where"] = *c.fails_where;
-  return j;
-}
-
 struct ListOptions {
   bool json = false;
 };
 
 struct CheckOptions {
   std::string id, params;
+  std::string expect;  // "", "holds" or "violated": the exit code says whether it matched
   bool json = false;
 };
 
@@ -106,6 +54,7 @@ struct VerifyOptions {
   int threads = 0;
   double seconds = 0;
   std::string checkpoint;
+  std::string out;  // report directory
 };
 
 // The checkpoint of a verify run: the options, and each finished claim's JSON and text.
@@ -140,6 +89,13 @@ Checkpoint load_checkpoint(const VerifyOptions& o) {
   return cp;
 }
 
+std::string utc_now() {
+  const std::time_t t = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return buf;
+}
+
 // SIGINT / SIGTERM stop the search cleanly: the verdicts keep what was found.
 std::atomic<bool> g_interrupt{false};
 extern "C" void on_interrupt(int) { g_interrupt = true; }
@@ -155,15 +111,33 @@ int run_list(const ListOptions& o, std::ostream& out) {
   return 0;
 }
 
+// Exit codes of check (for users' CI): 0 the expectation matched (or none was given),
+// 1 it did not, 3 the evaluation could not decide what the expectation needs; bad input
+// is 2 (main.cpp).
+int check_exit_code(const CheckOptions& o, const proofs::Evaluation& e) {
+  if (o.expect.empty()) return 0;
+  const bool decided = e.hypothesis == proofs::Truth::no ||
+                       (e.hypothesis == proofs::Truth::yes && e.conclusion != proofs::Truth::unknown);
+  if (!decided) return 3;
+  return e.violated() == (o.expect == "violated") ? 0 : 1;
+}
+
 int run_check(const CheckOptions& o, std::ostream& out) {
   const proofs::Claim& c = claim_named(o.id, "check");
+  if (!o.expect.empty() && o.expect != "holds" && o.expect != "violated")
+    fail("bad-usage", "--expect", o.expect, "no such expectation", "holds or violated");
   const proofs::Point p = proofs::parse_point(c, o.params, "--params");
   const proofs::Evaluation e = c.evaluate(p);
   ordered_json j{{"id", c.id}};
   j.update(evaluation_json(c, p, e));
+  const int code = check_exit_code(o, e);
+  if (!o.expect.empty()) {
+    j["expected"] = o.expect;
+    j["matched"] = code == 0;
+  }
   if (o.json) {
     out << j.dump(2) << '\n';
-    return 0;
+    return code;
   }
   out << c.id << " at " << proofs::format_point(c, p) << '\n';
   out << "  hypothesis: " << proofs::to_string(e.hypothesis) << ", conclusion: " << proofs::to_string(e.conclusion)
@@ -174,7 +148,10 @@ int run_check(const CheckOptions& o, std::ostream& out) {
         << '\n';
   for (const auto& w : e.witnesses)
     out << "  " << w.what << ": " << w.value << (w.recheck.empty() ? "" : "\n    re-check: " + w.recheck) << '\n';
-  return 0;
+  if (!o.expect.empty())
+    out << "  expected: " << o.expect << " => "
+        << (code == 0 ? "matched" : code == 1 ? "NOT matched" : "undecided (inconclusive)") << '\n';
+  return code;
 }
 
 int run_verify(const VerifyOptions& o, std::ostream& out) {
@@ -188,7 +165,12 @@ int run_verify(const VerifyOptions& o, std::ostream& out) {
     fail("bad-usage", "--threads", std::to_string(o.threads), "out of range", "0 (all cores) <= N <= 256");
   if (!(o.seconds >= 0) || o.seconds > 1e6)
     fail("bad-usage", "--seconds", std::to_string(o.seconds), "out of range", "0 (no limit) <= S <= 1e6");
+  if (!o.out.empty() && !o.checkpoint.empty())
+    fail("bad-usage", "--out", o.out, "a report needs every verdict of this run, and --checkpoint skips some",
+         "--out or --checkpoint, not both");
   g_interrupt = false;
+  const auto run_start = std::chrono::steady_clock::now();
+  std::vector<reports::ReportEntry> entries;
   std::signal(SIGINT, on_interrupt);
   std::signal(SIGTERM, on_interrupt);
   std::vector<const proofs::Claim*> claims;
@@ -205,6 +187,7 @@ int run_verify(const VerifyOptions& o, std::ostream& out) {
       continue;
     }
     proofs::Verdict v;
+    const auto claim_start = std::chrono::steady_clock::now();
     if (g_interrupt) {
       v.id = c->id;
       v.verdict = "inconclusive";
@@ -223,6 +206,8 @@ int run_verify(const VerifyOptions& o, std::ostream& out) {
     if (v.verdict == "refuted" && c->corrected_by) t += "  corrected form: " + *c->corrected_by + '\n';
     results.push_back(verdict_json(*c, v));
     text += t;
+    if (!o.out.empty())
+      entries.push_back({c, v, std::chrono::duration<double>(std::chrono::steady_clock::now() - claim_start).count()});
     // A claim cut short is not done: a resumed run judges it again.
     if (!o.checkpoint.empty() && !v.interrupted) {
       cp.done[c->id] = {{"json", results.back()}, {"text", t}};
@@ -232,6 +217,13 @@ int run_verify(const VerifyOptions& o, std::ostream& out) {
   }
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
+  if (!o.out.empty()) {
+    reports::RunRecord run;
+    run.seed = o.seed, run.budget = o.budget, run.method = o.method, run.threads = o.threads;
+    run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - run_start).count();
+    run.started = utc_now();
+    reports::write_report(o.out, entries, run, "--out");
+  }
   if (o.json)
     out << ordered_json{{"seed", o.seed}, {"budget", o.budget}, {"method", o.method}, {"claims", results}}.dump(2) << '\n';
   else out << text;
@@ -252,6 +244,8 @@ void add_claims_commands(CLI::App& app, Action& action) {
     CLI::App* sub = app.add_subcommand("check", "Evaluate one claim exactly at one point of its parameter space");
     sub->add_option("claim", o->id, "The claim's id (see `stabgeom list`)")->required();
     sub->add_option("--params", o->params, "name=value,... exact rationals, e.g. a2=60,a3=54")->required();
+    sub->add_option("--expect", o->expect,
+                    "holds or violated: exit 0 when the evaluation matches, 1 when not, 3 when undecided");
     sub->add_flag("--json", o->json, "Print JSON: hypothesis, conclusion, violated, detail, witnesses, formulas");
     sub->callback([o, &action] { action = [o](std::ostream& out) { return run_check(*o, out); }; });
   }
@@ -268,6 +262,8 @@ void add_claims_commands(CLI::App& app, Action& action) {
     sub->add_option("--seconds", o->seconds, "Wall-clock limit per claim for the search (0: none)")->capture_default_str();
     sub->add_option("--checkpoint", o->checkpoint,
                     "Record each judged claim in FILE; a rerun with the same options resumes from it");
+    sub->add_option("--out", o->out,
+                    "Write the report to DIR: index.html, report.json, claims/ID.md, junit.xml, run.json");
     sub->add_flag("--json", o->json, "Print JSON: seed, budget, and per claim id, verdict, strength, certificate, ...");
     sub->callback([o, &action] { action = [o](std::ostream& out) { return run_verify(*o, out); }; });
   }

@@ -17,7 +17,7 @@ constexpr int kExitInternal = 70;  // EX_SOFTWARE
 int main(int argc, char** argv) {
   CLI::App app{"stabgeom: exact verification of claims about stability domains"};
   app.set_version_flag("--version", std::string("stabgeom ") + stabgeom::build::version + " (" +
-                                        stabgeom::build::git_hash + ")");
+                                        stabgeom::build::git_hash() + ")");
   app.require_subcommand(1);
   stabgeom::cli::Action action;
   stabgeom::cli::add_hurwitz_command(app, action);

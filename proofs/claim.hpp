@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "geom/rational.hpp"
+#include "geom/section.hpp"
 
 namespace stabgeom::proofs {
 
@@ -65,12 +66,23 @@ struct FormulaCheck {
   bool equal = false;
 };
 
+// A point to mark on a plot, in the plotted section's coordinates.
+struct PlotMark {
+  std::string what;
+  geom::PointQ at;
+};
+
 struct Evaluation {
   Truth hypothesis = Truth::yes;
   Truth conclusion = Truth::unknown;
   std::string detail;  // what was computed, in words (and why a Truth is unknown)
   std::vector<Witness> witnesses;
   std::vector<FormulaCheck> formulas;
+  // What a report draws for this point: the plane or section the claim is about (its
+  // D-curve and stability region), with the instance's own points marked. Absent when the
+  // claim has no such plane (the complex free coefficient, say).
+  std::optional<geom::Section> plot;
+  std::vector<PlotMark> marks;
   bool violated() const { return hypothesis == Truth::yes && conclusion == Truth::no; }
 };
 

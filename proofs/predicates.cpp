@@ -50,6 +50,13 @@ PlaneRegion plane_region(const Coefficients& a, int i, int j, bool with_convexit
   return r;
 }
 
+void plot_plane(Evaluation& e, const Coefficients& a, int i, int j, bool mark_instance) {
+  e.plot = geom::Section::coefficient_plane(a, i, j);
+  if (mark_instance)
+    e.marks.push_back({"the instance (a" + std::to_string(i) + ", a" + std::to_string(j) + ")",
+                       {a[static_cast<std::size_t>(i)], a[static_cast<std::size_t>(j)]}});
+}
+
 Witness region_witness(const PlaneRegion& r, const Coefficients& a, int i, int j) {
   if (r.topology.empty) {
     return {"the (a" + std::to_string(i) + ", a" + std::to_string(j) + ") region is empty",

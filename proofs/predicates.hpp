@@ -40,6 +40,10 @@ PlaneRegion plane_region(const Coefficients& a, int i, int j, bool with_convexit
 // A witness for the region: a stable point (non-empty) or the empty arrangement.
 Witness region_witness(const PlaneRegion& r, const Coefficients& a, int i, int j);
 
+// Sets e.plot to the (ai, aj) plane of a, and marks the instance's own point (ai, aj)
+// when `mark_instance` (not for instances whose ai, aj are placeholders).
+void plot_plane(Evaluation& e, const Coefficients& a, int i, int j, bool mark_instance);
+
 // The D-curve's double points for x in (0, inf) of the (ai, aj) plane.
 geom::SelfIntersections plane_self_intersections(const Coefficients& a, int i, int j);
 

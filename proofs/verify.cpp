@@ -80,6 +80,7 @@ Verdict verify_random(const Claim& claim, const VerifyOptions& o) {
   for (long k = 0; k < o.budget; ++k) {
     const Point p = draw(claim, rng);
     ++v.instances;
+    if (!v.representative) v.representative = p;
     Evaluation e;
     try {
       e = claim.evaluate(p);
@@ -98,6 +99,7 @@ Verdict verify_random(const Claim& claim, const VerifyOptions& o) {
       continue;
     }
     ++v.decided;
+    if (v.decided == 1) v.representative = p;
     if (e.conclusion == Truth::no) {
       v.verdict = "refuted";
       v.found = Certificate{p, e, check_command(claim, p)};

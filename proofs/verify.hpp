@@ -31,6 +31,9 @@ struct Verdict {
   std::string reason;
   std::optional<Certificate> certificate;  // shrunk (certify.hpp)
   std::optional<Certificate> found;        // as first found, before shrinking
+  // For a verdict without certificate: the first point drawn where the hypothesis held and
+  // the conclusion was decided (or else the first point drawn), for reports to show.
+  std::optional<Point> representative;
   long budget = 0;       // points drawn at most
   long instances = 0;    // points drawn
   long hypothesis_held = 0;

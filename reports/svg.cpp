@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "geom/roots.hpp"
+#include "reports/escape.hpp"
 
 namespace stabgeom::reports {
 namespace {
@@ -33,16 +34,7 @@ std::string number(double v) {
   return fmt::format("{:.4g}", v);
 }
 
-std::string escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '&') out += "&amp;";
-    else out += c;
-  }
-  return out;
-}
+std::string escape(const std::string& s) { return escape_markup(s); }
 
 // The segment of a k1 + b k2 + c = 0 inside the frame, if any.
 bool clip_line(double a, double b, double c, const Frame& f, double out[4]) {
@@ -69,7 +61,8 @@ bool clip_line(double a, double b, double c, const Frame& f, double out[4]) {
 
 }  // namespace
 
-std::string region_svg(const geom::Section& section, const geom::RegionSummary& s) {
+std::string region_svg(const geom::Section& section, const geom::RegionSummary& s, const std::vector<SvgMark>& marks,
+                       const std::string& id) {
   const Frame f{to_double(s.view.k1_lo), to_double(s.view.k1_hi), to_double(s.view.k2_lo), to_double(s.view.k2_hi)};
   std::string o = fmt::format(
       "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0}\" height=\"{1}\" viewBox=\"0 0 {0} {1}\" "
@@ -77,8 +70,9 @@ std::string region_svg(const geom::Section& section, const geom::RegionSummary& 
       kWidth, kHeight);
   o += fmt::format("<rect x=\"0\" y=\"0\" width=\"{}\" height=\"{}\" fill=\"white\"/>\n", kWidth, kHeight);
   o += fmt::format(
-      "<clipPath id=\"plot\"><rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\"/></clipPath>\n",
+      "<clipPath id=\"{}\"><rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\"/></clipPath>\n", id,
       kLeft, kTop, kWidth - kLeft - kRight, kHeight - kTop - kBottom);
+  const std::string clip = "clip-path=\"url(#" + id + ")\"";
 
   // The stable set: the exact polygons when every component is bounded, else the exact
   // grid's cells, merged along rows.
@@ -86,7 +80,7 @@ std::string region_svg(const geom::Section& section, const geom::RegionSummary& 
   for (const auto& p : s.polygons) polygons = polygons && p.has_value();
   const int g = s.grid;
   if (polygons) {
-    o += "<g clip-path=\"url(#plot)\" fill=\"#9ecae1\" stroke=\"none\" fill-rule=\"evenodd\" class=\"region\">\n";
+    o += "<g " + clip + " fill=\"#9ecae1\" stroke=\"none\" fill-rule=\"evenodd\" class=\"region\">\n";
     for (const auto& p : s.polygons) {
       o += "<path d=\"";
       for (const auto& loop : p->loops) {
@@ -101,7 +95,7 @@ std::string region_svg(const geom::Section& section, const geom::RegionSummary& 
     }
     o += "</g>\n";
   } else {
-    o += "<g clip-path=\"url(#plot)\" fill=\"#9ecae1\" stroke=\"none\" shape-rendering=\"crispEdges\" class=\"region\">\n";
+    o += "<g " + clip + " fill=\"#9ecae1\" stroke=\"none\" shape-rendering=\"crispEdges\" class=\"region\">\n";
     const double cw = (f.x1 - f.x0) / std::max(g, 1), ch = (f.y1 - f.y0) / std::max(g, 1);
     for (int j = 0; j < g; ++j)
       for (int i = 0; i < g; ++i) {
@@ -135,7 +129,7 @@ std::string region_svg(const geom::Section& section, const geom::RegionSummary& 
                    (kTop + kHeight - kBottom) / 2, (kTop + kHeight - kBottom) / 2, escape(section.k2_name));
 
   // The boundary: D-curve branches and lines.
-  o += "<g clip-path=\"url(#plot)\" fill=\"none\" stroke-width=\"1.5\">\n";
+  o += "<g " + clip + " fill=\"none\" stroke-width=\"1.5\">\n";
   for (const auto& b : s.curve) {
     o += "<polyline class=\"dcurve\" stroke=\"#d62728\" points=\"";
     for (const auto& [a, c] : b.points) {
@@ -178,11 +172,28 @@ std::string region_svg(const geom::Section& section, const geom::RegionSummary& 
     o += fmt::format("<circle class=\"certificate-unstable\" cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"4\" fill=\"red\"/>\n",
                      f.px(to_double(n.between.first)), f.py(to_double(n.between.second)));
   }
+  // The marks.
+  for (const auto& m : marks) {
+    const double x = f.px(m.x), y = f.py(m.y);
+    if (!(std::isfinite(x) && std::isfinite(y))) continue;
+    const std::string title = "<title>" + escape(m.what) + "</title>";
+    if (m.kind == "cusp")
+      o += fmt::format("<path class=\"mark cusp\" d=\"M{:.2f},{:.2f} l5,9 l-10,0 Z\" fill=\"#2ca02c\" stroke=\"black\">{}</path>\n", x,
+                       y - 6, title);
+    else if (m.kind == "double-point")
+      o += fmt::format("<rect class=\"mark double-point\" x=\"{:.2f}\" y=\"{:.2f}\" width=\"8\" height=\"8\" fill=\"#9467bd\" "
+                       "stroke=\"black\">{}</rect>\n",
+                       x - 4, y - 4, title);
+    else
+      o += fmt::format("<path class=\"mark point\" d=\"M{0:.2f},{1:.2f} l10,10 M{2:.2f},{1:.2f} l-10,10\" stroke=\"black\" "
+                       "stroke-width=\"2\">{3}</path>\n",
+                       x - 5, y - 5, x + 5, title);
+  }
   // Legend.
   const std::string fill = polygons ? std::string("exact polygon") : fmt::format("{}x{} exact grid", g, g);
   o += fmt::format("<text x=\"{:.2f}\" y=\"18\">stable set (shaded: {}), D-curve (red), "
-                   "lines (dashed), witnesses (blue)</text>\n",
-                   kLeft, fill);
+                   "lines (dashed), witnesses (blue){}</text>\n",
+                   kLeft, fill, marks.empty() ? "" : ", marks (hover for details)");
   o += "</svg>\n";
   return o;
 }

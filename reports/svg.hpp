@@ -4,11 +4,21 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "geom/region_summary.hpp"
 
 namespace stabgeom::reports {
 
-std::string region_svg(const geom::Section& section, const geom::RegionSummary& summary);
+// A point marked on the plot: "cusp" (green triangle), "double-point" (purple square) or
+// anything else (a black cross), with its description as the tooltip.
+struct SvgMark {
+  std::string kind, what;
+  double x = 0, y = 0;
+};
+
+// `id` prefixes the SVG's element ids, so that several plots can share one HTML page.
+std::string region_svg(const geom::Section& section, const geom::RegionSummary& summary,
+                       const std::vector<SvgMark>& marks = {}, const std::string& id = "plot");
 
 }  // namespace stabgeom::reports

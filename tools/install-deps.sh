@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# Installs exactly the Debian packages stabgeom needs to build and test.
+# Installs exactly the Debian packages stabgeom needs to build, plus any given as
+# arguments (tools/test.sh adds chromium for the browser test).
 # Idempotent: prints nothing and touches nothing when every package is present.
+#   tools/install-deps.sh [extra packages...]
 set -euo pipefail
 
 packages=(
@@ -9,6 +11,7 @@ packages=(
   libeigen3-dev libnlopt-cxx-dev
   catch2 libbenchmark-dev
   libcli11-dev nlohmann-json3-dev libfmt-dev
+  "$@"
 )
 
 missing=()

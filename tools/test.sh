@@ -1,11 +1,14 @@
 #!/usr/bin/env bash
-# All tests: sets everything up, builds, runs the suite with ctest, then again under
-# AddressSanitizer and UndefinedBehaviorSanitizer (skip that pass with STABGEOM_NO_SANITIZE=1).
+# All tests: sets everything up, builds, runs the suite with ctest (including the browser
+# test and the committed report's reproduction), then again under AddressSanitizer and
+# UndefinedBehaviorSanitizer, without the report (skip that pass with STABGEOM_NO_SANITIZE=1).
 #   bash tools/test.sh
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 jobs=$(nproc 2>/dev/null || echo 2)
 
+# The browser test renders the HTML report in Debian's chromium (and a font for its text).
+bash "$root/tools/install-deps.sh" chromium fonts-dejavu-core
 bash "$root/tools/build.sh" "$root/build"
 ctest --test-dir "$root/build" -j"$jobs" --output-on-failure
 
@@ -17,5 +20,5 @@ if [[ "${STABGEOM_NO_SANITIZE:-0}" != 1 ]]; then
        -DSTABGEOM_BUILD_BENCH=OFF
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
     LSAN_OPTIONS=suppressions="$root/tools/lsan.supp":print_suppressions=0 \
-    ctest --test-dir "$root/build-asan" -j"$jobs" --output-on-failure
+    ctest --test-dir "$root/build-asan" -j"$jobs" --output-on-failure -LE report  # the report: once is enough
 fi

@@ -16,6 +16,7 @@ Evaluation convexity_at(const Point& p) {
   e.conclusion = v.convex ? truth(*v.convex) : Truth::unknown;
   e.detail = "n = " + std::to_string(n) + ", " + describe(a) + ": " + v.reason + " (" + v.strength + ")";
   e.witnesses.push_back(region_witness(r, a, 0, 1));
+  plot_plane(e, a, 0, 1, false);
   if (v.certificate) {
     auto at = [&](const geom::PointQ& q) {
       Coefficients b = a;

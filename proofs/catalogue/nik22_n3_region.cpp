@@ -34,6 +34,7 @@ Claim make() {
     e.detail = std::string("the point is ") + (stable ? "stable" : "not stable") + " and " +
                (inside ? "inside" : "outside") + " the printed region";
     e.witnesses.push_back(polynomial_witness("P at the point", a));
+    plot_plane(e, a, 0, 1, true);
     return e;
   };
   c.proof =

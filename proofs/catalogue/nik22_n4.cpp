@@ -62,6 +62,7 @@ Claim parabola() {
     e.conclusion = truth(all);
     e.detail = all ? "every printed formula equals the exact value" : "a printed formula differs from the exact value";
     e.witnesses.push_back({"the D-curve", "", plane_command("curve", a, 0, 1)});
+    plot_plane(e, a, 0, 1, false);
     return e;
   };
   c.proof =
@@ -87,6 +88,7 @@ Claim lemma1() {
     e.detail = std::to_string(si.points.size()) + " double point(s)" + (si.overlap ? ", retraces itself" : "") +
                " (exact)";
     e.witnesses.push_back({"the D-curve", "", plane_command("curve", a, 0, 1)});
+    plot_plane(e, a, 0, 1, false);
     return e;
   };
   c.proof = "a1 = a3 x is strictly increasing in x (a3 > 0), so distinct x give distinct points.";

@@ -56,6 +56,7 @@ Claim frequencies() {
     e.conclusion = truth(all);
     e.detail = std::to_string(si.points.size()) + " double point(s) of the (a2, a1) D-curve (exact), " + describe(a);
     e.witnesses.push_back({"the (a1, a2) D-curve", "", plane_command("curve", a, 1, 2)});
+    plot_plane(e, a, 1, 2, false);
     return e;
   };
   c.proof =
@@ -84,6 +85,7 @@ Evaluation describe_region(const Region& r) {
   e.detail = "a0 = " + to_string(r.a[0]) + ", bound a3^2 a4 / (4 a5^2) = " + to_string(r.bound) + ": the (a1, a2) region is " +
              (r.region.topology.empty ? "empty" : "non-empty") + " (exact)";
   e.witnesses.push_back(region_witness(r.region, r.a, 1, 2));
+  plot_plane(e, r.a, 1, 2, false);
   return e;
 }
 

@@ -63,6 +63,7 @@ Claim sufficient() {
     e.conclusion = truth(!f.self_intersects());
     e.detail = f.detail();
     e.witnesses.push_back(curve_witness(f));
+    plot_plane(e, f.a, 0, 1, false);
     return e;
   };
   c.proof = kProof;
@@ -86,6 +87,7 @@ Claim necessary() {
     e.conclusion = truth(f.mu2 < 1);
     e.detail = f.detail();
     e.witnesses.push_back(curve_witness(f));
+    plot_plane(e, f.a, 0, 1, false);
     return e;
   };
   c.corrected_by = "nik22.n5.lemma2.corrected";
@@ -110,6 +112,7 @@ Claim corrected() {
     e.conclusion = truth(f.self_intersects() == (f.mu2 == 1) && (f.mu2 != 1 || f.si.overlap));
     e.detail = f.detail();
     e.witnesses.push_back(curve_witness(f));
+    plot_plane(e, f.a, 0, 1, false);
     return e;
   };
   c.proof = kProof;

@@ -20,6 +20,7 @@ Claim make() {
     e.conclusion = truth(mu2 < 1);
     e.detail = "mu2 = " + to_string(mu2) + " for " + describe(a);
     e.witnesses.push_back(polynomial_witness("the stable quintic", a));
+    plot_plane(e, a, 0, 1, true);
     return e;
   };
   c.margin = [](const std::vector<double>& a) { return a[2] * a[5] / (a[3] * a[4]) - 1; };

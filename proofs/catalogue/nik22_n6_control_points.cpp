@@ -54,6 +54,7 @@ Claim point(bool a1_point) {
     e.conclusion = truth(formulas_ok && (a1_point || (below && !above)));
     Coefficients at{Q(0), Q(0), Q(a2 * (1 - eps)), a3, a4, a5, a6};
     e.witnesses.push_back({"the (a0, a1) plane just below the point", "", plane_command("region", at, 0, 1)});
+    plot_plane(e, at, 0, 1, false);
     return e;
   };
   return c;

@@ -76,6 +76,7 @@ Claim direction(bool necessary) {
     e.conclusion = truth(necessary ? small : !f.self_intersects());
     e.detail = f.detail();
     e.witnesses.push_back(curve_witness(f));
+    plot_plane(e, f.a, 0, 1, false);
     return e;
   };
   if (!necessary) c.proof = kDerivation;
@@ -109,6 +110,7 @@ Claim corrected() {
     e.conclusion = truth(!f.si.overlap && f.si.points.size() == (predicted ? 1u : 0u));
     e.detail = f.detail() + "; predicted " + (predicted ? "one" : "none");
     e.witnesses.push_back(curve_witness(f));
+    plot_plane(e, f.a, 0, 1, false);
     return e;
   };
   c.proof = kDerivation;
@@ -145,6 +147,7 @@ Claim frequencies() {
     e.conclusion = truth(all);
     e.detail = f.detail();
     e.witnesses.push_back(curve_witness(f));
+    plot_plane(e, f.a, 0, 1, false);
     return e;
   };
   c.proof = kDerivation;

@@ -73,6 +73,7 @@ Claim sup_point() {
         if (!f.equal) e.conclusion = Truth::no;
     }
     e.witnesses.push_back(polynomial_witness("the stable polynomial", a));
+    plot_plane(e, a, 0, 1, true);
     e.witnesses.push_back(polynomial_witness("the polynomial of the printed suprema (on the boundary)", s));
     return e;
   };
@@ -122,6 +123,7 @@ Claim bounded() {
     }
     e.detail = "n = " + std::to_string(n) + ", R^2 = e1^2 + 2 e2 = " + to_string(r2);
     e.witnesses.push_back(polynomial_witness("the stable polynomial", a));
+    plot_plane(e, a, 0, 1, true);
     return e;
   };
   c.proof =

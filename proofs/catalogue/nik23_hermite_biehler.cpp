@@ -66,6 +66,7 @@ Claim kuznetsov() {
       }
     }
     e.witnesses.push_back(polynomial_witness("the stable polynomial", a));
+    plot_plane(e, a, 0, 1, true);
     return e;
   };
   // The largest a(k) a(k+3) / (a(k+1) a(k+2)), minus 1.
@@ -107,6 +108,7 @@ Claim statement_3_6() {
                " real roots), V̂ = " + geom::to_string(vh, "x") + " (" + std::to_string(rv.roots.size()) +
                " real roots), interlacing: " + (inter ? "yes" : "no");
     e.witnesses.push_back(polynomial_witness("the stable polynomial", a));
+    plot_plane(e, a, 0, 1, true);
     return e;
   };
   // Violated where Û(0) <= 0 or the roots of Û, V̂ stop being real, positive, interlacing.
@@ -144,6 +146,7 @@ Claim statement_3_7() {
                " of " + std::to_string(da0.degree()) + " roots real, da1/dx ~ " + geom::to_string(da1, "x") + " has " +
                std::to_string(r1.roots.size()) + " of " + std::to_string(da1.degree());
     e.witnesses.push_back(region_witness(r, a, 0, 1));
+    plot_plane(e, a, 0, 1, true);
     return e;
   };
   // Violated where a root of da0/dx = Û or da1/dx = V̂ leaves the positive real axis.

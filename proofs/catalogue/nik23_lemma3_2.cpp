@@ -37,6 +37,7 @@ Evaluation base(const Facts& f) {
   e.detail = describe(f.a) + ": the (a0, a1) region is " + (f.nonempty ? "non-empty" : "empty") + " (exact), P̂ = " +
              geom::to_string(polynomial(f.hat)) + " is " + (f.hat_stable ? "stable" : "not stable");
   e.witnesses.push_back(region_witness(f.region, f.a, 0, 1));
+  plot_plane(e, f.a, 0, 1, false);
   e.witnesses.push_back(polynomial_witness("P̂", f.hat));
   return e;
 }

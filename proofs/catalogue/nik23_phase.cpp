@@ -80,6 +80,7 @@ Claim ineq(bool necessary) {
     e.detail = describe(a) + ": P̂ is " + (stable ? "stable" : "not stable") + "; V̂'Û - V̂Û' = " +
                geom::to_string(w, "x") + (positive ? " > 0" : " is not > 0") + " on [0, inf)";
     e.witnesses.push_back(polynomial_witness("P̂", hat));
+    plot_plane(e, a, 0, 1, false);
     return e;
   };
   // The relative Wronskian of (Û, V̂) on [0, inf) against P̂'s rightmost root.
@@ -118,6 +119,7 @@ Claim lemma3_11() {
     e.detail = describe(a) + ": N = " + geom::to_string(n, "x") + (holds ? " <= 0" : " changes sign or is positive") +
                " on (0, inf)";
     e.witnesses.push_back({"the (a0, a1) D-curve", "", plane_command("curve", a, 0, 1)});
+    plot_plane(e, a, 0, 1, false);
     return e;
   };
   // N = -(V̂'Û - V̂Û'): violated where P̂ is stable and the Wronskian dips below 0.
@@ -214,6 +216,7 @@ Claim hb_phase(int part) {
     e.detail = phase_detail(f) + "; " + std::to_string(crossings) + " axis crossing(s), so beyond the last root the "
                "argument lies in (" + std::to_string(crossings) + " pi/2, " + std::to_string(crossings + 1) + " pi/2)";
     e.witnesses.push_back(polynomial_witness("the stable polynomial", f.a));
+    plot_plane(e, f.a, 0, 1, true);
     return e;
   };
   if (part == 0)
@@ -279,6 +282,7 @@ Claim thm3_3(int part) {
       e.detail += "; the Mikhailov curve crosses the axes " + std::to_string(crossings) + " time(s) for omega > 0";
     }
     e.witnesses.push_back(polynomial_witness("P", a));
+    plot_plane(e, a, 0, 1, true);
     return e;
   };
   c.margin = [part](const std::vector<double>& v) {

@@ -69,6 +69,7 @@ Claim sec2a() {
                (t.empty ? "" : std::string("; stable points ") + (left ? "left" : "") + (left && right ? " and " : "") +
                                    (right ? "right" : "") + " of it");
     e.witnesses.push_back({"the section", std::to_string(t.components) + " component(s)", section_command(s)});
+    e.plot = s;
     for (const auto& w : t.component_witnesses) {
       const geom::Polynomial q = s.at(w.first, w.second);
       e.witnesses.push_back(polynomial_witness(
@@ -137,6 +138,7 @@ Claim sec2b_nonconvex() {
         return Coefficients(poly.coefficients().begin(), poly.coefficients().end());
       };
       e.witnesses.push_back(polynomial_witness("stable point p", at(v.certificate->p)));
+      e.plot = s;
       e.witnesses.push_back(polynomial_witness("stable point q", at(v.certificate->q)));
       e.witnesses.push_back(polynomial_witness("unstable midpoint", at(v.certificate->between)));
     }
@@ -223,6 +225,7 @@ Claim sec2b_p2(bool printed) {
                                geom::to_string(cb.dd.d, "x") + "), a1 = (" + geom::to_string(cb.dd.n2, "x") + ") / (" +
                                geom::to_string(cb.dd.d, "x") + ")",
                            section_command(section_b(p), "curve")});
+    e.plot = section_b(p);
     return e;
   };
   if (printed) {

@@ -29,6 +29,7 @@ Claim printed() {
     e.detail = "n = " + std::to_string(n) + ", P = " + geom::to_string(polynomial(a)) + " is " +
                (e.conclusion == Truth::yes ? "stable" : "not stable") + " (exact Routh-Hurwitz)";
     e.witnesses.push_back(polynomial_witness("the characteristic polynomial", a));
+    plot_plane(e, a, 0, 1, true);
     return e;
   };
   c.corrected_by = "nik23.stodola.corrected";
@@ -61,6 +62,7 @@ Claim corrected() {
     e.conclusion = truth(positive_all);
     e.detail = "P = " + geom::to_string(polynomial(a));
     e.witnesses.push_back(polynomial_witness("the stable polynomial", a));
+    plot_plane(e, a, 0, 1, true);
     return e;
   };
   c.proof =

@@ -2,6 +2,8 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include <filesystem>
+#include <map>
 #include <fstream>
 #include <sstream>
 
@@ -463,4 +465,138 @@ TEST_CASE("stabgeom verify --checkpoint resumes without changing the result", "[
   CHECK(b.out.empty());
   CHECK(b.err.find("[bad-checkpoint]") != std::string::npos);
   std::remove(path.c_str());
+}
+
+TEST_CASE("stabgeom check --expect gives the exit codes users' CI acts on", "[cli][claims][exit-codes]") {
+  // s^3 + s^2 + s + 2: positive coefficients, unstable: the printed Stodola claim is violated.
+  const std::vector<std::string> violated{"check", "nik23.stodola", "--params",
+                                          "n=3,a0=2,a1=1,a2=1,a3=1,a4=1,a5=1,a6=1,a7=1"};
+  auto with = [](std::vector<std::string> a, const std::string& expect) {
+    a.insert(a.end(), {"--expect", expect});
+    return a;
+  };
+  CHECK(stabgeom_cli(violated).exit_code == 0);  // no expectation: it ran
+  CHECK(stabgeom_cli(with(violated, "violated")).exit_code == 0);
+  const auto mismatch = stabgeom_cli(with(violated, "holds"));
+  CHECK(mismatch.exit_code == 1);
+  CHECK(mismatch.out.find("expected: holds => NOT matched") != std::string::npos);
+  // s^3 + 2 s^2 + 2 s + 1 is stable: the claim holds there.
+  const std::vector<std::string> holds{"check", "nik23.stodola", "--params", "n=3,a0=1,a1=2,a2=2,a3=1,a4=1,a5=1,a6=1,a7=1"};
+  CHECK(stabgeom_cli(with(holds, "holds")).exit_code == 0);
+  CHECK(stabgeom_cli(with(holds, "violated")).exit_code == 1);
+  // B has nothing to decide: inconclusive, exit 3.
+  CHECK(stabgeom_cli({"check", "nik22.n6.control-points.B", "--params", "a4=2", "--expect", "holds"}).exit_code == 3);
+  // Bad input: 2.
+  check_bad_input(with(violated, "maybe"), "--expect: no such expectation (read \"maybe\"; expected holds or violated) "
+                                           "[bad-usage]");
+  auto json_args = with(violated, "violated");
+  json_args.push_back("--json");
+  const auto r = stabgeom_cli(json_args);
+  REQUIRE(r.exit_code == 0);
+  const auto k = nlohmann::json::parse(r.out);
+  CHECK(k["expected"] == "violated");
+  CHECK(k["matched"] == true);
+}
+
+TEST_CASE("stabgeom verify --out writes the report, the same bytes on every run", "[cli][report]") {
+  const std::string a = "report_test_a", b = "report_test_b";
+  const std::vector<std::string> args{"verify", "nik23.stodola", "nik22.n4.parabola", "nik22.n6.control-points.B",
+                                      "--budget", "20", "--out"};
+  auto run_to = [&](const std::string& dir) {
+    auto v = args;
+    v.push_back(dir);
+    return stabgeom_cli(v);
+  };
+  REQUIRE(run_to(a).exit_code == 0);  // verify exits 0 whatever the verdicts
+  REQUIRE(run_to(b).exit_code == 0);
+  auto slurp = [](const std::string& path, bool drop_volatile) {
+    std::ifstream in(path);
+    std::string s, line;
+    while (std::getline(in, line))
+      if (!drop_volatile || line.find("data-volatile") == std::string::npos) s += line + "\n";
+    return s;
+  };
+  for (const std::string f : {"/index.html", "/report.json", "/claims/nik23.stodola.md", "/claims/nik22.n4.parabola.svg"}) {
+    INFO(f);
+    const std::string x = slurp(a + f, true);
+    CHECK_FALSE(x.empty());
+    CHECK(x == slurp(b + f, true));
+  }
+  const auto report = nlohmann::json::parse(slurp(a + "/report.json", false));
+  CHECK(report["schema"] == "stabgeom-report/1");
+  REQUIRE(report["claims"].size() == 3);
+  CHECK(report["claims"][0]["id"] == "nik23.stodola");
+  CHECK(report["claims"][0]["verdict"] == "refuted");
+  CHECK(report["claims"][0]["rerun"] == "stabgeom verify nik23.stodola --seed 1 --budget 20");
+  CHECK(report["claims"][1]["plot"] == "nik22.n4.parabola.svg");
+  CHECK(report["claims"][1].contains("representative"));
+  const auto record = nlohmann::json::parse(slurp(a + "/run.json", false));
+  CHECK(record["seed"] == 1);
+  CHECK(record["budget"] == 20);
+  CHECK(record["claims"].size() == 3);
+  CHECK(record.contains("git_hash"));
+  CHECK(record["libraries"].contains("cgal"));
+  const std::string junit = slurp(a + "/junit.xml", false);
+  CHECK(junit.find("tests=\"3\" failures=\"1\" skipped=\"1\"") != std::string::npos);
+  const std::string page = slurp(a + "/index.html", false);
+  CHECK(page.find("<svg") != std::string::npos);
+  CHECK(page.find("stabgeom check nik23.stodola --params") != std::string::npos);
+  // An unwritable place: exit 2, and nothing of the report left behind.
+  const auto bad = stabgeom_cli({"verify", "nik23.stodola", "--budget", "5", "--out", "/proc/stabgeom-report"});
+  CHECK(bad.exit_code == 2);
+  CHECK(bad.err.find("[cannot-write]") != std::string::npos);
+  check_bad_input({"verify", "nik23.stodola", "--out", a, "--checkpoint", "cp.json"},
+                  "--out: a report needs every verdict of this run, and --checkpoint skips some (read \"" + a +
+                      "\"; expected --out or --checkpoint, not both) [bad-usage]");
+  std::filesystem::remove_all(a);
+  std::filesystem::remove_all(b);
+}
+
+TEST_CASE("the README's report excerpts are copied from the committed report", "[cli][readme][report]") {
+  // A fenced block whose first line is "# <claim id>" quotes reports/catalogue/claims/<id>.md:
+  // each of its non-empty lines must be a line of that page.
+  std::ifstream in(STABGEOM_README);
+  REQUIRE(in);
+  std::string line, id;
+  bool in_block = false, first = false;
+  int quoted = 0;
+  while (std::getline(in, line)) {
+    if (line.rfind("```", 0) == 0) {
+      in_block = !in_block, first = in_block, id.clear();
+      continue;
+    }
+    if (!in_block) continue;
+    if (first) {
+      first = false;
+      if (line.rfind("# nik", 0) == 0) id = line.substr(2);
+    }
+    if (id.empty() || line.empty()) continue;
+    std::ifstream page(std::string(STABGEOM_REPORTS) + "/claims/" + id + ".md");
+    REQUIRE(page);
+    std::string l;
+    bool found = false;
+    while (!found && std::getline(page, l)) found = l == line;
+    INFO(id << ": " << line);
+    CHECK(found);
+    ++quoted;
+  }
+  CHECK(quoted >= 8);
+}
+
+TEST_CASE("the README's verdict table is the committed report's", "[cli][readme][report]") {
+  std::ifstream report_file(std::string(STABGEOM_REPORTS) + "/report.json");
+  REQUIRE(report_file);
+  const auto report = nlohmann::json::parse(report_file);
+  std::map<std::string, std::string> expected;
+  for (const auto& c : report["claims"])
+    expected[c["id"].get<std::string>()] =
+        c["verdict"].get<std::string>() + (c.contains("strength") ? " (" + c["strength"].get<std::string>() + ")" : "");
+  std::ifstream in(STABGEOM_README);
+  std::map<std::string, std::string> table;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("| `nik", 0) != 0) continue;
+    const auto a = line.find('`') + 1, b = line.find('`', a);
+    table[line.substr(a, b - a)] = line.substr(line.find("| ", b) + 2, line.rfind(" |") - line.find("| ", b) - 2);
+  }
+  CHECK(table == expected);
 }

@@ -1,0 +1,48 @@
+// Verification reports: what `stabgeom verify --out DIR` writes.
+//
+//   DIR/index.html      one self-contained page: the index table and a section per claim
+//                       (statement, parameter space, certificate in exact rationals, the
+//                       re-check and rerun commands, inline SVG plots)
+//   DIR/report.json     the verdicts (schema in reports/SCHEMA.md)
+//   DIR/claims/ID.md    a Markdown page per claim, with its plot as DIR/claims/ID.svg
+//   DIR/junit.xml       JUnit XML: confirmed passes, refuted fails, inconclusive is skipped
+//   DIR/run.json        the run record: times, build (version, git hash, libraries)
+//
+// Everything but run.json, junit.xml and the HTML lines marked data-volatile (the times
+// and the build) depends only on the claims, the seed, the budget and the method, byte for
+// byte: the committed report is compared on exactly that. The directory is written beside
+// DIR and renamed into place, so a failure leaves the old report whole.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "proofs/claim.hpp"
+#include "proofs/verify.hpp"
+
+namespace stabgeom::reports {
+
+struct ReportEntry {
+  const proofs::Claim* claim = nullptr;
+  proofs::Verdict verdict;
+  double seconds = 0;  // volatile: wall time of the verdict
+};
+
+struct RunRecord {
+  std::uint64_t seed = 1;
+  long budget = 200;
+  std::string method = "search";
+  int threads = 0;
+  double seconds = 0;    // volatile: the whole run
+  std::string started;   // volatile: UTC, ISO 8601
+};
+
+// The command that reruns the verdict with the same seed, budget and method.
+std::string rerun_command(const proofs::Claim& c, const RunRecord& run);
+
+// Writes the report; throws Error (cannot-write) naming `option` when DIR cannot be written.
+void write_report(const std::string& dir, const std::vector<ReportEntry>& entries, const RunRecord& run,
+                  const std::string& option);
+
+}  // namespace stabgeom::reports

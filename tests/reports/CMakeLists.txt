@@ -1,0 +1,8 @@
+# The HTML in a real browser (skipped only without chromium), and the committed report
+# reproduced exactly by a fresh run (labelled "report": it verifies the whole catalogue).
+add_test(NAME report_renders_in_chromium
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser_test.sh $<TARGET_FILE:stabgeom>)
+set_tests_properties(report_renders_in_chromium PROPERTIES SKIP_RETURN_CODE 77 LABELS browser TIMEOUT 600)
+add_test(NAME committed_report_is_reproduced
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check-report.sh $<TARGET_FILE:stabgeom>)
+set_tests_properties(committed_report_is_reproduced PROPERTIES LABELS report TIMEOUT 1200)
