@@ -12,6 +12,7 @@ endif()
 
 option(STABGEOM_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(STABGEOM_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(STABGEOM_BUILD_FUZZ "Build the libFuzzer targets (clang only; see fuzz/)" OFF)
 set(STABGEOM_SANITIZE "" CACHE STRING
     "Comma-separated sanitizers for every target, e.g. address,undefined")
 
@@ -32,7 +33,7 @@ include(cmake/Version.cmake)
 # Warnings for our own targets only.
 add_library(stabgeom_warnings INTERFACE)
 # -Wno-restrict: GCC 12 reports false positives inside std::string's operator+ (GCC PR 105329).
-target_compile_options(stabgeom_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wno-restrict)
+target_compile_options(stabgeom_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 
 add_subdirectory(geom)
 add_subdirectory(proofs)
@@ -45,4 +46,10 @@ if(STABGEOM_BUILD_TESTS)
 endif()
 if(STABGEOM_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(STABGEOM_BUILD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "STABGEOM_BUILD_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++)")
+  endif()
+  add_subdirectory(fuzz)
 endif()

@@ -1,5 +1,6 @@
 // stabgeom list [--json]
 // stabgeom check CLAIM --params name=value,... [--expect holds|violated] [--json]
+// stabgeom check FILE... [--seed S] [--budget N] [--json]          (claim files)
 // stabgeom verify CLAIM... | --all [--seed S] [--budget N] [--out DIR] [--json]
 #include <nlohmann/json.hpp>
 
@@ -9,6 +10,7 @@
 #include "cli/files.hpp"
 #include "geom/error.hpp"
 #include "proofs/claim.hpp"
+#include "proofs/claim_file.hpp"
 #include "proofs/search.hpp"
 #include "proofs/verify.hpp"
 #include "reports/claim_json.hpp"
@@ -40,7 +42,11 @@ struct ListOptions {
 };
 
 struct CheckOptions {
+  std::vector<std::string> targets;  // a built-in claim id (with --params) or claim files
   std::string id, params;
+  std::uint64_t seed = 1;
+  long budget = 200;
+  int threads = 0;
   std::string expect;  // "", "holds" or "violated": the exit code says whether it matched
   bool json = false;
 };
@@ -55,6 +61,7 @@ struct VerifyOptions {
   double seconds = 0;
   std::string checkpoint;
   std::string out;  // report directory
+  std::vector<std::string> claim_files;  // --claims
 };
 
 // The checkpoint of a verify run: the options, and each finished claim's JSON and text.
@@ -122,8 +129,54 @@ int check_exit_code(const CheckOptions& o, const proofs::Evaluation& e) {
   return e.violated() == (o.expect == "violated") ? 0 : 1;
 }
 
+// check FILE...: every claim file judged by the same search and certification as the
+// built-in claims; the exit code says whether each verdict matched its file's `expect`.
+int run_check_files(const CheckOptions& o, std::ostream& out) {
+  if (o.budget < 1 || o.budget > kMaxBudget)
+    fail("bad-usage", "--budget", std::to_string(o.budget), "out of range", "1 <= N <= " + std::to_string(kMaxBudget));
+  const auto files = proofs::load_claim_files(o.targets);  // all or nothing: bad input runs nothing
+  int code = 0;
+  auto results = ordered_json::array();
+  std::string text;
+  for (const auto& f : files) {
+    const proofs::Verdict v = proofs::verify_search(f.claim, {o.seed, o.budget, o.threads, 0, nullptr, false});
+    ordered_json j = verdict_json(f.claim, v);
+    j["file"] = f.path;
+    std::string status = "no expectation";
+    if (f.expect) {
+      j["expected"] = *f.expect;
+      const bool matched = v.verdict == *f.expect;
+      j["matched"] = matched;
+      if (matched) status = "as expected";
+      else if (v.verdict == "inconclusive") status = "INCONCLUSIVE, expected " + *f.expect, code = std::max(code, 3);
+      else status = "NOT as expected (" + *f.expect + ")", code = code == 3 ? 3 : 1;
+    }
+    text += f.path + ": " + f.claim.id + ": " + v.verdict + (v.strength.empty() ? "" : " (" + v.strength + ")") + " — " +
+            status + "\n  " + v.reason + "\n";
+    if (v.certificate) text += "  re-check: " + v.certificate->recheck + "\n";
+    results.push_back(j);
+  }
+  if (o.json) out << ordered_json{{"seed", o.seed}, {"budget", o.budget}, {"claims", results}}.dump(2) << '\n';
+  else out << text;
+  return code;
+}
+
 int run_check(const CheckOptions& o, std::ostream& out) {
-  const proofs::Claim& c = claim_named(o.id, "check");
+  if (o.params.empty()) {
+    if (!o.expect.empty())
+      fail("bad-usage", "--expect", o.expect, "claim files declare their expectation", "--expect with --params");
+    return run_check_files(o, out);
+  }
+  if (o.targets.size() != 1)
+    fail("bad-usage", "check", std::to_string(o.targets.size()) + " claims", "--params evaluates one claim",
+         "check CLAIM --params ... or check FILE... (claim files)");
+  std::optional<std::vector<proofs::FileClaim>> file;
+  const proofs::Claim* found = proofs::find_claim(o.targets[0]);
+  if (!found && o.targets[0].find(".toml") != std::string::npos) {
+    file = proofs::load_claim_files(o.targets);
+    found = &file->front().claim;
+  }
+  const proofs::Claim& c = found ? *found : claim_named(o.targets[0], "check");
   if (!o.expect.empty() && o.expect != "holds" && o.expect != "violated")
     fail("bad-usage", "--expect", o.expect, "no such expectation", "holds or violated");
   const proofs::Point p = proofs::parse_point(c, o.params, "--params");
@@ -155,8 +208,9 @@ int run_check(const CheckOptions& o, std::ostream& out) {
 }
 
 int run_verify(const VerifyOptions& o, std::ostream& out) {
-  if (o.all == !o.ids.empty())
-    fail("bad-usage", "verify", "", "give claim ids or --all, not both and not neither", "verify CLAIM... or verify --all");
+  if ((o.all && !o.ids.empty()) || (!o.all && o.ids.empty() && o.claim_files.empty()))
+    fail("bad-usage", "verify", "", "give claim ids or --all, not both and not neither",
+         "verify CLAIM..., verify --all, or verify --claims FILE...");
   if (o.budget < 1 || o.budget > kMaxBudget)
     fail("bad-usage", "--budget", std::to_string(o.budget), "out of range", "1 <= N <= " + std::to_string(kMaxBudget));
   if (o.method != "search" && o.method != "random")
@@ -177,6 +231,8 @@ int run_verify(const VerifyOptions& o, std::ostream& out) {
   if (o.all)
     for (const auto& c : proofs::catalogue()) claims.push_back(&c);
   for (const auto& id : o.ids) claims.push_back(&claim_named(id, "verify"));
+  const auto files = proofs::load_claim_files(o.claim_files);  // bad files: nothing runs
+  for (const auto& f : files) claims.push_back(&f.claim);
   auto results = ordered_json::array();
   std::string text;
   Checkpoint cp = load_checkpoint(o);
@@ -242,8 +298,12 @@ void add_claims_commands(CLI::App& app, Action& action) {
   {
     auto o = std::make_shared<CheckOptions>();
     CLI::App* sub = app.add_subcommand("check", "Evaluate one claim exactly at one point of its parameter space");
-    sub->add_option("claim", o->id, "The claim's id (see `stabgeom list`)")->required();
-    sub->add_option("--params", o->params, "name=value,... exact rationals, e.g. a2=60,a3=54")->required();
+    sub->add_option("claims", o->targets, "A built-in claim's id (with --params), or claim files (TOML)")->required();
+    sub->add_option("--params", o->params, "name=value,... exact rationals, e.g. a2=60,a3=54: evaluate at one point");
+    sub->add_option("--seed", o->seed, "Claim files: seed of the search")->capture_default_str();
+    sub->add_option("--budget", o->budget, "Claim files: exact points (and 20x as many margin evaluations)")
+        ->capture_default_str();
+    sub->add_option("--threads", o->threads, "Claim files: search threads (0: all cores)")->capture_default_str();
     sub->add_option("--expect", o->expect,
                     "holds or violated: exit 0 when the evaluation matches, 1 when not, 3 when undecided");
     sub->add_flag("--json", o->json, "Print JSON: hypothesis, conclusion, violated, detail, witnesses, formulas");
@@ -262,6 +322,7 @@ void add_claims_commands(CLI::App& app, Action& action) {
     sub->add_option("--seconds", o->seconds, "Wall-clock limit per claim for the search (0: none)")->capture_default_str();
     sub->add_option("--checkpoint", o->checkpoint,
                     "Record each judged claim in FILE; a rerun with the same options resumes from it");
+    sub->add_option("--claims", o->claim_files, "Claim files (TOML) to judge beside the built-in claims");
     sub->add_option("--out", o->out,
                     "Write the report to DIR: index.html, report.json, claims/ID.md, junit.xml, run.json");
     sub->add_flag("--json", o->json, "Print JSON: seed, budget, and per claim id, verdict, strength, certificate, ...");

@@ -9,6 +9,9 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 2 REQUIRED)
+find_package(tomlplusplus 3 REQUIRED)     # libtomlplusplus-dev: claim files
+find_package(PkgConfig REQUIRED)          # GiNaC (libginac-dev) ships only a pkg-config file
+pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac>=1.8)
 
 # Debian ships two NLoptConfig.cmake files (C and C++ builds); pin the C++ one.
 find_package(NLopt 2.7 REQUIRED CONFIG

@@ -18,6 +18,14 @@
 namespace stabgeom::geom {
 namespace {
 
+// A boundary step through infinity (an unbounded component).
+BoundaryItem infinity_item() {
+  BoundaryItem item;
+  item.kind = BoundaryItem::Kind::infinity;
+  return item;
+}
+
+
 using namespace detail;
 using Traits = CGAL::Arr_algebraic_segment_traits_2<Integer>;
 using Arrangement = CGAL::Arrangement_2<Traits>;
@@ -468,7 +476,9 @@ BoundaryStructure ExactRegion::boundary() const {
   auto edge_key = [](Arrangement::Halfedge_const_handle h) {
     return std::min(static_cast<const void*>(&*h), static_cast<const void*>(&*h->twin()));
   };
-  const auto [gx, gy] = curve_velocity(dd);
+  // Named, not a structured binding: lambdas below capture them (clang 14 cannot capture bindings).
+  const auto velocity = curve_velocity(dd);
+  const Polynomial &gx = velocity.first, &gy = velocity.second;
   if (dd.has_curve()) {
     out.breaks = curve_breakpoints(dd, Q(fraction(1, 1 << 18) * fraction(1, 1 << 18)), out.unsupported);
     if (out.unsupported) {
@@ -548,7 +558,7 @@ BoundaryStructure ExactRegion::boundary() const {
         Arrangement::Halfedge_const_handle h = he;
         if (h->is_fictitious()) {
           if (loop.empty() || loop.back().kind != BoundaryItem::Kind::infinity)
-            loop.push_back({BoundaryItem::Kind::infinity});
+            loop.push_back(infinity_item());
           continue;
         }
         if (&*h->twin()->face() == f) cb.slit = true;
@@ -598,7 +608,7 @@ BoundaryStructure ExactRegion::boundary() const {
         };
         if (!source_finite && !target_finite) {
           if (loop.empty() || loop.back().kind != BoundaryItem::Kind::infinity)
-            loop.push_back({BoundaryItem::Kind::infinity});
+            loop.push_back(infinity_item());
           continue;
         }
         PointQ dir{Q(1), Q(0)};
@@ -613,9 +623,9 @@ BoundaryStructure ExactRegion::boundary() const {
         if (!source_finite) item.from = {item.to.first - far * dir.first, item.to.second - far * dir.second};
         if (!target_finite) item.to = {item.from.first + far * dir.first, item.from.second + far * dir.second};
         if (!source_finite && (loop.empty() || loop.back().kind != BoundaryItem::Kind::infinity))
-          loop.push_back({BoundaryItem::Kind::infinity});
+          loop.push_back(infinity_item());
         loop.push_back(item);
-        if (!target_finite) loop.push_back({BoundaryItem::Kind::infinity});
+        if (!target_finite) loop.push_back(infinity_item());
       } while (++he != first);
       // Lines split by vertices where other curves touch from outside: one item per run.
       std::vector<BoundaryItem> merged;

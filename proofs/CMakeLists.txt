@@ -2,13 +2,15 @@
 add_library(stabgeom_proofs
   certify.cpp
   claim.cpp
+  claim_file.cpp
   predicates.cpp
   search.cpp
   verify.cpp
 )
 target_include_directories(stabgeom_proofs PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Threads REQUIRED)
-target_link_libraries(stabgeom_proofs PUBLIC stabgeom_geom PRIVATE NLopt::nlopt_cxx Threads::Threads Eigen3::Eigen stabgeom_warnings)
+target_link_libraries(stabgeom_proofs PUBLIC stabgeom_geom PRIVATE NLopt::nlopt_cxx Threads::Threads Eigen3::Eigen
+                      tomlplusplus::tomlplusplus PkgConfig::GINAC stabgeom_warnings)
 
 # The built-in catalogue: one file per claim, each registering itself at start-up. An
 # OBJECT library, because a static library would silently drop files nothing references.

@@ -115,6 +115,9 @@ struct Claim {
   // beside the verdict; the verdict itself comes only from exact evaluation).
   std::optional<std::string> corrected_by;
   std::optional<std::string> fails_where;
+  // The claim file it came from (claim_file.hpp); empty for built-in claims. Commands that
+  // re-check it name the file instead of the id.
+  std::string file;
 };
 
 // All built-in claims, sorted by id. Claims register themselves (catalogue/*.cpp).

@@ -63,7 +63,7 @@ Point draw(const Claim& c, SplitMix& rng) {
 }  // namespace
 
 std::string check_command(const Claim& claim, const Point& p) {
-  return "stabgeom check " + claim.id + " --params " + format_point(claim, p);
+  return "stabgeom check " + (claim.file.empty() ? claim.id : claim.file) + " --params " + format_point(claim, p);
 }
 
 Certificate certificate_at(const Claim& claim, const Point& p) {

@@ -313,7 +313,8 @@ void put(const fs::path& path, const std::string& content) {
 }  // namespace
 
 std::string rerun_command(const proofs::Claim& c, const RunRecord& run) {
-  return "stabgeom verify " + c.id + " --seed " + std::to_string(run.seed) + " --budget " + std::to_string(run.budget) +
+  return "stabgeom verify " + (c.file.empty() ? c.id : "--claims " + c.file) + " --seed " + std::to_string(run.seed) +
+         " --budget " + std::to_string(run.budget) +
          (run.method == "search" ? "" : " --method " + run.method);
 }
 

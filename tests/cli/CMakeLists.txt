@@ -1,5 +1,6 @@
 stabgeom_add_test(cli_test SOURCES cli_test.cpp)
 target_compile_definitions(cli_test PRIVATE STABGEOM_EXE="$<TARGET_FILE:stabgeom>"
                            STABGEOM_README="${PROJECT_SOURCE_DIR}/README.md"
-                           STABGEOM_REPORTS="${PROJECT_SOURCE_DIR}/reports/catalogue")
+                           STABGEOM_REPORTS="${PROJECT_SOURCE_DIR}/reports/catalogue"
+                           STABGEOM_EXAMPLES="${PROJECT_SOURCE_DIR}/examples")
 add_dependencies(cli_test stabgeom)

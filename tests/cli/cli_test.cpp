@@ -413,8 +413,8 @@ TEST_CASE("stabgeom verify refutes with a certificate that check reproduces", "[
 }
 
 TEST_CASE("stabgeom verify rejects bad usage", "[cli][claims][errors]") {
-  check_bad_input({"verify"}, "verify: give claim ids or --all, not both and not neither (expected verify CLAIM... or "
-                              "verify --all) [bad-usage]");
+  check_bad_input({"verify"}, "verify: give claim ids or --all, not both and not neither (expected verify CLAIM..., "
+                              "verify --all, or verify --claims FILE...) [bad-usage]");
   check_bad_input({"verify", "nik23.stodola", "--budget", "0"},
                   "--budget: out of range (read \"0\"; expected 1 <= N <= 1000000) [bad-usage]");
 }
@@ -599,4 +599,35 @@ TEST_CASE("the README's verdict table is the committed report's", "[cli][readme]
     table[line.substr(a, b - a)] = line.substr(line.find("| ", b) + 2, line.rfind(" |") - line.find("| ", b) - 2);
   }
   CHECK(table == expected);
+}
+
+TEST_CASE("stabgeom check FILE judges claim files and exits by their expectations", "[cli][claim-files][exit-codes]") {
+  const std::string dir = STABGEOM_EXAMPLES;
+  const auto ok = stabgeom_cli({"check", dir + "/n3_wedge.toml", dir + "/stodola_cubic.toml", "--budget", "20"});
+  CHECK(ok.exit_code == 0);
+  CHECK(ok.out.find("example.n3.wedge: confirmed (exact-instances) — as expected") != std::string::npos);
+  CHECK(ok.out.find("example.stodola.cubic: refuted — as expected") != std::string::npos);
+  CHECK(ok.out.find("re-check: stabgeom check " + dir + "/stodola_cubic.toml --params ") != std::string::npos);
+  auto write = [](const std::string& path, const std::string& text) {
+    std::ofstream out(path);
+    out << text;
+  };
+  const std::string body = "statement = \"s\"\n[parameters]\na = [\"0\", \"1\"]\n[polynomial]\ncoefficients = [\"a\", 1]\n";
+  write("cli_expect_wrong.toml", "id = \"t.wrong\"\nexpect = \"confirmed\"\n" + body + "[claim]\nconclusion = \"stable\"\n");
+  write("cli_expect_never.toml",
+        "id = \"t.never\"\nexpect = \"confirmed\"\n" + body + "[claim]\nhypotheses = \"a > 2\"\nconclusion = \"stable\"\n");
+  write("cli_bad.toml", "id = \"t.bad\"\n" + body + "[claim]\nconclusion = \"stabel\"\n");
+  CHECK(stabgeom_cli({"check", "cli_expect_wrong.toml", "--budget", "10"}).exit_code == 1);   // refuted, expected confirmed
+  CHECK(stabgeom_cli({"check", "cli_expect_never.toml", "--budget", "10"}).exit_code == 3);   // inconclusive
+  CHECK(stabgeom_cli({"check", "cli_expect_never.toml", "cli_expect_wrong.toml", "--budget", "10"}).exit_code == 3);
+  const auto bad = stabgeom_cli({"check", dir + "/n3_wedge.toml", "cli_bad.toml"});
+  CHECK(bad.exit_code == 2);
+  CHECK(bad.out.empty());  // nothing is run when one file is bad
+  CHECK(bad.err.rfind("stabgeom: cli_bad.toml:8:14: neither a predicate nor a relation", 0) == 0);
+  // verify --claims adds them to a run (and to a report).
+  const auto v = stabgeom_cli({"verify", "--claims", dir + "/n3_wedge.toml", "--budget", "10", "--json"});
+  REQUIRE(v.exit_code == 0);
+  const auto j = nlohmann::json::parse(v.out);
+  CHECK(j["claims"][0]["id"] == "example.n3.wedge");
+  for (const char* f : {"cli_expect_wrong.toml", "cli_expect_never.toml", "cli_bad.toml"}) std::remove(f);
 }

@@ -1,5 +1,8 @@
 stabgeom_add_test(proofs_test
-  SOURCES catalogue_test.cpp instances_test.cpp search_test.cpp
+  SOURCES catalogue_test.cpp claim_file_test.cpp instances_test.cpp search_test.cpp
   LIBS stabgeom_catalogue stabgeom_proofs)
 target_compile_definitions(proofs_test PRIVATE
                            STABGEOM_REGRESSION_FILE="${PROJECT_SOURCE_DIR}/tests/regression/certificates.txt")
+target_compile_definitions(proofs_test PRIVATE STABGEOM_EXAMPLES="${PROJECT_SOURCE_DIR}/examples")
+target_compile_definitions(proofs_test PRIVATE STABGEOM_FUZZ="${PROJECT_SOURCE_DIR}/fuzz")
+target_compile_definitions(proofs_test PRIVATE STABGEOM_README="${PROJECT_SOURCE_DIR}/README.md")

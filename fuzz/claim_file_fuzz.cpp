@@ -1,0 +1,31 @@
+// libFuzzer target for the claim-file loader: any input must either load or be refused
+// with a stabgeom::Error (bad-claim-file). Anything else (another exception, a crash, a
+// sanitizer report) is a bug. Loaded claims are also evaluated once, at the lower ends of
+// their ranges, which exercises the compiled expressions and the predicates.
+//   see fuzz/README.md for the build and the runs so far
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+#include "geom/error.hpp"
+#include "proofs/claim_file.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  stabgeom::proofs::FileClaim f;
+  try {
+    f = stabgeom::proofs::load_claim_text(text, "fuzz.toml");
+  } catch (const stabgeom::Error&) {
+    return 0;  // refused with a clear error: fine
+  }
+  // Bounded work only: claims with region predicates (they have no margin) build CGAL
+  // arrangements, far too slow to fuzz.
+  if (!f.claim.margin) return 0;
+  stabgeom::proofs::Point p;
+  for (const auto& par : f.claim.parameters) p.values.push_back(par.lo);
+  try {
+    (void)f.claim.evaluate(p);
+  } catch (const stabgeom::Error&) {
+  }
+  return 0;
+}

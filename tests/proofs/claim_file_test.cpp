@@ -1,0 +1,176 @@
+// Claim files: the examples' verdicts, agreement with the built-in catalogue, and bad input.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <map>
+
+#include "geom/error.hpp"
+#include "proofs/claim_file.hpp"
+#include "proofs/search.hpp"
+
+namespace proofs = stabgeom::proofs;
+using stabgeom::Q;
+
+namespace {
+
+const std::string kBase = R"(id = "t.x"
+statement = "s"
+[parameters]
+a = ["0", "1"]
+[polynomial]
+coefficients = ["a", 1]
+[claim]
+conclusion = "stable"
+)";
+
+std::string replaced(std::string s, const std::string& from, const std::string& to) {
+  const auto p = s.find(from);
+  REQUIRE(p != std::string::npos);
+  return s.replace(p, from.size(), to);
+}
+
+std::string error_of(const std::string& text) {
+  try {
+    proofs::load_claim_text(text, "t.toml");
+  } catch (const stabgeom::Error& e) {
+    CHECK(e.id() == "bad-claim-file");
+    return e.what();
+  }
+  return "no error";
+}
+
+std::vector<std::string> example_files() {
+  std::vector<std::string> files;
+  for (const auto& e : std::filesystem::directory_iterator(STABGEOM_EXAMPLES))
+    if (e.path().extension() == ".toml") files.push_back(e.path().string());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+}  // namespace
+
+TEST_CASE("every example claim file gets the verdict it expects", "[proofs][claim-files]") {
+  const auto files = proofs::load_claim_files(example_files());
+  REQUIRE(files.size() >= 8);
+  int refuted = 0;
+  for (const auto& f : files) {
+    INFO(f.path);
+    REQUIRE(f.expect);
+    const auto v = proofs::verify_search(f.claim, {1, 30, 1});
+    CHECK(v.verdict == *f.expect);
+    if (v.certificate) {
+      ++refuted;
+      CHECK(f.claim.evaluate(v.certificate->point).violated());
+      CHECK(v.certificate->recheck.rfind("stabgeom check " + f.path + " --params ", 0) == 0);
+    }
+  }
+  CHECK(refuted >= 3);  // true and false ones
+}
+
+TEST_CASE("claim files that restate catalogue claims get the built-in verdicts", "[proofs][claim-files]") {
+  const std::map<std::string, std::string> same = {
+      {"stodola_cubic.toml", "nik23.stodola"},        {"n5_mu2.toml", "nik22.n5.mu2"},
+      {"n5_lemma2_necessary.toml", "nik22.n5.lemma2.necessary"}, {"n4_convex.toml", "nik22.lemma3"},
+      {"sec2b_nonconvex.toml", "nik23.sec2b.nonconvex"}};
+  for (const auto& [file, id] : same) {
+    INFO(file << " ~ " << id);
+    const auto f = proofs::load_claim_files({std::string(STABGEOM_EXAMPLES) + "/" + file});
+    const proofs::Claim* builtin = proofs::find_claim(id);
+    REQUIRE(builtin);
+    CHECK(proofs::verify_search(f[0].claim, {1, 30, 1}).verdict == proofs::verify_search(*builtin, {1, 30, 1}).verdict);
+  }
+}
+
+TEST_CASE("a claim file decides its terms exactly", "[proofs][claim-files]") {
+  // a0 + a1 s + 2 s^2 + s^3 (n3_wedge): stable iff 0 < a0 < 2 a1.
+  const auto f = proofs::load_claim_files({std::string(STABGEOM_EXAMPLES) + "/n3_wedge.toml"});
+  const auto& c = f[0].claim;
+  auto at = [&](const char* a0, const char* a1) { return c.evaluate(proofs::parse_point(c, std::string("a0=") + a0 + ",a1=" + a1, "t")); };
+  CHECK(at("1", "1").conclusion == proofs::Truth::yes);
+  CHECK(at("2", "1").hypothesis == proofs::Truth::no);   // a0 = 2 a1: the boundary
+  CHECK(at("-1", "1").hypothesis == proofs::Truth::no);
+  REQUIRE(c.margin);
+  CHECK(c.margin({1.0, 1.0}) < 0);  // not violated
+}
+
+TEST_CASE("malformed claim files are errors with file:line:column, reason and expectation", "[proofs][claim-files][errors]") {
+  CHECK(error_of("id = \"t.x\"\nstatement = \"s\"\n[parameters\n") ==
+        "t.toml:3:12: not valid TOML: Error while parsing table header: expected ']', saw '\\n' (expected a TOML claim "
+        "file (see examples/)) [bad-claim-file]");
+  CHECK(error_of(replaced(kBase, "[\"a\", 1]", "[\"b\", 1]")) ==
+        "t.toml:6:17: not a rational expression: an unknown name \"b\" (read \"b\"; expected + - * / ^ (integer powers), "
+        "parentheses, exact rationals and the parameters a) [bad-claim-file]");
+  CHECK(error_of(replaced(kBase, "[\"0\", \"1\"]", "[\"1\", \"0\"]")) ==
+        "t.toml:4:5: an inverted range (lo > hi) (read \"[...]\"; expected [lo, hi] with lo <= hi) [bad-claim-file]");
+  CHECK(error_of(replaced(kBase, "[\"0\", \"1\"]", "[]")) ==
+        "t.toml:4:5: not a range (read \"[...]\"; expected [lo, hi] with lo <= hi, exact rationals) [bad-claim-file]");
+  CHECK(error_of(replaced(kBase, "[\"a\", 1]", "[\"1/0\", 1]")) ==
+        "t.toml:6:17: not a rational expression: a division by zero (read \"1/0\"; expected + - * / ^ (integer powers), "
+        "parentheses, exact rationals and the parameters a) [bad-claim-file]");
+  CHECK(error_of(replaced(kBase, "statement = \"s\"", "statement = 3")) ==
+        "t.toml:2:13: wrong type: not a string (read \"3\"; expected a string) [bad-claim-file]");
+  CHECK(error_of(replaced(kBase, "\"stable\"", "\"stabel\"")).rfind("t.toml:8:14: neither a predicate nor a relation", 0) == 0);
+  CHECK(error_of(replaced(kBase, "\"stable\"", "\"region_convex\"")) ==
+        "t.toml:7:1: region and curve predicates need a plane or a section (expected a [plane] or [section] table) "
+        "[bad-claim-file]");
+  CHECK(error_of(replaced(kBase, "[\"a\", 1]", "[\"a\", \"0.5\"]")).find("a number that is not an exact rational: \"0.5\" (write 17/100") !=
+        std::string::npos);
+  CHECK(error_of(replaced(kBase, "[\"a\", 1]", "[\"sin(a)\", 1]")).find("no function \"sin\"") != std::string::npos);
+  CHECK(error_of(replaced(kBase, "[\"a\", 1]", "[\"a^1000\", 1]")).find("an exponent beyond 256") != std::string::npos);
+  CHECK(error_of(replaced(kBase, "[\"0\", \"1\"]", "[\"0\", \"1/0\"]")).find("4:11: not an exact rational") !=
+        std::string::npos);
+  CHECK(error_of(replaced(kBase, "id = \"t.x\"", "id = \"nik23.stodola\"")).find("the id of a built-in claim") !=
+        std::string::npos);
+  CHECK(error_of(kBase + "extra = 1\n") ==
+        "t.toml:9:9: unknown key (read \"extra\"; expected hypotheses, conclusion) [bad-claim-file]");
+  std::string big = "[";
+  for (int i = 0; i < 70; ++i) big += "\"a\", ";
+  big += "1]";
+  CHECK(error_of(replaced(kBase, "[\"a\", 1]", big)).find("the degree is too large (read \"70\"; expected degree at most 64)") !=
+        std::string::npos);
+  CHECK(error_of(replaced(kBase, "conclusion = \"stable\"", "conclusion = []")).find("an empty conclusion") !=
+        std::string::npos);
+  CHECK(error_of(std::string(2 << 20, '#')).find("the file is too large") != std::string::npos);
+  // An expression that only degenerates at some points: loads, and those points are undecided.
+  const auto f = proofs::load_claim_text(replaced(kBase, "[\"a\", 1]", "[\"1/(a - 1/2)\", 1]"), "t.toml");
+  CHECK_THROWS_AS(f.claim.evaluate(proofs::parse_point(f.claim, "a=1/2", "t")), stabgeom::Error);
+}
+
+TEST_CASE("every fuzz input ever kept loads or is refused with a clear error", "[proofs][claim-files][regression]") {
+  // fuzz/corpus: the seed corpus (examples and malformed files); fuzz/crashes: every input
+  // that ever crashed the loader under libFuzzer (fuzz/README.md), kept as regressions.
+  int inputs = 0;
+  for (const char* dir : {STABGEOM_FUZZ "/corpus", STABGEOM_FUZZ "/crashes"})
+    for (const auto& e : std::filesystem::directory_iterator(dir)) {
+      if (!e.is_regular_file() || e.path().filename() == "README.md") continue;
+      INFO(e.path().string());
+      std::ifstream in(e.path(), std::ios::binary);
+      const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      try {
+        const auto f = proofs::load_claim_text(text, e.path().filename().string());
+        CHECK_FALSE(f.claim.id.empty());
+      } catch (const stabgeom::Error& err) {
+        CHECK(std::string(err.what()).find("[bad-claim-file]") != std::string::npos);
+      }
+      ++inputs;
+    }
+  CHECK(inputs >= 20);
+}
+
+TEST_CASE("the README's first claim file works as the README says", "[proofs][claim-files][readme]") {
+  std::ifstream in(STABGEOM_README);
+  REQUIRE(in);
+  std::string line, text;
+  bool inside = false;
+  while (std::getline(in, line)) {
+    if (line == "```toml") inside = true;
+    else if (inside && line == "```") break;
+    else if (inside) text += line + "\n";
+  }
+  REQUIRE_FALSE(text.empty());
+  const auto f = proofs::load_claim_text(text, "my_claim.toml");
+  REQUIRE(f.expect);
+  CHECK(proofs::verify_search(f.claim, {1, 30, 1}).verdict == *f.expect);
+}
