@@ -110,36 +110,64 @@ struct Symbols {
   std::map<std::string, std::size_t> index;
 };
 
-Expr compile(const GiNaC::ex& e, const Symbols& s, const std::function<void(const std::string&)>& reject) {
+bool constant(const Expr& e) {
+  if (e.op == Expr::Op::parameter) return false;
+  for (const auto& a : e.args)
+    if (!constant(a)) return false;
+  return true;
+}
+
+// GiNaC's tree to ours. The literals of the text reach GiNaC as the symbols num__0,
+// num__1, ... (parameter names may not hold "__"), so that GiNaC never computes with them:
+// it evaluates numeric powers eagerly, and 888^888888888 never ends (found by the fuzzer).
+// Their exact values are `literals`.
+Expr compile(const GiNaC::ex& e, const Symbols& s, const std::vector<Q>& literals,
+             const std::function<void(const std::string&)>& reject) {
   Expr out;
-  if (GiNaC::is_a<GiNaC::numeric>(e)) {
+  if (GiNaC::is_a<GiNaC::numeric>(e)) {  // GiNaC's own small constants: -1, 2, 1/2, ...
     const auto& n = GiNaC::ex_to<GiNaC::numeric>(e);
-    if (!n.is_rational()) reject("a number that is not an exact rational (write 17/100, not 0.17)");
+    if (!n.is_rational()) reject("a number that is not an exact rational");
     out.value = to_q(n);
-    if (out.value.get_num().get_str().size() > kMaxDigits || out.value.get_den().get_str().size() > kMaxDigits)
-      reject("a number with more than " + std::to_string(kMaxDigits) + " digits");
     return out;
   }
   if (GiNaC::is_a<GiNaC::symbol>(e)) {
     const std::string name = GiNaC::ex_to<GiNaC::symbol>(e).get_name();
+    if (name.rfind("num__", 0) == 0) {
+      out.value = literals.at(std::stoul(name.substr(5)));
+      return out;
+    }
     out.op = Expr::Op::parameter;
     out.parameter = s.index.at(name);
     return out;
   }
   if (GiNaC::is_a<GiNaC::add>(e) || GiNaC::is_a<GiNaC::mul>(e)) {
     out.op = GiNaC::is_a<GiNaC::add>(e) ? Expr::Op::add : Expr::Op::mul;
-    for (std::size_t i = 0; i < e.nops(); ++i) out.args.push_back(compile(e.op(i), s, reject));
+    for (std::size_t i = 0; i < e.nops(); ++i) out.args.push_back(compile(e.op(i), s, literals, reject));
     return out;
   }
   if (GiNaC::is_a<GiNaC::power>(e)) {
-    const GiNaC::ex exponent = e.op(1);
-    if (!GiNaC::is_a<GiNaC::numeric>(exponent) || !GiNaC::ex_to<GiNaC::numeric>(exponent).is_integer())
-      reject("a power whose exponent is not an integer");
-    const auto& k = GiNaC::ex_to<GiNaC::numeric>(exponent);
-    if (GiNaC::abs(k) > 256) reject("an exponent beyond 256");
+    const Expr exponent = compile(e.op(1), s, literals, reject);
+    if (!constant(exponent)) reject("a power whose exponent depends on the parameters");
+    Q k;
+    try {
+      k = eval(exponent, std::vector<Q>());
+    } catch (const Error&) {
+      reject("a power whose exponent cannot be computed (a division by zero, or too large)");
+    }
+    if (k.get_den() != 1) reject("a power whose exponent is not an integer");
+    if (abs(k) > 256) reject("an exponent beyond 256");
     out.op = Expr::Op::power;
-    out.exponent = k.to_long();
-    out.args.push_back(compile(e.op(0), s, reject));
+    out.exponent = k.get_num().get_si();
+    out.args.push_back(compile(e.op(0), s, literals, reject));
+    if (out.exponent < 0 && constant(out.args[0])) {
+      bool zero = false;
+      try {
+        zero = sgn(eval(out.args[0], std::vector<Q>())) == 0;
+      } catch (const Error&) {
+        reject("a constant that cannot be computed (too large)");
+      }
+      if (zero) reject("a division by zero");
+    }
     return out;
   }
   reject("something that is not a rational expression in the parameters (functions and constants are not allowed)");
@@ -158,24 +186,36 @@ Expr expression(const std::string& text, const Symbols& s, const Place& where) {
   };
   if (text.size() > kMaxExpression) reject("longer than " + std::to_string(kMaxExpression) + " characters");
   if (text.find_first_not_of(" \t") == std::string::npos) reject("empty");
-  // Number literals are checked before GiNaC sees them: only digits, at most kMaxDigits
+  // "__" is reserved for the literals' symbols below (no parameter name holds it).
+  if (text.find("__") != std::string::npos) reject("a name with \"__\", which no parameter has");
+  // Number literals are taken out before GiNaC sees them: only digits, at most kMaxDigits
   // of them. GiNaC would read "1.5" or "2E9999999" as floats, and the latter takes it
   // forever (found by the fuzzer: fuzz/crashes/timeout-huge-exponent.toml).
   auto word = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.'; };
+  std::string rewritten;
+  std::vector<Q> literals;
+  GiNaC::symtab table = s.table;
   for (std::size_t i = 0; i < text.size(); ++i) {
-    if (!(std::isdigit(static_cast<unsigned char>(text[i])) || text[i] == '.') || (i > 0 && word(text[i - 1]))) continue;
+    if (!(std::isdigit(static_cast<unsigned char>(text[i])) || text[i] == '.') || (i > 0 && word(text[i - 1]))) {
+      rewritten += text[i];
+      continue;
+    }
     std::size_t j = i;
     while (j < text.size() && word(text[j])) ++j;
     const std::string literal = text.substr(i, j - i);
     if (literal.find_first_not_of("0123456789") != std::string::npos)
       reject("a number that is not an exact rational: \"" + literal + "\" (write 17/100, not 0.17 or 1.7e-1)");
     if (literal.size() > kMaxDigits) reject("a number with more than " + std::to_string(kMaxDigits) + " digits");
-    i = j;
+    const std::string name = "num__" + std::to_string(literals.size());
+    literals.push_back(Q(mpz_class(literal, 10)));
+    table[name] = GiNaC::symbol(name);
+    rewritten += " " + name + " ";
+    i = j - 1;
   }
   GiNaC::ex e;
   try {
-    GiNaC::parser reader(s.table, true, GiNaC::prototype_table());
-    e = reader(text);
+    GiNaC::parser reader(table, true, GiNaC::prototype_table());
+    e = reader(rewritten);
   } catch (const GiNaC::parse_error& err) {
     // GiNaC's message, first line, without its "parse error at line 0, column 0" prefix.
     std::string why = err.what();
@@ -191,7 +231,7 @@ Expr expression(const std::string& text, const Symbols& s, const Place& where) {
     if (why.find("division by zero") != std::string::npos) reject("a division by zero");
     reject(why);  // any other complaint of GiNaC's
   }
-  return compile(e, s, reject);
+  return compile(e, s, literals, reject);
 }
 
 // ---- Terms ----
@@ -215,7 +255,8 @@ struct Term {
 };
 
 const std::vector<std::string> kBoolean = {"stable", "region_empty", "region_convex", "region_bounded"};
-const std::vector<std::string> kNumeric = {"region_components", "curve_self_intersections", "curve_cusps"};
+const std::vector<std::string> kNumeric = {"region_components", "curve_self_intersections", "curve_cusps",
+                                           "sup_k1", "inf_k1", "sup_k2", "inf_k2"};
 
 std::string trim(const std::string& s) {
   const auto a = s.find_first_not_of(" \t"), b = s.find_last_not_of(" \t");
@@ -243,7 +284,7 @@ Term term(const std::string& text, const Symbols& s, const Place& where) {
   if (pos == std::string::npos)
     bad(where, text, "neither a predicate nor a relation",
         "one of stable, region_empty, region_convex, region_bounded (optionally after 'not'), or LHS op RHS with op "
-        "one of < <= > >= == != between expressions or region_components, curve_self_intersections, curve_cusps");
+        "one of < <= > >= == != between expressions or region_components, curve_self_intersections, curve_cusps, sup_k1, inf_k1, sup_k2, inf_k2");
   auto side = [&](const std::string& part, std::size_t offset) {
     Side sd;
     const std::string p = trim(part);
@@ -299,33 +340,56 @@ struct Facts {  // what the terms of one point need, computed once
   std::optional<geom::Section> section;
   std::optional<PlaneRegion> region;  // topology and convexity
   std::optional<int> self_intersections, cusps;
+  std::optional<std::optional<geom::ExactBox>> box;  // computed on demand (an arrangement more)
 };
 
-Truth compare(const Q& l, Rel r, const Q& x) {
+// A value known to lie in [lo, hi]: exact when lo == hi; the extremes of a region are
+// algebraic numbers known through enclosures.
+struct Interval {
+  Q lo, hi;
+};
+
+Truth compare(const Interval& l, Rel r, const Interval& x) {
+  auto less = [](const Interval& a, const Interval& b) {  // a < b: yes, no, or unknown
+    return a.hi < b.lo ? Truth::yes : a.lo >= b.hi ? Truth::no : Truth::unknown;
+  };
+  auto flip = [](Truth t) { return t == Truth::unknown ? t : t == Truth::yes ? Truth::no : Truth::yes; };
+  const bool exact = l.lo == l.hi && x.lo == x.hi;
+  Truth eq = exact ? truth(l.lo == x.lo) : (l.hi < x.lo || x.hi < l.lo) ? Truth::no : Truth::unknown;
   switch (r) {
-    case Rel::lt: return truth(l < x);
-    case Rel::le: return truth(l <= x);
-    case Rel::gt: return truth(l > x);
-    case Rel::ge: return truth(l >= x);
-    case Rel::eq: return truth(l == x);
-    case Rel::ne: return truth(l != x);
+    case Rel::lt: return exact ? truth(l.lo < x.lo) : less(l, x);
+    case Rel::le: return exact ? truth(l.lo <= x.lo) : flip(less(x, l));
+    case Rel::gt: return exact ? truth(l.lo > x.lo) : less(x, l);
+    case Rel::ge: return exact ? truth(l.lo >= x.lo) : flip(less(l, x));
+    case Rel::eq: return eq;
+    case Rel::ne: return flip(eq);
   }
   return Truth::unknown;
 }
 
-std::optional<Q> numeric(const std::string& name, Facts& f) {
-  if (name == "region_components") return Q(f.region->topology.components);
+Interval exactly(const Q& q) { return {q, q}; }
+
+std::optional<Interval> numeric(const std::string& name, Facts& f) {
+  if (name == "region_components") return exactly(Q(f.region->topology.components));
+  if (name.rfind("sup_", 0) == 0 || name.rfind("inf_", 0) == 0) {
+    // The exact extremes of a bounded, non-empty region; otherwise undecided.
+    if (!f.box) f.box = geom::ExactRegion(*f.section).exact_box();
+    if (!*f.box) return std::nullopt;
+    const geom::ExactBox& b = **f.box;
+    const geom::ExtremeValue& e = name == "sup_k1" ? b.k1_sup : name == "inf_k1" ? b.k1_inf : name == "sup_k2" ? b.k2_sup : b.k2_inf;
+    return Interval{e.lo, e.hi};
+  }
   const geom::ParametricCurve curve = geom::as_parametric(f.region->dd);
   if (name == "curve_cusps") {
     if (!f.cusps) f.cusps = static_cast<int>(geom::analyse_curve(curve).singular.size());
-    return Q(*f.cusps);
+    return exactly(Q(*f.cusps));
   }
   if (!f.self_intersections) {
     const auto si = geom::find_self_intersections(curve);
     if (si.overlap) return std::nullopt;  // infinitely many
     f.self_intersections = static_cast<int>(si.points.size());
   }
-  return Q(*f.self_intersections);
+  return exactly(Q(*f.self_intersections));
 }
 
 Truth decide(const Term& t, const std::vector<Q>& v, Facts& f) {
@@ -340,7 +404,9 @@ Truth decide(const Term& t, const std::vector<Q>& v, Facts& f) {
     if (t.negated && r != Truth::unknown) r = r == Truth::yes ? Truth::no : Truth::yes;
     return r;
   }
-  auto value = [&](const Side& s) { return s.predicate ? numeric(*s.predicate, f) : std::optional<Q>(eval(s.expr, v)); };
+  auto value = [&](const Side& s) {
+    return s.predicate ? numeric(*s.predicate, f) : std::optional<Interval>(exactly(eval(s.expr, v)));
+  };
   const auto l = value(t.lhs), r = value(t.rhs);
   if (!l || !r) return Truth::unknown;
   return compare(*l, t.rel, *r);
@@ -473,10 +539,11 @@ FileClaim load_claim_text(const std::string& text, const std::string& path) {
     p.name = std::string(key.str());
     if (p.name.empty() || !std::isalpha(static_cast<unsigned char>(p.name[0])) ||
         p.name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_") != std::string::npos ||
+        p.name.find("__") != std::string::npos ||
         std::find(kBoolean.begin(), kBoolean.end(), p.name) != kBoolean.end() ||
         std::find(kNumeric.begin(), kNumeric.end(), p.name) != kNumeric.end() || p.name == "not" || p.name == "I" ||
         p.name == "Pi" || p.name == "Euler" || p.name == "Catalan")
-      bad(at(path, node), p.name, "not a usable parameter name", "a letter, then letters, digits or '_' (not a predicate or a GiNaC constant)");
+      bad(at(path, node), p.name, "not a usable parameter name", "a letter, then letters, digits or single '_' (not a predicate or a GiNaC constant)");
     const toml::node* range = &node;
     if (const toml::table* t = node.as_table()) {
       for (const auto& [k, v] : *t)

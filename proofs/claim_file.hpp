@@ -21,9 +21,11 @@
 //   conclusion = "stable"              # a term, or a list of terms that must all hold
 //
 // Terms: a relation "LHS op RHS" (op one of < <= > >= == !=) between rational expressions
-// in the parameters or the numeric predicates region_components, curve_self_intersections
-// and curve_cusps; or a boolean predicate stable, region_empty, region_convex,
-// region_bounded, optionally preceded by "not". Every term is decided exactly at rational
+// in the parameters or the numeric predicates region_components, curve_self_intersections,
+// curve_cusps and sup_k1, inf_k1, sup_k2, inf_k2 (the exact extremes of a bounded region's
+// coordinates: algebraic numbers, compared through certified enclosures, undecided when an
+// enclosure holds the other side); or a boolean predicate stable, region_empty,
+// region_convex, region_bounded, optionally preceded by "not". Every term is decided exactly at rational
 // points. Limits (enforced, with errors naming file:line:column): at most 32 parameters,
 // degree 64, 32 terms, 2000 characters per expression, 300 digits per number, 1 MB per
 // file.

@@ -73,7 +73,9 @@ TEST_CASE("claim files that restate catalogue claims get the built-in verdicts",
   const std::map<std::string, std::string> same = {
       {"stodola_cubic.toml", "nik23.stodola"},        {"n5_mu2.toml", "nik22.n5.mu2"},
       {"n5_lemma2_necessary.toml", "nik22.n5.lemma2.necessary"}, {"n4_convex.toml", "nik22.lemma3"},
-      {"sec2b_nonconvex.toml", "nik23.sec2b.nonconvex"}};
+      {"sec2b_nonconvex.toml", "nik23.sec2b.nonconvex"}, {"n6_lemma2_necessary.toml", "nik22.n6.lemma2.necessary"},
+      {"n4_lemma1.toml", "nik22.n4.lemma1"},          {"kuznetsov_n4.toml", "nik23.kuznetsov-nikolaev"},
+      {"stodola_corrected_n3.toml", "nik23.stodola.corrected"}, {"n5_sup_a0.toml", "nik22.sup-point"}};
   for (const auto& [file, id] : same) {
     INFO(file << " ~ " << id);
     const auto f = proofs::load_claim_files({std::string(STABGEOM_EXAMPLES) + "/" + file});
@@ -119,6 +121,8 @@ TEST_CASE("malformed claim files are errors with file:line:column, reason and ex
         std::string::npos);
   CHECK(error_of(replaced(kBase, "[\"a\", 1]", "[\"sin(a)\", 1]")).find("no function \"sin\"") != std::string::npos);
   CHECK(error_of(replaced(kBase, "[\"a\", 1]", "[\"a^1000\", 1]")).find("an exponent beyond 256") != std::string::npos);
+  // The literals' internal names cannot be reached from a file (the fuzzer tried).
+  CHECK(error_of(replaced(kBase, "[\"a\", 1]", "[\"num__0 + 5\", 1]")).find("a name with \"__\"") != std::string::npos);
   CHECK(error_of(replaced(kBase, "[\"0\", \"1\"]", "[\"0\", \"1/0\"]")).find("4:11: not an exact rational") !=
         std::string::npos);
   CHECK(error_of(replaced(kBase, "id = \"t.x\"", "id = \"nik23.stodola\"")).find("the id of a built-in claim") !=
@@ -173,4 +177,24 @@ TEST_CASE("the README's first claim file works as the README says", "[proofs][cl
   const auto f = proofs::load_claim_text(text, "my_claim.toml");
   REQUIRE(f.expect);
   CHECK(proofs::verify_search(f.claim, {1, 30, 1}).verdict == *f.expect);
+}
+
+TEST_CASE("the region's exact extremes are compared through their enclosures", "[proofs][claim-files]") {
+  // n = 4, a2 = 2, a3 = 3, a4 = 1: the region 0 < a0 < a1 (a2 a3 - a1 a4) / a3^2 has
+  // sup a0 = a2^2 / (4 a4) = 1 (at a1 = a2 a3 / 2) and sup a1 = a2 a3 / a4 = 6, inf of both 0.
+  auto decide = [](const std::string& term) {
+    const std::string text = "id = \"t.sup\"\nstatement = \"s\"\n[parameters]\nd = [\"0\", \"1\"]\n[polynomial]\n"
+                             "coefficients = [0, 0, 2, 3, 1]\n[plane]\naxes = [0, 1]\n[claim]\nconclusion = \"" +
+                             term + "\"\n";
+    const auto f = proofs::load_claim_text(text, "t.toml");
+    return f.claim.evaluate(proofs::parse_point(f.claim, "d=1/2", "t")).conclusion;
+  };
+  CHECK(decide("sup_k1 < 1001/1000") == proofs::Truth::yes);
+  CHECK(decide("sup_k1 > 999/1000") == proofs::Truth::yes);
+  CHECK(decide("sup_k1 < 999/1000") == proofs::Truth::no);
+  CHECK(decide("sup_k2 <= 6001/1000") == proofs::Truth::yes);
+  CHECK(decide("sup_k2 >= 5999/1000") == proofs::Truth::yes);
+  CHECK(decide("inf_k2 > 1/1000") == proofs::Truth::no);
+  // The enclosure of sup a0 = 1 contains 1: an exact equality is not decided this way.
+  CHECK(decide("sup_k1 != 1") != proofs::Truth::yes);
 }
