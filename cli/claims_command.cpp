@@ -32,6 +32,11 @@ using reports::verdict_json;
 // Budgets beyond this are refused: each point costs up to tens of milliseconds.
 constexpr long kMaxBudget = 1000000;
 
+void check_budget(long budget) {
+  if (budget < 1 || budget > kMaxBudget)
+    fail("bad-usage", "--budget", std::to_string(budget), "out of range", "1 <= N <= " + std::to_string(kMaxBudget));
+}
+
 const proofs::Claim& claim_named(const std::string& id, const std::string& place) {
   if (const proofs::Claim* c = proofs::find_claim(id)) return *c;
   fail("unknown-claim", place, id, "no such claim in the catalogue", "an id from `stabgeom list`");
@@ -132,8 +137,7 @@ int check_exit_code(const CheckOptions& o, const proofs::Evaluation& e) {
 // check FILE...: every claim file judged by the same search and certification as the
 // built-in claims; the exit code says whether each verdict matched its file's `expect`.
 int run_check_files(const CheckOptions& o, std::ostream& out) {
-  if (o.budget < 1 || o.budget > kMaxBudget)
-    fail("bad-usage", "--budget", std::to_string(o.budget), "out of range", "1 <= N <= " + std::to_string(kMaxBudget));
+  check_budget(o.budget);
   const auto files = proofs::load_claim_files(o.targets);  // all or nothing: bad input runs nothing
   int code = 0;
   auto results = ordered_json::array();
@@ -211,8 +215,7 @@ int run_verify(const VerifyOptions& o, std::ostream& out) {
   if ((o.all && !o.ids.empty()) || (!o.all && o.ids.empty() && o.claim_files.empty()))
     fail("bad-usage", "verify", "", "give claim ids or --all, not both and not neither",
          "verify CLAIM..., verify --all, or verify --claims FILE...");
-  if (o.budget < 1 || o.budget > kMaxBudget)
-    fail("bad-usage", "--budget", std::to_string(o.budget), "out of range", "1 <= N <= " + std::to_string(kMaxBudget));
+  check_budget(o.budget);
   if (o.method != "search" && o.method != "random")
     fail("bad-usage", "--method", o.method, "no such method", "search (the default) or random");
   if (o.threads < 0 || o.threads > 256)

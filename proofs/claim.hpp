@@ -47,6 +47,7 @@ struct Point {
 
 // Three-valued: decided true, decided false, or not decided by the exact checks (and why).
 enum class Truth { yes, no, unknown };
+inline Truth truth(bool b) { return b ? Truth::yes : Truth::no; }
 std::string_view to_string(Truth t);
 using stabgeom::to_string;  // Q's, not hidden by the overload above
 

@@ -28,8 +28,6 @@ namespace {
 constexpr std::size_t kMaxParameters = 32, kMaxDegree = 64, kMaxTerms = 32, kMaxExpression = 2000, kMaxDigits = 300,
                       kMaxFileBytes = 1 << 20;
 
-Truth truth(bool b) { return b ? Truth::yes : Truth::no; }
-
 // ---- Places and errors ----
 
 struct Place {
@@ -650,14 +648,7 @@ FileClaim load_claim_text(const std::string& text, const std::string& path) {
     if (f.a.back() == 0) fail("degenerate-polynomial", "claim file", "", "the leading coefficient vanishes at this point", "");
     f.section = model->section_at(p.values, f.a);
     if (model->needs_region) {
-      PlaneRegion r;
-      r.section = *f.section;
-      const geom::ExactRegion region(r.section);
-      r.topology = region.topology();
-      r.dd = region.decomposition();
-      r.boundary = region.boundary();
-      r.convexity = geom::decide_convexity(r.section, r.dd, r.topology, r.boundary);
-      f.region = std::move(r);
+      f.region = section_region(*f.section, true);
     }
     std::string detail = "P with " + describe(f.a) + ": ";
     e.hypothesis = all(model->hypotheses, p.values, f, detail);
@@ -671,10 +662,7 @@ FileClaim load_claim_text(const std::string& text, const std::string& path) {
     }
     return e;
   };
-  bool floating = true;
-  for (const auto* ts : {&model->hypotheses, &model->conclusion})
-    for (const auto& t : *ts) floating = floating && !t.needs_region();
-  if (floating)
+  if (!model->needs_region)  // every term has a floating view
     c.margin = [model](const std::vector<double>& v) {
       std::vector<double> a;
       for (const auto& k : model->coefficients) a.push_back(eval(k, v));

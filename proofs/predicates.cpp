@@ -38,8 +38,12 @@ std::string plane_command(const std::string& command, const Coefficients& a, int
 }
 
 PlaneRegion plane_region(const Coefficients& a, int i, int j, bool with_convexity) {
+  return section_region(geom::Section::coefficient_plane(a, i, j), with_convexity);
+}
+
+PlaneRegion section_region(const geom::Section& section, bool with_convexity) {
   PlaneRegion r;
-  r.section = geom::Section::coefficient_plane(a, i, j);
+  r.section = section;
   const geom::ExactRegion region(r.section);
   r.topology = region.topology();
   r.dd = region.decomposition();
@@ -90,29 +94,33 @@ Coefficients p_hat(const Coefficients& a) {
   return h;
 }
 
-double max_real_part(const std::vector<double>& a) {
+namespace {
+
+// The roots of a0 + a1 s + ... + an s^n (n >= 1, an != 0): eigenvalues of the companion
+// matrix, for real or complex coefficients.
+template <class T>
+std::vector<std::complex<double>> companion_roots(const std::vector<T>& a) {
   const int n = static_cast<int>(a.size()) - 1;
-  if (n < 1 || a.back() == 0) return HUGE_VAL;
-  Eigen::MatrixXd c = Eigen::MatrixXd::Zero(n, n);
+  Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> c = Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>::Zero(n, n);
   for (int i = 1; i < n; ++i) c(i, i - 1) = 1;
   for (int i = 0; i < n; ++i) c(i, n - 1) = -a[static_cast<std::size_t>(i)] / a.back();
-  const Eigen::VectorXcd roots = c.eigenvalues();
+  const Eigen::VectorXcd e = c.eigenvalues();
+  return std::vector<std::complex<double>>(e.data(), e.data() + n);
+}
+
+template <class T>
+double max_real_part_of(const std::vector<T>& a) {
+  if (a.size() < 2 || a.back() == T(0)) return HUGE_VAL;
   double m = -HUGE_VAL;
-  for (int i = 0; i < n; ++i) m = std::max(m, roots[i].real());
+  for (const auto& z : companion_roots(a)) m = std::max(m, z.real());
   return m;
 }
 
-double max_real_part(const std::vector<std::complex<double>>& a) {
-  const int n = static_cast<int>(a.size()) - 1;
-  if (n < 1 || a.back() == 0.0) return HUGE_VAL;
-  Eigen::MatrixXcd c = Eigen::MatrixXcd::Zero(n, n);
-  for (int i = 1; i < n; ++i) c(i, i - 1) = 1;
-  for (int i = 0; i < n; ++i) c(i, n - 1) = -a[static_cast<std::size_t>(i)] / a.back();
-  const Eigen::VectorXcd roots = c.eigenvalues();
-  double m = -HUGE_VAL;
-  for (int i = 0; i < n; ++i) m = std::max(m, roots[i].real());
-  return m;
-}
+}  // namespace
+
+double max_real_part(const std::vector<double>& a) { return max_real_part_of(a); }
+
+double max_real_part(const std::vector<std::complex<double>>& a) { return max_real_part_of(a); }
 
 double evaluate(const FloatPoly& p, double x) {
   double v = 0;
@@ -150,15 +158,7 @@ double root_bound(const FloatPoly& p0) {
 
 std::vector<std::complex<double>> roots_of(const FloatPoly& p0) {
   const FloatPoly p = trimmed(p0);
-  const int n = static_cast<int>(p.size()) - 1;
-  std::vector<std::complex<double>> r;
-  if (n < 1) return r;
-  Eigen::MatrixXd c = Eigen::MatrixXd::Zero(n, n);
-  for (int i = 1; i < n; ++i) c(i, i - 1) = 1;
-  for (int i = 0; i < n; ++i) c(i, n - 1) = -p[static_cast<std::size_t>(i)] / p.back();
-  const Eigen::VectorXcd e = c.eigenvalues();
-  for (int i = 0; i < n; ++i) r.push_back(e[i]);
-  return r;
+  return p.size() < 2 ? std::vector<std::complex<double>>() : companion_roots(p);
 }
 
 }  // namespace

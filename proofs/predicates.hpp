@@ -37,6 +37,8 @@ struct PlaneRegion {
   geom::DDecomposition dd;
 };
 PlaneRegion plane_region(const Coefficients& a, int i, int j, bool with_convexity);
+// The same for any section.
+PlaneRegion section_region(const geom::Section& section, bool with_convexity);
 // A witness for the region: a stable point (non-empty) or the empty arrangement.
 Witness region_witness(const PlaneRegion& r, const Coefficients& a, int i, int j);
 

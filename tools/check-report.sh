@@ -14,8 +14,10 @@ trap 'rm -rf "$tmp"' EXIT
 "$exe" verify --all --out "$tmp/report" >/dev/null
 stable() { grep -v 'data-volatile' "$1"; }
 status=0
-for f in $(cd "$committed" && find . -type f ! -name run.json ! -name junit.xml | sort) \
-         $(cd "$tmp/report" && find . -type f ! -name run.json ! -name junit.xml | sort); do
+# Every file of either report, once.
+files=$({ (cd "$committed" && find . -type f ! -name run.json ! -name junit.xml)
+          (cd "$tmp/report" && find . -type f ! -name run.json ! -name junit.xml); } | sort -u)
+for f in $files; do
   if [[ ! -f "$committed/$f" || ! -f "$tmp/report/$f" ]]; then
     echo "only in one of the reports: $f"
     status=1

@@ -18,8 +18,6 @@ inline Parameter positive(const std::string& name, long lo_num, long lo_den, lon
 }
 inline Parameter fixed(const std::string& name, const Q& v) { return {name, v, v}; }
 
-inline Truth truth(bool b) { return b ? Truth::yes : Truth::no; }
-
 // The degree n, the first parameter of the claims that range over degrees (an integer).
 inline int degree_of(const Point& p) { return static_cast<int>(p[0].get_num().get_si()); }
 
