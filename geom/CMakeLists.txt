@@ -6,6 +6,7 @@ add_library(stabgeom_geom
   polynomial.cpp
   hurwitz_exact.cpp
   hurwitz_float.cpp
+  sector.cpp
   section.cpp
   roots.cpp
   region_exact.cpp

@@ -86,3 +86,18 @@ RootCounts count_roots_floating(std::span<const double> ascending);
 RootCounts count_roots_eigen(std::span<const double> ascending);
 
 }  // namespace stabgeom::geom
+
+namespace stabgeom::geom {
+
+// Sector stability with oscillation degree mu > 0 (the roots inside a sector about the
+// negative real axis): every root s has Re s < 0 and |Im s| < mu |Re s|, i.e. damping ratio
+// above 1 / sqrt(1 + mu^2). Decided exactly: with s = w (mu - j), a root of P becomes
+// w = s (mu + j) / (mu^2 + 1), in the open left half-plane iff mu Re s < Im s; the roots of
+// a real P come in conjugate pairs, so all of them are iff |Im s| < -mu Re s for every root.
+// Q(w) = P(w (mu - j)) = A(w) + j B(w) is Hurwitz iff the real A^2 + B^2 is (its roots are
+// those of Q and their conjugates): `sector_polynomial` is that A^2 + B^2, of degree 2n.
+// Precondition: mu > 0.
+Polynomial sector_polynomial(const Polynomial& p, const Q& mu);
+bool is_sector_stable(const Polynomial& p, const Q& mu);
+
+}  // namespace stabgeom::geom

@@ -286,3 +286,22 @@ TEST_CASE("the exact tests agree with Eigen on random integer polynomials", "[ge
   }
   CHECK(compared > 15000);
 }
+
+TEST_CASE("sector stability decides the oscillation degree of known roots exactly", "[geom][hurwitz][sector]") {
+  using stabgeom::fraction;
+  // (s + 1)^2 + 4 = s^2 + 2 s + 5: roots -1 +- 2j, oscillation degree |Im| / |Re| = 2.
+  const Polynomial p({Q(5), Q(2), Q(1)});
+  CHECK(geom::is_sector_stable(p, fraction(201, 100)));
+  CHECK_FALSE(geom::is_sector_stable(p, fraction(199, 100)));
+  // On the sector's edge (mu = 2) the roots are on its boundary: not inside.
+  CHECK_FALSE(geom::is_sector_stable(p, Q(2)));
+  // Real roots (s + 1)(s + 3) are inside every sector; an unstable polynomial in none.
+  CHECK(geom::is_sector_stable(Polynomial({Q(3), Q(4), Q(1)}), fraction(1, 1000)));
+  CHECK_FALSE(geom::is_sector_stable(Polynomial({Q(-3), Q(2), Q(1)}), Q(1000)));
+  // (s + 1)(s^2 + s + 1): roots -1 and -1/2 +- j sqrt(3)/2, degree sqrt(3) = 1.7320508...
+  const Polynomial q({Q(1), Q(2), Q(2), Q(1)});
+  CHECK(geom::is_sector_stable(q, fraction(17321, 10000)));
+  CHECK_FALSE(geom::is_sector_stable(q, fraction(17320, 10000)));
+  // The sector polynomial has twice the degree (|Q(w)|^2).
+  CHECK(geom::sector_polynomial(q, Q(1)).degree() == 6);
+}
