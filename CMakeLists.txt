@@ -36,6 +36,7 @@ add_library(stabgeom_warnings INTERFACE)
 target_compile_options(stabgeom_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 
 add_subdirectory(geom)
+add_subdirectory(aero)
 add_subdirectory(proofs)
 add_subdirectory(reports)
 add_subdirectory(cli)

@@ -5,6 +5,7 @@ find_package(CGAL 5.5 REQUIRED)           # libcgal-dev; also puts FindGMP & co.
 find_package(GMP REQUIRED)                # CGAL's FindGMP
 find_package(GMPXX REQUIRED)              # CGAL's FindGMPXX
 find_package(MPFR REQUIRED)
+find_package(Boost 1.74 REQUIRED)     # libboost-dev: Boost.Odeint (header-only) for the gyro models
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)

@@ -11,6 +11,7 @@ function(stabgeom_add_test name)
 endfunction()
 
 add_subdirectory(geom)
+add_subdirectory(aero)
 add_subdirectory(cli)
 add_subdirectory(proofs)
 add_subdirectory(reports)
