@@ -73,6 +73,13 @@ struct PlotMark {
   geom::PointQ at;
 };
 
+// A curve to draw on a plot besides the section's own D-curve (the boundary of a sector-
+// stability region, say): floating points, for the eye only; it decides nothing.
+struct PlotCurve {
+  std::string what;
+  std::vector<std::pair<double, double>> points;
+};
+
 struct Evaluation {
   Truth hypothesis = Truth::yes;
   Truth conclusion = Truth::unknown;
@@ -84,6 +91,7 @@ struct Evaluation {
   // claim has no such plane (the complex free coefficient, say).
   std::optional<geom::Section> plot;
   std::vector<PlotMark> marks;
+  std::vector<PlotCurve> curves;
   bool violated() const { return hypothesis == Truth::yes && conclusion == Truth::no; }
 };
 

@@ -40,6 +40,7 @@ struct Run {
   std::vector<long> candidate_at;                // the run's evaluation count at each
   double best = -HUGE_VAL;
   std::vector<double> best_u;
+  bool maximise = false;  // seek the largest margin, not the first positive one
   long best_at = 0;
   long evaluations = 0;
 };
@@ -94,7 +95,7 @@ void execute(Run& run, const Space& space, Shared shared) {
     };
     std::vector<double> u(space.free.size());
     try {
-      for (long k = 0; k < run.budget && run.candidates.empty(); ++k) {
+      for (long k = 0; k < run.budget && (run.maximise || run.candidates.empty()); ++k) {
         for (std::size_t i = 0; i < u.size(); ++i) {
           const Parameter& par = space.claim->parameters[space.free[i]];
           u[i] = static_cast<double>(next() >> 11) * 0x1.0p-53;
@@ -114,7 +115,7 @@ void execute(Run& run, const Space& space, Shared shared) {
   opt.set_upper_bounds(std::vector<double>(n, 1.0));
   opt.set_max_objective(objective, &shared);
   opt.set_maxeval(static_cast<int>(std::max(10L, run.budget / 2)));
-  opt.set_stopval(1e-300);  // any positive margin: a candidate to certify
+  if (!run.maximise) opt.set_stopval(1e-300);  // any positive margin: a candidate to certify
   if (run.algorithm == nlopt::G_MLSL_LDS) {
     nlopt::opt local(nlopt::LN_SBPLX, n);
     local.set_xtol_rel(1e-6);
@@ -137,13 +138,13 @@ void execute(Run& run, const Space& space, Shared shared) {
   };
   // The global phase takes half the run's budget (set above); a local polish from the
   // best point seen takes the rest, when nothing is found yet.
-  if (!optimize(opt) || !run.candidates.empty() || run.best_u.empty()) return;
+  if (!optimize(opt) || (!run.candidates.empty() && !run.maximise) || run.best_u.empty()) return;
   nlopt::opt polish(nlopt::LN_SBPLX, n);
   polish.set_lower_bounds(std::vector<double>(n, 0.0));
   polish.set_upper_bounds(std::vector<double>(n, 1.0));
   polish.set_max_objective(objective, &shared);
   polish.set_maxeval(static_cast<int>(std::max(10L, run.budget - run.evaluations)));
-  polish.set_stopval(1e-300);
+  if (!run.maximise) polish.set_stopval(1e-300);
   polish.set_xtol_abs(1e-12);
   polish.set_initial_step(std::vector<double>(n, 1e-2));
   x = run.best_u;
@@ -159,7 +160,8 @@ Verdict verify_search(const Claim& claim, const SearchOptions& o) {
     v.id = claim.id, v.seed = o.seed, v.budget = o.budget, v.verdict = "confirmed", v.strength = "no-counterexample";
     v.reason = "search only (no exact baseline)";
   }
-  if (v.verdict == "refuted" || !claim.margin || (claim.proof && o.baseline)) {
+  const bool refuted_by_baseline = v.verdict == "refuted";
+  if ((refuted_by_baseline && !o.worst_case) || !claim.margin || (claim.proof && o.baseline)) {
     if (!claim.margin) v.method = "random (no margin)";
     return v;
   }
@@ -188,6 +190,7 @@ Verdict verify_search(const Claim& claim, const SearchOptions& o) {
     r.algorithm = nlopt::GN_DIRECT_L;  // unused
     r.seed = next();
     r.budget = std::max(20L, total / starts);
+    r.maximise = refuted_by_baseline;
     runs.push_back(std::move(r));
   }
   for (int s = 0; s < starts; ++s) {
@@ -196,6 +199,7 @@ Verdict verify_search(const Claim& claim, const SearchOptions& o) {
     r.seed = next();
     r.budget = std::max(20L, total / starts);
     for (std::size_t k = 0; k < space.free.size(); ++k) r.start.push_back(static_cast<double>(next() >> 11) * 0x1.0p-53);
+    r.maximise = refuted_by_baseline;
     runs.push_back(std::move(r));
   }
   std::atomic<long> evaluations{0};
@@ -233,6 +237,24 @@ Verdict verify_search(const Claim& claim, const SearchOptions& o) {
   }
   v.evaluations = evaluations.load();
   v.interrupted = (o.interrupt && o.interrupt->load()) || (o.seconds > 0 && Clock::now() > shared.deadline);
+
+  // The worst case: the largest margin of all runs (the first run on ties), evaluated exactly.
+  {
+    const Run* worst = nullptr;
+    for (const Run& r : runs)
+      if (!r.best_u.empty() && (!worst || r.best > worst->best)) worst = &r;
+    if (worst) {
+      const Point p = rationalise(claim, space.values(worst->best_u), 24);
+      try {
+        v.worst_case = Certificate{p, claim.evaluate(p), check_command(claim, p)};
+        v.worst_margin = worst->best;
+      } catch (const Error&) {
+        // Outside the claim's domain after rounding: no worst case to show.
+      }
+    }
+  }
+
+  if (refuted_by_baseline) return v;  // the baseline's certificate stands
 
   // Certification, in run order, on this thread (the exact code is not thread-safe).
   long before = 0;  // margin evaluations of the runs before this one
@@ -281,6 +303,10 @@ Verdict verify_search(const Claim& claim, const SearchOptions& o) {
   std::snprintf(best_text, sizeof best_text, "%.3g", best);
   v.reason += "; the NLopt search (" + std::to_string(v.evaluations) + " margin evaluations, best margin " + best_text +
               ") found no candidate that survives the exact check";
+  if (v.worst_case)
+    v.reason += "; worst case at " + format_point(claim, v.worst_case->point) + " (hypothesis " +
+                std::string(to_string(v.worst_case->evaluation.hypothesis)) + ", conclusion " +
+                std::string(to_string(v.worst_case->evaluation.conclusion)) + " exactly)";
   return v;
 }
 

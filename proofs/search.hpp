@@ -33,11 +33,16 @@ struct SearchOptions {
   // Run the exact random baseline first (verify's behaviour). Off: the NLopt search alone,
   // also for proved claims (benchmarks compare the two methods this way).
   bool baseline = true;
+  // Search a claim that the baseline refuted too, for its worst case (Verdict::worst_case:
+  // the runs then maximise the margin instead of stopping at a positive one); the
+  // certificate stays the baseline's.
+  bool worst_case = true;
 };
 
 // The default method: the seeded random baseline (budget exact points), then, when the
 // claim has a margin, the NLopt search (20 x budget evaluations). Verdict as in verify.hpp,
-// with method "search" (or "random" without a margin) and the search's statistics.
+// with method "search" (or "random" without a margin) and the search's statistics, and the
+// search's worst case (Verdict::worst_case).
 Verdict verify_search(const Claim& claim, const SearchOptions& options);
 
 }  // namespace stabgeom::proofs

@@ -34,6 +34,10 @@ struct Verdict {
   // For a verdict without certificate: the first point drawn where the hypothesis held and
   // the conclusion was decided (or else the first point drawn), for reports to show.
   std::optional<Point> representative;
+  // For a search: the point of largest margin it found (the worst case: the largest
+  // violation, or the closest approach to one), rationalised and evaluated exactly.
+  std::optional<Certificate> worst_case;
+  double worst_margin = 0;
   long budget = 0;       // points drawn at most
   long instances = 0;    // points drawn
   long hypothesis_held = 0;

@@ -52,6 +52,11 @@ ordered_json verdict_json(const proofs::Claim& c, const proofs::Verdict& v) {
   j["method"] = v.method;
   if (v.evaluations > 0) j["evaluations"] = v.evaluations;
   if (v.evaluations_to_certificate >= 0) j["evaluations_to_certificate"] = v.evaluations_to_certificate;
+  if (v.worst_case) {
+    j["worst_case"] = evaluation_json(c, v.worst_case->point, v.worst_case->evaluation);
+    j["worst_case"]["recheck"] = v.worst_case->recheck;
+    j["worst_case"]["margin"] = v.worst_margin;
+  }
   if (v.interrupted) j["interrupted"] = true;
   if (v.found && v.certificate && v.found->point.values != v.certificate->point.values) {
     j["found"] = evaluation_json(c, v.found->point, v.found->evaluation);

@@ -81,12 +81,15 @@ Shown shown(const proofs::Claim& c, const proofs::Verdict& v, std::uint64_t seed
     } catch (const Error&) {
       // A degenerate D-curve (a line, a constant): nothing to mark on it.
     }
-    s.svg = region_svg(*e.plot, summary, marks, "plot-" + c.id);
+    std::vector<SvgCurve> curves;
+    for (const auto& k : e.curves) curves.push_back({k.what, k.points});
+    s.svg = region_svg(*e.plot, summary, marks, "plot-" + c.id, curves);
     s.plot_note = fmt::format(
         "The {} at the {}: the stable set (shaded), the D-curve (red) with {} cusp(s) (green) and {} double point(s) "
-        "(purple), boundary lines (dashed), {} stable component(s), each with a stable witness (blue){}.",
+        "(purple), boundary lines (dashed), {} stable component(s), each with a stable witness (blue){}{}.",
         e.plot->k1_name.empty() ? std::string("section") : "(" + e.plot->k1_name + ", " + e.plot->k2_name + ") plane",
-        s.point_role, cusps, doubles, summary.topology.components, e.marks.empty() ? "" : ", the instance's point (cross)");
+        s.point_role, cusps, doubles, summary.topology.components, e.marks.empty() ? "" : ", the instance's point (cross)",
+        e.curves.empty() ? "" : ", " + e.curves.front().what + " (orange, dashed; floating, for the eye)");
   } catch (const Error& err) {
     s.plot_note = std::string("no plot: ") + err.what();
   }
@@ -128,6 +131,11 @@ std::string html_section(const ReportEntry& en, const Shown& s, const RunRecord&
   if (c.corrected_by)
     o += "<tr><th>corrected form</th><td><a href=\"#" + anchor(*c.corrected_by) + "\">" + html(*c.corrected_by) +
          "</a></td></tr>\n";
+  if (v.worst_case)
+    o += "<tr><th>worst case found by the search</th><td><code>" + html(proofs::format_point(c, v.worst_case->point)) +
+         "</code>: hypothesis " + std::string(proofs::to_string(v.worst_case->evaluation.hypothesis)) + ", conclusion " +
+         std::string(proofs::to_string(v.worst_case->evaluation.conclusion)) + " (exact); " +
+         html(v.worst_case->evaluation.detail) + "; re-check: <code>" + html(v.worst_case->recheck) + "</code></td></tr>\n";
   o += "<tr><th>rerun the search</th><td><code>" + html(rerun_command(c, run)) + "</code></td></tr>\n";
   o += "</table>\n";
   if (s.point) {
@@ -209,6 +217,11 @@ std::string markdown_page(const ReportEntry& en, const Shown& s, const RunRecord
        v.reason + "\n";
   if (v.verdict == "refuted" && c.fails_where) o += "- fails where: " + *c.fails_where + "\n";
   if (c.corrected_by) o += "- corrected form: [" + *c.corrected_by + "](" + *c.corrected_by + ".md)\n";
+  if (v.worst_case)
+    o += "- worst case found by the search: `" + proofs::format_point(c, v.worst_case->point) + "`: hypothesis " +
+         std::string(proofs::to_string(v.worst_case->evaluation.hypothesis)) + ", conclusion " +
+         std::string(proofs::to_string(v.worst_case->evaluation.conclusion)) + " (exact); re-check: `" +
+         v.worst_case->recheck + "`\n";
   o += "- rerun the search: `" + rerun_command(c, run) + "`\n";
   if (s.point) {
     o += "\n## " + s.point_role + "\n\n```\n" + params_text(c, *s.point) + "\n```\n\nRe-check without searching: `" +

@@ -62,7 +62,7 @@ bool clip_line(double a, double b, double c, const Frame& f, double out[4]) {
 }  // namespace
 
 std::string region_svg(const geom::Section& section, const geom::RegionSummary& s, const std::vector<SvgMark>& marks,
-                       const std::string& id) {
+                       const std::string& id, const std::vector<SvgCurve>& curves) {
   const Frame f{to_double(s.view.k1_lo), to_double(s.view.k1_hi), to_double(s.view.k2_lo), to_double(s.view.k2_hi)};
   std::string o = fmt::format(
       "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0}\" height=\"{1}\" viewBox=\"0 0 {0} {1}\" "
@@ -140,6 +140,14 @@ std::string region_svg(const geom::Section& section, const geom::RegionSummary& 
     }
     o += "\"/>\n";
   }
+  for (const auto& c : curves) {
+    o += "<polyline class=\"extra-curve\" stroke=\"#ff7f0e\" stroke-dasharray=\"4 2\" points=\"";
+    for (const auto& [x, y] : c.points) {
+      if (!(std::isfinite(x) && std::isfinite(y))) continue;
+      o += fmt::format("{:.2f},{:.2f} ", std::clamp(f.px(x), -kWidth, 2 * kWidth), std::clamp(f.py(y), -kHeight, 2 * kHeight));
+    }
+    o += "\"><title>" + escape(c.what) + "</title></polyline>\n";
+  }
   const geom::DDecomposition& dd = s.decomposition;
   auto draw_line = [&](double a, double b, double c, const char* cls, const char* colour) {
     double seg[4];
@@ -193,7 +201,10 @@ std::string region_svg(const geom::Section& section, const geom::RegionSummary& 
   const std::string fill = polygons ? std::string("exact polygon") : fmt::format("{}x{} exact grid", g, g);
   o += fmt::format("<text x=\"{:.2f}\" y=\"18\">stable set (shaded: {}), D-curve (red), "
                    "lines (dashed), witnesses (blue){}</text>\n",
-                   kLeft, fill, marks.empty() ? "" : ", marks (hover for details)");
+                   kLeft, fill, marks.empty() ? "" : ", marks (hover)");
+  for (std::size_t i = 0; i < curves.size(); ++i)
+    o += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\" text-anchor=\"end\" fill=\"#ff7f0e\">{} (dashed)</text>\n",
+                     kWidth - kRight - 6, kTop + 16 + 14 * static_cast<double>(i), escape(curves[i].what));
   o += "</svg>\n";
   return o;
 }

@@ -17,8 +17,15 @@ struct SvgMark {
   double x = 0, y = 0;
 };
 
+// An extra curve (floating, for the eye): drawn dashed in orange, its name the tooltip.
+struct SvgCurve {
+  std::string what;
+  std::vector<std::pair<double, double>> points;
+};
+
 // `id` prefixes the SVG's element ids, so that several plots can share one HTML page.
 std::string region_svg(const geom::Section& section, const geom::RegionSummary& summary,
-                       const std::vector<SvgMark>& marks = {}, const std::string& id = "plot");
+                       const std::vector<SvgMark>& marks = {}, const std::string& id = "plot",
+                       const std::vector<SvgCurve>& curves = {});
 
 }  // namespace stabgeom::reports
