@@ -268,4 +268,6 @@ std::string describe(const Coefficients& a) {
   return out;
 }
 
+std::vector<std::complex<double>> float_roots(const FloatPoly& ascending) { return roots_of(ascending); }
+
 }  // namespace stabgeom::proofs

@@ -76,6 +76,9 @@ double best_stability_margin_a0a1(const std::vector<double>& ascending);
 
 // Floating polynomials (ascending), for margins.
 using FloatPoly = std::vector<double>;
+// The roots of a0 + a1 x + ... (leading zeros dropped; none for a constant): eigenvalues of
+// the companion matrix.
+std::vector<std::complex<double>> float_roots(const FloatPoly& ascending);
 double evaluate(const FloatPoly& p, double x);
 FloatPoly derivative(const FloatPoly& p);
 // U(x) = a0 - a2 x + a4 x^2 - ... (first = 0) and V(x) = a1 - a3 x + ... (first = 1), in doubles.

@@ -12,11 +12,23 @@ namespace stabgeom::proofs::builtin {
 
 inline const std::string kSourceA = "000_0d285ed1fe5fe2cc.txt (Nikolaev 2022)";
 inline const std::string kSourceB1 = "001_36da8447c8788462.txt (Nikolaev 2023, Hilbert's 16th problem, mod. 1)";
+inline const std::string kSourceB2 = "001_36da8447c8788462.txt (Galkin, Kuzin 2023, autonomous micromechanical vertical gyros)";
 
 inline Parameter positive(const std::string& name, long lo_num, long lo_den, long hi) {
   return {name, fraction(lo_num, lo_den), Q(hi)};
 }
 inline Parameter fixed(const std::string& name, const Q& v) { return {name, v, v}; }
+// A range sampled uniformly (not log-uniformly), with its boundary cases.
+inline Parameter linear(const std::string& name, const Q& lo, const Q& hi, std::vector<Q> special = {}) {
+  return {name, lo, hi, true, false, std::move(special)};
+}
+
+// Whether v rounds to `printed`, given to `digits` decimals: |v - printed| <= 10^-digits / 2.
+inline bool rounds_to(const Q& v, const Q& printed, int digits) {
+  Q unit = 1;
+  for (int i = 0; i < digits; ++i) unit /= 10;
+  return abs(v - printed) <= unit / 2;
+}
 
 // The degree n, the first parameter of the claims that range over degrees (an integer).
 inline int degree_of(const Point& p) { return static_cast<int>(p[0].get_num().get_si()); }

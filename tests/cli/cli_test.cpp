@@ -593,8 +593,15 @@ TEST_CASE("the README's verdict table is the committed report's", "[cli][readme]
         c["verdict"].get<std::string>() + (c.contains("strength") ? " (" + c["strength"].get<std::string>() + ")" : "");
   std::ifstream in(STABGEOM_README);
   std::map<std::string, std::string> table;
+  bool in_table = false;  // the rows after "| claim | verdict |", up to the first other line
   for (std::string line; std::getline(in, line);) {
-    if (line.rfind("| `nik", 0) != 0) continue;
+    if (line == "| claim | verdict |") {
+      in_table = true;
+      continue;
+    }
+    if (line == "|---|---|") continue;
+    if (in_table && line.rfind("| `", 0) != 0) in_table = false;
+    if (!in_table) continue;
     const auto a = line.find('`') + 1, b = line.find('`', a);
     table[line.substr(a, b - a)] = line.substr(line.find("| ", b) + 2, line.rfind(" |") - line.find("| ", b) - 2);
   }

@@ -17,15 +17,15 @@ using stabgeom::Q;
 
 namespace {
 
-// The ids of ../shared/claims/CATALOGUE.md that the built-in catalogue draws on (the
-// roll-channel and gyro claims have their own issue).
+// Every id of ../shared/claims/CATALOGUE.md.
 const std::set<std::string> kCatalogueIds = {
     "nik22.sup-point", "nik22.bounded", "nik22.n3.region", "nik22.n4.parabola", "nik22.n4.lemma1", "nik22.n5.mu2",
     "nik22.n5.lemma2", "nik22.n5.a2a1.frequencies", "nik22.n5.a2a1.existence", "nik22.n5.a2a1.curvature",
-    "nik22.n6.lemma2", "nik22.n6.control-points", "nik22.lemma3", "nik23.sec2a.disconnected", "nik23.sec2b.nonconvex",
+    "nik22.n6.lemma2", "nik22.n6.control-points", "nik22.lemma3", "nik22.roll.coefficients", "nik22.roll.atmosphere",
+    "nik22.roll.approximations", "nik22.roll.example-constants", "nik22.roll.adaptation", "nik23.sec2a.disconnected", "nik23.sec2b.nonconvex",
     "nik23.thm3_1", "nik23.lemma3_2", "nik23.ineq3_8", "nik23.example2", "nik23.example3", "nik23.stmt3_6",
     "nik23.stmt3_7", "nik23.lemma3_11", "nik23.hb-phase", "nik23.thm3_3", "nik23.stodola", "nik23.kuznetsov-nikolaev",
-    "nik23.free-coefficient"};
+    "nik23.free-coefficient", "gk23.radial", "gk23.radial.oscillation", "gk23.integral"};
 
 // The catalogue id a (sub-)claim id belongs to: the longest prefix that is one.
 std::string base_id(const std::string& id) {

@@ -2,6 +2,9 @@
 // independently of the claim's code (the derivation is the comment above each check).
 #include <catch2/catch.hpp>
 
+#include <Eigen/Dense>
+
+#include <cmath>
 #include <map>
 #include <set>
 
@@ -190,8 +193,86 @@ void the_free_coefficient_s_complex_region_at_hand_derived_instances() {
          yes, yes);
 }
 
+// The oscillation degree max |Im| / -Re of a polynomial's roots (companion matrix, Eigen):
+// an independent floating view of what the adaptation claims decide exactly.
+double oscillation_degree(const std::vector<double>& a) {
+  const int n = static_cast<int>(a.size()) - 1;
+  Eigen::MatrixXd c = Eigen::MatrixXd::Zero(n, n);
+  for (int i = 1; i < n; ++i) c(i, i - 1) = 1;
+  for (int i = 0; i < n; ++i) c(i, n - 1) = -a[static_cast<std::size_t>(i)] / a.back();
+  double m = 0;
+  for (const auto& z : c.eigenvalues()) m = z.real() >= 0 ? INFINITY : std::max(m, std::abs(z.imag()) / -z.real());
+  return m;
+}
+
+void applied_claims_at_hand_derived_instances() {
+  // (1.9) is the numerator of 1 + L(s) over Mw at every point (a polynomial identity).
+  expect(at("nik22.roll.coefficients", {{"rho", "1"}, {"V", "100"}, {"J", "1000000"}, {"k_gamma", "5"},
+                                        {"k_omega", "7"}, {"T1", "1/10"}, {"T2", "1/20"}}),
+         yes, yes);
+  // H = 0: rho = 1.2250000 (p0 / (R T0)); (2.4) gives 1.225 * 0.9957: error 0.43 % <= 1 %.
+  // H = 12 km: rho = 0.311938 (bc, GOST formulas); (2.4) = 1.225 * 0.2612 = 0.31997: 2.57 %.
+  expect(at("nik22.roll.atmosphere", {{"H", "0"}}), yes, yes);
+  expect(at("nik22.roll.atmosphere", {{"H", "12000"}}), yes, no);
+  // H = 11 km: a = 295.154 (T = 216.7735 K); (2.5) = 340.3 (1 - 0.1363 * 11/12) = 297.78: 0.89 %.
+  expect(at("nik22.roll.atmosphere.sound", {{"H", "11000"}}), yes, yes);
+  // h = 0: Y = 1 against 0.9957 (0.43 %); h = 1: Y = 0.06 against 0.2612 * 0.8637 = 0.2256 (73 %).
+  expect(at("nik22.roll.approximations", {{"h", "0"}}), yes, yes);
+  expect(at("nik22.roll.approximations", {{"h", "1"}}), yes, no);
+  // h = 0: 0.9884 against 0.9957 (0.73 %); h = 1: 0.0459 against 0.2612 * 0.1478 = 0.0386 (19 %).
+  expect(at("nik22.roll.approximations.product", {{"h", "0"}}), yes, yes);
+  expect(at("nik22.roll.approximations.product", {{"h", "1"}}), yes, no);
+  // B0 = 340.3 * 0.2358 / (57.7 * 0.408) = 3.4086, B1 = 0.4037; twice B0 is 6.817, not 3.41.
+  expect(at("nik22.roll.example-constants", {}), yes, yes);
+  expect(at("nik22.roll.example-constants.b0-from-1.9", {}), yes, no);
+  // The example point, jx = 1, T1 = T2 = 0.1 (roll_channel_test derives the gains):
+  // reduced plant 0.0499391 s^4 + 1.00878 s^3 + 5.19391 s^2 + 24.7016 s + 12.7256, Hurwitz
+  // (Delta3 = 129.42 - 12.95 - 30.47 > 0) but with a pair at |Im/Re| > 1.732.
+  const std::map<std::string, std::string> example = {{"jx", "1"}, {"T1", "1/10"}, {"T2", "1/10"}};
+  CHECK(oscillation_degree({12.7256, 24.7016, 5.19391, 1.00878, 0.0499391}) > 1.732);
+  expect(at("nik22.roll.adaptation.example", example), yes, no);
+  // With 0.14 in (4.8): a1 = 3.41 (1 - 0.14 h) M k_omega + 1 with k_omega = 9.96032 * (1 - 0.4 h)
+  // / (1 - 0.14 h): a1 = 2.37961 * 9.96032 * 0.66667 / 0.88333 + 1 = 18.888.
+  CHECK(oscillation_degree({12.7256, 18.888, 5.19391, 1.00878, 0.0499391}) < 1.732);
+  expect(at("nik22.roll.adaptation.corrected", {{"M", "79/100"}, {"h", "5/6"}, {"jx", "1"}, {"T1", "1/10"},
+                                                {"T2", "1/10"}}),
+         yes, yes);
+  expect(at("nik22.roll.adaptation", {{"M", "79/100"}, {"h", "5/6"}, {"jx", "1"}, {"T1", "1/10"}, {"T2", "1/10"}}),
+         yes, no);
+  // The physical plant there: V = 0.79 * 299.532, ratio (2/l)(m_delta/m_omega) V = 4.7402,
+  // a0 = 25.350, a1 = 48.215; T_omega = 1.7197 s, a2 = 1.9197, a3 = 0.35394, a4 = 0.017197:
+  // Delta3 = 32.761 - 3.176 - 39.977 < 0, unstable.
+  expect(at("nik22.roll.adaptation.physical.example", example), yes, no);
+  expect(at("nik22.roll.adaptation.physical", {{"M", "79/100"}, {"h", "5/6"}, {"jx", "1"}, {"T1", "1/10"},
+                                               {"T2", "1/10"}}),
+         yes, no);
+  // All three corrections at the same point: T_omega estimate 0.4 / 0.79 / (x_rho (1 - 0.1363 h))
+  // = 1.7107 (x_rho = 0.33412, 1 - 0.1136 = 0.88642), close to the true 1.7197, and gains halved.
+  expect(at("nik22.roll.adaptation.physical.corrected", {{"M", "79/100"}, {"h", "5/6"}, {"jx", "1"},
+                                                         {"T1", "1/10"}, {"T2", "1/10"}}),
+         yes, yes);
+  // Radial correction: s + 30 is Hurwitz; (6) = 0.1/30 + 0.01 = 1/75 rad = 0.76394 deg > 0.76.
+  expect(at("gk23.radial", {{"K", "30"}, {"domega", "1/10"}, {"da", "1/100"}}), yes, yes);
+  expect(at("gk23.radial.time-constant", {}), yes, yes);  // 180 / (30 pi) = 1.90986
+  expect(at("gk23.radial.static-error", {}), yes, no);
+  expect(at("gk23.radial.static-error.rounded", {}), yes, yes);
+  expect(at("gk23.radial.oscillation", {{"K", "175"}}), yes, no);  // one real root, -175 pi / 180
+  // s^2 + Kd s + g k / R: Kd = 0 is not stable and not all positive (the iff holds); Kd = 1/200,
+  // k = 1 both; k = -1 neither.
+  expect(at("gk23.integral", {{"Kd", "0"}, {"k", "1"}}), yes, yes);
+  expect(at("gk23.integral", {{"Kd", "1/200"}, {"k", "1"}}), yes, yes);
+  expect(at("gk23.integral", {{"Kd", "1/200"}, {"k", "-1"}}), yes, yes);
+  // 2 pi sqrt(6.4e6 / 9.80665) = 5075.9 s = 84.60 min; with R = 6.371e6: 84.36 min.
+  expect(at("gk23.integral.schuler", {}), yes, no);
+  expect(at("gk23.integral.schuler.mean-radius", {}), yes, yes);
+  // (13) as printed: e'(0) = Kc domega = domega / 6.4e6 at k = 1, not domega.
+  expect(at("gk23.integral.response", {{"k", "1"}, {"dA", "1/100"}, {"domega", "1/10000"}}), yes, no);
+  expect(at("gk23.integral.response.corrected", {{"k", "1"}, {"dA", "1/100"}, {"domega", "1/10000"}}), yes, yes);
+}
+
 }  // namespace
 
+TEST_CASE("applied claims (roll channel, vertical gyro) at hand-derived instances", "[proofs][instances]") { applied_claims_at_hand_derived_instances(); }
 TEST_CASE("coefficient-plane claims at hand-derived instances", "[proofs][instances]") { coefficient_plane_claims_at_hand_derived_instances(); }
 TEST_CASE("n = 5 D-curve claims at hand-derived instances", "[proofs][instances]") { n_5_d_curve_claims_at_hand_derived_instances(); }
 TEST_CASE("n = 6 claims at hand-derived instances", "[proofs][instances]") { n_6_claims_at_hand_derived_instances(); }
@@ -207,6 +288,7 @@ TEST_CASE("every catalogue id is checked at a hand-derived instance", "[proofs][
   auxiliary_polynomial_claims_at_hand_derived_instances();
   hermite_biehler_and_phase_claims_at_hand_derived_instances();
   the_free_coefficient_s_complex_region_at_hand_derived_instances();
+  applied_claims_at_hand_derived_instances();
   std::string missing;
   for (const auto& c : proofs::catalogue())
     if (!g_checked.count(c.id)) missing += c.id + " ";
