@@ -84,6 +84,9 @@ void compute(const Q& altitude, mpfr_prec_t prec, Out out) {
   mpfr_mul(tmp.get(), tmp.get(), kappa.get(), rnd);
   mpfr_sqrt(a.get(), tmp.get(), rnd);
   out(hg.get(), t.get(), p.get(), rho.get(), a.get());
+  // MPFR caches constants (log 2 for exp and pow) per thread; a search's worker threads
+  // would leave theirs behind when they exit.
+  mpfr_free_cache2(MPFR_FREE_LOCAL_CACHE);
 }
 
 }  // namespace
