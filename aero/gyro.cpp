@@ -59,10 +59,11 @@ const std::vector<ResponseCheck>& integral_response_checks() {
     o << e;
     return o.str();
   };
-  auto check = [&](const std::string& name, const ex& e, const ex& forcing, const ex& slope) {
+  using Formula = ResponseCheck::Formula;
+  auto check = [&](Formula formula, const std::string& name, const ex& e, const ex& forcing, const ex& slope) {
     ResponseCheck r;
+    r.formula = formula;
     r.name = name;
-    r.formula = text(e);
     const ex residual = (e.diff(t, 2) + pow(w0, 2) * e - forcing).expand().normal();
     r.solves_ode = residual.is_zero();
     r.initial_value = e.subs(t == 0).normal().is_zero();
@@ -71,9 +72,9 @@ const std::vector<ResponseCheck>& integral_response_checks() {
     r.initial_slope = (s0 - slope).normal().is_zero();
     result.push_back(r);
   };
-  check("(12) accelerometer bias", da * kc / pow(w0, 2) * (1 - cos(w0 * t)), kc * da, 0);
-  check("(13) gyro drift, as printed", dw * kc / w0 * sin(w0 * t), 0, dw);
-  check("(13) gyro drift, corrected: dw / omega0 sin omega0 t", dw / w0 * sin(w0 * t), 0, dw);
+  check(Formula::accelerometer_12, "(12) accelerometer bias", da * kc / pow(w0, 2) * (1 - cos(w0 * t)), kc * da, 0);
+  check(Formula::drift_13_printed, "(13) gyro drift, as printed", dw * kc / w0 * sin(w0 * t), 0, dw);
+  check(Formula::drift_13_corrected, "(13) gyro drift, corrected: dw / omega0 sin omega0 t", dw / w0 * sin(w0 * t), 0, dw);
   return result;
 }
 

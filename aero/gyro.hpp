@@ -37,7 +37,9 @@ std::vector<double> simulate_radial(double g_k, double e0, const std::vector<dou
 // symbolically: each must solve e'' + omega0^2 e = Kc dA (12) or e'' + omega0^2 e = 0 with
 // e'(0) = dw (13: the drift enters through e' = v + dw), and e(0) = 0.
 struct ResponseCheck {
-  std::string name, formula;
+  enum class Formula { accelerometer_12, drift_13_printed, drift_13_corrected };
+  Formula formula;
+  std::string name;
   bool solves_ode = false;        // the residual simplifies to 0
   bool initial_value = false;     // e(0) = 0
   bool initial_slope = false;     // e'(0) as the model requires (0 for (12), dw for (13))

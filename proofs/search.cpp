@@ -239,18 +239,17 @@ Verdict verify_search(const Claim& claim, const SearchOptions& o) {
   v.interrupted = (o.interrupt && o.interrupt->load()) || (o.seconds > 0 && Clock::now() > shared.deadline);
 
   // The worst case: the largest margin of all runs (the first run on ties), evaluated exactly.
-  {
-    const Run* worst = nullptr;
-    for (const Run& r : runs)
-      if (!r.best_u.empty() && (!worst || r.best > worst->best)) worst = &r;
-    if (worst) {
-      const Point p = rationalise(claim, space.values(worst->best_u), 24);
-      try {
-        v.worst_case = Certificate{p, claim.evaluate(p), check_command(claim, p)};
-        v.worst_margin = worst->best;
-      } catch (const Error&) {
-        // Outside the claim's domain after rounding: no worst case to show.
-      }
+  // (A run's best_u is set as soon as it evaluates anything: margins are clamped finite.)
+  const Run* worst = nullptr;
+  for (const Run& r : runs)
+    if (!r.best_u.empty() && (!worst || r.best > worst->best)) worst = &r;
+  if (worst) {
+    const Point p = rationalise(claim, space.values(worst->best_u), 24);
+    try {
+      v.worst_case = Certificate{p, claim.evaluate(p), check_command(claim, p)};
+      v.worst_margin = worst->best;
+    } catch (const Error&) {
+      // Outside the claim's domain after rounding: no worst case to show.
     }
   }
 
@@ -291,8 +290,7 @@ Verdict verify_search(const Claim& claim, const SearchOptions& o) {
     }
     before += r.evaluations;
   }
-  double best = -HUGE_VAL;
-  for (const Run& r : runs) best = std::max(best, r.best);
+  const double best = worst ? worst->best : -HUGE_VAL;
   if (v.interrupted && v.verdict != "refuted") {
     v.verdict = "inconclusive";
     v.strength.clear();

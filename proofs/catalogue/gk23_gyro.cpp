@@ -282,14 +282,14 @@ Claim response(bool corrected) {
     Evaluation e;
     bool ok = true;
     for (const auto& r : checks) {
-      const bool printed13 = r.name.find("as printed") != std::string::npos;
-      const bool corrected13 = r.name.find("corrected") != std::string::npos;
-      if (corrected ? printed13 : corrected13) continue;
+      using Formula = aero::ResponseCheck::Formula;
+      const bool printed13 = r.formula == Formula::drift_13_printed;
+      if (r.formula == (corrected ? Formula::drift_13_printed : Formula::drift_13_corrected)) continue;
       e.formulas.push_back({r.name + ": solves the ODE, e(0) = 0", "yes", r.solves_ode && r.initial_value ? "yes" : "no",
                             r.solves_ode && r.initial_value});
       // e'(0) at this point: Kc domega for the printed (13), domega for the corrected one.
       const bool slope = printed13 ? kc * p[2] == p[2] : r.initial_slope;
-      e.formulas.push_back({r.name + ": e'(0)", r.name.find("(12)") != std::string::npos ? "0" : "domega = " + to_string(p[2]),
+      e.formulas.push_back({r.name + ": e'(0)", r.formula == Formula::accelerometer_12 ? "0" : "domega = " + to_string(p[2]),
                             printed13 ? "Kc domega = " + to_string(Q(kc * p[2])) : r.slope, slope});
       ok = ok && r.solves_ode && r.initial_value && slope;
       if (printed13) e.witnesses.push_back({"e'(0) of (13) as printed, exact (the model needs domega)", to_string(Q(kc * p[2])), ""});
