@@ -119,7 +119,7 @@ const std::vector<SymbolicIdentity>& roll_identities() {
 }
 
 Q reduced_t_omega(const FlightPoint& f) {
-  return dec(40, 100) * f.jx / f.mach / (1 - dec(177, 100) * f.h + dec(83, 100) * f.h * f.h);
+  return dec(40, 100) * f.jx / f.mach / y_rounded(f.h);
 }
 
 std::vector<Q> reduced_model(const FlightPoint& f, const Q& k_gamma, const Q& k_omega) {
@@ -131,15 +131,17 @@ std::vector<Q> reduced_model(const FlightPoint& f, const Q& k_gamma, const Q& k_
   return a;
 }
 
-std::vector<Q> physical_model(const Aircraft& a, const FlightPoint& f, const Q& k_gamma, const Q& k_omega) {
+Aerodynamics physical_aerodynamics(const Aircraft& a, const FlightPoint& f) {
   const auto atm = standard_atmosphere_q(kHmax * f.h);
-  const Q v = f.mach * atm.speed_of_sound;
-  return closed_loop(aerodynamic_coefficients(a, atm.density, v, f.jx * a.inertia_max), k_gamma, k_omega, f.t1, f.t2);
+  return aerodynamic_coefficients(a, atm.density, f.mach * atm.speed_of_sound, f.jx * a.inertia_max);
+}
+
+std::vector<Q> physical_model(const Aircraft& a, const FlightPoint& f, const Q& k_gamma, const Q& k_omega) {
+  return closed_loop(physical_aerodynamics(a, f), k_gamma, k_omega, f.t1, f.t2);
 }
 
 Q unfitted_t_omega(const FlightPoint& f) {
-  const Q x_rho = dec(9957, 10000) - dec(10912, 10000) * f.h + dec(3567, 10000) * f.h * f.h;  // (2.4)
-  return dec(40, 100) * f.jx / f.mach / (x_rho * (1 - dec(1363, 10000) * f.h));
+  return dec(40, 100) * f.jx / f.mach / (density_fit(f.h) * sound_fit(f.h));
 }
 
 Gains adaptation_gains(const FlightPoint& f, const AdaptationOptions& o) {
@@ -157,7 +159,8 @@ Gains adaptation_gains(const FlightPoint& f, const AdaptationOptions& o) {
 
 ExampleConstants example_constants(const Aircraft& a) {
   ExampleConstants c;
-  const Q a_max = dec(3403, 10), rho_max = dec(1225, 1000);
+  const Q& a_max = kSoundMax;
+  const Q& rho_max = kRhoMax;
   c.b0_printed_formula = a_max / a.chord * a.m_delta / a.m_omega;  // (3.13)
   c.b0_from_1_9 = 2 * c.b0_printed_formula;                        // (1.9) with V = a_max (...) M
   c.b1_printed_formula = a.inertia_max / (dec(1042, 10) * a.m_omega * a.wing_area * a.chord * a.chord);  // (3.11)

@@ -36,6 +36,31 @@ struct FlightPoint {
 };
 inline const Q kHmax = Q(12000);  // H max (2.2), m
 
+// The text's fitted polynomials of the relative altitude h = H / 12 km, once for exact
+// rationals and doubles (T = Q or double; the literals are ratios of integers, exact in Q):
+//   x_rho (2.4): rho / rho_max = 0.9957 - 1.0912 h + 0.3567 h^2,
+//   (2.5) and (3.3): a / 340.3 = 1 - 0.1363 h,
+//   Y (3.7), the fit as printed: 0.9884 - 1.7731 h + 0.8306 h^2, and (3.8) rounded:
+//   1.00 - 1.77 h + 0.83 h^2.
+template <class T>
+T density_fit(const T& h) {
+  return T(9957) / T(10000) - T(10912) / T(10000) * h + T(3567) / T(10000) * h * h;
+}
+template <class T>
+T sound_fit(const T& h) {
+  return T(1) - T(1363) / T(10000) * h;
+}
+template <class T>
+T y_fit(const T& h) {
+  return T(9884) / T(10000) - T(17731) / T(10000) * h + T(8306) / T(10000) * h * h;
+}
+template <class T>
+T y_rounded(const T& h) {
+  return T(1) - T(177) / T(100) * h + T(83) / T(100) * h * h;
+}
+inline const Q kRhoMax = fraction(1225, 1000);  // kg/m^3, (2.4)
+inline const Q kSoundMax = fraction(3403, 10);  // m/s, (2.5)
+
 // The aerodynamic coefficients (1.2), (1.3) at density rho, airspeed V, inertia J.
 struct Aerodynamics {
   Q m_omega_bar;  // Mx^omega_x, 1/s
@@ -71,6 +96,9 @@ std::vector<Q> reduced_model(const FlightPoint& f, const Q& k_gamma, const Q& k_
 // The plant built consistently from (1.1)-(1.9): V = M a(H), rho(H) from the standard
 // atmosphere at H = 12 km * h, J = jx Jx max, and the closed loop of (1.1).
 std::vector<Q> physical_model(const Aircraft& a, const FlightPoint& f, const Q& k_gamma, const Q& k_omega);
+// Its aerodynamic coefficients at f (the gains do not enter them): compute once, then
+// closed_loop for each pair of gains.
+Aerodynamics physical_aerodynamics(const Aircraft& a, const FlightPoint& f);
 
 // The adaptation algorithm (4.3)-(4.8) as printed:
 //   T_omega (4.4), C2 = T_omega + T1 + T2, C3 = T_omega T1 + T_omega T2 + T1 T2,

@@ -85,26 +85,35 @@ const std::string kToleranceReading =
     "atmosphere is computed from its defining formulas (aero/atmosphere.hpp) and rounded to 20 significant digits; "
     "the comparison is exact for those rationals.";
 
-Q x_rho(const Q& h) { return fraction(9957, 10000) - fraction(10912, 10000) * h + fraction(3567, 10000) * h * h; }
+using aero::density_fit;
+using aero::sound_fit;
+
+// (3.7)'s product as printed, x_rho(h) (1 - 0.8522 h); (3.6)'s has sound_fit(h) instead.
+template <class T>
+T printed_product(const T& h) {
+  return density_fit(h) * (T(1) - T(8522) / T(10000) * h);
+}
 
 // The least-squares fits at 1-km steps over 0..12 km (MATLAB's polyfit, which the text
-// names), as text: what the printed polynomials are compared with.
-std::string fits_text() {
-  const auto x = aero::grid(0, 1, 12);
-  std::vector<double> rho, a, y37, y36;
-  for (double h : x) {
-    const auto s = aero::standard_atmosphere(h * 12000);
-    rho.push_back(s.density / 1.225), a.push_back(s.speed_of_sound / 340.3);
-    const double xr = 0.9957 - 1.0912 * h + 0.3567 * h * h;
-    y37.push_back(xr * (1 - 0.8522 * h)), y36.push_back(xr * (1 - 0.1363 * h));
-  }
-  const auto pr = aero::polyfit(x, rho, 2), pa = aero::polyfit(x, a, 1), p37 = aero::polyfit(x, y37, 2),
-             p36 = aero::polyfit(x, y36, 2);
-  return fmt::format(
-      "least squares at 1-km steps (floating, for identification): rho / 1.225 ~ {:.4f} {:+.4f} h {:+.4f} h^2; "
-      "a / 340.3 ~ {:.4f} {:+.4f} h; x_rho (1 - 0.8522 h) ~ {:.4f} {:+.4f} h {:+.4f} h^2; x_rho (1 - 0.1363 h) ~ "
-      "{:.4f} {:+.4f} h {:+.4f} h^2",
-      pr[0], pr[1], pr[2], pa[0], pa[1], p37[0], p37[1], p37[2], p36[0], p36[1], p36[2]);
+// names), as text: what the printed polynomials are compared with. Computed once.
+const std::string& fits_text() {
+  static const std::string text = [] {
+    const auto x = aero::grid(0, 1, 12);
+    std::vector<double> rho, a, y37, y36;
+    for (double h : x) {
+      const auto s = aero::standard_atmosphere(h * 12000);
+      rho.push_back(s.density / to_double(aero::kRhoMax)), a.push_back(s.speed_of_sound / to_double(aero::kSoundMax));
+      y37.push_back(printed_product(h)), y36.push_back(density_fit(h) * sound_fit(h));
+    }
+    const auto pr = aero::polyfit(x, rho, 2), pa = aero::polyfit(x, a, 1), p37 = aero::polyfit(x, y37, 2),
+               p36 = aero::polyfit(x, y36, 2);
+    return fmt::format(
+        "least squares at 1-km steps (floating, for identification): rho / 1.225 ~ {:.4f} {:+.4f} h {:+.4f} h^2; "
+        "a / 340.3 ~ {:.4f} {:+.4f} h; x_rho (1 - 0.8522 h) ~ {:.4f} {:+.4f} h {:+.4f} h^2; x_rho (1 - 0.1363 h) ~ "
+        "{:.4f} {:+.4f} h {:+.4f} h^2",
+        pr[0], pr[1], pr[2], pa[0], pa[1], p37[0], p37[1], p37[2], p36[0], p36[1], p36[2]);
+  }();
+  return text;
 }
 
 Claim atmosphere(bool density) {
@@ -124,7 +133,7 @@ Claim atmosphere(bool density) {
   c.evaluate = [density](const Point& p) {
     const auto s = aero::standard_atmosphere_q(p[0]);
     const Q h = p[0] / 12000;
-    const Q approx = density ? Q(fraction(1225, 1000) * x_rho(h)) : Q(fraction(3403, 10) * (1 - fraction(1363, 10000) * h));
+    const Q approx = density ? Q(aero::kRhoMax * density_fit(h)) : Q(aero::kSoundMax * sound_fit(h));
     const Q exact = density ? s.density : s.speed_of_sound;
     const Q err = relative_error(approx, exact);
     Evaluation e;
@@ -138,7 +147,7 @@ Claim atmosphere(bool density) {
   c.margin = [density](const std::vector<double>& v) {
     const auto s = aero::standard_atmosphere(v[0]);
     const double h = v[0] / 12000;
-    const double approx = density ? 1.225 * (0.9957 - 1.0912 * h + 0.3567 * h * h) : 340.3 * (1 - 0.1363 * h);
+    const double approx = density ? to_double(aero::kRhoMax) * density_fit(h) : to_double(aero::kSoundMax) * sound_fit(h);
     const double exact = density ? s.density : s.speed_of_sound;
     return std::abs(approx - exact) / exact / v[1] - 1;
   };
@@ -167,9 +176,8 @@ Claim approximations(bool product) {
   c.normalisation = "none: h = H / 12 km";
   c.evaluate = [product](const Point& p) {
     const Q& h = p[0];
-    const Q y = product ? Q(fraction(9884, 10000) - fraction(17731, 10000) * h + fraction(8306, 10000) * h * h)
-                        : Q(1 - fraction(177, 100) * h + fraction(83, 100) * h * h);
-    const Q target = x_rho(h) * (1 - (product ? fraction(8522, 10000) : fraction(1363, 10000)) * h);
+    const Q y = product ? aero::y_fit(h) : aero::y_rounded(h);
+    const Q target = product ? printed_product(h) : Q(density_fit(h) * sound_fit(h));
     const Q err = relative_error(y, target);
     Evaluation e;
     e.conclusion = truth(err <= p[1]);
@@ -179,23 +187,30 @@ Claim approximations(bool product) {
                            percent(err), to_double(target / y), fits_text());
     // The other formulas of §3, exactly.
     const Q rho34_0 = fraction(12250, 10000) * fraction(12197, 10000);
+    const Q rho_max_x_rho_0 = aero::kRhoMax * density_fit(Q(0));
     e.formulas.push_back({"(3.4) at h = 0: rho(0)", "1.2250 x 1.2197 = " + to_string(rho34_0),
-                          "rho_max x_rho(0) = " + to_string(Q(fraction(1225, 1000) * x_rho(0))),
-                          rho34_0 == fraction(1225, 1000) * x_rho(0)});
-    e.formulas.push_back({"(3.4): its coefficients are 1.225 x those of (2.4)", "1.2197, -1.3367, 0.4369",
-                          fmt::format("{:.4f}, {:.4f}, {:.4f}", 1.225 * 0.9957, -1.225 * 1.0912, 1.225 * 0.3567),
-                          true});
-    const Q divisor = fraction(1225, 1000) * fraction(3403, 10) / 4;
+                          "rho_max x_rho(0) = " + to_string(rho_max_x_rho_0), rho34_0 == rho_max_x_rho_0});
+    // (3.4)'s coefficients against rho_max times those of (2.4), to (3.4)'s four decimals.
+    const Q c0 = aero::kRhoMax * density_fit(Q(0)), c2 = aero::kRhoMax * (density_fit(Q(1)) + density_fit(Q(-1))) / 2 - c0,
+            c1 = aero::kRhoMax * density_fit(Q(1)) - c0 - c2;
+    e.formulas.push_back({"(3.4): its coefficients against 1.225 x those of (2.4), rounded to 4 decimals (1.225 x "
+                          "0.3567 = 0.436958, printed truncated)",
+                          "1.2197, -1.3367, 0.4369",
+                          fmt::format("{:.4f}, {:.4f}, {:.4f}", to_double(c0), to_double(c1), to_double(c2)),
+                          rounds_to(c0, fraction(12197, 10000), 4) && rounds_to(c1, fraction(-13367, 10000), 4) &&
+                              rounds_to(c2, fraction(4369, 10000), 4)});
+    const Q divisor = aero::example_constants(aero::il96()).divisor_from_3_2;
     e.formulas.push_back({"104.217 of (3.6) = rho_max a_max / 4", "104.217", to_string(divisor),
                           abs(divisor - fraction(104217, 1000)) < fraction(1, 1000)});
-    e.formulas.push_back({"the factor of (3.7)", "(1 - 0.8522 h)", "(1 - 0.1363 h), from (3.6)", product});
+    const Q factor37 = fraction(8522, 10000), factor36 = fraction(1363, 10000);
+    e.formulas.push_back({"the factor of (3.7)", "(1 - 0.8522 h)", "(1 - 0.1363 h), from (3.6)", factor37 == factor36});
     e.witnesses.push_back({"the relative error of Y, exact", to_string(err), ""});
     return e;
   };
   c.margin = [product](const std::vector<double>& v) {
     const double h = v[0];
-    const double y = product ? 0.9884 - 1.7731 * h + 0.8306 * h * h : 1 - 1.77 * h + 0.83 * h * h;
-    const double t = (0.9957 - 1.0912 * h + 0.3567 * h * h) * (1 - (product ? 0.8522 : 0.1363) * h);
+    const double y = product ? aero::y_fit(h) : aero::y_rounded(h);
+    const double t = product ? printed_product(h) : density_fit(h) * sound_fit(h);
     return std::abs(y - t) / std::abs(t) / v[1] - 1;
   };
   return c;
@@ -270,14 +285,37 @@ const Q kMu = fraction(1732, 1000);
 
 enum class Plant { reduced, physical };
 
+// The algorithm's options with the text's discrepancies corrected.
+aero::AdaptationOptions corrected_options(Plant plant) {
+  aero::AdaptationOptions o;
+  o.kw_altitude = fraction(14, 100);
+  if (plant == Plant::physical) o.fitted_denominator = false, o.gain_scale = fraction(1, 2);
+  return o;
+}
+
 struct AdaptationSetup {
   Plant plant;
-  aero::AdaptationOptions options;
+  bool corrected;  // the algorithm with the text's discrepancies corrected
+  aero::AdaptationOptions options() const { return corrected ? corrected_options(plant) : aero::AdaptationOptions{}; }
 };
 
-Coefficients plant_at(Plant plant, const FlightPoint& f, const Q& kg, const Q& kw) {
-  return plant == Plant::reduced ? aero::reduced_model(f, kg, kw) : aero::physical_model(aero::il96(), f, kg, kw);
-}
+// The plant at one flight point: its closed loop for any gains. The physical plant's
+// aerodynamic coefficients (the standard atmosphere, in MPFR) are computed once.
+class PlantAt {
+ public:
+  PlantAt(Plant kind, const FlightPoint& f) : kind_(kind), f_(f) {
+    if (kind == Plant::physical) aerodynamics_ = aero::physical_aerodynamics(aero::il96(), f);
+  }
+  Coefficients operator()(const Q& kg, const Q& kw) const {
+    return kind_ == Plant::physical ? aero::closed_loop(aerodynamics_, kg, kw, f_.t1, f_.t2)
+                                    : aero::reduced_model(f_, kg, kw);
+  }
+
+ private:
+  Plant kind_;
+  FlightPoint f_;
+  aero::Aerodynamics aerodynamics_;
+};
 
 // The flight point of a claim point: M, h, jx, T1, T2, then mu.
 FlightPoint flight(const Point& p) { return {p[0], p[1], p[2], p[3], p[4]}; }
@@ -303,9 +341,9 @@ double sector_margin(const Coefficients& a, double mu) {
 }
 
 // The (k_gamma, k_omega) section of the plant at f: the coefficients are affine in the gains.
-geom::Section gain_section(Plant plant, const FlightPoint& f) {
-  const geom::Polynomial p0 = polynomial(plant_at(plant, f, Q(0), Q(0)));
-  geom::Section s{p0, polynomial(plant_at(plant, f, Q(1), Q(0))) - p0, polynomial(plant_at(plant, f, Q(0), Q(1))) - p0,
+geom::Section gain_section(const PlantAt& plant) {
+  const geom::Polynomial p0 = polynomial(plant(Q(0), Q(0)));
+  geom::Section s{p0, polynomial(plant(Q(1), Q(0))) - p0, polynomial(plant(Q(0), Q(1))) - p0,
                   "k_gamma", "k_omega_x"};
   return s;
 }
@@ -344,10 +382,10 @@ struct GainVerdict {
   Coefficients a;
   bool stable = false, sector = false;
 };
-GainVerdict judge(Plant plant, const FlightPoint& f, const aero::AdaptationOptions& o, const Q& mu) {
+GainVerdict judge(const PlantAt& plant, const FlightPoint& f, const aero::AdaptationOptions& o, const Q& mu) {
   GainVerdict v;
   v.gains = aero::adaptation_gains(f, o);
-  v.a = plant_at(plant, f, v.gains.k_gamma, v.gains.k_omega);
+  v.a = plant(v.gains.k_gamma, v.gains.k_omega);
   v.stable = is_stable(v.a);
   v.sector = v.stable && geom::is_sector_stable(polynomial(v.a), mu);
   return v;
@@ -357,13 +395,6 @@ std::string verdict_text(const GainVerdict& v) {
   return v.sector ? "stable, in the sector" : v.stable ? "stable, outside the sector" : "unstable";
 }
 
-// The algorithm's options with the text's discrepancies corrected.
-aero::AdaptationOptions corrected_options(Plant plant) {
-  aero::AdaptationOptions o;
-  o.kw_altitude = fraction(14, 100);
-  if (plant == Plant::physical) o.fitted_denominator = false, o.gain_scale = fraction(1, 2);
-  return o;
-}
 
 Claim adaptation(const std::string& id, Plant plant, bool corrected, bool example) {
   Claim c;
@@ -407,19 +438,19 @@ Claim adaptation(const std::string& id, Plant plant, bool corrected, bool exampl
       "none: physical ranges, stated because the text gives none: M in [0.4, 0.85] and h in [0, 1] (a box around "
       "the envelope of an Il-96-300 class airliner: 0-12 km), jx in [0.5, 1] (fuel and payload), actuator time "
       "constants T1, T2 in [0.02, 0.2] s";
-  const AdaptationSetup setup{plant, corrected ? corrected_options(plant) : aero::AdaptationOptions{}};
+  const AdaptationSetup setup{plant, corrected};
   c.evaluate = [setup](const Point& p) {
     const FlightPoint f = flight(p);
     const Q& mu = p[5];
-    const GainVerdict v = judge(setup.plant, f, setup.options, mu);
+    const PlantAt plant_here(setup.plant, f);
+    const GainVerdict v = judge(plant_here, f, setup.options(), mu);
     Evaluation e;
     e.conclusion = truth(v.sector);
     e.detail = describe_gains(v.gains) + "; P = " + describe(v.a) + fmt::format(
                    ": {} (oscillation degree {:.5g} against mu = {})", verdict_text(v), oscillation(v.a),
                    to_string(mu));
-    if (setup.options.kw_altitude == fraction(2, 5)) {
+    if (!setup.corrected) {
       // The effect of each correction at this point.
-      const Plant plant_here = setup.plant;
       auto with = [&](const std::string& what, aero::AdaptationOptions o) {
         const GainVerdict w = judge(plant_here, f, o, mu);
         e.detail += fmt::format("; {}: {} (oscillation {:.4g})", what, verdict_text(w), oscillation(w.a));
@@ -427,14 +458,14 @@ Claim adaptation(const std::string& id, Plant plant, bool corrected, bool exampl
       aero::AdaptationOptions o;
       o.kw_altitude = fraction(14, 100);
       with("with (4.8)'s 0.4 -> 0.14", o);
-      if (plant_here == Plant::physical) {
+      if (setup.plant == Plant::physical) {
         aero::AdaptationOptions o2;
         o2.fitted_denominator = false;
         with("with T_omega from (3.6) instead of Y (3.8)", o2);
         aero::AdaptationOptions o3;
         o3.gain_scale = fraction(1, 2);
         with("with B0 = 6.82 (gains halved)", o3);
-        with("with all three", corrected_options(plant_here));
+        with("with all three", corrected_options(setup.plant));
       }
     }
     e.witnesses.push_back(polynomial_witness("the closed-loop polynomial at the algorithm's gains", v.a));
@@ -443,9 +474,9 @@ Claim adaptation(const std::string& id, Plant plant, bool corrected, bool exampl
       const Coefficients sp(sector.coefficients().begin(), sector.coefficients().end());
       e.witnesses.push_back(polynomial_witness("|P(w (mu - j))|^2, Hurwitz iff P is in the sector", sp));
     }
-    e.plot = gain_section(setup.plant, f);
+    e.plot = gain_section(plant_here);
     e.marks.push_back({"the algorithm's gains (k_gamma, k_omega_x)", {v.gains.k_gamma, v.gains.k_omega}});
-    if (!(setup.options.kw_altitude == fraction(14, 100))) {
+    if (!setup.corrected) {
       const aero::Gains g = aero::adaptation_gains(f, corrected_options(setup.plant));
       e.marks.push_back({"the corrected algorithm's gains", {g.k_gamma, g.k_omega}});
     }
@@ -454,8 +485,8 @@ Claim adaptation(const std::string& id, Plant plant, bool corrected, bool exampl
   };
   c.margin = [setup](const std::vector<double>& v) {
     const FlightPoint f{Q(v[0]), Q(v[1]), Q(v[2]), Q(v[3]), Q(v[4])};
-    const aero::Gains g = aero::adaptation_gains(f, setup.options);
-    return sector_margin(plant_at(setup.plant, f, g.k_gamma, g.k_omega), v[5]);
+    const aero::Gains g = aero::adaptation_gains(f, setup.options());
+    return sector_margin(PlantAt(setup.plant, f)(g.k_gamma, g.k_omega), v[5]);
   };
   return c;
 }
