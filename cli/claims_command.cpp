@@ -16,6 +16,7 @@
 #include "reports/claim_json.hpp"
 #include "reports/report.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <ctime>
@@ -136,6 +137,17 @@ int check_exit_code(const CheckOptions& o, const proofs::Evaluation& e) {
 
 // check FILE...: every claim file judged by the same search and certification as the
 // built-in claims; the exit code says whether each verdict matched its file's `expect`.
+// One line per part of a claim judged in parts (a degree family, an iff's directions).
+std::string parts_text(const proofs::Verdict& v) {
+  std::string t;
+  for (const auto& p : v.parts) {
+    t += "  " + p.label + ": " + p.verdict + (p.strength.empty() ? "" : " (" + p.strength + ")");
+    if (!p.recheck.empty()) t += " — re-check: " + p.recheck;
+    t += "\n";
+  }
+  return t;
+}
+
 int run_check_files(const CheckOptions& o, std::ostream& out) {
   check_budget(o.budget);
   const auto files = proofs::load_claim_files(o.targets);  // all or nothing: bad input runs nothing
@@ -143,8 +155,11 @@ int run_check_files(const CheckOptions& o, std::ostream& out) {
   auto results = ordered_json::array();
   std::string text;
   for (const auto& f : files) {
-    const proofs::Verdict v = proofs::verify_search(f.claim, {o.seed, o.budget, o.threads, 0, nullptr, false});
-    ordered_json j = verdict_json(f.claim, v);
+    const proofs::Claim* worst = nullptr;
+    const proofs::Verdict v = proofs::judge_file_claim(
+        f, [&](const proofs::Claim& c) { return proofs::verify_search(c, {o.seed, o.budget, o.threads, 0, nullptr, false}); },
+        worst);
+    ordered_json j = verdict_json(*worst, v);
     j["file"] = f.path;
     std::string status = "no expectation";
     if (f.expect) {
@@ -158,6 +173,7 @@ int run_check_files(const CheckOptions& o, std::ostream& out) {
     text += f.path + ": " + f.claim.id + ": " + v.verdict + (v.strength.empty() ? "" : " (" + v.strength + ")") + " — " +
             status + "\n  " + v.reason + "\n";
     if (v.certificate) text += "  re-check: " + v.certificate->recheck + "\n";
+    text += parts_text(v);
     results.push_back(j);
   }
   if (o.json) out << ordered_json{{"seed", o.seed}, {"budget", o.budget}, {"claims", results}}.dump(2) << '\n';
@@ -166,7 +182,14 @@ int run_check_files(const CheckOptions& o, std::ostream& out) {
 }
 
 int run_check(const CheckOptions& o, std::ostream& out) {
-  if (o.params.empty()) {
+  const proofs::Claim* builtin = o.targets.size() == 1 ? proofs::find_claim(o.targets[0]) : nullptr;
+  // A built-in claim whose parameters are all fixed has one point: no --params needed.
+  const bool one_point = builtin && std::all_of(builtin->parameters.begin(), builtin->parameters.end(),
+                                                [](const proofs::Parameter& p) { return p.lo == p.hi; });
+  if (o.params.empty() && !one_point) {
+    if (builtin)
+      fail("bad-usage", "check", o.targets[0], "a built-in claim is evaluated at a point",
+           "check " + o.targets[0] + " --params name=value,... (see stabgeom list --json for its parameters)");
     if (!o.expect.empty())
       fail("bad-usage", "--expect", o.expect, "claim files declare their expectation", "--expect with --params");
     return run_check_files(o, out);
@@ -178,7 +201,7 @@ int run_check(const CheckOptions& o, std::ostream& out) {
   const proofs::Claim* found = proofs::find_claim(o.targets[0]);
   if (!found && o.targets[0].find(".toml") != std::string::npos) {
     file = proofs::load_claim_files(o.targets);
-    found = &file->front().claim;
+    found = &file->front().instance_for(o.params);
   }
   const proofs::Claim& c = found ? *found : claim_named(o.targets[0], "check");
   if (!o.expect.empty() && o.expect != "holds" && o.expect != "violated")
@@ -230,39 +253,52 @@ int run_verify(const VerifyOptions& o, std::ostream& out) {
   std::vector<reports::ReportEntry> entries;
   std::signal(SIGINT, on_interrupt);
   std::signal(SIGTERM, on_interrupt);
-  std::vector<const proofs::Claim*> claims;
+  // What is judged: built-in claims, then claim files (each judged in its parts).
+  struct Item {
+    const proofs::Claim* claim;
+    const proofs::FileClaim* file;
+  };
+  std::vector<Item> items;
   if (o.all)
-    for (const auto& c : proofs::catalogue()) claims.push_back(&c);
-  for (const auto& id : o.ids) claims.push_back(&claim_named(id, "verify"));
+    for (const auto& c : proofs::catalogue()) items.push_back({&c, nullptr});
+  for (const auto& id : o.ids) items.push_back({&claim_named(id, "verify"), nullptr});
   const auto files = proofs::load_claim_files(o.claim_files);  // bad files: nothing runs
-  for (const auto& f : files) claims.push_back(&f.claim);
+  for (const auto& f : files) items.push_back({&f.claim, &f});
   auto results = ordered_json::array();
   std::string text;
   Checkpoint cp = load_checkpoint(o);
-  for (const proofs::Claim* c : claims) {
-    if (cp.done.contains(c->id)) {
-      results.push_back(cp.done[c->id]["json"]);
-      text += cp.done[c->id]["text"].get<std::string>();
-      continue;
-    }
+  auto judge = [&](const proofs::Claim& c) {
     proofs::Verdict v;
-    const auto claim_start = std::chrono::steady_clock::now();
     if (g_interrupt) {
-      v.id = c->id;
+      v.id = c.id;
       v.verdict = "inconclusive";
       v.reason = "interrupted before this claim was judged";
       v.interrupted = true;
       v.seed = o.seed;
       v.budget = o.budget;
     } else if (o.method == "random") {
-      v = proofs::verify_random(*c, {o.seed, o.budget});
+      v = proofs::verify_random(c, {o.seed, o.budget});
     } else {
-      v = proofs::verify_search(*c, {o.seed, o.budget, o.threads, o.seconds, &g_interrupt, !o.json});
+      v = proofs::verify_search(c, {o.seed, o.budget, o.threads, o.seconds, &g_interrupt, !o.json});
     }
+    return v;
+  };
+  for (const Item& item : items) {
+    const proofs::Claim* c = item.claim;
+    if (cp.done.contains(c->id)) {
+      results.push_back(cp.done[c->id]["json"]);
+      text += cp.done[c->id]["text"].get<std::string>();
+      continue;
+    }
+    const auto claim_start = std::chrono::steady_clock::now();
+    proofs::Verdict v;
+    if (item.file) v = proofs::judge_file_claim(*item.file, judge, c);
+    else v = judge(*c);
     std::string t = c->id + ": " + v.verdict + (v.strength.empty() ? "" : " (" + v.strength + ")") + "\n  " + v.reason + '\n';
     if (v.certificate) t += "  re-check: " + v.certificate->recheck + '\n';
     if (v.verdict == "refuted" && c->fails_where) t += "  fails: " + *c->fails_where + '\n';
     if (v.verdict == "refuted" && c->corrected_by) t += "  corrected form: " + *c->corrected_by + '\n';
+    t += parts_text(v);
     results.push_back(verdict_json(*c, v));
     text += t;
     if (!o.out.empty())

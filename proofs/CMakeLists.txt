@@ -3,6 +3,8 @@ add_library(stabgeom_proofs
   certify.cpp
   claim.cpp
   claim_file.cpp
+  formula.cpp
+  formula_eval.cpp
   predicates.cpp
   search.cpp
   verify.cpp

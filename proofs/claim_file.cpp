@@ -1,32 +1,36 @@
-// The TOML side is toml++, the expressions are GiNaC's: nothing here parses text by hand
-// except splitting a term at its relation sign. GiNaC is used only while loading (it is
-// not thread-safe); each expression is then compiled into a small tree that evaluates
-// exactly over Q and in doubles, for the exact checks and the search's margins.
+// Claim files (claim_file.hpp). The TOML side is toml++; every expression and formula is
+// parsed by the claim language (formula.hpp) into one typed tree, which the exact
+// evaluator, the floating margin and the canonical printer share.
 #include "proofs/claim_file.hpp"
-
-#include <ginac/ginac.h>
 
 #include <toml++/toml.h>
 
 #include <algorithm>
 #include <array>
-#include <functional>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <map>
 #include <memory>
+#include <set>
 #include <sstream>
-#include <type_traits>
 
-#include "geom/curve.hpp"
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include "geom/error.hpp"
-#include "proofs/predicates.hpp"
+#include "proofs/formula.hpp"
+#include "proofs/formula_eval.hpp"
 
 namespace stabgeom::proofs {
 namespace {
 
-constexpr std::size_t kMaxParameters = 32, kMaxDegree = 64, kMaxTerms = 32, kMaxExpression = 2000, kMaxDigits = 300,
-                      kMaxFileBytes = 1 << 20;
+namespace F = formula;
+
+constexpr std::size_t kMaxParameters = 32, kMaxInstanceParameters = 64, kMaxInstances = 64, kMaxDegree = 64,
+                      kMaxTerms = 32, kMaxDigits = 300, kMaxFileBytes = 1 << 20;
 
 // ---- Places and errors ----
 
@@ -44,401 +48,83 @@ Place at(const std::string& path, const toml::node& n) {
   fail("bad-claim-file", p.str(), read, reason, expected);
 }
 
-// ---- Compiled expressions ----
-
-struct Expr {
-  enum class Op { number, parameter, add, mul, power } op = Op::number;
-  Q value;
-  std::size_t parameter = 0;
-  long exponent = 0;
-  std::vector<Expr> args;
-};
-
-// Exact values stay below this many bits (an "absurd size" guard: a^256 nested twice).
-constexpr std::size_t kMaxBits = 1 << 16;
-
-const Q& bounded(const Q& q) {
-  if (mpz_sizeinbase(q.get_num_mpz_t(), 2) > kMaxBits || mpz_sizeinbase(q.get_den_mpz_t(), 2) > kMaxBits)
-    fail("number-too-large", "claim file", "", "an expression's exact value exceeds 65536 bits at this point", "");
-  return q;
-}
-
-// The value at a point: exactly over Q (with the size guard), or in doubles for margins.
-template <class T>
-T eval(const Expr& e, const std::vector<T>& v) {
-  auto guard = [](const T& x) -> T {
-    if constexpr (std::is_same_v<T, Q>) return bounded(x);
-    return x;
-  };
-  switch (e.op) {
-    case Expr::Op::number:
-      if constexpr (std::is_same_v<T, Q>) return e.value;
-      else return to_double(e.value);
-    case Expr::Op::parameter: return v[e.parameter];
-    case Expr::Op::add:
-    case Expr::Op::mul: {
-      const bool add = e.op == Expr::Op::add;
-      T s = add ? T(0) : T(1);
-      for (const auto& a : e.args) s = add ? T(s + eval(a, v)) : guard(s * eval(a, v));
-      return s;
-    }
-    case Expr::Op::power: {
-      T base = eval(e.args[0], v), r = 1;
-      if (e.exponent < 0) {
-        if (base == 0) fail("division-by-zero", "claim file", "", "a denominator vanishes at this point", "");
-        base = 1 / base;
-      }
-      for (long k = 0; k < std::labs(e.exponent); ++k) r = guard(r * base);
-      return r;
-    }
-  }
-  return 0;
-}
-
-Q to_q(const GiNaC::numeric& n) {
-  std::ostringstream num, den;
-  num << n.numer();
-  den << n.denom();
-  return Q(mpz_class(num.str()), mpz_class(den.str()));
-}
-
-struct Symbols {
-  std::vector<std::string> names;
-  GiNaC::symtab table;
-  std::map<std::string, std::size_t> index;
-};
-
-bool constant(const Expr& e) {
-  if (e.op == Expr::Op::parameter) return false;
-  for (const auto& a : e.args)
-    if (!constant(a)) return false;
-  return true;
-}
-
-// GiNaC's tree to ours. The literals of the text reach GiNaC as the symbols num__0,
-// num__1, ... (parameter names may not hold "__"), so that GiNaC never computes with them:
-// it evaluates numeric powers eagerly, and 888^888888888 never ends (found by the fuzzer).
-// Their exact values are `literals`.
-Expr compile(const GiNaC::ex& e, const Symbols& s, const std::vector<Q>& literals,
-             const std::function<void(const std::string&)>& reject) {
-  Expr out;
-  if (GiNaC::is_a<GiNaC::numeric>(e)) {  // GiNaC's own small constants: -1, 2, 1/2, ...
-    const auto& n = GiNaC::ex_to<GiNaC::numeric>(e);
-    if (!n.is_rational()) reject("a number that is not an exact rational");
-    out.value = to_q(n);
-    return out;
-  }
-  if (GiNaC::is_a<GiNaC::symbol>(e)) {
-    const std::string name = GiNaC::ex_to<GiNaC::symbol>(e).get_name();
-    if (name.rfind("num__", 0) == 0) {
-      out.value = literals.at(std::stoul(name.substr(5)));
-      return out;
-    }
-    out.op = Expr::Op::parameter;
-    out.parameter = s.index.at(name);
-    return out;
-  }
-  if (GiNaC::is_a<GiNaC::add>(e) || GiNaC::is_a<GiNaC::mul>(e)) {
-    out.op = GiNaC::is_a<GiNaC::add>(e) ? Expr::Op::add : Expr::Op::mul;
-    for (std::size_t i = 0; i < e.nops(); ++i) out.args.push_back(compile(e.op(i), s, literals, reject));
-    return out;
-  }
-  if (GiNaC::is_a<GiNaC::power>(e)) {
-    const Expr exponent = compile(e.op(1), s, literals, reject);
-    if (!constant(exponent)) reject("a power whose exponent depends on the parameters");
-    Q k;
-    try {
-      k = eval(exponent, std::vector<Q>());
-    } catch (const Error&) {
-      reject("a power whose exponent cannot be computed (a division by zero, or too large)");
-    }
-    if (k.get_den() != 1) reject("a power whose exponent is not an integer");
-    if (abs(k) > 256) reject("an exponent beyond 256");
-    out.op = Expr::Op::power;
-    out.exponent = k.get_num().get_si();
-    out.args.push_back(compile(e.op(0), s, literals, reject));
-    if (out.exponent < 0 && constant(out.args[0])) {
-      bool zero = false;
-      try {
-        zero = sgn(eval(out.args[0], std::vector<Q>())) == 0;
-      } catch (const Error&) {
-        reject("a constant that cannot be computed (too large)");
-      }
-      if (zero) reject("a division by zero");
-    }
-    return out;
-  }
-  reject("something that is not a rational expression in the parameters (functions and constants are not allowed)");
-  return out;
-}
-
-// Parses a rational expression; errors point into the TOML string.
-Expr expression(const std::string& text, const Symbols& s, const Place& where) {
-  auto reject = [&](const std::string& why) {
-    bad(where, text, "not a rational expression: " + why,
-        "+ - * / ^ (integer powers), parentheses, exact rationals and the parameters " + [&] {
-          std::string list;
-          for (const auto& n : s.names) list += (list.empty() ? "" : ", ") + n;
-          return list.empty() ? std::string("(none declared)") : list;
-        }());
-  };
-  if (text.size() > kMaxExpression) reject("longer than " + std::to_string(kMaxExpression) + " characters");
-  if (text.find_first_not_of(" \t") == std::string::npos) reject("empty");
-  // "__" is reserved for the literals' symbols below (no parameter name holds it).
-  if (text.find("__") != std::string::npos) reject("a name with \"__\", which no parameter has");
-  // Number literals are taken out before GiNaC sees them: only digits, at most kMaxDigits
-  // of them. GiNaC would read "1.5" or "2E9999999" as floats, and the latter takes it
-  // forever (found by the fuzzer: fuzz/crashes/timeout-huge-exponent.toml).
-  auto word = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.'; };
-  std::string rewritten;
-  std::vector<Q> literals;
-  GiNaC::symtab table = s.table;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    if (!(std::isdigit(static_cast<unsigned char>(text[i])) || text[i] == '.') || (i > 0 && word(text[i - 1]))) {
-      rewritten += text[i];
-      continue;
-    }
-    std::size_t j = i;
-    while (j < text.size() && word(text[j])) ++j;
-    const std::string literal = text.substr(i, j - i);
-    if (literal.find_first_not_of("0123456789") != std::string::npos)
-      reject("a number that is not an exact rational: \"" + literal + "\" (write 17/100, not 0.17 or 1.7e-1)");
-    if (literal.size() > kMaxDigits) reject("a number with more than " + std::to_string(kMaxDigits) + " digits");
-    const std::string name = "num__" + std::to_string(literals.size());
-    literals.push_back(Q(mpz_class(literal, 10)));
-    table[name] = GiNaC::symbol(name);
-    rewritten += " " + name + " ";
-    i = j - 1;
-  }
-  GiNaC::ex e;
-  try {
-    GiNaC::parser reader(table, true, GiNaC::prototype_table());
-    e = reader(rewritten);
-  } catch (const GiNaC::parse_error& err) {
-    // GiNaC's message, first line, without its "parse error at line 0, column 0" prefix.
-    std::string why = err.what();
-    why = why.substr(0, why.find('\n'));
-    if (const auto colon = why.find(": ", why.find("column")); colon != std::string::npos) why = why.substr(colon + 2);
-    bad(where, text, "the expression does not parse: " + why, "a rational expression in the parameters, such as a2*a3 - 1/2");
-  } catch (const std::exception& err) {
-    const std::string why = err.what();
-    if (why.find("not found") != std::string::npos) {
-      const auto a = why.find('"'), b = why.find('"', a + 1);
-      reject("an unknown name" + (a != std::string::npos && b != std::string::npos ? " " + why.substr(a, b - a + 1) : ""));
-    }
-    if (why.find("division by zero") != std::string::npos) reject("a division by zero");
-    reject(why);  // any other complaint of GiNaC's
-  }
-  return compile(e, s, literals, reject);
-}
-
-// ---- Terms ----
-
-enum class Rel { lt, le, gt, ge, eq, ne };
-
-struct Side {
-  std::optional<std::string> predicate;  // a numeric predicate, or else the expression
-  Expr expr;
-};
-
-struct Term {
+// A text of the claim language inside a TOML string: parsed, and its problems placed at
+// their column (the string's opening quote, plus one, plus the offset).
+struct Text {
   std::string text;
-  bool negated = false;
-  std::optional<std::string> predicate;  // a boolean predicate
-  Side lhs, rhs;
-  Rel rel = Rel::lt;
-  bool needs_region() const {
-    return (predicate && *predicate != "stable") || lhs.predicate || rhs.predicate;
-  }
+  Place where;
+  F::Node tree;
+  std::vector<Text> elements;  // a coefficient list's entries (then `tree` is built from them)
 };
 
-const std::vector<std::string> kBoolean = {"stable", "region_empty", "region_convex", "region_bounded"};
-const std::vector<std::string> kNumeric = {"region_components", "curve_self_intersections", "curve_cusps",
-                                           "sup_k1", "inf_k1", "sup_k2", "inf_k2"};
-
-std::string trim(const std::string& s) {
-  const auto a = s.find_first_not_of(" \t"), b = s.find_last_not_of(" \t");
-  return a == std::string::npos ? std::string() : s.substr(a, b - a + 1);
+Place inside(const Text& t, std::size_t pos) {
+  Place p = t.where;
+  p.column += pos + 1;
+  return p;
 }
 
-Term term(const std::string& text, const Symbols& s, const Place& where) {
-  Term t;
-  t.text = text;
-  std::string body = trim(text);
-  if (body.rfind("not ", 0) == 0) t.negated = true, body = trim(body.substr(4));
-  if (std::find(kBoolean.begin(), kBoolean.end(), body) != kBoolean.end()) {
-    t.predicate = body;
-    return t;
+[[noreturn]] void bad_text(const Text& t, const F::Problem& e) {
+  bad(inside(t, e.pos), t.text, e.reason, e.expected.empty() ? "a formula of the claim language (README.md)" : e.expected);
+}
+
+Text parse_text(const std::string& text, const Place& where) {
+  Text t{text, where, {}, {}};
+  try {
+    t.tree = F::parse(text);
+  } catch (const F::Problem& e) {
+    bad_text(t, e);
   }
-  if (t.negated) bad(where, text, "'not' applies to a boolean predicate", "not stable, not region_empty, ...");
-  // The relation sign: the first of <=, >=, ==, !=, <, > (expressions hold none of them).
-  static const std::pair<const char*, Rel> signs[] = {{"<=", Rel::le}, {">=", Rel::ge}, {"==", Rel::eq},
-                                                      {"!=", Rel::ne}, {"<", Rel::lt},  {">", Rel::gt}};
-  std::size_t pos = std::string::npos, len = 0;
-  for (const auto& [sign, rel] : signs) {
-    const auto p = body.find(sign);
-    if (p != std::string::npos && (pos == std::string::npos || p < pos)) pos = p, len = std::char_traits<char>::length(sign), t.rel = rel;
-  }
-  if (pos == std::string::npos)
-    bad(where, text, "neither a predicate nor a relation",
-        "one of stable, region_empty, region_convex, region_bounded (optionally after 'not'), or LHS op RHS with op "
-        "one of < <= > >= == != between expressions or region_components, curve_self_intersections, curve_cusps, sup_k1, inf_k1, sup_k2, inf_k2");
-  auto side = [&](const std::string& part, std::size_t offset) {
-    Side sd;
-    const std::string p = trim(part);
-    if (std::find(kNumeric.begin(), kNumeric.end(), p) != kNumeric.end()) {
-      sd.predicate = p;
-      return sd;
-    }
-    Place q = where;
-    q.column += offset + 1;
-    sd.expr = expression(part, s, q);
-    return sd;
-  };
-  const std::size_t lead = text.find(body);
-  t.lhs = side(body.substr(0, pos), lead);
-  t.rhs = side(body.substr(pos + len), lead + pos + len);
   return t;
 }
 
-// ---- The claim's model ----
-
-struct Model {
-  std::vector<std::string> names;
-  std::vector<Expr> coefficients;  // ascending
-  std::optional<std::pair<int, int>> plane;
-  std::optional<std::array<std::vector<Expr>, 3>> section;
-  std::vector<Term> hypotheses, conclusion;
-  bool needs_region = false;
-
-  Coefficients polynomial_at(const std::vector<Q>& v) const {
-    Coefficients a;
-    for (const auto& c : coefficients) a.push_back(eval(c, v));
-    return a;
-  }
-  std::optional<geom::Section> section_at(const std::vector<Q>& v, const Coefficients& a) const {
-    if (plane) return geom::Section::coefficient_plane(a, plane->first, plane->second);
-    if (section) {
-      std::array<geom::Polynomial, 3> p;
-      for (int k = 0; k < 3; ++k) {
-        std::vector<Q> c;
-        for (const auto& e : (*section)[static_cast<std::size_t>(k)]) c.push_back(eval(e, v));
-        p[static_cast<std::size_t>(k)] = geom::Polynomial(c);
-      }
-      geom::Section s;
-      s.p0 = p[0], s.p1 = p[1], s.p2 = p[2];
-      return s;
+void resolve_text(Text& t, F::Scope& scope) {
+  if (t.elements.empty()) {
+    try {
+      F::resolve(t.tree, scope);
+    } catch (const F::Problem& e) {
+      bad_text(t, e);
     }
-    return std::nullopt;
+    return;
   }
-};
-
-struct Facts {  // what the terms of one point need, computed once
-  Coefficients a;
-  std::optional<geom::Section> section;
-  std::optional<PlaneRegion> region;  // topology and convexity
-  std::optional<int> self_intersections, cusps;
-  std::optional<std::optional<geom::ExactBox>> box;  // computed on demand (an arrangement more)
-};
-
-// A value known to lie in [lo, hi]: exact when lo == hi; the extremes of a region are
-// algebraic numbers known through enclosures.
-struct Interval {
-  Q lo, hi;
-};
-
-Truth compare(const Interval& l, Rel r, const Interval& x) {
-  auto less = [](const Interval& a, const Interval& b) {  // a < b: yes, no, or unknown
-    return a.hi < b.lo ? Truth::yes : a.lo >= b.hi ? Truth::no : Truth::unknown;
-  };
-  auto flip = [](Truth t) { return t == Truth::unknown ? t : t == Truth::yes ? Truth::no : Truth::yes; };
-  const bool exact = l.lo == l.hi && x.lo == x.hi;
-  Truth eq = exact ? truth(l.lo == x.lo) : (l.hi < x.lo || x.hi < l.lo) ? Truth::no : Truth::unknown;
-  switch (r) {
-    case Rel::lt: return exact ? truth(l.lo < x.lo) : less(l, x);
-    case Rel::le: return exact ? truth(l.lo <= x.lo) : flip(less(x, l));
-    case Rel::gt: return exact ? truth(l.lo > x.lo) : less(x, l);
-    case Rel::ge: return exact ? truth(l.lo >= x.lo) : flip(less(l, x));
-    case Rel::eq: return eq;
-    case Rel::ne: return flip(eq);
+  // A coefficient list: c0 + c1*s + c2*s^2 + ..., each entry free of s.
+  F::Node sum;
+  for (std::size_t k = 0; k < t.elements.size(); ++k) {
+    Text& e = t.elements[k];
+    resolve_text(e, scope);
+    if (e.tree.type == F::Type::boolean || e.tree.type == F::Type::polynomial)
+      bad(inside(e, 0), e.text, "a coefficient that is " + std::string(F::to_string(e.tree.type)),
+          "an expression free of s (or write the polynomial in s as a string)");
+    F::Node term = e.tree;
+    if (k > 0) {
+      F::Node s;
+      s.kind = F::Node::Kind::name, s.name = "s", s.ref = F::Ref::s, s.type = F::Type::polynomial;
+      F::Node power = s;
+      if (k > 1) {
+        F::Node exponent;
+        exponent.value = Q(static_cast<long>(k)), exponent.type = F::Type::integer;
+        power = F::Node{};
+        power.kind = F::Node::Kind::pow, power.type = F::Type::polynomial;
+        power.args = {s, exponent};
+      }
+      if (term.kind == F::Node::Kind::number && term.value == 1) {
+        term = power;
+      } else {
+        F::Node product;
+        product.kind = F::Node::Kind::mul, product.type = F::Type::polynomial;
+        product.args = {term, power};
+        term = std::move(product);
+      }
+    }
+    if (k == 0) {
+      sum = std::move(term);
+      continue;
+    }
+    F::Node next;
+    next.kind = F::Node::Kind::add, next.type = F::Type::polynomial;
+    next.args = {std::move(sum), std::move(term)};
+    sum = std::move(next);
   }
-  return Truth::unknown;
-}
-
-Interval exactly(const Q& q) { return {q, q}; }
-
-std::optional<Interval> numeric(const std::string& name, Facts& f) {
-  if (name == "region_components") return exactly(Q(f.region->topology.components));
-  if (name.rfind("sup_", 0) == 0 || name.rfind("inf_", 0) == 0) {
-    // The exact extremes of a bounded, non-empty region; otherwise undecided.
-    if (!f.box) f.box = geom::ExactRegion(*f.section).exact_box();
-    if (!*f.box) return std::nullopt;
-    const geom::ExactBox& b = **f.box;
-    const geom::ExtremeValue& e = name == "sup_k1" ? b.k1_sup : name == "inf_k1" ? b.k1_inf : name == "sup_k2" ? b.k2_sup : b.k2_inf;
-    return Interval{e.lo, e.hi};
-  }
-  const geom::ParametricCurve curve = geom::as_parametric(f.region->dd);
-  if (name == "curve_cusps") {
-    if (!f.cusps) f.cusps = static_cast<int>(geom::analyse_curve(curve).singular.size());
-    return exactly(Q(*f.cusps));
-  }
-  if (!f.self_intersections) {
-    const auto si = geom::find_self_intersections(curve);
-    if (si.overlap) return std::nullopt;  // infinitely many
-    f.self_intersections = static_cast<int>(si.points.size());
-  }
-  return exactly(Q(*f.self_intersections));
-}
-
-Truth decide(const Term& t, const std::vector<Q>& v, Facts& f) {
-  if (t.predicate) {
-    Truth r = Truth::unknown;
-    if (*t.predicate == "stable") r = truth(is_stable(f.a));
-    else if (*t.predicate == "region_empty") r = truth(f.region->topology.empty);
-    else if (*t.predicate == "region_bounded") r = truth(!f.region->topology.empty && !f.region->topology.unbounded);
-    else if (*t.predicate == "region_convex")
-      r = f.region->topology.empty ? Truth::yes
-          : f.region->convexity.convex ? truth(*f.region->convexity.convex) : Truth::unknown;
-    if (t.negated && r != Truth::unknown) r = r == Truth::yes ? Truth::no : Truth::yes;
-    return r;
-  }
-  auto value = [&](const Side& s) {
-    return s.predicate ? numeric(*s.predicate, f) : std::optional<Interval>(exactly(eval(s.expr, v)));
-  };
-  const auto l = value(t.lhs), r = value(t.rhs);
-  if (!l || !r) return Truth::unknown;
-  return compare(*l, t.rel, *r);
-}
-
-Truth all(const std::vector<Term>& ts, const std::vector<Q>& v, Facts& f, std::string& detail) {
-  Truth r = Truth::yes;
-  for (const auto& t : ts) {
-    const Truth x = decide(t, v, f);
-    detail += "\"" + t.text + "\" " + std::string(to_string(x)) + "; ";
-    if (x == Truth::no) r = Truth::no;
-    else if (x == Truth::unknown && r == Truth::yes) r = Truth::unknown;
-  }
-  return r;
-}
-
-// The floating truth margin of a term (positive: true), when it has one.
-std::optional<double> float_truth(const Term& t, const std::vector<double>& v, const std::vector<double>& a) {
-  if (t.predicate) {
-    if (*t.predicate != "stable") return std::nullopt;
-    const double m = -max_real_part(a);
-    return t.negated ? -m : m;
-  }
-  if (t.lhs.predicate || t.rhs.predicate) return std::nullopt;
-  const double l = eval(t.lhs.expr, v), r = eval(t.rhs.expr, v), scale = 1 + std::fabs(l) + std::fabs(r);
-  switch (t.rel) {
-    case Rel::lt:
-    case Rel::le: return (r - l) / scale;
-    case Rel::gt:
-    case Rel::ge: return (l - r) / scale;
-    case Rel::eq: return -std::fabs(l - r) / scale;
-    case Rel::ne: return std::fabs(l - r) / scale;
-  }
-  return std::nullopt;
+  t.tree = std::move(sum);
 }
 
 // ---- Reading the TOML ----
@@ -479,16 +165,235 @@ Q rational_at(const toml::node& n, const std::string& path) {
   }
 }
 
-std::vector<std::string> strings_at(const toml::node& n, const std::string& path, const std::string& expected) {
-  std::vector<std::string> out;
-  if (n.is_string()) return {*n.value<std::string>()};
-  const toml::array* a = n.as_array();
-  if (!a) bad(at(path, n), text_of(n), "wrong type: neither a string nor a list of strings", expected);
-  for (const auto& e : *a) out.push_back(string_at(e, path, expected));
-  return out;
+
+
+void only_keys(const toml::table& t, const std::string& path, std::initializer_list<const char*> keys, const std::string& expected) {
+  for (const auto& [k, v] : t)
+    if (std::none_of(keys.begin(), keys.end(), [&](const char* x) { return k.str() == x; }))
+      bad(at(path, v), std::string(k.str()), "unknown key", expected);
 }
 
+bool flag_at(const toml::node* n, const std::string& path) {
+  if (!n) return false;
+  if (!n->is_boolean()) bad(at(path, *n), text_of(*n), "wrong type: not a boolean", "true or false");
+  return *n->value<bool>();
+}
+
+// A coefficient list (ascending): each entry an expression free of s, resolved on its own
+// (so that errors name the entry), then joined into c0 + c1*s + c2*s^2 + ...
+Text coefficient_list(const toml::node& n, const std::string& path, std::size_t min_size = 2) {
+  const toml::array* list = n.as_array();
+  if (!list || list->size() < min_size)
+    bad(at(path, n), text_of(n), "not a list of at least " + std::to_string(min_size) + " coefficients", "[\"a0\", \"a1\", ...], ascending");
+  if (list->size() > kMaxDegree + 1)
+    bad(at(path, n), std::to_string(list->size() - 1), "the degree is too large", "degree at most 64");
+  Text t{"[...]", at(path, n), {}, {}};
+  for (const auto& e : *list)
+    t.elements.push_back(parse_text(e.is_integer() ? text_of(e) : string_at(e, path, "an expression in a string, or an integer"), at(path, e)));
+  return t;
+}
+
+// Reads a claim file: a regular file only (a FIFO or a device is refused before it can
+// block or stream forever), at most 1 MB, with the bound applied while reading.
+std::string read_claim_file(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) fail("bad-claim-file", path, path, std::string("the file cannot be read: ") + std::strerror(errno), "a readable claim file");
+  struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }
+  } closer{fd};
+  struct stat st {};
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode))
+    fail("bad-claim-file", path, path,
+         S_ISDIR(st.st_mode) ? "a directory, not a claim file" : "not a regular file (a FIFO, a device or a socket)",
+         "a claim file (TOML)");
+  std::string text;
+  char buf[65536];
+  for (;;) {
+    const ssize_t got = ::read(fd, buf, sizeof buf);
+    if (got < 0) {
+      if (errno == EINTR) continue;
+      fail("bad-claim-file", path, path, std::string("the file cannot be read: ") + std::strerror(errno), "a readable claim file");
+    }
+    if (got == 0) break;
+    text.append(buf, static_cast<std::size_t>(got));
+    if (text.size() > kMaxFileBytes)
+      bad({path, 1, 1}, "more than " + std::to_string(kMaxFileBytes) + " bytes", "the file is too large", "at most 1 MB");
+  }
+  return text;
+}
+
+// Every region predicate that names a polynomial needs the [plane]; the section's take none.
+void check_regions(const Text& t, const F::Node& n, bool plane) {
+  if (n.kind == F::Node::Kind::call && F::is_region_predicate(n.name) && !n.args.empty() && !plane)
+    bad(inside(t, n.pos), t.text, "region and curve predicates need a plane or a section", "a [plane] or [section] table");
+  for (const auto& a : n.args) check_regions(t, a, plane);
+}
+
+// ---- The claim's model ----
+
+struct Model {
+  F::Scope scope;
+  F::Plane plane;
+  std::vector<Text> hypotheses;
+  Text conclusion;
+  bool needs_region = false;
+};
+
+// The formula a part evaluates: its hypotheses (the file's, and an iff's premise) and its
+// conclusion.
+struct Goal {
+  std::vector<const F::Node*> hypotheses;
+  const F::Node* conclusion = nullptr;
+};
+
+Goal goal_of(const Model& m, const std::string& direction) {
+  Goal g;
+  for (const auto& h : m.hypotheses) g.hypotheses.push_back(&h.tree);
+  const F::Node& c = m.conclusion.tree;
+  if (direction.empty()) {
+    g.conclusion = &c;
+  } else {
+    const bool forward = direction == "=>";
+    g.hypotheses.push_back(&c.args[forward ? 0 : 1]);
+    g.conclusion = &c.args[forward ? 1 : 0];
+  }
+  return g;
+}
+
+Evaluation evaluate(const Model& m, const F::Instance& instance, const Goal& g, const Point& p) {
+  Evaluation e;
+  F::Exact x(m.scope, m.plane, instance, p.values);
+  std::string terms;
+  auto decide = [&](const F::Node& n) {
+    Truth t = Truth::unknown;
+    try {
+      t = x.truth(n);
+    } catch (const F::Undecided&) {
+    }
+    terms += "\"" + F::print(n) + "\" " + std::string(to_string(t)) + "; ";
+    return t;
+  };
+  e.hypothesis = Truth::yes;
+  for (const F::Node* h : g.hypotheses) {
+    const Truth t = decide(*h);
+    if (t == Truth::no) {
+      e.hypothesis = Truth::no;
+      break;  // the rest need not be computed (nor be defined here)
+    }
+    if (t == Truth::unknown) e.hypothesis = Truth::unknown;
+  }
+  e.conclusion = e.hypothesis == Truth::no ? Truth::unknown : decide(*g.conclusion);
+  std::string polys;
+  for (const auto& [slot, c] : x.computed())
+    polys += m.scope.polynomials[slot].name + " = " + geom::to_string(geom::Polynomial(c)) + "; ";
+  if (terms.size() >= 2) terms.resize(terms.size() - 2);
+  e.detail = (instance.label.empty() ? "" : instance.label + ": ") + polys + terms + " (exact)";
+  e.witnesses = x.witnesses();
+  e.plot = x.plotted();
+  return e;
+}
+
+double margin(const Model& m, const F::Instance& instance, const Goal& g, const std::vector<double>& v) {
+  auto finite = [](double t) { return std::isnan(t) ? 0.0 : t; };
+  double h = HUGE_VAL;
+  for (const F::Node* n : g.hypotheses) h = std::min(h, finite(F::floating_truth(*n, m.scope, instance, v)));
+  return std::min(h, -finite(F::floating_truth(*g.conclusion, m.scope, instance, v)));
+}
+
+// The canonical text of the claim, for reports: "hypotheses ⇒ conclusion".
+std::string canonical(const Model& m) {
+  std::string h;
+  for (const auto& t : m.hypotheses) h += (h.empty() ? "" : " and ") + F::print(t.tree);
+  return (h.empty() ? "" : h + " => ") + F::print(m.conclusion.tree);
+}
+
+// An index outside its parameter's indices is an error of the file, not of a point: each
+// instance's definitions and (region-free) formulas are evaluated once at the space's
+// lower corner, and only that error is reported from there.
+void probe_indices(const Model& m, const std::vector<Text>& polys, const F::Instance& instance, const Claim& c,
+                   const Place& where) {
+  std::vector<Q> corner;
+  for (const Parameter& p : c.parameters) corner.push_back(p.lo);
+  F::Exact x(m.scope, m.plane, instance, corner);
+  auto probe = [&](const std::function<void()>& f, const std::string& text) {
+    try {
+      f();
+    } catch (const Error& e) {
+      if (e.reason().rfind("an index outside", 0) == 0)
+        bad(where, e.read(), e.reason() + " in \"" + text + "\"" + (instance.label.empty() ? "" : " at " + instance.label), e.expected());
+    } catch (const F::Undecided&) {
+    }
+  };
+  for (std::size_t k = 0; k < m.scope.polynomials.size(); ++k)
+    probe([&] { x.polynomial(m.scope.polynomials[k].tree); }, polys[k].text);
+  std::vector<const Text*> formulas;
+  for (const auto& h : m.hypotheses) formulas.push_back(&h);
+  formulas.push_back(&m.conclusion);
+  for (const Text* t : formulas)
+    if (!F::uses_region(t->tree, m.scope)) probe([&] { x.truth(t->tree); }, t->text);
+}
+
+// A parameter's entry: its range, flags and (for an indexed one) its indices.
+struct Declared {
+  Parameter parameter;
+  bool indexed = false;
+  Text lo, hi;  // the indices' bounds
+};
+
 }  // namespace
+
+const Claim& FileClaim::instance_for(std::string_view params) const {
+  if (instances.size() == 1) return instances.front().whole;
+  std::map<std::string, std::string> given;
+  std::string item;
+  std::istringstream in{std::string(params)};
+  while (std::getline(in, item, ','))
+    if (const auto eq = item.find('='); eq != std::string::npos) given[item.substr(0, eq)] = item.substr(eq + 1);
+  std::string names;
+  for (const auto& inst : instances) {
+    bool match = true;
+    for (const auto& [name, value] : inst.families) {
+      const auto it = given.find(name);
+      match = match && it != given.end() && it->second == std::to_string(value);
+    }
+    if (match) return inst.whole;
+  }
+  for (const auto& [name, value] : instances.front().families) names += (names.empty() ? "" : ", ") + name;
+  fail("bad-params", "--params", std::string(params), "no instance of " + claim.id + " has these values of " + names,
+       "one of " + instances.front().label + " ... " + instances.back().label);
+}
+
+Verdict judge_file_claim(const FileClaim& f, const std::function<Verdict(const Claim&)>& judge, const Claim*& worst) {
+  // Worse first: refuted, inconclusive, then confirmed by strength.
+  auto rank = [](const Verdict& v) {
+    if (v.verdict == "refuted") return 0;
+    if (v.verdict == "inconclusive") return 1;
+    if (v.strength == "no-counterexample") return 2;
+    if (v.strength == "exact-instances") return 3;
+    return 4;
+  };
+  Verdict combined;
+  worst = nullptr;
+  std::vector<PartVerdict> parts;
+  for (const auto& inst : f.instances)
+    for (const auto& part : inst.parts) {
+      Verdict v = judge(part.claim);
+      PartVerdict pv{part.label, part.direction, inst.families, v.verdict, v.strength, v.reason,
+                     v.certificate ? v.certificate->recheck : "", v.instances};
+      parts.push_back(pv);
+      if (!worst || rank(v) < rank(combined)) combined = std::move(v), worst = &part.claim;
+      if (combined.interrupted) break;
+    }
+  if (parts.size() > 1) {
+    const PartVerdict& w = *std::find_if(parts.begin(), parts.end(), [&](const PartVerdict& p) {
+      return p.verdict == combined.verdict && p.strength == combined.strength;
+    });
+    combined.reason = w.label + ": " + combined.reason;
+    combined.parts = std::move(parts);
+  }
+  return combined;
+}
 
 FileClaim load_claim_text(const std::string& text, const std::string& path) {
   if (text.size() > kMaxFileBytes)
@@ -497,191 +402,384 @@ FileClaim load_claim_text(const std::string& text, const std::string& path) {
   try {
     doc = toml::parse(text, path);
   } catch (const toml::parse_error& e) {
-    bad({path, e.source().begin.line, e.source().begin.column}, "", std::string("not valid TOML: ") + std::string(e.description()),
-        "a TOML claim file (see examples/)");
+    const Place where{path, e.source().begin.line, e.source().begin.column};
+    // toml++ reports a string left open as whatever it met next (a newline, the end of the
+    // file): name it for what it is when the line holds an unmatched quote.
+    std::string line;
+    {
+      std::istringstream lines(text);
+      for (std::size_t k = 0; k < where.line && std::getline(lines, line); ++k) {
+      }
+    }
+    std::size_t quotes = 0;
+    for (std::size_t i = 0; i < line.size(); ++i)
+      if (line[i] == '"' && (i == 0 || line[i - 1] != '\\')) ++quotes;
+    if (std::string(e.description()).find("string") != std::string::npos && quotes % 2 == 1)
+      bad(where, line, "an unterminated string: its closing quote is missing on this line", "\"...\" on one line");
+    bad(where, "", std::string("not valid TOML: ") + std::string(e.description()), "a TOML claim file (see examples/)");
   }
   const toml::node& root = doc;
   auto model = std::make_shared<Model>();
+  F::Scope& scope = model->scope;
   FileClaim fc;
   fc.path = path;
-  Claim& c = fc.claim;
-  c.file = path;
-  for (const auto& [key, node] : doc)
-    if (std::string k(key.str()); k != "id" && k != "statement" && k != "source" && k != "reading" && k != "expect" &&
-                                   k != "parameters" && k != "polynomial" && k != "plane" && k != "section" && k != "claim")
-      bad(at(path, node), k, "unknown key",
-          "id, statement, source, reading, expect, [parameters], [polynomial], [plane] or [section], [claim]");
-  c.id = string_at(need(doc, "id", path, root, "id = \"my.claim\""), path, "a string id");
-  if (c.id.empty() || c.id.size() > 100 || c.id.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789._-") != std::string::npos)
-    bad(at(path, *doc.get("id")), c.id, "not a valid id", "1 to 100 characters of a-z, 0-9, '.', '_' and '-'");
-  if (find_claim(c.id)) bad(at(path, *doc.get("id")), c.id, "the id of a built-in claim", "an id of your own");
-  c.statement = string_at(need(doc, "statement", path, root, "statement = \"...\""), path, "a string");
-  c.source = doc.get("source") ? string_at(*doc.get("source"), path, "a string") : path;
-  c.reading = doc.get("reading") ? string_at(*doc.get("reading"), path, "a string") : "as stated in " + path;
-  c.normalisation = "none (a claim file)";
+  Claim base;
+  base.file = path;
+  only_keys(doc, path,
+            {"id", "statement", "source", "reading", "expect", "parameters", "polynomial", "polynomials", "let", "plane",
+             "section", "claim"},
+            "id, statement, source, reading, expect, [parameters], [polynomials] or [polynomial], [let], [plane] or "
+            "[section], [claim]");
+  base.id = string_at(need(doc, "id", path, root, "id = \"my.claim\""), path, "a string id");
+  if (base.id.empty() || base.id.size() > 100 || base.id.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789._-") != std::string::npos)
+    bad(at(path, *doc.get("id")), base.id, "not a valid id", "1 to 100 characters of a-z, 0-9, '.', '_' and '-'");
+  if (find_claim(base.id)) bad(at(path, *doc.get("id")), base.id, "the id of a built-in claim", "an id of your own");
+  base.statement = string_at(need(doc, "statement", path, root, "statement = \"...\""), path, "a string");
+  base.source = doc.get("source") ? string_at(*doc.get("source"), path, "a string") : path;
+  base.normalisation = "none (a claim file)";
   if (const toml::node* e = doc.get("expect")) {
     fc.expect = string_at(*e, path, "\"confirmed\" or \"refuted\"");
     if (*fc.expect != "confirmed" && *fc.expect != "refuted")
       bad(at(path, *e), *fc.expect, "not a verdict to expect", "\"confirmed\" or \"refuted\"");
   }
 
-  // Parameters, in the table's (alphabetical) order.
-  Symbols symbols;
-  const toml::node& params_node = need(doc, "parameters", path, root, "a [parameters] table");
-  const toml::table* params = params_node.as_table();
-  if (!params) bad(at(path, params_node), text_of(params_node), "wrong type: not a table", "[parameters]");
-  if (params->size() > kMaxParameters)
-    bad(at(path, params_node), std::to_string(params->size()), "too many parameters", "at most 32");
-  for (const auto& [key, node] : *params) {
-    Parameter p;
-    p.name = std::string(key.str());
-    if (p.name.empty() || !std::isalpha(static_cast<unsigned char>(p.name[0])) ||
-        p.name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_") != std::string::npos ||
-        p.name.find("__") != std::string::npos ||
-        std::find(kBoolean.begin(), kBoolean.end(), p.name) != kBoolean.end() ||
-        std::find(kNumeric.begin(), kNumeric.end(), p.name) != kNumeric.end() || p.name == "not" || p.name == "I" ||
-        p.name == "Pi" || p.name == "Euler" || p.name == "Catalan")
-      bad(at(path, node), p.name, "not a usable parameter name", "a letter, then letters, digits or single '_' (not a predicate or a GiNaC constant)");
-    const toml::node* range = &node;
-    if (const toml::table* t = node.as_table()) {
-      for (const auto& [k, v] : *t)
-        if (k.str() != "range" && k.str() != "linear" && k.str() != "integer")
-          bad(at(path, v), std::string(k.str()), "unknown key", "range, linear, integer");
-      range = &need(*t, "range", path, node, "range = [lo, hi]");
-      if (const toml::node* l = t->get("linear")) {
-        if (!l->is_boolean()) bad(at(path, *l), text_of(*l), "wrong type: not a boolean", "true or false");
-        p.linear = *l->value<bool>();
+  // ---- Parameters, in the table's (alphabetical) order ----
+  std::vector<Declared> declared;
+  std::set<std::string> names;
+  auto claim_name = [&](const std::string& name, const toml::node& n, const std::string& what) {
+    if (name.empty() || !std::isalpha(static_cast<unsigned char>(name[0])) ||
+        name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_") != std::string::npos ||
+        F::is_builtin(name) || name == "s" || name == "and" || name == "or" || name == "not" || name == "implies" ||
+        name == "iff" || name == "true" || name == "false")
+      bad(at(path, n), name, "not a usable " + what + " name",
+          "a letter, then letters, digits or '_' (not s, a keyword or a function such as stable)");
+    if (!names.insert(name).second) bad(at(path, n), name, "the name is declared twice", "distinct names for parameters, polynomials and [let] entries");
+  };
+  if (const toml::node* params_node = doc.get("parameters")) {
+    const toml::table* params = params_node->as_table();
+    if (!params) bad(at(path, *params_node), text_of(*params_node), "wrong type: not a table", "[parameters]");
+    if (params->size() > kMaxParameters)
+      bad(at(path, *params_node), std::to_string(params->size()), "too many parameters", "at most 32");
+    for (const auto& [key, node] : *params) {
+      Declared d;
+      Parameter& p = d.parameter;
+      p.name = std::string(key.str());
+      claim_name(p.name, node, "parameter");
+      const toml::node* range = &node;
+      if (const toml::table* t = node.as_table()) {
+        only_keys(*t, path, {"range", "linear", "integer", "indices"}, "range, linear, integer, indices");
+        range = &need(*t, "range", path, node, "range = [lo, hi]");
+        p.linear = flag_at(t->get("linear"), path);
+        p.integer = flag_at(t->get("integer"), path);
+        if (const toml::node* ix = t->get("indices")) {
+          const toml::array* a = ix->as_array();
+          if (!a || a->size() != 2)
+            bad(at(path, *ix), text_of(*ix), "not the indices' bounds", "indices = [lo, hi]: integers or expressions in a degree, such as [0, \"n - 1\"]");
+          d.indexed = true;
+          d.lo = parse_text(a->get(0)->is_integer() ? text_of(*a->get(0)) : string_at(*a->get(0), path, "an integer expression"), at(path, *a->get(0)));
+          d.hi = parse_text(a->get(1)->is_integer() ? text_of(*a->get(1)) : string_at(*a->get(1), path, "an integer expression"), at(path, *a->get(1)));
+        }
       }
-      if (const toml::node* i = t->get("integer")) {
-        if (!i->is_boolean()) bad(at(path, *i), text_of(*i), "wrong type: not a boolean", "true or false");
-        p.integer = *i->value<bool>();
-      }
+      const toml::array* r = range->as_array();
+      if (!r || r->size() != 2) bad(at(path, *range), text_of(*range), "not a range", "[lo, hi] with lo <= hi, exact rationals");
+      p.lo = rational_at(*r->get(0), path);
+      p.hi = rational_at(*r->get(1), path);
+      if (p.lo > p.hi) bad(at(path, *range), text_of(*range), "an inverted range (lo > hi)", "[lo, hi] with lo <= hi");
+      if (p.integer && (p.lo.get_den() != 1 || p.hi.get_den() != 1))
+        bad(at(path, *range), text_of(*range), "an integer parameter with a fractional bound", "integer bounds");
+      if (p.integer && d.indexed) bad(at(path, node), p.name, "an indexed integer parameter", "integer = true or indices, not both");
+      declared.push_back(std::move(d));
     }
-    const toml::array* r = range->as_array();
-    if (!r || r->size() != 2) bad(at(path, *range), text_of(*range), "not a range", "[lo, hi] with lo <= hi, exact rationals");
-    p.lo = rational_at(*r->get(0), path);
-    p.hi = rational_at(*r->get(1), path);
-    if (p.lo > p.hi) bad(at(path, *range), text_of(*range), "an inverted range (lo > hi)", "[lo, hi] with lo <= hi");
-    if (p.integer && (p.lo.get_den() != 1 || p.hi.get_den() != 1))
-      bad(at(path, *range), text_of(*range), "an integer parameter with a fractional bound", "integer bounds");
-    symbols.index[p.name] = c.parameters.size();
-    symbols.names.push_back(p.name);
-    symbols.table[p.name] = GiNaC::symbol(p.name);
-    c.parameters.push_back(p);
-  }
-  model->names = symbols.names;
-
-  // The polynomial.
-  const toml::node& poly_node = need(doc, "polynomial", path, root, "a [polynomial] table with coefficients = [...]");
-  const toml::table* poly = poly_node.as_table();
-  if (!poly) bad(at(path, poly_node), text_of(poly_node), "wrong type: not a table", "[polynomial]");
-  const toml::node& coeffs = need(*poly, "coefficients", path, poly_node, "coefficients = [\"a0\", \"a1\", ..., \"1\"] (ascending)");
-  const toml::array* list = coeffs.as_array();
-  if (!list || list->size() < 2) bad(at(path, coeffs), text_of(coeffs), "not a list of at least two coefficients", "[\"a0\", \"a1\", ...], ascending");
-  if (list->size() > kMaxDegree + 1)
-    bad(at(path, coeffs), std::to_string(list->size() - 1), "the degree is too large", "degree at most 64");
-  for (const auto& e : *list) {
-    if (e.is_integer()) {
-      model->coefficients.push_back(expression(text_of(e), symbols, at(path, e)));
-      continue;
-    }
-    model->coefficients.push_back(expression(string_at(e, path, "an expression in a string, or an integer"), symbols, at(path, e)));
   }
 
-  // The plane or section.
-  if (const toml::node* pl = doc.get("plane")) {
-    const toml::table* t = pl->as_table();
-    if (!t) bad(at(path, *pl), text_of(*pl), "wrong type: not a table", "[plane] with axes = [i, j]");
-    const toml::node& axes = need(*t, "axes", path, *pl, "axes = [i, j]");
-    const toml::array* ax = axes.as_array();
+  // ---- Definitions: [let] and [polynomials], each in file order ----
+  std::vector<Text> lets, polys;
+  std::vector<std::string> let_names, poly_names;
+  auto definitions = [&](const char* table, std::vector<Text>& out, std::vector<std::string>& out_names, bool lists) {
+    const toml::node* n = doc.get(table);
+    if (!n) return;
+    const toml::table* t = n->as_table();
+    if (!t) bad(at(path, *n), text_of(*n), "wrong type: not a table", std::string("[") + table + "]");
+    std::vector<std::pair<std::string, const toml::node*>> entries;
+    for (const auto& [k, v] : *t) entries.emplace_back(std::string(k.str()), &v);
+    std::sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) {
+      const auto &x = a.second->source().begin, &y = b.second->source().begin;
+      return std::make_pair(x.line, x.column) < std::make_pair(y.line, y.column);
+    });
+    for (const auto& [name, v] : entries) {
+      claim_name(name, *v, lists ? "polynomial" : "[let]");
+      if (lists && v->is_array()) out.push_back(coefficient_list(*v, path));
+      else out.push_back(parse_text(string_at(*v, path, lists ? "a polynomial in s, or a coefficient list" : "an expression or a formula"), at(path, *v)));
+      out_names.push_back(name);
+    }
+  };
+  definitions("let", lets, let_names, false);
+  if (const toml::node* legacy = doc.get("polynomial")) {
+    if (doc.get("polynomials")) bad(at(path, *legacy), "", "both [polynomial] and [polynomials]", "one of them ([polynomial] names P)");
+    const toml::table* t = legacy->as_table();
+    if (!t) bad(at(path, *legacy), text_of(*legacy), "wrong type: not a table", "[polynomial]");
+    only_keys(*t, path, {"coefficients"}, "coefficients");
+    const toml::node& coeffs = need(*t, "coefficients", path, *legacy, "coefficients = [\"a0\", \"a1\", ..., \"1\"] (ascending)");
+    claim_name("P", coeffs, "polynomial");
+    polys.push_back(coefficient_list(coeffs, path));
+    poly_names.push_back("P");
+  }
+  definitions("polynomials", polys, poly_names, true);
+
+  // ---- The plane or section ----
+  std::optional<std::pair<int, int>> axes;
+  std::string plane_polynomial;
+  std::array<Text, 3> section;
+  bool has_section = false;
+  const toml::node* plane_node = doc.get("plane");
+  if (plane_node) {
+    const toml::table* t = plane_node->as_table();
+    if (!t) bad(at(path, *plane_node), text_of(*plane_node), "wrong type: not a table", "[plane] with axes = [i, j]");
+    only_keys(*t, path, {"axes", "polynomial"}, "axes, polynomial");
+    const toml::node& ax_node = need(*t, "axes", path, *plane_node, "axes = [i, j]");
+    const toml::array* ax = ax_node.as_array();
     if (!ax || ax->size() != 2 || !ax->get(0)->is_integer() || !ax->get(1)->is_integer())
-      bad(at(path, axes), text_of(axes), "not two coefficient indices", "axes = [i, j] with 0 <= i < j <= degree");
+      bad(at(path, ax_node), text_of(ax_node), "not two coefficient indices", "axes = [i, j] with 0 <= i < j");
     const auto i = *ax->get(0)->value<std::int64_t>(), j = *ax->get(1)->value<std::int64_t>();
-    if (!(0 <= i && i < j && j < static_cast<std::int64_t>(list->size())))
-      bad(at(path, axes), text_of(axes), "not a plane of the polynomial's coefficients", "axes = [i, j] with 0 <= i < j <= degree");
-    model->plane = {static_cast<int>(i), static_cast<int>(j)};
+    if (!(0 <= i && i < j && j <= static_cast<std::int64_t>(kMaxDegree)))
+      bad(at(path, ax_node), text_of(ax_node), "not a plane of a polynomial's coefficients", "axes = [i, j] with 0 <= i < j <= degree");
+    axes = {static_cast<int>(i), static_cast<int>(j)};
+    if (const toml::node* pn = t->get("polynomial")) {
+      plane_polynomial = string_at(*pn, path, "the name of a polynomial");
+      if (std::find(poly_names.begin(), poly_names.end(), plane_polynomial) == poly_names.end())
+        bad(at(path, *pn), plane_polynomial, "no such polynomial", "a name from [polynomials]");
+    }
   }
   if (const toml::node* sc = doc.get("section")) {
-    if (model->plane) bad(at(path, *sc), "", "both [plane] and [section]", "one of them");
+    if (plane_node) bad(at(path, *sc), "", "both [plane] and [section]", "one of them");
     const toml::table* t = sc->as_table();
     if (!t) bad(at(path, *sc), text_of(*sc), "wrong type: not a table", "[section] with p0, p1, p2");
-    std::array<std::vector<Expr>, 3> ps;
-    for (int k = 0; k < 3; ++k) {
+    only_keys(*t, path, {"p0", "p1", "p2"}, "p0, p1, p2");
+    for (std::size_t k = 0; k < 3; ++k) {
       const std::string key = "p" + std::to_string(k);
-      const toml::node& n = need(*t, key, path, *sc, key + " = [coefficients, ascending]");
-      const toml::array* a = n.as_array();
-      if (!a || a->empty() || a->size() > kMaxDegree + 1)
-        bad(at(path, n), text_of(n), "not a coefficient list", "1 to 65 expressions, ascending");
-      for (const auto& e : *a)
-        ps[static_cast<std::size_t>(k)].push_back(
-            expression(e.is_integer() ? text_of(e) : string_at(e, path, "an expression"), symbols, at(path, e)));
+      const toml::node& n = need(*t, key, path, *sc, key + " = [coefficients, ascending] or a polynomial in s");
+      section[k] = n.is_array() ? coefficient_list(n, path, 1)
+                                : parse_text(string_at(n, path, "a coefficient list or a polynomial in s"), at(path, n));
     }
-    model->section = ps;
+    has_section = true;
   }
 
-  // The claim.
+  // ---- The claim ----
   const toml::node& claim_node = need(doc, "claim", path, root, "a [claim] table with hypotheses and conclusion");
   const toml::table* claim = claim_node.as_table();
   if (!claim) bad(at(path, claim_node), text_of(claim_node), "wrong type: not a table", "[claim]");
-  for (const auto& [k, v] : *claim)
-    if (k.str() != "hypotheses" && k.str() != "conclusion")
-      bad(at(path, v), std::string(k.str()), "unknown key", "hypotheses, conclusion");
-  auto terms = [&](const toml::node& n, std::vector<Term>& out) {
-    const std::string expected = "a term or a list of terms, such as \"stable\" or \"a2*a3 > a1\"";
-    const auto texts = strings_at(n, path, expected);
-    if (texts.size() > kMaxTerms) bad(at(path, n), std::to_string(texts.size()), "too many terms", "at most 32");
+  only_keys(*claim, path, {"hypotheses", "conclusion"}, "hypotheses, conclusion");
+  auto formulas = [&](const toml::node& n) {
+    const std::string expected = "a formula or a list of formulas, such as \"stable(P)\" or \"a2*a3 > a1\"";
+    std::vector<Text> out;
+    if (n.is_string()) {
+      out.push_back(parse_text(*n.value<std::string>(), at(path, n)));
+      return out;
+    }
     const toml::array* a = n.as_array();
-    for (std::size_t i = 0; i < texts.size(); ++i) out.push_back(term(texts[i], symbols, at(path, a ? *a->get(i) : n)));
+    if (!a) bad(at(path, n), text_of(n), "wrong type: neither a string nor a list of strings", expected);
+    if (a->size() > kMaxTerms) bad(at(path, n), std::to_string(a->size()), "too many terms", "at most 32");
+    for (const auto& e : *a) out.push_back(parse_text(string_at(e, path, expected), at(path, e)));
+    return out;
   };
-  if (const toml::node* h = claim->get("hypotheses")) terms(*h, model->hypotheses);
-  terms(need(*claim, "conclusion", path, claim_node, "conclusion = \"...\""), model->conclusion);
-  if (model->conclusion.empty()) bad(at(path, claim_node), "", "an empty conclusion", "at least one term");
-  for (const auto* ts : {&model->hypotheses, &model->conclusion})
-    for (const auto& t : *ts) model->needs_region = model->needs_region || t.needs_region();
-  if (model->needs_region && !model->plane && !model->section)
-    bad(at(path, claim_node), "", "region and curve predicates need a plane or a section", "a [plane] or [section] table");
+  if (const toml::node* h = claim->get("hypotheses")) model->hypotheses = formulas(*h);
+  const toml::node& conclusion_node = need(*claim, "conclusion", path, claim_node, "conclusion = \"...\"");
+  std::vector<Text> conclusions = formulas(conclusion_node);
+  if (conclusions.empty()) bad(at(path, claim_node), "", "an empty conclusion", "at least one term");
 
-  c.evaluate = [model](const Point& p) {
-    Evaluation e;
-    Facts f;
-    f.a = model->polynomial_at(p.values);
-    if (f.a.back() == 0) fail("degenerate-polynomial", "claim file", "", "the leading coefficient vanishes at this point", "");
-    f.section = model->section_at(p.values, f.a);
-    if (model->needs_region) {
-      f.region = section_region(*f.section, true);
+  // ---- Which integer parameters are degrees (fixed per instance) ----
+  std::vector<std::string> in_integer_context;
+  auto collect = [&](const Text& t) { F::integer_context_names(t.tree, in_integer_context); };
+  for (const auto* group : {&lets, &polys, &model->hypotheses, &conclusions})
+    for (const auto& t : *group) collect(t);
+  for (const auto& t : section) collect(t);
+  for (const auto& d : declared)
+    if (d.indexed) {
+      for (const Text* b : {&d.lo, &d.hi}) {
+        std::vector<std::string> all;
+        std::function<void(const F::Node&)> walk = [&](const F::Node& n) {
+          if (n.kind == F::Node::Kind::name) all.push_back(n.name);
+          for (const auto& a : n.args) walk(a);
+        };
+        walk(b->tree);
+        in_integer_context.insert(in_integer_context.end(), all.begin(), all.end());
+      }
     }
-    std::string detail = "P with " + describe(f.a) + ": ";
-    e.hypothesis = all(model->hypotheses, p.values, f, detail);
-    e.conclusion = e.hypothesis == Truth::no ? Truth::unknown : all(model->conclusion, p.values, f, detail);
-    if (detail.size() >= 2) detail.resize(detail.size() - 2);
-    e.detail = detail + " (exact)";
-    e.witnesses.push_back(polynomial_witness("P at the point", f.a));
-    if (f.section) {
-      e.plot = f.section;
-      if (model->plane) e.witnesses.push_back({"the plane", "", plane_command("region", f.a, model->plane->first, model->plane->second)});
+  // A [let] used as an integer makes its own names integer too.
+  for (std::size_t i = 0; i < in_integer_context.size(); ++i)
+    for (std::size_t k = 0; k < let_names.size(); ++k)
+      if (let_names[k] == in_integer_context[i]) {
+        std::function<void(const F::Node&)> walk = [&](const F::Node& n) {
+          if (n.kind == F::Node::Kind::name &&
+              std::find(in_integer_context.begin(), in_integer_context.end(), n.name) == in_integer_context.end())
+            in_integer_context.push_back(n.name);
+          for (const auto& a : n.args) walk(a);
+        };
+        walk(lets[k].tree);
+      }
+  std::vector<const Declared*> families, scalars, indexed;
+  for (const auto& d : declared) {
+    const bool family = d.parameter.integer && std::find(in_integer_context.begin(), in_integer_context.end(),
+                                                         d.parameter.name) != in_integer_context.end();
+    (family ? families : d.indexed ? indexed : scalars).push_back(&d);
+  }
+  for (const Declared* d : families) scope.families.push_back(d->parameter.name);
+  for (const Declared* d : scalars) scope.parameters.push_back(d->parameter.name);
+  for (const Declared* d : indexed) scope.indexed.push_back({d->parameter.name, d->lo.tree, d->hi.tree});
+
+  // ---- Resolve and type everything, definitions in order ----
+  for (std::size_t k = 0; k < scope.indexed.size(); ++k) {
+    Text lo = indexed[k]->lo, hi = indexed[k]->hi;
+    for (Text* b : {&lo, &hi}) {
+      resolve_text(*b, scope);
+      if (b->tree.type != F::Type::integer)
+        bad(inside(*b, 0), b->text, "an index bound that is not an integer expression",
+            "integers, and integer parameters that are degrees (integer = true)");
     }
-    return e;
+    scope.indexed[k].lo = lo.tree, scope.indexed[k].hi = hi.tree;
+  }
+  for (std::size_t k = 0; k < lets.size(); ++k) scope.lets.push_back({let_names[k], {}, F::Type::scalar});
+  for (std::size_t k = 0; k < polys.size(); ++k) scope.polynomials.push_back({poly_names[k], {}, F::Type::polynomial});
+  for (std::size_t k = 0; k < lets.size(); ++k) {
+    scope.visible_lets = k;
+    resolve_text(lets[k], scope);
+    scope.lets[k].tree = lets[k].tree, scope.lets[k].type = lets[k].tree.type;
+  }
+  scope.visible_lets = lets.size();
+  for (std::size_t k = 0; k < polys.size(); ++k) {
+    scope.visible_polynomials = k;
+    resolve_text(polys[k], scope);
+    if (polys[k].tree.type == F::Type::boolean)
+      bad(inside(polys[k], 0), polys[k].text, "not a polynomial in s: a formula", "a polynomial in s, such as s^2 + a1*s + a0");
+    scope.polynomials[k].tree = polys[k].tree;
+  }
+  scope.visible_polynomials = polys.size();
+  const auto p_at = std::find(poly_names.begin(), poly_names.end(), "P");
+  scope.default_polynomial = p_at != poly_names.end() ? p_at - poly_names.begin() : poly_names.size() == 1 ? 0 : -1;
+  scope.region_polynomial = plane_polynomial.empty() ? scope.default_polynomial
+                                                     : std::find(poly_names.begin(), poly_names.end(), plane_polynomial) - poly_names.begin();
+  scope.has_section = has_section;
+  if (has_section) {
+    std::array<F::Node, 3> s;
+    for (std::size_t k = 0; k < 3; ++k) {
+      resolve_text(section[k], scope);
+      if (section[k].tree.type == F::Type::boolean)
+        bad(inside(section[k], 0), section[k].text, "not a polynomial in s: a formula", "a polynomial in s");
+      s[k] = section[k].tree;
+    }
+    model->plane.section = s;
+  }
+  model->plane.axes = axes;
+  auto formula_of = [&](Text& t) {
+    resolve_text(t, scope);
+    if (t.tree.type != F::Type::boolean)
+      bad(inside(t, 0), t.text, "not a formula: " + std::string(F::to_string(t.tree.type)),
+          "a comparison (a0 > 0, 0 < a0 < 2*a1), a predicate (stable(P)), or and/or/not/implies/iff of them");
+    check_regions(t, t.tree, axes.has_value() || has_section);
+    model->needs_region = model->needs_region || F::uses_region(t.tree, scope);
   };
-  if (!model->needs_region)  // every term has a floating view
-    c.margin = [model](const std::vector<double>& v) {
-      std::vector<double> a;
-      for (const auto& k : model->coefficients) a.push_back(eval(k, v));
-      double m = HUGE_VAL, worst = -HUGE_VAL;
-      for (const auto& t : model->hypotheses) m = std::min(m, float_truth(t, v, a).value_or(0));
-      for (const auto& t : model->conclusion) worst = std::max(worst, -float_truth(t, v, a).value_or(0));
-      return std::min(m, worst);
+  for (auto& h : model->hypotheses) formula_of(h);
+  for (auto& c : conclusions) formula_of(c);
+  for (auto& t : lets)
+    if (t.tree.type == F::Type::boolean) check_regions(t, t.tree, axes.has_value() || has_section);
+  if (model->needs_region && !axes && !has_section)
+    bad(at(path, claim_node), "", "region and curve predicates need a plane or a section", "a [plane] or [section] table");
+  // A list of conclusions is their conjunction.
+  model->conclusion = conclusions.front();
+  if (conclusions.size() > 1) {
+    F::Node all;
+    all.kind = F::Node::Kind::logic_and;
+    all.type = F::Type::boolean;
+    for (auto& c : conclusions) all.args.push_back(c.tree);
+    model->conclusion.tree = std::move(all);
+  }
+  base.reading = doc.get("reading") ? string_at(*doc.get("reading"), path, "a string")
+                                    : "as stated in " + path + ": " + canonical(*model);
+  const bool iff = model->conclusion.tree.kind == F::Node::Kind::iff && model->conclusion.tree.args.size() == 2;
+
+  // ---- Instances: every combination of the degrees' values ----
+  std::vector<std::vector<long>> combos = {{}};
+  for (const Declared* d : families) {
+    std::vector<std::vector<long>> next;
+    for (const auto& c : combos)
+      for (Q v = d->parameter.lo; v <= d->parameter.hi; v += 1) {
+        if (next.size() >= kMaxInstances)
+          bad(at(path, *doc.get("parameters")), d->parameter.name, "more than 64 instances of the degree family",
+              "smaller ranges of the integer parameters that are degrees");
+        auto e = c;
+        e.push_back(v.get_num().get_si());
+        next.push_back(e);
+      }
+    combos = std::move(next);
+  }
+  for (const auto& values : combos) {
+    FileClaim::Instance inst;
+    auto shared = std::make_shared<F::Instance>();
+    F::Instance& fi = *shared;
+    fi.families = values;
+    Claim c = base;
+    for (std::size_t k = 0; k < families.size(); ++k) {
+      Parameter p = families[k]->parameter;
+      p.lo = p.hi = Q(values[k]);
+      c.parameters.push_back(p);
+      inst.families.emplace_back(p.name, values[k]);
+      inst.label += (inst.label.empty() ? "" : ", ") + p.name + " = " + std::to_string(values[k]);
+    }
+    fi.label = inst.label;
+    for (const Declared* d : scalars) {
+      fi.scalars.push_back(c.parameters.size());
+      c.parameters.push_back(d->parameter);
+    }
+    for (std::size_t k = 0; k < indexed.size(); ++k) {
+      const std::vector<Q> none;
+      F::Exact bounds(scope, model->plane, fi, none);
+      F::Instance::Span span;
+      span.first = c.parameters.size();
+      span.lo = bounds.integer_value(scope.indexed[k].lo);
+      span.hi = bounds.integer_value(scope.indexed[k].hi);
+      fi.indexed.push_back(span);
+      for (long i = span.lo; i <= span.hi; ++i) {
+        if (c.parameters.size() >= kMaxInstanceParameters)
+          bad(at(path, *doc.get("parameters")), indexed[k]->parameter.name, "more than 64 parameters in one instance",
+              "fewer indices (at " + inst.label + ")");
+        Parameter p = indexed[k]->parameter;
+        p.name += "[" + std::to_string(i) + "]";
+        c.parameters.push_back(p);
+      }
+    }
+    probe_indices(*model, polys, fi, c, at(path, doc.get("parameters") ? *doc.get("parameters") : root));
+    inst.whole = c;
+    auto add_part = [&](const std::string& direction) {
+      Claim part = c;
+      const Goal g = goal_of(*model, direction);
+      part.evaluate = [model, shared, g](const Point& p) { return evaluate(*model, *shared, g, p); };
+      if (!model->needs_region)  // every term has a floating view
+        part.margin = [model, shared, g](const std::vector<double>& v) { return margin(*model, *shared, g, v); };
+      std::string label = inst.label;
+      if (!direction.empty()) label += (label.empty() ? "" : ", ") + direction;
+      if (direction.empty()) inst.whole = part;
+      inst.parts.push_back({label, direction, std::move(part)});
     };
+    if (iff) {
+      add_part("=>");
+      add_part("<=");
+      Claim whole = c;
+      const Goal g = goal_of(*model, "");
+      whole.evaluate = [model, shared, g](const Point& p) { return evaluate(*model, *shared, g, p); };
+      inst.whole = whole;
+    } else {
+      add_part("");
+    }
+    fc.instances.push_back(std::move(inst));
+  }
+  fc.claim = fc.instances.front().whole;
   return fc;
 }
 
 std::vector<FileClaim> load_claim_files(const std::vector<std::string>& paths) {
   std::vector<FileClaim> out;
   for (const auto& path : paths) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) fail("bad-claim-file", path, path, "the file cannot be read", "a readable claim file");
-    std::ostringstream s;
-    s << in.rdbuf();
-    out.push_back(load_claim_text(s.str(), path));
+    out.push_back(load_claim_text(read_claim_file(path), path));
     for (std::size_t i = 0; i + 1 < out.size(); ++i)
       if (out[i].claim.id == out.back().claim.id)
         fail("bad-claim-file", path, out.back().claim.id, "the same id as a claim of " + out[i].path, "distinct ids");

@@ -1,49 +1,68 @@
 // Claim files: users state their own claims in TOML, without recompiling.
 //
-// A file declares the parameters with exact ranges, a polynomial family (its coefficients
-// as rational expressions in the parameters, parsed exactly by GiNaC), optionally the
-// plane or section that region predicates look at, the hypotheses and the conclusion (each
-// a list of terms), and the expected verdict. Example (examples/ has more):
+// A file declares the parameters with exact ranges, named polynomials in s, named
+// subexpressions, optionally the plane or section that region predicates look at, the
+// hypotheses and the conclusion (formulas of the claim language, formula.hpp), and the
+// expected verdict. Example (examples/ has more; README.md documents every key):
 //
-//   id = "example.n3.wedge"
-//   statement = "n = 3: P is stable where 0 < a0 < 2 a1"
+//   id = "example.gauss-lucas"
+//   statement = "the derivative of a stable polynomial is stable, n = 3 ... 8"
 //   expect = "confirmed"
 //   [parameters]
-//   a0 = ["-4", "16"]                 # [lo, hi], exact rationals (strings or integers)
-//   a1 = { range = ["1/16", 16], linear = true }
-//   [polynomial]
-//   coefficients = ["a0", "a1", "2", "1"]   # a0 + a1 s + 2 s^2 + s^3, ascending
-//   [plane]
-//   axes = [0, 1]                     # the (a0, a1) plane of P, for region predicates
-//   # or [section]: p0, p1, p2 coefficient lists; the plane is p0 + k1 p1 + k2 p2
+//   n = { range = [3, 8], integer = true }        # a degree family: judged per n
+//   a = { range = ["1/16", 16], indices = [0, "n - 1"] }   # a[0] ... a[n-1]
+//   [polynomials]
+//   P = "s^n + sum(a[k]*s^k, k, 0, n - 1)"
 //   [claim]
-//   hypotheses = ["a0 > 0", "a0 < 2*a1"]
-//   conclusion = "stable"              # a term, or a list of terms that must all hold
+//   hypotheses = ["stable(P)"]                     # a list: all of them
+//   conclusion = "stable(diff(P))"                 # any formula
 //
-// Terms: a relation "LHS op RHS" (op one of < <= > >= == !=) between rational expressions
-// in the parameters or the numeric predicates region_components, curve_self_intersections,
-// curve_cusps and sup_k1, inf_k1, sup_k2, inf_k2 (the exact extremes of a bounded region's
-// coordinates: algebraic numbers, compared through certified enclosures, undecided when an
-// enclosure holds the other side); or a boolean predicate stable, region_empty,
-// region_convex, region_bounded, optionally preceded by "not". Every term is decided exactly at rational
-// points. Limits (enforced, with errors naming file:line:column): at most 32 parameters,
-// degree 64, 32 terms, 2000 characters per expression, 300 digits per number, 1 MB per
-// file.
+// The older form stays valid: `[polynomial] coefficients = [...]` (ascending) names its
+// polynomial P, and a term list as conclusion is their conjunction. Every term is decided
+// exactly at rational points. Limits (enforced, with errors naming file:line:column): at
+// most 32 declared parameters and 64 per instance, 64 instances, degree 64 for coefficient
+// lists, 32 terms, 2000 characters per expression, 300 digits per number, 1 MB per file.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "proofs/claim.hpp"
+#include "proofs/verify.hpp"
 
 namespace stabgeom::proofs {
 
+// One claim file, judged as parts: one per instance of a degree family (n = 3, 4, ...),
+// and, where the conclusion is an "iff", each of its two directions separately. A file
+// without either is one part, the claim itself.
 struct FileClaim {
-  Claim claim;
+  struct Part {
+    std::string label;      // "n = 5, =>": the instance and the direction ("" for none)
+    std::string direction;  // "", "=>" or "<="
+    Claim claim;
+  };
+  struct Instance {
+    std::string label;  // "n = 5", or "" for a claim without families
+    std::vector<std::pair<std::string, long>> families;
+    Claim whole;        // the whole claim at this instance: what `check --params` evaluates
+    std::vector<Part> parts;
+  };
+  Claim claim;  // instances.front().whole: the claim itself, for a file of one instance
+  std::vector<Instance> instances;
   std::string path;
   std::optional<std::string> expect;  // "confirmed" or "refuted"
+
+  // The instance that a "name=value,..." point belongs to (by its family parameters).
+  const Claim& instance_for(std::string_view params) const;
 };
+
+// Judges every part with `judge` and combines them: the claim's verdict is the worst part's
+// (refuted, then inconclusive, then confirmed by its weakest strength), with that part's
+// certificate, and Verdict::parts lists every part's verdict (for a file of more than one
+// part). `worst` receives the claim that the certificate and representative belong to.
+Verdict judge_file_claim(const FileClaim& f, const std::function<Verdict(const Claim&)>& judge, const Claim*& worst);
 
 // Loads claim files, all or nothing: the first malformed file throws Error
 // (bad-claim-file) naming "path:line:column", the reason and what was expected.

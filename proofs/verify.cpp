@@ -63,7 +63,11 @@ Point draw(const Claim& c, SplitMix& rng) {
 }  // namespace
 
 std::string check_command(const Claim& claim, const Point& p) {
-  return "stabgeom check " + (claim.file.empty() ? claim.id : claim.file) + " --params " + format_point(claim, p);
+  std::string params = format_point(claim, p);
+  // Indexed parameters (a[0]=...) would be glob patterns to a shell: quoted then.
+  if (params.find_first_of("[]*?") != std::string::npos) params = "'" + params + "'";
+  const std::string target = claim.file.empty() ? claim.id : claim.file;
+  return "stabgeom check " + target + (params.empty() ? "" : " --params " + params);
 }
 
 Certificate certificate_at(const Claim& claim, const Point& p) {
@@ -77,7 +81,11 @@ Verdict verify_random(const Claim& claim, const VerifyOptions& o) {
   v.budget = o.budget;
   SplitMix rng{o.seed ^ fnv1a(claim.id)};
   std::string undecided_reason;
-  for (long k = 0; k < o.budget; ++k) {
+  // A space of one point (every parameter fixed, or none) is decided by one evaluation.
+  const bool one_point = std::all_of(claim.parameters.begin(), claim.parameters.end(),
+                                     [](const Parameter& p) { return p.lo == p.hi; });
+  long hypothesis_undecided = 0;
+  for (long k = 0; k < (one_point ? 1 : o.budget); ++k) {
     const Point p = draw(claim, rng);
     ++v.instances;
     if (!v.representative) v.representative = p;
@@ -90,7 +98,10 @@ Verdict verify_random(const Claim& claim, const VerifyOptions& o) {
       e.detail = err.what();
     }
     if (e.hypothesis != Truth::yes) {
-      if (e.hypothesis == Truth::unknown && undecided_reason.empty()) undecided_reason = e.detail;
+      if (e.hypothesis == Truth::unknown) {
+        ++hypothesis_undecided;
+        if (undecided_reason.empty()) undecided_reason = e.detail;
+      }
       continue;
     }
     ++v.hypothesis_held;
@@ -112,11 +123,25 @@ Verdict verify_random(const Claim& claim, const VerifyOptions& o) {
     v.verdict = "confirmed";
     v.strength = "proved";
     v.reason = *claim.proof;
+  } else if (one_point && v.hypothesis_held == 0 && hypothesis_undecided == 0) {
+    v.verdict = "confirmed";
+    v.strength = "proved";
+    v.reason = "vacuously: the parameter space is one point, and the hypothesis is false there, decided exactly";
   } else if (v.decided == 0) {
     v.verdict = "inconclusive";
-    v.reason = v.hypothesis_held == 0
-                   ? "the hypothesis held at none of the " + std::to_string(v.instances) + " points drawn"
-                   : "the conclusion was decided at none of the points drawn: " + undecided_reason;
+    const std::string drawn = one_point ? "the space's only point" : "the " + std::to_string(v.instances) + " points drawn";
+    if (v.hypothesis_held > 0)
+      v.reason = "the conclusion was decided at none of " + drawn + ": " + undecided_reason;
+    else if (hypothesis_undecided == 0)
+      v.reason = "the hypothesis held at none of " + drawn;
+    else
+      v.reason = "no point was decided: the hypothesis was undecided at " + std::to_string(hypothesis_undecided) +
+                 " of " + drawn + " (" + undecided_reason + ") and false at the rest";
+  } else if (one_point) {
+    // An exact evaluation of the whole (one-point) space: an exact finite computation.
+    v.verdict = "confirmed";
+    v.strength = "proved";
+    v.reason = "the parameter space is one point, and the claim holds there, decided exactly";
   } else if (v.decided < v.hypothesis_held) {
     v.verdict = "confirmed";
     v.strength = "no-counterexample";

@@ -10,6 +10,8 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "proofs/claim.hpp"
 
@@ -19,6 +21,17 @@ struct Certificate {
   Point point;
   Evaluation evaluation;
   std::string recheck;  // the command that re-checks it without searching
+};
+
+// One part of a claim judged in parts (a claim file's degree-family instance, or one
+// direction of an "iff"; claim_file.hpp).
+struct PartVerdict {
+  std::string label;      // "n = 5, =>"
+  std::string direction;  // "", "=>" or "<="
+  std::vector<std::pair<std::string, long>> families;  // the instance's family parameters
+  std::string verdict, strength, reason;
+  std::string recheck;    // the certificate's re-check command, for a refuted part
+  long instances = 0;
 };
 
 struct Verdict {
@@ -49,6 +62,7 @@ struct Verdict {
   // run order, up to the one that proposed it (-1: none). Independent of the thread count.
   long evaluations_to_certificate = -1;
   bool interrupted = false;
+  std::vector<PartVerdict> parts;  // for a claim judged in parts; empty otherwise
 };
 
 // Certificate for p: the evaluation and the re-check command.

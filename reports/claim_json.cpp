@@ -13,6 +13,7 @@ ordered_json claim_json(const proofs::Claim& c) {
   }
   ordered_json j{{"id", c.id},          {"source", c.source},   {"statement", c.statement},
                  {"reading", c.reading}, {"parameters", params}, {"normalisation", c.normalisation}};
+  if (!c.file.empty()) j["file"] = c.file;
   if (c.proof) j["proof"] = *c.proof;
   if (c.corrected_by) j["corrected_by"] = *c.corrected_by;
   if (c.fails_where) j["fails_where"] = *c.fails_where;
@@ -66,6 +67,33 @@ ordered_json verdict_json(const proofs::Claim& c, const proofs::Verdict& v) {
   j["budget"] = v.budget;
   if (c.corrected_by) j["corrected_by"] = *c.corrected_by;
   if (c.fails_where && v.verdict == "refuted") j["fails_where"] = *c.fails_where;
+  if (!v.parts.empty()) {
+    // Every part (a degree family's instance, an iff's direction); and per degree, the worst
+    // of its parts, for a family of one integer parameter.
+    auto parts = ordered_json::array();
+    auto degrees = ordered_json::array();
+    for (const auto& p : v.parts) {
+      ordered_json x{{"label", p.label}};
+      for (const auto& [name, value] : p.families) x[name] = value;
+      if (!p.direction.empty()) x["direction"] = p.direction;
+      x["verdict"] = p.verdict;
+      if (!p.strength.empty()) x["strength"] = p.strength;
+      x["reason"] = p.reason;
+      if (!p.recheck.empty()) x["recheck"] = p.recheck;
+      parts.push_back(x);
+      if (p.families.size() != 1) continue;
+      const long n = p.families[0].second;
+      if (degrees.empty() || degrees.back()["n"] != n) {
+        degrees.push_back({{"n", n}, {"verdict", p.verdict}});
+        if (!p.strength.empty()) degrees.back()["strength"] = p.strength;
+      } else if (p.verdict == "refuted" || (p.verdict == "inconclusive" && degrees.back()["verdict"] == "confirmed")) {
+        degrees.back()["verdict"] = p.verdict;
+        degrees.back().erase("strength");
+      }
+    }
+    j["parts"] = parts;
+    if (!degrees.empty()) j["degrees"] = degrees;
+  }
   return j;
 }
 

@@ -630,7 +630,7 @@ TEST_CASE("stabgeom check FILE judges claim files and exits by their expectation
   const auto bad = stabgeom_cli({"check", dir + "/n3_wedge.toml", "cli_bad.toml"});
   CHECK(bad.exit_code == 2);
   CHECK(bad.out.empty());  // nothing is run when one file is bad
-  CHECK(bad.err.rfind("stabgeom: cli_bad.toml:8:14: neither a predicate nor a relation", 0) == 0);
+  CHECK(bad.err.rfind("stabgeom: cli_bad.toml:8:15: an unknown name \"stabel\"", 0) == 0);
   // verify --claims adds them to a run (and to a report).
   const auto v = stabgeom_cli({"verify", "--claims", dir + "/n3_wedge.toml", "--budget", "10", "--json"});
   REQUIRE(v.exit_code == 0);

@@ -51,22 +51,33 @@ std::vector<std::string> example_files() {
 
 }  // namespace
 
+proofs::Verdict judged(const proofs::FileClaim& f, long budget = 200) {
+  const proofs::Claim* worst = nullptr;
+  return proofs::judge_file_claim(f, [&](const proofs::Claim& c) { return proofs::verify_search(c, {1, budget, 1}); }, worst);
+}
+
 TEST_CASE("every example claim file gets the verdict it expects", "[proofs][claim-files]") {
   const auto files = proofs::load_claim_files(example_files());
-  REQUIRE(files.size() >= 8);
+  REQUIRE(files.size() >= 20);
   int refuted = 0;
   for (const auto& f : files) {
     INFO(f.path);
     REQUIRE(f.expect);
-    const auto v = proofs::verify_search(f.claim, {1, 30, 1});
+    const proofs::Claim* worst = nullptr;
+    const auto v = proofs::judge_file_claim(f, [](const proofs::Claim& c) { return proofs::verify_search(c, {1, 200, 1}); }, worst);
     CHECK(v.verdict == *f.expect);
     if (v.certificate) {
       ++refuted;
-      CHECK(f.claim.evaluate(v.certificate->point).violated());
+      CHECK(worst->evaluate(v.certificate->point).violated());
       CHECK(v.certificate->recheck.rfind("stabgeom check " + f.path + " --params ", 0) == 0);
+      // The re-check command's point, read back as the CLI reads it, is violated too.
+      std::string params = v.certificate->recheck.substr(v.certificate->recheck.find("--params ") + 9);
+      if (params.front() == '\'') params = params.substr(1, params.size() - 2);
+      const proofs::Claim& whole = f.instance_for(params);
+      CHECK(whole.evaluate(proofs::parse_point(whole, params, "t")).violated());
     }
   }
-  CHECK(refuted >= 3);  // true and false ones
+  CHECK(refuted >= 5);  // true and false ones
 }
 
 TEST_CASE("claim files that restate catalogue claims get the built-in verdicts", "[proofs][claim-files]") {
@@ -81,7 +92,7 @@ TEST_CASE("claim files that restate catalogue claims get the built-in verdicts",
     const auto f = proofs::load_claim_files({std::string(STABGEOM_EXAMPLES) + "/" + file});
     const proofs::Claim* builtin = proofs::find_claim(id);
     REQUIRE(builtin);
-    CHECK(proofs::verify_search(f[0].claim, {1, 30, 1}).verdict == proofs::verify_search(*builtin, {1, 30, 1}).verdict);
+    CHECK(judged(f[0], 30).verdict == proofs::verify_search(*builtin, {1, 30, 1}).verdict);
   }
 }
 
@@ -102,27 +113,23 @@ TEST_CASE("malformed claim files are errors with file:line:column, reason and ex
         "t.toml:3:12: not valid TOML: Error while parsing table header: expected ']', saw '\\n' (expected a TOML claim "
         "file (see examples/)) [bad-claim-file]");
   CHECK(error_of(replaced(kBase, "[\"a\", 1]", "[\"b\", 1]")) ==
-        "t.toml:6:17: not a rational expression: an unknown name \"b\" (read \"b\"; expected + - * / ^ (integer powers), "
-        "parentheses, exact rationals and the parameters a) [bad-claim-file]");
+        "t.toml:6:18: an unknown name \"b\" (read \"b\"; expected s, a declared name (a) or a function such as stable(P)) "
+        "[bad-claim-file]");
   CHECK(error_of(replaced(kBase, "[\"0\", \"1\"]", "[\"1\", \"0\"]")) ==
         "t.toml:4:5: an inverted range (lo > hi) (read \"[...]\"; expected [lo, hi] with lo <= hi) [bad-claim-file]");
   CHECK(error_of(replaced(kBase, "[\"0\", \"1\"]", "[]")) ==
         "t.toml:4:5: not a range (read \"[...]\"; expected [lo, hi] with lo <= hi, exact rationals) [bad-claim-file]");
   CHECK(error_of(replaced(kBase, "[\"a\", 1]", "[\"1/0\", 1]")) ==
-        "t.toml:6:17: not a rational expression: a division by zero (read \"1/0\"; expected + - * / ^ (integer powers), "
-        "parentheses, exact rationals and the parameters a) [bad-claim-file]");
+        "t.toml:6:20: a division by zero (read \"1/0\"; expected a non-zero divisor) [bad-claim-file]");
   CHECK(error_of(replaced(kBase, "statement = \"s\"", "statement = 3")) ==
         "t.toml:2:13: wrong type: not a string (read \"3\"; expected a string) [bad-claim-file]");
-  CHECK(error_of(replaced(kBase, "\"stable\"", "\"stabel\"")).rfind("t.toml:8:14: neither a predicate nor a relation", 0) == 0);
+  CHECK(error_of(replaced(kBase, "\"stable\"", "\"stabel\"")).rfind("t.toml:8:15: an unknown name \"stabel\"", 0) == 0);
   CHECK(error_of(replaced(kBase, "\"stable\"", "\"region_convex\"")) ==
-        "t.toml:7:1: region and curve predicates need a plane or a section (expected a [plane] or [section] table) "
-        "[bad-claim-file]");
-  CHECK(error_of(replaced(kBase, "[\"a\", 1]", "[\"a\", \"0.5\"]")).find("a number that is not an exact rational: \"0.5\" (write 17/100") !=
-        std::string::npos);
+        "t.toml:8:15: region and curve predicates need a plane or a section (read \"region_convex\"; expected a [plane] or "
+        "[section] table) [bad-claim-file]");
   CHECK(error_of(replaced(kBase, "[\"a\", 1]", "[\"sin(a)\", 1]")).find("no function \"sin\"") != std::string::npos);
   CHECK(error_of(replaced(kBase, "[\"a\", 1]", "[\"a^1000\", 1]")).find("an exponent beyond 256") != std::string::npos);
-  // The literals' internal names cannot be reached from a file (the fuzzer tried).
-  CHECK(error_of(replaced(kBase, "[\"a\", 1]", "[\"num__0 + 5\", 1]")).find("a name with \"__\"") != std::string::npos);
+  CHECK(error_of(replaced(kBase, "[\"a\", 1]", "[\"num__0 + 5\", 1]")).find("an unknown name \"num__0\"") != std::string::npos);
   CHECK(error_of(replaced(kBase, "[\"0\", \"1\"]", "[\"0\", \"1/0\"]")).find("4:11: not an exact rational") !=
         std::string::npos);
   CHECK(error_of(replaced(kBase, "id = \"t.x\"", "id = \"nik23.stodola\"")).find("the id of a built-in claim") !=
@@ -140,6 +147,48 @@ TEST_CASE("malformed claim files are errors with file:line:column, reason and ex
   // An expression that only degenerates at some points: loads, and those points are undecided.
   const auto f = proofs::load_claim_text(replaced(kBase, "[\"a\", 1]", "[\"1/(a - 1/2)\", 1]"), "t.toml");
   CHECK_THROWS_AS(f.claim.evaluate(proofs::parse_point(f.claim, "a=1/2", "t")), stabgeom::Error);
+}
+
+TEST_CASE("the fixes of the claim-language issue, one by one", "[proofs][claim-files][errors]") {
+  // Unknown keys in [polynomial], [plane] and [section] are errors, not ignored.
+  CHECK(error_of(replaced(kBase, "coefficients = [\"a\", 1]", "coefficients = [\"a\", 1]\ncoeficients = 2")) ==
+        "t.toml:7:15: unknown key (read \"coeficients\"; expected coefficients) [bad-claim-file]");
+  CHECK(error_of(kBase + "[plane]\naxes = [0, 1]\naxis = 1\n").find("t.toml:11:8: unknown key (read \"axis\"") == 0);
+  CHECK(error_of(replaced(kBase, "[claim]", "[section]\np0 = [1, 1]\np1 = [1]\np2 = [0, 1]\np3 = [1]\n[claim]"))
+            .find("t.toml:11:6: unknown key (read \"p3\"") == 0);
+  // A [section] claim needs no [polynomial].
+  const auto sec = proofs::load_claim_text(
+      "id = \"t.s\"\nstatement = \"s\"\n[section]\np0 = \"s^2 + 1\"\np1 = [1]\np2 = \"s\"\n[claim]\nconclusion = "
+      "\"not region_empty\"\n",
+      "t.toml");
+  // s^2 + k2 s + (1 + k1) is stable iff k2 > 0 and k1 > -1: not empty.
+  CHECK(sec.claim.evaluate(proofs::parse_point(sec.claim, "", "t")).conclusion == proofs::Truth::yes);
+  // A parameter-free claim: one evaluation, proved by it, and a re-check command that runs.
+  const auto one = proofs::load_claim_text(
+      "id = \"t.one\"\nstatement = \"s\"\n[polynomials]\nP = \"(s + 1)^3\"\n[claim]\nconclusion = \"stable(P)\"\n", "t.toml");
+  const auto v1 = proofs::verify_random(one.claim, {1, 200});
+  CHECK(v1.verdict == "confirmed");
+  CHECK(v1.strength == "proved");
+  CHECK(v1.instances == 1);
+  const auto bad1 = proofs::load_claim_text(
+      "id = \"t.one\"\nstatement = \"s\"\n[polynomials]\nP = \"(s - 1)^3\"\n[claim]\nconclusion = \"stable(P)\"\n", "t.toml");
+  const auto v2 = proofs::verify_random(bad1.claim, {1, 200});
+  REQUIRE(v2.certificate);
+  CHECK(v2.certificate->recheck == "stabgeom check t.toml");
+  // Every point undecided: the reason says so, not that the hypothesis failed.
+  const auto undecided = proofs::load_claim_text(replaced(kBase, "[\"a\", 1]", "[\"1/(a - a)\", 1]"), "t.toml");
+  const auto v3 = proofs::verify_random(undecided.claim, {1, 20});
+  CHECK(v3.verdict == "inconclusive");
+  CHECK(v3.reason.find("the hypothesis was undecided at 20 of the 20 points drawn") != std::string::npos);
+  // A leading coefficient that vanishes where the hypotheses fail is no error there.
+  const auto lead = proofs::load_claim_text(
+      replaced(replaced(kBase, "[\"a\", 1]", "[1, 1, \"a\"]"), "[claim]", "[claim]\nhypotheses = \"a > 0\""), "t.toml");
+  CHECK(lead.claim.evaluate(proofs::parse_point(lead.claim, "a=0", "t")).hypothesis == proofs::Truth::no);
+  // Decimals are exact in files, as in --params.
+  const auto dec = proofs::load_claim_text(replaced(kBase, "[\"a\", 1]", "[\"a - 0.25\", 1]"), "t.toml");
+  CHECK(dec.claim.evaluate(proofs::parse_point(dec.claim, "a=1/4", "t")).detail.find("P = s;") != std::string::npos);
+  // An unterminated string is named as one.
+  CHECK(error_of("id = \"t.x\"\nstatement = \"s\n[parameters]\n").find("t.toml:2:15: an unterminated string") == 0);
 }
 
 TEST_CASE("every fuzz input ever kept loads or is refused with a clear error", "[proofs][claim-files][regression]") {
@@ -176,7 +225,7 @@ TEST_CASE("the README's first claim file works as the README says", "[proofs][cl
   REQUIRE_FALSE(text.empty());
   const auto f = proofs::load_claim_text(text, "my_claim.toml");
   REQUIRE(f.expect);
-  CHECK(proofs::verify_search(f.claim, {1, 30, 1}).verdict == *f.expect);
+  CHECK(judged(f).verdict == *f.expect);
 }
 
 TEST_CASE("the region's exact extremes are compared through their enclosures", "[proofs][claim-files]") {

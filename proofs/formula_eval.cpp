@@ -1,0 +1,653 @@
+// The claim language's exact and floating evaluators (formula_eval.hpp).
+#include "proofs/formula_eval.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <limits>
+
+#include "geom/curve.hpp"
+#include "geom/error.hpp"
+#include "geom/hurwitz.hpp"
+#include "geom/region.hpp"
+
+namespace stabgeom::proofs::formula {
+namespace {
+
+using K = Node::Kind;
+
+// Exact values stay below this many bits (an "absurd size" guard: a^256 nested twice).
+constexpr std::size_t kMaxBits = 1 << 16;
+constexpr long kMaxPower = 256, kMaxPolynomialDegree = 4096, kMaxSumTerms = 4096;
+
+const Q& bounded(const Q& q) {
+  if (mpz_sizeinbase(q.get_num_mpz_t(), 2) > kMaxBits || mpz_sizeinbase(q.get_den_mpz_t(), 2) > kMaxBits)
+    fail("number-too-large", "claim file", "", "an expression's exact value exceeds 65536 bits at this point", "");
+  return q;
+}
+
+template <class T>
+void trim(std::vector<T>& p) {
+  while (!p.empty() && p.back() == T(0)) p.pop_back();
+}
+
+template <class T>
+std::vector<T> add(std::vector<T> a, const std::vector<T>& b, int sign) {
+  if (a.size() < b.size()) a.resize(b.size(), T(0));
+  for (std::size_t k = 0; k < b.size(); ++k) a[k] = sign > 0 ? T(a[k] + b[k]) : T(a[k] - b[k]);
+  trim(a);
+  return a;
+}
+
+template <class T>
+std::vector<T> multiply(const std::vector<T>& a, const std::vector<T>& b) {
+  if (a.empty() || b.empty()) return {};
+  if (static_cast<long>(a.size() + b.size()) > kMaxPolynomialDegree) {
+    // The exact path refuses; the floating one (a search's margin) has no view.
+    if constexpr (std::is_same_v<T, Q>) fail("number-too-large", "claim file", "", "a polynomial of degree above 4096", "smaller degrees");
+    else return {std::numeric_limits<double>::quiet_NaN()};
+  }
+  std::vector<T> c(a.size() + b.size() - 1, T(0));
+  for (std::size_t i = 0; i < a.size(); ++i)
+    for (std::size_t j = 0; j < b.size(); ++j) {
+      c[i + j] += a[i] * b[j];
+      if constexpr (std::is_same_v<T, Q>) bounded(c[i + j]);
+    }
+  trim(c);
+  return c;
+}
+
+template <class T>
+std::vector<T> power(const std::vector<T>& a, long k) {
+  std::vector<T> r = {T(1)};
+  for (long i = 0; i < k; ++i) r = multiply(r, a);
+  return r;
+}
+
+// p(q): Horner in polynomials.
+template <class T>
+std::vector<T> compose(const std::vector<T>& p, const std::vector<T>& q) {
+  std::vector<T> r;
+  for (std::size_t k = p.size(); k-- > 0;) r = add(multiply(r, q), std::vector<T>{p[k]}, 1);
+  return r;
+}
+
+template <class T>
+std::vector<T> derivative(const std::vector<T>& p) {
+  std::vector<T> d;
+  for (std::size_t k = 1; k < p.size(); ++k) d.push_back(T(static_cast<long>(k)) * p[k]);
+  trim(d);
+  return d;
+}
+
+template <class T>
+T value_at(const std::vector<T>& p, const T& x) {
+  T v = 0;
+  for (std::size_t k = p.size(); k-- > 0;) {
+    v = v * x + p[k];
+    if constexpr (std::is_same_v<T, Q>) bounded(v);
+  }
+  return v;
+}
+
+// The Möbius image (w - 1)^n P((w + 1)/(w - 1)): its roots w = (z + 1)/(z - 1) lie in the
+// open left half-plane iff the roots z of P lie in the open unit disc, and its degree drops
+// below n iff P has the root z = 1.
+template <class T>
+std::vector<T> moebius(const std::vector<T>& a) {
+  const std::size_t n = a.empty() ? 0 : a.size() - 1;
+  std::vector<T> r;
+  for (std::size_t k = 0; k < a.size(); ++k)
+    r = add(r, multiply(std::vector<T>{a[k]}, multiply(power(std::vector<T>{T(1), T(1)}, static_cast<long>(k)),
+                                                       power(std::vector<T>{T(-1), T(1)}, static_cast<long>(n - k)))),
+            1);
+  return r;
+}
+
+[[noreturn]] void degenerate(const std::string& what) {
+  fail("degenerate-polynomial", "claim file", what, "the polynomial vanishes identically at this point", "");
+}
+
+const Node& let_tree(const Scope& s, const Node& n) { return s.lets[n.slot].tree; }
+
+}  // namespace
+
+Exact::Exact(const Scope& scope, const Plane& plane, const Instance& instance, const std::vector<Q>& point)
+    : scope_(scope), plane_(plane), instance_(instance), point_(point) {}
+
+void Exact::witness(Witness w) {
+  for (const auto& x : witnesses_)
+    if (x.what == w.what) return;
+  witnesses_.push_back(std::move(w));
+}
+
+long Exact::integer(const Node& n) {
+  const Enclosure e = scalar(n);
+  if (!e.exact()) throw Undecided{};
+  if (e.lo.get_den() != 1 || !e.lo.get_num().fits_slong_p())
+    fail("bad-claim-file", "claim file", stabgeom::to_string(e.lo), "an index or exponent that is not an integer here", "an integer");
+  return e.lo.get_num().get_si();
+}
+
+Exact::Enclosure Exact::scalar(const Node& n) {
+  auto exact = [](Q q) { return Enclosure{q, q}; };
+  switch (n.kind) {
+    case K::number: return exact(n.value);
+    case K::name:
+      switch (n.ref) {
+        case Ref::parameter: return exact(point_[instance_.scalars[n.slot]]);
+        case Ref::family: return exact(Q(instance_.families[n.slot]));
+        case Ref::bound: return exact(Q(bound_[n.slot]));
+        case Ref::let: return scalar(let_tree(scope_, n));
+        default: break;
+      }
+      break;
+    case K::index: {
+      const long k = integer(n.args[0]);
+      const Instance::Span& span = instance_.indexed[n.slot];
+      if (k < span.lo || k > span.hi)
+        fail("bad-claim-file", "claim file", n.name + "[" + std::to_string(k) + "]", "an index outside the parameter's indices",
+             std::to_string(span.lo) + " <= k <= " + std::to_string(span.hi) + (instance_.label.empty() ? "" : " at " + instance_.label));
+      return exact(point_[span.first + static_cast<std::size_t>(k - span.lo)]);
+    }
+    case K::neg: {
+      const Enclosure a = scalar(n.args[0]);
+      return {-a.hi, -a.lo};
+    }
+    case K::add: case K::sub: {
+      const Enclosure a = scalar(n.args[0]), b = scalar(n.args[1]);
+      if (n.kind == K::add) return {a.lo + b.lo, a.hi + b.hi};
+      return {a.lo - b.hi, a.hi - b.lo};
+    }
+    case K::mul: case K::div: {
+      const Enclosure a = scalar(n.args[0]), b = scalar(n.args[1]);
+      if (n.kind == K::div && b.lo <= 0 && b.hi >= 0) {
+        if (b.exact()) fail("division-by-zero", "claim file", print(n.args[1]), "a denominator vanishes at this point", "");
+        throw Undecided{};
+      }
+      if (a.exact() && b.exact()) return exact(bounded(n.kind == K::mul ? Q(a.lo * b.lo) : Q(a.lo / b.lo)));
+      std::vector<Q> c;
+      for (const Q& x : {a.lo, a.hi})
+        for (const Q& y : {b.lo, b.hi}) c.push_back(bounded(n.kind == K::mul ? Q(x * y) : Q(x / y)));
+      return {*std::min_element(c.begin(), c.end()), *std::max_element(c.begin(), c.end())};
+    }
+    case K::pow: {
+      const Enclosure a = scalar(n.args[0]);
+      const long k = integer(n.args[1]);
+      if (std::labs(k) > kMaxPower) fail("number-too-large", "claim file", std::to_string(k), "an exponent beyond 256", "|k| <= 256");
+      if (!a.exact()) throw Undecided{};
+      Q base = a.lo, r = 1;
+      if (k < 0) {
+        if (base == 0) fail("division-by-zero", "claim file", print(n.args[0]), "a denominator vanishes at this point", "");
+        base = 1 / base;
+      }
+      for (long i = 0; i < std::labs(k); ++i) r = bounded(r * base);
+      return exact(r);
+    }
+    case K::call: {
+      if (n.ref == Ref::polynomial) {  // P(x) at a scalar x
+        const Enclosure x = scalar(n.args[0]);
+        if (!x.exact()) throw Undecided{};
+        return exact(value_at(polynomial_of_slot(n.slot), x.lo));
+      }
+      if (n.name == "sum" || n.name == "prod") {
+        const bool sum = n.name == "sum";
+        const long lo = integer(n.args[2]), hi = integer(n.args[3]);
+        if (hi - lo >= kMaxSumTerms) fail("number-too-large", "claim file", print(n), "a sum or product of more than 4096 terms", "");
+        Enclosure total = exact(Q(sum ? 0 : 1));
+        bound_.push_back(0);
+        for (long k = lo; k <= hi; ++k) {
+          bound_.back() = k;
+          const Enclosure t = scalar(n.args[0]);
+          if (sum) {
+            total = {total.lo + t.lo, total.hi + t.hi};
+            continue;
+          }
+          if (!t.exact() || !total.exact()) throw Undecided{};
+          total = exact(bounded(total.lo * t.lo));
+        }
+        bound_.pop_back();
+        return total;
+      }
+      if (n.name == "coeff") {
+        const std::vector<Q> p = polynomial(n.args[0]);
+        const long k = integer(n.args[1]);
+        if (k < 0) fail("bad-claim-file", "claim file", std::to_string(k), "coeff of a negative power", "k >= 0");
+        return exact(k < static_cast<long>(p.size()) ? p[static_cast<std::size_t>(k)] : Q(0));
+      }
+      if (n.name == "degree") return exact(Q(static_cast<long>(polynomial(n.args[0]).size()) - 1));
+      if (n.name == "rhp_roots" || n.name == "axis_roots" || n.name == "lhp_roots") {
+        const std::vector<Q> p = polynomial(n.args[0]);
+        if (p.empty()) degenerate(print(n.args[0]));
+        const geom::RootCounts c = geom::count_roots_certified(geom::Polynomial(p)).counts;
+        witness(polynomial_witness(print(n.args[0]) + " at the point", p));
+        return exact(Q(n.name == "rhp_roots" ? c.rhp : n.name == "axis_roots" ? c.axis : c.lhp));
+      }
+      if (const auto v = region_number(n)) return *v;
+      throw Undecided{};
+    }
+    default: break;
+  }
+  fail("bad-claim-file", "claim file", print(n), "not a scalar", "");  // unreachable after resolve
+}
+
+std::vector<Q> Exact::polynomial_of_slot(std::size_t slot) {
+  if (const auto it = polynomials_.find(slot); it != polynomials_.end()) return it->second;
+  std::vector<Q> p = polynomial(scope_.polynomials[slot].tree);
+  polynomials_[slot] = p;
+  return p;
+}
+
+std::vector<Q> Exact::polynomial(const Node& n) {
+  if (n.type != Type::polynomial) {
+    const Enclosure e = scalar(n);
+    if (!e.exact()) throw Undecided{};
+    std::vector<Q> p = {e.lo};
+    trim(p);
+    return p;
+  }
+  switch (n.kind) {
+    case K::name:
+      if (n.ref == Ref::s) return {Q(0), Q(1)};
+      if (n.ref == Ref::polynomial) return polynomial_of_slot(n.slot);
+      if (n.ref == Ref::let) return polynomial(let_tree(scope_, n));
+      break;
+    case K::neg: return add(std::vector<Q>{}, polynomial(n.args[0]), -1);
+    case K::add: return add(polynomial(n.args[0]), polynomial(n.args[1]), 1);
+    case K::sub: return add(polynomial(n.args[0]), polynomial(n.args[1]), -1);
+    case K::mul: return multiply(polynomial(n.args[0]), polynomial(n.args[1]));
+    case K::div: {
+      const Enclosure d = scalar(n.args[1]);
+      if (!d.exact()) throw Undecided{};
+      if (d.lo == 0) fail("division-by-zero", "claim file", print(n.args[1]), "a denominator vanishes at this point", "");
+      return multiply(polynomial(n.args[0]), std::vector<Q>{Q(1 / d.lo)});
+    }
+    case K::pow: {
+      const long k = integer(n.args[1]);
+      if (k < 0 || k > kMaxPower)
+        fail("bad-claim-file", "claim file", print(n), "a polynomial power outside 0 ... 256", "0 <= k <= 256");
+      return power(polynomial(n.args[0]), k);
+    }
+    case K::call:
+      if (n.ref == Ref::polynomial) return compose(polynomial_of_slot(n.slot), polynomial(n.args[0]));
+      if (n.name == "diff") return derivative(polynomial(n.args[0]));
+      if (n.name == "sum" || n.name == "prod") {
+        const bool sum = n.name == "sum";
+        const long lo = integer(n.args[2]), hi = integer(n.args[3]);
+        if (hi - lo >= kMaxSumTerms) fail("number-too-large", "claim file", print(n), "a sum or product of more than 4096 terms", "");
+        std::vector<Q> total = sum ? std::vector<Q>{} : std::vector<Q>{Q(1)};
+        bound_.push_back(0);
+        for (long k = lo; k <= hi; ++k) {
+          bound_.back() = k;
+          total = sum ? add(total, polynomial(n.args[0]), 1) : multiply(total, polynomial(n.args[0]));
+        }
+        bound_.pop_back();
+        return total;
+      }
+      break;
+    default: break;
+  }
+  fail("bad-claim-file", "claim file", print(n), "not a polynomial", "");  // unreachable after resolve
+}
+
+Truth Exact::truth(const Node& n) {
+  auto negate = [](Truth t) { return t == Truth::unknown ? t : t == Truth::yes ? Truth::no : Truth::yes; };
+  switch (n.kind) {
+    case K::boolean: return proofs::truth(n.truth);
+    case K::name:
+      if (n.ref == Ref::let) return truth(let_tree(scope_, n));
+      break;
+    case K::logic_not: return negate(truth(n.args[0]));
+    case K::logic_and:
+    case K::logic_or: {
+      // Kleene: a decided false (true) settles a conjunction (disjunction) whatever else.
+      const Truth settle = n.kind == K::logic_and ? Truth::no : Truth::yes;
+      Truth r = negate(settle);
+      for (const Node& a : n.args) {
+        const Truth t = truth(a);
+        if (t == settle) return settle;
+        if (t == Truth::unknown) r = Truth::unknown;
+      }
+      return r;
+    }
+    case K::implies: {
+      const Truth a = truth(n.args[0]);
+      if (a == Truth::no) return Truth::yes;
+      const Truth b = truth(n.args[1]);
+      if (b == Truth::yes) return Truth::yes;
+      return a == Truth::yes && b == Truth::no ? Truth::no : Truth::unknown;
+    }
+    case K::iff: {
+      const Truth a = truth(n.args[0]), b = truth(n.args[1]);
+      if (a == Truth::unknown || b == Truth::unknown) return Truth::unknown;
+      return proofs::truth(a == b);
+    }
+    case K::chain: return chain(n);
+    case K::call: return call_truth(n);
+    default: break;
+  }
+  fail("bad-claim-file", "claim file", print(n), "not a formula", "");  // unreachable after resolve
+}
+
+Truth Exact::chain(const Node& n) {
+  Truth r = Truth::yes;
+  for (std::size_t i = 0; i < n.rels.size(); ++i) {
+    const Node &l = n.args[i], &x = n.args[i + 1];
+    Truth t = Truth::unknown;
+    try {
+      if (l.type == Type::polynomial || x.type == Type::polynomial) {
+        const bool equal = polynomial(l) == polynomial(x);
+        t = proofs::truth(n.rels[i] == Rel::eq ? equal : !equal);
+      } else {
+        const Enclosure a = scalar(l), b = scalar(x);
+        auto less = [](const Enclosure& p, const Enclosure& q) {  // p < q: yes, no, or unknown
+          return p.hi < q.lo ? Truth::yes : p.lo >= q.hi ? Truth::no : Truth::unknown;
+        };
+        auto flip = [](Truth v) { return v == Truth::unknown ? v : v == Truth::yes ? Truth::no : Truth::yes; };
+        const bool exact = a.exact() && b.exact();
+        const Truth eq = exact ? proofs::truth(a.lo == b.lo) : (a.hi < b.lo || b.hi < a.lo) ? Truth::no : Truth::unknown;
+        switch (n.rels[i]) {
+          case Rel::lt: t = exact ? proofs::truth(a.lo < b.lo) : less(a, b); break;
+          case Rel::le: t = exact ? proofs::truth(a.lo <= b.lo) : flip(less(b, a)); break;
+          case Rel::gt: t = exact ? proofs::truth(a.lo > b.lo) : less(b, a); break;
+          case Rel::ge: t = exact ? proofs::truth(a.lo >= b.lo) : flip(less(a, b)); break;
+          case Rel::eq: t = eq; break;
+          case Rel::ne: t = flip(eq); break;
+        }
+      }
+    } catch (const Undecided&) {
+      t = Truth::unknown;
+    }
+    if (t == Truth::no) return Truth::no;
+    if (t == Truth::unknown) r = Truth::unknown;
+  }
+  return r;
+}
+
+Truth Exact::call_truth(const Node& n) {
+  const std::string& f = n.name;
+  if (f == "stable" || f == "schur_stable" || f == "sector_stable" || f == "shifted_stable") {
+    std::vector<Q> p;
+    try {
+      p = polynomial(n.args[0]);
+    } catch (const Undecided&) {
+      return Truth::unknown;
+    }
+    const std::string name = print(n.args[0]);
+    if (p.empty()) degenerate(name);
+    if (f == "stable") {
+      witness(polynomial_witness(name + " at the point", p));
+      return proofs::truth(geom::is_hurwitz(geom::Polynomial(p)));
+    }
+    const Enclosure x = f == "schur_stable" ? Enclosure{} : scalar(n.args[1]);
+    if (!x.exact()) return Truth::unknown;
+    if (f == "shifted_stable") {
+      // Re s < -sigma for every root of P  <=>  P(s - sigma) is Hurwitz.
+      const std::vector<Q> h = compose(p, std::vector<Q>{-x.lo, Q(1)});
+      witness(polynomial_witness(name + "(s - " + stabgeom::to_string(x.lo) + ") at the point (Hurwitz iff " + name +
+                                     " is stable with margin " + stabgeom::to_string(x.lo) + ")",
+                                 h));
+      return proofs::truth(geom::is_hurwitz(geom::Polynomial(h)));
+    }
+    if (f == "sector_stable") {
+      if (x.lo <= 0)
+        fail("bad-claim-file", "claim file", stabgeom::to_string(x.lo), "sector_stable needs mu > 0 (the sector's slope)", "mu > 0");
+      const geom::Polynomial sp = geom::sector_polynomial(geom::Polynomial(p), x.lo);
+      const std::vector<Q> c(sp.coefficients().begin(), sp.coefficients().end());
+      witness(polynomial_witness("|" + name + "(w (" + stabgeom::to_string(x.lo) + " - j))|^2 at the point (Hurwitz iff " + name +
+                                     " is in the sector)",
+                                 c));
+      return proofs::truth(geom::is_hurwitz(sp));
+    }
+    const std::vector<Q> m = moebius(p);
+    witness(polynomial_witness("the Moebius image (w - 1)^n " + name + "((w + 1)/(w - 1)) at the point (Hurwitz of degree " +
+                                   std::to_string(p.size() - 1) + " iff " + name + " is Schur stable)",
+                               m.empty() ? std::vector<Q>{Q(0)} : m));
+    return proofs::truth(m.size() == p.size() && (m.size() == 1 || geom::is_hurwitz(geom::Polynomial(m))));
+  }
+  if (is_region_predicate(f)) {
+    const PlaneRegion& r = region(n);
+    if (f == "region_empty") return proofs::truth(r.topology.empty);
+    if (f == "region_bounded") return proofs::truth(!r.topology.empty && !r.topology.unbounded);
+    if (f == "region_convex")
+      return r.topology.empty ? Truth::yes : r.convexity.convex ? proofs::truth(*r.convexity.convex) : Truth::unknown;
+  }
+  fail("bad-claim-file", "claim file", print(n), "not a predicate", "");  // unreachable after resolve
+}
+
+geom::Section Exact::section_of(const Node& call) {
+  if (call.args.empty()) {
+    std::array<geom::Polynomial, 3> p;
+    for (std::size_t k = 0; k < 3; ++k) p[k] = geom::Polynomial(polynomial((*plane_.section)[k]));
+    geom::Section s;
+    s.p0 = p[0], s.p1 = p[1], s.p2 = p[2];
+    return s;
+  }
+  const std::vector<Q> a = polynomial(call.args[0]);
+  const auto [i, j] = *plane_.axes;
+  if (static_cast<long>(a.size()) - 1 < j)
+    fail("degenerate-polynomial", "claim file", print(call.args[0]),
+         "the plane's axis a" + std::to_string(j) + " is above the polynomial's degree at this point", "");
+  return geom::Section::coefficient_plane(a, i, j);
+}
+
+PlaneRegion& Exact::region(const Node& call) {
+  const long key = call.args.empty() ? -1 : static_cast<long>(call.args[0].slot);
+  if (const auto it = regions_.find(key); it != regions_.end()) return it->second;
+  const geom::Section s = section_of(call);
+  if (!plotted_) plotted_ = s;
+  if (!call.args.empty()) {
+    const std::vector<Q> a = polynomial(call.args[0]);
+    witness({"the plane of " + print(call.args[0]), "", plane_command("region", a, plane_.axes->first, plane_.axes->second)});
+  }
+  return regions_.emplace(key, section_region(s, true)).first->second;
+}
+
+std::optional<Exact::Enclosure> Exact::region_number(const Node& n) {
+  const long key = n.args.empty() ? -1 : static_cast<long>(n.args[0].slot);
+  const std::string& f = n.name;
+  PlaneRegion& r = region(n);
+  auto exact = [](long v) { return Enclosure{Q(v), Q(v)}; };
+  if (f == "region_components") return exact(r.topology.components);
+  if (f.rfind("sup_", 0) == 0 || f.rfind("inf_", 0) == 0) {
+    // The exact extremes of a bounded, non-empty region; otherwise undecided.
+    if (!boxes_.count(key)) boxes_[key] = geom::ExactRegion(r.section).exact_box();
+    const auto& box = boxes_[key];
+    if (!box) return std::nullopt;
+    const geom::ExtremeValue& e = f == "sup_k1" ? box->k1_sup : f == "inf_k1" ? box->k1_inf : f == "sup_k2" ? box->k2_sup : box->k2_inf;
+    return Enclosure{e.lo, e.hi};
+  }
+  const geom::ParametricCurve curve = geom::as_parametric(r.dd);
+  if (f == "curve_cusps") {
+    if (!cusps_.count(key)) cusps_[key] = static_cast<int>(geom::analyse_curve(curve).singular.size());
+    return exact(cusps_[key]);
+  }
+  if (!crossings_.count(key)) {
+    const auto si = geom::find_self_intersections(curve);
+    if (si.overlap) return std::nullopt;  // infinitely many
+    crossings_[key] = static_cast<int>(si.points.size());
+  }
+  return exact(crossings_[key]);
+}
+
+// ---- Floating ----
+
+namespace {
+
+struct Floating {
+  const Scope& scope;
+  const Instance& instance;
+  const std::vector<double>& point;
+  std::vector<long> bound;
+
+  long integer(const Node& n) { return std::lround(scalar(n)); }
+
+  double scalar(const Node& n) {
+    switch (n.kind) {
+      case K::number: return to_double(n.value);
+      case K::name:
+        switch (n.ref) {
+          case Ref::parameter: return point[instance.scalars[n.slot]];
+          case Ref::family: return static_cast<double>(instance.families[n.slot]);
+          case Ref::bound: return static_cast<double>(bound[n.slot]);
+          case Ref::let: return scalar(let_tree(scope, n));
+          default: break;
+        }
+        break;
+      case K::index: {
+        const long k = integer(n.args[0]);
+        const Instance::Span& span = instance.indexed[n.slot];
+        if (k < span.lo || k > span.hi) return std::numeric_limits<double>::quiet_NaN();
+        return point[span.first + static_cast<std::size_t>(k - span.lo)];
+      }
+      case K::neg: return -scalar(n.args[0]);
+      case K::add: return scalar(n.args[0]) + scalar(n.args[1]);
+      case K::sub: return scalar(n.args[0]) - scalar(n.args[1]);
+      case K::mul: return scalar(n.args[0]) * scalar(n.args[1]);
+      case K::div: return scalar(n.args[0]) / scalar(n.args[1]);
+      case K::pow: return std::pow(scalar(n.args[0]), static_cast<double>(integer(n.args[1])));
+      case K::call: {
+        if (n.ref == Ref::polynomial) return value_at(poly(scope.polynomials[n.slot].tree), scalar(n.args[0]));
+        if (n.name == "sum" || n.name == "prod") {
+          const bool sum = n.name == "sum";
+          double total = sum ? 0 : 1;
+          const long lo = integer(n.args[2]), hi = std::min(integer(n.args[3]), lo + kMaxSumTerms);
+          bound.push_back(0);
+          for (long k = lo; k <= hi; ++k) bound.back() = k, total = sum ? total + scalar(n.args[0]) : total * scalar(n.args[0]);
+          bound.pop_back();
+          return total;
+        }
+        const std::vector<double> p = poly(n.args[0]);
+        if (n.name == "coeff") {
+          const long k = integer(n.args[1]);
+          return k >= 0 && k < static_cast<long>(p.size()) ? p[static_cast<std::size_t>(k)] : 0.0;
+        }
+        if (n.name == "degree") return static_cast<double>(p.size()) - 1;
+        if (p.empty()) return std::numeric_limits<double>::quiet_NaN();
+        const geom::RootCounts c = geom::count_roots_eigen(p);
+        return n.name == "rhp_roots" ? c.rhp : n.name == "axis_roots" ? c.axis : c.lhp;
+      }
+      default: break;
+    }
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+
+  std::vector<double> poly(const Node& n) {
+    if (n.type != Type::polynomial) {
+      std::vector<double> p = {scalar(n)};
+      trim(p);
+      return p;
+    }
+    switch (n.kind) {
+      case K::name:
+        if (n.ref == Ref::s) return {0.0, 1.0};
+        if (n.ref == Ref::polynomial) return poly(scope.polynomials[n.slot].tree);
+        if (n.ref == Ref::let) return poly(let_tree(scope, n));
+        break;
+      case K::neg: return add(std::vector<double>{}, poly(n.args[0]), -1);
+      case K::add: return add(poly(n.args[0]), poly(n.args[1]), 1);
+      case K::sub: return add(poly(n.args[0]), poly(n.args[1]), -1);
+      case K::mul: return multiply(poly(n.args[0]), poly(n.args[1]));
+      case K::div: return multiply(poly(n.args[0]), std::vector<double>{1 / scalar(n.args[1])});
+      case K::pow: return power(poly(n.args[0]), std::clamp(integer(n.args[1]), 0L, kMaxPower));
+      case K::call:
+        if (n.ref == Ref::polynomial) return compose(poly(scope.polynomials[n.slot].tree), poly(n.args[0]));
+        if (n.name == "diff") return derivative(poly(n.args[0]));
+        if (n.name == "sum" || n.name == "prod") {
+          const bool sum = n.name == "sum";
+          std::vector<double> total = sum ? std::vector<double>{} : std::vector<double>{1.0};
+          const long lo = integer(n.args[2]), hi = std::min(integer(n.args[3]), lo + kMaxSumTerms);
+          bound.push_back(0);
+          for (long k = lo; k <= hi; ++k)
+            bound.back() = k, total = sum ? add(total, poly(n.args[0]), 1) : multiply(total, poly(n.args[0]));
+          bound.pop_back();
+          return total;
+        }
+        break;
+      default: break;
+    }
+    return {};
+  }
+
+  // The largest value of g over the roots of p; -inf without roots, NaN for the zero
+  // polynomial.
+  template <class G>
+  double worst_root(const std::vector<double>& p, G g) {
+    if (p.empty()) return std::numeric_limits<double>::quiet_NaN();
+    double m = -HUGE_VAL;
+    for (const auto& z : float_roots(p)) m = std::max(m, g(z));
+    return m;
+  }
+
+  double truth(const Node& n) {
+    switch (n.kind) {
+      case K::boolean: return n.truth ? 1 : -1;
+      case K::name:
+        if (n.ref == Ref::let) return truth(let_tree(scope, n));
+        break;
+      case K::logic_not: return -truth(n.args[0]);
+      case K::logic_and: case K::logic_or: {
+        double m = n.kind == K::logic_and ? HUGE_VAL : -HUGE_VAL;
+        for (const Node& a : n.args) m = n.kind == K::logic_and ? std::min(m, truth(a)) : std::max(m, truth(a));
+        return m;
+      }
+      case K::implies: return std::max(-truth(n.args[0]), truth(n.args[1]));
+      case K::iff: {
+        const double a = truth(n.args[0]), b = truth(n.args[1]);
+        return std::min(std::max(-a, b), std::max(-b, a));
+      }
+      case K::chain: {
+        double m = HUGE_VAL;
+        for (std::size_t i = 0; i < n.rels.size(); ++i) {
+          const Node &l = n.args[i], &x = n.args[i + 1];
+          double link;
+          if (l.type == Type::polynomial || x.type == Type::polynomial) {
+            const std::vector<double> d = add(poly(l), poly(x), -1);
+            double size = 0;
+            for (double c : d) size = std::max(size, std::fabs(c));
+            link = n.rels[i] == Rel::eq ? -size : size;
+          } else {
+            const double a = scalar(l), b = scalar(x), scale = 1 + std::fabs(a) + std::fabs(b);
+            switch (n.rels[i]) {
+              case Rel::lt: case Rel::le: link = (b - a) / scale; break;
+              case Rel::gt: case Rel::ge: link = (a - b) / scale; break;
+              case Rel::eq: link = -std::fabs(a - b) / scale; break;
+              default: link = std::fabs(a - b) / scale; break;
+            }
+          }
+          m = std::min(m, link);
+        }
+        return m;
+      }
+      case K::call: {
+        const std::vector<double> p = poly(n.args[0]);
+        // The rightmost root in the predicate's region gives the margin, as for stable.
+        if (n.name == "stable") return -worst_root(p, [](std::complex<double> z) { return z.real(); });
+        if (n.name == "shifted_stable") {
+          const double sigma = scalar(n.args[1]);
+          return -worst_root(p, [&](std::complex<double> z) { return z.real() + sigma; });
+        }
+        if (n.name == "sector_stable") {
+          const double mu = scalar(n.args[1]), norm = std::sqrt(1 + mu * mu);
+          return -worst_root(p, [&](std::complex<double> z) { return (std::fabs(z.imag()) + mu * z.real()) / norm; });
+        }
+        if (n.name == "schur_stable") return -worst_root(p, [](std::complex<double> z) { return std::abs(z) - 1; });
+        break;
+      }
+      default: break;
+    }
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+};
+
+}  // namespace
+
+double floating_truth(const Node& n, const Scope& scope, const Instance& instance, const std::vector<double>& point) {
+  Floating f{scope, instance, point, {}};
+  const double m = f.truth(n);
+  // A constant has no roots: "stable" holds with every margin; keep the margin finite.
+  if (std::isinf(m)) return m > 0 ? 1e300 : -1e300;
+  return m;
+}
+
+}  // namespace stabgeom::proofs::formula

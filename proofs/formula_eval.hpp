@@ -1,0 +1,91 @@
+// The claim language's two evaluators over one resolved tree (formula.hpp):
+//  - exact: at a rational point, three-valued (a region's extremes are algebraic numbers
+//    known through enclosures, so a comparison with one may stay undecided), with the
+//    witnesses that re-check each root predicate;
+//  - floating: a truth margin for the search (positive: true as far as floating point can
+//    tell); it never decides anything.
+#pragma once
+
+#include <array>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "proofs/claim.hpp"
+#include "proofs/formula.hpp"
+#include "proofs/predicates.hpp"
+
+namespace stabgeom::proofs::formula {
+
+// Thrown where a value that only an enclosure knows (a region's extreme) is needed exactly
+// (inside a polynomial, an index): the formula that needs it is undecided.
+struct Undecided {};
+
+// One instance of a claim: the family parameters' values and where the parameters' values
+// stand in a point.
+struct Instance {
+  std::vector<long> families;         // Scope::families' values
+  std::vector<std::size_t> scalars;   // Scope::parameters[i] is point[scalars[i]]
+  struct Span {
+    std::size_t first = 0;  // a[lo] is point[first]
+    long lo = 0, hi = -1;
+  };
+  std::vector<Span> indexed;          // Scope::indexed[i]
+  std::string label;                  // "n = 5", or "" for a claim without families
+};
+
+// What region predicates look at.
+struct Plane {
+  std::optional<std::pair<int, int>> axes;  // [plane] axes of a named polynomial
+  std::optional<std::array<Node, 3>> section;  // [section] p0, p1, p2 (polynomials in s)
+};
+
+// Exact evaluation at one point; caches the definitions' values and the regions it needed.
+class Exact {
+ public:
+  Exact(const Scope& scope, const Plane& plane, const Instance& instance, const std::vector<Q>& point);
+  Truth truth(const Node& n);
+  long integer_value(const Node& n) { return integer(n); }
+  std::vector<Q> polynomial(const Node& n);  // ascending, trimmed
+  const std::vector<Witness>& witnesses() const { return witnesses_; }
+  // The section of the region predicates that were evaluated (for the plot), if any.
+  const std::optional<geom::Section>& plotted() const { return plotted_; }
+  // The named polynomials computed so far, by slot.
+  const std::map<std::size_t, std::vector<Q>>& computed() const { return polynomials_; }
+
+  struct Enclosure {
+    Q lo, hi;
+    bool exact() const { return lo == hi; }
+  };
+
+ private:
+  friend struct ExactOps;
+  const Scope& scope_;
+  const Plane& plane_;
+  const Instance& instance_;
+  const std::vector<Q>& point_;
+  std::vector<long> bound_;  // the sums' index values
+  std::map<std::size_t, std::vector<Q>> polynomials_;
+  std::map<long, PlaneRegion> regions_;  // by polynomial slot; -1: the section
+  std::map<long, std::optional<geom::ExactBox>> boxes_;
+  std::map<long, int> cusps_, crossings_;
+  std::vector<Witness> witnesses_;
+  std::optional<geom::Section> plotted_;
+
+  Enclosure scalar(const Node& n);
+  std::vector<Q> polynomial_of_slot(std::size_t slot);
+  long integer(const Node& n);
+  Truth chain(const Node& n);
+  Truth call_truth(const Node& n);
+  std::optional<Enclosure> region_number(const Node& n);
+  PlaneRegion& region(const Node& call);
+  geom::Section section_of(const Node& call);
+  void witness(Witness w);
+};
+
+// Floating evaluation: the truth margin of a formula. Precondition: no region predicate
+// (uses_region is false).
+double floating_truth(const Node& n, const Scope& scope, const Instance& instance, const std::vector<double>& point);
+
+}  // namespace stabgeom::proofs::formula
