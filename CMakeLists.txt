@@ -40,6 +40,7 @@ add_subdirectory(aero)
 add_subdirectory(proofs)
 add_subdirectory(reports)
 add_subdirectory(cli)
+add_subdirectory(tools)
 
 if(STABGEOM_BUILD_TESTS)
   enable_testing()

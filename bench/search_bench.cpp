@@ -22,6 +22,7 @@
 #include <string>
 
 #include "proofs/claim.hpp"
+#include "proofs/claim_file.hpp"
 #include "proofs/search.hpp"
 #include "proofs/verify.hpp"
 
@@ -119,6 +120,11 @@ void register_all() {
   for (const char* id : kRefutable) {
     const proofs::Claim* c = proofs::find_claim(id);
     if (!c) continue;
+    // A data claim is judged per degree: its n = 5 instance stands in for it, the degree
+    // of the benchmark's earlier rows.
+    if (c->parts)
+      for (const auto& inst : c->parts->instances)
+        if (inst.families.size() == 1 && inst.families[0].second == 5) c = &inst.parts.front().claim;
     benchmark::RegisterBenchmark(("FirstCertificate/" + std::string(id) + "/random").c_str(),
                                  [c](benchmark::State& s) { first_random(s, *c); })
         ->Iterations(1)->UseRealTime()->Unit(benchmark::kMillisecond);

@@ -1,3 +1,8 @@
+# The re-check command lines (command_lines.hpp): linked by proofs/ and reports/ too.
+add_library(stabgeom_command_lines STATIC command_lines.cpp)
+target_include_directories(stabgeom_command_lines PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(stabgeom_command_lines PUBLIC stabgeom_geom PRIVATE stabgeom_warnings)
+
 add_executable(stabgeom
   main.cpp
   hurwitz_command.cpp

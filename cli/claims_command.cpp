@@ -203,6 +203,7 @@ int run_check(const CheckOptions& o, std::ostream& out) {
     file = proofs::load_claim_files(o.targets);
     found = &file->front().instance_for(o.params);
   }
+  if (found && found->parts) found = &found->parts->instance_for(o.params);  // a built-in data file
   const proofs::Claim& c = found ? *found : claim_named(o.targets[0], "check");
   if (!o.expect.empty() && o.expect != "holds" && o.expect != "violated")
     fail("bad-usage", "--expect", o.expect, "no such expectation", "holds or violated");
@@ -260,8 +261,11 @@ int run_verify(const VerifyOptions& o, std::ostream& out) {
   };
   std::vector<Item> items;
   if (o.all)
-    for (const auto& c : proofs::catalogue()) items.push_back({&c, nullptr});
-  for (const auto& id : o.ids) items.push_back({&claim_named(id, "verify"), nullptr});
+    for (const auto& c : proofs::catalogue()) items.push_back({&c, c.parts.get()});
+  for (const auto& id : o.ids) {
+    const proofs::Claim& c = claim_named(id, "verify");
+    items.push_back({&c, c.parts.get()});
+  }
   const auto files = proofs::load_claim_files(o.claim_files);  // bad files: nothing runs
   for (const auto& f : files) items.push_back({&f.claim, &f});
   auto results = ordered_json::array();

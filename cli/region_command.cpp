@@ -7,6 +7,7 @@
 #include <ostream>
 #include <sstream>
 
+#include "cli/command_lines.hpp"
 #include "cli/commands.hpp"
 #include "cli/files.hpp"
 #include "cli/section_options.hpp"
@@ -38,9 +39,7 @@ std::string hurwitz_command(const geom::Section& s, const geom::PointQ& p) {
   if (q.degree() != s.degree())
     return "none needed: the degree drops to " + std::to_string(q.degree()) + " < " + std::to_string(s.degree()) +
            " (the coefficient of s^" + std::to_string(s.degree()) + " vanishes)";
-  std::string cmd = "stabgeom hurwitz --";
-  for (int k = 0; k <= q.degree(); ++k) cmd += " " + to_string(q[k]);
-  return cmd;
+  return command_lines::hurwitz(q.coefficients());
 }
 
 int run_region(const RegionOptions& o, std::ostream& out) {

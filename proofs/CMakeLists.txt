@@ -11,11 +11,19 @@ add_library(stabgeom_proofs
 )
 target_include_directories(stabgeom_proofs PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Threads REQUIRED)
-target_link_libraries(stabgeom_proofs PUBLIC stabgeom_geom stabgeom_aero PRIVATE NLopt::nlopt_cxx Threads::Threads Eigen3::Eigen
+target_link_libraries(stabgeom_proofs PUBLIC stabgeom_geom stabgeom_aero stabgeom_command_lines PRIVATE NLopt::nlopt_cxx Threads::Threads Eigen3::Eigen
                       tomlplusplus::tomlplusplus PkgConfig::GINAC stabgeom_warnings)
 
 # The built-in catalogue: one file per claim, each registering itself at start-up. An
 # OBJECT library, because a static library would silently drop files nothing references.
 file(GLOB STABGEOM_CATALOGUE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/catalogue/*.cpp)
-add_library(stabgeom_catalogue OBJECT ${STABGEOM_CATALOGUE_SOURCES})
+# The claims stated as data: every catalogue/*.toml, embedded in the binary.
+file(GLOB STABGEOM_CATALOGUE_DATA CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/catalogue/*.toml)
+set(STABGEOM_CATALOGUE_EMBEDDED ${CMAKE_CURRENT_BINARY_DIR}/catalogue_data_files.cpp)
+add_custom_command(OUTPUT ${STABGEOM_CATALOGUE_EMBEDDED}
+  COMMAND ${CMAKE_COMMAND} -DDIR=${CMAKE_CURRENT_SOURCE_DIR}/catalogue -DOUT=${STABGEOM_CATALOGUE_EMBEDDED}
+          -P ${PROJECT_SOURCE_DIR}/cmake/EmbedFiles.cmake
+  DEPENDS ${STABGEOM_CATALOGUE_DATA} ${PROJECT_SOURCE_DIR}/cmake/EmbedFiles.cmake
+  COMMENT "Embedding the catalogue's data files")
+add_library(stabgeom_catalogue OBJECT ${STABGEOM_CATALOGUE_SOURCES} ${STABGEOM_CATALOGUE_EMBEDDED})
 target_link_libraries(stabgeom_catalogue PUBLIC stabgeom_proofs PRIVATE stabgeom_warnings)

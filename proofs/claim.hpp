@@ -10,6 +10,7 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -19,6 +20,8 @@
 #include "geom/section.hpp"
 
 namespace stabgeom::proofs {
+
+struct FileClaim;  // claim_file.hpp
 
 // A parameter with an exact closed range [lo, hi]; lo == hi fixes it. Positive ranges
 // are sampled log-uniformly unless `linear`.
@@ -127,6 +130,10 @@ struct Claim {
   // The claim file it came from (claim_file.hpp); empty for built-in claims. Commands that
   // re-check it name the file instead of the id.
   std::string file;
+  // For a claim stated in the claim language (a claim file, or a built-in data file,
+  // proofs/catalogue/*.toml): its instances and parts, which are judged one by one; this
+  // claim is then its first instance.
+  std::shared_ptr<const FileClaim> parts;
 };
 
 // All built-in claims, sorted by id. Claims register themselves (catalogue/*.cpp).

@@ -235,6 +235,10 @@ void check_regions(const Text& t, const F::Node& n, bool plane) {
 struct Model {
   F::Scope scope;
   F::Plane plane;
+  // [plot]: the coefficient plane a report draws for each instance, with the instance's
+  // own point marked, when no region predicate chose one.
+  std::optional<std::pair<int, int>> plot_axes;
+  std::size_t plot_polynomial = 0;
   std::vector<Text> hypotheses;
   Text conclusion;
   bool needs_region = false;
@@ -291,6 +295,14 @@ Evaluation evaluate(const Model& m, const F::Instance& instance, const Goal& g, 
   e.detail = (instance.label.empty() ? "" : instance.label + ": ") + polys + terms + " (exact)";
   e.witnesses = x.witnesses();
   e.plot = x.plotted();
+  if (!e.plot && m.plot_axes) {
+    try {
+      const std::vector<Q> a = x.polynomial(m.scope.polynomials[m.plot_polynomial].tree);
+      if (static_cast<long>(a.size()) > m.plot_axes->second) plot_plane(e, a, m.plot_axes->first, m.plot_axes->second, true);
+    } catch (const Error&) {  // a point where the polynomial degenerates: no plot
+    } catch (const F::Undecided&) {
+    }
+  }
   return e;
 }
 
@@ -320,7 +332,7 @@ void probe_indices(const Model& m, const std::vector<Text>& polys, const F::Inst
     try {
       f();
     } catch (const Error& e) {
-      if (e.reason().rfind("an index outside", 0) == 0)
+      if (e.reason().rfind("an index", 0) == 0)  // outside the indices, or not an integer
         bad(where, e.read(), e.reason() + " in \"" + text + "\"" + (instance.label.empty() ? "" : " at " + instance.label), e.expected());
     } catch (const F::Undecided&) {
     }
@@ -389,13 +401,13 @@ Verdict judge_file_claim(const FileClaim& f, const std::function<Verdict(const C
     const PartVerdict& w = *std::find_if(parts.begin(), parts.end(), [&](const PartVerdict& p) {
       return p.verdict == combined.verdict && p.strength == combined.strength;
     });
-    combined.reason = w.label + ": " + combined.reason;
+    if (combined.reason.rfind(w.label + ": ", 0) != 0) combined.reason = w.label + ": " + combined.reason;
     combined.parts = std::move(parts);
   }
   return combined;
 }
 
-FileClaim load_claim_text(const std::string& text, const std::string& path) {
+FileClaim load_claim_text(const std::string& text, const std::string& path, bool builtin) {
   if (text.size() > kMaxFileBytes)
     bad({path, 1, 1}, std::to_string(text.size()) + " bytes", "the file is too large", "at most 1 MB");
   toml::table doc;
@@ -426,17 +438,40 @@ FileClaim load_claim_text(const std::string& text, const std::string& path) {
   Claim base;
   base.file = path;
   only_keys(doc, path,
-            {"id", "statement", "source", "reading", "expect", "parameters", "polynomial", "polynomials", "let", "plane",
-             "section", "claim"},
-            "id, statement, source, reading, expect, [parameters], [polynomials] or [polynomial], [let], [plane] or "
-            "[section], [claim]");
+            {"id", "statement", "source", "reading", "expect", "normalisation", "proof", "corrected_by", "fails_where",
+             "parameters", "polynomial", "polynomials", "let", "plane", "section", "plot", "claim", "checks"},
+            "id, statement, source, reading, expect, normalisation, proof, corrected_by, fails_where, [parameters], "
+            "[polynomials] or [polynomial], [let], [plane] or [section], [plot], [claim], [[checks]]");
   base.id = string_at(need(doc, "id", path, root, "id = \"my.claim\""), path, "a string id");
   if (base.id.empty() || base.id.size() > 100 || base.id.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789._-") != std::string::npos)
     bad(at(path, *doc.get("id")), base.id, "not a valid id", "1 to 100 characters of a-z, 0-9, '.', '_' and '-'");
-  if (find_claim(base.id)) bad(at(path, *doc.get("id")), base.id, "the id of a built-in claim", "an id of your own");
+  if (!builtin && find_claim(base.id)) bad(at(path, *doc.get("id")), base.id, "the id of a built-in claim", "an id of your own");
+  if (builtin) base.file.clear();
   base.statement = string_at(need(doc, "statement", path, root, "statement = \"...\""), path, "a string");
   base.source = doc.get("source") ? string_at(*doc.get("source"), path, "a string") : path;
-  base.normalisation = "none (a claim file)";
+  base.normalisation = doc.get("normalisation") ? string_at(*doc.get("normalisation"), path, "a string") : "none (a claim file)";
+  if (const toml::node* n = doc.get("proof")) base.proof = string_at(*n, path, "the argument, in words");
+  if (const toml::node* n = doc.get("corrected_by")) base.corrected_by = string_at(*n, path, "a claim id");
+  if (const toml::node* n = doc.get("fails_where")) base.fails_where = string_at(*n, path, "a string");
+  if (const toml::node* n = doc.get("checks")) {
+    const toml::array* a = n->as_array();
+    if (!a) bad(at(path, *n), text_of(*n), "wrong type: not an array of tables", "[[checks]] entries");
+    for (const auto& e : *a) {
+      const toml::table* t = e.as_table();
+      if (!t) bad(at(path, e), text_of(e), "wrong type: not a table", "[[checks]] with params, hypothesis, conclusion, derivation");
+      only_keys(*t, path, {"params", "hypothesis", "conclusion", "derivation"}, "params, hypothesis, conclusion, derivation");
+      auto truth_at = [&](const char* key) {
+        const std::string v = string_at(need(*t, key, path, e, std::string(key) + " = \"true\""), path, "\"true\", \"false\" or \"unknown\"");
+        if (v != "true" && v != "false" && v != "unknown")
+          bad(at(path, *t->get(key)), v, "not a truth value", "\"true\", \"false\" or \"unknown\"");
+        return v;
+      };
+      fc.checks.push_back({string_at(need(*t, "params", path, e, "params = \"name=value,...\""), path, "a string"),
+                           truth_at("hypothesis"), truth_at("conclusion"),
+                           string_at(need(*t, "derivation", path, e, "derivation = \"how the answer follows, by hand\""), path,
+                                     "a string")});
+    }
+  }
   if (const toml::node* e = doc.get("expect")) {
     fc.expect = string_at(*e, path, "\"confirmed\" or \"refuted\"");
     if (*fc.expect != "confirmed" && *fc.expect != "refuted")
@@ -467,7 +502,12 @@ FileClaim load_claim_text(const std::string& text, const std::string& path) {
       claim_name(p.name, node, "parameter");
       const toml::node* range = &node;
       if (const toml::table* t = node.as_table()) {
-        only_keys(*t, path, {"range", "linear", "integer", "indices"}, "range, linear, integer, indices");
+        only_keys(*t, path, {"range", "linear", "integer", "indices", "special"}, "range, linear, integer, indices, special");
+        if (const toml::node* sp = t->get("special")) {
+          const toml::array* a = sp->as_array();
+          if (!a) bad(at(path, *sp), text_of(*sp), "wrong type: not a list", "special = [exact rationals]: boundary cases drawn in a quarter of the draws");
+          for (const auto& v : *a) p.special.push_back(rational_at(v, path));
+        }
         range = &need(*t, "range", path, node, "range = [lo, hi]");
         p.linear = flag_at(t->get("linear"), path);
         p.integer = flag_at(t->get("integer"), path);
@@ -549,6 +589,23 @@ FileClaim load_claim_text(const std::string& text, const std::string& path) {
       if (std::find(poly_names.begin(), poly_names.end(), plane_polynomial) == poly_names.end())
         bad(at(path, *pn), plane_polynomial, "no such polynomial", "a name from [polynomials]");
     }
+  }
+  if (const toml::node* pl = doc.get("plot")) {
+    const toml::table* t = pl->as_table();
+    if (!t) bad(at(path, *pl), text_of(*pl), "wrong type: not a table", "[plot] with axes = [i, j]");
+    only_keys(*t, path, {"axes", "polynomial"}, "axes, polynomial");
+    const toml::node& ax_node = need(*t, "axes", path, *pl, "axes = [i, j]");
+    const toml::array* ax = ax_node.as_array();
+    if (!ax || ax->size() != 2 || !ax->get(0)->is_integer() || !ax->get(1)->is_integer() ||
+        !(0 <= *ax->get(0)->value<std::int64_t>() && *ax->get(0)->value<std::int64_t>() < *ax->get(1)->value<std::int64_t>() &&
+          *ax->get(1)->value<std::int64_t>() <= static_cast<std::int64_t>(kMaxDegree)))
+      bad(at(path, ax_node), text_of(ax_node), "not two coefficient indices", "axes = [i, j] with 0 <= i < j");
+    model->plot_axes = {static_cast<int>(*ax->get(0)->value<std::int64_t>()), static_cast<int>(*ax->get(1)->value<std::int64_t>())};
+    const std::string name = t->get("polynomial") ? string_at(*t->get("polynomial"), path, "the name of a polynomial")
+                                                  : poly_names.size() == 1 ? poly_names[0] : "P";
+    const auto it = std::find(poly_names.begin(), poly_names.end(), name);
+    if (it == poly_names.end()) bad(at(path, *pl), name, "no such polynomial to plot", "polynomial = \"NAME\" from [polynomials]");
+    model->plot_polynomial = static_cast<std::size_t>(it - poly_names.begin());
   }
   if (const toml::node* sc = doc.get("section")) {
     if (plane_node) bad(at(path, *sc), "", "both [plane] and [section]", "one of them");
@@ -640,19 +697,25 @@ FileClaim load_claim_text(const std::string& text, const std::string& path) {
   }
   for (std::size_t k = 0; k < lets.size(); ++k) scope.lets.push_back({let_names[k], {}, F::Type::scalar});
   for (std::size_t k = 0; k < polys.size(); ++k) scope.polynomials.push_back({poly_names[k], {}, F::Type::polynomial});
-  for (std::size_t k = 0; k < lets.size(); ++k) {
-    scope.visible_lets = k;
-    resolve_text(lets[k], scope);
-    scope.lets[k].tree = lets[k].tree, scope.lets[k].type = lets[k].tree.type;
+  // In file order across both tables: each definition sees the ones above it.
+  auto before = [](const Text& x, const Text& y) {
+    return std::make_pair(x.where.line, x.where.column) < std::make_pair(y.where.line, y.where.column);
+  };
+  for (std::size_t i = 0, j = 0; i < lets.size() || j < polys.size();) {
+    scope.visible_lets = i, scope.visible_polynomials = j;
+    if (j == polys.size() || (i < lets.size() && before(lets[i], polys[j]))) {
+      resolve_text(lets[i], scope);
+      scope.lets[i].tree = lets[i].tree, scope.lets[i].type = lets[i].tree.type;
+      ++i;
+      continue;
+    }
+    resolve_text(polys[j], scope);
+    if (polys[j].tree.type == F::Type::boolean)
+      bad(inside(polys[j], 0), polys[j].text, "not a polynomial in s: a formula", "a polynomial in s, such as s^2 + a1*s + a0");
+    scope.polynomials[j].tree = polys[j].tree;
+    ++j;
   }
   scope.visible_lets = lets.size();
-  for (std::size_t k = 0; k < polys.size(); ++k) {
-    scope.visible_polynomials = k;
-    resolve_text(polys[k], scope);
-    if (polys[k].tree.type == F::Type::boolean)
-      bad(inside(polys[k], 0), polys[k].text, "not a polynomial in s: a formula", "a polynomial in s, such as s^2 + a1*s + a0");
-    scope.polynomials[k].tree = polys[k].tree;
-  }
   scope.visible_polynomials = polys.size();
   const auto p_at = std::find(poly_names.begin(), poly_names.end(), "P");
   scope.default_polynomial = p_at != poly_names.end() ? p_at - poly_names.begin() : poly_names.size() == 1 ? 0 : -1;

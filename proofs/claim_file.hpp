@@ -53,6 +53,12 @@ struct FileClaim {
   std::vector<Instance> instances;
   std::string path;
   std::optional<std::string> expect;  // "confirmed" or "refuted"
+  // Hand-derived instances ([[checks]]): a point, the expected truths, and how they were
+  // derived by hand, independently of the claim language's evaluation (tested).
+  struct Check {
+    std::string params, hypothesis, conclusion, derivation;
+  };
+  std::vector<Check> checks;
 
   // The instance that a "name=value,..." point belongs to (by its family parameters).
   const Claim& instance_for(std::string_view params) const;
@@ -69,7 +75,8 @@ Verdict judge_file_claim(const FileClaim& f, const std::function<Verdict(const C
 std::vector<FileClaim> load_claim_files(const std::vector<std::string>& paths);
 
 // Loads one claim file from its text (`path` only names it in errors): for tests and
-// the fuzz target.
-FileClaim load_claim_text(const std::string& text, const std::string& path);
+// the fuzz target. `builtin`: a data file of the catalogue, whose id is a built-in id and
+// whose re-check commands name the id, not the file.
+FileClaim load_claim_text(const std::string& text, const std::string& path, bool builtin = false);
 
 }  // namespace stabgeom::proofs

@@ -377,8 +377,11 @@ const std::vector<Builtin>& builtins() {
       {"degree", {Type::polynomial}, Type::scalar},
       {"diff", {Type::polynomial}, Type::polynomial},
       {"coeff", {Type::polynomial, Type::integer}, Type::scalar},
+      {"floor", {Type::integer}, Type::integer},
       {"sum", {}, Type::scalar},
       {"prod", {}, Type::scalar},
+      {"all", {}, Type::boolean},
+      {"any", {}, Type::boolean},
       {"region_empty", {Type::polynomial}, Type::boolean, true},
       {"region_convex", {Type::polynomial}, Type::boolean, true},
       {"region_bounded", {Type::polynomial}, Type::boolean, true},
@@ -401,6 +404,7 @@ const Builtin* builtin(const std::string& name) {
 
 std::string signature(const Builtin& b) {
   if (std::string(b.name) == "sum" || std::string(b.name) == "prod") return std::string(b.name) + "(expression, k, lo, hi)";
+  if (std::string(b.name) == "all" || std::string(b.name) == "any") return std::string(b.name) + "(formula, k, lo, hi)";
   std::string s = std::string(b.name) + "(";
   for (std::size_t i = 0; i < b.args.size(); ++i)
     s += (i ? ", " : "") + std::string(b.args[i] == Type::polynomial ? "P" : b.args[i] == Type::integer ? "k" : "x");
@@ -502,9 +506,11 @@ void resolve_call(Node& n, Scope& scope) {
     for (const auto& f : builtins()) names += (names.empty() ? "" : ", ") + std::string(f.name);
     problem(n.pos, "no function \"" + n.name + "\"", "a named polynomial or one of " + names);
   }
-  if (n.name == "sum" || n.name == "prod") {
+  if (n.name == "sum" || n.name == "prod" || n.name == "all" || n.name == "any") {
+    const bool quantifier = n.name == "all" || n.name == "any";
     if (n.args.size() != 4 || n.args[1].kind != Node::Kind::name)
-      problem(n.pos, n.name + " takes an expression, an index name and two bounds", n.name + "(expression, k, lo, hi)");
+      problem(n.pos, n.name + " takes " + (quantifier ? "a formula" : "an expression") + ", an index name and two bounds",
+              signature(*b));
     const std::string& k = n.args[1].name;
     if (builtin(k) || k == "s") problem(n.args[1].pos, "\"" + k + "\" cannot be a sum's index", "a fresh name such as k");
     for (int i : {2, 3}) {
@@ -520,6 +526,11 @@ void resolve_call(Node& n, Scope& scope) {
       throw;
     }
     scope.bound.pop_back();
+    if (quantifier) {
+      need(n.args[0], Type::boolean, "the body of " + n.name);
+      n.type = Type::boolean;
+      return;
+    }
     if (n.args[0].type == Type::boolean) need(n.args[0], Type::polynomial, "a " + n.name + "'s term");
     n.type = n.args[0].type == Type::integer ? Type::integer : n.args[0].type;
     return;
@@ -666,7 +677,9 @@ void integer_context_names(const Node& n, std::vector<std::string>& out) {
   };
   if (n.kind == Node::Kind::pow) all(n.args[1]);
   if (n.kind == Node::Kind::index) all(n.args[0]);
-  if (n.kind == Node::Kind::call && (n.name == "sum" || n.name == "prod") && n.args.size() == 4) all(n.args[2]), all(n.args[3]);
+  if (n.kind == Node::Kind::call && (n.name == "sum" || n.name == "prod" || n.name == "all" || n.name == "any") &&
+      n.args.size() == 4)
+    all(n.args[2]), all(n.args[3]);
   if (n.kind == Node::Kind::call && n.name == "coeff" && n.args.size() == 2) all(n.args[1]);
   for (const Node& a : n.args) integer_context_names(a, out);
 }
@@ -706,7 +719,9 @@ void resolve(Node& n, Scope& scope) {
       need(n.args[0], Type::polynomial, "the dividend");
       need(n.args[1], Type::scalar, "a divisor");
       constant_value(n);
-      n.type = join(join(n.args[0].type, n.args[1].type), Type::scalar);
+      // A quotient of integers is fixed per instance too: where an integer is needed it
+      // must be one there (n/2 at odd n is refused), and floor(n/2) always is.
+      n.type = join(n.args[0].type, n.args[1].type);
       return;
     case K::pow:
       need(n.args[0], Type::polynomial, "a power's base");

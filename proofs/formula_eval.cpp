@@ -110,6 +110,15 @@ std::vector<T> moebius(const std::vector<T>& a) {
 
 const Node& let_tree(const Scope& s, const Node& n) { return s.lets[n.slot].tree; }
 
+// A definition ([let], [polynomials]) is resolved outside every sum, so its own sums count
+// their index slots from 0: it is evaluated with the enclosing sums' indices set aside.
+struct TopLevel {
+  std::vector<long>& bound;
+  std::vector<long> saved;
+  explicit TopLevel(std::vector<long>& b) : bound(b), saved(std::move(b)) { bound.clear(); }
+  ~TopLevel() { bound = std::move(saved); }
+};
+
 }  // namespace
 
 Exact::Exact(const Scope& scope, const Plane& plane, const Instance& instance, const std::vector<Q>& point)
@@ -138,7 +147,10 @@ Exact::Enclosure Exact::scalar(const Node& n) {
         case Ref::parameter: return exact(point_[instance_.scalars[n.slot]]);
         case Ref::family: return exact(Q(instance_.families[n.slot]));
         case Ref::bound: return exact(Q(bound_[n.slot]));
-        case Ref::let: return scalar(let_tree(scope_, n));
+        case Ref::let: {
+          TopLevel top(bound_);
+          return scalar(let_tree(scope_, n));
+        }
         default: break;
       }
       break;
@@ -215,6 +227,13 @@ Exact::Enclosure Exact::scalar(const Node& n) {
         if (k < 0) fail("bad-claim-file", "claim file", std::to_string(k), "coeff of a negative power", "k >= 0");
         return exact(k < static_cast<long>(p.size()) ? p[static_cast<std::size_t>(k)] : Q(0));
       }
+      if (n.name == "floor") {
+        const Enclosure x = scalar(n.args[0]);
+        if (!x.exact()) throw Undecided{};
+        mpz_class f;
+        mpz_fdiv_q(f.get_mpz_t(), x.lo.get_num_mpz_t(), x.lo.get_den_mpz_t());
+        return exact(Q(f));
+      }
       if (n.name == "degree") return exact(Q(static_cast<long>(polynomial(n.args[0]).size()) - 1));
       if (n.name == "rhp_roots" || n.name == "axis_roots" || n.name == "lhp_roots") {
         const std::vector<Q> p = polynomial(n.args[0]);
@@ -233,6 +252,7 @@ Exact::Enclosure Exact::scalar(const Node& n) {
 
 std::vector<Q> Exact::polynomial_of_slot(std::size_t slot) {
   if (const auto it = polynomials_.find(slot); it != polynomials_.end()) return it->second;
+  TopLevel top(bound_);
   std::vector<Q> p = polynomial(scope_.polynomials[slot].tree);
   polynomials_[slot] = p;
   return p;
@@ -250,7 +270,10 @@ std::vector<Q> Exact::polynomial(const Node& n) {
     case K::name:
       if (n.ref == Ref::s) return {Q(0), Q(1)};
       if (n.ref == Ref::polynomial) return polynomial_of_slot(n.slot);
-      if (n.ref == Ref::let) return polynomial(let_tree(scope_, n));
+      if (n.ref == Ref::let) {
+        TopLevel top(bound_);
+        return polynomial(let_tree(scope_, n));
+      }
       break;
     case K::neg: return add(std::vector<Q>{}, polynomial(n.args[0]), -1);
     case K::add: return add(polynomial(n.args[0]), polynomial(n.args[1]), 1);
@@ -295,7 +318,10 @@ Truth Exact::truth(const Node& n) {
   switch (n.kind) {
     case K::boolean: return proofs::truth(n.truth);
     case K::name:
-      if (n.ref == Ref::let) return truth(let_tree(scope_, n));
+      if (n.ref == Ref::let) {
+        TopLevel top(bound_);
+        return truth(let_tree(scope_, n));
+      }
       break;
     case K::logic_not: return negate(truth(n.args[0]));
     case K::logic_and:
@@ -366,6 +392,29 @@ Truth Exact::chain(const Node& n) {
 
 Truth Exact::call_truth(const Node& n) {
   const std::string& f = n.name;
+  if (f == "all" || f == "any") {
+    // Kleene over the index range: a decided false (true) settles all (any).
+    const Truth settle = f == "all" ? Truth::no : Truth::yes;
+    Truth r = settle == Truth::no ? Truth::yes : Truth::no;
+    const long lo = integer(n.args[2]), hi = integer(n.args[3]);
+    if (hi - lo >= kMaxSumTerms) fail("number-too-large", "claim file", print(n), "a range of more than 4096 indices", "");
+    bound_.push_back(0);
+    for (long k = lo; k <= hi; ++k) {
+      bound_.back() = k;
+      Truth t = Truth::unknown;
+      try {
+        t = truth(n.args[0]);
+      } catch (const Undecided&) {
+      }
+      if (t == settle) {
+        r = settle;
+        break;
+      }
+      if (t == Truth::unknown) r = Truth::unknown;
+    }
+    bound_.pop_back();
+    return r;
+  }
   if (f == "stable" || f == "schur_stable" || f == "sector_stable" || f == "shifted_stable") {
     std::vector<Q> p;
     try {
@@ -482,6 +531,11 @@ struct Floating {
 
   long integer(const Node& n) { return std::lround(scalar(n)); }
 
+  std::vector<double> definition(std::size_t slot) {
+    TopLevel top(bound);
+    return poly(scope.polynomials[slot].tree);
+  }
+
   double scalar(const Node& n) {
     switch (n.kind) {
       case K::number: return to_double(n.value);
@@ -490,7 +544,10 @@ struct Floating {
           case Ref::parameter: return point[instance.scalars[n.slot]];
           case Ref::family: return static_cast<double>(instance.families[n.slot]);
           case Ref::bound: return static_cast<double>(bound[n.slot]);
-          case Ref::let: return scalar(let_tree(scope, n));
+          case Ref::let: {
+            TopLevel top(bound);
+            return scalar(let_tree(scope, n));
+          }
           default: break;
         }
         break;
@@ -507,7 +564,7 @@ struct Floating {
       case K::div: return scalar(n.args[0]) / scalar(n.args[1]);
       case K::pow: return std::pow(scalar(n.args[0]), static_cast<double>(integer(n.args[1])));
       case K::call: {
-        if (n.ref == Ref::polynomial) return value_at(poly(scope.polynomials[n.slot].tree), scalar(n.args[0]));
+        if (n.ref == Ref::polynomial) return value_at(definition(n.slot), scalar(n.args[0]));
         if (n.name == "sum" || n.name == "prod") {
           const bool sum = n.name == "sum";
           double total = sum ? 0 : 1;
@@ -517,6 +574,7 @@ struct Floating {
           bound.pop_back();
           return total;
         }
+        if (n.name == "floor") return std::floor(scalar(n.args[0]));
         const std::vector<double> p = poly(n.args[0]);
         if (n.name == "coeff") {
           const long k = integer(n.args[1]);
@@ -541,8 +599,11 @@ struct Floating {
     switch (n.kind) {
       case K::name:
         if (n.ref == Ref::s) return {0.0, 1.0};
-        if (n.ref == Ref::polynomial) return poly(scope.polynomials[n.slot].tree);
-        if (n.ref == Ref::let) return poly(let_tree(scope, n));
+        if (n.ref == Ref::polynomial) return definition(n.slot);
+        if (n.ref == Ref::let) {
+          TopLevel top(bound);
+          return poly(let_tree(scope, n));
+        }
         break;
       case K::neg: return add(std::vector<double>{}, poly(n.args[0]), -1);
       case K::add: return add(poly(n.args[0]), poly(n.args[1]), 1);
@@ -551,7 +612,7 @@ struct Floating {
       case K::div: return multiply(poly(n.args[0]), std::vector<double>{1 / scalar(n.args[1])});
       case K::pow: return power(poly(n.args[0]), std::clamp(integer(n.args[1]), 0L, kMaxPower));
       case K::call:
-        if (n.ref == Ref::polynomial) return compose(poly(scope.polynomials[n.slot].tree), poly(n.args[0]));
+        if (n.ref == Ref::polynomial) return compose(definition(n.slot), poly(n.args[0]));
         if (n.name == "diff") return derivative(poly(n.args[0]));
         if (n.name == "sum" || n.name == "prod") {
           const bool sum = n.name == "sum";
@@ -583,7 +644,10 @@ struct Floating {
     switch (n.kind) {
       case K::boolean: return n.truth ? 1 : -1;
       case K::name:
-        if (n.ref == Ref::let) return truth(let_tree(scope, n));
+        if (n.ref == Ref::let) {
+          TopLevel top(bound);
+          return truth(let_tree(scope, n));
+        }
         break;
       case K::logic_not: return -truth(n.args[0]);
       case K::logic_and: case K::logic_or: {
@@ -620,6 +684,15 @@ struct Floating {
         return m;
       }
       case K::call: {
+        if (n.name == "all" || n.name == "any") {
+          const bool all = n.name == "all";
+          double m = all ? HUGE_VAL : -HUGE_VAL;
+          const long lo = integer(n.args[2]), hi = std::min(integer(n.args[3]), lo + kMaxSumTerms);
+          bound.push_back(0);
+          for (long k = lo; k <= hi; ++k) bound.back() = k, m = all ? std::min(m, truth(n.args[0])) : std::max(m, truth(n.args[0]));
+          bound.pop_back();
+          return m;
+        }
         const std::vector<double> p = poly(n.args[0]);
         // The rightmost root in the predicate's region gives the margin, as for stable.
         if (n.name == "stable") return -worst_root(p, [](std::complex<double> z) { return z.real(); });

@@ -1,5 +1,7 @@
 #include "proofs/predicates.hpp"
 
+#include "cli/command_lines.hpp"
+
 #include <Eigen/Eigenvalues>
 #include <nlopt.hpp>
 
@@ -18,23 +20,14 @@ bool is_stable(const Coefficients& a) {
   return p.degree() == static_cast<int>(a.size()) - 1 && geom::is_hurwitz(p);
 }
 
-std::string hurwitz_command(const Coefficients& a) {
-  std::string cmd = "stabgeom hurwitz --";
-  for (const Q& c : a) cmd += " " + to_string(c);
-  return cmd;
-}
+std::string hurwitz_command(const Coefficients& a) { return cli::command_lines::hurwitz(a); }
 
 Witness polynomial_witness(const std::string& what, const Coefficients& a) {
   return {what, geom::to_string(polynomial(a)), hurwitz_command(a)};
 }
 
 std::string plane_command(const std::string& command, const Coefficients& a, int i, int j) {
-  std::string coeffs;
-  for (std::size_t k = 0; k < a.size(); ++k) {
-    if (!coeffs.empty()) coeffs += ',';
-    coeffs += static_cast<int>(k) == i || static_cast<int>(k) == j ? std::string("_") : to_string(a[k]);
-  }
-  return "stabgeom " + command + " --plane a" + std::to_string(i) + ",a" + std::to_string(j) + " --coeffs " + coeffs;
+  return cli::command_lines::plane(command, a, i, j);
 }
 
 PlaneRegion plane_region(const Coefficients& a, int i, int j, bool with_convexity) {

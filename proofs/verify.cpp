@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "cli/command_lines.hpp"
 #include "geom/error.hpp"
 #include "proofs/certify.hpp"
 
@@ -63,11 +64,7 @@ Point draw(const Claim& c, SplitMix& rng) {
 }  // namespace
 
 std::string check_command(const Claim& claim, const Point& p) {
-  std::string params = format_point(claim, p);
-  // Indexed parameters (a[0]=...) would be glob patterns to a shell: quoted then.
-  if (params.find_first_of("[]*?") != std::string::npos) params = "'" + params + "'";
-  const std::string target = claim.file.empty() ? claim.id : claim.file;
-  return "stabgeom check " + target + (params.empty() ? "" : " --params " + params);
+  return cli::command_lines::check(claim.file.empty() ? claim.id : claim.file, format_point(claim, p));
 }
 
 Certificate certificate_at(const Claim& claim, const Point& p) {

@@ -13,6 +13,7 @@
 #include "reports/claim_json.hpp"
 #include "reports/escape.hpp"
 #include "reports/svg.hpp"
+#include "cli/command_lines.hpp"
 #include "stabgeom/build_info.hpp"
 
 namespace stabgeom::reports {
@@ -326,9 +327,7 @@ void put(const fs::path& path, const std::string& content) {
 }  // namespace
 
 std::string rerun_command(const proofs::Claim& c, const RunRecord& run) {
-  return "stabgeom verify " + (c.file.empty() ? c.id : "--claims " + c.file) + " --seed " + std::to_string(run.seed) +
-         " --budget " + std::to_string(run.budget) +
-         (run.method == "search" ? "" : " --method " + run.method);
+  return cli::command_lines::verify(c.id, c.file, run.seed, run.budget, run.method);
 }
 
 void write_report(const std::string& dir, const std::vector<ReportEntry>& entries, const RunRecord& run,

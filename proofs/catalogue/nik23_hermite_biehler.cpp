@@ -1,4 +1,4 @@
-// nik23.kuznetsov-nikolaev, nik23.stmt3_6 and nik23.stmt3_7: properties of stable
+// nik23.stmt3_6 and nik23.stmt3_7 (nik23.kuznetsov-nikolaev is data): properties of stable
 // polynomials and of the derivatives of the Hermite-Biehler polynomials U, V.
 #include "proofs/catalogue/common.hpp"
 
@@ -37,50 +37,6 @@ bool interlace(const geom::Polynomial& p, const geom::Polynomial& q) {
   for (std::size_t i = 0; i + 1 < labels->size(); ++i)
     if ((*labels)[i] == (*labels)[i + 1]) return false;
   return true;
-}
-
-Claim kuznetsov() {
-  Claim c;
-  c.id = "nik23.kuznetsov-nikolaev";
-  c.source = kSourceB1 + ", Appendix";
-  c.statement =
-      "Necessary condition of stability: a(k) < mu_k a(k+1) a(k+2) / a(k+3) with mu_k in (0, 1), k = 0 ... n-3 "
-      "(that is, a(k) a(k+3) < a(k+1) a(k+2)).";
-  c.reading = "For every stable P of degree n >= 3 and every k = 0 .. n-3: a(k) a(k+3) < a(k+1) a(k+2).";
-  c.parameters = stable_space(3, 10);
-  c.normalisation = "an = 1; stable polynomials drawn through their factors";
-  c.evaluate = [](const Point& p) {
-    const int n = degree_of(p);
-    const Coefficients a = from_factors(n, p, 1);
-    Evaluation e;
-    e.hypothesis = truth(is_stable(a));
-    e.conclusion = Truth::yes;
-    e.detail = describe(a);
-    for (int k = 0; k + 3 <= n; ++k) {
-      const auto i = static_cast<std::size_t>(k);
-      const Q mu = a[i] * a[i + 3] / (a[i + 1] * a[i + 2]);
-      if (mu >= 1) {
-        e.conclusion = Truth::no;
-        e.detail += "; mu_" + std::to_string(k) + " = a" + std::to_string(k) + " a" + std::to_string(k + 3) + " / (a" +
-                    std::to_string(k + 1) + " a" + std::to_string(k + 2) + ") = " + to_string(mu) + " >= 1";
-      }
-    }
-    e.witnesses.push_back(polynomial_witness("the stable polynomial", a));
-    plot_plane(e, a, 0, 1, true);
-    return e;
-  };
-  // The largest a(k) a(k+3) / (a(k+1) a(k+2)), minus 1.
-  c.margin = [](const std::vector<double>& v) {
-    const int n = static_cast<int>(v[0]);
-    const std::vector<double> a = from_factors(n, v, 1);
-    double m = -HUGE_VAL;
-    for (int k = 0; k + 3 <= n; ++k) {
-      const auto i = static_cast<std::size_t>(k);
-      m = std::max(m, a[i] * a[i + 3] / (a[i + 1] * a[i + 2]) - 1);
-    }
-    return m;
-  };
-  return c;
 }
 
 Claim statement_3_6() {
@@ -158,7 +114,7 @@ Claim statement_3_7() {
   return c;
 }
 
-const bool registered = register_claim(kuznetsov()) && register_claim(statement_3_6()) && register_claim(statement_3_7());
+const bool registered = register_claim(statement_3_6()) && register_claim(statement_3_7());
 
 }  // namespace
 }  // namespace stabgeom::proofs::builtin

@@ -1,5 +1,6 @@
 // nik23.sec2a.disconnected and nik23.sec2b.nonconvex: two sections of the 3-D (a0, a1, a2)
 // stability domain by planes.
+#include "cli/command_lines.hpp"
 #include "proofs/catalogue/common.hpp"
 
 #include <algorithm>
@@ -32,12 +33,7 @@ geom::Section section_a(const Point& p) {
 }
 
 std::string section_command(const geom::Section& s, const std::string& command = "region") {
-  auto list = [](const geom::Polynomial& q) {
-    std::string out;
-    for (const Q& c : q.coefficients()) out += (out.empty() ? "" : ",") + to_string(c);
-    return out.empty() ? std::string("0") : out;
-  };
-  return "stabgeom " + command + " --section \"" + list(s.p0) + ";" + list(s.p1) + ";" + list(s.p2) + "\"";
+  return cli::command_lines::section(command, s.p0.coefficients(), s.p1.coefficients(), s.p2.coefficients());
 }
 
 Claim sec2a() {

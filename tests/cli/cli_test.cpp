@@ -4,9 +4,11 @@
 
 #include <filesystem>
 #include <map>
+#include <set>
 #include <fstream>
 #include <sstream>
 
+#include "cli/command_lines.hpp"
 #include "tests/support/run.hpp"
 
 using stabgeom::test::run;
@@ -369,7 +371,7 @@ TEST_CASE("stabgeom list --json lists every claim with its id", "[cli][claims]")
 TEST_CASE("stabgeom check decides a claim at one point, with witnesses", "[cli][claims]") {
   // s^3 + s^2 + s + 2 has positive coefficients and is unstable: the printed Stodola
   // criterion fails there.
-  const auto r = stabgeom_cli({"check", "nik23.stodola", "--params", "n=3,a0=2,a1=1,a2=1,a3=1,a4=1,a5=1,a6=1,a7=1", "--json"});
+  const auto r = stabgeom_cli({"check", "nik23.stodola", "--params", "n=3,a[0]=2,a[1]=1,a[2]=1", "--json"});
   REQUIRE(r.exit_code == 0);
   const auto j = nlohmann::json::parse(r.out);
   CHECK(j["hypothesis"] == "true");
@@ -470,7 +472,7 @@ TEST_CASE("stabgeom verify --checkpoint resumes without changing the result", "[
 TEST_CASE("stabgeom check --expect gives the exit codes users' CI acts on", "[cli][claims][exit-codes]") {
   // s^3 + s^2 + s + 2: positive coefficients, unstable: the printed Stodola claim is violated.
   const std::vector<std::string> violated{"check", "nik23.stodola", "--params",
-                                          "n=3,a0=2,a1=1,a2=1,a3=1,a4=1,a5=1,a6=1,a7=1"};
+                                          "n=3,a[0]=2,a[1]=1,a[2]=1"};
   auto with = [](std::vector<std::string> a, const std::string& expect) {
     a.insert(a.end(), {"--expect", expect});
     return a;
@@ -481,7 +483,7 @@ TEST_CASE("stabgeom check --expect gives the exit codes users' CI acts on", "[cl
   CHECK(mismatch.exit_code == 1);
   CHECK(mismatch.out.find("expected: holds => NOT matched") != std::string::npos);
   // s^3 + 2 s^2 + 2 s + 1 is stable: the claim holds there.
-  const std::vector<std::string> holds{"check", "nik23.stodola", "--params", "n=3,a0=1,a1=2,a2=2,a3=1,a4=1,a5=1,a6=1,a7=1"};
+  const std::vector<std::string> holds{"check", "nik23.stodola", "--params", "n=3,a[0]=1,a[1]=2,a[2]=2"};
   CHECK(stabgeom_cli(with(holds, "holds")).exit_code == 0);
   CHECK(stabgeom_cli(with(holds, "violated")).exit_code == 1);
   // B has nothing to decide: inconclusive, exit 3.
@@ -637,4 +639,80 @@ TEST_CASE("stabgeom check FILE judges claim files and exits by their expectation
   const auto j = nlohmann::json::parse(v.out);
   CHECK(j["claims"][0]["id"] == "example.n3.wedge");
   for (const char* f : {"cli_expect_wrong.toml", "cli_expect_never.toml", "cli_bad.toml"}) std::remove(f);
+}
+
+namespace {
+
+// A command line as a POSIX shell splits it: words, with '...' and "..." quoting.
+std::vector<std::string> shell_words(const std::string& line) {
+  std::vector<std::string> words;
+  std::string word;
+  bool in_word = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (c == '\'' || c == '"') {
+      const auto end = line.find(c, i + 1);
+      REQUIRE(end != std::string::npos);
+      word += line.substr(i + 1, end - i - 1), in_word = true, i = end;
+    } else if (c == ' ') {
+      if (in_word) words.push_back(word), word.clear(), in_word = false;
+    } else {
+      word += c, in_word = true;
+    }
+  }
+  if (in_word) words.push_back(word);
+  return words;
+}
+
+}  // namespace
+
+TEST_CASE("every re-check command line the layers print runs as the CLI parses it", "[cli][commands]") {
+  namespace cl = stabgeom::cli::command_lines;
+  using stabgeom::Q;
+  const std::vector<Q> cubic = {Q(1), Q(3), Q(3), Q(1)};  // (s + 1)^3
+  const std::vector<std::string> lines = {
+      cl::hurwitz(cubic),
+      cl::plane("region", cubic, 0, 1),
+      cl::plane("curve", cubic, 0, 1),
+      cl::section("region", cubic, std::vector<Q>{Q(1)}, std::vector<Q>{Q(0), Q(1)}),
+      cl::parametric_curve(std::vector<Q>{Q(0), Q(1), Q(-1)}, std::vector<Q>{Q(0), Q(2), Q(-1)}, "0,inf"),
+      cl::check("nik23.stodola", "n=3,a[0]=2,a[1]=1,a[2]=1"),
+      cl::check("nik22.n5.lemma2.necessary", "a2=2,a3=1"),
+      cl::check(std::string(STABGEOM_EXAMPLES) + "/n3_wedge.toml", "a0=1,a1=1"),
+      cl::verify("nik23.stodola", "", 1, 5, "random"),
+      cl::verify("", std::string(STABGEOM_EXAMPLES) + "/n3_wedge.toml", 1, 5, "search"),
+  };
+  for (const auto& line : lines) {
+    INFO(line);
+    auto words = shell_words(line);
+    REQUIRE(words.size() >= 2);
+    CHECK(words[0] == "stabgeom");
+    words.erase(words.begin());
+    const auto r = stabgeom_cli(words);
+    INFO(r.err);
+    CHECK(r.exit_code == 0);
+    CHECK_FALSE(r.out.empty());
+  }
+}
+
+TEST_CASE("the regression file holds every certificate of the committed report", "[cli][report][regression]") {
+  // tools/regenerate.sh appends them; this keeps the two from drifting apart.
+  std::ifstream report_file(std::string(STABGEOM_REPORTS) + "/report.json");
+  REQUIRE(report_file);
+  const auto report = nlohmann::json::parse(report_file);
+  std::ifstream in(STABGEOM_REGRESSION_FILE);
+  REQUIRE(in);
+  std::set<std::string> known;
+  for (std::string line; std::getline(in, line);) known.insert(line);
+  int certificates = 0;
+  for (const auto& c : report["claims"]) {
+    if (!c.contains("certificate")) continue;
+    auto words = shell_words(c["certificate"]["recheck"].get<std::string>());
+    REQUIRE(words.size() >= 3);
+    const std::string params = words.size() >= 5 && words[3] == "--params" ? words[4] : "";
+    INFO(c["id"]);
+    CHECK(known.count(c["id"].get<std::string>() + " " + params) == 1);
+    ++certificates;
+  }
+  CHECK(certificates >= 10);
 }

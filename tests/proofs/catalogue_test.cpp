@@ -8,6 +8,7 @@
 #include "geom/error.hpp"
 #include "geom/hurwitz.hpp"
 #include "proofs/claim.hpp"
+#include "proofs/claim_file.hpp"
 #include "proofs/predicates.hpp"
 #include "proofs/verify.hpp"
 
@@ -79,7 +80,8 @@ TEST_CASE("verdicts are reproducible and certificates re-check", "[proofs][verif
     const proofs::Point p = proofs::parse_point(c, params, "test");
     CHECK(p.values == a.certificate->point.values);
     CHECK(c.evaluate(p).violated());
-    CHECK(a.certificate->recheck == "stabgeom check " + c.id + " --params " + params);
+    const bool quoted = params.find('[') != std::string::npos;  // a[0]=...: a shell pattern
+    CHECK(a.certificate->recheck == "stabgeom check " + c.id + " --params " + (quoted ? "'" + params + "'" : params));
     // A reviewer gets something to re-check beyond the claim's own evaluation.
     CHECK_FALSE(a.certificate->evaluation.witnesses.empty());
   }
@@ -89,7 +91,10 @@ TEST_CASE("the printed Stodola criterion fails on a classic cubic", "[proofs][ca
   // s^3 + s^2 + s + 2: all coefficients positive, a1 a2 = 1 < a0 a3 = 2, unstable.
   const auto* c = proofs::find_claim("nik23.stodola");
   REQUIRE(c);
-  const auto e = c->evaluate(proofs::parse_point(*c, "n=3,a0=2,a1=1,a2=1,a3=1,a4=1,a5=1,a6=1,a7=1", "test"));
+  REQUIRE(c->parts);  // a data claim (nik23_stodola.toml): one instance per degree
+  const std::string point = "n=3,a[0]=2,a[1]=1,a[2]=1";
+  const auto& cubic = c->parts->instance_for(point);
+  const auto e = cubic.evaluate(proofs::parse_point(cubic, point, "test"));
   CHECK(e.violated());
   const auto* fixed = proofs::find_claim("nik23.stodola.corrected");
   REQUIRE(fixed);
@@ -191,6 +196,7 @@ TEST_CASE("margins are finite and point at the counterexamples", "[proofs][catal
     const auto space = line.find(' ');
     const auto* c = proofs::find_claim(line.substr(0, space));
     REQUIRE(c);
+    if (c->parts) c = &c->parts->instance_for(line.substr(space + 1));  // a data claim: the point's instance
     if (!c->margin) continue;
     INFO(line);
     const proofs::Point p = proofs::parse_point(*c, line.substr(space + 1), "regression");
@@ -214,6 +220,7 @@ TEST_CASE("every counterexample ever found is still a counterexample", "[proofs]
     INFO(line);
     const auto* c = proofs::find_claim(id);
     REQUIRE(c);
+    if (c->parts) c = &c->parts->instance_for(params);  // a data claim: the point's instance
     CHECK(c->evaluate(proofs::parse_point(*c, params, "regression")).violated());
     ++replayed;
   }

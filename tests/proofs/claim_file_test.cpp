@@ -92,7 +92,12 @@ TEST_CASE("claim files that restate catalogue claims get the built-in verdicts",
     const auto f = proofs::load_claim_files({std::string(STABGEOM_EXAMPLES) + "/" + file});
     const proofs::Claim* builtin = proofs::find_claim(id);
     REQUIRE(builtin);
-    CHECK(judged(f[0], 30).verdict == proofs::verify_search(*builtin, {1, 30, 1}).verdict);
+    const proofs::Claim* worst = nullptr;
+    const auto expected = builtin->parts ? proofs::judge_file_claim(*builtin->parts, [](const proofs::Claim& c) {
+                                             return proofs::verify_search(c, {1, 30, 1});
+                                           }, worst)
+                                         : proofs::verify_search(*builtin, {1, 30, 1});
+    CHECK(judged(f[0], 30).verdict == expected.verdict);
   }
 }
 

@@ -9,6 +9,7 @@
 #include <set>
 
 #include "proofs/claim.hpp"
+#include "proofs/claim_file.hpp"
 #include "proofs/predicates.hpp"
 
 namespace proofs = stabgeom::proofs;
@@ -72,10 +73,6 @@ void coefficient_plane_claims_at_hand_derived_instances() {
   // the roots and vertex of a0 = a2 x - x^2.
   expect(at("nik22.n4.lemma1", {{"a2", "1"}, {"a3", "1"}}), yes, yes);
   expect(at("nik22.n4.parabola", {{"a2", "2"}, {"a3", "3"}}), yes, yes);
-  // (s + 1)(s^2 + s + 1)^2 = s^5 + 3 s^4 + 5 s^3 + 5 s^2 + 3 s + 1: a2 a5 = 5 < a3 a4 = 15;
-  // a0 a3 = 5 < 15, a1 a4 = 9 < 25, a2 a5 = 5 < 15.
-  expect(at("nik22.n5.mu2", {}), yes, yes);
-  expect(at("nik23.kuznetsov-nikolaev", {{"n", "5"}}), yes, yes);
   // Stodola's necessary condition on a stable cubic.
   expect(at("nik23.stodola.corrected", {{"n", "3"}}), yes, yes);
   // The same quintic, a3 = 5, a4 = 3: sup a0 = 25 * 3 / 4, sup a1 = 25 / 4, sup a2 = 15, above 1, 3, 5.
@@ -169,8 +166,24 @@ void hermite_biehler_and_phase_claims_at_hand_derived_instances() {
   // the printed conditions hold; the corrected ones ask V(0) = a1 > 0.
   expect(at("nik23.thm3_3.hb.sufficient", {{"n", "2"}, {"flip", "1"}}), yes, no);
   expect(at("nik23.thm3_3.hb.corrected", {{"n", "2"}, {"flip", "1"}}), no, no);
-  // s^3 + s^2 + s + 2: positive coefficients, a1 a2 = 1 < a0 a3 = 2, unstable.
-  expect(at("nik23.stodola", {{"n", "3"}, {"a0", "2"}}), yes, no);
+}
+
+// The claims stated as data carry their hand-derived instances in their own file
+// ([[checks]], each with its derivation): every one of them is checked here.
+void data_claims_at_their_own_instances() {
+  auto truth_of = [](const std::string& t) { return t == "true" ? yes : t == "false" ? no : Truth::unknown; };
+  for (const auto& c : proofs::catalogue()) {
+    if (!c.parts) continue;
+    INFO(c.id);
+    CHECK_FALSE(c.parts->checks.empty());  // a data claim comes with its instances
+    for (const auto& check : c.parts->checks) {
+      INFO(check.params << ": " << check.derivation);
+      const proofs::Claim& instance = c.parts->instance_for(check.params);
+      expect(instance.evaluate(proofs::parse_point(instance, check.params, "[[checks]]")), truth_of(check.hypothesis),
+             truth_of(check.conclusion));
+    }
+    if (!c.parts->checks.empty()) g_checked.insert(c.id);
+  }
 }
 
 void the_free_coefficient_s_complex_region_at_hand_derived_instances() {
@@ -279,6 +292,7 @@ TEST_CASE("n = 6 claims at hand-derived instances", "[proofs][instances]") { n_6
 TEST_CASE("auxiliary-polynomial claims at hand-derived instances", "[proofs][instances]") { auxiliary_polynomial_claims_at_hand_derived_instances(); }
 TEST_CASE("Hermite-Biehler and phase claims at hand-derived instances", "[proofs][instances]") { hermite_biehler_and_phase_claims_at_hand_derived_instances(); }
 TEST_CASE("the free coefficient's complex region at hand-derived instances", "[proofs][instances]") { the_free_coefficient_s_complex_region_at_hand_derived_instances(); }
+TEST_CASE("the data claims at the instances their files derive", "[proofs][instances]") { data_claims_at_their_own_instances(); }
 
 TEST_CASE("every catalogue id is checked at a hand-derived instance", "[proofs][instances][coverage]") {
   // Every group again (ctest runs each test case in a process of its own).
@@ -289,6 +303,7 @@ TEST_CASE("every catalogue id is checked at a hand-derived instance", "[proofs][
   hermite_biehler_and_phase_claims_at_hand_derived_instances();
   the_free_coefficient_s_complex_region_at_hand_derived_instances();
   applied_claims_at_hand_derived_instances();
+  data_claims_at_their_own_instances();
   std::string missing;
   for (const auto& c : proofs::catalogue())
     if (!g_checked.count(c.id)) missing += c.id + " ";

@@ -1,0 +1,21 @@
+# Embeds every DIR/*.toml (sorted) in a C++ source as raw string literals, for the built-in
+# catalogue's data files. Writes OUT only when its content changes.
+#   cmake -DDIR=... -DOUT=... -P cmake/EmbedFiles.cmake
+file(GLOB files "${DIR}/*.toml")
+list(SORT files)
+set(out "// Generated from proofs/catalogue/*.toml by cmake/EmbedFiles.cmake: do not edit.\n")
+string(APPEND out "#include \"proofs/catalogue/data_files.hpp\"\n\nnamespace stabgeom::proofs::builtin {\n\n")
+string(APPEND out "const std::vector<DataFile>& data_files() {\n  static const std::vector<DataFile> files = {\n")
+foreach(f IN LISTS files)
+  file(READ "${f}" content)
+  get_filename_component(name "${f}" NAME)
+  string(APPEND out "      {\"${name}\", R\"stabgeom_toml(${content})stabgeom_toml\"},\n")
+endforeach()
+string(APPEND out "  };\n  return files;\n}\n\n}  // namespace stabgeom::proofs::builtin\n")
+set(old "")
+if(EXISTS "${OUT}")
+  file(READ "${OUT}" old)
+endif()
+if(NOT old STREQUAL out)
+  file(WRITE "${OUT}" "${out}")
+endif()
