@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "geom/error.hpp"
 #include "proofs/claim_file.hpp"
@@ -19,13 +20,22 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;  // refused with a clear error: fine
   }
   // Bounded work only: claims with region predicates (they have no margin) build CGAL
-  // arrangements, far too slow to fuzz.
-  if (!f.claim.margin) return 0;
-  stabgeom::proofs::Point p;
-  for (const auto& par : f.claim.parameters) p.values.push_back(par.lo);
-  try {
-    (void)f.claim.evaluate(p);
-  } catch (const stabgeom::Error&) {
+  // arrangements, far too slow to fuzz. Every part of the first instances is evaluated
+  // exactly and in floating point, at the lower ends of its ranges.
+  std::size_t instances = 0;
+  for (const auto& inst : f.instances) {
+    if (++instances > 4) break;
+    for (const auto& part : inst.parts) {
+      if (!part.claim.margin) continue;
+      stabgeom::proofs::Point p;
+      std::vector<double> v;
+      for (const auto& par : part.claim.parameters) p.values.push_back(par.lo), v.push_back(stabgeom::to_double(par.lo));
+      try {
+        (void)part.claim.evaluate(p);
+      } catch (const stabgeom::Error&) {
+      }
+      (void)part.claim.margin(v);
+    }
   }
   return 0;
 }

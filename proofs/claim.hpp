@@ -113,6 +113,7 @@ struct Claim {
   std::string source;     // text file, section, equation
   std::string statement;  // as printed, in English
   std::string reading;    // how the statement is read and checked: garbled text, choices
+  std::string formula;    // a claim in the claim language: its canonical text (formula.hpp)
   std::vector<Parameter> parameters;
   std::string normalisation;  // how the scale invariance was used to fix parameters
   std::function<Evaluation(const Point&)> evaluate;

@@ -168,9 +168,11 @@ Q rational_at(const toml::node& n, const std::string& path) {
 
 
 void only_keys(const toml::table& t, const std::string& path, std::initializer_list<const char*> keys, const std::string& expected) {
-  for (const auto& [k, v] : t)
-    if (std::none_of(keys.begin(), keys.end(), [&](const char* x) { return k.str() == x; }))
-      bad(at(path, v), std::string(k.str()), "unknown key", expected);
+  for (const auto& entry : t) {  // (no structured binding: clang 14 cannot capture one)
+    const std::string_view key = entry.first.str();
+    if (std::none_of(keys.begin(), keys.end(), [&](const char* x) { return key == x; }))
+      bad(at(path, entry.second), std::string(key), "unknown key", expected);
+  }
 }
 
 bool flag_at(const toml::node* n, const std::string& path) {
@@ -401,7 +403,15 @@ Verdict judge_file_claim(const FileClaim& f, const std::function<Verdict(const C
     const PartVerdict& w = *std::find_if(parts.begin(), parts.end(), [&](const PartVerdict& p) {
       return p.verdict == combined.verdict && p.strength == combined.strength;
     });
-    if (combined.reason.rfind(w.label + ": ", 0) != 0) combined.reason = w.label + ": " + combined.reason;
+    // Name the part the reason is about, unless every part got the same verdict.
+    const bool uniform = std::all_of(parts.begin(), parts.end(), [&](const PartVerdict& p) {
+      return p.verdict == combined.verdict && p.strength == combined.strength;
+    });
+    if (uniform)
+      combined.reason = "each of the " + std::to_string(parts.size()) + " parts (" + parts.front().label + " ... " +
+                        parts.back().label + "), e.g. " + parts.front().label + ": " + parts.front().reason;
+    else if (combined.reason.rfind(w.label + ": ", 0) != 0)
+      combined.reason = w.label + ": " + combined.reason;
     combined.parts = std::move(parts);
   }
   return combined;
@@ -756,6 +766,7 @@ FileClaim load_claim_text(const std::string& text, const std::string& path, bool
     for (auto& c : conclusions) all.args.push_back(c.tree);
     model->conclusion.tree = std::move(all);
   }
+  base.formula = canonical(*model);
   base.reading = doc.get("reading") ? string_at(*doc.get("reading"), path, "a string")
                                     : "as stated in " + path + ": " + canonical(*model);
   const bool iff = model->conclusion.tree.kind == F::Node::Kind::iff && model->conclusion.tree.args.size() == 2;

@@ -18,7 +18,9 @@ using K = Node::Kind;
 
 // Exact values stay below this many bits (an "absurd size" guard: a^256 nested twice).
 constexpr std::size_t kMaxBits = 1 << 16;
-constexpr long kMaxPower = 256, kMaxPolynomialDegree = 4096, kMaxSumTerms = 4096;
+// Bounds that keep every evaluation cheap (no claim needs more; a file that asks for more
+// has an undecided point, not a hang).
+constexpr long kMaxPower = 256, kMaxPolynomialDegree = 256, kMaxSumTerms = 256;
 
 const Q& bounded(const Q& q) {
   if (mpz_sizeinbase(q.get_num_mpz_t(), 2) > kMaxBits || mpz_sizeinbase(q.get_den_mpz_t(), 2) > kMaxBits)
@@ -44,7 +46,7 @@ std::vector<T> multiply(const std::vector<T>& a, const std::vector<T>& b) {
   if (a.empty() || b.empty()) return {};
   if (static_cast<long>(a.size() + b.size()) > kMaxPolynomialDegree) {
     // The exact path refuses; the floating one (a search's margin) has no view.
-    if constexpr (std::is_same_v<T, Q>) fail("number-too-large", "claim file", "", "a polynomial of degree above 4096", "smaller degrees");
+    if constexpr (std::is_same_v<T, Q>) fail("number-too-large", "claim file", "", "a polynomial of degree above 256", "smaller degrees");
     else return {std::numeric_limits<double>::quiet_NaN()};
   }
   std::vector<T> c(a.size() + b.size() - 1, T(0));
@@ -205,7 +207,7 @@ Exact::Enclosure Exact::scalar(const Node& n) {
       if (n.name == "sum" || n.name == "prod") {
         const bool sum = n.name == "sum";
         const long lo = integer(n.args[2]), hi = integer(n.args[3]);
-        if (hi - lo >= kMaxSumTerms) fail("number-too-large", "claim file", print(n), "a sum or product of more than 4096 terms", "");
+        if (hi - lo >= kMaxSumTerms) fail("number-too-large", "claim file", print(n), "a sum or product of more than 256 terms", "");
         Enclosure total = exact(Q(sum ? 0 : 1));
         bound_.push_back(0);
         for (long k = lo; k <= hi; ++k) {
@@ -297,7 +299,7 @@ std::vector<Q> Exact::polynomial(const Node& n) {
       if (n.name == "sum" || n.name == "prod") {
         const bool sum = n.name == "sum";
         const long lo = integer(n.args[2]), hi = integer(n.args[3]);
-        if (hi - lo >= kMaxSumTerms) fail("number-too-large", "claim file", print(n), "a sum or product of more than 4096 terms", "");
+        if (hi - lo >= kMaxSumTerms) fail("number-too-large", "claim file", print(n), "a sum or product of more than 256 terms", "");
         std::vector<Q> total = sum ? std::vector<Q>{} : std::vector<Q>{Q(1)};
         bound_.push_back(0);
         for (long k = lo; k <= hi; ++k) {
@@ -397,7 +399,7 @@ Truth Exact::call_truth(const Node& n) {
     const Truth settle = f == "all" ? Truth::no : Truth::yes;
     Truth r = settle == Truth::no ? Truth::yes : Truth::no;
     const long lo = integer(n.args[2]), hi = integer(n.args[3]);
-    if (hi - lo >= kMaxSumTerms) fail("number-too-large", "claim file", print(n), "a range of more than 4096 indices", "");
+    if (hi - lo >= kMaxSumTerms) fail("number-too-large", "claim file", print(n), "a range of more than 256 indices", "");
     bound_.push_back(0);
     for (long k = lo; k <= hi; ++k) {
       bound_.back() = k;

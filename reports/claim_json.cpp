@@ -14,6 +14,7 @@ ordered_json claim_json(const proofs::Claim& c) {
   ordered_json j{{"id", c.id},          {"source", c.source},   {"statement", c.statement},
                  {"reading", c.reading}, {"parameters", params}, {"normalisation", c.normalisation}};
   if (!c.file.empty()) j["file"] = c.file;
+  if (!c.formula.empty()) j["formula"] = c.formula;
   if (c.proof) j["proof"] = *c.proof;
   if (c.corrected_by) j["corrected_by"] = *c.corrected_by;
   if (c.fails_where) j["fails_where"] = *c.fails_where;

@@ -116,6 +116,14 @@ th{background:#f3f3f3}code,pre{background:#f6f6f6;font-size:.92em}pre{padding:.5
 .refuted{color:#b00;font-weight:bold}.confirmed{color:#070;font-weight:bold}.inconclusive{color:#a60;font-weight:bold}
 section{border-top:2px solid #ddd;margin-top:2em}.plot{margin:1em 0}.note{color:#555;font-size:.92em})";
 
+// "n = 1: confirmed (exact-instances); n = 2: refuted; ...": a claim judged in parts.
+std::string parts_text(const proofs::Verdict& v) {
+  std::string o;
+  for (const auto& p : v.parts)
+    o += (o.empty() ? "" : "; ") + p.label + ": " + p.verdict + (p.strength.empty() ? "" : " (" + p.strength + ")");
+  return o;
+}
+
 std::string html_section(const ReportEntry& en, const Shown& s, const RunRecord& run) {
   const auto& c = *en.claim;
   const auto& v = en.verdict;
@@ -125,6 +133,8 @@ std::string html_section(const ReportEntry& en, const Shown& s, const RunRecord&
   o += "<tr><th>statement (as printed)</th><td>" + html(c.statement) + "</td></tr>\n";
   o += "<tr><th>source</th><td>" + html(c.source) + "</td></tr>\n";
   o += "<tr><th>reading</th><td>" + html(c.reading) + "</td></tr>\n";
+  if (!c.formula.empty()) o += "<tr><th>formula</th><td><code>" + html(c.formula) + "</code></td></tr>\n";
+  if (!v.parts.empty()) o += "<tr><th>parts</th><td>" + html(parts_text(v)) + "</td></tr>\n";
   o += "<tr><th>parameter space</th><td>" + html(parameter_space(c)) + "</td></tr>\n";
   o += "<tr><th>normalisation</th><td>" + html(c.normalisation) + "</td></tr>\n";
   o += "<tr><th>reason</th><td>" + html(v.reason) + "</td></tr>\n";
@@ -216,6 +226,8 @@ std::string markdown_page(const ReportEntry& en, const Shown& s, const RunRecord
   o += "- statement (as printed): " + c.statement + "\n- source: " + c.source + "\n- reading: " + c.reading +
        "\n- parameter space: " + parameter_space(c) + "\n- normalisation: " + c.normalisation + "\n- reason: " +
        v.reason + "\n";
+  if (!c.formula.empty()) o += "- formula: `" + c.formula + "`\n";
+  if (!v.parts.empty()) o += "- parts: " + parts_text(v) + "\n";
   if (v.verdict == "refuted" && c.fails_where) o += "- fails where: " + *c.fails_where + "\n";
   if (c.corrected_by) o += "- corrected form: [" + *c.corrected_by + "](" + *c.corrected_by + ".md)\n";
   if (v.worst_case)

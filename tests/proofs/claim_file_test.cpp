@@ -197,24 +197,32 @@ TEST_CASE("the fixes of the claim-language issue, one by one", "[proofs][claim-f
 }
 
 TEST_CASE("every fuzz input ever kept loads or is refused with a clear error", "[proofs][claim-files][regression]") {
-  // fuzz/corpus: the seed corpus (examples and malformed files); fuzz/crashes: every input
-  // that ever crashed the loader under libFuzzer (fuzz/README.md), kept as regressions.
-  int inputs = 0;
+  // fuzz/corpus: the seed corpus: bad_*.toml must be refused (each for its own reason),
+  // every other file must load; fuzz/crashes: every input that ever crashed the loader
+  // under libFuzzer (fuzz/README.md), kept as regressions: refused or loaded, never a crash.
+  int inputs = 0, refused = 0;
   for (const char* dir : {STABGEOM_FUZZ "/corpus", STABGEOM_FUZZ "/crashes"})
     for (const auto& e : std::filesystem::directory_iterator(dir)) {
       if (!e.is_regular_file() || e.path().filename() == "README.md") continue;
+      const std::string name = e.path().filename().string();
       INFO(e.path().string());
       std::ifstream in(e.path(), std::ios::binary);
       const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      const bool must_fail = std::string(dir).ends_with("/corpus") && name.rfind("bad_", 0) == 0;
+      const bool must_load = std::string(dir).ends_with("/corpus") && !must_fail;
       try {
-        const auto f = proofs::load_claim_text(text, e.path().filename().string());
+        const auto f = proofs::load_claim_text(text, name);
         CHECK_FALSE(f.claim.id.empty());
+        CHECK_FALSE(must_fail);
       } catch (const stabgeom::Error& err) {
         CHECK(std::string(err.what()).find("[bad-claim-file]") != std::string::npos);
+        CHECK_FALSE(must_load);
+        ++refused;
       }
       ++inputs;
     }
-  CHECK(inputs >= 20);
+  CHECK(inputs >= 30);
+  CHECK(refused >= 18);
 }
 
 TEST_CASE("the README's first claim file works as the README says", "[proofs][claim-files][readme]") {

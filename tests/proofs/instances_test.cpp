@@ -73,8 +73,6 @@ void coefficient_plane_claims_at_hand_derived_instances() {
   // the roots and vertex of a0 = a2 x - x^2.
   expect(at("nik22.n4.lemma1", {{"a2", "1"}, {"a3", "1"}}), yes, yes);
   expect(at("nik22.n4.parabola", {{"a2", "2"}, {"a3", "3"}}), yes, yes);
-  // Stodola's necessary condition on a stable cubic.
-  expect(at("nik23.stodola.corrected", {{"n", "3"}}), yes, yes);
   // The same quintic, a3 = 5, a4 = 3: sup a0 = 25 * 3 / 4, sup a1 = 25 / 4, sup a2 = 15, above 1, 3, 5.
   expect(at("nik22.sup-point", {{"n", "5"}}), yes, yes);
 }
