@@ -2,6 +2,7 @@
 // stabgeom check CLAIM --params name=value,... [--expect holds|violated] [--json]
 // stabgeom check FILE... [--seed S] [--budget N] [--json]          (claim files)
 // stabgeom verify CLAIM... | --all [--seed S] [--budget N] [--out DIR] [--json]
+// stabgeom prove CLAIM|FILE... [--timeout S] [--backend z3|all] [--json] [--out DIR]
 #include <nlohmann/json.hpp>
 
 #include <ostream>
@@ -11,6 +12,7 @@
 #include "geom/error.hpp"
 #include "proofs/claim.hpp"
 #include "proofs/claim_file.hpp"
+#include "proofs/prove.hpp"
 #include "proofs/search.hpp"
 #include "proofs/verify.hpp"
 #include "reports/claim_json.hpp"
@@ -306,7 +308,7 @@ int run_verify(const VerifyOptions& o, std::ostream& out) {
     results.push_back(verdict_json(*c, v));
     text += t;
     if (!o.out.empty())
-      entries.push_back({c, v, std::chrono::duration<double>(std::chrono::steady_clock::now() - claim_start).count()});
+      entries.push_back({c, v, std::chrono::duration<double>(std::chrono::steady_clock::now() - claim_start).count(), {}});
     // A claim cut short is not done: a resumed run judges it again.
     if (!o.checkpoint.empty() && !v.interrupted) {
       cp.done[c->id] = {{"json", results.back()}, {"text", t}};
@@ -325,6 +327,92 @@ int run_verify(const VerifyOptions& o, std::ostream& out) {
   }
   if (o.json)
     out << ordered_json{{"seed", o.seed}, {"budget", o.budget}, {"method", o.method}, {"claims", results}}.dump(2) << '\n';
+  else out << text;
+  return 0;
+}
+
+struct ProveCommandOptions {
+  std::vector<std::string> targets;  // claim ids or claim files
+  double timeout = 20;
+  std::string backend = "all";
+  std::uint64_t seed = 1;
+  long budget = 200;
+  int threads = 0;
+  bool json = false;
+  std::string out;
+};
+
+// prove: every part of each claim stated in the claim language goes to the decision
+// procedure; a C++ claim has no formula to encode and keeps its sampling verdict.
+int run_prove(const ProveCommandOptions& o, std::ostream& out) {
+  check_budget(o.budget);
+  if (!(o.timeout > 0) || o.timeout > 3600)
+    fail("bad-usage", "--timeout", std::to_string(o.timeout), "out of range", "0 < S <= 3600 seconds per encoding and part");
+  if (o.backend == "qepcad")
+    fail("bad-usage", "--backend", o.backend, "the QEPCAD B back-end is not built yet", "z3 or all (today: z3)");
+  if (o.backend != "z3" && o.backend != "all")
+    fail("bad-usage", "--backend", o.backend, "no such back-end", "z3 or all");
+  std::vector<proofs::FileClaim> files;
+  struct Item {
+    const proofs::Claim* claim;
+    const proofs::FileClaim* file;
+  };
+  std::vector<std::string> file_paths;
+  for (const auto& t : o.targets)
+    if (!proofs::find_claim(t)) file_paths.push_back(t);
+  files = proofs::load_claim_files(file_paths);  // bad input: nothing runs
+  std::vector<Item> items;
+  std::size_t next_file = 0;
+  for (const auto& t : o.targets) {
+    if (const proofs::Claim* c = proofs::find_claim(t)) items.push_back({c, c->parts.get()});
+    else items.push_back({&files[next_file].claim, &files[next_file]}), ++next_file;
+  }
+  const proofs::ProveOptions po{o.timeout, o.seed, o.budget, o.threads};
+  auto results = ordered_json::array();
+  std::string text;
+  std::vector<reports::ReportEntry> entries;
+  const auto run_start = std::chrono::steady_clock::now();
+  for (const Item& item : items) {
+    const auto start = std::chrono::steady_clock::now();
+    const proofs::Claim* c = item.claim;
+    proofs::Verdict v;
+    std::vector<proofs::SolverInput> inputs;
+    if (item.file) {
+      v = proofs::prove_file_claim(*item.file, po, c, &inputs);
+    } else {
+      v = proofs::verify_search(*c, {o.seed, o.budget, o.threads, 0, nullptr, false});
+      v.reason += "; not tried by a decision procedure: a C++ claim, not stated in the claim language";
+    }
+    std::string t = c->id + ": " + v.verdict + (v.strength.empty() ? "" : " (" + v.strength + ")") + "\n  " + v.reason + '\n';
+    if (v.certificate) t += "  re-check: " + v.certificate->recheck + '\n';
+    t += parts_text(v);
+    text += t;
+    ordered_json j = verdict_json(*c, v);
+    results.push_back(j);
+    if (!o.out.empty()) {
+      reports::ReportEntry e{c, v, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), {}};
+      for (const auto& in : inputs) {
+        std::string label = in.label;
+        for (char& ch : label)
+          if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+        const std::string name = c->id + (label.empty() ? "" : "." + label) + "." + in.encoding + ".smt2";
+        e.files.push_back({name, "; " + c->id + (in.label.empty() ? "" : " (" + in.label + ")") + ", the " + in.encoding +
+                                     " encoding of the negation: unsat is a proof.\n; rerun without stabgeom: z3 " + name +
+                                     "\n" + in.smt2 + "(check-sat)\n"});
+      }
+      entries.push_back(std::move(e));
+    }
+  }
+  if (!o.out.empty()) {
+    reports::RunRecord run;
+    run.seed = o.seed, run.budget = o.budget, run.method = "prove", run.threads = o.threads;
+    run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - run_start).count();
+    run.started = utc_now();
+    reports::write_report(o.out, entries, run, "--out");
+  }
+  if (o.json)
+    out << ordered_json{{"timeout", o.timeout}, {"backend", o.backend}, {"seed", o.seed}, {"budget", o.budget}, {"claims", results}}.dump(2)
+        << '\n';
   else out << text;
   return 0;
 }
@@ -370,6 +458,19 @@ void add_claims_commands(CLI::App& app, Action& action) {
                     "Write the report to DIR: index.html, report.json, claims/ID.md, junit.xml, run.json");
     sub->add_flag("--json", o->json, "Print JSON: seed, budget, and per claim id, verdict, strength, certificate, ...");
     sub->callback([o, &action] { action = [o](std::ostream& out) { return run_verify(*o, out); }; });
+  }
+  {
+    auto o = std::make_shared<ProveCommandOptions>();
+    CLI::App* sub = app.add_subcommand("prove", "Decide claims with a decision procedure (Z3): proved, refuted, or the sampling verdict");
+    sub->add_option("claims", o->targets, "Claim ids or claim files (TOML)")->required();
+    sub->add_option("--timeout", o->timeout, "Seconds per encoding and part")->capture_default_str();
+    sub->add_option("--backend", o->backend, "z3 or all")->capture_default_str();
+    sub->add_option("--seed", o->seed, "Seed of the sampling verdict where the procedure gives up")->capture_default_str();
+    sub->add_option("--budget", o->budget, "Budget of that sampling verdict")->capture_default_str();
+    sub->add_option("--threads", o->threads, "Search threads (0: all cores)")->capture_default_str();
+    sub->add_option("--out", o->out, "Write the report to DIR, with each part's solver input as claims/*.smt2");
+    sub->add_flag("--json", o->json, "Print JSON: per claim id, verdict, strength, backend, encoding, seconds, certificate, degrees");
+    sub->callback([o, &action] { action = [o](std::ostream& out) { return run_prove(*o, out); }; });
   }
 }
 

@@ -13,6 +13,7 @@ find_package(CLI11 2 REQUIRED)
 find_package(tomlplusplus 3 REQUIRED)     # libtomlplusplus-dev: claim files
 find_package(PkgConfig REQUIRED)          # GiNaC (libginac-dev) ships only a pkg-config file
 pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac>=1.8)
+pkg_check_modules(Z3 REQUIRED IMPORTED_TARGET z3>=4.8)   # libz3-dev: the decision procedure (proofs/solve_z3.cpp)
 
 # Debian ships two NLoptConfig.cmake files (C and C++ builds); pin the C++ one.
 find_package(NLopt 2.7 REQUIRED CONFIG

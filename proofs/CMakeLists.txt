@@ -6,13 +6,15 @@ add_library(stabgeom_proofs
   formula.cpp
   formula_eval.cpp
   predicates.cpp
+  prove.cpp
   search.cpp
+  solve_z3.cpp
   verify.cpp
 )
 target_include_directories(stabgeom_proofs PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Threads REQUIRED)
 target_link_libraries(stabgeom_proofs PUBLIC stabgeom_geom stabgeom_aero stabgeom_command_lines PRIVATE NLopt::nlopt_cxx Threads::Threads Eigen3::Eigen
-                      tomlplusplus::tomlplusplus PkgConfig::GINAC stabgeom_warnings)
+                      tomlplusplus::tomlplusplus PkgConfig::GINAC PkgConfig::Z3 stabgeom_warnings)
 
 # The built-in catalogue: one file per claim, each registering itself at start-up. An
 # OBJECT library, because a static library would silently drop files nothing references.

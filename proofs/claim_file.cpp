@@ -379,6 +379,11 @@ const Claim& FileClaim::instance_for(std::string_view params) const {
 }
 
 Verdict judge_file_claim(const FileClaim& f, const std::function<Verdict(const Claim&)>& judge, const Claim*& worst) {
+  return judge_file_parts(f, [&](const FileClaim::Part& p) { return judge(p.claim); }, worst);
+}
+
+Verdict judge_file_parts(const FileClaim& f, const std::function<Verdict(const FileClaim::Part&)>& judge,
+                         const Claim*& worst) {
   // Worse first: refuted, inconclusive, then confirmed by strength.
   auto rank = [](const Verdict& v) {
     if (v.verdict == "refuted") return 0;
@@ -392,9 +397,9 @@ Verdict judge_file_claim(const FileClaim& f, const std::function<Verdict(const C
   std::vector<PartVerdict> parts;
   for (const auto& inst : f.instances)
     for (const auto& part : inst.parts) {
-      Verdict v = judge(part.claim);
+      Verdict v = judge(part);
       PartVerdict pv{part.label, part.direction, inst.families, v.verdict, v.strength, v.reason,
-                     v.certificate ? v.certificate->recheck : "", v.instances};
+                     v.certificate ? v.certificate->recheck : "", v.instances, v.backend, v.seconds};
       parts.push_back(pv);
       if (!worst || rank(v) < rank(combined)) combined = std::move(v), worst = &part.claim;
       if (combined.interrupted) break;
@@ -832,7 +837,13 @@ FileClaim load_claim_text(const std::string& text, const std::string& path, bool
       std::string label = inst.label;
       if (!direction.empty()) label += (label.empty() ? "" : ", ") + direction;
       if (direction.empty()) inst.whole = part;
-      inst.parts.push_back({label, direction, std::move(part)});
+      Statement st;
+      st.scope = &model->scope;
+      st.instance = shared.get();
+      st.hypotheses = g.hypotheses;
+      st.conclusion = g.conclusion;
+      st.keep = std::make_shared<std::pair<std::shared_ptr<Model>, std::shared_ptr<F::Instance>>>(model, shared);
+      inst.parts.push_back({label, direction, std::move(part), std::move(st)});
     };
     if (iff) {
       add_part("=>");

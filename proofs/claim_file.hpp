@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "proofs/claim.hpp"
+#include "proofs/formula_eval.hpp"
 #include "proofs/verify.hpp"
 
 namespace stabgeom::proofs {
@@ -37,11 +38,22 @@ namespace stabgeom::proofs {
 // One claim file, judged as parts: one per instance of a degree family (n = 3, 4, ...),
 // and, where the conclusion is an "iff", each of its two directions separately. A file
 // without either is one part, the claim itself.
+// What one part states, for the decision procedures (proofs/solve.hpp): the resolved
+// formulas of its instance. The pointers live as long as `keep`.
+struct Statement {
+  const formula::Scope* scope = nullptr;
+  const formula::Instance* instance = nullptr;
+  std::vector<const formula::Node*> hypotheses;  // all must hold
+  const formula::Node* conclusion = nullptr;
+  std::shared_ptr<const void> keep;
+};
+
 struct FileClaim {
   struct Part {
     std::string label;      // "n = 5, =>": the instance and the direction ("" for none)
     std::string direction;  // "", "=>" or "<="
     Claim claim;
+    Statement statement;
   };
   struct Instance {
     std::string label;  // "n = 5", or "" for a claim without families
@@ -69,6 +81,9 @@ struct FileClaim {
 // certificate, and Verdict::parts lists every part's verdict (for a file of more than one
 // part). `worst` receives the claim that the certificate and representative belong to.
 Verdict judge_file_claim(const FileClaim& f, const std::function<Verdict(const Claim&)>& judge, const Claim*& worst);
+// The same with a judge that sees the whole part (its statement, for the provers).
+Verdict judge_file_parts(const FileClaim& f, const std::function<Verdict(const FileClaim::Part&)>& judge,
+                         const Claim*& worst);
 
 // Loads claim files, all or nothing: the first malformed file throws Error
 // (bad-claim-file) naming "path:line:column", the reason and what was expected.

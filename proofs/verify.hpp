@@ -32,6 +32,8 @@ struct PartVerdict {
   std::string verdict, strength, reason;
   std::string recheck;    // the certificate's re-check command, for a refuted part
   long instances = 0;
+  std::string backend;    // for a part decided by a decision procedure: "z3 4.8.12"
+  double seconds = 0;     // the decision procedure's time on it
 };
 
 struct Verdict {
@@ -63,6 +65,10 @@ struct Verdict {
   long evaluations_to_certificate = -1;
   bool interrupted = false;
   std::vector<PartVerdict> parts;  // for a claim judged in parts; empty otherwise
+  // For a verdict of a decision procedure (prove.hpp): which one, its encoding, its time,
+  // and what the independent re-check (the other encoding) said.
+  std::string backend, encoding, confirmation;
+  double seconds = 0;
 };
 
 // Certificate for p: the evaluation and the re-check command.

@@ -60,6 +60,10 @@ ordered_json verdict_json(const proofs::Claim& c, const proofs::Verdict& v) {
     j["worst_case"]["margin"] = v.worst_margin;
   }
   if (v.interrupted) j["interrupted"] = true;
+  if (!v.backend.empty()) j["backend"] = v.backend;
+  if (!v.encoding.empty()) j["encoding"] = v.encoding;
+  if (!v.backend.empty()) j["seconds"] = v.seconds;
+  if (!v.confirmation.empty()) j["confirmation"] = v.confirmation;
   if (v.found && v.certificate && v.found->point.values != v.certificate->point.values) {
     j["found"] = evaluation_json(c, v.found->point, v.found->evaluation);
     j["found"]["recheck"] = v.found->recheck;
@@ -81,12 +85,14 @@ ordered_json verdict_json(const proofs::Claim& c, const proofs::Verdict& v) {
       if (!p.strength.empty()) x["strength"] = p.strength;
       x["reason"] = p.reason;
       if (!p.recheck.empty()) x["recheck"] = p.recheck;
+      if (!p.backend.empty()) x["backend"] = p.backend, x["seconds"] = p.seconds;
       parts.push_back(x);
       if (p.families.size() != 1) continue;
       const long n = p.families[0].second;
       if (degrees.empty() || degrees.back()["n"] != n) {
         degrees.push_back({{"n", n}, {"verdict", p.verdict}});
         if (!p.strength.empty()) degrees.back()["strength"] = p.strength;
+        if (!p.backend.empty()) degrees.back()["backend"] = p.backend, degrees.back()["seconds"] = p.seconds;
       } else if (p.verdict == "refuted" || (p.verdict == "inconclusive" && degrees.back()["verdict"] == "confirmed")) {
         degrees.back()["verdict"] = p.verdict;
         degrees.back().erase("strength");

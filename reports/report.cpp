@@ -363,6 +363,7 @@ void write_report(const std::string& dir, const std::vector<ReportEntry>& entrie
       const std::string& id = entries[i].claim->id;
       put(tmp / "claims" / (id + ".md"), markdown_page(entries[i], shown_entries[i], run));
       if (!shown_entries[i].svg.empty()) put(tmp / "claims" / (id + ".svg"), shown_entries[i].svg);
+      for (const auto& [name, content] : entries[i].files) put(tmp / "claims" / name, content);
     }
     fs::remove_all(old);
     if (fs::exists(target)) fs::rename(target, old);

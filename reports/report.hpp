@@ -27,6 +27,9 @@ struct ReportEntry {
   const proofs::Claim* claim = nullptr;
   proofs::Verdict verdict;
   double seconds = 0;  // volatile: wall time of the verdict
+  // Further files of the claim, written as DIR/claims/<name> (the solver inputs of
+  // `prove`: ID.smt2, with the command that reruns them in its first lines).
+  std::vector<std::pair<std::string, std::string>> files;
 };
 
 struct RunRecord {

@@ -11,7 +11,7 @@ packages=(
   libeigen3-dev libnlopt-cxx-dev
   catch2 libbenchmark-dev
   libcli11-dev nlohmann-json3-dev libfmt-dev
-  libtomlplusplus-dev libginac-dev
+  libtomlplusplus-dev libginac-dev libz3-dev
   "$@"
 )
 

@@ -1,0 +1,66 @@
+// Decision procedures over the claim language: a part of a claim (claim_file.hpp) is
+// proved when its negation, "some point of the box satisfies every hypothesis and
+// violates the conclusion", is unsatisfiable.
+//
+// The negation is encoded exactly, with the exact evaluator's three-valued semantics:
+// every formula becomes a pair (definitely true, definitely false) and every term carries
+// the condition under which it is defined (no zero divisor, a polynomial that does not
+// vanish identically), so a point where the exact evaluation is undecided is no
+// counterexample here either. Root predicates become conditions on the coefficients:
+//  - stable(P): over each possible degree d of P at the point (the coefficients above d
+//    zero, the d-th not), Hurwitz stability of degree d, in one of two encodings:
+//      "lienard-chipart": every coefficient of the sign of the leading one, and the
+//        Hurwitz determinants Delta(d-1), Delta(d-3), ... of that sign too;
+//      "routh": the regular Routh table with one auxiliary variable per entry, its first
+//        column positive (instability: a first non-positive entry);
+//  - shifted_stable(P, sigma): stable(P(s - sigma));
+//  - sector_stable(P, mu): stable(|P(w (mu - j))|^2) (geom::sector_polynomial);
+//  - schur_stable(P): the Moebius image (w - 1)^d P((w + 1)/(w - 1)) Hurwitz of degree d.
+// Region and curve predicates and the root counts have no encoding yet: such a part is
+// "unsupported" and keeps its sampling verdict.
+//
+// Z3 (its C++ API, the nlsat decision procedure for nonlinear real arithmetic) decides the
+// encodings. A model (a counterexample) is rationalised and trusted only after the exact
+// evaluator finds the point violated.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "proofs/claim_file.hpp"
+
+namespace stabgeom::proofs::solve {
+
+enum class Encoding { lienard_chipart, routh };
+std::string_view to_string(Encoding e);
+
+enum class Answer {
+  unsat,        // no counterexample exists: the part is proved
+  sat,          // a model was found and the exact evaluator confirms it: a counterexample
+  bad_model,    // a model was found but failed the exact check: reported, never trusted
+  unknown,      // the solver gave up (or its time ran out)
+  unsupported,  // the part uses something without an encoding
+};
+std::string_view to_string(Answer a);
+
+struct Attempt {
+  Answer answer = Answer::unknown;
+  Encoding encoding = Encoding::lienard_chipart;
+  double seconds = 0;
+  std::string note;                 // why unknown or unsupported, what the bad model was
+  std::optional<Point> model;       // for sat: the rationalised counterexample
+  std::string smt2;                 // the solver's input (SMT-LIB 2), for a reader to rerun
+};
+
+// "z3 4.8.12"
+std::string z3_version();
+
+// Decides one part with one encoding, within `timeout` seconds.
+Attempt prove_part(const FileClaim::Part& part, Encoding encoding, double timeout);
+
+// Whether the point, substituted, satisfies the encoding's negation (Z3 on a ground
+// formula): the independent check of a refutation found by other means.
+bool ground_violation(const FileClaim::Part& part, const Point& p, Encoding encoding);
+
+}  // namespace stabgeom::proofs::solve

@@ -1,0 +1,703 @@
+// The Z3 back-end (solve.hpp): the claim language's trees encoded as nonlinear real
+// arithmetic, decided by nlsat. z3++.h stays in this one translation unit.
+#include <z3++.h>
+
+#include <algorithm>
+#include <chrono>
+#include <optional>
+#include <functional>
+#include <map>
+
+#include "geom/error.hpp"
+#include "proofs/solve.hpp"
+
+namespace stabgeom::proofs::solve {
+namespace {
+
+using F = formula::Node;
+using K = formula::Node::Kind;
+using formula::Ref;
+using formula::Type;
+
+// Something the encoding does not cover: the part keeps its sampling verdict.
+struct Unsupported {
+  std::string what;
+};
+
+struct Scalar {
+  z3::expr v, ok;  // the value, and where it is defined
+};
+struct Poly {
+  std::vector<z3::expr> c;  // ascending; the top ones may vanish at a point
+  z3::expr ok;
+};
+struct Truth3 {
+  z3::expr yes, no;  // definitely true, definitely false (both false: undecided)
+};
+
+class Encoder {
+ public:
+  Encoder(z3::context& ctx, const Statement& st, const Claim& claim, Encoding encoding)
+      : ctx_(ctx), st_(st), claim_(claim), encoding_(encoding) {}
+
+  // The parameters' variables and their box; `point`, when given, fixes them (ground).
+  z3::expr box(const Point* point) {
+    z3::expr_vector conds(ctx_);
+    for (std::size_t i = 0; i < claim_.parameters.size(); ++i) {
+      const Parameter& p = claim_.parameters[i];
+      if (point || p.lo == p.hi) {
+        vars_.push_back(num(point ? (*point)[i] : p.lo));
+        continue;
+      }
+      z3::expr x = p.integer ? z3::to_real(ctx_.int_const(p.name.c_str())) : ctx_.real_const(p.name.c_str());
+      vars_.push_back(x);
+      free_.push_back({i, x});
+      conds.push_back(x >= num(p.lo));
+      conds.push_back(x <= num(p.hi));
+    }
+    return conds.empty() ? ctx_.bool_val(true) : z3::mk_and(conds);
+  }
+
+  // Some point satisfies every hypothesis and violates the conclusion.
+  z3::expr negation() {
+    z3::expr_vector all(ctx_);
+    for (const F* h : st_.hypotheses) all.push_back(truth(*h).yes);
+    all.push_back(truth(*st_.conclusion).no);
+    return z3::mk_and(all);
+  }
+
+  const std::vector<std::pair<std::size_t, z3::expr>>& free() const { return free_; }
+  bool has_integers() const {
+    for (const auto& [i, x] : free_)
+      if (claim_.parameters[i].integer) return true;
+    return false;
+  }
+
+ private:
+  z3::context& ctx_;
+  const Statement& st_;
+  const Claim& claim_;
+  Encoding encoding_;
+  std::vector<z3::expr> vars_;
+  std::vector<std::pair<std::size_t, z3::expr>> free_;
+  std::vector<long> bound_;
+  std::map<std::size_t, Poly> polys_;
+  int aux_ = 0;
+
+  z3::expr num(const Q& q) { return ctx_.real_val(stabgeom::to_string(q).c_str()); }
+  z3::expr zero() { return ctx_.real_val(0); }
+  z3::expr t() { return ctx_.bool_val(true); }
+
+  struct TopLevel {  // definitions are resolved outside every sum (formula_eval.cpp)
+    std::vector<long>& b;
+    std::vector<long> saved;
+    explicit TopLevel(std::vector<long>& x) : b(x), saved(std::move(x)) { b.clear(); }
+    ~TopLevel() { b = std::move(saved); }
+  };
+
+  // ---- Integers: fixed per instance ----
+  Q fixed(const F& n) {
+    switch (n.kind) {
+      case K::number: return n.value;
+      case K::name:
+        if (n.ref == Ref::family) return Q(st_.instance->families[n.slot]);
+        if (n.ref == Ref::bound) return Q(bound_[n.slot]);
+        if (n.ref == Ref::let) {
+          TopLevel top(bound_);
+          return fixed(st_.scope->lets[n.slot].tree);
+        }
+        break;
+      case K::neg: return -fixed(n.args[0]);
+      case K::add: return fixed(n.args[0]) + fixed(n.args[1]);
+      case K::sub: return fixed(n.args[0]) - fixed(n.args[1]);
+      case K::mul: return fixed(n.args[0]) * fixed(n.args[1]);
+      case K::div: {
+        const Q d = fixed(n.args[1]);
+        if (d == 0) throw Unsupported{"a division by zero in an integer"};
+        return fixed(n.args[0]) / d;
+      }
+      case K::call:
+        if (n.name == "floor") {
+          const Q x = fixed(n.args[0]);
+          mpz_class f;
+          mpz_fdiv_q(f.get_mpz_t(), x.get_num_mpz_t(), x.get_den_mpz_t());
+          return Q(f);
+        }
+        break;
+      default: break;
+    }
+    throw Unsupported{"an integer that is not fixed per instance: " + formula::print(n)};
+  }
+  long integer(const F& n) {
+    const Q q = fixed(n);
+    if (q.get_den() != 1 || !q.get_num().fits_slong_p()) throw Unsupported{"an index or exponent that is not an integer"};
+    return q.get_num().get_si();
+  }
+
+  // ---- Scalars ----
+  Scalar scalar(const F& n) {
+    if (n.type == Type::integer) {
+      try {
+        return {num(fixed(n)), t()};
+      } catch (const Unsupported&) {  // an integer-valued term such as coeff(...) of integers
+      }
+    }
+    switch (n.kind) {
+      case K::number: return {num(n.value), t()};
+      case K::name:
+        if (n.ref == Ref::parameter) return {vars_[st_.instance->scalars[n.slot]], t()};
+        if (n.ref == Ref::family) return {num(Q(st_.instance->families[n.slot])), t()};
+        if (n.ref == Ref::bound) return {num(Q(bound_[n.slot])), t()};
+        if (n.ref == Ref::let) {
+          TopLevel top(bound_);
+          return scalar(st_.scope->lets[n.slot].tree);
+        }
+        break;
+      case K::index: {
+        const long k = integer(n.args[0]);
+        const formula::Instance::Span& span = st_.instance->indexed[n.slot];
+        if (k < span.lo || k > span.hi) throw Unsupported{"an index outside its parameter's indices"};
+        return {vars_[span.first + static_cast<std::size_t>(k - span.lo)], t()};
+      }
+      case K::neg: {
+        const Scalar a = scalar(n.args[0]);
+        return {-a.v, a.ok};
+      }
+      case K::add: case K::sub: case K::mul: {
+        const Scalar a = scalar(n.args[0]), b = scalar(n.args[1]);
+        const z3::expr v = n.kind == K::add ? a.v + b.v : n.kind == K::sub ? a.v - b.v : a.v * b.v;
+        return {v, a.ok && b.ok};
+      }
+      case K::div: {
+        const Scalar a = scalar(n.args[0]), b = scalar(n.args[1]);
+        return {a.v / b.v, a.ok && b.ok && b.v != 0};
+      }
+      case K::pow: {
+        const Scalar a = scalar(n.args[0]);
+        const long k = integer(n.args[1]);
+        z3::expr r = ctx_.real_val(1);
+        for (long i = 0; i < std::labs(k); ++i) r = r * a.v;
+        if (k < 0) return {1 / r, a.ok && a.v != 0};
+        return {r, a.ok};
+      }
+      case K::call: return call_scalar(n);
+      default: break;
+    }
+    throw Unsupported{"the term " + formula::print(n)};
+  }
+
+  Scalar call_scalar(const F& n) {
+    if (n.ref == Ref::polynomial) {  // P(x)
+      const Poly p = definition(n.slot);
+      const Scalar x = scalar(n.args[0]);
+      z3::expr v = zero();
+      for (std::size_t k = p.c.size(); k-- > 0;) v = v * x.v + p.c[k];
+      return {v, p.ok && x.ok};
+    }
+    if (n.name == "sum" || n.name == "prod") {
+      const bool sum = n.name == "sum";
+      const long lo = integer(n.args[2]), hi = integer(n.args[3]);
+      z3::expr v = ctx_.real_val(sum ? 0 : 1), ok = t();
+      bound_.push_back(0);
+      for (long k = lo; k <= hi; ++k) {
+        bound_.back() = k;
+        const Scalar x = scalar(n.args[0]);
+        v = sum ? v + x.v : v * x.v;
+        ok = ok && x.ok;
+      }
+      bound_.pop_back();
+      return {v, ok};
+    }
+    if (n.name == "coeff") {
+      const Poly p = polynomial(n.args[0]);
+      const long k = integer(n.args[1]);
+      if (k < 0) throw Unsupported{"coeff of a negative power"};
+      return {k < static_cast<long>(p.c.size()) ? p.c[static_cast<std::size_t>(k)] : zero(), p.ok};
+    }
+    if (n.name == "degree") {
+      const Poly p = polynomial(n.args[0]);
+      z3::expr d = ctx_.real_val(-1);
+      for (std::size_t k = 0; k < p.c.size(); ++k) d = z3::ite(p.c[k] != 0, ctx_.real_val(static_cast<int>(k)), d);
+      return {d, p.ok};
+    }
+    throw Unsupported{n.name + " (no encoding yet)"};
+  }
+
+  // ---- Polynomials ----
+  Poly constant(const Scalar& s) { return {{s.v}, s.ok}; }
+
+  static Poly add(const Poly& a, const Poly& b, int sign) {
+    Poly r{a.c, a.ok && b.ok};
+    while (r.c.size() < b.c.size()) r.c.push_back(b.c.front().ctx().real_val(0));
+    for (std::size_t k = 0; k < b.c.size(); ++k) r.c[k] = sign > 0 ? r.c[k] + b.c[k] : r.c[k] - b.c[k];
+    return r;
+  }
+  Poly multiply(const Poly& a, const Poly& b) {
+    if (a.c.empty() || b.c.empty()) return {{}, a.ok && b.ok};
+    std::vector<z3::expr> c(a.c.size() + b.c.size() - 1, zero());
+    for (std::size_t i = 0; i < a.c.size(); ++i)
+      for (std::size_t j = 0; j < b.c.size(); ++j) c[i + j] = c[i + j] + a.c[i] * b.c[j];
+    for (auto& x : c) x = x.simplify();
+    return {c, a.ok && b.ok};
+  }
+  Poly compose(const Poly& p, const Poly& q) {
+    Poly r{{}, p.ok && q.ok};
+    for (std::size_t k = p.c.size(); k-- > 0;) r = add(multiply(r, q), Poly{{p.c[k]}, t()}, 1);
+    r.ok = p.ok && q.ok;
+    return r;
+  }
+
+  Poly definition(std::size_t slot) {
+    if (const auto it = polys_.find(slot); it != polys_.end()) return it->second;
+    TopLevel top(bound_);
+    Poly p = polynomial(st_.scope->polynomials[slot].tree);
+    polys_.emplace(slot, p);
+    return p;
+  }
+
+  Poly polynomial(const F& n) {
+    if (n.type != Type::polynomial) return constant(scalar(n));
+    switch (n.kind) {
+      case K::name:
+        if (n.ref == Ref::s) return {{zero(), ctx_.real_val(1)}, t()};
+        if (n.ref == Ref::polynomial) return definition(n.slot);
+        if (n.ref == Ref::let) {
+          TopLevel top(bound_);
+          return polynomial(st_.scope->lets[n.slot].tree);
+        }
+        break;
+      case K::neg: return add(Poly{{zero()}, t()}, polynomial(n.args[0]), -1);
+      case K::add: return add(polynomial(n.args[0]), polynomial(n.args[1]), 1);
+      case K::sub: return add(polynomial(n.args[0]), polynomial(n.args[1]), -1);
+      case K::mul: return multiply(polynomial(n.args[0]), polynomial(n.args[1]));
+      case K::div: {
+        const Scalar d = scalar(n.args[1]);
+        Poly p = polynomial(n.args[0]);
+        for (auto& c : p.c) c = c / d.v;
+        p.ok = p.ok && d.ok && d.v != 0;
+        return p;
+      }
+      case K::pow: {
+        const long k = integer(n.args[1]);
+        if (k < 0) throw Unsupported{"a negative power of a polynomial"};
+        const Poly b = polynomial(n.args[0]);
+        Poly r{{ctx_.real_val(1)}, b.ok};
+        for (long i = 0; i < k; ++i) r = multiply(r, b);
+        return r;
+      }
+      case K::call:
+        if (n.ref == Ref::polynomial) return compose(definition(n.slot), polynomial(n.args[0]));
+        if (n.name == "diff") {
+          const Poly p = polynomial(n.args[0]);
+          Poly d{{}, p.ok};
+          for (std::size_t k = 1; k < p.c.size(); ++k) d.c.push_back(ctx_.real_val(static_cast<int>(k)) * p.c[k]);
+          if (d.c.empty()) d.c.push_back(zero());
+          return d;
+        }
+        if (n.name == "sum" || n.name == "prod") {
+          const bool sum = n.name == "sum";
+          const long lo = integer(n.args[2]), hi = integer(n.args[3]);
+          Poly total{{ctx_.real_val(sum ? 0 : 1)}, t()};
+          bound_.push_back(0);
+          for (long k = lo; k <= hi; ++k) {
+            bound_.back() = k;
+            const Poly x = polynomial(n.args[0]);
+            total = sum ? add(total, x, 1) : multiply(total, x);
+          }
+          bound_.pop_back();
+          return total;
+        }
+        break;
+      default: break;
+    }
+    throw Unsupported{"the polynomial " + formula::print(n)};
+  }
+
+  // ---- Stability ----
+
+  // Leading zeros that are zero as written (numerals) are dropped: most polynomials are
+  // monic, and their degree is then fixed.
+  static std::vector<z3::expr> trimmed(std::vector<z3::expr> c) {
+    while (!c.empty()) {
+      const z3::expr top = c.back().simplify();
+      if (!(top.is_numeral() && top.get_decimal_string(0) == "0")) break;
+      c.pop_back();
+    }
+    return c;
+  }
+  static bool nonzero_numeral(const z3::expr& e) {
+    const z3::expr x = e.simplify();
+    return x.is_numeral() && x.get_decimal_string(0) != "0";
+  }
+
+  // The Hurwitz determinant of order k of a0 + ... + ad s^d (ascending a): H_ij = b(2j - i),
+  // 1-based, with b(m) = a(d - m); Laplace expansion along rows, memoised by column set.
+  z3::expr hurwitz_determinant(const std::vector<z3::expr>& a, int k) {
+    const int d = static_cast<int>(a.size()) - 1;
+    auto entry = [&](int i, int j) -> std::optional<z3::expr> {  // 0-based
+      const int m = 2 * (j + 1) - (i + 1);
+      if (m < 0 || m > d) return std::nullopt;
+      return a[static_cast<std::size_t>(d - m)];
+    };
+    std::map<unsigned, z3::expr> memo;
+    std::function<z3::expr(int, unsigned)> det = [&](int row, unsigned used) -> z3::expr {
+      if (row == k) return ctx_.real_val(1);
+      if (const auto it = memo.find(used); it != memo.end()) return it->second;
+      z3::expr sum = zero();
+      int sign = 1;
+      for (int j = 0; j < k; ++j) {
+        if (used & (1u << j)) continue;
+        if (const auto e = entry(row, j)) {
+          const z3::expr term = *e * det(row + 1, used | (1u << j));
+          sum = sign > 0 ? sum + term : sum - term;
+        }
+        sign = -sign;
+      }
+      const z3::expr r = sum.simplify();
+      memo.emplace(used, r);
+      return r;
+    };
+    return det(0, 0);
+  }
+
+  // Hurwitz stability of a polynomial of exactly degree d (a.back() != 0 assumed).
+  Truth3 hurwitz(const std::vector<z3::expr>& a) {
+    const int d = static_cast<int>(a.size()) - 1;
+    if (d <= 0) return {t(), ctx_.bool_val(false)};  // a non-zero constant: no roots
+    if (encoding_ == Encoding::lienard_chipart) {
+      // With sign sigma of the leading coefficient: sigma a_i > 0 for all i and
+      // sigma^k Delta_k > 0 for k = d-1, d-3, ... (Lienard-Chipart).
+      auto stable_with = [&](int sigma) {
+        z3::expr_vector c(ctx_);
+        for (const auto& x : a) c.push_back(sigma > 0 ? x > 0 : x < 0);
+        for (int k = d - 1; k >= 1; k -= 2) {
+          const z3::expr delta = hurwitz_determinant(a, k);
+          c.push_back((sigma > 0 || k % 2 == 0) ? delta > 0 : delta < 0);
+        }
+        return z3::mk_and(c);
+      };
+      const z3::expr yes = (a.back() > 0 && stable_with(1)) || (a.back() < 0 && stable_with(-1));
+      return {yes, !yes};
+    }
+    // Routh: rows r0 = (a_d, a_{d-2}, ...), r1 = (a_{d-1}, a_{d-3}, ...) of the sign-
+    // normalised polynomial; r_i[j] = (r_{i-1}[0] r_{i-2}[j+1] - r_{i-2}[0] r_{i-1}[j+1]) / r_{i-1}[0],
+    // each entry an auxiliary variable bound by its defining equation where r_{i-1}[0] > 0.
+    // Stable iff the first column r_0[0] ... r_d[0] is positive; unstable iff some entry of
+    // it is the first one that is not.
+    auto table = [&](int sigma) {
+      std::vector<std::vector<z3::expr>> r(static_cast<std::size_t>(d + 1));
+      for (int m = 0; m <= d; ++m) {
+        const z3::expr x = sigma > 0 ? a[static_cast<std::size_t>(d - m)] : -a[static_cast<std::size_t>(d - m)];
+        r[static_cast<std::size_t>(m % 2)].push_back(x);
+      }
+      z3::expr_vector eqs(ctx_);
+      for (int i = 2; i <= d; ++i) {
+        const auto& p2 = r[static_cast<std::size_t>(i - 2)];
+        const auto& p1 = r[static_cast<std::size_t>(i - 1)];
+        auto at = [&](const std::vector<z3::expr>& row, std::size_t j) { return j < row.size() ? row[j] : zero(); };
+        const auto width = static_cast<std::size_t>((d + 2 - i) / 2);  // ceil((d + 1 - i) / 2)
+        for (std::size_t j = 0; j < width; ++j) {
+          const z3::expr v = ctx_.real_const(("routh!" + std::to_string(aux_++)).c_str());
+          // v * p1[0] = p1[0] p2[j+1] - p2[0] p1[j+1]
+          eqs.push_back(v * p1[0] == p1[0] * at(p2, j + 1) - p2[0] * at(p1, j + 1));
+          r[static_cast<std::size_t>(i)].push_back(v);
+        }
+      }
+      std::vector<z3::expr> first;
+      for (const auto& row : r) first.push_back(row.empty() ? zero() : row.front());
+      z3::expr_vector positive(ctx_);
+      for (const auto& x : first) positive.push_back(x > 0);
+      // The equations of row i hold only where row i - 1 starts positive: guard them.
+      z3::expr_vector guarded(ctx_);
+      std::size_t e = 0;
+      for (int i = 2; i <= d; ++i) {
+        const std::size_t width = r[static_cast<std::size_t>(i)].size();
+        for (std::size_t j = 0; j < width; ++j, ++e) guarded.push_back(z3::implies(first[static_cast<std::size_t>(i - 1)] > 0, eqs[static_cast<unsigned>(e)]));
+      }
+      const z3::expr defs = guarded.empty() ? t() : z3::mk_and(guarded);
+      z3::expr_vector bad(ctx_);
+      for (std::size_t i = 0; i < first.size(); ++i) {
+        z3::expr_vector prefix(ctx_);
+        for (std::size_t k = 0; k < i; ++k) prefix.push_back(first[k] > 0);
+        prefix.push_back(first[i] <= 0);
+        bad.push_back(z3::mk_and(prefix));
+      }
+      return std::make_pair(defs && z3::mk_and(positive), defs && z3::mk_or(bad));
+    };
+    const auto [up, up_bad] = table(1);
+    const auto [down, down_bad] = table(-1);
+    return {(a.back() > 0 && up) || (a.back() < 0 && down), (a.back() > 0 && up_bad) || (a.back() < 0 && down_bad)};
+  }
+
+  // Stability of the polynomial as it is at the point: over each possible degree.
+  Truth3 stable(const Poly& p, const std::function<std::vector<z3::expr>(const std::vector<z3::expr>&)>& transform,
+                const std::function<z3::expr(const std::vector<z3::expr>&)>& degree_kept = nullptr) {
+    const std::vector<z3::expr> c = trimmed(p.c);
+    z3::expr_vector yes(ctx_), no(ctx_), nonzero(ctx_);
+    for (std::size_t d = c.size(); d-- > 0;) {
+      z3::expr_vector above(ctx_);
+      for (std::size_t k = d + 1; k < c.size(); ++k) above.push_back(c[k] == 0);
+      const z3::expr exactly_d = (above.empty() ? t() : z3::mk_and(above)) && c[d] != 0;
+      const std::vector<z3::expr> head(c.begin(), c.begin() + static_cast<long>(d) + 1);
+      const std::vector<z3::expr> image = transform(head);
+      const z3::expr kept = degree_kept ? degree_kept(head) : t();
+      const Truth3 h = hurwitz(image);
+      yes.push_back(exactly_d && kept && h.yes);
+      no.push_back(exactly_d && (!kept || h.no));
+      nonzero.push_back(c[d] != 0);
+      if (nonzero_numeral(c[d])) break;  // the degree cannot drop below a non-zero numeral
+    }
+    if (c.empty()) return {ctx_.bool_val(false), ctx_.bool_val(false)};  // the zero polynomial: undecided
+    const z3::expr defined = p.ok && z3::mk_or(nonzero);
+    return {defined && z3::mk_or(yes), defined && z3::mk_or(no)};
+  }
+
+  static std::vector<z3::expr> identity(const std::vector<z3::expr>& a) { return a; }
+
+  Truth3 call_truth(const F& n) {
+    const std::string& f = n.name;
+    if (f == "all" || f == "any") {
+      const bool all = f == "all";
+      const long lo = integer(n.args[2]), hi = integer(n.args[3]);
+      z3::expr_vector yes(ctx_), no(ctx_);
+      bound_.push_back(0);
+      for (long k = lo; k <= hi; ++k) {
+        bound_.back() = k;
+        const Truth3 x = truth(n.args[0]);
+        yes.push_back(x.yes), no.push_back(x.no);
+      }
+      bound_.pop_back();
+      if (yes.empty()) return {ctx_.bool_val(all), ctx_.bool_val(!all)};
+      return all ? Truth3{z3::mk_and(yes), z3::mk_or(no)} : Truth3{z3::mk_or(yes), z3::mk_and(no)};
+    }
+    if (f == "stable") return stable(polynomial(n.args[0]), identity);
+    if (f == "shifted_stable") {
+      const Scalar sigma = scalar(n.args[1]);
+      Poly p = compose(polynomial(n.args[0]), Poly{{-sigma.v, ctx_.real_val(1)}, t()});
+      p.ok = p.ok && sigma.ok;
+      // P(s - sigma) keeps P's degree, so its degree cases are P's own.
+      return stable(p, identity);
+    }
+    if (f == "sector_stable") {
+      const Scalar mu = scalar(n.args[1]);
+      Poly p = polynomial(n.args[0]);
+      p.ok = p.ok && mu.ok && mu.v > 0;
+      // |P(w (mu - j))|^2 = A^2 + B^2 with A + jB = sum a_k (mu - j)^k w^k.
+      auto sector = [&](const std::vector<z3::expr>& a) {
+        std::vector<z3::expr> re, im;
+        z3::expr pr = ctx_.real_val(1), pi = zero();  // (mu - j)^k
+        for (const auto& c : a) {
+          re.push_back(c * pr), im.push_back(c * pi);
+          const z3::expr nr = pr * mu.v + pi, ni = pi * mu.v - pr;  // times (mu - j)
+          pr = nr.simplify(), pi = ni.simplify();
+        }
+        const Poly A{re, t()}, B{im, t()};
+        return add(multiply(A, A), multiply(B, B), 1).c;
+      };
+      return stable(p, sector);
+    }
+    if (f == "schur_stable") {
+      auto moebius = [&](const std::vector<z3::expr>& a) {
+        const std::size_t d = a.size() - 1;
+        Poly r{{zero()}, t()};
+        for (std::size_t k = 0; k < a.size(); ++k) {
+          Poly term{{a[k]}, t()};
+          for (std::size_t i = 0; i < k; ++i) term = multiply(term, Poly{{ctx_.real_val(1), ctx_.real_val(1)}, t()});
+          for (std::size_t i = k; i < d; ++i) term = multiply(term, Poly{{ctx_.real_val(-1), ctx_.real_val(1)}, t()});
+          r = add(r, term, 1);
+        }
+        while (r.c.size() < a.size()) r.c.push_back(zero());
+        return r.c;
+      };
+      // The image keeps degree d iff its leading coefficient P(1) = a_0 + ... + a_d is not 0.
+      auto kept = [&](const std::vector<z3::expr>& a) {
+        z3::expr s = zero();
+        for (const auto& c : a) s = s + c;
+        return s != 0;
+      };
+      return stable(polynomial(n.args[0]), moebius, kept);
+    }
+    throw Unsupported{f + " (no encoding yet)"};
+  }
+
+  Truth3 truth(const F& n) {
+    switch (n.kind) {
+      case K::boolean: return {ctx_.bool_val(n.truth), ctx_.bool_val(!n.truth)};
+      case K::name:
+        if (n.ref == Ref::let) {
+          TopLevel top(bound_);
+          return truth(st_.scope->lets[n.slot].tree);
+        }
+        break;
+      case K::logic_not: {
+        const Truth3 a = truth(n.args[0]);
+        return {a.no, a.yes};
+      }
+      case K::logic_and: case K::logic_or: {
+        z3::expr_vector yes(ctx_), no(ctx_);
+        for (const F& a : n.args) {
+          const Truth3 x = truth(a);
+          yes.push_back(x.yes), no.push_back(x.no);
+        }
+        return n.kind == K::logic_and ? Truth3{z3::mk_and(yes), z3::mk_or(no)} : Truth3{z3::mk_or(yes), z3::mk_and(no)};
+      }
+      case K::implies: {
+        const Truth3 a = truth(n.args[0]), b = truth(n.args[1]);
+        return {a.no || b.yes, a.yes && b.no};
+      }
+      case K::iff: {
+        const Truth3 a = truth(n.args[0]), b = truth(n.args[1]);
+        return {(a.yes && b.yes) || (a.no && b.no), (a.yes && b.no) || (a.no && b.yes)};
+      }
+      case K::chain: {
+        z3::expr_vector yes(ctx_), no(ctx_);
+        for (std::size_t i = 0; i < n.rels.size(); ++i) {
+          const F &l = n.args[i], &r = n.args[i + 1];
+          z3::expr ok = t(), holds = t();
+          if (l.type == Type::polynomial || r.type == Type::polynomial) {
+            const Poly d = add(polynomial(l), polynomial(r), -1);
+            z3::expr_vector zeros(ctx_);
+            for (const auto& c : d.c) zeros.push_back(c == 0);
+            const z3::expr equal = zeros.empty() ? t() : z3::mk_and(zeros);
+            ok = d.ok, holds = n.rels[i] == formula::Rel::eq ? equal : !equal;
+          } else {
+            const Scalar a = scalar(l), b = scalar(r);
+            ok = a.ok && b.ok;
+            switch (n.rels[i]) {
+              case formula::Rel::lt: holds = a.v < b.v; break;
+              case formula::Rel::le: holds = a.v <= b.v; break;
+              case formula::Rel::gt: holds = a.v > b.v; break;
+              case formula::Rel::ge: holds = a.v >= b.v; break;
+              case formula::Rel::eq: holds = a.v == b.v; break;
+              case formula::Rel::ne: holds = a.v != b.v; break;
+            }
+          }
+          yes.push_back(ok && holds), no.push_back(ok && !holds);
+        }
+        return {z3::mk_and(yes), z3::mk_or(no)};
+      }
+      case K::call: return call_truth(n);
+      default: break;
+    }
+    throw Unsupported{"the formula " + formula::print(n)};
+  }
+};
+
+// The model's value of x as an exact rational (algebraic values: 40 decimals).
+std::optional<Q> rational_of(const z3::expr& v) {
+  try {
+    if (v.is_numeral() && !v.is_algebraic()) {
+      std::string s = Z3_get_numeral_string(v.ctx(), v);
+      return parse_rational(s, "z3 model");
+    }
+    std::string s = v.get_decimal_string(40);
+    if (!s.empty() && s.back() == '?') s.pop_back();
+    return parse_rational(s, "z3 model");
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
+}  // namespace
+
+std::string_view to_string(Encoding e) { return e == Encoding::lienard_chipart ? "lienard-chipart" : "routh"; }
+
+std::string_view to_string(Answer a) {
+  switch (a) {
+    case Answer::unsat: return "unsat";
+    case Answer::sat: return "sat";
+    case Answer::bad_model: return "bad-model";
+    case Answer::unknown: return "unknown";
+    case Answer::unsupported: return "unsupported";
+  }
+  return "?";
+}
+
+std::string z3_version() {
+  unsigned major = 0, minor = 0, build = 0, revision = 0;
+  Z3_get_version(&major, &minor, &build, &revision);
+  return "z3 " + std::to_string(major) + "." + std::to_string(minor) + "." + std::to_string(build);
+}
+
+Attempt prove_part(const FileClaim::Part& part, Encoding encoding, double timeout) {
+  Attempt a;
+  a.encoding = encoding;
+  const auto start = std::chrono::steady_clock::now();
+  auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  z3::context ctx;
+  try {
+    Encoder enc(ctx, part.statement, part.claim, encoding);
+    const z3::expr box = enc.box(nullptr);
+    const z3::expr negation = enc.negation();
+    z3::solver s = enc.has_integers() ? z3::solver(ctx) : z3::tactic(ctx, "qfnra-nlsat").mk_solver();
+    z3::params p(ctx);
+    p.set("timeout", static_cast<unsigned>(std::max(1.0, timeout * 1000)));
+    s.set(p);
+    s.add(box);
+    s.add(negation);
+    a.smt2 = s.to_smt2();
+    const z3::check_result r = s.check();
+    a.seconds = seconds();
+    if (r == z3::unsat) {
+      a.answer = Answer::unsat;
+      return a;
+    }
+    if (r == z3::unknown) {
+      a.answer = Answer::unknown;
+      a.note = s.reason_unknown();
+      return a;
+    }
+    // A model: rationalised, then trusted only if the exact evaluator finds it violated.
+    const z3::model m = s.get_model();
+    Point point;
+    for (const Parameter& par : part.claim.parameters) point.values.push_back(par.lo);
+    std::string shown;
+    for (const auto& [i, x] : enc.free()) {
+      const auto q = rational_of(m.eval(x, true));
+      const Parameter& par = part.claim.parameters[i];
+      if (!q) {
+        a.answer = Answer::bad_model;
+        a.note = "the model's value of " + par.name + " could not be read exactly";
+        return a;
+      }
+      point.values[i] = std::clamp(*q, par.lo, par.hi);
+      shown += (shown.empty() ? "" : ",") + par.name + "=" + stabgeom::to_string(point.values[i]);
+    }
+    bool violated = false;
+    try {
+      violated = part.claim.evaluate(point).violated();
+    } catch (const Error&) {
+    }
+    if (violated) {
+      a.answer = Answer::sat;
+      a.model = point;
+    } else {
+      a.answer = Answer::bad_model;
+      a.note = "the model " + shown + " is not violated by the exact evaluation (rounded to rationals)";
+    }
+    return a;
+  } catch (const Unsupported& u) {
+    a.answer = Answer::unsupported;
+    a.note = u.what;
+  } catch (const z3::exception& e) {
+    a.answer = Answer::unknown;
+    a.note = std::string("z3: ") + e.msg();
+  }
+  a.seconds = seconds();
+  return a;
+}
+
+bool ground_violation(const FileClaim::Part& part, const Point& p, Encoding encoding) {
+  z3::context ctx;
+  try {
+    Encoder enc(ctx, part.statement, part.claim, encoding);
+    (void)enc.box(&p);
+    z3::solver s = z3::tactic(ctx, "qfnra-nlsat").mk_solver();
+    s.add(enc.negation());
+    return s.check() == z3::sat;
+  } catch (const Unsupported&) {
+    return false;
+  }
+}
+
+}  // namespace stabgeom::proofs::solve
