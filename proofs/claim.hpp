@@ -123,6 +123,10 @@ struct Claim {
   // Set when the claim is proved for the whole parameter space, symbolically or by an
   // exact decision procedure: the argument, in words (sampling then only cross-checks).
   std::optional<std::string> proof;
+  // Whether a program checked that proof: it is what `evaluate` computes exactly (a finite
+  // computation at fixed data) or a symbolic identity a computer algebra system verified.
+  // Otherwise the proof is an argument in words, and the verdict's strength is "argued".
+  bool proof_computed = false;
   // For refuted claims with an evident correction: the id of the corrected claim, and
   // where exactly the printed statement fails, from the claim's own analysis (reported
   // beside the verdict; the verdict itself comes only from exact evaluation).

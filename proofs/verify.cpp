@@ -118,7 +118,9 @@ Verdict verify_random(const Claim& claim, const VerifyOptions& o) {
   }
   if (claim.proof) {
     v.verdict = "confirmed";
-    v.strength = "proved";
+    // Only a proof a program checked is "proved"; an argument in words is "argued" (the
+    // sampled points checked it, exactly, but no decision procedure did).
+    v.strength = claim.proof_computed ? "proved" : "argued";
     v.reason = *claim.proof;
   } else if (one_point && v.hypothesis_held == 0 && hypothesis_undecided == 0) {
     v.verdict = "confirmed";

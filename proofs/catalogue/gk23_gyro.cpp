@@ -89,6 +89,7 @@ Claim time_constant() {
                             std::exp(-1.0));
     return e;
   };
+  c.proof_computed = true;
   c.proof = "A finite computation: T = 180/(30 pi) = 6/pi in " + interval(Q(180) / (kPiHi * 30), Q(180) / (kPiLo * 30)) +
             ", which rounds to 1.91 at both ends.";
   return c;
@@ -129,6 +130,7 @@ Claim static_error(bool rounded) {
     return e;
   };
   if (rounded) {
+    c.proof_computed = true;
     c.proof = "A finite computation: (1/300 + 1/100) rad = 2.4/pi deg = 0.76394 deg rounds to 0.76, and the drift's "
               "part (1/300) / (4/300) is exactly 1/4.";
   } else {
@@ -245,6 +247,7 @@ Claim schuler(bool mean_radius) {
     return e;
   };
   if (mean_radius) {
+    c.proof_computed = true;
     c.proof = "A finite computation: T^2 = 4 pi^2 R / g lies in [84.35^2, 84.45^2] min^2 for both ends of pi's "
               "enclosure.";
   } else {
@@ -320,6 +323,7 @@ Claim response(bool corrected) {
     return e;
   };
   if (corrected) {
+    c.proof_computed = true;
     c.proof = "Symbolic (GiNaC, aero::integral_response_checks): each formula's residual in e'' + omega0^2 e = Kc dA "
               "(resp. = 0) expands to 0, e(0) = 0, and e'(0) is 0 for (12) and domega for the drift (from e' = v + "
               "domega, v(0) = 0). By hand: (dA Kc/omega0^2)(1 - cos) has second derivative dA Kc cos, and "

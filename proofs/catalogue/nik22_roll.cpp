@@ -66,6 +66,7 @@ Claim coefficients() {
     e.witnesses.push_back(polynomial_witness("the closed-loop polynomial", derived));
     return e;
   };
+  c.proof_computed = true;
   c.proof =
       "GiNaC normalises 1 + L(s) with every quantity a symbol; its numerator divided by its s^1 coefficient at zero "
       "gains has, for each power of s, a coefficient whose difference from (1.9) (with (1.2), (1.3), (1.6), (1.8) "
@@ -272,6 +273,7 @@ Claim example_constants(bool from_1_9) {
     c.fails_where = "B0 = 6.817: (3.13) drops the factor 2 of (1.6) and (1.9); the example's a0 and a1 - 1 of "
                     "(3.12) are half of the physical ones";
   } else {
+    c.proof_computed = true;
     c.proof = "A finite computation: the formulas are evaluated exactly at the fixed data (no free parameter).";
   }
   return c;

@@ -399,7 +399,7 @@ TEST_CASE("stabgeom verify refutes with a certificate that check reproduces", "[
   CHECK(refuted["corrected_by"] == "nik22.n5.lemma2.corrected");
   const auto& confirmed = j["claims"][1];
   CHECK(confirmed["verdict"] == "confirmed");
-  CHECK(confirmed["strength"] == "proved");
+  CHECK(confirmed["strength"] == "argued");  // mu2: an argument in words, no program checked it
   // The re-check command, run as printed, reports the violation.
   const std::string cmd = refuted["certificate"]["recheck"];
   std::vector<std::string> args;
