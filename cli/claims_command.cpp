@@ -70,6 +70,8 @@ struct VerifyOptions {
   std::string checkpoint;
   std::string out;  // report directory
   std::vector<std::string> claim_files;  // --claims
+  bool prove = false;  // --prove: claims in the claim language go to the decision procedure
+  double timeout = 20;
 };
 
 // The checkpoint of a verify run: the options, and each finished claim's JSON and text.
@@ -79,7 +81,9 @@ struct Checkpoint {
 };
 
 ordered_json checkpoint_options(const VerifyOptions& o) {
-  return {{"seed", o.seed}, {"budget", o.budget}, {"method", o.method}};
+  ordered_json j{{"seed", o.seed}, {"budget", o.budget}, {"method", o.method}};
+  if (o.prove) j["prove"] = true, j["timeout"] = o.timeout;  // (absent otherwise: old checkpoints stay valid)
+  return j;
 }
 
 Checkpoint load_checkpoint(const VerifyOptions& o) {
@@ -298,7 +302,9 @@ int run_verify(const VerifyOptions& o, std::ostream& out) {
     }
     const auto claim_start = std::chrono::steady_clock::now();
     proofs::Verdict v;
-    if (item.file) v = proofs::judge_file_claim(*item.file, judge, c);
+    if (item.file && o.prove && !g_interrupt)
+      v = proofs::prove_file_claim(*item.file, {o.timeout, o.seed, o.budget, o.threads}, c);
+    else if (item.file) v = proofs::judge_file_claim(*item.file, judge, c);
     else v = judge(*c);
     std::string t = c->id + ": " + v.verdict + (v.strength.empty() ? "" : " (" + v.strength + ")") + "\n  " + v.reason + '\n';
     if (v.certificate) t += "  re-check: " + v.certificate->recheck + '\n';
@@ -454,6 +460,8 @@ void add_claims_commands(CLI::App& app, Action& action) {
     sub->add_option("--checkpoint", o->checkpoint,
                     "Record each judged claim in FILE; a rerun with the same options resumes from it");
     sub->add_option("--claims", o->claim_files, "Claim files (TOML) to judge beside the built-in claims");
+    sub->add_flag("--prove", o->prove, "Claims stated in the claim language go to the decision procedure (see prove)");
+    sub->add_option("--timeout", o->timeout, "With --prove: seconds per encoding and part")->capture_default_str();
     sub->add_option("--out", o->out,
                     "Write the report to DIR: index.html, report.json, claims/ID.md, junit.xml, run.json");
     sub->add_flag("--json", o->json, "Print JSON: seed, budget, and per claim id, verdict, strength, certificate, ...");

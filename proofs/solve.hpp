@@ -56,6 +56,10 @@ struct Attempt {
 // "z3 4.8.12"
 std::string z3_version();
 
+// Fault injection, for the tests that show a disagreement is caught: the encoding named
+// here asserts "false" as its negation (so it "proves" everything). Off by default.
+void break_encoding_for_tests(std::optional<Encoding> e);
+
 // Decides one part with one encoding, within `timeout` seconds.
 Attempt prove_part(const FileClaim::Part& part, Encoding encoding, double timeout);
 

@@ -598,7 +598,11 @@ std::optional<Q> rational_of(const z3::expr& v) {
   }
 }
 
+std::optional<Encoding> g_broken;  // break_encoding_for_tests
+
 }  // namespace
+
+void break_encoding_for_tests(std::optional<Encoding> e) { g_broken = e; }
 
 std::string_view to_string(Encoding e) { return e == Encoding::lienard_chipart ? "lienard-chipart" : "routh"; }
 
@@ -628,7 +632,7 @@ Attempt prove_part(const FileClaim::Part& part, Encoding encoding, double timeou
   try {
     Encoder enc(ctx, part.statement, part.claim, encoding);
     const z3::expr box = enc.box(nullptr);
-    const z3::expr negation = enc.negation();
+    const z3::expr negation = g_broken == encoding ? ctx.bool_val(false) : enc.negation();
     z3::solver s = enc.has_integers() ? z3::solver(ctx) : z3::tactic(ctx, "qfnra-nlsat").mk_solver();
     z3::params p(ctx);
     p.set("timeout", static_cast<unsigned>(std::max(1.0, timeout * 1000)));
