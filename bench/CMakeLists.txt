@@ -9,3 +9,7 @@ target_link_libraries(curve_bench PRIVATE stabgeom_geom benchmark::benchmark sta
 add_executable(search_bench search_bench.cpp)
 target_include_directories(search_bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(search_bench PRIVATE stabgeom_catalogue stabgeom_proofs benchmark::benchmark stabgeom_warnings)
+add_executable(prove_bench prove_bench.cpp)
+target_include_directories(prove_bench PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(prove_bench PRIVATE STABGEOM_EXAMPLES="${PROJECT_SOURCE_DIR}/examples")
+target_link_libraries(prove_bench PRIVATE stabgeom_catalogue stabgeom_proofs benchmark::benchmark stabgeom_warnings)
