@@ -716,3 +716,44 @@ TEST_CASE("the regression file holds every certificate of the committed report",
   }
   CHECK(certificates >= 10);
 }
+
+TEST_CASE("stabgeom prove: the JSON contract, the solver inputs in --out, bad usage", "[cli][prove]") {
+  const std::string dir = STABGEOM_EXAMPLES;
+  const auto r = stabgeom_cli({"prove", dir + "/routh_hurwitz_n3.toml", dir + "/midpoint_n3.toml", "nik23.stodola", "--json"});
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  REQUIRE(j["claims"].size() == 3);
+  const auto& rh = j["claims"][0];
+  CHECK(rh["id"] == "example.routh-hurwitz.n3");
+  CHECK(rh["verdict"] == "confirmed");
+  CHECK(rh["strength"] == "proved");
+  CHECK(rh["backend"].get<std::string>().rfind("z3 ", 0) == 0);
+  CHECK((rh["encoding"] == "lienard-chipart" || rh["encoding"] == "routh"));
+  CHECK(rh["seconds"].is_number());
+  CHECK(rh["parts"].size() == 2);
+  const auto& mid = j["claims"][1];
+  CHECK(mid["verdict"] == "refuted");
+  CHECK(mid["certificate"]["violated"] == true);
+  const auto& stodola = j["claims"][2];  // a degree family: per degree, with its back-end
+  CHECK(stodola["verdict"] == "refuted");
+  REQUIRE(stodola["degrees"].size() == 8);
+  CHECK(stodola["degrees"][0]["n"] == 1);
+  CHECK(stodola["degrees"][0]["strength"] == "proved");
+  CHECK(stodola["degrees"][2]["verdict"] == "refuted");
+  CHECK(stodola["degrees"][2]["backend"].get<std::string>().rfind("z3 ", 0) == 0);
+  // --out: the report, and each part's solver input with the command that reruns it.
+  const std::string out = "cli_prove_report";
+  std::filesystem::remove_all(out);
+  REQUIRE(stabgeom_cli({"prove", dir + "/midpoint_n2.toml", "--out", out}).exit_code == 0);
+  std::ifstream smt2(out + "/claims/example.midpoint.n2.lienard-chipart.smt2");
+  REQUIRE(smt2);
+  const std::string input((std::istreambuf_iterator<char>(smt2)), std::istreambuf_iterator<char>());
+  CHECK(input.find("; rerun without stabgeom: z3 example.midpoint.n2.lienard-chipart.smt2") != std::string::npos);
+  CHECK(input.find("(check-sat)") != std::string::npos);
+  CHECK(std::filesystem::exists(out + "/report.json"));
+  std::filesystem::remove_all(out);
+  check_bad_input({"prove", dir + "/midpoint_n2.toml", "--backend", "qepcad"},
+                  "--backend: the QEPCAD B back-end is not built yet (read \"qepcad\"; expected z3 or all (today: z3)) [bad-usage]");
+  check_bad_input({"prove", dir + "/midpoint_n2.toml", "--timeout", "0"},
+                  "--timeout: out of range (read \"0.000000\"; expected 0 < S <= 3600 seconds per encoding and part) [bad-usage]");
+}
