@@ -112,14 +112,7 @@ std::vector<T> moebius(const std::vector<T>& a) {
 
 const Node& let_tree(const Scope& s, const Node& n) { return s.lets[n.slot].tree; }
 
-// A definition ([let], [polynomials]) is resolved outside every sum, so its own sums count
-// their index slots from 0: it is evaluated with the enclosing sums' indices set aside.
-struct TopLevel {
-  std::vector<long>& bound;
-  std::vector<long> saved;
-  explicit TopLevel(std::vector<long>& b) : bound(b), saved(std::move(b)) { bound.clear(); }
-  ~TopLevel() { bound = std::move(saved); }
-};
+using TopLevel = OutsideSums;
 
 }  // namespace
 

@@ -22,6 +22,16 @@ namespace stabgeom::proofs::formula {
 // (inside a polynomial, an index): the formula that needs it is undecided.
 struct Undecided {};
 
+// A definition ([let], [polynomials]) is resolved outside every sum, so its own sums count
+// their index slots from 0: every evaluator evaluates it with the enclosing sums' indices
+// set aside (this holds them, and puts them back).
+struct OutsideSums {
+  std::vector<long>& bound;
+  std::vector<long> saved;
+  explicit OutsideSums(std::vector<long>& b) : bound(b), saved(std::move(b)) { bound.clear(); }
+  ~OutsideSums() { bound = std::move(saved); }
+};
+
 // One instance of a claim: the family parameters' values and where the parameters' values
 // stand in a point.
 struct Instance {

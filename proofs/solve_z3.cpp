@@ -88,12 +88,7 @@ class Encoder {
   z3::expr zero() { return ctx_.real_val(0); }
   z3::expr t() { return ctx_.bool_val(true); }
 
-  struct TopLevel {  // definitions are resolved outside every sum (formula_eval.cpp)
-    std::vector<long>& b;
-    std::vector<long> saved;
-    explicit TopLevel(std::vector<long>& x) : b(x), saved(std::move(x)) { b.clear(); }
-    ~TopLevel() { b = std::move(saved); }
-  };
+  using TopLevel = formula::OutsideSums;  // definitions are resolved outside every sum
 
   // ---- Integers: fixed per instance ----
   Q fixed(const F& n) {
