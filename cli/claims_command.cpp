@@ -141,8 +141,6 @@ int check_exit_code(const CheckOptions& o, const proofs::Evaluation& e) {
   return e.violated() == (o.expect == "violated") ? 0 : 1;
 }
 
-// check FILE...: every claim file judged by the same search and certification as the
-// built-in claims; the exit code says whether each verdict matched its file's `expect`.
 // One line per part of a claim judged in parts (a degree family, an iff's directions).
 std::string parts_text(const proofs::Verdict& v) {
   std::string t;
@@ -154,6 +152,24 @@ std::string parts_text(const proofs::Verdict& v) {
   return t;
 }
 
+// A verdict as verify and prove print it: the verdict, the reason, the re-check command,
+// where a refuted claim fails and its corrected form, and the parts.
+std::string verdict_text(const proofs::Claim& c, const proofs::Verdict& v) {
+  std::string t = c.id + ": " + v.verdict + (v.strength.empty() ? "" : " (" + v.strength + ")") + "\n  " + v.reason + '\n';
+  if (v.certificate) t += "  re-check: " + v.certificate->recheck + '\n';
+  if (v.verdict == "refuted" && c.fails_where) t += "  fails: " + *c.fails_where + '\n';
+  if (v.verdict == "refuted" && c.corrected_by) t += "  corrected form: " + *c.corrected_by + '\n';
+  return t + parts_text(v);
+}
+
+// What verify and prove judge: a claim, and the file (or data claim) whose parts it has.
+struct Item {
+  const proofs::Claim* claim;
+  const proofs::FileClaim* file;
+};
+
+// check FILE...: every claim file judged by the same search and certification as the
+// built-in claims; the exit code says whether each verdict matched its file's `expect`.
 int run_check_files(const CheckOptions& o, std::ostream& out) {
   check_budget(o.budget);
   const auto files = proofs::load_claim_files(o.targets);  // all or nothing: bad input runs nothing
@@ -190,8 +206,7 @@ int run_check_files(const CheckOptions& o, std::ostream& out) {
 int run_check(const CheckOptions& o, std::ostream& out) {
   const proofs::Claim* builtin = o.targets.size() == 1 ? proofs::find_claim(o.targets[0]) : nullptr;
   // A built-in claim whose parameters are all fixed has one point: no --params needed.
-  const bool one_point = builtin && std::all_of(builtin->parameters.begin(), builtin->parameters.end(),
-                                                [](const proofs::Parameter& p) { return p.lo == p.hi; });
+  const bool one_point = builtin && proofs::is_one_point(builtin->parameters);
   if (o.params.empty() && !one_point) {
     if (builtin)
       fail("bad-usage", "check", o.targets[0], "a built-in claim is evaluated at a point",
@@ -261,10 +276,6 @@ int run_verify(const VerifyOptions& o, std::ostream& out) {
   std::signal(SIGINT, on_interrupt);
   std::signal(SIGTERM, on_interrupt);
   // What is judged: built-in claims, then claim files (each judged in its parts).
-  struct Item {
-    const proofs::Claim* claim;
-    const proofs::FileClaim* file;
-  };
   std::vector<Item> items;
   if (o.all)
     for (const auto& c : proofs::catalogue()) items.push_back({&c, c.parts.get()});
@@ -306,11 +317,7 @@ int run_verify(const VerifyOptions& o, std::ostream& out) {
       v = proofs::prove_file_claim(*item.file, {o.timeout, o.seed, o.budget, o.threads}, c);
     else if (item.file) v = proofs::judge_file_claim(*item.file, judge, c);
     else v = judge(*c);
-    std::string t = c->id + ": " + v.verdict + (v.strength.empty() ? "" : " (" + v.strength + ")") + "\n  " + v.reason + '\n';
-    if (v.certificate) t += "  re-check: " + v.certificate->recheck + '\n';
-    if (v.verdict == "refuted" && c->fails_where) t += "  fails: " + *c->fails_where + '\n';
-    if (v.verdict == "refuted" && c->corrected_by) t += "  corrected form: " + *c->corrected_by + '\n';
-    t += parts_text(v);
+    const std::string t = verdict_text(*c, v);
     results.push_back(verdict_json(*c, v));
     text += t;
     if (!o.out.empty())
@@ -358,15 +365,10 @@ int run_prove(const ProveCommandOptions& o, std::ostream& out) {
     fail("bad-usage", "--backend", o.backend, "the QEPCAD B back-end is not built yet", "z3 or all (today: z3)");
   if (o.backend != "z3" && o.backend != "all")
     fail("bad-usage", "--backend", o.backend, "no such back-end", "z3 or all");
-  std::vector<proofs::FileClaim> files;
-  struct Item {
-    const proofs::Claim* claim;
-    const proofs::FileClaim* file;
-  };
   std::vector<std::string> file_paths;
   for (const auto& t : o.targets)
     if (!proofs::find_claim(t)) file_paths.push_back(t);
-  files = proofs::load_claim_files(file_paths);  // bad input: nothing runs
+  const auto files = proofs::load_claim_files(file_paths);  // bad input: nothing runs
   std::vector<Item> items;
   std::size_t next_file = 0;
   for (const auto& t : o.targets) {
@@ -389,12 +391,8 @@ int run_prove(const ProveCommandOptions& o, std::ostream& out) {
       v = proofs::verify_search(*c, {o.seed, o.budget, o.threads, 0, nullptr, false});
       v.reason += "; not tried by a decision procedure: a C++ claim, not stated in the claim language";
     }
-    std::string t = c->id + ": " + v.verdict + (v.strength.empty() ? "" : " (" + v.strength + ")") + "\n  " + v.reason + '\n';
-    if (v.certificate) t += "  re-check: " + v.certificate->recheck + '\n';
-    t += parts_text(v);
-    text += t;
-    ordered_json j = verdict_json(*c, v);
-    results.push_back(j);
+    text += verdict_text(*c, v);
+    results.push_back(verdict_json(*c, v));
     if (!o.out.empty()) {
       reports::ReportEntry e{c, v, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), {}};
       for (const auto& in : inputs) {

@@ -33,6 +33,10 @@ double parameter_u(const Parameter& p, double value) {
   return std::clamp((value - lo) / (hi - lo), 0.0, 1.0);
 }
 
+bool is_one_point(const std::vector<Parameter>& parameters) {
+  return std::all_of(parameters.begin(), parameters.end(), [](const Parameter& p) { return p.lo == p.hi; });
+}
+
 std::string_view to_string(Truth t) {
   switch (t) {
     case Truth::yes: return "true";

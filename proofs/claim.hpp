@@ -42,6 +42,9 @@ double parameter_at(const Parameter& p, double u);
 // Its inverse: the u in [0, 1] at which parameter_at gives `value` (clamped).
 double parameter_u(const Parameter& p, double value);
 
+// Whether every parameter is fixed (lo == hi), or there are none: a space of one point.
+bool is_one_point(const std::vector<Parameter>& parameters);
+
 // Exact values of all parameters, in the claim's order.
 struct Point {
   std::vector<Q> values;

@@ -667,27 +667,17 @@ FileClaim load_claim_text(const std::string& text, const std::string& path, bool
   for (const auto& t : section) collect(t);
   for (const auto& d : declared)
     if (d.indexed) {
-      for (const Text* b : {&d.lo, &d.hi}) {
-        std::vector<std::string> all;
-        std::function<void(const F::Node&)> walk = [&](const F::Node& n) {
-          if (n.kind == F::Node::Kind::name) all.push_back(n.name);
-          for (const auto& a : n.args) walk(a);
-        };
-        walk(b->tree);
-        in_integer_context.insert(in_integer_context.end(), all.begin(), all.end());
-      }
+      for (const Text* b : {&d.lo, &d.hi}) F::names_in(b->tree, in_integer_context);
     }
   // A [let] used as an integer makes its own names integer too.
   for (std::size_t i = 0; i < in_integer_context.size(); ++i)
     for (std::size_t k = 0; k < let_names.size(); ++k)
       if (let_names[k] == in_integer_context[i]) {
-        std::function<void(const F::Node&)> walk = [&](const F::Node& n) {
-          if (n.kind == F::Node::Kind::name &&
-              std::find(in_integer_context.begin(), in_integer_context.end(), n.name) == in_integer_context.end())
-            in_integer_context.push_back(n.name);
-          for (const auto& a : n.args) walk(a);
-        };
-        walk(lets[k].tree);
+        std::vector<std::string> used;
+        F::names_in(lets[k].tree, used);
+        for (const auto& name : used)
+          if (std::find(in_integer_context.begin(), in_integer_context.end(), name) == in_integer_context.end())
+            in_integer_context.push_back(name);
       }
   std::vector<const Declared*> families, scalars, indexed;
   for (const auto& d : declared) {

@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cctype>
-#include <functional>
 #include <optional>
 #include <map>
 
@@ -670,11 +669,13 @@ bool is_region_predicate(const std::string& name) {
   return b && b->region;
 }
 
+void names_in(const Node& n, std::vector<std::string>& out) {
+  if (n.kind == Node::Kind::name) out.push_back(n.name);
+  for (const Node& a : n.args) names_in(a, out);
+}
+
 void integer_context_names(const Node& n, std::vector<std::string>& out) {
-  std::function<void(const Node&)> all = [&](const Node& m) {
-    if (m.kind == Node::Kind::name) out.push_back(m.name);
-    for (const Node& a : m.args) all(a);
-  };
+  auto all = [&](const Node& m) { names_in(m, out); };
   if (n.kind == Node::Kind::pow) all(n.args[1]);
   if (n.kind == Node::Kind::index) all(n.args[0]);
   if (n.kind == Node::Kind::call && (n.name == "sum" || n.name == "prod" || n.name == "all" || n.name == "any") &&

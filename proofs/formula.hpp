@@ -122,6 +122,8 @@ bool is_region_predicate(const std::string& name);
 // added to `out`: the integer parameters among them are the family parameters (fixed per
 // instance), and the caller decides that before resolving.
 void integer_context_names(const Node& n, std::vector<std::string>& out);
+// Every name in the tree, in order (with repeats), added to `out`.
+void names_in(const Node& n, std::vector<std::string>& out);
 
 // Resolves names and computes types in place; throws Problem.
 void resolve(Node& n, Scope& scope);

@@ -79,8 +79,7 @@ Verdict verify_random(const Claim& claim, const VerifyOptions& o) {
   SplitMix rng{o.seed ^ fnv1a(claim.id)};
   std::string undecided_reason;
   // A space of one point (every parameter fixed, or none) is decided by one evaluation.
-  const bool one_point = std::all_of(claim.parameters.begin(), claim.parameters.end(),
-                                     [](const Parameter& p) { return p.lo == p.hi; });
+  const bool one_point = is_one_point(claim.parameters);
   long hypothesis_undecided = 0;
   for (long k = 0; k < (one_point ? 1 : o.budget); ++k) {
     const Point p = draw(claim, rng);
