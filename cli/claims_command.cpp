@@ -2,7 +2,7 @@
 // stabgeom check CLAIM --params name=value,... [--expect holds|violated] [--json]
 // stabgeom check FILE... [--seed S] [--budget N] [--json]          (claim files)
 // stabgeom verify CLAIM... | --all [--seed S] [--budget N] [--out DIR] [--json]
-// stabgeom prove CLAIM|FILE... [--timeout S] [--backend z3|all] [--json] [--out DIR]
+// stabgeom prove CLAIM|FILE... [--timeout S] [--backend z3|qepcad|all] [--json] [--out DIR]
 #include <nlohmann/json.hpp>
 
 #include <ostream>
@@ -313,10 +313,15 @@ int run_verify(const VerifyOptions& o, std::ostream& out) {
     }
     const auto claim_start = std::chrono::steady_clock::now();
     proofs::Verdict v;
-    if (item.file && o.prove && !g_interrupt)
-      v = proofs::prove_file_claim(*item.file, {o.timeout, o.seed, o.budget, o.threads}, c);
-    else if (item.file) v = proofs::judge_file_claim(*item.file, judge, c);
-    else v = judge(*c);
+    if (item.file && o.prove && !g_interrupt) {
+      proofs::ProveOptions po;
+      po.timeout = o.timeout, po.seed = o.seed, po.budget = o.budget, po.threads = o.threads;
+      v = proofs::prove_file_claim(*item.file, po, c);
+    } else if (item.file) {
+      v = proofs::judge_file_claim(*item.file, judge, c);
+    } else {
+      v = judge(*c);
+    }
     const std::string t = verdict_text(*c, v);
     results.push_back(verdict_json(*c, v));
     text += t;
@@ -355,16 +360,27 @@ struct ProveCommandOptions {
   std::string out;
 };
 
+// A part's label as a file-name piece, distinct per part: "n = 5, =>" -> "n5.forward".
+std::string file_label(const std::string& label) {
+  std::string r;
+  for (std::size_t i = 0; i < label.size(); ++i) {
+    const char ch = label[i];
+    if (label.compare(i, 2, "=>") == 0) r += "forward", ++i;
+    else if (label.compare(i, 2, "<=") == 0) r += "backward", ++i;
+    else if (std::isalnum(static_cast<unsigned char>(ch)) || ch == '-') r += ch;
+    else if (ch == ',') r += '.';
+  }
+  return r;
+}
+
 // prove: every part of each claim stated in the claim language goes to the decision
 // procedure; a C++ claim has no formula to encode and keeps its sampling verdict.
 int run_prove(const ProveCommandOptions& o, std::ostream& out) {
   check_budget(o.budget);
   if (!(o.timeout > 0) || o.timeout > 3600)
     fail("bad-usage", "--timeout", std::to_string(o.timeout), "out of range", "0 < S <= 3600 seconds per encoding and part");
-  if (o.backend == "qepcad")
-    fail("bad-usage", "--backend", o.backend, "the QEPCAD B back-end is not built yet", "z3 or all (today: z3)");
-  if (o.backend != "z3" && o.backend != "all")
-    fail("bad-usage", "--backend", o.backend, "no such back-end", "z3 or all");
+  if (o.backend != "z3" && o.backend != "qepcad" && o.backend != "all")
+    fail("bad-usage", "--backend", o.backend, "no such back-end", "z3, qepcad or all");
   std::vector<std::string> file_paths;
   for (const auto& t : o.targets)
     if (!proofs::find_claim(t)) file_paths.push_back(t);
@@ -375,7 +391,9 @@ int run_prove(const ProveCommandOptions& o, std::ostream& out) {
     if (const proofs::Claim* c = proofs::find_claim(t)) items.push_back({c, c->parts.get()});
     else items.push_back({&files[next_file].claim, &files[next_file]}), ++next_file;
   }
-  const proofs::ProveOptions po{o.timeout, o.seed, o.budget, o.threads};
+  proofs::ProveOptions po;
+  po.timeout = o.timeout, po.seed = o.seed, po.budget = o.budget, po.threads = o.threads;
+  po.backend = o.backend == "z3" ? proofs::Backend::z3 : o.backend == "qepcad" ? proofs::Backend::qepcad : proofs::Backend::all;
   auto results = ordered_json::array();
   std::string text;
   std::vector<reports::ReportEntry> entries;
@@ -396,13 +414,21 @@ int run_prove(const ProveCommandOptions& o, std::ostream& out) {
     if (!o.out.empty()) {
       reports::ReportEntry e{c, v, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), {}};
       for (const auto& in : inputs) {
-        std::string label = in.label;
-        for (char& ch : label)
-          if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
-        const std::string name = c->id + (label.empty() ? "" : "." + label) + "." + in.encoding + ".smt2";
-        e.files.push_back({name, "; " + c->id + (in.label.empty() ? "" : " (" + in.label + ")") + ", the " + in.encoding +
-                                     " encoding of the negation: unsat is a proof.\n; rerun without stabgeom: z3 " + name +
-                                     "\n" + in.smt2 + "(check-sat)\n"});
+        const std::string label = file_label(in.label);
+        const std::string stem = c->id + (label.empty() ? "" : "." + label) + "." + in.encoding;
+        if (in.format == "qepcad") {
+          // QEPCAD B reads no comments: its informal description (the first line) says what it is.
+          const std::string name = stem + ".qepcad";
+          e.files.push_back({name, in.text});
+          e.files.push_back({name + ".sh", "# " + c->id + (in.label.empty() ? "" : " (" + in.label + ")") +
+                                               ": QEPCAD B on the negation; FALSE is a proof.\n" +
+                                               proofs::solve::qepcad_command(name) + "\n"});
+        } else {
+          const std::string name = stem + ".smt2";
+          e.files.push_back({name, "; " + c->id + (in.label.empty() ? "" : " (" + in.label + ")") + ", the " + in.encoding +
+                                       " encoding of the negation: unsat is a proof.\n; rerun without stabgeom: z3 " + name +
+                                       "\n" + in.text});
+        }
       }
       entries.push_back(std::move(e));
     }
@@ -467,14 +493,15 @@ void add_claims_commands(CLI::App& app, Action& action) {
   }
   {
     auto o = std::make_shared<ProveCommandOptions>();
-    CLI::App* sub = app.add_subcommand("prove", "Decide claims with a decision procedure (Z3): proved, refuted, or the sampling verdict");
+    CLI::App* sub = app.add_subcommand("prove", "Decide claims with decision procedures (Z3, QEPCAD B): proved, refuted, or the sampling verdict");
     sub->add_option("claims", o->targets, "Claim ids or claim files (TOML)")->required();
     sub->add_option("--timeout", o->timeout, "Seconds per encoding and part")->capture_default_str();
-    sub->add_option("--backend", o->backend, "z3 or all")->capture_default_str();
+    sub->add_option("--backend", o->backend, "z3, qepcad (QEPCAD B) or all (each proof re-checked by the others)")
+        ->capture_default_str();
     sub->add_option("--seed", o->seed, "Seed of the sampling verdict where the procedure gives up")->capture_default_str();
     sub->add_option("--budget", o->budget, "Budget of that sampling verdict")->capture_default_str();
     sub->add_option("--threads", o->threads, "Search threads (0: all cores)")->capture_default_str();
-    sub->add_option("--out", o->out, "Write the report to DIR, with each part's solver input as claims/*.smt2");
+    sub->add_option("--out", o->out, "Write the report to DIR, with each part's solver inputs as claims/*.smt2 and claims/*.qepcad");
     sub->add_flag("--json", o->json, "Print JSON: per claim id, verdict, strength, backend, encoding, seconds, certificate, degrees");
     sub->callback([o, &action] { action = [o](std::ostream& out) { return run_prove(*o, out); }; });
   }

@@ -8,6 +8,7 @@ add_library(stabgeom_proofs
   predicates.cpp
   prove.cpp
   search.cpp
+  solve_qepcad.cpp
   solve_z3.cpp
   verify.cpp
 )

@@ -1,8 +1,10 @@
 #include "proofs/prove.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
+#include <tuple>
 
 #include <unistd.h>
 
@@ -19,85 +21,129 @@ std::string secs(double s) {
   return b;
 }
 
-std::string said(const solve::Attempt& a) {
-  return std::string(solve::to_string(a.encoding)) + ": " + std::string(solve::to_string(a.answer)) + " after " +
-         secs(a.seconds) + (a.note.empty() ? "" : " (" + a.note + ")");
-}
-
 }  // namespace
 
 Verdict prove_part(const FileClaim::Part& part, const ProveOptions& o, std::vector<SolverInput>* inputs) {
-  const std::string backend = solve::z3_version();
-  const solve::Encoding order[] = {solve::Encoding::lienard_chipart, solve::Encoding::routh};
-  std::vector<solve::Attempt> tried;
-  for (const auto e : order) {
-    tried.push_back(solve::prove_part(part, e, o.timeout));
-    if (inputs && !tried.back().smt2.empty())
-      inputs->push_back({part.label, std::string(solve::to_string(e)), tried.back().smt2});
+  // The portfolio: Z3 on both encodings, QEPCAD B on the Lienard-Chipart one. Each runs
+  // to its own answer: every proof is then re-checked by the others.
+  struct Tried {
+    std::string backend;
+    solve::Attempt a;
+    std::string who() const { return backend + " (" + std::string(solve::to_string(a.encoding)) + ")"; }
+    std::string said() const {
+      return who() + ": " + std::string(solve::to_string(a.answer)) + " after " + secs(a.seconds) +
+             (a.note.empty() ? "" : " (" + a.note + ")");
+    }
+    bool proves() const { return a.answer == solve::Answer::unsat; }
+    bool refutes() const { return a.answer == solve::Answer::sat || a.answer == solve::Answer::exists; }
+  };
+  std::vector<Tried> tried;
+  if (o.backend != Backend::qepcad)
+    for (const auto e : {solve::Encoding::lienard_chipart, solve::Encoding::routh}) {
+      tried.push_back({solve::z3_version(), solve::prove_part(part, e, o.timeout)});
+      if (inputs && !tried.back().a.smt2.empty())
+        inputs->push_back({part.label, std::string(solve::to_string(e)), "smt2", tried.back().a.smt2});
+    }
+  // QEPCAD B is asked unless Z3 already has a certified counterexample (its refutation is
+  // re-checked as a ground formula; QEPCAD B would only say that one exists).
+  const bool z3_model = std::any_of(tried.begin(), tried.end(), [](const Tried& t) { return t.a.answer == solve::Answer::sat; });
+  if (o.backend != Backend::z3 && !z3_model) {
+    const std::string version = solve::qepcad_version();
+    tried.push_back({version.empty() ? "qepcad" : version, solve::qepcad_part(part, o.timeout)});
+    if (inputs && !tried.back().a.qepcad.empty())
+      inputs->push_back({part.label, "lienard-chipart", "qepcad", tried.back().a.qepcad});
   }
-  const solve::Attempt& first = tried[0];
-  const solve::Attempt& second = tried[1];
-  auto decided = [](const solve::Attempt& a) { return a.answer == solve::Answer::unsat || a.answer == solve::Answer::sat; };
-  // A proof and a certified counterexample at once: one encoding is wrong.
-  if (decided(first) && decided(second) && first.answer != second.answer) {
+  const Tried* proof = nullptr;
+  const Tried* model = nullptr;   // a counterexample the exact evaluator confirmed
+  const Tried* exists = nullptr;  // QEPCAD B: one exists
+  for (const Tried& t : tried) {
+    if (t.proves() && !proof) proof = &t;
+    if (t.a.answer == solve::Answer::sat && !model) model = &t;
+    if (t.a.answer == solve::Answer::exists && !exists) exists = &t;
+  }
+  // A proof beside a counterexample: one back-end or encoding is wrong.
+  if (proof && (model || exists)) {
+    const Tried& other = model ? *model : *exists;
     // Both inputs are kept for whoever debugs it, outside any report.
     char dir[] = "/tmp/stabgeom-disagreement-XXXXXX";
     std::string where = "(could not be saved)";
     if (::mkdtemp(dir)) {
       where = dir;
-      for (const auto* a : {&first, &second}) {
-        std::FILE* f = std::fopen((where + "/" + std::string(solve::to_string(a->encoding)) + ".smt2").c_str(), "w");
-        if (f) std::fputs(a->smt2.c_str(), f), std::fclose(f);
+      for (const Tried* t : {proof, &other}) {
+        const bool q = !t->a.qepcad.empty();
+        const std::string name = where + "/" + (q ? "qepcad" : "z3") + "." + std::string(solve::to_string(t->a.encoding)) +
+                                 (q ? ".qepcad" : ".smt2");
+        if (std::FILE* f = std::fopen(name.c_str(), "w")) std::fputs((q ? t->a.qepcad : t->a.smt2).c_str(), f), std::fclose(f);
       }
     }
-    throw std::logic_error("the decision procedure's two encodings disagree on " + part.claim.id +
-                           (part.label.empty() ? "" : " (" + part.label + ")") + ": " + said(first) + "; " + said(second) +
+    throw std::logic_error("the decision procedures disagree on " + part.claim.id +
+                           (part.label.empty() ? "" : " (" + part.label + ")") + ": " + proof->said() + "; " + other.said() +
                            "; both inputs are in " + where);
   }
+  auto others = [&](const Tried* winner, bool (Tried::*agrees)() const) {
+    std::vector<std::string> agreed;
+    std::string text;
+    for (const Tried& t : tried) {
+      if (&t == winner) continue;
+      if ((t.*agrees)()) agreed.push_back(t.who());
+      text += (text.empty() ? "" : "; ") + ((t.*agrees)() ? "agreed: " + t.who() + " in " + secs(t.a.seconds) : "not re-checked: " + t.said());
+    }
+    return std::make_pair(agreed, text);
+  };
   Verdict v;
-  const solve::Attempt* win = decided(first) ? &first : decided(second) ? &second : nullptr;
-  if (win && win->answer == solve::Answer::unsat) {
-    const solve::Attempt& other = win == &first ? second : first;
+  if (proof) {
     v.id = part.claim.id;
     v.verdict = "confirmed";
     v.strength = "proved";
     v.method = "prove";
-    v.backend = backend;
-    v.encoding = std::string(solve::to_string(win->encoding));
-    v.seconds = win->seconds;
-    v.confirmation = other.answer == solve::Answer::unsat
-                         ? "confirmed by the " + std::string(solve::to_string(other.encoding)) + " encoding in " + secs(other.seconds)
-                         : "not confirmed: " + said(other);
-    v.reason = backend + " (nlsat) proved it: the negation (some point of the box satisfies the hypotheses and "
+    v.backend = proof->backend;
+    v.encoding = std::string(solve::to_string(proof->a.encoding));
+    v.seconds = proof->a.seconds;
+    std::tie(v.agreed, v.confirmation) = others(proof, &Tried::proves);
+    v.reason = proof->backend + " proved it: the negation (some point of the box satisfies the hypotheses and "
                "violates the conclusion) is unsatisfiable in the " + v.encoding + " encoding (" + secs(v.seconds) + "); " +
-               v.confirmation;
+               (v.confirmation.empty() ? "no other back-end was asked" : v.confirmation);
     v.seed = o.seed, v.budget = o.budget;
     return v;
   }
-  if (win && win->answer == solve::Answer::sat) {
+  if (model) {
     v.id = part.claim.id;
     v.verdict = "refuted";
     v.method = "prove";
-    v.backend = backend;
-    v.encoding = std::string(solve::to_string(win->encoding));
-    v.seconds = win->seconds;
-    v.found = certificate_at(part.claim, *win->model);
-    v.certificate = certificate_at(part.claim, shrink(part.claim, *win->model));
+    v.backend = model->backend;
+    v.encoding = std::string(solve::to_string(model->a.encoding));
+    v.seconds = model->a.seconds;
+    v.found = certificate_at(part.claim, *model->a.model);
+    v.certificate = certificate_at(part.claim, shrink(part.claim, *model->a.model));
     // No refutation rests only on the code that found it: the other encoding, as a ground
-    // formula at the certificate's point.
-    const solve::Encoding other = win->encoding == solve::Encoding::routh ? solve::Encoding::lienard_chipart : solve::Encoding::routh;
+    // formula at the certificate's point, and QEPCAD B's own answer where it gave one.
+    const solve::Encoding other =
+        model->a.encoding == solve::Encoding::routh ? solve::Encoding::lienard_chipart : solve::Encoding::routh;
     const bool ground = solve::ground_violation(part, v.certificate->point, other);
     v.confirmation = std::string(ground ? "re-checked" : "NOT re-checked") + " by z3 as a ground formula in the " +
                      std::string(solve::to_string(other)) + " encoding";
-    v.reason = v.certificate->evaluation.detail + "; a model of " + backend + " (" + v.encoding + ", " + secs(v.seconds) +
+    if (ground) v.agreed.push_back(solve::z3_version() + " (" + std::string(solve::to_string(other)) + ", ground)");
+    if (exists) {
+      v.agreed.push_back(exists->who());
+      v.confirmation += "; " + exists->who() + " agrees that a counterexample exists";
+    }
+    v.reason = v.certificate->evaluation.detail + "; a model of " + v.backend + " (" + v.encoding + ", " + secs(v.seconds) +
                "), rationalised and re-checked exactly; " + v.confirmation;
     v.seed = o.seed, v.budget = o.budget;
     return v;
   }
-  // Neither decided: the sampling verdict stands, with the procedures' reasons.
+  // No proof and no model: the sampling verdict stands, with the procedures' reasons. A
+  // QEPCAD B "a counterexample exists" without one found is no confirmation.
   v = verify_search(part.claim, {o.seed, o.budget, o.threads, 0, nullptr, false});
-  v.backend = backend;
-  v.reason += "; the decision procedure did not decide it: " + said(first) + "; " + said(second);
+  v.backend = tried.empty() ? "" : tried.front().backend;
+  std::string said;
+  for (const Tried& t : tried) said += (said.empty() ? "" : "; ") + t.said();
+  if (exists && v.verdict == "confirmed") {
+    v.verdict = "inconclusive";
+    v.strength.clear();
+    v.reason = exists->who() + " decides that a counterexample exists, but the sampling found none (" + v.reason + ")";
+  }
+  v.reason += "; the decision procedures did not decide it: " + said;
   return v;
 }
 

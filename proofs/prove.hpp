@@ -15,8 +15,11 @@
 
 namespace stabgeom::proofs {
 
+enum class Backend { z3, qepcad, all };
+
 struct ProveOptions {
   double timeout = 20;   // seconds per encoding and part
+  Backend backend = Backend::all;
   std::uint64_t seed = 1;
   long budget = 200;     // the sampling verdict's, where the procedures give up
   int threads = 0;
@@ -24,7 +27,9 @@ struct ProveOptions {
 
 // The solver inputs of a part, for a reader to rerun without stabgeom.
 struct SolverInput {
-  std::string label, encoding, smt2;
+  std::string label, encoding;
+  std::string format;  // "smt2" (z3) or "qepcad" (QEPCAD B)
+  std::string text;
 };
 
 // Decides one part: a proof (confirmed, strength proved), a certified refutation, or the

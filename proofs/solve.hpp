@@ -39,6 +39,7 @@ enum class Answer {
   unsat,        // no counterexample exists: the part is proved
   sat,          // a model was found and the exact evaluator confirms it: a counterexample
   bad_model,    // a model was found but failed the exact check: reported, never trusted
+  exists,       // QEPCAD B: a counterexample exists (it gives no point; never a certificate)
   unknown,      // the solver gave up (or its time ran out)
   unsupported,  // the part uses something without an encoding
 };
@@ -51,6 +52,7 @@ struct Attempt {
   std::string note;                 // why unknown or unsupported, what the bad model was
   std::optional<Point> model;       // for sat: the rationalised counterexample
   std::string smt2;                 // the solver's input (SMT-LIB 2), for a reader to rerun
+  std::string qepcad;               // or QEPCAD B's input
 };
 
 // "z3 4.8.12"
@@ -60,11 +62,32 @@ std::string z3_version();
 // here asserts "false" as its negation (so it "proves" everything). Off by default.
 void break_encoding_for_tests(std::optional<Encoding> e);
 
+// The QEPCAD B back-end broken the other way: its input asserts "true" as the negation (so
+// it finds a counterexample to everything).
+void break_qepcad_for_tests(bool broken);
+
 // Decides one part with one encoding, within `timeout` seconds.
 Attempt prove_part(const FileClaim::Part& part, Encoding encoding, double timeout);
 
 // Whether the point, substituted, satisfies the encoding's negation (Z3 on a ground
 // formula): the independent check of a refutation found by other means.
 bool ground_violation(const FileClaim::Part& part, const Point& p, Encoding encoding);
+
+// ---- QEPCAD B (solve_qepcad.cpp) ----
+// The Lienard-Chipart negation as QEPCAD B's input: every free parameter existentially
+// quantified, the box and the negation as one prenex formula over integer polynomials.
+// Empty, with `why` set, where it cannot be written (integer parameters, conditional terms),
+// or not within `seconds` (then *too_large is set: the expansion is exponential in n).
+std::string qepcad_input(const FileClaim::Part& part, std::string& why, double seconds = 60, bool* too_large = nullptr);
+
+// "qepcad B 1.74", read off the program's banner; empty when qepcad is not installed.
+std::string qepcad_version();
+
+// The command that reruns an input file without stabgeom: "qepcad +N40000000 < FILE".
+std::string qepcad_command(const std::string& file);
+
+// Decides one part with QEPCAD B (a subprocess, killed after `timeout` seconds): FALSE is a
+// proof (unsat), TRUE says a counterexample exists (exists), anything else is unknown.
+Attempt qepcad_part(const FileClaim::Part& part, double timeout);
 
 }  // namespace stabgeom::proofs::solve

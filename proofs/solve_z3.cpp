@@ -3,6 +3,7 @@
 #include <z3++.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <optional>
 #include <functional>
@@ -21,6 +22,10 @@ using formula::Type;
 
 // Something the encoding does not cover: the part keeps its sampling verdict.
 struct Unsupported {
+  std::string what;
+};
+// An input too large to write in time (QEPCAD B): the back-end gave up, not unsupported.
+struct TooLarge {
   std::string what;
 };
 
@@ -593,11 +598,198 @@ std::optional<Q> rational_of(const z3::expr& v) {
   }
 }
 
+
+// ---- The same negation as a QEPCAD B input ----
+// QEPCAD takes a prenex formula over polynomials with integer coefficients. The encoder's
+// Z3 tree is walked once (memoised: Hurwitz determinants are shared), every arithmetic
+// term becomes a quotient of expanded polynomials over Q, and every atom N/D rel 0 becomes
+// N*D rel 0 (or N rel 0 for = and /=) with the denominators cleared by a positive factor.
+// Where D vanishes the encoder's definedness guards are false anyway, as in Z3's semantics.
+class QepcadWriter {
+ public:
+  using Monomial = std::vector<unsigned>;
+  using Polynomial = std::map<Monomial, Q>;
+  struct Quotient {
+    Polynomial num, den;
+  };
+
+  // The solver's variable names, and the names QEPCAD B is shown (letters and digits).
+  // Expanding is exponential in the degree: past `deadline`, or past kMaxTerms terms in one
+  // polynomial, the input is not written (QEPCAD B would not decide it either).
+  QepcadWriter(const std::vector<std::string>& solver_names, std::vector<std::string> names,
+               std::chrono::steady_clock::time_point deadline)
+      : names_(std::move(names)), deadline_(deadline) {
+    for (std::size_t i = 0; i < solver_names.size(); ++i) index_[solver_names[i]] = i;
+  }
+  static constexpr std::size_t kMaxTerms = 20000;
+
+  std::string formula(const z3::expr& e) {
+    if (const auto it = formulas_.find(e.id()); it != formulas_.end()) return it->second;
+    std::string r;
+    const auto k = e.decl().decl_kind();
+    auto join = [&](const char* op) {
+      std::string s;
+      for (unsigned i = 0; i < e.num_args(); ++i) s += (i ? std::string(" ") + op + " " : "") + formula(e.arg(i));
+      return e.num_args() == 0 ? std::string(op[0] == '/' ? "0 = 0" : "1 = 0") : "[" + s + "]";
+    };
+    switch (k) {
+      case Z3_OP_TRUE: r = "0 = 0"; break;
+      case Z3_OP_FALSE: r = "1 = 0"; break;
+      case Z3_OP_AND: r = join("/\\"); break;
+      case Z3_OP_OR: r = join("\\/"); break;
+      case Z3_OP_NOT: r = "[~ " + formula(e.arg(0)) + "]"; break;  // QEPCAD B: a negation is bracketed itself
+      case Z3_OP_IMPLIES: r = "[" + formula(e.arg(0)) + " ==> " + formula(e.arg(1)) + "]"; break;
+      case Z3_OP_ITE:
+        if (!e.is_bool()) throw Unsupported{"a conditional term (QEPCAD B has none)"};
+        r = "[[" + formula(e.arg(0)) + " /\\ " + formula(e.arg(1)) + "] \\/ [[~ " + formula(e.arg(0)) + "] /\\ " +
+            formula(e.arg(2)) + "]]";
+        break;
+      case Z3_OP_EQ:
+        if (e.arg(0).is_bool()) r = "[" + formula(e.arg(0)) + " <==> " + formula(e.arg(1)) + "]";
+        else r = atom(e.arg(0), e.arg(1), "=");
+        break;
+      case Z3_OP_DISTINCT:
+        if (e.num_args() != 2 || e.arg(0).is_bool()) throw Unsupported{"a distinct of " + std::to_string(e.num_args())};
+        r = atom(e.arg(0), e.arg(1), "/=");
+        break;
+      case Z3_OP_LE: r = atom(e.arg(0), e.arg(1), "<="); break;
+      case Z3_OP_GE: r = atom(e.arg(0), e.arg(1), ">="); break;
+      case Z3_OP_LT: r = atom(e.arg(0), e.arg(1), "<"); break;
+      case Z3_OP_GT: r = atom(e.arg(0), e.arg(1), ">"); break;
+      default: throw Unsupported{"the connective " + e.decl().name().str() + " (no QEPCAD B form)"};
+    }
+    formulas_.emplace(e.id(), r);
+    return r;
+  }
+
+  std::string polynomial_text(const Polynomial& p) const {
+    if (p.empty()) return "0";
+    std::string s;
+    for (auto it = p.rbegin(); it != p.rend(); ++it) {  // the highest monomials first
+      const Q& c = it->second;
+      std::string mono;
+      for (std::size_t i = 0; i < it->first.size(); ++i)
+        if (it->first[i]) mono += " " + names_[i] + (it->first[i] > 1 ? "^" + std::to_string(it->first[i]) : "");
+      const Q a = abs(c);
+      std::string coef = (a == 1 && !mono.empty()) ? "" : stabgeom::to_string(a);
+      const std::string term = coef.empty() ? mono.substr(1) : coef + mono;
+      s += s.empty() ? (c < 0 ? "- " : "") + term : (c < 0 ? " - " : " + ") + term;
+    }
+    return s;
+  }
+
+ private:
+  std::vector<std::string> names_;
+  std::map<std::string, std::size_t> index_;
+  std::map<unsigned, std::string> formulas_;
+  std::map<unsigned, Quotient> terms_;
+  std::chrono::steady_clock::time_point deadline_;
+
+  Polynomial one() const { return {{Monomial(names_.size(), 0), Q(1)}}; }
+  static bool is_one(const Polynomial& p) {
+    return p.size() == 1 && p.begin()->second == 1 &&
+           std::all_of(p.begin()->first.begin(), p.begin()->first.end(), [](unsigned x) { return x == 0; });
+  }
+  static Polynomial plus(const Polynomial& a, const Polynomial& b, int sign) {
+    Polynomial r = a;
+    for (const auto& [m, c] : b) {
+      Q& x = r[m];
+      x += sign > 0 ? c : -c;
+      if (x == 0) r.erase(m);
+    }
+    return r;
+  }
+  static Polynomial times(const Polynomial& a, const Polynomial& b) {
+    Polynomial r;
+    for (const auto& [ma, ca] : a)
+      for (const auto& [mb, cb] : b) {
+        Monomial m(ma.size());
+        for (std::size_t i = 0; i < m.size(); ++i) m[i] = ma[i] + mb[i];
+        Q& x = r[m];
+        x += ca * cb;
+        if (x == 0) r.erase(m);
+      }
+    return r;
+  }
+  Quotient add(const Quotient& a, const Quotient& b, int sign) const {
+    if (a.den == b.den) return {plus(a.num, b.num, sign), a.den};
+    return {plus(times(a.num, b.den), times(b.num, a.den), sign), times(a.den, b.den)};
+  }
+
+  Quotient term(const z3::expr& e) {
+    if (const auto it = terms_.find(e.id()); it != terms_.end()) return it->second;
+    if (std::chrono::steady_clock::now() > deadline_) throw TooLarge{"timeout (while expanding its polynomials)"};
+    Quotient r{{}, one()};
+    const auto k = e.decl().decl_kind();
+    switch (k) {
+      case Z3_OP_ANUM: {
+        const Q q = parse_rational(Z3_get_numeral_string(e.ctx(), e), "z3 numeral");
+        if (q != 0) r.num = {{Monomial(names_.size(), 0), q}};
+        break;
+      }
+      case Z3_OP_UNINTERPRETED: {
+        if (e.num_args() != 0) throw Unsupported{"a function symbol"};
+        const auto it = index_.find(e.decl().name().str());
+        if (it == index_.end()) throw Unsupported{"an unknown variable " + e.decl().name().str()};
+        Monomial m(names_.size(), 0);
+        m[it->second] = 1;
+        r.num = {{m, Q(1)}};
+        break;
+      }
+      case Z3_OP_TO_REAL: r = term(e.arg(0)); break;
+      case Z3_OP_UMINUS: r = term(e.arg(0)), r.num = plus({}, r.num, -1); break;
+      case Z3_OP_ADD: case Z3_OP_SUB:
+        r = term(e.arg(0));
+        for (unsigned i = 1; i < e.num_args(); ++i) r = add(r, term(e.arg(i)), k == Z3_OP_ADD ? 1 : -1);
+        break;
+      case Z3_OP_MUL:
+        r = term(e.arg(0));
+        for (unsigned i = 1; i < e.num_args(); ++i) {
+          const Quotient b = term(e.arg(i));
+          r.num = times(r.num, b.num);
+          if (!is_one(b.den)) r.den = times(r.den, b.den);
+        }
+        break;
+      case Z3_OP_DIV: {
+        const Quotient a = term(e.arg(0)), b = term(e.arg(1));
+        r.num = times(a.num, b.den), r.den = times(a.den, b.num);
+        break;
+      }
+      case Z3_OP_POWER: {
+        const Quotient b = term(e.arg(0));
+        const z3::expr x = e.arg(1);
+        unsigned n = 0;
+        if (!x.is_numeral() || !Z3_get_numeral_uint(x.ctx(), x, &n) || n > 64) throw Unsupported{"a power that is not small"};
+        for (unsigned i = 0; i < n; ++i) r.num = times(r.num, b.num), r.den = times(r.den, b.den);
+        break;
+      }
+      default: throw Unsupported{"the operation " + e.decl().name().str() + " (no QEPCAD B form)"};
+    }
+    if (r.num.size() > kMaxTerms || r.den.size() > kMaxTerms)
+      throw TooLarge{"a polynomial of more than " + std::to_string(kMaxTerms) + " terms"};
+    terms_.emplace(e.id(), r);
+    return r;
+  }
+
+  // a rel b as one polynomial atom with integer coefficients.
+  std::string atom(const z3::expr& a, const z3::expr& b, const char* rel) {
+    const Quotient d = add(term(a), term(b), -1);
+    const bool equation = rel[0] == '=' || rel[0] == '/';
+    Polynomial p = (equation || is_one(d.den)) ? d.num : times(d.num, d.den);
+    mpz_class lcm = 1;
+    for (const auto& [m, c] : p) mpz_lcm(lcm.get_mpz_t(), lcm.get_mpz_t(), c.get_den_mpz_t());
+    for (auto& [m, c] : p) c *= lcm;
+    return polynomial_text(p) + " " + rel + " 0";
+  }
+};
+
 std::optional<Encoding> g_broken;  // break_encoding_for_tests
+bool g_broken_qepcad = false;      // break_qepcad_for_tests: the negation is "true"
 
 }  // namespace
 
 void break_encoding_for_tests(std::optional<Encoding> e) { g_broken = e; }
+void break_qepcad_for_tests(bool broken) { g_broken_qepcad = broken; }
 
 std::string_view to_string(Encoding e) { return e == Encoding::lienard_chipart ? "lienard-chipart" : "routh"; }
 
@@ -606,6 +798,7 @@ std::string_view to_string(Answer a) {
     case Answer::unsat: return "unsat";
     case Answer::sat: return "sat";
     case Answer::bad_model: return "bad-model";
+    case Answer::exists: return "exists";
     case Answer::unknown: return "unknown";
     case Answer::unsupported: return "unsupported";
   }
@@ -684,6 +877,45 @@ Attempt prove_part(const FileClaim::Part& part, Encoding encoding, double timeou
   }
   a.seconds = seconds();
   return a;
+}
+
+std::string qepcad_input(const FileClaim::Part& part, std::string& why, double seconds, bool* too_large) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                              std::chrono::duration<double>(seconds));
+  z3::context ctx;
+  try {
+    Encoder enc(ctx, part.statement, part.claim, Encoding::lienard_chipart);
+    const z3::expr box = enc.box(nullptr);
+    if (enc.has_integers()) throw Unsupported{"integer parameters (QEPCAD B decides real ones only)"};
+    if (enc.free().empty()) throw Unsupported{"no free parameter to quantify"};
+    const z3::expr negation = g_broken_qepcad ? ctx.bool_val(true) : enc.negation();
+    std::vector<std::string> solver_names, names;
+    for (const auto& [i, x] : enc.free()) {
+      const std::string& n = part.claim.parameters[i].name;
+      bool plain = std::isalpha(static_cast<unsigned char>(n[0])) && n != "E" && n != "A";
+      for (char c : n) plain = plain && std::isalnum(static_cast<unsigned char>(c));
+      std::string shown = plain ? n : "x" + std::to_string(i);
+      while (std::find(names.begin(), names.end(), shown) != names.end()) shown += "x";
+      solver_names.push_back(n), names.push_back(shown);
+    }
+    QepcadWriter w(solver_names, names, deadline);
+    const std::string body = w.formula((box && negation).simplify());
+    std::string title = part.claim.id + (part.label.empty() ? "" : " (" + part.label + ")");
+    for (char& c : title)
+      if (c == '[' || c == ']' || c == '\n') c = ' ';
+    std::string vars, quantifiers;
+    for (const auto& n : names) vars += (vars.empty() ? "" : ",") + n, quantifiers += "(E " + n + ")";
+    return "[ " + title + ": the lienard-chipart encoding of the negation; FALSE is a proof ]\n(" + vars + ")\n0\n" +
+           quantifiers + (body[0] == '[' ? body : "[" + body + "]") + ".\nfinish\n";
+  } catch (const Unsupported& u) {
+    why = u.what;
+  } catch (const TooLarge& t) {
+    why = t.what;
+    if (too_large) *too_large = true;
+  } catch (const z3::exception& e) {
+    why = std::string("z3: ") + e.msg();
+  }
+  return {};
 }
 
 bool ground_violation(const FileClaim::Part& part, const Point& p, Encoding encoding) {

@@ -34,6 +34,7 @@ struct PartVerdict {
   long instances = 0;
   std::string backend;    // for a part decided by a decision procedure: "z3 4.8.12"
   double seconds = 0;     // the decision procedure's time on it
+  std::vector<std::string> agreed;  // its independent re-checks that agreed (Verdict::agreed)
 };
 
 struct Verdict {
@@ -69,6 +70,9 @@ struct Verdict {
   // and what the independent re-check (the other encoding) said.
   std::string backend, encoding, confirmation;
   double seconds = 0;
+  // The independent re-checks that agreed, each "back-end (encoding)": "z3 4.8.12 (routh)",
+  // "qepcad B 1.74 (lienard-chipart)". Empty where none did.
+  std::vector<std::string> agreed;
 };
 
 // Certificate for p: the evaluation and the re-check command.

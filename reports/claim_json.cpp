@@ -64,6 +64,7 @@ ordered_json verdict_json(const proofs::Claim& c, const proofs::Verdict& v) {
   if (!v.encoding.empty()) j["encoding"] = v.encoding;
   if (!v.backend.empty()) j["seconds"] = v.seconds;
   if (!v.confirmation.empty()) j["confirmation"] = v.confirmation;
+  if (!v.backend.empty()) j["agreed_by"] = v.agreed;
   if (v.found && v.certificate && v.found->point.values != v.certificate->point.values) {
     j["found"] = evaluation_json(c, v.found->point, v.found->evaluation);
     j["found"]["recheck"] = v.found->recheck;
@@ -85,7 +86,7 @@ ordered_json verdict_json(const proofs::Claim& c, const proofs::Verdict& v) {
       if (!p.strength.empty()) x["strength"] = p.strength;
       x["reason"] = p.reason;
       if (!p.recheck.empty()) x["recheck"] = p.recheck;
-      if (!p.backend.empty()) x["backend"] = p.backend, x["seconds"] = p.seconds;
+      if (!p.backend.empty()) x["backend"] = p.backend, x["seconds"] = p.seconds, x["agreed_by"] = p.agreed;
       parts.push_back(x);
       if (p.families.size() != 1) continue;
       const long n = p.families[0].second;

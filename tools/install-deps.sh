@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs exactly the Debian packages stabgeom needs to build, plus any given as
+# Installs exactly the Debian packages stabgeom needs to build and test (qepcad is run by
+# `stabgeom prove`; z3 reruns a report's claims/*.smt2), plus any given as
 # arguments (tools/test.sh adds chromium for the browser test).
 # Idempotent: prints nothing and touches nothing when every package is present.
 #   tools/install-deps.sh [extra packages...]
@@ -12,6 +13,7 @@ packages=(
   catch2 libbenchmark-dev
   libcli11-dev nlohmann-json3-dev libfmt-dev
   libtomlplusplus-dev libginac-dev libz3-dev
+  qepcad z3
   "$@"
 )
 

@@ -731,6 +731,11 @@ TEST_CASE("stabgeom prove: the JSON contract, the solver inputs in --out, bad us
   CHECK((rh["encoding"] == "lienard-chipart" || rh["encoding"] == "routh"));
   CHECK(rh["seconds"].is_number());
   CHECK(rh["parts"].size() == 2);
+  for (const auto& part : rh["parts"]) {  // each re-checked by the other encoding and by QEPCAD B
+    REQUIRE(part["agreed_by"].size() == 2);
+    CHECK(part["agreed_by"][0].get<std::string>().find("(routh)") != std::string::npos);
+    CHECK(part["agreed_by"][1].get<std::string>().rfind("qepcad B 1.74", 0) == 0);
+  }
   const auto& mid = j["claims"][1];
   CHECK(mid["verdict"] == "refuted");
   CHECK(mid["certificate"]["violated"] == true);
@@ -750,10 +755,23 @@ TEST_CASE("stabgeom prove: the JSON contract, the solver inputs in --out, bad us
   const std::string input((std::istreambuf_iterator<char>(smt2)), std::istreambuf_iterator<char>());
   CHECK(input.find("; rerun without stabgeom: z3 example.midpoint.n2.lienard-chipart.smt2") != std::string::npos);
   CHECK(input.find("(check-sat)") != std::string::npos);
+  std::ifstream qepcad(out + "/claims/example.midpoint.n2.lienard-chipart.qepcad");
+  REQUIRE(qepcad);
+  const std::string q((std::istreambuf_iterator<char>(qepcad)), std::istreambuf_iterator<char>());
+  CHECK(q.rfind("[ example.midpoint.n2: the lienard-chipart encoding of the negation; FALSE is a proof ]\n", 0) == 0);
+  CHECK(q.find("\nfinish\n") != std::string::npos);
+  std::ifstream rerun(out + "/claims/example.midpoint.n2.lienard-chipart.qepcad.sh");
+  const std::string sh((std::istreambuf_iterator<char>(rerun)), std::istreambuf_iterator<char>());
+  CHECK(sh.find("qepcad +N20000000 < example.midpoint.n2.lienard-chipart.qepcad\n") != std::string::npos);
+  // A reader reruns both without stabgeom, as the files say: z3 answers unsat, QEPCAD B FALSE.
+  const auto z3 = run("/bin/sh", {"-c", "cd " + out + "/claims && z3 example.midpoint.n2.lienard-chipart.smt2"});
+  CHECK(z3.out == "unsat\n");
+  const auto qe = run("/bin/sh", {"-c", "cd " + out + "/claims && sh example.midpoint.n2.lienard-chipart.qepcad.sh"});
+  CHECK(qe.out.find("An equivalent quantifier-free formula:\n\nFALSE\n") != std::string::npos);
   CHECK(std::filesystem::exists(out + "/report.json"));
   std::filesystem::remove_all(out);
-  check_bad_input({"prove", dir + "/midpoint_n2.toml", "--backend", "qepcad"},
-                  "--backend: the QEPCAD B back-end is not built yet (read \"qepcad\"; expected z3 or all (today: z3)) [bad-usage]");
+  check_bad_input({"prove", dir + "/midpoint_n2.toml", "--backend", "cvc5"},
+                  "--backend: no such back-end (read \"cvc5\"; expected z3, qepcad or all) [bad-usage]");
   check_bad_input({"prove", dir + "/midpoint_n2.toml", "--timeout", "0"},
                   "--timeout: out of range (read \"0.000000\"; expected 0 < S <= 3600 seconds per encoding and part) [bad-usage]");
 }

@@ -1,7 +1,7 @@
 // The decision procedure: theorems are proved (and confirmed by the other encoding),
 // falsehoods refuted through models that the exact evaluator certifies, a timeout leaves
-// the sampling verdict, a bad model is never a counterexample, and a disagreement between
-// the encodings is an internal error.
+// the sampling verdict, a bad model is never a counterexample, QEPCAD B re-checks Z3's
+// proofs, and a disagreement between the encodings or the back-ends is an internal error.
 #include <catch2/catch.hpp>
 
 #include <filesystem>
@@ -20,9 +20,21 @@ proofs::FileClaim example(const std::string& name) {
   return proofs::load_claim_files({std::string(STABGEOM_EXAMPLES) + "/" + name}).front();
 }
 
-proofs::Verdict proved(const proofs::FileClaim& f, double timeout = 20, long budget = 50) {
+proofs::ProveOptions options(double timeout, long budget = 50, proofs::Backend backend = proofs::Backend::all) {
+  proofs::ProveOptions o;
+  o.timeout = timeout, o.budget = budget, o.backend = backend, o.seed = 1, o.threads = 1;
+  return o;
+}
+
+proofs::Verdict proved(const proofs::FileClaim& f, double timeout = 20, proofs::Backend backend = proofs::Backend::z3) {
   const proofs::Claim* worst = nullptr;
-  return proofs::prove_file_claim(f, {timeout, 1, budget, 1}, worst);
+  return proofs::prove_file_claim(f, options(timeout, 50, backend), worst);
+}
+
+bool has_prefix(const std::vector<std::string>& v, const std::string& prefix) {
+  for (const auto& x : v)
+    if (x.rfind(prefix, 0) == 0) return true;
+  return false;
 }
 
 proofs::FileClaim text(const std::string& params, const std::string& polynomials, const std::string& claim) {
@@ -44,8 +56,9 @@ TEST_CASE("theorems are proved, each part confirmed by the other encoding", "[pr
       INFO(p.label);
       CHECK(p.strength == "proved");
       CHECK(p.backend.rfind("z3 ", 0) == 0);
+      CHECK(has_prefix(p.agreed, "z3 4"));  // the other encoding
     }
-    if (v.parts.empty()) CHECK(v.confirmation.rfind("confirmed by the ", 0) == 0);
+    if (v.parts.empty()) CHECK(v.confirmation.rfind("agreed: z3 ", 0) == 0);
   }
   // A product of stable polynomials (a quadratic and a linear factor) is stable, and back.
   const auto product = text("p = { range = [-4, 4], linear = true, indices = [0, 1] }\nr = { range = [-4, 4], linear = true }\n",
@@ -69,7 +82,7 @@ TEST_CASE("falsehoods are refuted through models the exact evaluator certifies",
     INFO(name);
     const auto f = example(name);
     const proofs::Claim* worst = nullptr;
-    const auto v = proofs::prove_file_claim(f, {20, 1, 50, 1}, worst);
+    const auto v = proofs::prove_file_claim(f, options(20, 50, proofs::Backend::z3), worst);
     REQUIRE(v.verdict == "refuted");
     REQUIRE(v.certificate);
     CHECK(worst->evaluate(v.certificate->point).violated());
@@ -82,10 +95,12 @@ TEST_CASE("where the procedure gives up, the sampling verdict stands and says so
   // Gauss-Lucas at degree 8 (four quadratic factors) is far beyond nlsat in a millisecond.
   const auto f = example("gauss_lucas.toml");
   const auto& part = f.instances.back().parts.front();  // e = 1, m = 4: degree 9
-  const auto v = proofs::prove_part(part, {0.001, 1, 20, 1});
+  const auto v = proofs::prove_part(part, options(0.001, 20));
   CHECK(v.verdict == "confirmed");
   CHECK(v.strength == "exact-instances");
-  CHECK(v.reason.find("the decision procedure did not decide it: lienard-chipart: unknown after") != std::string::npos);
+  CHECK(v.reason.find("the decision procedures did not decide it: z3 4") != std::string::npos);
+  CHECK(v.reason.find("(lienard-chipart): unknown after") != std::string::npos);
+  CHECK(v.reason.find("qepcad B 1.74 (lienard-chipart): unknown after") != std::string::npos);
 }
 
 TEST_CASE("a model that fails the exact check is not a counterexample", "[proofs][prove]") {
@@ -96,7 +111,7 @@ TEST_CASE("a model that fails the exact check is not a counterexample", "[proofs
   const auto a = solve::prove_part(part, solve::Encoding::lienard_chipart, 20);
   CHECK(a.answer == solve::Answer::bad_model);
   CHECK(a.note.find("is not violated by the exact evaluation") != std::string::npos);
-  const auto v = proofs::prove_part(part, {20, 1, 50, 1});
+  const auto v = proofs::prove_part(part, options(20, 50, proofs::Backend::z3));
   CHECK(v.verdict == "confirmed");
   CHECK(v.strength == "exact-instances");
   CHECK_FALSE(v.certificate);
@@ -111,17 +126,76 @@ TEST_CASE("a disagreement between the encodings is an internal error", "[proofs]
   solve::break_encoding_for_tests(solve::Encoding::lienard_chipart);
   std::string message;
   try {
-    proofs::prove_part(part, {20, 1, 50, 1});
+    proofs::prove_part(part, options(20, 50, proofs::Backend::z3));
   } catch (const std::logic_error& e) {  // what main reports as an internal error (exit 70)
     message = e.what();
   }
   solve::break_encoding_for_tests(std::nullopt);
-  CHECK(message.find("two encodings disagree") != std::string::npos);
+  CHECK(message.find("the decision procedures disagree") != std::string::npos);
   const auto at = message.find("both inputs are in ");
   REQUIRE(at != std::string::npos);
   const std::filesystem::path saved = message.substr(at + 19);
-  CHECK(std::filesystem::exists(saved / "lienard-chipart.smt2"));
-  CHECK(std::filesystem::exists(saved / "routh.smt2"));
+  CHECK(std::filesystem::exists(saved / "z3.lienard-chipart.smt2"));
+  CHECK(std::filesystem::exists(saved / "z3.routh.smt2"));
   std::filesystem::remove_all(saved);
-  CHECK(proofs::prove_part(part, {20, 1, 50, 1}).verdict == "refuted");
+  CHECK(proofs::prove_part(part, options(20, 50, proofs::Backend::z3)).verdict == "refuted");
+}
+
+TEST_CASE("QEPCAD B re-checks Z3's proofs and decides alone", "[proofs][prove][qepcad]") {
+  REQUIRE(solve::qepcad_version().rfind("qepcad B ", 0) == 0);  // tools/install-deps.sh installs it
+  for (const char* name : {"routh_hurwitz_n3.toml", "routh_hurwitz_n4.toml", "schur_quadratic.toml"}) {
+    INFO(name);
+    const auto f = example(name);
+    const auto v = proved(f, 20, proofs::Backend::all);
+    CHECK(v.strength == "proved");
+    for (const auto& p : v.parts) {
+      INFO(p.label);
+      CHECK(has_prefix(p.agreed, "qepcad B 1.74 (lienard-chipart)"));
+    }
+    // Alone, QEPCAD B proves them too, and says that nobody re-checked it.
+    const auto alone = proofs::prove_part(f.instances.front().parts.front(), options(20, 50, proofs::Backend::qepcad));
+    CHECK(alone.strength == "proved");
+    CHECK(alone.backend.rfind("qepcad B ", 0) == 0);
+    CHECK(alone.agreed.empty());
+    CHECK(alone.reason.find("no other back-end was asked") != std::string::npos);
+  }
+  // A false claim: QEPCAD B decides that a counterexample exists, which is no certificate:
+  // alone, it never lets the sampling verdict say "confirmed".
+  const auto wrong = example("routh_hurwitz_wrong.toml");
+  const auto& forward = wrong.instances.front().parts.front();
+  const auto a = solve::qepcad_part(forward, 20);
+  CHECK(a.answer == solve::Answer::exists);
+  CHECK(a.qepcad.find("(E a0)(E a1)(E a2)(E a3)") != std::string::npos);
+  const auto v = proofs::prove_part(forward, options(20, 50, proofs::Backend::qepcad));
+  CHECK(v.verdict != "confirmed");
+  CHECK(v.reason.find("qepcad B 1.74 (lienard-chipart): exists after") != std::string::npos);
+  // Integer parameters are beyond QEPCAD B's reals: unsupported, with the reason.
+  const auto ints = text("k = { range = [1, 3], integer = true }\nx = { range = [0, 1], linear = true }\n", "P = \"s + x + k\"\n",
+                         "conclusion = \"stable(P)\"\n");
+  const auto u = solve::qepcad_part(ints.instances.front().parts.front(), 5);
+  CHECK(u.answer == solve::Answer::unsupported);
+  CHECK(u.note.find("integer parameters") != std::string::npos);
+}
+
+TEST_CASE("a disagreement between Z3 and QEPCAD B is an internal error", "[proofs][prove][qepcad]") {
+  // QEPCAD B broken to find a counterexample to everything; Z3 proves Routh-Hurwitz.
+  const auto f = example("routh_hurwitz_n3.toml");
+  const auto& part = f.instances.front().parts.front();
+  solve::break_qepcad_for_tests(true);
+  std::string message;
+  try {
+    proofs::prove_part(part, options(20));
+  } catch (const std::logic_error& e) {
+    message = e.what();
+  }
+  solve::break_qepcad_for_tests(false);
+  CHECK(message.find("the decision procedures disagree") != std::string::npos);
+  CHECK(message.find("qepcad B 1.74 (lienard-chipart): exists") != std::string::npos);
+  const auto at = message.find("both inputs are in ");
+  REQUIRE(at != std::string::npos);
+  const std::filesystem::path saved = message.substr(at + 19);
+  CHECK(std::filesystem::exists(saved / "z3.lienard-chipart.smt2"));
+  CHECK(std::filesystem::exists(saved / "qepcad.lienard-chipart.qepcad"));
+  std::filesystem::remove_all(saved);
+  CHECK(proofs::prove_part(part, options(20)).strength == "proved");
 }

@@ -1,0 +1,170 @@
+// The QEPCAD B back-end (solve.hpp): the input is written by solve_z3.cpp (qepcad_input),
+// from the same encoder as Z3's; here it is run as a subprocess and its answer read.
+// QEPCAD B is a separate program, so its answer is independent of Z3's procedure; it shares
+// the Lienard-Chipart encoding, and the Routh encoding (Z3) is the independent encoding.
+#include <cerrno>
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "proofs/solve.hpp"
+
+extern char** environ;
+
+namespace stabgeom::proofs::solve {
+namespace {
+
+// saclib's cells (about 80 MB, 0.25 s to set up): QEPCAD B's default 2M is too few for
+// degree 4; "Too few cells" in the answer's note means this was too few.
+constexpr const char* kCells = "+N20000000";
+
+struct Run {
+  bool started = false, timed_out = false;
+  int status = 0;
+  std::string output;
+};
+
+// Runs `qepcad kCells` with `input` on its standard input, for at most `timeout` seconds.
+Run run_qepcad(const std::string& input, double timeout) {
+  Run r;
+  const char* tmp = std::getenv("TMPDIR");
+  std::string dir = std::string(tmp && *tmp ? tmp : "/tmp") + "/stabgeom-qepcad-XXXXXX";
+  if (!::mkdtemp(dir.data())) return r;
+  const std::string in = dir + "/input.qepcad", out = dir + "/output.txt";
+  {
+    std::ofstream f(in, std::ios::binary);
+    f << input;
+    if (!f) return r;
+  }
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 0, in.c_str(), O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+  posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  posix_spawnattr_t attr;
+  posix_spawnattr_init(&attr);
+  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP);  // its own group: a timeout kills all of it
+  posix_spawnattr_setpgroup(&attr, 0);
+  char prog[] = "qepcad";
+  std::string cells = kCells;
+  char* argv[] = {prog, cells.data(), nullptr};
+  pid_t pid = 0;
+  const int rc = posix_spawnp(&pid, prog, &actions, &attr, argv, environ);
+  posix_spawn_file_actions_destroy(&actions);
+  posix_spawnattr_destroy(&attr);
+  if (rc == 0) {
+    r.started = true;
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout);
+    for (;;) {
+      const pid_t w = ::waitpid(pid, &r.status, WNOHANG);
+      if (w == pid || (w < 0 && errno != EINTR)) break;
+      if (std::chrono::steady_clock::now() > deadline) {
+        r.timed_out = true;
+        ::kill(-pid, SIGKILL);
+        ::waitpid(pid, &r.status, 0);
+        break;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    std::ifstream f(out, std::ios::binary);
+    std::ostringstream s;
+    s << f.rdbuf();
+    r.output = s.str();
+  }
+  std::remove(in.c_str());
+  std::remove(out.c_str());
+  ::rmdir(dir.c_str());
+  return r;
+}
+
+std::string trim(const std::string& s) {
+  const auto a = s.find_first_not_of(" \t\r\n");
+  if (a == std::string::npos) return {};
+  return s.substr(a, s.find_last_not_of(" \t\r\n") - a + 1);
+}
+
+// The last non-empty line before QEPCAD B's statistics, for a note on why it gave up.
+std::string last_words(const std::string& out) {
+  std::istringstream in(out);
+  std::string line, last;
+  while (std::getline(in, line)) {
+    line = trim(line);
+    if (line.rfind("-----", 0) == 0) break;
+    if (!line.empty() && line.find("=====") == std::string::npos) last = line;
+  }
+  return last.size() > 200 ? last.substr(0, 200) + "..." : last;
+}
+
+}  // namespace
+
+std::string qepcad_version() {
+  static const std::string version = [] {
+    const Run r = run_qepcad("", 10);
+    const auto at = r.output.find("Version B ");
+    if (!r.started || at == std::string::npos) return std::string();
+    const auto end = r.output.find_first_of(", \n", at + 10);
+    return "qepcad B " + r.output.substr(at + 10, end - at - 10);
+  }();
+  return version;
+}
+
+std::string qepcad_command(const std::string& file) { return std::string("qepcad ") + kCells + " < " + file; }
+
+Attempt qepcad_part(const FileClaim::Part& part, double timeout) {
+  Attempt a;
+  a.encoding = Encoding::lienard_chipart;
+  std::string why;
+  bool too_large = false;
+  const auto start = std::chrono::steady_clock::now();
+  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  a.qepcad = qepcad_input(part, why, timeout, &too_large);
+  if (a.qepcad.empty()) {
+    a.answer = too_large ? Answer::unknown : Answer::unsupported;
+    a.note = why;
+    a.seconds = elapsed();
+    return a;
+  }
+  const Run r = run_qepcad(a.qepcad, std::max(0.001, timeout - elapsed()));
+  a.seconds = elapsed();
+  a.answer = Answer::unknown;
+  if (!r.started) {
+    a.note = "qepcad could not be started (is Debian's qepcad installed?)";
+    return a;
+  }
+  if (r.timed_out) {
+    a.note = "timeout";
+    return a;
+  }
+  const std::string marker = "An equivalent quantifier-free formula:";
+  const auto at = r.output.find(marker);
+  if (at != std::string::npos) {
+    std::istringstream rest(r.output.substr(at + marker.size()));
+    std::string answer;
+    rest >> answer;
+    if (answer == "FALSE") {
+      a.answer = Answer::unsat;
+      return a;
+    }
+    if (answer == "TRUE") {
+      a.answer = Answer::exists;
+      return a;
+    }
+    a.note = "an answer that is neither TRUE nor FALSE: " + answer;
+    return a;
+  }
+  a.note = "no answer: " + last_words(r.output);
+  return a;
+}
+
+}  // namespace stabgeom::proofs::solve
