@@ -1,7 +1,8 @@
 // Seconds per proof: every part of the example claims and of the built-in data claims,
-// each encoding on its own, side by side in one run (Z3's nlsat, timeout 20 s each).
-// Counters: `answer` (0 unsat, 1 sat, 2 bad model, 3 unknown, 4 unsupported) and
-// `seconds` (the solver's own time on that encoding).
+// each back-end and encoding on its own, side by side in one run (Z3's nlsat on both
+// encodings, QEPCAD B on Lienard-Chipart; timeout 20 s each).
+// Counters: `answer` (0 unsat, 1 sat, 2 bad model, 3 exists (QEPCAD B), 4 unknown,
+// 5 unsupported) and `seconds` (the back-end's own time, QEPCAD B's with its input).
 //   build/bench/prove_bench                      (all; a few minutes: timeouts cost 20 s)
 //   build/bench/prove_bench --benchmark_filter=routh_hurwitz
 #include <benchmark/benchmark.h>
@@ -29,21 +30,33 @@ void prove(benchmark::State& state, const proofs::FileClaim::Part* part, solve::
   state.counters["seconds"] = a.seconds;
 }
 
+void qepcad(benchmark::State& state, const proofs::FileClaim::Part* part) {
+  solve::Attempt a;
+  for (auto _ : state) a = solve::qepcad_part(*part, kTimeout);
+  state.counters["answer"] = static_cast<double>(a.answer);
+  state.counters["seconds"] = a.seconds;
+}
+
 std::vector<std::shared_ptr<proofs::FileClaim>> g_files;  // the benchmarks point into these
 
 void register_claim(const proofs::FileClaim& f) {
   for (const auto& inst : f.instances)
-    for (const auto& part : inst.parts)
-      for (const auto e : {solve::Encoding::lienard_chipart, solve::Encoding::routh}) {
-        std::string label = part.label.empty() ? "all" : part.label;
-        for (char& c : label)
-          if (c == ' ') c = '_';
-        benchmark::RegisterBenchmark(("Prove/" + f.claim.id + "/" + label + "/" + std::string(solve::to_string(e))).c_str(),
+    for (const auto& part : inst.parts) {
+      std::string label = part.label.empty() ? "all" : part.label;
+      for (char& c : label)
+        if (c == ' ') c = '_';
+      for (const auto e : {solve::Encoding::lienard_chipart, solve::Encoding::routh})
+        benchmark::RegisterBenchmark(("Prove/" + f.claim.id + "/" + label + "/z3/" + std::string(solve::to_string(e))).c_str(),
                                      [p = &part, e](benchmark::State& s) { prove(s, p, e); })
             ->Iterations(1)
             ->UseRealTime()
             ->Unit(benchmark::kMillisecond);
-      }
+      benchmark::RegisterBenchmark(("Prove/" + f.claim.id + "/" + label + "/qepcad/lienard-chipart").c_str(),
+                                   [p = &part](benchmark::State& s) { qepcad(s, p); })
+          ->Iterations(1)
+          ->UseRealTime()
+          ->Unit(benchmark::kMillisecond);
+    }
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 // stabgeom check FILE... [--seed S] [--budget N] [--json]          (claim files)
 // stabgeom verify CLAIM... | --all [--seed S] [--budget N] [--out DIR] [--json]
 // stabgeom prove CLAIM|FILE... [--timeout S] [--backend z3|qepcad|all] [--json] [--out DIR]
+#include <boost/uuid/detail/sha1.hpp>
 #include <nlohmann/json.hpp>
 
 #include <ostream>
@@ -16,13 +17,18 @@
 #include "proofs/search.hpp"
 #include "proofs/verify.hpp"
 #include "reports/claim_json.hpp"
+#include "reports/output.hpp"
 #include "reports/report.hpp"
 
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cerrno>
+#include <cstring>
 #include <ctime>
 #include <csignal>
+
+#include <sys/stat.h>
 
 namespace stabgeom::cli {
 namespace {
@@ -69,15 +75,23 @@ struct VerifyOptions {
   double seconds = 0;
   std::string checkpoint;
   std::string out;  // report directory
+  bool out_given = false;  // --out was given (an empty one is refused, not ignored)
   std::vector<std::string> claim_files;  // --claims
   bool prove = false;  // --prove: claims in the claim language go to the decision procedure
   double timeout = 20;
 };
 
-// The checkpoint of a verify run: the options, and each finished claim's JSON and text.
-// Written after every claim (atomically); read back to skip the claims already judged.
+// What verify and prove judge: a claim, and the file (or data claim) whose parts it has.
+struct Item {
+  const proofs::Claim* claim;
+  const proofs::FileClaim* file;
+};
+
+// The checkpoint of a verify run: the options, and each finished claim's JSON, text and
+// digest. Written after every claim (atomically); read back to skip the claims already
+// judged. Nothing stored is trusted as it stands (check_checkpoint).
 struct Checkpoint {
-  ordered_json done = ordered_json::object();  // id -> {"json": ..., "text": ...}
+  ordered_json done = ordered_json::object();  // id -> {"json": ..., "text": ..., "digest": ...}
 };
 
 ordered_json checkpoint_options(const VerifyOptions& o) {
@@ -86,26 +100,96 @@ ordered_json checkpoint_options(const VerifyOptions& o) {
   return j;
 }
 
+[[noreturn]] void bad_checkpoint(const VerifyOptions& o, const std::string& reason) {
+  fail("bad-checkpoint", "--checkpoint", o.checkpoint, reason, "a file written by stabgeom verify --checkpoint, or a new path");
+}
+
+// SHA-1 (Boost's) of what an entry binds: the claim's definition, the options and the
+// stored result. A hand edit that is not a recomputation of this digest is caught.
+std::string entry_digest(const proofs::Claim& c, const ordered_json& options, const ordered_json& json, const std::string& text) {
+  boost::uuids::detail::sha1 h;
+  const std::string bound = reports::claim_json(c).dump() + '\n' + options.dump() + '\n' + json.dump() + '\n' + text;
+  h.process_bytes(bound.data(), bound.size());
+  boost::uuids::detail::sha1::digest_type d;
+  h.get_digest(d);
+  std::string hex;
+  char b[3];
+  for (const auto x : d)
+    for (std::size_t k = sizeof x; k-- > 0;) {
+      std::snprintf(b, sizeof b, "%02x", static_cast<unsigned>((x >> (8 * k)) & 0xff));
+      hex += b;
+    }
+  return hex;
+}
+
 Checkpoint load_checkpoint(const VerifyOptions& o) {
   Checkpoint cp;
+  if (o.checkpoint.empty()) return cp;
+  struct stat st;
+  if (::stat(o.checkpoint.c_str(), &st) != 0) {
+    if (errno == ENOENT) return cp;  // a new path
+    bad_checkpoint(o, std::string("the file cannot be read: ") + std::strerror(errno));
+  }
   std::string content;
-  if (o.checkpoint.empty() || !read_file(o.checkpoint, content)) return cp;
+  if (!S_ISREG(st.st_mode)) bad_checkpoint(o, "it exists and is not a regular file; it is not overwritten");
+  if (!read_file(o.checkpoint, content)) bad_checkpoint(o, "it exists but cannot be read; it is not overwritten");
   ordered_json j;
   try {
     j = ordered_json::parse(content);
   } catch (const nlohmann::json::exception& e) {
-    fail("bad-checkpoint", "--checkpoint", o.checkpoint, std::string("the file is not a checkpoint: ") + e.what(),
-         "a file written by stabgeom verify --checkpoint, or a new path");
+    bad_checkpoint(o, std::string("the file is not a checkpoint: ") + e.what());
   }
   if (!j.is_object() || !j.contains("options") || !j.contains("done") || !j["done"].is_object())
-    fail("bad-checkpoint", "--checkpoint", o.checkpoint, "the file is not a checkpoint",
-         "a file written by stabgeom verify --checkpoint, or a new path");
+    bad_checkpoint(o, "the file is not a checkpoint");
   if (j["options"] != checkpoint_options(o))
     fail("bad-checkpoint", "--checkpoint", o.checkpoint,
          "the checkpoint was written with other options (" + j["options"].dump() + ")",
          "the same --seed, --budget and --method, or a new path");
+  for (const auto& [id, e] : j["done"].items()) {
+    const bool shaped = e.is_object() && e.contains("json") && e["json"].is_object() && e.contains("text") &&
+                        e["text"].is_string() && e.contains("digest") && e["digest"].is_string() &&
+                        e["json"].contains("id") && e["json"]["id"] == id && e["json"].contains("verdict") &&
+                        e["json"]["verdict"].is_string();
+    if (!shaped) bad_checkpoint(o, "the entry of " + id + " is malformed (a missing, null or mistyped field)");
+  }
   cp.done = j["done"];
   return cp;
+}
+
+// Every stored entry this run would use is re-checked before anything is judged: its digest
+// (the claim's definition, the options, the result), and a refutation's certificate by the
+// exact evaluator at the stored point (for a claim judged in parts, at some part).
+void check_checkpoint(const VerifyOptions& o, const Checkpoint& cp, const std::vector<Item>& items) {
+  const ordered_json options = checkpoint_options(o);
+  for (const Item& item : items) {
+    if (!cp.done.contains(item.claim->id)) continue;
+    const ordered_json& e = cp.done[item.claim->id];
+    const std::string& id = item.claim->id;
+    if (e["digest"] != entry_digest(*item.claim, options, e["json"], e["text"].get<std::string>()))
+      bad_checkpoint(o, "the entry of " + id + " does not match its digest: it was edited, or written for another definition of the claim");
+    if (e["json"]["verdict"] != "refuted") continue;
+    const auto& cert = e["json"].contains("certificate") ? e["json"]["certificate"] : ordered_json();
+    if (!cert.is_object() || !cert.contains("params") || !cert["params"].is_object())
+      bad_checkpoint(o, "the refutation of " + id + " has no certificate");
+    std::string text;
+    for (const auto& [name, value] : cert["params"].items()) {
+      if (!value.is_string()) bad_checkpoint(o, "the certificate of " + id + " is malformed");
+      text += (text.empty() ? "" : ",") + name + "=" + value.get<std::string>();
+    }
+    std::vector<const proofs::Claim*> candidates{item.claim};
+    if (item.file)
+      for (const auto& inst : item.file->instances)
+        for (const auto& part : inst.parts) candidates.push_back(&part.claim);
+    bool violated = false;
+    for (const proofs::Claim* c : candidates) {
+      try {
+        violated = c->evaluate(proofs::parse_point(*c, text, "--checkpoint")).violated();
+      } catch (const Error&) {
+      }
+      if (violated) break;
+    }
+    if (!violated) bad_checkpoint(o, "the certificate of " + id + " does not refute the claim when re-checked exactly");
+  }
 }
 
 std::string utc_now() {
@@ -162,11 +246,6 @@ std::string verdict_text(const proofs::Claim& c, const proofs::Verdict& v) {
   return t + parts_text(v);
 }
 
-// What verify and prove judge: a claim, and the file (or data claim) whose parts it has.
-struct Item {
-  const proofs::Claim* claim;
-  const proofs::FileClaim* file;
-};
 
 // check FILE...: every claim file judged by the same search and certification as the
 // built-in claims; the exit code says whether each verdict matched its file's `expect`.
@@ -270,6 +349,8 @@ int run_verify(const VerifyOptions& o, std::ostream& out) {
   if (!o.out.empty() && !o.checkpoint.empty())
     fail("bad-usage", "--out", o.out, "a report needs every verdict of this run, and --checkpoint skips some",
          "--out or --checkpoint, not both");
+  // --out is checked before any claim is judged: a refusal costs nothing.
+  if (o.out_given) reports::check_report_dir(o.out, "--out");
   g_interrupt = false;
   const auto run_start = std::chrono::steady_clock::now();
   std::vector<reports::ReportEntry> entries;
@@ -288,6 +369,7 @@ int run_verify(const VerifyOptions& o, std::ostream& out) {
   auto results = ordered_json::array();
   std::string text;
   Checkpoint cp = load_checkpoint(o);
+  check_checkpoint(o, cp, items);
   auto judge = [&](const proofs::Claim& c) {
     proofs::Verdict v;
     if (g_interrupt) {
@@ -306,11 +388,12 @@ int run_verify(const VerifyOptions& o, std::ostream& out) {
   };
   for (const Item& item : items) {
     const proofs::Claim* c = item.claim;
-    if (cp.done.contains(c->id)) {
+    if (cp.done.contains(c->id)) {  // re-checked by check_checkpoint
       results.push_back(cp.done[c->id]["json"]);
       text += cp.done[c->id]["text"].get<std::string>();
       continue;
     }
+    reports::fault_point("claim-judging");
     const auto claim_start = std::chrono::steady_clock::now();
     proofs::Verdict v;
     if (item.file && o.prove && !g_interrupt) {
@@ -329,7 +412,9 @@ int run_verify(const VerifyOptions& o, std::ostream& out) {
       entries.push_back({c, v, std::chrono::duration<double>(std::chrono::steady_clock::now() - claim_start).count(), {}});
     // A claim cut short is not done: a resumed run judges it again.
     if (!o.checkpoint.empty() && !v.interrupted) {
-      cp.done[c->id] = {{"json", results.back()}, {"text", t}};
+      cp.done[item.claim->id] = {{"json", results.back()},
+                                 {"text", t},
+                                 {"digest", entry_digest(*item.claim, checkpoint_options(o), results.back(), t)}};
       write_file(o.checkpoint, ordered_json{{"options", checkpoint_options(o)}, {"done", cp.done}}.dump(1) + "\n",
                  "--checkpoint");
     }
@@ -358,6 +443,7 @@ struct ProveCommandOptions {
   int threads = 0;
   bool json = false;
   std::string out;
+  bool out_given = false;
 };
 
 // A part's label as a file-name piece, distinct per part: "n = 5, =>" -> "n5.forward".
@@ -381,6 +467,7 @@ int run_prove(const ProveCommandOptions& o, std::ostream& out) {
     fail("bad-usage", "--timeout", std::to_string(o.timeout), "out of range", "0 < S <= 3600 seconds per encoding and part");
   if (o.backend != "z3" && o.backend != "qepcad" && o.backend != "all")
     fail("bad-usage", "--backend", o.backend, "no such back-end", "z3, qepcad or all");
+  if (o.out_given) reports::check_report_dir(o.out, "--out");  // before any claim is judged
   std::vector<std::string> file_paths;
   for (const auto& t : o.targets)
     if (!proofs::find_claim(t)) file_paths.push_back(t);
@@ -399,6 +486,7 @@ int run_prove(const ProveCommandOptions& o, std::ostream& out) {
   std::vector<reports::ReportEntry> entries;
   const auto run_start = std::chrono::steady_clock::now();
   for (const Item& item : items) {
+    reports::fault_point("claim-judging");
     const auto start = std::chrono::steady_clock::now();
     const proofs::Claim* c = item.claim;
     proofs::Verdict v;
@@ -461,7 +549,7 @@ void add_claims_commands(CLI::App& app, Action& action) {
     CLI::App* sub = app.add_subcommand("check", "Evaluate one claim exactly at one point of its parameter space");
     sub->add_option("claims", o->targets, "A built-in claim's id (with --params), or claim files (TOML)")->required();
     sub->add_option("--params", o->params, "name=value,... exact rationals, e.g. a2=60,a3=54: evaluate at one point");
-    sub->add_option("--seed", o->seed, "Claim files: seed of the search")->capture_default_str();
+    sub->add_option("--seed", o->seed, "Claim files: seed of the search")->check(seed_validator())->capture_default_str();
     sub->add_option("--budget", o->budget, "Claim files: exact points (and 20x as many margin evaluations)")
         ->capture_default_str();
     sub->add_option("--threads", o->threads, "Claim files: search threads (0: all cores)")->capture_default_str();
@@ -475,7 +563,7 @@ void add_claims_commands(CLI::App& app, Action& action) {
     CLI::App* sub = app.add_subcommand("verify", "Judge claims: refuted (with certificate), confirmed or inconclusive");
     sub->add_option("claims", o->ids, "Claim ids");
     sub->add_flag("--all", o->all, "Every built-in claim");
-    sub->add_option("--seed", o->seed, "Seed of the sampling")->capture_default_str();
+    sub->add_option("--seed", o->seed, "Seed of the sampling")->check(seed_validator())->capture_default_str();
     sub->add_option("--budget", o->budget, "Exact points per claim (and 20x as many margin evaluations)")
         ->capture_default_str();
     sub->add_option("--method", o->method, "search (random baseline, then NLopt) or random")->capture_default_str();
@@ -486,10 +574,14 @@ void add_claims_commands(CLI::App& app, Action& action) {
     sub->add_option("--claims", o->claim_files, "Claim files (TOML) to judge beside the built-in claims");
     sub->add_flag("--prove", o->prove, "Claims stated in the claim language go to the decision procedure (see prove)");
     sub->add_option("--timeout", o->timeout, "With --prove: seconds per encoding and part")->capture_default_str();
-    sub->add_option("--out", o->out,
-                    "Write the report to DIR: index.html, report.json, claims/ID.md, junit.xml, run.json");
+    CLI::Option* out = sub->add_option(
+        "--out", o->out,
+        "Write the report to DIR (new, empty, or a stabgeom report): index.html, report.json, claims/ID.md, junit.xml, run.json");
     sub->add_flag("--json", o->json, "Print JSON: seed, budget, and per claim id, verdict, strength, certificate, ...");
-    sub->callback([o, &action] { action = [o](std::ostream& out) { return run_verify(*o, out); }; });
+    sub->callback([o, out, &action] {
+      o->out_given = out->count() > 0;
+      action = [o](std::ostream& out) { return run_verify(*o, out); };
+    });
   }
   {
     auto o = std::make_shared<ProveCommandOptions>();
@@ -498,12 +590,16 @@ void add_claims_commands(CLI::App& app, Action& action) {
     sub->add_option("--timeout", o->timeout, "Seconds per encoding and part")->capture_default_str();
     sub->add_option("--backend", o->backend, "z3, qepcad (QEPCAD B) or all (each proof re-checked by the others)")
         ->capture_default_str();
-    sub->add_option("--seed", o->seed, "Seed of the sampling verdict where the procedure gives up")->capture_default_str();
+    sub->add_option("--seed", o->seed, "Seed of the sampling verdict where the procedure gives up")->check(seed_validator())->capture_default_str();
     sub->add_option("--budget", o->budget, "Budget of that sampling verdict")->capture_default_str();
     sub->add_option("--threads", o->threads, "Search threads (0: all cores)")->capture_default_str();
-    sub->add_option("--out", o->out, "Write the report to DIR, with each part's solver inputs as claims/*.smt2 and claims/*.qepcad");
+    CLI::Option* out =
+        sub->add_option("--out", o->out, "Write the report to DIR, with each part's solver inputs as claims/*.smt2 and claims/*.qepcad");
     sub->add_flag("--json", o->json, "Print JSON: per claim id, verdict, strength, backend, encoding, seconds, certificate, degrees");
-    sub->callback([o, &action] { action = [o](std::ostream& out) { return run_prove(*o, out); }; });
+    sub->callback([o, out, &action] {
+      o->out_given = out->count() > 0;
+      action = [o](std::ostream& out) { return run_prove(*o, out); };
+    });
   }
 }
 

@@ -5,7 +5,8 @@
 
 namespace stabgeom::cli {
 
-// Writes to "<path>.tmp" and renames it over path: a failure leaves nothing half-written.
+// Writes to a unique temporary file beside path and renames it over path (reports/output.hpp):
+// a failure or a kill leaves nothing half-written, and no user's file is touched.
 // Throws Error (cannot-write) naming `option` when the file cannot be written.
 void write_file(const std::string& path, const std::string& content, const std::string& option);
 

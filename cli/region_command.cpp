@@ -185,7 +185,7 @@ void add_region_command(CLI::App& app, Action& action) {
   sub->add_flag("--json", o->json, "Print JSON: empty, components, convex, certificate, bbox, unbounded, ...");
   sub->add_option("--svg", o->svg, "Write an SVG plot of the region to FILE");
   sub->add_option("--grid", o->grid, "Exact grid resolution of the sampled picture, bbox and convexity pool")->capture_default_str();
-  sub->add_option("--seed", o->seed, "Seed of the convexity search")->capture_default_str();
+  sub->add_option("--seed", o->seed, "Seed of the convexity search")->check(seed_validator())->capture_default_str();
   sub->callback([o, &action] { action = [o](std::ostream& out) { return run_region(*o, out); }; });
 }
 

@@ -12,6 +12,7 @@
 #include "geom/region_summary.hpp"
 #include "reports/claim_json.hpp"
 #include "reports/escape.hpp"
+#include "reports/output.hpp"
 #include "reports/svg.hpp"
 #include "cli/command_lines.hpp"
 #include "stabgeom/build_info.hpp"
@@ -347,33 +348,25 @@ void write_report(const std::string& dir, const std::vector<ReportEntry>& entrie
   std::vector<Shown> shown_entries;
   for (const auto& e : entries) shown_entries.push_back(shown(*e.claim, e.verdict, run.seed));
 
-  const fs::path target = fs::path(dir).lexically_normal();
-  const fs::path parent = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  const fs::path tmp = parent / (target.filename().string() + ".tmp");
-  const fs::path old = parent / (target.filename().string() + ".old");
-  std::error_code ec;
-  try {
-    fs::remove_all(tmp);
-    fs::create_directories(tmp / "claims");
-    put(tmp / "index.html", html_page(entries, shown_entries, run));
-    put(tmp / "report.json", report_json(entries, shown_entries, run));
-    put(tmp / "junit.xml", junit(entries, run));
-    put(tmp / "run.json", run_json(entries, run));
-    for (std::size_t i = 0; i < entries.size(); ++i) {
-      const std::string& id = entries[i].claim->id;
-      put(tmp / "claims" / (id + ".md"), markdown_page(entries[i], shown_entries[i], run));
-      if (!shown_entries[i].svg.empty()) put(tmp / "claims" / (id + ".svg"), shown_entries[i].svg);
-      for (const auto& [name, content] : entries[i].files) put(tmp / "claims" / name, content);
+  // Unique temporary directory, marker, atomic swap (output.hpp).
+  write_report_dir(dir, option, [&](const std::string& where) {
+    const fs::path tmp(where);
+    try {
+      fs::create_directories(tmp / "claims");
+      put(tmp / "index.html", html_page(entries, shown_entries, run));
+      put(tmp / "report.json", report_json(entries, shown_entries, run));
+      put(tmp / "junit.xml", junit(entries, run));
+      put(tmp / "run.json", run_json(entries, run));
+      for (std::size_t i = 0; i < entries.size(); ++i) {
+        const std::string& id = entries[i].claim->id;
+        put(tmp / "claims" / (id + ".md"), markdown_page(entries[i], shown_entries[i], run));
+        if (!shown_entries[i].svg.empty()) put(tmp / "claims" / (id + ".svg"), shown_entries[i].svg);
+        for (const auto& [name, content] : entries[i].files) put(tmp / "claims" / name, content);
+      }
+    } catch (const std::exception& e) {
+      fail("cannot-write", option, dir, std::string("the report cannot be written: ") + e.what(), "a writable directory");
     }
-    fs::remove_all(old);
-    if (fs::exists(target)) fs::rename(target, old);
-    fs::rename(tmp, target);
-    fs::remove_all(old);
-  } catch (const std::exception& e) {
-    fs::remove_all(tmp, ec);
-    if (!fs::exists(target, ec) && fs::exists(old, ec)) fs::rename(old, target, ec);
-    fail("cannot-write", option, dir, std::string("the report cannot be written: ") + e.what(), "a writable directory");
-  }
+  });
 }
 
 }  // namespace stabgeom::reports

@@ -11,7 +11,8 @@
 // Everything but run.json, junit.xml and the HTML lines marked data-volatile (the times
 // and the build) depends only on the claims, the seed, the budget and the method, byte for
 // byte: the committed report is compared on exactly that. The directory is written beside
-// DIR and renamed into place, so a failure leaves the old report whole.
+// DIR and swapped into place atomically, so a failure or a kill leaves the old report whole;
+// DIR must be new, empty or a stabgeom report (output.hpp: the marker DIR/.stabgeom-report).
 #pragma once
 
 #include <cstdint>
