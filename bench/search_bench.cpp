@@ -70,7 +70,7 @@ proofs::Claim planted(int k) {
 }
 
 void report(benchmark::State& state, const proofs::Verdict& v, long evaluations) {
-  const bool found = v.verdict == "refuted";
+  const bool found = v.verdict == stabgeom::proofs::Outcome::refuted;
   state.counters["found"] = found ? 1 : 0;
   state.counters["evaluations"] = static_cast<double>(found ? evaluations : -1);
 }

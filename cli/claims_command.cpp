@@ -229,7 +229,7 @@ int check_exit_code(const CheckOptions& o, const proofs::Evaluation& e) {
 std::string parts_text(const proofs::Verdict& v) {
   std::string t;
   for (const auto& p : v.parts) {
-    t += "  " + p.label + ": " + p.verdict + (p.strength.empty() ? "" : " (" + p.strength + ")");
+    t += "  " + p.label + ": " + proofs::verdict_label(p.verdict, p.strength);
     if (!p.recheck.empty()) t += " — re-check: " + p.recheck;
     t += "\n";
   }
@@ -237,15 +237,15 @@ std::string parts_text(const proofs::Verdict& v) {
 }
 
 // A verdict as verify and prove print it: the verdict, the reason, the re-check command,
-// where a refuted claim fails and its corrected form, and the parts.
+// where a refuted claim fails and its corrected form, the degrees in runs, and the parts.
 std::string verdict_text(const proofs::Claim& c, const proofs::Verdict& v) {
-  std::string t = c.id + ": " + v.verdict + (v.strength.empty() ? "" : " (" + v.strength + ")") + "\n  " + v.reason + '\n';
+  std::string t = c.id + ": " + proofs::verdict_label(v.verdict, v.strength) + "\n  " + v.reason + '\n';
   if (v.certificate) t += "  re-check: " + v.certificate->recheck + '\n';
-  if (v.verdict == "refuted" && c.fails_where) t += "  fails: " + *c.fails_where + '\n';
-  if (v.verdict == "refuted" && c.corrected_by) t += "  corrected form: " + *c.corrected_by + '\n';
+  if (v.verdict == proofs::Outcome::refuted && c.fails_where) t += "  fails: " + *c.fails_where + '\n';
+  if (v.verdict == proofs::Outcome::refuted && c.corrected_by) t += "  corrected form: " + *c.corrected_by + '\n';
+  if (const std::string d = proofs::degree_summary(v); !d.empty()) t += "  by degree: " + d + '\n';
   return t + parts_text(v);
 }
-
 
 // check FILE...: every claim file judged by the same search and certification as the
 // built-in claims; the exit code says whether each verdict matched its file's `expect`.
@@ -265,13 +265,13 @@ int run_check_files(const CheckOptions& o, std::ostream& out) {
     std::string status = "no expectation";
     if (f.expect) {
       j["expected"] = *f.expect;
-      const bool matched = v.verdict == *f.expect;
+      const bool matched = proofs::to_string(v.verdict) == *f.expect;
       j["matched"] = matched;
       if (matched) status = "as expected";
-      else if (v.verdict == "inconclusive") status = "INCONCLUSIVE, expected " + *f.expect, code = std::max(code, 3);
+      else if (v.verdict == proofs::Outcome::inconclusive) status = "INCONCLUSIVE, expected " + *f.expect, code = std::max(code, 3);
       else status = "NOT as expected (" + *f.expect + ")", code = code == 3 ? 3 : 1;
     }
-    text += f.path + ": " + f.claim.id + ": " + v.verdict + (v.strength.empty() ? "" : " (" + v.strength + ")") + " — " +
+    text += f.path + ": " + f.claim.id + ": " + proofs::verdict_label(v.verdict, v.strength) + " — " +
             status + "\n  " + v.reason + "\n";
     if (v.certificate) text += "  re-check: " + v.certificate->recheck + "\n";
     text += parts_text(v);
@@ -374,7 +374,7 @@ int run_verify(const VerifyOptions& o, std::ostream& out) {
     proofs::Verdict v;
     if (g_interrupt) {
       v.id = c.id;
-      v.verdict = "inconclusive";
+      v.verdict = proofs::Outcome::inconclusive;
       v.reason = "interrupted before this claim was judged";
       v.interrupted = true;
       v.seed = o.seed;
@@ -510,7 +510,7 @@ int run_prove(const ProveCommandOptions& o, std::ostream& out) {
           e.files.push_back({name, in.text});
           e.files.push_back({name + ".sh", "# " + c->id + (in.label.empty() ? "" : " (" + in.label + ")") +
                                                ": QEPCAD B on the negation; FALSE is a proof.\n" +
-                                               proofs::solve::qepcad_command(name) + "\n"});
+                                               proofs::solve::qepcad_command(name, in.qepcad_cells) + "\n"});
         } else {
           const std::string name = stem + ".smt2";
           e.files.push_back({name, "; " + c->id + (in.label.empty() ? "" : " (" + in.label + ")") + ", the " + in.encoding +

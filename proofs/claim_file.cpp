@@ -386,10 +386,10 @@ Verdict judge_file_parts(const FileClaim& f, const std::function<Verdict(const F
                          const Claim*& worst) {
   // Worse first: refuted, inconclusive, then confirmed by strength.
   auto rank = [](const Verdict& v) {
-    if (v.verdict == "refuted") return 0;
-    if (v.verdict == "inconclusive") return 1;
-    if (v.strength == "no-counterexample") return 2;
-    if (v.strength == "exact-instances") return 3;
+    if (v.verdict == Outcome::refuted) return 0;
+    if (v.verdict == Outcome::inconclusive) return 1;
+    if (v.strength == Strength::no_counterexample) return 2;
+    if (v.strength == Strength::exact_instances) return 3;
     return 4;
   };
   Verdict combined;

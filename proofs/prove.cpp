@@ -51,7 +51,7 @@ Verdict prove_part(const FileClaim::Part& part, const ProveOptions& o, std::vect
     const std::string version = solve::qepcad_version();
     tried.push_back({version.empty() ? "qepcad" : version, solve::qepcad_part(part, o.timeout)});
     if (inputs && !tried.back().a.qepcad.empty())
-      inputs->push_back({part.label, "lienard-chipart", "qepcad", tried.back().a.qepcad});
+      inputs->push_back({part.label, "lienard-chipart", "qepcad", tried.back().a.qepcad, tried.back().a.qepcad_cells});
   }
   const Tried* proof = nullptr;
   const Tried* model = nullptr;   // a counterexample the exact evaluator confirmed
@@ -93,8 +93,8 @@ Verdict prove_part(const FileClaim::Part& part, const ProveOptions& o, std::vect
   Verdict v;
   if (proof) {
     v.id = part.claim.id;
-    v.verdict = "confirmed";
-    v.strength = "proved";
+    v.verdict = Outcome::confirmed;
+    v.strength = Strength::proved;
     v.method = "prove";
     v.backend = proof->backend;
     v.encoding = std::string(solve::to_string(proof->a.encoding));
@@ -108,7 +108,7 @@ Verdict prove_part(const FileClaim::Part& part, const ProveOptions& o, std::vect
   }
   if (model) {
     v.id = part.claim.id;
-    v.verdict = "refuted";
+    v.verdict = Outcome::refuted;
     v.method = "prove";
     v.backend = model->backend;
     v.encoding = std::string(solve::to_string(model->a.encoding));
@@ -138,9 +138,9 @@ Verdict prove_part(const FileClaim::Part& part, const ProveOptions& o, std::vect
   v.backend = tried.empty() ? "" : tried.front().backend;
   std::string said;
   for (const Tried& t : tried) said += (said.empty() ? "" : "; ") + t.said();
-  if (exists && v.verdict == "confirmed") {
-    v.verdict = "inconclusive";
-    v.strength.clear();
+  if (exists && v.verdict == Outcome::confirmed) {
+    v.verdict = Outcome::inconclusive;
+    v.strength = Strength::none;
     v.reason = exists->who() + " decides that a counterexample exists, but the sampling found none (" + v.reason + ")";
   }
   v.reason += "; the decision procedures did not decide it: " + said;

@@ -30,6 +30,7 @@ struct SolverInput {
   std::string label, encoding;
   std::string format;  // "smt2" (z3) or "qepcad" (QEPCAD B)
   std::string text;
+  long qepcad_cells = 0;  // for QEPCAD B: the memory it was run with (+N)
 };
 
 // Decides one part: a proof (confirmed, strength proved), a certified refutation, or the

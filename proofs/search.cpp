@@ -157,10 +157,10 @@ Verdict verify_search(const Claim& claim, const SearchOptions& o) {
   // The exact random baseline first: its points are decided exactly.
   Verdict v = o.baseline ? verify_random(claim, {o.seed, o.budget}) : Verdict{};
   if (!o.baseline) {
-    v.id = claim.id, v.seed = o.seed, v.budget = o.budget, v.verdict = "confirmed", v.strength = "no-counterexample";
+    v.id = claim.id, v.seed = o.seed, v.budget = o.budget, v.verdict = Outcome::confirmed, v.strength = Strength::no_counterexample;
     v.reason = "search only (no exact baseline)";
   }
-  const bool refuted_by_baseline = v.verdict == "refuted";
+  const bool refuted_by_baseline = v.verdict == Outcome::refuted;
   if ((refuted_by_baseline && !o.worst_case) || !claim.margin || (claim.proof && o.baseline)) {
     if (!claim.margin) v.method = "random (no margin)";
     return v;
@@ -279,8 +279,8 @@ Verdict verify_search(const Claim& claim, const SearchOptions& o) {
           continue;
         }
         if (!e.violated()) continue;
-        v.verdict = "refuted";
-        v.strength.clear();
+        v.verdict = Outcome::refuted;
+        v.strength = Strength::none;
         v.evaluations_to_certificate = before + at[ci];
         v.found = Certificate{p, e, check_command(claim, p)};
         v.certificate = certificate_at(claim, shrink(claim, p));
@@ -291,9 +291,9 @@ Verdict verify_search(const Claim& claim, const SearchOptions& o) {
     before += r.evaluations;
   }
   const double best = worst ? worst->best : -HUGE_VAL;
-  if (v.interrupted && v.verdict != "refuted") {
-    v.verdict = "inconclusive";
-    v.strength.clear();
+  if (v.interrupted && v.verdict != Outcome::refuted) {
+    v.verdict = Outcome::inconclusive;
+    v.strength = Strength::none;
     v.reason = "interrupted after " + std::to_string(v.evaluations) + " margin evaluations; no certificate yet";
     return v;
   }

@@ -53,6 +53,7 @@ struct Attempt {
   std::optional<Point> model;       // for sat: the rationalised counterexample
   std::string smt2;                 // the solver's input (SMT-LIB 2), for a reader to rerun
   std::string qepcad;               // or QEPCAD B's input
+  long qepcad_cells = 0;            // and the memory (+N cells) QEPCAD B was last run with
 };
 
 // "z3 4.8.12"
@@ -83,8 +84,9 @@ std::string qepcad_input(const FileClaim::Part& part, std::string& why, double s
 // "qepcad B 1.74", read off the program's banner; empty when qepcad is not installed.
 std::string qepcad_version();
 
-// The command that reruns an input file without stabgeom: "qepcad +N40000000 < FILE".
-std::string qepcad_command(const std::string& file);
+// The command that reruns an input file without stabgeom: "qepcad +N20000000 < FILE"
+// (`cells`: the +N a run used; 0: the first run's).
+std::string qepcad_command(const std::string& file, long cells = 0);
 
 // Decides one part with QEPCAD B (a subprocess, killed after `timeout` seconds): FALSE is a
 // proof (unsat), TRUE says a counterexample exists (exists), anything else is unknown.

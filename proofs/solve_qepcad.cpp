@@ -25,9 +25,10 @@ extern char** environ;
 namespace stabgeom::proofs::solve {
 namespace {
 
-// saclib's cells (about 80 MB, 0.25 s to set up): QEPCAD B's default 2M is too few for
-// degree 4; "Too few cells" in the answer's note means this was too few.
-constexpr const char* kCells = "+N20000000";
+// saclib's cells: QEPCAD B's default (2M) is too few at degree 4. A run starts with 20M
+// (about 80 MB, 0.25 s to set up) and, if QEPCAD B runs out ("Too few cells reclaimed"),
+// is rerun once with 200M (about 800 MB) within what is left of its time.
+constexpr long kCells = 20000000, kMoreCells = 200000000;
 
 struct Run {
   bool started = false, timed_out = false;
@@ -35,8 +36,8 @@ struct Run {
   std::string output;
 };
 
-// Runs `qepcad kCells` with `input` on its standard input, for at most `timeout` seconds.
-Run run_qepcad(const std::string& input, double timeout) {
+// Runs `qepcad +N<cells>` with `input` on its standard input, for at most `timeout` seconds.
+Run run_qepcad(const std::string& input, double timeout, long cells = kCells) {
   Run r;
   const char* tmp = std::getenv("TMPDIR");
   std::string dir = std::string(tmp && *tmp ? tmp : "/tmp") + "/stabgeom-qepcad-XXXXXX";
@@ -57,8 +58,8 @@ Run run_qepcad(const std::string& input, double timeout) {
   posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP);  // its own group: a timeout kills all of it
   posix_spawnattr_setpgroup(&attr, 0);
   char prog[] = "qepcad";
-  std::string cells = kCells;
-  char* argv[] = {prog, cells.data(), nullptr};
+  std::string n = "+N" + std::to_string(cells);
+  char* argv[] = {prog, n.data(), nullptr};
   pid_t pid = 0;
   const int rc = posix_spawnp(&pid, prog, &actions, &attr, argv, environ);
   posix_spawn_file_actions_destroy(&actions);
@@ -119,7 +120,9 @@ std::string qepcad_version() {
   return version;
 }
 
-std::string qepcad_command(const std::string& file) { return std::string("qepcad ") + kCells + " < " + file; }
+std::string qepcad_command(const std::string& file, long cells) {
+  return "qepcad +N" + std::to_string(cells ? cells : kCells) + " < " + file;
+}
 
 Attempt qepcad_part(const FileClaim::Part& part, double timeout) {
   Attempt a;
@@ -135,7 +138,12 @@ Attempt qepcad_part(const FileClaim::Part& part, double timeout) {
     a.seconds = elapsed();
     return a;
   }
-  const Run r = run_qepcad(a.qepcad, std::max(0.001, timeout - elapsed()));
+  a.qepcad_cells = kCells;
+  Run r = run_qepcad(a.qepcad, std::max(0.001, timeout - elapsed()), kCells);
+  if (!r.timed_out && r.output.find("Too few cells reclaimed") != std::string::npos && timeout - elapsed() > 1) {
+    a.qepcad_cells = kMoreCells;
+    r = run_qepcad(a.qepcad, timeout - elapsed(), kMoreCells);
+  }
   a.seconds = elapsed();
   a.answer = Answer::unknown;
   if (!r.started) {

@@ -63,6 +63,85 @@ Point draw(const Claim& c, SplitMix& rng) {
 
 }  // namespace
 
+std::string_view to_string(Outcome o) {
+  switch (o) {
+    case Outcome::confirmed: return "confirmed";
+    case Outcome::refuted: return "refuted";
+    case Outcome::inconclusive: return "inconclusive";
+  }
+  return "?";
+}
+
+std::string_view to_string(Strength s) {
+  switch (s) {
+    case Strength::none: return "";
+    case Strength::proved: return "proved";
+    case Strength::argued: return "argued";
+    case Strength::exact_instances: return "exact-instances";
+    case Strength::no_counterexample: return "no-counterexample";
+  }
+  return "?";
+}
+
+std::string verdict_label(Outcome o, Strength s) {
+  std::string r(to_string(o));
+  if (s != Strength::none) r += " (" + std::string(to_string(s)) + ")";
+  return r;
+}
+
+namespace {
+
+// Lower is worse: refuted, inconclusive, then confirmed from the weakest strength up.
+int badness(Outcome o, Strength s) {
+  if (o == Outcome::refuted) return 0;
+  if (o == Outcome::inconclusive) return 1;
+  switch (s) {
+    case Strength::no_counterexample: return 2;
+    case Strength::exact_instances: return 3;
+    case Strength::argued: return 4;
+    case Strength::proved: return 5;
+    case Strength::none: return 2;
+  }
+  return 2;
+}
+
+}  // namespace
+
+std::vector<DegreeVerdict> degrees_of(const Verdict& v) {
+  std::vector<DegreeVerdict> out;
+  for (const auto& p : v.parts) {
+    if (p.families.size() != 1) return {};
+    const long n = p.families[0].second;
+    if (out.empty() || out.back().n != n) {
+      out.push_back({n, p.verdict, p.strength, p.backend, p.seconds});
+    } else if (badness(p.verdict, p.strength) < badness(out.back().verdict, out.back().strength)) {
+      out.back().verdict = p.verdict, out.back().strength = p.strength;
+      out.back().backend = p.backend, out.back().seconds = p.seconds;
+    }
+  }
+  return out;
+}
+
+std::string degree_summary(const Verdict& v) {
+  const auto d = degrees_of(v);
+  std::string out;
+  for (std::size_t i = 0; i < d.size();) {
+    std::size_t j = i;
+    auto same = [&](const DegreeVerdict& a, const DegreeVerdict& b) {
+      const bool proof = a.strength == Strength::proved;
+      return a.verdict == b.verdict && a.strength == b.strength && (!proof || a.backend == b.backend) && b.n == a.n + 1;
+    };
+    while (j + 1 < d.size() && same(d[j], d[j + 1])) ++j;
+    const std::string what = d[i].verdict == Outcome::confirmed ? std::string(to_string(d[i].strength))
+                                                                 : std::string(to_string(d[i].verdict));
+    const std::string ns = "n = " + std::to_string(d[i].n) + (j > i ? " … " + std::to_string(d[j].n) : "");
+    const bool named = d[i].strength == Strength::proved && !d[i].backend.empty();
+    out += (out.empty() ? "" : "; ") + what + " for " + ns + (named ? " (" + d[i].backend + ")" : "");
+    i = j + 1;
+  }
+  return out;
+}
+
 std::string check_command(const Claim& claim, const Point& p) {
   return cli::command_lines::check(claim.file.empty() ? claim.id : claim.file, format_point(claim, p));
 }
@@ -108,7 +187,7 @@ Verdict verify_random(const Claim& claim, const VerifyOptions& o) {
     ++v.decided;
     if (v.decided == 1) v.representative = p;
     if (e.conclusion == Truth::no) {
-      v.verdict = "refuted";
+      v.verdict = Outcome::refuted;
       v.found = Certificate{p, e, check_command(claim, p)};
       v.certificate = certificate_at(claim, shrink(claim, p));
       v.reason = v.certificate->evaluation.detail;
@@ -116,17 +195,17 @@ Verdict verify_random(const Claim& claim, const VerifyOptions& o) {
     }
   }
   if (claim.proof) {
-    v.verdict = "confirmed";
+    v.verdict = Outcome::confirmed;
     // Only a proof a program checked is "proved"; an argument in words is "argued" (the
     // sampled points checked it, exactly, but no decision procedure did).
-    v.strength = claim.proof_computed ? "proved" : "argued";
+    v.strength = claim.proof_computed ? Strength::proved : Strength::argued;
     v.reason = *claim.proof;
   } else if (one_point && v.hypothesis_held == 0 && hypothesis_undecided == 0) {
-    v.verdict = "confirmed";
-    v.strength = "proved";
+    v.verdict = Outcome::confirmed;
+    v.strength = Strength::proved;
     v.reason = "vacuously: the parameter space is one point, and the hypothesis is false there, decided exactly";
   } else if (v.decided == 0) {
-    v.verdict = "inconclusive";
+    v.verdict = Outcome::inconclusive;
     const std::string drawn = one_point ? "the space's only point" : "the " + std::to_string(v.instances) + " points drawn";
     if (v.hypothesis_held > 0)
       v.reason = "the conclusion was decided at none of " + drawn + ": " + undecided_reason;
@@ -137,17 +216,17 @@ Verdict verify_random(const Claim& claim, const VerifyOptions& o) {
                  " of " + drawn + " (" + undecided_reason + ") and false at the rest";
   } else if (one_point) {
     // An exact evaluation of the whole (one-point) space: an exact finite computation.
-    v.verdict = "confirmed";
-    v.strength = "proved";
+    v.verdict = Outcome::confirmed;
+    v.strength = Strength::proved;
     v.reason = "the parameter space is one point, and the claim holds there, decided exactly";
   } else if (v.decided < v.hypothesis_held) {
-    v.verdict = "confirmed";
-    v.strength = "no-counterexample";
+    v.verdict = Outcome::confirmed;
+    v.strength = Strength::no_counterexample;
     v.reason = "no counterexample in " + std::to_string(v.instances) + " points drawn; " +
                std::to_string(v.hypothesis_held - v.decided) + " undecided: " + undecided_reason;
   } else {
-    v.verdict = "confirmed";
-    v.strength = "exact-instances";
+    v.verdict = Outcome::confirmed;
+    v.strength = Strength::exact_instances;
     v.reason = "the conclusion held, decided exactly, at all " + std::to_string(v.decided) +
                " points where the hypothesis held (of " + std::to_string(v.instances) + " drawn)";
   }

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -23,13 +24,30 @@ struct Certificate {
   std::string recheck;  // the command that re-checks it without searching
 };
 
+// What a verdict says, and for a confirmation how strong it is: closed types, so that no
+// string comparison decides a verdict. Their names (to_string) are the JSON and text ones.
+enum class Outcome { confirmed, refuted, inconclusive };
+enum class Strength {
+  none,               // for refuted and inconclusive
+  proved,             // a decision procedure's answer, or an exact finite computation
+  argued,             // an argument in words (the claim's `proof`), checked at the sampled points
+  exact_instances,    // every sampled instance decided exactly
+  no_counterexample,  // some sampled instances undecided
+};
+std::string_view to_string(Outcome o);
+std::string_view to_string(Strength s);
+// Both names with the strength in parentheses: "confirmed (proved)", "refuted".
+std::string verdict_label(Outcome o, Strength s);
+
 // One part of a claim judged in parts (a claim file's degree-family instance, or one
 // direction of an "iff"; claim_file.hpp).
 struct PartVerdict {
   std::string label;      // "n = 5, =>"
   std::string direction;  // "", "=>" or "<="
   std::vector<std::pair<std::string, long>> families;  // the instance's family parameters
-  std::string verdict, strength, reason;
+  Outcome verdict = Outcome::inconclusive;
+  Strength strength = Strength::none;
+  std::string reason;
   std::string recheck;    // the certificate's re-check command, for a refuted part
   long instances = 0;
   std::string backend;    // for a part decided by a decision procedure: "z3 4.8.12"
@@ -39,11 +57,11 @@ struct PartVerdict {
 
 struct Verdict {
   std::string id;
-  // "refuted" (with certificate), "confirmed" (with strength), "inconclusive" (reason).
-  std::string verdict;
-  // For confirmed: "proved", "exact-instances" (every instance decided exactly) or
-  // "no-counterexample" (some instances undecided).
-  std::string strength;
+  // refuted (with certificate), confirmed (with strength), inconclusive (reason).
+  Outcome verdict = Outcome::inconclusive;
+  // For confirmed: proved, argued, exact-instances (every instance decided exactly) or
+  // no-counterexample (some instances undecided).
+  Strength strength = Strength::none;
   std::string reason;
   std::optional<Certificate> certificate;  // shrunk (certify.hpp)
   std::optional<Certificate> found;        // as first found, before shrinking
@@ -74,6 +92,22 @@ struct Verdict {
   // "qepcad B 1.74 (lienard-chipart)". Empty where none did.
   std::vector<std::string> agreed;
 };
+
+// Per degree, for a claim judged in parts with one family parameter (a degree family):
+// the worst verdict of that degree's parts (refuted, then inconclusive, then confirmed by
+// its weakest strength), and the back-end of a proof. Empty for any other claim.
+struct DegreeVerdict {
+  long n = 0;
+  Outcome verdict = Outcome::inconclusive;
+  Strength strength = Strength::none;
+  std::string backend;
+  double seconds = 0;
+};
+std::vector<DegreeVerdict> degrees_of(const Verdict& v);
+
+// The degrees in runs of one verdict: "proved for n = 3 … 7 (z3 4.8.12); exact-instances
+// for n = 8 … 14; refuted for n = 15". Empty where degrees_of is.
+std::string degree_summary(const Verdict& v);
 
 // Certificate for p: the evaluation and the re-check command.
 Certificate certificate_at(const Claim& claim, const Point& p);

@@ -40,14 +40,14 @@ ordered_json evaluation_json(const proofs::Claim& c, const proofs::Point& p, con
 }
 
 ordered_json verdict_json(const proofs::Claim& c, const proofs::Verdict& v) {
-  ordered_json j{{"id", v.id}, {"source", c.source}, {"statement", c.statement}, {"verdict", v.verdict}};
-  if (!v.strength.empty()) j["strength"] = v.strength;
+  ordered_json j{{"id", v.id}, {"source", c.source}, {"statement", c.statement}, {"verdict", proofs::to_string(v.verdict)}};
+  if (v.strength != proofs::Strength::none) j["strength"] = proofs::to_string(v.strength);
   j["reason"] = v.reason;
   if (v.certificate) {
     j["certificate"] = evaluation_json(c, v.certificate->point, v.certificate->evaluation);
     j["certificate"]["recheck"] = v.certificate->recheck;
   }
-  if (v.strength == "exact-instances") j["instances"] = v.decided;
+  if (v.strength == proofs::Strength::exact_instances) j["instances"] = v.decided;
   j["points_drawn"] = v.instances;
   j["hypothesis_held"] = v.hypothesis_held;
   j["decided"] = v.decided;
@@ -72,35 +72,31 @@ ordered_json verdict_json(const proofs::Claim& c, const proofs::Verdict& v) {
   j["seed"] = v.seed;
   j["budget"] = v.budget;
   if (c.corrected_by) j["corrected_by"] = *c.corrected_by;
-  if (c.fails_where && v.verdict == "refuted") j["fails_where"] = *c.fails_where;
+  if (c.fails_where && v.verdict == proofs::Outcome::refuted) j["fails_where"] = *c.fails_where;
   if (!v.parts.empty()) {
     // Every part (a degree family's instance, an iff's direction); and per degree, the worst
     // of its parts, for a family of one integer parameter.
     auto parts = ordered_json::array();
-    auto degrees = ordered_json::array();
     for (const auto& p : v.parts) {
       ordered_json x{{"label", p.label}};
       for (const auto& [name, value] : p.families) x[name] = value;
       if (!p.direction.empty()) x["direction"] = p.direction;
-      x["verdict"] = p.verdict;
-      if (!p.strength.empty()) x["strength"] = p.strength;
+      x["verdict"] = proofs::to_string(p.verdict);
+      if (p.strength != proofs::Strength::none) x["strength"] = proofs::to_string(p.strength);
       x["reason"] = p.reason;
       if (!p.recheck.empty()) x["recheck"] = p.recheck;
       if (!p.backend.empty()) x["backend"] = p.backend, x["seconds"] = p.seconds, x["agreed_by"] = p.agreed;
       parts.push_back(x);
-      if (p.families.size() != 1) continue;
-      const long n = p.families[0].second;
-      if (degrees.empty() || degrees.back()["n"] != n) {
-        degrees.push_back({{"n", n}, {"verdict", p.verdict}});
-        if (!p.strength.empty()) degrees.back()["strength"] = p.strength;
-        if (!p.backend.empty()) degrees.back()["backend"] = p.backend, degrees.back()["seconds"] = p.seconds;
-      } else if (p.verdict == "refuted" || (p.verdict == "inconclusive" && degrees.back()["verdict"] == "confirmed")) {
-        degrees.back()["verdict"] = p.verdict;
-        degrees.back().erase("strength");
-      }
+    }
+    auto degrees = ordered_json::array();
+    for (const auto& d : proofs::degrees_of(v)) {
+      ordered_json x{{"n", d.n}, {"verdict", proofs::to_string(d.verdict)}};
+      if (d.strength != proofs::Strength::none) x["strength"] = proofs::to_string(d.strength);
+      if (!d.backend.empty()) x["backend"] = d.backend, x["seconds"] = d.seconds;
+      degrees.push_back(x);
     }
     j["parts"] = parts;
-    if (!degrees.empty()) j["degrees"] = degrees;
+    if (!degrees.empty()) j["degrees"] = degrees, j["degree_summary"] = proofs::degree_summary(v);
   }
   return j;
 }

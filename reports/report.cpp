@@ -29,7 +29,7 @@ std::string html(const std::string& s) { return escape_markup(s); }
 std::string anchor(const std::string& id) { return "claim-" + id; }
 
 std::string verdict_text(const proofs::Verdict& v) {
-  return v.verdict + (v.strength.empty() ? "" : " (" + v.strength + ")");
+  return proofs::verdict_label(v.verdict, v.strength);
 }
 
 // What a claim's section shows: the point, its evaluation and the plot.
@@ -121,7 +121,7 @@ section{border-top:2px solid #ddd;margin-top:2em}.plot{margin:1em 0}.note{color:
 std::string parts_text(const proofs::Verdict& v) {
   std::string o;
   for (const auto& p : v.parts)
-    o += (o.empty() ? "" : "; ") + p.label + ": " + p.verdict + (p.strength.empty() ? "" : " (" + p.strength + ")");
+    o += (o.empty() ? "" : "; ") + p.label + ": " + proofs::verdict_label(p.verdict, p.strength);
   return o;
 }
 
@@ -129,17 +129,18 @@ std::string html_section(const ReportEntry& en, const Shown& s, const RunRecord&
   const auto& c = *en.claim;
   const auto& v = en.verdict;
   std::string o = "<section id=\"" + anchor(c.id) + "\">\n<h2>" + html(c.id) + "</h2>\n";
-  o += "<p><span class=\"" + v.verdict + "\">" + html(verdict_text(v)) + "</span></p>\n";
+  o += "<p><span class=\"" + std::string(proofs::to_string(v.verdict)) + "\">" + html(verdict_text(v)) + "</span></p>\n";
   o += "<table>\n";
   o += "<tr><th>statement (as printed)</th><td>" + html(c.statement) + "</td></tr>\n";
   o += "<tr><th>source</th><td>" + html(c.source) + "</td></tr>\n";
   o += "<tr><th>reading</th><td>" + html(c.reading) + "</td></tr>\n";
   if (!c.formula.empty()) o += "<tr><th>formula</th><td><code>" + html(c.formula) + "</code></td></tr>\n";
+  if (const std::string d = proofs::degree_summary(v); !d.empty()) o += "<tr><th>by degree</th><td>" + html(d) + "</td></tr>\n";
   if (!v.parts.empty()) o += "<tr><th>parts</th><td>" + html(parts_text(v)) + "</td></tr>\n";
   o += "<tr><th>parameter space</th><td>" + html(parameter_space(c)) + "</td></tr>\n";
   o += "<tr><th>normalisation</th><td>" + html(c.normalisation) + "</td></tr>\n";
   o += "<tr><th>reason</th><td>" + html(v.reason) + "</td></tr>\n";
-  if (v.verdict == "refuted" && c.fails_where) o += "<tr><th>fails where</th><td>" + html(*c.fails_where) + "</td></tr>\n";
+  if (v.verdict == proofs::Outcome::refuted && c.fails_where) o += "<tr><th>fails where</th><td>" + html(*c.fails_where) + "</td></tr>\n";
   if (c.corrected_by)
     o += "<tr><th>corrected form</th><td><a href=\"#" + anchor(*c.corrected_by) + "\">" + html(*c.corrected_by) +
          "</a></td></tr>\n";
@@ -193,7 +194,7 @@ std::string html_page(const std::vector<ReportEntry>& entries, const std::vector
                       const RunRecord& run) {
   int refuted = 0, confirmed = 0, inconclusive = 0;
   for (const auto& e : entries)
-    (e.verdict.verdict == "refuted" ? refuted : e.verdict.verdict == "confirmed" ? confirmed : inconclusive) += 1;
+    (e.verdict.verdict == proofs::Outcome::refuted ? refuted : e.verdict.verdict == proofs::Outcome::confirmed ? confirmed : inconclusive) += 1;
   std::string o = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>stabgeom verification "
                   "report</title>\n<style>\n" +
                   std::string(kStyle) + "\n</style>\n</head>\n<body>\n<h1>stabgeom verification report</h1>\n";
@@ -208,8 +209,9 @@ std::string html_page(const std::vector<ReportEntry>& entries, const std::vector
   for (const auto& e : entries) {
     const auto& c = *e.claim;
     o += "<tr><td><a href=\"#" + anchor(c.id) + "\">" + html(c.id) + "</a></td><td>" + html(c.source) + "</td><td>" +
-         html(c.statement) + "</td><td class=\"" + e.verdict.verdict + "\">" + html(e.verdict.verdict) + "</td><td>" +
-         html(e.verdict.strength) + "</td>\n";
+         html(c.statement) + "</td><td class=\"" + std::string(proofs::to_string(e.verdict.verdict)) + "\">" +
+         html(std::string(proofs::to_string(e.verdict.verdict))) + "</td><td>" +
+         html(std::string(proofs::to_string(e.verdict.strength))) + "</td>\n";
     o += fmt::format("<td data-volatile>{:.2f} s</td></tr>\n", e.seconds);
   }
   o += "</table>\n";
@@ -228,8 +230,9 @@ std::string markdown_page(const ReportEntry& en, const Shown& s, const RunRecord
        "\n- parameter space: " + parameter_space(c) + "\n- normalisation: " + c.normalisation + "\n- reason: " +
        v.reason + "\n";
   if (!c.formula.empty()) o += "- formula: `" + c.formula + "`\n";
+  if (const std::string d = proofs::degree_summary(v); !d.empty()) o += "- by degree: " + d + "\n";
   if (!v.parts.empty()) o += "- parts: " + parts_text(v) + "\n";
-  if (v.verdict == "refuted" && c.fails_where) o += "- fails where: " + *c.fails_where + "\n";
+  if (v.verdict == proofs::Outcome::refuted && c.fails_where) o += "- fails where: " + *c.fails_where + "\n";
   if (c.corrected_by) o += "- corrected form: [" + *c.corrected_by + "](" + *c.corrected_by + ".md)\n";
   if (v.worst_case)
     o += "- worst case found by the search: `" + proofs::format_point(c, v.worst_case->point) + "`: hypothesis " +
@@ -286,8 +289,8 @@ std::string xml(const std::string& s) { return html(s); }
 std::string junit(const std::vector<ReportEntry>& entries, const RunRecord& run) {
   int failures = 0, skipped = 0;
   for (const auto& e : entries) {
-    failures += e.verdict.verdict == "refuted";
-    skipped += e.verdict.verdict == "inconclusive";
+    failures += e.verdict.verdict == proofs::Outcome::refuted;
+    skipped += e.verdict.verdict == proofs::Outcome::inconclusive;
   }
   std::string o = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   o += fmt::format("<testsuites><testsuite name=\"stabgeom\" tests=\"{}\" failures=\"{}\" skipped=\"{}\" time=\"{:.3f}\">\n",
@@ -296,10 +299,10 @@ std::string junit(const std::vector<ReportEntry>& entries, const RunRecord& run)
     const auto& c = *e.claim;
     o += fmt::format("<testcase classname=\"{}\" name=\"{}\" time=\"{:.3f}\">", xml(c.id.substr(0, c.id.find('.'))),
                      xml(c.id), e.seconds);
-    if (e.verdict.verdict == "refuted")
+    if (e.verdict.verdict == proofs::Outcome::refuted)
       o += "<failure message=\"refuted\">" + xml(e.verdict.reason + "\nre-check: " + e.verdict.certificate->recheck) +
            "</failure>";
-    else if (e.verdict.verdict == "inconclusive")
+    else if (e.verdict.verdict == proofs::Outcome::inconclusive)
       o += "<skipped message=\"inconclusive\">" + xml(e.verdict.reason) + "</skipped>";
     else
       o += "<system-out>" + xml(verdict_text(e.verdict)) + "</system-out>";

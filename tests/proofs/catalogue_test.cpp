@@ -71,8 +71,8 @@ TEST_CASE("verdicts are reproducible and certificates re-check", "[proofs][verif
     CHECK(a.verdict == b.verdict);
     CHECK(a.instances == b.instances);
     CHECK(a.decided == b.decided);
-    CHECK((a.verdict == "refuted" || a.verdict == "confirmed" || a.verdict == "inconclusive"));
-    CHECK(a.certificate.has_value() == (a.verdict == "refuted"));
+    CHECK((a.verdict == stabgeom::proofs::Outcome::refuted || a.verdict == stabgeom::proofs::Outcome::confirmed || a.verdict == stabgeom::proofs::Outcome::inconclusive));
+    CHECK(a.certificate.has_value() == (a.verdict == stabgeom::proofs::Outcome::refuted));
     if (!a.certificate) continue;
     CHECK(a.certificate->point.values == b.certificate->point.values);
     // The printed parameters parse back to the same point, which violates the claim again.

@@ -65,7 +65,7 @@ TEST_CASE("every example claim file gets the verdict it expects", "[proofs][clai
     REQUIRE(f.expect);
     const proofs::Claim* worst = nullptr;
     const auto v = proofs::judge_file_claim(f, [](const proofs::Claim& c) { return proofs::verify_search(c, {1, 200, 1}); }, worst);
-    CHECK(v.verdict == *f.expect);
+    CHECK(proofs::to_string(v.verdict) == *f.expect);
     if (v.certificate) {
       ++refuted;
       CHECK(worst->evaluate(v.certificate->point).violated());
@@ -172,8 +172,8 @@ TEST_CASE("the fixes of the claim-language issue, one by one", "[proofs][claim-f
   const auto one = proofs::load_claim_text(
       "id = \"t.one\"\nstatement = \"s\"\n[polynomials]\nP = \"(s + 1)^3\"\n[claim]\nconclusion = \"stable(P)\"\n", "t.toml");
   const auto v1 = proofs::verify_random(one.claim, {1, 200});
-  CHECK(v1.verdict == "confirmed");
-  CHECK(v1.strength == "proved");
+  CHECK(v1.verdict == stabgeom::proofs::Outcome::confirmed);
+  CHECK(v1.strength == stabgeom::proofs::Strength::proved);
   CHECK(v1.instances == 1);
   const auto bad1 = proofs::load_claim_text(
       "id = \"t.one\"\nstatement = \"s\"\n[polynomials]\nP = \"(s - 1)^3\"\n[claim]\nconclusion = \"stable(P)\"\n", "t.toml");
@@ -183,7 +183,7 @@ TEST_CASE("the fixes of the claim-language issue, one by one", "[proofs][claim-f
   // Every point undecided: the reason says so, not that the hypothesis failed.
   const auto undecided = proofs::load_claim_text(replaced(kBase, "[\"a\", 1]", "[\"1/(a - a)\", 1]"), "t.toml");
   const auto v3 = proofs::verify_random(undecided.claim, {1, 20});
-  CHECK(v3.verdict == "inconclusive");
+  CHECK(v3.verdict == stabgeom::proofs::Outcome::inconclusive);
   CHECK(v3.reason.find("the hypothesis was undecided at 20 of the 20 points drawn") != std::string::npos);
   // A leading coefficient that vanishes where the hypotheses fail is no error there.
   const auto lead = proofs::load_claim_text(
@@ -238,7 +238,7 @@ TEST_CASE("the README's first claim file works as the README says", "[proofs][cl
   REQUIRE_FALSE(text.empty());
   const auto f = proofs::load_claim_text(text, "my_claim.toml");
   REQUIRE(f.expect);
-  CHECK(judged(f).verdict == *f.expect);
+  CHECK(proofs::to_string(judged(f).verdict) == *f.expect);
 }
 
 TEST_CASE("the region's exact extremes are compared through their enclosures", "[proofs][claim-files]") {

@@ -175,10 +175,10 @@ TEST_CASE("an iff is judged as its two directions, each reported", "[proofs][for
   CHECK(at(f, "x=-1,y=-1") == Truth::no);
   const proofs::Claim* worst = nullptr;
   const auto v = proofs::judge_file_claim(f, [](const proofs::Claim& c) { return proofs::verify_search(c, {1, 100, 1}); }, worst);
-  CHECK(v.verdict == "refuted");
+  CHECK(v.verdict == stabgeom::proofs::Outcome::refuted);
   REQUIRE(v.parts.size() == 2);
-  CHECK(v.parts[0].verdict == "confirmed");
-  CHECK(v.parts[1].verdict == "refuted");
+  CHECK(v.parts[0].verdict == stabgeom::proofs::Outcome::confirmed);
+  CHECK(v.parts[1].verdict == stabgeom::proofs::Outcome::refuted);
   CHECK(worst == &f.instances[0].parts[1].claim);
   REQUIRE(v.certificate);
   CHECK(worst->evaluate(v.certificate->point).violated());
@@ -213,9 +213,9 @@ conclusion = "degree(P) == n and coeff(P, 0) == a[0] and (n < 5 or not stable(P)
   const proofs::Claim* worst = nullptr;
   const auto v = proofs::judge_file_claim(g, [](const proofs::Claim& c) { return proofs::verify_search(c, {1, 100, 1}); }, worst);
   REQUIRE(v.parts.size() == 4);
-  CHECK(v.parts[0].verdict == "confirmed");  // n = 2: a0 + a1 s + s^2, positive coefficients
-  CHECK(v.parts[1].verdict == "refuted");    // n = 3: a2 a1 > a0 fails at a2 = a1 = 1, a0 = 2
-  CHECK(v.verdict == "refuted");
+  CHECK(v.parts[0].verdict == stabgeom::proofs::Outcome::confirmed);  // n = 2: a0 + a1 s + s^2, positive coefficients
+  CHECK(v.parts[1].verdict == stabgeom::proofs::Outcome::refuted);    // n = 3: a2 a1 > a0 fails at a2 = a1 = 1, a0 = 2
+  CHECK(v.verdict == stabgeom::proofs::Outcome::refuted);
   CHECK(v.reason.rfind("n = 3: ", 0) == 0);
   // An index outside the declared indices is an error of the file, named at load.
   CHECK_THROWS_WITH(proofs::load_claim_text(replaced_conclusion(text, "a[n] > 0"), "t.toml"),

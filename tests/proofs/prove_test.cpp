@@ -50,11 +50,11 @@ TEST_CASE("theorems are proved, each part confirmed by the other encoding", "[pr
                            "shifted_cubic.toml", "schur_quadratic.toml"}) {
     INFO(name);
     const auto v = proved(example(name));
-    CHECK(v.verdict == "confirmed");
-    CHECK(v.strength == "proved");
+    CHECK(v.verdict == stabgeom::proofs::Outcome::confirmed);
+    CHECK(v.strength == stabgeom::proofs::Strength::proved);
     for (const auto& p : v.parts) {
       INFO(p.label);
-      CHECK(p.strength == "proved");
+      CHECK(p.strength == stabgeom::proofs::Strength::proved);
       CHECK(p.backend.rfind("z3 ", 0) == 0);
       CHECK(has_prefix(p.agreed, "z3 4"));  // the other encoding
     }
@@ -64,7 +64,7 @@ TEST_CASE("theorems are proved, each part confirmed by the other encoding", "[pr
   const auto product = text("p = { range = [-4, 4], linear = true, indices = [0, 1] }\nr = { range = [-4, 4], linear = true }\n",
                             "P = \"s^2 + p[1]*s + p[0]\"\nR = \"s + r\"\n",
                             "conclusion = \"stable(P*R) iff (stable(P) and stable(R))\"\n");
-  CHECK(proved(product).strength == "proved");
+  CHECK(proved(product).strength == stabgeom::proofs::Strength::proved);
   // Kharitonov for cubics: the box of monic cubics l_k <= a_k <= u_k is stable when its
   // four Kharitonov polynomials are (t_k in [0, 1] picks the point of the box).
   const auto kharitonov = text(
@@ -74,7 +74,7 @@ TEST_CASE("theorems are proved, each part confirmed by the other encoding", "[pr
       "K1 = \"s^3 + l[0] + l[1]*s + (l[2] + w[2])*s^2\"\nK2 = \"s^3 + (l[0] + w[0]) + (l[1] + w[1])*s + l[2]*s^2\"\n"
       "K3 = \"s^3 + l[0] + (l[1] + w[1])*s + (l[2] + w[2])*s^2\"\nK4 = \"s^3 + (l[0] + w[0]) + l[1]*s + l[2]*s^2\"\n",
       "hypotheses = [\"stable(K1)\", \"stable(K2)\", \"stable(K3)\", \"stable(K4)\"]\nconclusion = \"stable(P)\"\n");
-  CHECK(proved(kharitonov).strength == "proved");
+  CHECK(proved(kharitonov).strength == stabgeom::proofs::Strength::proved);
 }
 
 TEST_CASE("falsehoods are refuted through models the exact evaluator certifies", "[proofs][prove]") {
@@ -83,7 +83,7 @@ TEST_CASE("falsehoods are refuted through models the exact evaluator certifies",
     const auto f = example(name);
     const proofs::Claim* worst = nullptr;
     const auto v = proofs::prove_file_claim(f, options(20, 50, proofs::Backend::z3), worst);
-    REQUIRE(v.verdict == "refuted");
+    REQUIRE(v.verdict == stabgeom::proofs::Outcome::refuted);
     REQUIRE(v.certificate);
     CHECK(worst->evaluate(v.certificate->point).violated());
     CHECK(v.method == "prove");
@@ -96,8 +96,8 @@ TEST_CASE("where the procedure gives up, the sampling verdict stands and says so
   const auto f = example("gauss_lucas.toml");
   const auto& part = f.instances.back().parts.front();  // e = 1, m = 4: degree 9
   const auto v = proofs::prove_part(part, options(0.001, 20));
-  CHECK(v.verdict == "confirmed");
-  CHECK(v.strength == "exact-instances");
+  CHECK(v.verdict == stabgeom::proofs::Outcome::confirmed);
+  CHECK(v.strength == stabgeom::proofs::Strength::exact_instances);
   CHECK(v.reason.find("the decision procedures did not decide it: z3 4") != std::string::npos);
   CHECK(v.reason.find("(lienard-chipart): unknown after") != std::string::npos);
   CHECK(v.reason.find("qepcad B 1.74 (lienard-chipart): unknown after") != std::string::npos);
@@ -112,8 +112,8 @@ TEST_CASE("a model that fails the exact check is not a counterexample", "[proofs
   CHECK(a.answer == solve::Answer::bad_model);
   CHECK(a.note.find("is not violated by the exact evaluation") != std::string::npos);
   const auto v = proofs::prove_part(part, options(20, 50, proofs::Backend::z3));
-  CHECK(v.verdict == "confirmed");
-  CHECK(v.strength == "exact-instances");
+  CHECK(v.verdict == stabgeom::proofs::Outcome::confirmed);
+  CHECK(v.strength == stabgeom::proofs::Strength::exact_instances);
   CHECK_FALSE(v.certificate);
   CHECK(v.reason.find("bad-model") != std::string::npos);
 }
@@ -138,7 +138,7 @@ TEST_CASE("a disagreement between the encodings is an internal error", "[proofs]
   CHECK(std::filesystem::exists(saved / "z3.lienard-chipart.smt2"));
   CHECK(std::filesystem::exists(saved / "z3.routh.smt2"));
   std::filesystem::remove_all(saved);
-  CHECK(proofs::prove_part(part, options(20, 50, proofs::Backend::z3)).verdict == "refuted");
+  CHECK(proofs::prove_part(part, options(20, 50, proofs::Backend::z3)).verdict == stabgeom::proofs::Outcome::refuted);
 }
 
 TEST_CASE("QEPCAD B re-checks Z3's proofs and decides alone", "[proofs][prove][qepcad]") {
@@ -147,14 +147,14 @@ TEST_CASE("QEPCAD B re-checks Z3's proofs and decides alone", "[proofs][prove][q
     INFO(name);
     const auto f = example(name);
     const auto v = proved(f, 20, proofs::Backend::all);
-    CHECK(v.strength == "proved");
+    CHECK(v.strength == stabgeom::proofs::Strength::proved);
     for (const auto& p : v.parts) {
       INFO(p.label);
       CHECK(has_prefix(p.agreed, "qepcad B 1.74 (lienard-chipart)"));
     }
     // Alone, QEPCAD B proves them too, and says that nobody re-checked it.
     const auto alone = proofs::prove_part(f.instances.front().parts.front(), options(20, 50, proofs::Backend::qepcad));
-    CHECK(alone.strength == "proved");
+    CHECK(alone.strength == stabgeom::proofs::Strength::proved);
     CHECK(alone.backend.rfind("qepcad B ", 0) == 0);
     CHECK(alone.agreed.empty());
     CHECK(alone.reason.find("no other back-end was asked") != std::string::npos);
@@ -167,7 +167,7 @@ TEST_CASE("QEPCAD B re-checks Z3's proofs and decides alone", "[proofs][prove][q
   CHECK(a.answer == solve::Answer::exists);
   CHECK(a.qepcad.find("(E a0)(E a1)(E a2)(E a3)") != std::string::npos);
   const auto v = proofs::prove_part(forward, options(20, 50, proofs::Backend::qepcad));
-  CHECK(v.verdict != "confirmed");
+  CHECK(v.verdict != stabgeom::proofs::Outcome::confirmed);
   CHECK(v.reason.find("qepcad B 1.74 (lienard-chipart): exists after") != std::string::npos);
   // Integer parameters are beyond QEPCAD B's reals: unsupported, with the reason.
   const auto ints = text("k = { range = [1, 3], integer = true }\nx = { range = [0, 1], linear = true }\n", "P = \"s + x + k\"\n",
@@ -197,5 +197,26 @@ TEST_CASE("a disagreement between Z3 and QEPCAD B is an internal error", "[proof
   CHECK(std::filesystem::exists(saved / "z3.lienard-chipart.smt2"));
   CHECK(std::filesystem::exists(saved / "qepcad.lienard-chipart.qepcad"));
   std::filesystem::remove_all(saved);
-  CHECK(proofs::prove_part(part, options(20)).strength == "proved");
+  CHECK(proofs::prove_part(part, options(20)).strength == stabgeom::proofs::Strength::proved);
+}
+
+TEST_CASE("a degree family's verdict is summarised per degree, in runs", "[proofs][prove]") {
+  const proofs::Claim* stodola = proofs::find_claim("nik23.stodola");
+  REQUIRE(stodola);
+  REQUIRE(stodola->parts);
+  const auto v = proved(*stodola->parts, 20, proofs::Backend::z3);
+  CHECK(v.verdict == stabgeom::proofs::Outcome::refuted);
+  CHECK(proofs::degree_summary(v) == "proved for n = 1 … 2 (" + solve::z3_version() + "); refuted for n = 3 … 8");
+  // Within a degree the weakest part decides: an iff proved one way, sampled the other.
+  proofs::Verdict mixed;
+  for (const auto& [n, s] : {std::pair{3L, proofs::Strength::proved}, {3L, proofs::Strength::exact_instances},
+                             {4L, proofs::Strength::exact_instances}, {5L, proofs::Strength::proved}}) {
+    proofs::PartVerdict p;
+    p.families = {{"n", n}};
+    p.verdict = proofs::Outcome::confirmed;
+    p.strength = s;
+    p.backend = s == proofs::Strength::proved ? "z3 4.8.12" : "";
+    mixed.parts.push_back(p);
+  }
+  CHECK(proofs::degree_summary(mixed) == "exact-instances for n = 3 … 4; proved for n = 5 (z3 4.8.12)");
 }

@@ -41,10 +41,10 @@ proofs::Claim needle() {
 TEST_CASE("the search finds a narrow counterexample that random points miss", "[proofs][search]") {
   const proofs::Claim c = needle();
   const auto random = proofs::verify_random(c, {1, 20});
-  CHECK(random.verdict == "confirmed");  // 20 random points miss a 2e-4 x 0.1 window
+  CHECK(random.verdict == stabgeom::proofs::Outcome::confirmed);  // 20 random points miss a 2e-4 x 0.1 window
   const auto found = proofs::verify_search(c, {1, 20, 1});
   INFO(found.reason);
-  REQUIRE(found.verdict == "refuted");
+  REQUIRE(found.verdict == stabgeom::proofs::Outcome::refuted);
   CHECK(found.method == "search");
   REQUIRE(found.certificate);
   REQUIRE(found.found);
@@ -71,7 +71,7 @@ TEST_CASE("the search alone reports the evaluations it needed", "[proofs][search
   proofs::SearchOptions o;
   o.seed = 1, o.budget = 20, o.threads = 1, o.baseline = false;
   const auto v = proofs::verify_search(c, o);
-  REQUIRE(v.verdict == "refuted");
+  REQUIRE(v.verdict == stabgeom::proofs::Outcome::refuted);
   CHECK(v.instances == 0);  // no exact random baseline
   CHECK(v.evaluations_to_certificate > 0);
   CHECK(v.evaluations_to_certificate <= v.evaluations);
@@ -95,19 +95,19 @@ TEST_CASE("a violation that lives on a boundary manifold is found through it", "
     return e;
   };
   c.margin = [](const std::vector<double>& v) { return std::min(1e-9 - std::fabs(v[1] - v[0] * v[0] / 3 - 1.0 / 7919), v[0] - 0.5); };
-  CHECK(proofs::verify_search(c, {1, 50, 1}).verdict == "confirmed");
+  CHECK(proofs::verify_search(c, {1, 50, 1}).verdict == stabgeom::proofs::Outcome::confirmed);
   c.boundaries.push_back({"y = x^2 / 3 + 1/7919", [](const proofs::Point& p) {
                             proofs::Point q = p;
                             q.values[1] = on_parabola(q.values[0]);
                             return std::optional<proofs::Point>(q);
                           }});
   const auto v = proofs::verify_random(c, {1, 50});
-  REQUIRE(v.verdict == "refuted");  // a quarter of the draws sit on the parabola
+  REQUIRE(v.verdict == stabgeom::proofs::Outcome::refuted);  // a quarter of the draws sit on the parabola
   CHECK(v.certificate->point[1] == on_parabola(v.certificate->point[0]));
   // The search alone reaches it too: its candidates are projected before the exact check.
   proofs::SearchOptions o;
   o.seed = 1, o.budget = 50, o.threads = 1, o.baseline = false;
-  CHECK(proofs::verify_search(c, o).verdict == "refuted");
+  CHECK(proofs::verify_search(c, o).verdict == stabgeom::proofs::Outcome::refuted);
 }
 
 TEST_CASE("an interrupted search says so and keeps no false certificate", "[proofs][search]") {
@@ -120,7 +120,7 @@ TEST_CASE("an interrupted search says so and keeps no false certificate", "[proo
   };
   std::atomic<bool> stop{true};
   const auto v = proofs::verify_search(c, {1, 20, 1, 0, &stop});
-  CHECK(v.verdict == "inconclusive");
+  CHECK(v.verdict == stabgeom::proofs::Outcome::inconclusive);
   CHECK(v.interrupted);
   CHECK_FALSE(v.certificate);
 }
