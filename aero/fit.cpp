@@ -2,12 +2,13 @@
 
 #include <Eigen/Dense>
 
-#include <cassert>
+#include "geom/error.hpp"
+
 
 namespace stabgeom::aero {
 
 std::vector<double> polyfit(const std::vector<double>& x, const std::vector<double>& y, int degree) {
-  assert(x.size() == y.size() && degree >= 0 && x.size() > static_cast<std::size_t>(degree));
+  STABGEOM_CHECK(x.size() == y.size() && degree >= 0 && x.size() > static_cast<std::size_t>(degree), "as many points as values, and more than the degree");
   const auto n = static_cast<Eigen::Index>(x.size());
   Eigen::MatrixXd v(n, degree + 1);
   Eigen::VectorXd b(n);

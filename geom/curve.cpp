@@ -1,8 +1,8 @@
 #include "geom/curve.hpp"
 
 #include <algorithm>
-#include <cassert>
 
+#include "geom/error.hpp"
 #include "geom/roots.hpp"
 
 namespace stabgeom::geom {
@@ -56,7 +56,7 @@ bool changes_sign(const Polynomial& p, const AlgebraicNumber& r) {
 double AlgebraicNumber::approx() const { return to_double((lo + hi) / 2); }
 
 ParametricCurve as_parametric(const DDecomposition& dd) {
-  assert(dd.has_curve());
+  STABGEOM_CHECK(dd.has_curve(), "the D-decomposition has a curve");
   return {dd.n1, dd.n2, dd.d, Q(0), std::nullopt};
 }
 

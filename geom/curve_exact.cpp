@@ -3,11 +3,11 @@
 #include <CGAL/Polynomial_traits_d.h>
 
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 
 #include "geom/curve.hpp"
 #include "geom/detail/cgal_bridge.hpp"
+#include "geom/error.hpp"
 
 namespace stabgeom::geom {
 namespace {
@@ -37,7 +37,7 @@ P2 symmetric_quotient(const Polynomial& f, const Polynomial& g) {
     for (int i = j + 1; i <= n; ++i) {
       const Q c = (f[i] * g[j] - f[j] * g[i]) * l * l;
       if (sgn(c) == 0) continue;
-      assert(c.get_den() == 1);
+      STABGEOM_CHECK(c.get_den() == 1, "a coefficient scaled to an integer");
       out += constant(c.get_num()) * p_power * h[static_cast<std::size_t>(i - j - 1)];
     }
     p_power *= p_var();
@@ -68,7 +68,7 @@ P2 symmetric_product(const Polynomial& d) {
 
 // A rational known to be an integer.
 Z integer(const Q& q) {
-  assert(q.get_den() == 1);
+  STABGEOM_CHECK(q.get_den() == 1, "a value scaled to an integer");
   return q.get_num();
 }
 

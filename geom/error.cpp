@@ -1,5 +1,7 @@
 #include "geom/error.hpp"
 
+#include "geom/error_ids.hpp"
+
 namespace stabgeom {
 namespace {
 
@@ -25,12 +27,19 @@ Error::Error(std::string id, std::string place, std::string read, std::string re
       place_(std::move(place)),
       read_(std::move(read)),
       reason_(std::move(reason)),
-      expected_(std::move(expected)) {}
+      expected_(std::move(expected)) {
+  STABGEOM_CHECK(is_error_id(id_), "an error id that is not in geom/error_ids.hpp: " + id_);
+}
 
 void fail(std::string_view id, std::string_view place, std::string_view read,
           std::string_view reason, std::string_view expected) {
   throw Error(std::string(id), std::string(place), std::string(read), std::string(reason),
               std::string(expected));
+}
+
+void internal_error(const char* file, int line, const char* condition, std::string_view what) {
+  throw InternalError(std::string(file) + ":" + std::to_string(line) + ": " + std::string(what) + " (" + condition +
+                      " failed)");
 }
 
 }  // namespace stabgeom

@@ -3,7 +3,10 @@
 // Every error a user can cause (a malformed number, a degenerate polynomial, an absurd
 // size) is an `Error`: a stable id that scripts may match, the place where it was read
 // ("argument 3", "claims.toml:4:7"), what was read there, the reason, and what was
-// expected. Internal invariants are not errors: they use assert.
+// expected. Internal invariants are not errors: a broken one is an InternalError (a bug;
+// exit 70), raised by STABGEOM_CHECK (always on, for cheap invariants) or
+// STABGEOM_DEBUG_CHECK (off under NDEBUG, for expensive ones). Nothing below main catches
+// an InternalError: code that catches std::exception to skip a bad point rethrows it.
 #pragma once
 
 #include <stdexcept>
@@ -33,4 +36,26 @@ class Error : public std::runtime_error {
 [[noreturn]] void fail(std::string_view id, std::string_view place, std::string_view read,
                        std::string_view reason, std::string_view expected);
 
+// A broken invariant of stabgeom itself: never the user's fault, never caught below main.
+class InternalError : public std::logic_error {
+ public:
+  using std::logic_error::logic_error;
+};
+
+// Throws InternalError "FILE:LINE: what (CONDITION failed)".
+[[noreturn]] void internal_error(const char* file, int line, const char* condition, std::string_view what);
+
 }  // namespace stabgeom
+
+#define STABGEOM_CHECK(condition, what)                                                      \
+  do {                                                                                       \
+    if (!(condition)) ::stabgeom::internal_error(__FILE__, __LINE__, #condition, (what));    \
+  } while (0)
+
+#ifdef NDEBUG
+#define STABGEOM_DEBUG_CHECK(condition, what) \
+  do {                                        \
+  } while (0)
+#else
+#define STABGEOM_DEBUG_CHECK(condition, what) STABGEOM_CHECK(condition, what)
+#endif

@@ -7,7 +7,6 @@
 // The generalised Sturm chain f0 = higher, f1 = lower, f(k+1) = -rem(f(k-1), f(k)) gives
 // Ind(f1/f0) = V(-inf) - V(+inf) and ends in G = gcd(R, I) = h(jω), where h = gcd(P(s), P(-s))
 // holds exactly the axis roots and the symmetric pairs. The axis roots are G's real roots.
-#include <cassert>
 #include <utility>
 #include <vector>
 
@@ -69,7 +68,7 @@ struct IntegerRing {
         t = la * b[i];
         a[shift + i] -= t;
       }
-      assert(sgn(a.back()) == 0);
+      STABGEOM_CHECK(sgn(a.back()) == 0, "the top coefficient vanishes where the degree drops");
       a.pop_back();
       trim(a);
     }
@@ -120,7 +119,7 @@ struct ChainResult {
 // Precondition: f0 non-zero.
 template <class Ring>
 ChainResult<typename Ring::T> sturm_chain(Poly<typename Ring::T> f0, Poly<typename Ring::T> f1) {
-  assert(!f0.empty());
+  STABGEOM_CHECK(!f0.empty(), "a non-empty Sturm sequence");
   int v_minus = 0, v_plus = 0;
   int prev_minus = sign_at_minus_infinity(f0), prev_plus = sign_at_plus_infinity(f0);
   while (!f1.empty()) {
@@ -172,8 +171,8 @@ RootCounts count_nonzero_roots(const Poly<typename Ring::T>& a) {
   const int axis = real_roots_with_multiplicity<Ring>(std::move(chain.last));
   const int n_q = n - d_common;
   const int twice_rhp_q = even ? n_q + chain.index : n_q - chain.index;
-  assert(twice_rhp_q % 2 == 0 && twice_rhp_q >= 0 && twice_rhp_q <= 2 * n_q);
-  assert((d_common - axis) % 2 == 0 && axis <= d_common);
+  STABGEOM_CHECK(twice_rhp_q % 2 == 0 && twice_rhp_q >= 0 && twice_rhp_q <= 2 * n_q, "the Cauchy index gives a whole root count");
+  STABGEOM_CHECK((d_common - axis) % 2 == 0 && axis <= d_common, "the common factor splits into axis roots and symmetric pairs");
   const int pairs = (d_common - axis) / 2;  // h's off-axis roots: half right, half left
   const int rhp_q = twice_rhp_q / 2;
   return {rhp_q + pairs, axis, n_q - rhp_q + pairs};
@@ -219,7 +218,7 @@ bool routh_fraction_free_regular(const Poly<Z>& a, RootCounts& out) {
     for (std::size_t j = 0; j + 1 < width; ++j) {
       mpz_mul(t.get_mpz_t(), lower[0].get_mpz_t(), upper[j + 1].get_mpz_t());
       mpz_submul(t.get_mpz_t(), head.get_mpz_t(), lower[j + 1].get_mpz_t());
-      assert(mpz_divisible_p(t.get_mpz_t(), divisor.get_mpz_t()));
+      STABGEOM_DEBUG_CHECK(mpz_divisible_p(t.get_mpz_t(), divisor.get_mpz_t()), "the fraction-free step divides exactly");
       mpz_divexact(upper[j].get_mpz_t(), t.get_mpz_t(), divisor.get_mpz_t());
     }
     upper[width - 1] = 0;

@@ -1,8 +1,9 @@
 #include "geom/polynomial.hpp"
 
 #include <algorithm>
-#include <cassert>
 #include <string>
+
+#include "geom/error.hpp"
 
 namespace stabgeom::geom {
 namespace {
@@ -15,7 +16,7 @@ Polynomial::Polynomial(std::vector<Q> ascending) : c_(std::move(ascending)) {
 }
 
 Polynomial Polynomial::monomial(const Q& c, int k) {
-  assert(k >= 0);
+  STABGEOM_DEBUG_CHECK(k >= 0, "a coefficient index is not negative");
   std::vector<Q> v(static_cast<std::size_t>(k) + 1);
   v.back() = c;
   return Polynomial(std::move(v));
@@ -26,7 +27,7 @@ void Polynomial::trim() {
 }
 
 const Q& Polynomial::operator[](int k) const {
-  assert(k >= 0);
+  STABGEOM_DEBUG_CHECK(k >= 0, "a coefficient index is not negative");
   return k <= degree() ? c_[static_cast<std::size_t>(k)] : kZero;
 }
 
@@ -81,7 +82,7 @@ Polynomial operator*(const Q& c, const Polynomial& p) {
 }
 
 void divide(const Polynomial& a, const Polynomial& b, Polynomial& quotient, Polynomial& remainder) {
-  assert(!b.is_zero());
+  STABGEOM_CHECK(!b.is_zero(), "the divisor is not zero");
   std::vector<Q> r(a.coefficients().begin(), a.coefficients().end());
   const int db = b.degree();
   std::vector<Q> q(static_cast<std::size_t>(std::max(0, a.degree() - db + 1)));
@@ -110,7 +111,7 @@ Polynomial gcd(const Polynomial& a, const Polynomial& b) {
 Polynomial exact_quotient(const Polynomial& a, const Polynomial& b) {
   Polynomial q, r;
   divide(a, b, q, r);
-  assert(r.is_zero());
+  STABGEOM_CHECK(r.is_zero(), "the division is exact");
   return q;
 }
 

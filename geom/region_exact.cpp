@@ -12,6 +12,7 @@
 
 #include "geom/detail/cgal_bridge.hpp"
 #include "geom/curve.hpp"
+#include "geom/error.hpp"
 #include "geom/region.hpp"
 #include "geom/roots.hpp"
 
@@ -143,12 +144,12 @@ std::vector<const void*> locate_sorted(const Arrangement& arr, const std::vector
   for (const auto& p : pts) points.push_back(make_point(Real(to_bound(p.first)), Real(to_bound(p.second))));
   std::vector<std::pair<Traits::Point_2, Result::Type>> located;
   CGAL::locate(arr, points.begin(), points.end(), std::back_inserter(located));
-  if (located.size() != pts.size()) throw std::logic_error("ExactRegion: the sweep lost points");
+  if (located.size() != pts.size()) throw InternalError("ExactRegion: the sweep lost points");
   std::vector<const void*> faces;
   faces.reserve(pts.size());
   for (std::size_t i = 0; i < located.size(); ++i) {
     if (located[i].first.x() != Real(to_bound(pts[i].first)))
-      throw std::logic_error("ExactRegion: the sweep reordered the points");
+      throw InternalError("ExactRegion: the sweep reordered the points");
     const auto* face = boost::get<Arrangement::Face_const_handle>(&located[i].second);
     faces.push_back(face ? static_cast<const void*>(&**face) : nullptr);
   }
@@ -191,7 +192,7 @@ Classified classify(const Arrangement& arr, const std::vector<P2>& polys, const 
   Classified c;
   c.samples = static_cast<int>(samples.size());
   for (std::size_t i = 0; i < samples.size(); ++i) {
-    if (!faces[i]) throw std::logic_error("ExactRegion: a sample fell on a curve");
+    if (!faces[i]) throw InternalError("ExactRegion: a sample fell on a curve");
     const PointQ k = swapped ? PointQ{samples[i].second, samples[i].first} : samples[i];
     const bool stable = section.is_stable_at(k.first, k.second);
     auto [it, inserted] = c.face_stable.emplace(faces[i], stable);
@@ -202,10 +203,10 @@ Classified classify(const Arrangement& arr, const std::vector<P2>& polys, const 
         c.unbounded.push_back(static_cast<const Arrangement::Face*>(faces[i])->is_unbounded());
       }
     } else if (it->second != stable) {
-      throw std::logic_error("ExactRegion: one face holds stable and unstable samples");
+      throw InternalError("ExactRegion: one face holds stable and unstable samples");
     }
   }
-  if (c.face_stable.size() != arr.number_of_faces()) throw std::logic_error("ExactRegion: a face got no sample");
+  if (c.face_stable.size() != arr.number_of_faces()) throw InternalError("ExactRegion: a face got no sample");
   return c;
 }
 
@@ -236,7 +237,7 @@ std::pair<ExtremeValue, ExtremeValue> x_extremes(const Arrangement& arr, const s
       if (!hi || v.point().x() > hi->point().x()) hi = &v;
     } while (++he != first);
   }
-  if (!lo) throw std::logic_error("ExactRegion: no vertex on a bounded stable face");
+  if (!lo) throw InternalError("ExactRegion: no vertex on a bounded stable face");
   return {extreme_of(*lo, swapped), extreme_of(*hi, swapped)};
 }
 
@@ -306,7 +307,7 @@ std::optional<ExactBox> ExactRegion::exact_box() const {
   CGAL::insert(swapped_arr, swapped_curves.begin(), swapped_curves.end());
   const Classified sc = classify(swapped_arr, swapped_polys, impl_->section, true);
   if (static_cast<int>(sc.witnesses.size()) != t.components)
-    throw std::logic_error("ExactRegion: the swapped arrangement disagrees on the components");
+    throw InternalError("ExactRegion: the swapped arrangement disagrees on the components");
   const auto [k2_inf, k2_sup] = x_extremes(swapped_arr, sc.face_stable, true);
   return ExactBox{k1_inf, k1_sup, k2_inf, k2_sup};
 }
@@ -521,14 +522,14 @@ BoundaryStructure ExactRegion::boundary() const {
       for (const auto& q : sorted) cgal_points.push_back(make_point(Real(to_bound(q.first)), Real(to_bound(q.second))));
       std::vector<std::pair<Traits::Point_2, Result::Type>> located;
       CGAL::locate(im.arr, cgal_points.begin(), cgal_points.end(), std::back_inserter(located));
-      if (located.size() != pts.size()) throw std::logic_error("ExactRegion: the sweep lost points");
+      if (located.size() != pts.size()) throw InternalError("ExactRegion: the sweep lost points");
       std::vector<int> again;
       for (std::size_t k = 0; k < located.size(); ++k) {
         CurvePiece& p = out.pieces[static_cast<std::size_t>(pts[k].second)];
         const auto* he = boost::get<Arrangement::Halfedge_const_handle>(&located[k].second);
         if (!he) {
           if (boost::get<Arrangement::Face_const_handle>(&located[k].second))
-            throw std::logic_error("ExactRegion: a D-curve point is inside a face");
+            throw InternalError("ExactRegion: a D-curve point is inside a face");
           again.push_back(pts[k].second);  // on a vertex: try another point of the piece
           p.mid = p.hi ? midpoint(p.mid, *p.hi) : 2 * p.mid + 1;
           continue;
@@ -570,7 +571,7 @@ BoundaryStructure ExactRegion::boundary() const {
             const CurvePiece& p = out.pieces[static_cast<std::size_t>(i)];
             const bool forward = (sgn(gx.evaluate(p.mid)) > 0) == l2r;
             if ((forward ? p.left : p.right) != static_cast<int>(c))
-              throw std::logic_error("ExactRegion: a boundary piece has its component on the wrong side");
+              throw InternalError("ExactRegion: a boundary piece has its component on the wrong side");
           }
           const bool forward = (sgn(gx.evaluate(out.pieces[static_cast<std::size_t>(ps.front())].mid)) > 0) == l2r;
           std::sort(ps.begin(), ps.end());

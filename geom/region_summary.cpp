@@ -5,6 +5,8 @@
 #include <random>
 #include <stdexcept>
 
+#include "geom/error.hpp"
+
 namespace stabgeom::geom {
 namespace {
 
@@ -164,7 +166,7 @@ RegionSummary summarise_region(const Section& section, const SummaryOptions& o) 
     r.nonconvexity = check_segment(section, stable[a], stable[b], 8);
   }
   if (r.nonconvexity && r.convexity.convex == true)
-    throw std::logic_error("summarise_region: a non-convexity certificate for a region decided convex");
+    throw InternalError("summarise_region: a non-convexity certificate for a region decided convex");
   if (r.convexity.certificate) r.nonconvexity = r.convexity.certificate;
   return r;
 }

@@ -1,7 +1,8 @@
 #include "geom/roots.hpp"
 
 #include <algorithm>
-#include <cassert>
+
+#include "geom/error.hpp"
 
 namespace stabgeom::geom {
 namespace {
@@ -34,7 +35,7 @@ int count(const std::vector<Polynomial>& s, const Q& a, const Q& b) { return var
 }  // namespace
 
 int count_real_roots(const Polynomial& p, const Q& a, const Q& b) {
-  assert(!p.is_zero() && a < b);
+  STABGEOM_CHECK(!p.is_zero() && a < b, "a non-zero polynomial on a proper interval");
   if (p.degree() <= 0) return 0;
   return count(sturm_sequence(square_free_part(p)), a, b);
 }
@@ -46,7 +47,7 @@ bool has_root_in(const Polynomial& p, const Q& lo, const Q& hi) {
 }
 
 Q cauchy_bound(const Polynomial& p) {
-  assert(p.degree() >= 0);
+  STABGEOM_CHECK(p.degree() >= 0, "a non-zero polynomial");
   Q m = 0;
   for (int k = 0; k < p.degree(); ++k) m = std::max(m, Q(abs(p[k] / p.leading())));
   return m + 1;
@@ -54,7 +55,7 @@ Q cauchy_bound(const Polynomial& p) {
 
 std::vector<std::pair<Q, Q>> isolate_real_roots(const Polynomial& p, const Q& lo, const Q& hi,
                                                 const Q& width) {
-  assert(!p.is_zero() && lo < hi && width > 0);
+  STABGEOM_CHECK(!p.is_zero() && lo < hi && width > 0, "a non-zero polynomial, a proper interval, a positive width");
   std::vector<std::pair<Q, Q>> out;
   if (p.degree() <= 0) return out;
   const Polynomial sf = square_free_part(p);  // square-free part

@@ -1,11 +1,10 @@
-#include <cassert>
-
+#include "geom/error.hpp"
 #include "geom/hurwitz.hpp"
 
 namespace stabgeom::geom {
 
 Polynomial sector_polynomial(const Polynomial& p, const Q& mu) {
-  assert(sgn(mu) > 0);
+  STABGEOM_CHECK(sgn(mu) > 0, "the sector slope mu is positive");
   std::vector<Q> a, b;
   Q c = 1, d = 0;  // (mu - j)^k = c + j d
   for (int k = 0; k <= p.degree(); ++k) {

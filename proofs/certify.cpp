@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "geom/error.hpp"
+
 namespace stabgeom::proofs {
 namespace {
 
@@ -69,6 +71,8 @@ Point shrink(const Claim& c, const Point& start) {
         bool violated = false;
         try {
           violated = c.evaluate(q).violated();
+        } catch (const InternalError&) {
+          throw;  // a broken invariant is a bug, never "not violated"
         } catch (const std::exception&) {
           violated = false;  // a degenerate point is not a simpler counterexample
         }

@@ -49,7 +49,7 @@ std::string_view to_string(Truth t) {
 bool register_claim(Claim claim) {
   auto& r = registry();
   for (const Claim& c : r)
-    if (c.id == claim.id) throw std::logic_error("claim registered twice: " + claim.id);
+    if (c.id == claim.id) throw InternalError("claim registered twice: " + claim.id);
   r.push_back(std::move(claim));
   std::sort(r.begin(), r.end(), [](const Claim& a, const Claim& b) { return a.id < b.id; });
   return true;

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <functional>
 
+#include "geom/error.hpp"
 #include "geom/hurwitz.hpp"
 
 namespace stabgeom::proofs {
@@ -224,7 +225,9 @@ double best_in_box(const std::function<double(double, double)>& f, double x_lo, 
     double value = grid[static_cast<std::size_t>(k)].first;
     try {
       local.optimize(x, value);
-    } catch (const std::exception&) {
+    } catch (const InternalError&) {
+      throw;
+    } catch (const std::exception&) {  // NLopt's roundoff limits: keep the grid's value
     }
     best = std::max(best, value);
   }

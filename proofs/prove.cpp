@@ -76,7 +76,7 @@ Verdict prove_part(const FileClaim::Part& part, const ProveOptions& o, std::vect
         if (std::FILE* f = std::fopen(name.c_str(), "w")) std::fputs((q ? t->a.qepcad : t->a.smt2).c_str(), f), std::fclose(f);
       }
     }
-    throw std::logic_error("the decision procedures disagree on " + part.claim.id +
+    throw InternalError("the decision procedures disagree on " + part.claim.id +
                            (part.label.empty() ? "" : " (" + part.label + ")") + ": " + proof->said() + "; " + other.said() +
                            "; both inputs are in " + where);
   }

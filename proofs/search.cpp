@@ -64,8 +64,10 @@ double objective(unsigned n, const double* x, double* grad, void* data) {
   double m = -HUGE_VAL;
   try {
     m = s->space->claim->margin(s->space->values(u));
+  } catch (const InternalError&) {
+    throw;  // NLopt passes it on (nlopt::opt rethrows what the objective throws)
   } catch (const std::exception&) {
-    m = -HUGE_VAL;
+    m = -HUGE_VAL;  // a point where the floating margin fails: no candidate
   }
   if (!std::isfinite(m)) m = -1e300;
   ++s->run->evaluations;
@@ -132,6 +134,8 @@ void execute(Run& run, const Space& space, Shared shared) {
       return true;
     } catch (const nlopt::forced_stop&) {
       return false;
+    } catch (const InternalError&) {
+      throw;
     } catch (const std::exception&) {
       return true;  // roundoff limits and the like: keep what the run saw
     }

@@ -593,7 +593,9 @@ std::optional<Q> rational_of(const z3::expr& v) {
     std::string s = v.get_decimal_string(40);
     if (!s.empty() && s.back() == '?') s.pop_back();
     return parse_rational(s, "z3 model");
-  } catch (const std::exception&) {
+  } catch (const Error&) {  // not a number parse_rational reads
+    return std::nullopt;
+  } catch (const z3::exception&) {
     return std::nullopt;
   }
 }

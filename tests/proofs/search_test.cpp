@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "geom/error.hpp"
 #include "proofs/certify.hpp"
 #include "proofs/search.hpp"
 
@@ -137,4 +138,21 @@ TEST_CASE("shrinking keeps the violation and simplifies each coordinate", "[proo
   const proofs::Point r = proofs::rationalise(c, {0.5000001, 1.7});
   CHECK(r[0] == fraction(1, 2));
   CHECK(r[1] == 1);
+}
+
+TEST_CASE("shrinking passes a broken invariant on instead of reading it as not violated", "[proofs][search]") {
+  proofs::Claim c = needle();
+  const proofs::Point p{{Q("7316123/10000000"), Q("987654321/1000000000")}};
+  const auto inner = c.evaluate;
+  c.evaluate = [inner, p](const proofs::Point& q) {
+    if (q.values != p.values) STABGEOM_CHECK(false, "an injected broken invariant");
+    return inner(q);
+  };
+  CHECK_THROWS_AS(proofs::shrink(c, p), stabgeom::InternalError);
+  // A user-facing error at a candidate (a degenerate point) is only no simpler counterexample.
+  c.evaluate = [inner, p](const proofs::Point& q) {
+    if (q.values != p.values) stabgeom::fail("degenerate-polynomial", "test", "", "injected", "");
+    return inner(q);
+  };
+  CHECK(proofs::shrink(c, p).values == p.values);
 }

@@ -6,3 +6,10 @@ set_tests_properties(report_renders_in_chromium PROPERTIES SKIP_RETURN_CODE 77 L
 add_test(NAME committed_report_is_reproduced
          COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check-report.sh $<TARGET_FILE:stabgeom>)
 set_tests_properties(committed_report_is_reproduced PROPERTIES LABELS report TIMEOUT 1200)
+# Every re-check command of the committed report, run (labelled "report" too: once).
+add_executable(witness_test witness_test.cpp)
+target_link_libraries(witness_test PRIVATE stabgeom_test_main nlohmann_json::nlohmann_json stabgeom_warnings)
+target_compile_definitions(witness_test PRIVATE STABGEOM_EXE="$<TARGET_FILE:stabgeom>"
+                           STABGEOM_REPORTS="${PROJECT_SOURCE_DIR}/reports/catalogue")
+add_dependencies(witness_test stabgeom)
+catch_discover_tests(witness_test EXTRA_ARGS --warn NoAssertions PROPERTIES LABELS report TIMEOUT 1200)
