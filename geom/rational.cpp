@@ -2,6 +2,8 @@
 
 #include <cfloat>
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 #include "geom/error.hpp"
 
@@ -22,6 +24,25 @@ std::size_t digit_run(std::string_view text, std::size_t i) {
 
 [[noreturn]] void bad(std::string_view text, std::string_view place, std::string_view why) {
   fail("bad-number", place, text, why, kForm);
+}
+
+// The character at text[i] as the user typed it: a whole UTF-8 sequence, never a lone byte,
+// named for what it is where it looks like something a number may hold.
+std::string unexpected(std::string_view text, std::size_t i) {
+  const auto lead = static_cast<unsigned char>(text[i]);
+  std::size_t len = lead < 0x80 ? 1 : (lead >> 5) == 0x6 ? 2 : (lead >> 4) == 0xe ? 3 : (lead >> 3) == 0x1e ? 4 : 1;
+  if (i + len > text.size()) len = 1;
+  for (std::size_t k = 1; k < len; ++k)
+    if ((static_cast<unsigned char>(text[i + k]) & 0xc0) != 0x80) len = 1;
+  const std::string ch(text.substr(i, len));
+  if (ch == "\u2212" || ch == "\u2013" || ch == "\u2014")
+    return "unexpected character '" + ch + "' (a dash, not the ASCII minus sign '-')";
+  if (len == 1 && lead >= 0x80) {
+    char hex[8];
+    std::snprintf(hex, sizeof hex, "0x%02X", lead);
+    return std::string("unexpected byte ") + hex + " (not UTF-8 text)";
+  }
+  return "unexpected character '" + ch + "'";
 }
 
 Z ten_to(unsigned long e) {
@@ -45,7 +66,7 @@ Q parse_rational(std::string_view text, std::string_view place) {
 
   if (i == text.size()) bad(text, place, "a sign alone is not a number");
   if (!is_digit(text[i]) && text[i] != '.')
-    bad(text, place, "unexpected character '" + std::string(1, text[i]) + "'");
+    bad(text, place, unexpected(text, i));
   const std::size_t int_len = digit_run(text, i);
   std::string digits(text.substr(i, int_len));
   i += int_len;
@@ -87,7 +108,7 @@ Q parse_rational(std::string_view text, std::string_view place) {
     if (exp_negative) exponent = -exponent;
     i += exp_len;
   }
-  if (i != text.size()) bad(text, place, "unexpected character '" + std::string(1, text[i]) + "'");
+  if (i != text.size()) bad(text, place, unexpected(text, i));
 
   exponent -= static_cast<long>(frac_len);
   if (exponent > kMaxDecimalExponent || exponent < -kMaxDecimalExponent)

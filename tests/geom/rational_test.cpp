@@ -56,6 +56,12 @@ TEST_CASE("parse_rational names the place, what was read and what was expected",
   const std::string form = "expected an exact rational such as -7, 3/2, 0.125, .5, 1e-3 or 2.5e+4";
   CHECK(error_of("1x") == "argument 3: unexpected character 'x' (read \"1x\"; " + form + ") [bad-number]");
   CHECK(error_of("x") == "argument 3: unexpected character 'x' (read \"x\"; " + form + ") [bad-number]");
+  // A Unicode minus (pasted from a paper) is named whole, with what to type instead; a
+  // stray byte is named as a byte, never echoed alone.
+  CHECK(error_of("\u22122") == "argument 3: unexpected character '\u2212' (a dash, not the ASCII minus sign '-') (read \"\u22122\"; " +
+                                  form + ") [bad-number]");
+  CHECK(error_of("1\xff") == "argument 3: unexpected byte 0xFF (not UTF-8 text) (read \"1\xff\"; " + form + ") [bad-number]");
+  CHECK(error_of("3\u00b5") == "argument 3: unexpected character '\u00b5' (read \"3\u00b5\"; " + form + ") [bad-number]");
   CHECK(error_of("") == "argument 3: empty text is not a number (" + form + ") [bad-number]");
   CHECK(error_of("-") == "argument 3: a sign alone is not a number (read \"-\"; " + form + ") [bad-number]");
   CHECK(error_of(".") == "argument 3: no digits (read \".\"; " + form + ") [bad-number]");
