@@ -34,7 +34,13 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "stabgeom: " << e.what() << " [bad-usage]\n";
+    // CLI11's own messages name what was read; the expected part points at the options table.
+    std::string where = "stabgeom --help";
+    for (const CLI::App* sub : app.get_subcommands()) where = "stabgeom " + sub->get_name() + " --help";
+    const std::string what = e.what();
+    std::cerr << "stabgeom: " << what
+              << (what.find("expected ") == std::string::npos ? " (expected the options of " + where + ")" : std::string())
+              << " [bad-usage]\n";
     return kExitBadInput;
   }
 
