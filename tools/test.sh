@@ -29,7 +29,7 @@ if [[ -n "$asan_pid" ]]; then
   wait "$asan_pid" || { echo "stabgeom: the sanitizer build failed" >&2; exit 1; }
   [[ $status == 0 ]] || exit "$status"
   echo "== the same suite under ASan + UBSan =="
-  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
+  STABGEOM_TEST_SCALE=0.1 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
     LSAN_OPTIONS=suppressions="$root/tools/lsan.supp":print_suppressions=0 \
     ctest --test-dir "$root/build-asan" -j"$jobs" --output-on-failure -LE report  # the report: once is enough
 fi

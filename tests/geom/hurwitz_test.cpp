@@ -181,8 +181,8 @@ TEST_CASE("all tests agree on random polynomials straddling the stability bounda
   // crosses the boundary in every direction. 10^5 polynomials of degree 1..12.
   Gen g(stabgeom::test::seed());
   int fallbacks = 0;
-  constexpr int kCount = 100000;
-  for (int iter = 0; iter < kCount; ++iter) {
+  const int count = stabgeom::test::scaled(100000, 5000);
+  for (int iter = 0; iter < count; ++iter) {
     const int degree = g.uniform(1, 12);
     Polynomial p = poly({g.positive()});
     RootCounts expected;
@@ -219,7 +219,7 @@ TEST_CASE("all tests agree on random polynomials straddling the stability bounda
     }
   }
   // The filter must do its job: on well-separated roots it rarely needs the exact test.
-  CHECK(fallbacks < kCount / 100);
+  CHECK(fallbacks < count / 100);
 }
 
 TEST_CASE("the certified test agrees with the exact one on random near-degenerate polynomials",

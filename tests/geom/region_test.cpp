@@ -123,7 +123,7 @@ TEST_CASE("exact membership agrees with the stability test on 10^4 random points
     INFO(inst.name);
     const geom::ExactRegion region(inst.s);
     std::vector<stabgeom::geom::PointQ> pts;
-    for (int i = 0; i < 10000; ++i) pts.push_back({coord(inst.span), coord(inst.span)});
+    for (int i = 0; i < stabgeom::test::scaled(10000, 500); ++i) pts.push_back({coord(inst.span), coord(inst.span)});
     const std::vector<bool> inside = region.contains(pts);
     int stable = 0, disagreements = 0;
     for (std::size_t i = 0; i < pts.size(); ++i) {
