@@ -26,6 +26,7 @@
 #include <cerrno>
 #include <cstring>
 #include <ctime>
+#include <map>
 #include <csignal>
 
 #include <sys/stat.h>
@@ -156,40 +157,131 @@ Checkpoint load_checkpoint(const VerifyOptions& o) {
   return cp;
 }
 
-// Every stored entry this run would use is re-checked before anything is judged: its digest
-// (the claim's definition, the options, the result), and a refutation's certificate by the
-// exact evaluator at the stored point (for a claim judged in parts, at some part).
-void check_checkpoint(const VerifyOptions& o, const Checkpoint& cp, const std::vector<Item>& items) {
+// A stored verdict rebuilt as an object: what verify would have printed, for the text, the
+// JSON and the report.
+struct Rebuilt {
+  const proofs::Claim* claim = nullptr;  // for a claim judged in parts: its worst part's
+  proofs::Verdict verdict;
+  double seconds = 0;
+};
+
+std::string verdict_text(const proofs::Claim& c, const proofs::Verdict& v);
+
+// What a checkpoint entry keeps beside the JSON and the text, to rebuild the report: the
+// worst part's label, the representative point, the claim's time.
+ordered_json report_data(const Item& item, const proofs::Claim& worst, const proofs::Verdict& v, double seconds) {
+  ordered_json r{{"seconds", seconds}};
+  if (item.file)
+    for (const auto& inst : item.file->instances)
+      for (const auto& part : inst.parts)
+        if (&part.claim == &worst) r["part"] = part.label;
+  if (v.representative) r["representative"] = proofs::format_point(worst, *v.representative);
+  return r;
+}
+
+// The verdict from its JSON (verdict_json's inverse), the points re-evaluated exactly.
+// Throws nlohmann's exceptions on a mistyped field and Error on a point outside the claim.
+Rebuilt rebuild(const Item& item, const ordered_json& j, const ordered_json& data) {
+  Rebuilt r;
+  r.claim = item.claim;
+  if (item.file) {
+    r.claim = nullptr;
+    const std::string label = data.value("part", std::string());
+    for (const auto& inst : item.file->instances)
+      for (const auto& part : inst.parts)
+        if (part.label == label && !r.claim) r.claim = &part.claim;
+    if (!r.claim) throw nlohmann::json::other_error::create(501, "no part labelled \"" + label + "\"", nullptr);
+  }
+  const proofs::Claim& c = *r.claim;
+  proofs::Verdict& v = r.verdict;
+  auto point = [&](const ordered_json& params) {
+    std::string text;
+    for (const auto& [name, value] : params.items()) text += (text.empty() ? "" : ",") + name + "=" + value.get<std::string>();
+    return proofs::parse_point(c, text, "--checkpoint");
+  };
+  auto named = [](const auto& found, const std::string& what) {
+    if (!found) throw nlohmann::json::other_error::create(501, "no such " + what, nullptr);
+    return *found;
+  };
+  v.id = j.at("id").get<std::string>();
+  v.verdict = named(proofs::outcome_named(j.at("verdict").get<std::string>()), "verdict");
+  v.strength = named(proofs::strength_named(j.value("strength", std::string())), "strength");
+  v.reason = j.at("reason").get<std::string>();
+  if (j.contains("certificate")) v.certificate = proofs::certificate_at(c, point(j["certificate"].at("params")));
+  if (j.contains("found")) v.found = proofs::certificate_at(c, point(j["found"].at("params")));
+  else if (v.certificate) v.found = v.certificate;
+  v.instances = j.at("points_drawn").get<long>();
+  v.hypothesis_held = j.at("hypothesis_held").get<long>();
+  v.decided = j.at("decided").get<long>();
+  v.method = j.at("method").get<std::string>();
+  v.evaluations = j.value("evaluations", 0L);
+  v.evaluations_to_certificate = j.value("evaluations_to_certificate", -1L);
+  if (j.contains("worst_case")) {
+    v.worst_case = proofs::certificate_at(c, point(j["worst_case"].at("params")));
+    v.worst_margin = j["worst_case"].at("margin").get<double>();
+  }
+  v.interrupted = j.value("interrupted", false);
+  v.backend = j.value("backend", std::string());
+  v.encoding = j.value("encoding", std::string());
+  v.seconds = j.value("seconds", 0.0);
+  v.confirmation = j.value("confirmation", std::string());
+  if (j.contains("agreed_by")) v.agreed = j["agreed_by"].get<std::vector<std::string>>();
+  v.seed = j.at("seed").get<std::uint64_t>();
+  v.budget = j.at("budget").get<long>();
+  if (j.contains("parts"))
+    for (const auto& x : j["parts"]) {
+      proofs::PartVerdict p;
+      p.label = x.at("label").get<std::string>();
+      p.direction = x.value("direction", std::string());
+      for (const auto& inst : item.file ? item.file->instances : std::vector<proofs::FileClaim::Instance>{})
+        for (const auto& part : inst.parts)
+          if (part.label == p.label) p.families = inst.families;
+      p.verdict = named(proofs::outcome_named(x.at("verdict").get<std::string>()), "verdict");
+      p.strength = named(proofs::strength_named(x.value("strength", std::string())), "strength");
+      p.reason = x.at("reason").get<std::string>();
+      p.recheck = x.value("recheck", std::string());
+      p.backend = x.value("backend", std::string());
+      p.seconds = x.value("seconds", 0.0);
+      if (x.contains("agreed_by")) p.agreed = x["agreed_by"].get<std::vector<std::string>>();
+      v.parts.push_back(p);
+    }
+  if (data.contains("representative")) v.representative = proofs::parse_point(c, data["representative"].get<std::string>(), "--checkpoint");
+  r.seconds = data.value("seconds", 0.0);
+  return r;
+}
+
+// Every stored entry this run would use is rebuilt and re-checked before anything is
+// judged: its digest (the claim's definition, the options, the result), then the verdict is
+// rebuilt from the stored fields with every stored point re-evaluated exactly (a
+// refutation's certificate must still be violated), and the rebuilt verdict must print as
+// the stored JSON and text, byte for byte. Anything else is bad-checkpoint, naming the claim.
+std::map<std::string, Rebuilt> check_checkpoint(const VerifyOptions& o, const Checkpoint& cp, const std::vector<Item>& items) {
   const ordered_json options = checkpoint_options(o);
+  std::map<std::string, Rebuilt> out;
   for (const Item& item : items) {
     if (!cp.done.contains(item.claim->id)) continue;
     const ordered_json& e = cp.done[item.claim->id];
     const std::string& id = item.claim->id;
-    if (e["digest"] != entry_digest(*item.claim, options, e["json"], e["text"].get<std::string>()))
+    const ordered_json data = e.contains("report") ? e["report"] : ordered_json();
+    if (!data.is_object()) bad_checkpoint(o, "the entry of " + id + " is malformed (no report data)");
+    if (e["digest"] != entry_digest(*item.claim, options, e["json"], e["text"].get<std::string>() + data.dump()))
       bad_checkpoint(o, "the entry of " + id + " does not match its digest: it was edited, or written for another definition of the claim");
-    if (e["json"]["verdict"] != "refuted") continue;
-    const auto& cert = e["json"].contains("certificate") ? e["json"]["certificate"] : ordered_json();
-    if (!cert.is_object() || !cert.contains("params") || !cert["params"].is_object())
-      bad_checkpoint(o, "the refutation of " + id + " has no certificate");
-    std::string text;
-    for (const auto& [name, value] : cert["params"].items()) {
-      if (!value.is_string()) bad_checkpoint(o, "the certificate of " + id + " is malformed");
-      text += (text.empty() ? "" : ",") + name + "=" + value.get<std::string>();
+    try {
+      Rebuilt r = rebuild(item, e["json"], data);
+      if (r.verdict.verdict == proofs::Outcome::refuted &&
+          !(r.verdict.certificate && r.verdict.certificate->evaluation.violated()))
+        bad_checkpoint(o, "the certificate of " + id + " does not refute the claim when re-checked exactly");
+      if (verdict_json(*r.claim, r.verdict) != e["json"] || verdict_text(*r.claim, r.verdict) != e["text"])
+        bad_checkpoint(o, "the entry of " + id + " does not rebuild into the verdict it stores");
+      out.emplace(id, std::move(r));
+    } catch (const nlohmann::json::exception& x) {
+      bad_checkpoint(o, "the entry of " + id + " is malformed (" + x.what() + ")");
+    } catch (const Error& x) {
+      if (x.id() == "bad-checkpoint") throw;
+      bad_checkpoint(o, "the entry of " + id + " holds a point that is not the claim's (" + x.what() + ")");
     }
-    std::vector<const proofs::Claim*> candidates{item.claim};
-    if (item.file)
-      for (const auto& inst : item.file->instances)
-        for (const auto& part : inst.parts) candidates.push_back(&part.claim);
-    bool violated = false;
-    for (const proofs::Claim* c : candidates) {
-      try {
-        violated = c->evaluate(proofs::parse_point(*c, text, "--checkpoint")).violated();
-      } catch (const Error&) {
-      }
-      if (violated) break;
-    }
-    if (!violated) bad_checkpoint(o, "the certificate of " + id + " does not refute the claim when re-checked exactly");
   }
+  return out;
 }
 
 std::string utc_now() {
@@ -346,9 +438,6 @@ int run_verify(const VerifyOptions& o, std::ostream& out) {
     fail("bad-usage", "--threads", std::to_string(o.threads), "out of range", "0 (all cores) <= N <= 256");
   if (!(o.seconds >= 0) || o.seconds > 1e6)
     fail("bad-usage", "--seconds", std::to_string(o.seconds), "out of range", "0 (no limit) <= S <= 1e6");
-  if (!o.out.empty() && !o.checkpoint.empty())
-    fail("bad-usage", "--out", o.out, "a report needs every verdict of this run, and --checkpoint skips some",
-         "--out or --checkpoint, not both");
   // --out is checked before any claim is judged: a refusal costs nothing.
   if (o.out_given) reports::check_report_dir(o.out, "--out");
   g_interrupt = false;
@@ -369,7 +458,7 @@ int run_verify(const VerifyOptions& o, std::ostream& out) {
   auto results = ordered_json::array();
   std::string text;
   Checkpoint cp = load_checkpoint(o);
-  check_checkpoint(o, cp, items);
+  const std::map<std::string, Rebuilt> resumed = check_checkpoint(o, cp, items);
   auto judge = [&](const proofs::Claim& c) {
     proofs::Verdict v;
     if (g_interrupt) {
@@ -388,9 +477,11 @@ int run_verify(const VerifyOptions& o, std::ostream& out) {
   };
   for (const Item& item : items) {
     const proofs::Claim* c = item.claim;
-    if (cp.done.contains(c->id)) {  // re-checked by check_checkpoint
-      results.push_back(cp.done[c->id]["json"]);
-      text += cp.done[c->id]["text"].get<std::string>();
+    if (const auto it = resumed.find(c->id); it != resumed.end()) {  // rebuilt and re-checked
+      const Rebuilt& r = it->second;
+      results.push_back(verdict_json(*r.claim, r.verdict));
+      text += verdict_text(*r.claim, r.verdict);
+      if (!o.out.empty()) entries.push_back({r.claim, r.verdict, r.seconds, {}});
       continue;
     }
     reports::fault_point("claim-judging");
@@ -408,13 +499,15 @@ int run_verify(const VerifyOptions& o, std::ostream& out) {
     const std::string t = verdict_text(*c, v);
     results.push_back(verdict_json(*c, v));
     text += t;
-    if (!o.out.empty())
-      entries.push_back({c, v, std::chrono::duration<double>(std::chrono::steady_clock::now() - claim_start).count(), {}});
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - claim_start).count();
+    if (!o.out.empty()) entries.push_back({c, v, seconds, {}});
     // A claim cut short is not done: a resumed run judges it again.
     if (!o.checkpoint.empty() && !v.interrupted) {
+      const ordered_json data = report_data(item, *c, v, seconds);
       cp.done[item.claim->id] = {{"json", results.back()},
                                  {"text", t},
-                                 {"digest", entry_digest(*item.claim, checkpoint_options(o), results.back(), t)}};
+                                 {"report", data},
+                                 {"digest", entry_digest(*item.claim, checkpoint_options(o), results.back(), t + data.dump())}};
       write_file(o.checkpoint, ordered_json{{"options", checkpoint_options(o)}, {"done", cp.done}}.dump(1) + "\n",
                  "--checkpoint");
     }

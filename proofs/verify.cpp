@@ -83,6 +83,19 @@ std::string_view to_string(Strength s) {
   return "?";
 }
 
+std::optional<Outcome> outcome_named(std::string_view name) {
+  for (const Outcome o : {Outcome::confirmed, Outcome::refuted, Outcome::inconclusive})
+    if (to_string(o) == name) return o;
+  return std::nullopt;
+}
+
+std::optional<Strength> strength_named(std::string_view name) {
+  for (const Strength s : {Strength::none, Strength::proved, Strength::argued, Strength::exact_instances,
+                           Strength::no_counterexample})
+    if (to_string(s) == name) return s;
+  return std::nullopt;
+}
+
 std::string verdict_label(Outcome o, Strength s) {
   std::string r(to_string(o));
   if (s != Strength::none) r += " (" + std::string(to_string(s)) + ")";

@@ -36,6 +36,9 @@ enum class Strength {
 };
 std::string_view to_string(Outcome o);
 std::string_view to_string(Strength s);
+// The inverse of to_string; nullopt for a name that is none.
+std::optional<Outcome> outcome_named(std::string_view name);
+std::optional<Strength> strength_named(std::string_view name);
 // Both names with the strength in parentheses: "confirmed (proved)", "refuted".
 std::string verdict_label(Outcome o, Strength s);
 

@@ -209,6 +209,31 @@ TEST_CASE("a checkpoint that was edited is refused, naming the claim", "[faults]
   CHECK(fs::is_directory(s / "cp.json"));
 }
 
+TEST_CASE("a resumed run writes the same report as an uninterrupted one", "[faults]") {
+  // Stored verdicts are rebuilt as objects, so --out works with --checkpoint: a run cut
+  // short after its first claim (here: a run of that claim alone), resumed with --out.
+  Scratch s("checkpoint_report");
+  const std::string two = "verify nik23.stodola nik22.n5.mu2 gk23.integral --budget 20";
+  const auto full = cli(s, two + " --out full");
+  REQUIRE(full.exit_code == 0);
+  REQUIRE(cli(s, "verify nik23.stodola --budget 20 --checkpoint cp.json").exit_code == 0);
+  const auto resumed = cli(s, two + " --checkpoint cp.json --out resumed");
+  REQUIRE(resumed.exit_code == 0);
+  CHECK(resumed.out == full.out);
+  CHECK(slurp(s / "resumed/report.json") == slurp(s / "full/report.json"));
+  for (const auto& e : fs::directory_iterator(s / "full/claims")) {
+    INFO(e.path().filename().string());
+    CHECK(slurp(s / ("resumed/claims/" + e.path().filename().string())) == slurp(e.path().string()));
+  }
+  // An entry without the data the report is rebuilt from is malformed.
+  auto j = nlohmann::ordered_json::parse(slurp(s / "cp.json"));
+  j["done"]["nik23.stodola"].erase("report");
+  spit(s / "cp.json", j.dump(1));
+  const auto r = cli(s, two + " --checkpoint cp.json");
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("the entry of nik23.stodola is malformed (no report data)") != std::string::npos);
+}
+
 TEST_CASE("claim files that are no regular file are refused at once", "[faults]") {
   Scratch s("inputs");
   REQUIRE(::mkfifo((s / "fifo.toml").c_str(), 0600) == 0);
