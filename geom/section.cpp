@@ -100,6 +100,17 @@ DDecomposition decompose(const Section& s) {
 
   // Where the system is singular and consistent: all three minors vanish.
   Polynomial g = gcd(gcd(det, m1), m2);
+  if (g.is_zero()) {
+    // No curve; but where a middle coefficient vanishes at every point, the region is simply
+    // empty: a polynomial of degree d > k with a zero coefficient of s^k (0 < k < d) is not
+    // stable, and the points where the degree drops to k or below lie on a line.
+    for (int k = 1; k < n; ++k)
+      if (sgn(s.p0[k]) == 0 && sgn(s.p1[k]) == 0 && sgn(s.p2[k]) == 0) {
+        dd.never_stable = "the coefficient of s^" + std::to_string(k) + " is 0 for every point: no polynomial of degree above " +
+                          std::to_string(k) + " with it is stable";
+        return dd;
+      }
+  }
   if (g.is_zero())
     fail("degenerate-section", "section", "",
          "the crossing system is singular at every frequency, so the boundary is not a curve",
