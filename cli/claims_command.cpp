@@ -179,8 +179,13 @@ ordered_json report_data(const Item& item, const proofs::Claim& worst, const pro
   return r;
 }
 
+// A stored field that names nothing this run knows (a part label, a verdict, a strength).
+struct Malformed {
+  std::string what;
+};
+
 // The verdict from its JSON (verdict_json's inverse), the points re-evaluated exactly.
-// Throws nlohmann's exceptions on a mistyped field and Error on a point outside the claim.
+// Throws Malformed or nlohmann's exceptions on a bad field, Error on a point outside the claim.
 Rebuilt rebuild(const Item& item, const ordered_json& j, const ordered_json& data) {
   Rebuilt r;
   r.claim = item.claim;
@@ -190,7 +195,7 @@ Rebuilt rebuild(const Item& item, const ordered_json& j, const ordered_json& dat
     for (const auto& inst : item.file->instances)
       for (const auto& part : inst.parts)
         if (part.label == label && !r.claim) r.claim = &part.claim;
-    if (!r.claim) throw nlohmann::json::other_error::create(501, "no part labelled \"" + label + "\"", nullptr);
+    if (!r.claim) throw Malformed{"no part labelled \"" + label + "\""};
   }
   const proofs::Claim& c = *r.claim;
   proofs::Verdict& v = r.verdict;
@@ -200,7 +205,7 @@ Rebuilt rebuild(const Item& item, const ordered_json& j, const ordered_json& dat
     return proofs::parse_point(c, text, "--checkpoint");
   };
   auto named = [](const auto& found, const std::string& what) {
-    if (!found) throw nlohmann::json::other_error::create(501, "no such " + what, nullptr);
+    if (!found) throw Malformed{"no such " + what};
     return *found;
   };
   v.id = j.at("id").get<std::string>();
@@ -274,6 +279,8 @@ std::map<std::string, Rebuilt> check_checkpoint(const VerifyOptions& o, const Ch
       if (verdict_json(*r.claim, r.verdict) != e["json"] || verdict_text(*r.claim, r.verdict) != e["text"])
         bad_checkpoint(o, "the entry of " + id + " does not rebuild into the verdict it stores");
       out.emplace(id, std::move(r));
+    } catch (const Malformed& x) {
+      bad_checkpoint(o, "the entry of " + id + " is malformed (" + x.what + ")");
     } catch (const nlohmann::json::exception& x) {
       bad_checkpoint(o, "the entry of " + id + " is malformed (" + x.what() + ")");
     } catch (const Error& x) {
