@@ -246,6 +246,7 @@ Rebuilt rebuild(const Item& item, const ordered_json& j, const ordered_json& dat
       p.reason = x.at("reason").get<std::string>();
       p.recheck = x.value("recheck", std::string());
       p.backend = x.value("backend", std::string());
+      p.encoding = x.value("encoding", std::string());
       p.seconds = x.value("seconds", 0.0);
       if (x.contains("agreed_by")) p.agreed = x["agreed_by"].get<std::vector<std::string>>();
       v.parts.push_back(p);

@@ -399,7 +399,7 @@ Verdict judge_file_parts(const FileClaim& f, const std::function<Verdict(const F
     for (const auto& part : inst.parts) {
       Verdict v = judge(part);
       PartVerdict pv{part.label, part.direction, inst.families, v.verdict, v.strength, v.reason,
-                     v.certificate ? v.certificate->recheck : "", v.instances, v.backend, v.seconds, v.agreed};
+                     v.certificate ? v.certificate->recheck : "", v.instances, v.backend, v.encoding, v.seconds, v.agreed};
       parts.push_back(pv);
       if (!worst || rank(v) < rank(combined)) combined = std::move(v), worst = &part.claim;
       if (combined.interrupted) break;

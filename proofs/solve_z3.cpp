@@ -830,6 +830,11 @@ Attempt prove_part(const FileClaim::Part& part, Encoding encoding, double timeou
     s.add(box);
     s.add(negation);
     a.smt2 = s.to_smt2();
+    // A reader's plain `z3 FILE` should run the procedure that decided it, not z3's default
+    // strategy (which can take minutes where nlsat takes milliseconds).
+    if (!enc.has_integers())
+      if (const auto at = a.smt2.rfind("(check-sat)"); at != std::string::npos)
+        a.smt2.replace(at, 11, "(check-sat-using qfnra-nlsat)");
     const z3::check_result r = s.check();
     a.seconds = seconds();
     if (r == z3::unsat) {

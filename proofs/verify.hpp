@@ -54,6 +54,7 @@ struct PartVerdict {
   std::string recheck;    // the certificate's re-check command, for a refuted part
   long instances = 0;
   std::string backend;    // for a part decided by a decision procedure: "z3 4.8.12"
+  std::string encoding;   // and its encoding: "lienard-chipart" or "routh"
   double seconds = 0;     // the decision procedure's time on it
   std::vector<std::string> agreed;  // its independent re-checks that agreed (Verdict::agreed)
 };

@@ -86,6 +86,7 @@ ordered_json verdict_json(const proofs::Claim& c, const proofs::Verdict& v) {
       x["reason"] = p.reason;
       if (!p.recheck.empty()) x["recheck"] = p.recheck;
       if (!p.backend.empty()) x["backend"] = p.backend, x["seconds"] = p.seconds, x["agreed_by"] = p.agreed;
+      if (!p.encoding.empty()) x["encoding"] = p.encoding;
       parts.push_back(x);
     }
     auto degrees = ordered_json::array();
