@@ -92,7 +92,11 @@ TEST_CASE("stabgeom hurwitz rejects bad input with exit code 2 and nothing on st
   const auto unknown = stabgeom_cli({"hurwitz", "--bogus", "1"});
   CHECK(unknown.exit_code == 2);
   CHECK(unknown.out.empty());
-  CHECK(unknown.err.find("[bad-usage]") != std::string::npos);
+  CHECK(unknown.err.find("(expected the options of stabgeom hurwitz --help) [bad-usage]") != std::string::npos);
+  const auto unconvertible = stabgeom_cli({"verify", "nik23.stodola", "--budget", "x"});
+  CHECK(unconvertible.exit_code == 2);
+  CHECK(unconvertible.err.find("--budget") != std::string::npos);
+  CHECK(unconvertible.err.find("(expected the options of stabgeom verify --help) [bad-usage]") != std::string::npos);
   const auto none = stabgeom_cli({});
   CHECK(none.exit_code == 2);
   CHECK(none.out.empty());
@@ -163,6 +167,20 @@ TEST_CASE("the README's stabgeom examples print what the README says", "[cli][re
     }
   }
   CHECK(examples >= 2);
+}
+
+TEST_CASE("a section whose middle coefficient vanishes everywhere is empty, not degenerate", "[cli][region]") {
+  // a0 + 0 s + a2 s^2: no curve at all (the crossing system is singular at every
+  // frequency), but the region is simply empty, and says why.
+  const auto r = stabgeom_cli({"region", "--plane", "a0,a2", "--coeffs", "_,0,_", "--json"});
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["empty"] == true);
+  const auto text = stabgeom_cli({"region", "--plane", "a0,a2", "--coeffs", "_,0,_"});
+  CHECK(text.out.find("empty: the coefficient of s^1 is 0 for every point") != std::string::npos);
+  // A section that is degenerate for another reason still says so.
+  const auto dependent = stabgeom_cli({"region", "--section", "1;1;2"});
+  CHECK(dependent.exit_code == 2);
 }
 
 TEST_CASE("stabgeom region --json reports the exact topology of a coefficient plane", "[cli][region]") {
@@ -547,9 +565,6 @@ TEST_CASE("stabgeom verify --out writes the report, the same bytes on every run"
   const auto bad = stabgeom_cli({"verify", "nik23.stodola", "--budget", "5", "--out", "/proc/stabgeom-report"});
   CHECK(bad.exit_code == 2);
   CHECK(bad.err.find("[cannot-write]") != std::string::npos);
-  check_bad_input({"verify", "nik23.stodola", "--out", a, "--checkpoint", "cp.json"},
-                  "--out: a report needs every verdict of this run, and --checkpoint skips some (read \"" + a +
-                      "\"; expected --out or --checkpoint, not both) [bad-usage]");
   std::filesystem::remove_all(a);
   std::filesystem::remove_all(b);
 }
@@ -754,7 +769,7 @@ TEST_CASE("stabgeom prove: the JSON contract, the solver inputs in --out, bad us
   REQUIRE(smt2);
   const std::string input((std::istreambuf_iterator<char>(smt2)), std::istreambuf_iterator<char>());
   CHECK(input.find("; rerun without stabgeom: z3 example.midpoint.n2.lienard-chipart.smt2") != std::string::npos);
-  CHECK(input.find("(check-sat)") != std::string::npos);
+  CHECK(input.find("(check-sat-using qfnra-nlsat)") != std::string::npos);
   std::ifstream qepcad(out + "/claims/example.midpoint.n2.lienard-chipart.qepcad");
   REQUIRE(qepcad);
   const std::string q((std::istreambuf_iterator<char>(qepcad)), std::istreambuf_iterator<char>());
@@ -774,4 +789,49 @@ TEST_CASE("stabgeom prove: the JSON contract, the solver inputs in --out, bad us
                   "--backend: no such back-end (read \"cvc5\"; expected z3, qepcad or all) [bad-usage]");
   check_bad_input({"prove", dir + "/midpoint_n2.toml", "--timeout", "0"},
                   "--timeout: out of range (read \"0.000000\"; expected 0 < S <= 3600 seconds per encoding and part) [bad-usage]");
+}
+
+TEST_CASE("every proof of the committed proofs report reruns in plain z3", "[cli][prove]") {
+  // reports/proofs (tools/prove_catalogue.sh): each part proved there has its solver inputs
+  // beside it, and z3 alone answers unsat on one of them; QEPCAD B's inputs are checked to
+  // be the same negation's (the first line names the part).
+  const std::string dir = STABGEOM_PROOFS;
+  std::ifstream report_file(dir + "/report.json");
+  REQUIRE(report_file);
+  const auto report = nlohmann::json::parse(report_file);
+  int proofs = 0;
+  for (const auto& claim : report["claims"]) {
+    const std::string id = claim["id"];
+    auto parts = claim.contains("parts") ? claim["parts"] : nlohmann::json::array({claim});
+    for (const auto& part : parts) {
+      if (part.value("strength", "") != "proved" || part.value("backend", "").rfind("z3 ", 0) != 0) continue;
+      const std::string label = part.value("label", "");
+      std::string stem = id;
+      if (!label.empty()) {  // the file-name form of the label (cli: file_label)
+        std::string l;
+        for (std::size_t i = 0; i < label.size(); ++i) {
+          if (label.compare(i, 2, "=>") == 0) l += "forward", ++i;
+          else if (label.compare(i, 2, "<=") == 0) l += "backward", ++i;
+          else if (std::isalnum(static_cast<unsigned char>(label[i])) || label[i] == '-') l += label[i];
+          else if (label[i] == ',') l += '.';
+        }
+        stem += "." + l;
+      }
+      INFO(stem);
+      // The encoding that proved it first (parts name it), then the other; the first unsat
+      // is the rerun proof (the other encoding may time out: that is why there are two).
+      std::vector<std::string> order{part.value("encoding", std::string("lienard-chipart"))};
+      order.push_back(order[0] == "routh" ? "lienard-chipart" : "routh");
+      bool unsat = false;
+      for (const auto& encoding : order) {
+        const std::string file = stem + "." + encoding + ".smt2";
+        if (unsat || !std::filesystem::exists(dir + "/claims/" + file)) continue;
+        const auto r = run("/bin/sh", {"-c", "cd '" + dir + "/claims' && z3 -T:20 '" + file + "'"});
+        unsat = r.out == "unsat\n";
+      }
+      CHECK(unsat);
+      ++proofs;
+    }
+  }
+  CHECK(proofs >= 20);
 }

@@ -1,0 +1,32 @@
+; nik23.example2.necessary.fixed-degree, the lienard-chipart encoding of the negation: unsat is a proof.
+; rerun without stabgeom: z3 nik23.example2.necessary.fixed-degree.lienard-chipart.smt2
+; 
+(set-info :status unknown)
+(declare-fun |a[4]| () Real)
+(declare-fun |a[3]| () Real)
+(declare-fun |a[2]| () Real)
+(declare-fun |a[1]| () Real)
+(declare-fun |a[0]| () Real)
+(assert
+ (and (>= |a[0]| (/ 1.0 64.0)) (<= |a[0]| 64.0) (>= |a[1]| (/ 1.0 64.0)) (<= |a[1]| 64.0) (>= |a[2]| (/ 1.0 64.0)) (<= |a[2]| 64.0) (>= |a[3]| (/ 1.0 64.0)) (<= |a[3]| 64.0) (>= |a[4]| (/ 1.0 64.0)) (<= |a[4]| 64.0)))
+(assert
+ (let (($x27 (and true true)))
+ (let (($x28 (and true $x27)))
+ (let (($x129 (> (+ (* |a[3]| |a[4]|) (* (- 1.0) |a[2]|)) 0.0)))
+ (let ((?x125 (* (- 1.0) (* |a[2]| (+ (* |a[1]| |a[2]|) (* (- 1.0) (* |a[0]| |a[3]|)))))))
+ (let ((?x114 (+ (* |a[3]| (+ (* |a[1]| |a[2]|) (* (- 1.0) (* |a[0]| |a[3]|)))) (* (- 1.0) (* |a[1]| (+ (* |a[1]| |a[4]|) (* (- 1.0) |a[0]|)))))))
+ (let ((?x128 (+ (* |a[4]| ?x114) ?x125 (* |a[0]| (+ (* |a[1]| |a[4]|) (* (- 1.0) |a[0]|))))))
+ (let (($x121 (> ?x128 0.0)))
+ (let (($x135 (< 1.0 0.0)))
+ (let ((?x83 (+ 0.0 (+ (+ (+ (+ 0.0 |a[1]|) 0.0) 0.0) 0.0))))
+ (let ((?x82 (+ 0.0 (+ (+ (+ (+ (+ 0.0 |a[0]|) 0.0) 0.0) 0.0) 0.0))))
+ (let (($x141 (and (< ?x82 0.0) (< ?x83 0.0) (< (+ 0.0 (+ (+ (+ 0.0 |a[2]|) 0.0) 0.0)) 0.0) (< (+ 0.0 (+ (+ 0.0 |a[3]|) 0.0)) 0.0) (< (+ 0.0 (+ 0.0 |a[4]|)) 0.0) $x135 $x121 $x129)))
+ (let (($x89 (> 1.0 0.0)))
+ (let (($x130 (and (> ?x82 0.0) (> ?x83 0.0) (> (+ 0.0 (+ (+ (+ 0.0 |a[2]|) 0.0) 0.0)) 0.0) (> (+ 0.0 (+ (+ 0.0 |a[3]|) 0.0)) 0.0) (> (+ 0.0 (+ 0.0 |a[4]|)) 0.0) $x89 $x121 $x129)))
+ (let (($x146 (and (and (and true (and (distinct 1.0 0.0) true)) true) (or (and $x89 $x130) (and $x135 $x141)))))
+ (let (($x38 (and $x28 $x28)))
+ (let (($x52 (and $x38 (and true (and $x27 true)))))
+ (let (($x63 (and $x52 (and true (and (and $x27 true) true)))))
+ (let (($x81 (and (and (and (and (and $x27 true) true) true) true) (and $x63 (and true (and (and (and $x27 true) true) true))))))
+ (and (and (and $x81 (or (and (distinct 1.0 0.0) true))) (or $x146)) (or (and $x28 (not (< |a[2]| (* |a[3]| |a[4]|)))))))))))))))))))))))))
+(check-sat-using qfnra-nlsat)

@@ -1,0 +1,30 @@
+; nik23.lemma3_2.necessary.fixed-degree (n = 3), the lienard-chipart encoding of the negation: unsat is a proof.
+; rerun without stabgeom: z3 nik23.lemma3_2.necessary.fixed-degree.n3.lienard-chipart.smt2
+; 
+(set-info :status unknown)
+(declare-fun |a[2]| () Real)
+(declare-fun |a[1]| () Real)
+(declare-fun |a[0]| () Real)
+(assert
+ (and (>= |a[0]| (/ 1.0 64.0)) (<= |a[0]| 64.0) (>= |a[1]| (/ 1.0 64.0)) (<= |a[1]| 64.0) (>= |a[2]| (/ 1.0 64.0)) (<= |a[2]| 64.0)))
+(assert
+ (let (($x72 (< 1.0 0.0)))
+ (let (($x59 (> 1.0 0.0)))
+ (let (($x93 (or (and $x59 (and (> (+ 0.0 (+ 0.0 |a[2]|)) 0.0) $x59)) (and $x72 (and (< (+ 0.0 (+ 0.0 |a[2]|)) 0.0) $x72)))))
+ (let (($x57 (and (distinct 1.0 0.0) true)))
+ (let (($x58 (and true $x57)))
+ (let (($x85 (or $x57)))
+ (let (($x22 (and true true)))
+ (let (($x41 (and $x22 true)))
+ (let (($x46 (and true $x41)))
+ (let (($x23 (and true $x22)))
+ (let (($x84 (and $x23 $x46)))
+ (let (($x65 (> (+ (* |a[1]| |a[2]|) (* (- 1.0) |a[0]|)) 0.0)))
+ (let ((?x56 (+ 0.0 (+ 0.0 |a[2]|))))
+ (let (($x75 (< ?x56 0.0)))
+ (let (($x76 (and (< (+ 0.0 (+ (+ (+ 0.0 |a[0]|) 0.0) 0.0)) 0.0) (< (+ 0.0 (+ (+ 0.0 |a[1]|) 0.0)) 0.0) $x75 $x72 $x65)))
+ (let (($x62 (> ?x56 0.0)))
+ (let (($x66 (and (> (+ 0.0 (+ (+ (+ 0.0 |a[0]|) 0.0) 0.0)) 0.0) (> (+ 0.0 (+ (+ 0.0 |a[1]|) 0.0)) 0.0) $x62 $x59 $x65)))
+ (let (($x88 (and (and (and (and $x41 true) (and (and $x23 $x23) $x46)) $x85) (or (and (and $x58 true) (or (and $x59 $x66) (and $x72 $x76)))))))
+ (and $x88 (and (and $x84 $x85) (or (and $x58 (or (not true) (not $x93)))))))))))))))))))))))))
+(check-sat-using qfnra-nlsat)

@@ -1,0 +1,2 @@
+# nik23.stodola (n = 1): QEPCAD B on the negation; FALSE is a proof.
+qepcad +N20000000 < nik23.stodola.n1.lienard-chipart.qepcad

@@ -1,0 +1,33 @@
+; nik23.stodola (n = 2), the routh encoding of the negation: unsat is a proof.
+; rerun without stabgeom: z3 nik23.stodola.n2.routh.smt2
+; 
+(set-info :status unknown)
+(declare-fun |a[1]| () Real)
+(declare-fun |a[0]| () Real)
+(declare-fun routh!1 () Real)
+(declare-fun routh!0 () Real)
+(assert
+ (and (>= |a[0]| (/ 1.0 16.0)) (<= |a[0]| 16.0) (>= |a[1]| (/ 1.0 16.0)) (<= |a[1]| 16.0)))
+(assert
+ (let ((?x41 (+ 0.0 (+ 0.0 |a[1]|))))
+ (let ((?x74 (- ?x41)))
+ (let (($x83 (> ?x74 0.0)))
+ (let ((?x73 (- 1.0)))
+ (let (($x82 (> ?x73 0.0)))
+ (let (($x93 (or (and (<= ?x73 0.0)) (and $x82 (<= ?x74 0.0)) (and $x82 $x83 (<= routh!1 0.0)))))
+ (let ((?x79 (- (* ?x74 (- (+ 0.0 (+ (+ 0.0 |a[0]|) 0.0)))) (* ?x73 0.0))))
+ (let (($x102 (and (< 1.0 0.0) (and (and (=> $x83 (= (* routh!1 ?x74) ?x79))) $x93))))
+ (let (($x69 (or (and (<= 1.0 0.0)) (and (> 1.0 0.0) (<= ?x41 0.0)) (and (> 1.0 0.0) (> ?x41 0.0) (<= routh!0 0.0)))))
+ (let ((?x22 (* 1.0 0.0)))
+ (let (($x52 (= (* routh!0 ?x41) (- (* ?x41 (+ 0.0 (+ (+ 0.0 |a[0]|) 0.0))) ?x22))))
+ (let (($x49 (> ?x41 0.0)))
+ (let (($x55 (> 1.0 0.0)))
+ (let (($x107 (or (not true) (or (and $x55 (and (and (=> $x49 $x52)) $x69)) $x102))))
+ (let (($x19 (and true true)))
+ (let (($x20 (and true $x19)))
+ (let (($x39 (and (and $x19 true) (and $x20 $x20))))
+ (let (($x114 (and (and $x39 (or (and (distinct 1.0 0.0) true))) (or (and (and true (and (distinct 1.0 0.0) true)) $x107)))))
+ (let (($x42 (and $x39 true)))
+ (let (($x61 (and (and (and $x42 (> (+ 0.0 (+ (+ 0.0 |a[0]|) 0.0)) 0.0))) (and (and $x42 $x49)) (and (and $x42 $x55)))))
+ (and $x61 $x114))))))))))))))))))))))
+(check-sat-using qfnra-nlsat)

@@ -1,0 +1,33 @@
+; nik23.stodola (n = 4), the lienard-chipart encoding of the negation: unsat is a proof.
+; rerun without stabgeom: z3 nik23.stodola.n4.lienard-chipart.smt2
+; 
+(set-info :status unknown)
+(declare-fun |a[3]| () Real)
+(declare-fun |a[2]| () Real)
+(declare-fun |a[1]| () Real)
+(declare-fun |a[0]| () Real)
+(assert
+ (and (>= |a[0]| (/ 1.0 16.0)) (<= |a[0]| 16.0) (>= |a[1]| (/ 1.0 16.0)) (<= |a[1]| 16.0) (>= |a[2]| (/ 1.0 16.0)) (<= |a[2]| 16.0) (>= |a[3]| (/ 1.0 16.0)) (<= |a[3]| 16.0)))
+(assert
+ (let ((?x107 (+ (* |a[3]| (+ (* |a[1]| |a[2]|) (* (- 1.0) (* |a[0]| |a[3]|)))) (* (- 1.0) (* |a[1]| |a[1]|)))))
+ (let (($x110 (< 1.0 0.0)))
+ (let ((?x68 (+ 0.0 (+ (+ (+ (+ 0.0 |a[0]|) 0.0) 0.0) 0.0))))
+ (let (($x117 (and (< ?x68 0.0) (< (+ 0.0 (+ (+ (+ 0.0 |a[1]|) 0.0) 0.0)) 0.0) (< (+ 0.0 (+ (+ 0.0 |a[2]|) 0.0)) 0.0) (< (+ 0.0 (+ 0.0 |a[3]|)) 0.0) $x110 (< ?x107 0.0) (< |a[3]| 0.0))))
+ (let (($x97 (> 1.0 0.0)))
+ (let ((?x71 (+ 0.0 (+ 0.0 |a[3]|))))
+ (let (($x91 (> ?x71 0.0)))
+ (let ((?x70 (+ 0.0 (+ (+ 0.0 |a[2]|) 0.0))))
+ (let (($x85 (> ?x70 0.0)))
+ (let ((?x69 (+ 0.0 (+ (+ (+ 0.0 |a[1]|) 0.0) 0.0))))
+ (let (($x79 (> ?x69 0.0)))
+ (let (($x73 (> ?x68 0.0)))
+ (let (($x109 (and $x97 (and $x73 $x79 $x85 $x91 $x97 (> ?x107 0.0) (> |a[3]| 0.0)))))
+ (let (($x125 (and (and true (and (distinct 1.0 0.0) true)) (or (not true) (not (or $x109 (and $x110 $x117)))))))
+ (let (($x25 (and true true)))
+ (let (($x26 (and true $x25)))
+ (let (($x36 (and $x26 $x26)))
+ (let (($x50 (and $x36 (and true (and $x25 true)))))
+ (let (($x67 (and (and (and (and $x25 true) true) true) (and $x50 (and true (and (and $x25 true) true))))))
+ (let (($x103 (and (and (and (and $x67 true) $x73)) (and (and (and $x67 true) $x79)) (and (and (and $x67 true) $x85)) (and (and (and $x67 true) $x91)) (and (and (and $x67 true) $x97)))))
+ (and $x103 (and (and $x67 (or (and (distinct 1.0 0.0) true))) (or $x125))))))))))))))))))))))))
+(check-sat-using qfnra-nlsat)
