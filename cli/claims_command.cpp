@@ -8,6 +8,7 @@
 
 #include <ostream>
 
+#include "cli/command_lines.hpp"
 #include "cli/commands.hpp"
 #include "cli/files.hpp"
 #include "geom/error.hpp"
@@ -547,19 +548,6 @@ struct ProveCommandOptions {
   bool out_given = false;
 };
 
-// A part's label as a file-name piece, distinct per part: "n = 5, =>" -> "n5.forward".
-std::string file_label(const std::string& label) {
-  std::string r;
-  for (std::size_t i = 0; i < label.size(); ++i) {
-    const char ch = label[i];
-    if (label.compare(i, 2, "=>") == 0) r += "forward", ++i;
-    else if (label.compare(i, 2, "<=") == 0) r += "backward", ++i;
-    else if (std::isalnum(static_cast<unsigned char>(ch)) || ch == '-') r += ch;
-    else if (ch == ',') r += '.';
-  }
-  return r;
-}
-
 // prove: every part of each claim stated in the claim language goes to the decision
 // procedure; a C++ claim has no formula to encode and keeps its sampling verdict.
 int run_prove(const ProveCommandOptions& o, std::ostream& out) {
@@ -603,8 +591,7 @@ int run_prove(const ProveCommandOptions& o, std::ostream& out) {
     if (!o.out.empty()) {
       reports::ReportEntry e{c, v, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), {}};
       for (const auto& in : inputs) {
-        const std::string label = file_label(in.label);
-        const std::string stem = c->id + (label.empty() ? "" : "." + label) + "." + in.encoding;
+        const std::string stem = command_lines::solver_input_stem(c->id, in.label) + "." + in.encoding;
         if (in.format == "qepcad") {
           // QEPCAD B reads no comments: its informal description (the first line) says what it is.
           const std::string name = stem + ".qepcad";

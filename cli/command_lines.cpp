@@ -1,5 +1,7 @@
 #include "cli/command_lines.hpp"
 
+#include <cctype>
+
 namespace stabgeom::cli::command_lines {
 namespace {
 
@@ -42,6 +44,18 @@ std::string verify(std::string_view id, std::string_view file, std::uint64_t see
   return "stabgeom verify " + (file.empty() ? std::string(id) : "--claims " + std::string(file)) + " --seed " +
          std::to_string(seed) + " --budget " + std::to_string(budget) +
          (method == "search" ? "" : " --method " + std::string(method));
+}
+
+std::string solver_input_stem(std::string_view id, std::string_view label) {
+  std::string piece;
+  for (std::size_t i = 0; i < label.size(); ++i) {
+    const char ch = label[i];
+    if (label.compare(i, 2, "=>") == 0) piece += "forward", ++i;
+    else if (label.compare(i, 2, "<=") == 0) piece += "backward", ++i;
+    else if (std::isalnum(static_cast<unsigned char>(ch)) || ch == '-') piece += ch;
+    else if (ch == ',') piece += '.';
+  }
+  return std::string(id) + (piece.empty() ? "" : "." + piece);
 }
 
 }  // namespace stabgeom::cli::command_lines

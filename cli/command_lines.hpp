@@ -27,4 +27,9 @@ std::string check(std::string_view target, std::string_view params);
 // "stabgeom verify ID --seed S --budget N [--method M]", or "--claims FILE" for a file.
 std::string verify(std::string_view id, std::string_view file, std::uint64_t seed, long budget, std::string_view method);
 
+// The file stem of a part's solver inputs in a report's claims/ (what "z3 FILE" names):
+// "ID" or "ID.LABEL" with the label made a file-name piece, distinct per part:
+// ("nik23.stodola", "n = 5, =>") -> "nik23.stodola.n5.forward".
+std::string solver_input_stem(std::string_view id, std::string_view label);
+
 }  // namespace stabgeom::cli::command_lines

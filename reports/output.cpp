@@ -106,6 +106,11 @@ namespace {
 // Temporary names carry the writer's process id: ".NAME.stabgeom-PID-XXXXXX".
 std::string temporary_prefix(const std::string& target) { return "." + fs::path(target).filename().string() + ".stabgeom-"; }
 
+// The mkdtemp / mkstemp template of a temporary beside `target`: "DIR/.NAME.stabgeom-PID-TAGXXXXXX".
+std::string temporary_template(const std::string& target, const char* tag = "") {
+  return parent_of(target) + "/" + temporary_prefix(target) + std::to_string(::getpid()) + "-" + tag + "XXXXXX";
+}
+
 // Temporaries left by a killed run (their process is gone) are removed; a live run's are not.
 void remove_stale_temporaries(const std::string& target) {
   const std::string prefix = temporary_prefix(target);
@@ -122,7 +127,7 @@ void remove_stale_temporaries(const std::string& target) {
 
 std::string make_temporary_dir(const std::string& dir, const std::string& option) {
   remove_stale_temporaries(dir);
-  std::string tmp = parent_of(dir) + "/" + temporary_prefix(dir) + std::to_string(::getpid()) + "-XXXXXX";
+  std::string tmp = temporary_template(dir);
   if (!::mkdtemp(tmp.data()))
     refuse(option, dir, std::string("a temporary directory cannot be made beside it: ") + std::strerror(errno),
            "a path in a writable directory");
@@ -174,7 +179,7 @@ void swap_into_place(const std::string& tmp, const std::string& dir, const std::
     if (errno == ENOENT) continue;  // it went away meanwhile
     if (errno != EINVAL && errno != ENOSYS) break;
     // No RENAME_EXCHANGE on this file system: two renames (not atomic; see output.hpp).
-    std::string old = parent_of(dir) + "/" + temporary_prefix(dir) + std::to_string(::getpid()) + "-old-XXXXXX";
+    std::string old = temporary_template(dir, "old-");
     if (!::mkdtemp(old.data()) || std::rename(dir.c_str(), old.c_str()) != 0) break;
     if (std::rename(tmp.c_str(), dir.c_str()) != 0) {
       std::rename(old.c_str(), dir.c_str());
@@ -194,7 +199,7 @@ void write_file_atomically(const std::string& path, const std::string& content, 
   if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
     refuse(option, path, "it is a directory", "a file path");
   remove_stale_temporaries(path);
-  std::string tmp = parent_of(path) + "/" + temporary_prefix(path) + std::to_string(::getpid()) + "-XXXXXX";
+  std::string tmp = temporary_template(path);
   const int fd = ::mkstemp(tmp.data());
   if (fd < 0) refuse(option, path, "the file cannot be written", "a path in a writable directory");
   const mode_t mask = ::umask(0);

@@ -805,18 +805,7 @@ TEST_CASE("every proof of the committed proofs report reruns in plain z3", "[cli
     auto parts = claim.contains("parts") ? claim["parts"] : nlohmann::json::array({claim});
     for (const auto& part : parts) {
       if (part.value("strength", "") != "proved" || part.value("backend", "").rfind("z3 ", 0) != 0) continue;
-      const std::string label = part.value("label", "");
-      std::string stem = id;
-      if (!label.empty()) {  // the file-name form of the label (cli: file_label)
-        std::string l;
-        for (std::size_t i = 0; i < label.size(); ++i) {
-          if (label.compare(i, 2, "=>") == 0) l += "forward", ++i;
-          else if (label.compare(i, 2, "<=") == 0) l += "backward", ++i;
-          else if (std::isalnum(static_cast<unsigned char>(label[i])) || label[i] == '-') l += label[i];
-          else if (label[i] == ',') l += '.';
-        }
-        stem += "." + l;
-      }
+      const std::string stem = stabgeom::cli::command_lines::solver_input_stem(id, part.value("label", ""));
       INFO(stem);
       // The encoding that proved it first (parts name it), then the other; the first unsat
       // is the rerun proof (the other encoding may time out: that is why there are two).
