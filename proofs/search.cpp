@@ -159,7 +159,8 @@ void execute(Run& run, const Space& space, Shared shared) {
 
 Verdict verify_search(const Claim& claim, const SearchOptions& o) {
   // The exact random baseline first: its points are decided exactly.
-  Verdict v = o.baseline ? verify_random(claim, {o.seed, o.budget}) : Verdict{};
+  Verdict v = o.baseline ? verify_random(claim, {o.seed, o.budget, o.interrupt}) : Verdict{};
+  if (v.interrupted) return v;
   if (!o.baseline) {
     v.id = claim.id, v.seed = o.seed, v.budget = o.budget, v.verdict = Outcome::confirmed, v.strength = Strength::no_counterexample;
     v.reason = "search only (no exact baseline)";

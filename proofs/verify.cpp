@@ -174,6 +174,14 @@ Verdict verify_random(const Claim& claim, const VerifyOptions& o) {
   const bool one_point = is_one_point(claim.parameters);
   long hypothesis_undecided = 0;
   for (long k = 0; k < (one_point ? 1 : o.budget); ++k) {
+    if (o.interrupt && o.interrupt->load()) {
+      v.verdict = Outcome::inconclusive;
+      v.strength = Strength::none;
+      v.interrupted = true;
+      v.reason = "interrupted after " + std::to_string(k) + " of " + std::to_string(o.budget) +
+                 " exact points; no certificate yet";
+      return v;
+    }
     const Point p = draw(claim, rng);
     ++v.instances;
     if (!v.representative) v.representative = p;

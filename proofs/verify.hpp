@@ -7,6 +7,7 @@
 // byte for byte (the generator is splitmix64, the rounding exact).
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -119,6 +120,8 @@ Certificate certificate_at(const Claim& claim, const Point& p);
 struct VerifyOptions {
   std::uint64_t seed = 1;
   long budget = 200;
+  // Set (by SIGINT / SIGTERM): stop drawing; the verdict is inconclusive and interrupted.
+  const std::atomic<bool>* interrupt = nullptr;
 };
 
 Verdict verify_random(const Claim& claim, const VerifyOptions& options);
