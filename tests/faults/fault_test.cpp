@@ -17,42 +17,22 @@
 #include <sys/stat.h>
 
 #include "tests/support/run.hpp"
+#include "tests/support/scratch.hpp"
 
 namespace fs = std::filesystem;
 using stabgeom::test::run;
 using stabgeom::test::RunResult;
+using stabgeom::test::Scratch;
+using stabgeom::test::slurp;
+using stabgeom::test::spit;
 
 namespace {
-
-// A fresh directory for one test case, removed at the end.
-struct Scratch {
-  fs::path dir;
-  explicit Scratch(const std::string& name) : dir(fs::absolute("faults_" + name)) {
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-  }
-  ~Scratch() {
-    std::error_code ec;
-    fs::permissions(dir, fs::perms::owner_all, fs::perm_options::add, ec);
-    for (const auto& e : fs::recursive_directory_iterator(dir, ec))
-      if (e.is_directory(ec)) fs::permissions(e.path(), fs::perms::owner_all, fs::perm_options::add, ec);
-    fs::remove_all(dir, ec);
-  }
-  std::string operator/(const std::string& name) const { return (dir / name).string(); }
-};
 
 // stabgeom with `args`, in `cwd`, with the environment variable STABGEOM_FAULT set if given.
 RunResult cli(const Scratch& s, const std::string& args, const std::string& fault = "") {
   const std::string env = fault.empty() ? "" : "STABGEOM_FAULT=" + fault + " ";
   return run("/bin/sh", {"-c", "cd '" + s.dir.string() + "' && " + env + "exec '" + STABGEOM_EXE + "' " + args});
 }
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-void spit(const std::string& path, const std::string& content) { std::ofstream(path, std::ios::binary) << content; }
 
 // A whole report: the marker, and a report.json that parses and names `claims` claims.
 bool whole_report(const std::string& dir, std::size_t claims) {
@@ -79,7 +59,7 @@ const std::string kTwo = "verify nik23.stodola nik22.n5.mu2 --budget 20";
 }  // namespace
 
 TEST_CASE("a report directory (--out) refuses anything but a new, empty or report directory, before judging", "[faults]") {
-  Scratch s("out_refusals");
+  Scratch s("faults_out_refusals");
   spit(s / "file", "a user's file\n");
   fs::create_directories(s / "mine");
   spit(s / "mine/notes.txt", "a user's notes\n");
@@ -107,7 +87,7 @@ TEST_CASE("a report directory (--out) refuses anything but a new, empty or repor
 }
 
 TEST_CASE("a report directory (--out) never touches a user's DIR.tmp or DIR.old, and takes a trailing slash", "[faults]") {
-  Scratch s("out_neighbours");
+  Scratch s("faults_out_neighbours");
   fs::create_directories(s / "rep.tmp");
   fs::create_directories(s / "rep.old");
   spit(s / "rep.tmp/keep", "1");
@@ -126,7 +106,7 @@ TEST_CASE("a report directory (--out) never touches a user's DIR.tmp or DIR.old,
 }
 
 TEST_CASE("a kill at any point of the swap leaves the old report or the new one", "[faults]") {
-  Scratch s("out_kills");
+  Scratch s("faults_out_kills");
   REQUIRE(cli(s, kClaim + " --out rep").exit_code == 0);
   const std::string before = slurp(s / "rep/report.json");
   // Killed after the new report was written, before the swap: the old one stays.
@@ -144,7 +124,7 @@ TEST_CASE("a kill at any point of the swap leaves the old report or the new one"
 }
 
 TEST_CASE("concurrent runs with one --out DIR both succeed, and DIR is whole", "[faults]") {
-  Scratch s("out_concurrent");
+  Scratch s("faults_out_concurrent");
   for (int pair = 0; pair < 6; ++pair) {
     INFO(pair);
     if (pair % 2 == 0) fs::remove_all(s / "rep");  // half of them race to create DIR
@@ -159,7 +139,7 @@ TEST_CASE("concurrent runs with one --out DIR both succeed, and DIR is whole", "
 }
 
 TEST_CASE("a checkpoint that was edited is refused, naming the claim", "[faults]") {
-  Scratch s("checkpoints");
+  Scratch s("faults_checkpoints");
   const std::string args = kTwo + " --checkpoint cp.json";
   const auto clean = cli(s, args);
   REQUIRE(clean.exit_code == 0);
@@ -212,7 +192,7 @@ TEST_CASE("a checkpoint that was edited is refused, naming the claim", "[faults]
 TEST_CASE("a resumed run writes the same report as an uninterrupted one", "[faults]") {
   // Stored verdicts are rebuilt as objects, so --out works with --checkpoint: a run cut
   // short after its first claim (here: a run of that claim alone), resumed with --out.
-  Scratch s("checkpoint_report");
+  Scratch s("faults_checkpoint_report");
   const std::string two = "verify nik23.stodola nik22.n5.mu2 gk23.integral --budget 20";
   const auto full = cli(s, two + " --out full");
   REQUIRE(full.exit_code == 0);
@@ -235,7 +215,7 @@ TEST_CASE("a resumed run writes the same report as an uninterrupted one", "[faul
 }
 
 TEST_CASE("claim files that are no regular file are refused at once", "[faults]") {
-  Scratch s("inputs");
+  Scratch s("faults_inputs");
   REQUIRE(::mkfifo((s / "fifo.toml").c_str(), 0600) == 0);
   fs::create_directories(s / "dir.toml");
   for (const std::string f : {"/dev/zero", "fifo.toml", "dir.toml"}) {
@@ -248,7 +228,7 @@ TEST_CASE("claim files that are no regular file are refused at once", "[faults]"
 }
 
 TEST_CASE("seeds out of range are refused, not wrapped", "[faults]") {
-  Scratch s("seeds");
+  Scratch s("faults_seeds");
   for (const std::string seed : {"-1", "18446744073709551616", "99999999999999999999", "1e3", "0x10"}) {
     INFO(seed);
     const auto r = cli(s, kClaim + " --seed " + seed);
@@ -259,7 +239,7 @@ TEST_CASE("seeds out of range are refused, not wrapped", "[faults]") {
 }
 
 TEST_CASE("a plot file (--svg) never touches a user's FILE.tmp, and refuses a directory", "[faults]") {
-  Scratch s("svg");
+  Scratch s("faults_svg");
   spit(s / "plot.svg.tmp", "mine");
   const std::string region = "region --plane a0,a1 --coeffs _,_,1,1 --svg ";
   CHECK(cli(s, region + "plot.svg").exit_code == 0);
