@@ -1,4 +1,5 @@
-// ns per stability test, for every test, on one polynomial set per degree.
+// ns per stability test, for every test, on one polynomial set per degree, beside the
+// anchor (BM_Anchor: a yes/no double Routh) measured in the same run.
 //   build/bench/hurwitz_bench --benchmark_min_time=0.5
 // The set: 64 polynomials per degree, products of random real and complex-pair factors
 // with rational roots, about half of them stable (fixed seed: the same set every run).
@@ -6,6 +7,8 @@
 
 #include <map>
 #include <random>
+#include <utility>
+#include <vector>
 
 #include "geom/hurwitz.hpp"
 
@@ -94,9 +97,37 @@ void BM_Eigen(benchmark::State& s) {
   run(s, [](const Instance& x) { return geom::count_roots_eigen(x.floating).is_hurwitz(); });
 }
 
+// The reference row (issue 18's anchor): a plain double Routh scheme that only answers
+// yes or no, on the stack, stopping at the first first-column entry that is not
+// positive. Not certified, not a root count: the floor a certified yes/no test is held to.
+bool routh_yes_no(const std::vector<double>& a) {
+  const int n = static_cast<int>(a.size()) - 1;
+  if (a[n] <= 0) return false;
+  double buf0[geom::kMaxFloatingDegree / 2 + 2], buf1[geom::kMaxFloatingDegree / 2 + 2];
+  double* upper = buf0;
+  double* lower = buf1;
+  const int width = n / 2 + 1;
+  for (int j = 0; j < width; ++j) {
+    upper[j] = a[n - 2 * j];
+    lower[j] = n - 2 * j - 1 >= 0 ? a[n - 2 * j - 1] : 0.0;
+  }
+  for (int row = 1; row <= n; ++row) {
+    if (!(lower[0] > 0)) return false;
+    const double q = upper[0] / lower[0];
+    for (int j = 0; j + 1 < width; ++j) upper[j] = upper[j + 1] - q * lower[j + 1];
+    upper[width - 1] = 0.0;
+    std::swap(upper, lower);
+  }
+  return true;
+}
+void BM_Anchor(benchmark::State& s) {
+  run(s, [](const Instance& x) { return routh_yes_no(x.floating); });
+}
+
 }  // namespace
 
-#define STABGEOM_DEGREES ->Arg(4)->Arg(6)->Arg(10)->Arg(20)
+#define STABGEOM_DEGREES ->Arg(4)->Arg(6)->Arg(10)->Arg(20)->Arg(30)->Arg(40)
+BENCHMARK(BM_Anchor) STABGEOM_DEGREES;
 BENCHMARK(BM_FractionFree) STABGEOM_DEGREES;
 BENCHMARK(BM_Rational) STABGEOM_DEGREES;
 BENCHMARK(BM_Certified) STABGEOM_DEGREES;

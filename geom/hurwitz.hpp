@@ -12,8 +12,9 @@
 //  - the zero polynomial has no root count: Error id "zero-polynomial".
 //
 // Which test to use:
-//  - count_roots_certified: the default. An interval Routh scheme answers when every sign
-//    it uses is certain; otherwise it falls back to the exact test. Never wrong.
+//  - count_roots_certified: the default. An interval Routh scheme (double intervals, then
+//    MPFI at 212 bits) answers when every sign it uses is certain; otherwise it falls back
+//    to the exact test. Never wrong.
 //  - count_roots_fraction_free / count_roots_rational: exact, every degenerate case.
 //  - count_roots_floating / count_roots_eigen: plain floating point, for comparison only;
 //    they can be wrong near the boundary (and are, see tests/geom/hurwitz_test.cpp).
@@ -64,12 +65,14 @@ struct IntervalView {
 
 struct CertifiedCounts {
   RootCounts counts;
-  bool exact_fallback = false;  // true when the interval filter could not decide a sign
+  bool exact_fallback = false;  // true when neither interval stage could decide a sign
 };
 
-// Certified fast test: the regular Routh scheme in interval arithmetic
-// (CGAL::Interval_nt); when a first-column entry's sign is not certain (an exact zero, a
-// degenerate case, or too little precision) it answers with count_roots_fraction_free.
+// Certified fast test: the regular Routh scheme in interval arithmetic, first in double
+// intervals (CGAL::Interval_nt), then, where a sign is not certain there, in MPFI at 212
+// bits from the exact coefficients; when a first-column entry's sign is still not certain
+// (an exact zero, a degenerate case, or too little precision) it answers with
+// count_roots_fraction_free.
 // Precondition for the two-argument form: `view` was built from `p`.
 CertifiedCounts count_roots_certified(const Polynomial& p);
 CertifiedCounts count_roots_certified(const Polynomial& p, const IntervalView& view);

@@ -1,5 +1,6 @@
 // The floating root-count tests and the certified interval filter.
 #include <CGAL/Interval_nt.h>
+#include <mpfi.h>
 
 #include <Eigen/Eigenvalues>
 #include <array>
@@ -127,6 +128,25 @@ namespace {
 
 using Interval = CGAL::Interval_nt<false>;  // needs rounding towards +inf: see the guard below
 
+// The sign changes down the first column of a regular Routh table kept in two rows of
+// some interval type: `sign` is an entry's certain sign (0: not certain) and
+// `next(upper, lower)` overwrites `upper` with the row after `lower`. False as soon as a
+// sign is not certain.
+template <class Row, class Sign, class Next>
+bool routh_changes(int n, Row upper, Row lower, Sign sign, Next next, int& changes) {
+  int prev = sign(upper[0]);
+  changes = 0;
+  for (int row = 1; row <= n; ++row) {
+    const int s = sign(lower[0]);
+    if (s == 0) return false;
+    changes += s != prev;
+    prev = s;
+    next(upper, lower);
+    std::swap(upper, lower);
+  }
+  return true;
+}
+
 // The regular Routh scheme in intervals. True, with `out` set, when every first-column
 // entry has a certain sign; false when some entry's interval contains zero (or is not
 // finite), which covers every degenerate case: those have an exact zero there.
@@ -153,18 +173,78 @@ bool routh_interval(const IntervalView& v, RootCounts& out) {
     if (!(std::isfinite(x.inf()) && std::isfinite(x.sup()))) return 0;
     return x.inf() > 0 ? 1 : (x.sup() < 0 ? -1 : 0);
   };
-  int prev = certain_sign(upper[0]);
+  auto next = [width](Interval* up, const Interval* low) {
+    const Interval q = up[0] / low[0];
+    for (int j = 0; j + 1 < width; ++j) up[j] = up[j + 1] - q * low[j + 1];
+    up[width - 1] = Interval(0);
+  };
   int changes = 0;
-  for (int row = 1; row <= n; ++row) {
-    const int s = certain_sign(lower[0]);
-    if (s == 0) return false;
-    changes += s != prev;
-    prev = s;
-    const Interval q = upper[0] / lower[0];
-    for (int j = 0; j + 1 < width; ++j) upper[j] = upper[j + 1] - q * lower[j + 1];
-    upper[width - 1] = Interval(0);
-    std::swap(upper, lower);
+  if (!routh_changes(n, upper, lower, certain_sign, next, changes)) return false;
+  out = {changes, static_cast<int>(first), n - changes};
+  return true;
+}
+
+// The second filter stage: the same interval Routh scheme in MPFI at kPreciseBits, from
+// enclosures of the exact coefficients (not of their doubles). Double intervals lose
+// precision along the table (the dependency in `upper - q * lower`): on hurwitz_bench's
+// set they leave 87 % of the polynomials undecided at n = 30 and all at n = 40, and each
+// of those costs a fraction-free run (0.37 ms at n = 30, 1.7 ms at n = 40); MPFI decides
+// all but 3 % of them. It costs about 55 µs at n = 20, as much as the fraction-free run
+// there, and at n = 20 most polynomials the double stage leaves have an exact zero in the
+// table (roots symmetric about the axis), which no interval decides: below
+// kPreciseFromDegree the stage cannot pay and is skipped (bench/README.md has the numbers).
+// The rows live in per-thread MPFI numbers, initialised once: no allocation per test.
+constexpr mpfr_prec_t kPreciseBits = 212;  // 4 x double
+constexpr int kPreciseFromDegree = 24;
+
+struct PreciseRows {
+  std::array<mpfi_t, kRowCapacity> upper, lower;
+  mpfi_t q, t;
+  PreciseRows() {
+    for (auto* row : {&upper, &lower})
+      for (auto& x : *row) mpfi_init2(x, kPreciseBits);
+    mpfi_init2(q, kPreciseBits);
+    mpfi_init2(t, kPreciseBits);
   }
+  ~PreciseRows() {
+    for (auto* row : {&upper, &lower})
+      for (auto& x : *row) mpfi_clear(x);
+    mpfi_clear(q);
+    mpfi_clear(t);
+  }
+  PreciseRows(const PreciseRows&) = delete;
+  PreciseRows& operator=(const PreciseRows&) = delete;
+};
+
+bool routh_precise(const Polynomial& p, RootCounts& out) {
+  const auto c = p.coefficients();
+  std::size_t first = 0;
+  while (c[first] == 0) ++first;  // exact zeros: roots at s = 0
+  const int n = static_cast<int>(c.size() - 1 - first);
+  if (n < kPreciseFromDegree || n > kMaxFloatingDegree) return false;
+  thread_local PreciseRows rows;
+  mpfi_t* upper = rows.upper.data();
+  mpfi_t* lower = rows.lower.data();
+  const int width = n / 2 + 1;
+  for (int j = 0; j < width; ++j) {
+    mpfi_set_q(upper[j], c[first + n - 2 * j].get_mpq_t());
+    if (n - 2 * j - 1 >= 0) mpfi_set_q(lower[j], c[first + n - 2 * j - 1].get_mpq_t());
+    else mpfi_set_ui(lower[j], 0);
+  }
+  auto certain_sign = [](const mpfi_t x) {
+    if (mpfi_nan_p(x) || mpfi_inf_p(x)) return 0;
+    return mpfi_is_strictly_pos(x) ? 1 : (mpfi_is_strictly_neg(x) ? -1 : 0);
+  };
+  auto next = [width](mpfi_t* up, mpfi_t* low) {  // (rows: thread_local, not captured)
+    mpfi_div(rows.q, up[0], low[0]);
+    for (int j = 0; j + 1 < width; ++j) {
+      mpfi_mul(rows.t, rows.q, low[j + 1]);
+      mpfi_sub(up[j], up[j + 1], rows.t);
+    }
+    mpfi_set_ui(up[width - 1], 0);
+  };
+  int changes = 0;
+  if (!routh_changes(n, upper, lower, certain_sign, next, changes)) return false;
   out = {changes, static_cast<int>(first), n - changes};
   return true;
 }
@@ -175,6 +255,7 @@ CertifiedCounts count_roots_certified(const Polynomial& p, const IntervalView& v
   if (p.is_zero()) zero_polynomial();
   RootCounts r;
   if (view.usable && routh_interval(view, r)) return {r, false};
+  if (routh_precise(p, r)) return {r, false};
   return {count_roots_fraction_free(p), true};
 }
 

@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include <random>
+#include <utility>
 
 #include "geom/error.hpp"
 #include "geom/hurwitz.hpp"
@@ -60,6 +61,28 @@ struct Gen {
   Q positive() { return stabgeom::fraction(uniform(1, 64), uniform(1, 16)); }
   bool coin() { return uniform(0, 1) == 1; }
 };
+
+// A product of random real and complex-pair factors, from `p` up to `degree`, each factor
+// put in the right half-plane where `right()` says so (drawn before the factor's kind);
+// `expected` gets the root counts by construction.
+template <class Right>
+Polynomial random_product(Gen& g, Polynomial p, int degree, Right right, int im_divisor, RootCounts& expected) {
+  while (p.degree() < degree) {
+    const bool r = right();
+    if (degree - p.degree() >= 2 && g.coin()) {
+      // s^2 - 2 re s + (re^2 + im^2), roots re ± j im
+      const Q re = Q(g.positive() / 8) * (r ? 1 : -1);
+      const Q im = g.positive() / im_divisor;
+      p = p * poly({re * re + im * im, -2 * re, Q(1)});
+      (r ? expected.rhp : expected.lhp) += 2;
+    } else {
+      const Q x = Q(g.positive() / 8) * (r ? 1 : -1);
+      p = p * poly({-x, Q(1)});
+      (r ? expected.rhp : expected.lhp) += 1;
+    }
+  }
+  return p;
+}
 
 }  // namespace
 
@@ -143,10 +166,16 @@ TEST_CASE("the exact tests survive huge and tiny coefficients", "[geom][hurwitz]
                           poly({Q(2), Q(0), Q(1)});  // {2, 2, 3}
   for (const Q& c : {e40, em40, Q(1)})
     for (const Q& lambda : {e40, em40, Q(1)}) check_exact(rescaled(base, c, lambda), {2, 2, 3});
-  // Coefficients beyond the double range: the certified test must go exact.
+  // Coefficients beyond the double range: the certified test must go exact at low degree
+  // (the MPFI stage starts at degree 24, where it decides instead).
   const Polynomial tiny = poly({stabgeom::parse_rational("1e-400", "test"), Q(1)}) * poly({Q(1), Q(1)});
   check_exact(tiny, {0, 0, 2});
+  CHECK_FALSE(geom::IntervalView(tiny).usable);
   CHECK(geom::count_roots_certified(tiny).exact_fallback);
+  const Polynomial tiny24 = poly({stabgeom::parse_rational("1e-400", "test"), Q(1)}) * power(poly({Q(1), Q(1)}), 23);
+  const auto c24 = geom::count_roots_certified(tiny24);
+  CHECK(c24.counts == RootCounts{0, 0, 24});
+  CHECK_FALSE(c24.exact_fallback);
 }
 
 TEST_CASE("the exact tests handle degree 40", "[geom][hurwitz]") {
@@ -169,6 +198,19 @@ TEST_CASE("plain floating Routh is wrong where the certified test is right", "[g
   const RootCounts fu = geom::count_roots_floating(unstable.to_doubles());
   CHECK((fs != RootCounts{0, 0, 3} || fu != RootCounts{2, 0, 1}));
   CHECK(geom::count_roots_certified(stable).exact_fallback);
+  // From degree 24 on, MPFI at 212 bits tells them apart; below its precision (eps =
+  // 10^-80) only the exact test does.
+  const Polynomial rest = power(poly({Q(1), Q(1)}), 22);
+  const Q tinier = stabgeom::parse_rational("1e-80", "test");
+  for (const auto& [e, fallback] : {std::pair{eps, false}, std::pair{tinier, true}}) {
+    INFO("eps = " << e.get_d());
+    const auto cs = geom::count_roots_certified(rest * poly({Q(1), e, Q(1)}));
+    const auto cu = geom::count_roots_certified(rest * poly({Q(1), Q(-e), Q(1)}));
+    CHECK(cs.counts == RootCounts{0, 0, 24});
+    CHECK(cu.counts == RootCounts{2, 0, 22});
+    CHECK(cs.exact_fallback == fallback);
+    CHECK(cu.exact_fallback == fallback);
+  }
   // A coefficient below the double range: floating sees a root at zero.
   const Polynomial tiny = poly({stabgeom::parse_rational("1e-400", "test"), Q(1)}) * poly({Q(1), Q(1)});
   CHECK(geom::count_roots_floating(tiny.to_doubles()) != RootCounts{0, 0, 2});
@@ -184,22 +226,9 @@ TEST_CASE("all tests agree on random polynomials straddling the stability bounda
   const int count = stabgeom::test::scaled(100000, 5000);
   for (int iter = 0; iter < count; ++iter) {
     const int degree = g.uniform(1, 12);
-    Polynomial p = poly({g.positive()});
     RootCounts expected;
-    while (p.degree() < degree) {
-      const bool right = g.coin();
-      if (degree - p.degree() >= 2 && g.coin()) {
-        // s^2 - 2 re s + (re^2 + im^2), roots re ± j im
-        const Q re = Q(g.positive() / 8) * (right ? 1 : -1);
-        const Q im = g.positive() / 4;
-        p = p * poly({re * re + im * im, -2 * re, Q(1)});
-        (right ? expected.rhp : expected.lhp) += 2;
-      } else {
-        const Q r = Q(g.positive() / 8) * (right ? 1 : -1);
-        p = p * poly({-r, Q(1)});
-        (right ? expected.rhp : expected.lhp) += 1;
-      }
-    }
+    const Q lead = g.positive();
+    const Polynomial p = random_product(g, poly({lead}), degree, [&] { return g.coin(); }, 4, expected);
     INFO("iteration " << iter << ": P(s) = " << geom::to_string(p) << ", expected " << show(expected));
     const auto ce = geom::count_roots_certified(p);
     fallbacks += ce.exact_fallback;
@@ -304,4 +333,31 @@ TEST_CASE("sector stability decides the oscillation degree of known roots exactl
   CHECK_FALSE(geom::is_sector_stable(q, fraction(17320, 10000)));
   // The sector polynomial has twice the degree (|Q(w)|^2).
   CHECK(geom::sector_polynomial(q, Q(1)).degree() == 6);
+}
+
+TEST_CASE("the certified test at degree 20 to 40: right, and rarely exact", "[geom][hurwitz][random]") {
+  // Products of random factors on either side of the axis (the benchmark's kind of set):
+  // from n = 30 on the double intervals give up on most of them, and the MPFI stage must
+  // decide nearly all of those, with the counts known by construction.
+  Gen g(stabgeom::test::seed());
+  const int per_degree = stabgeom::test::scaled(60, 10);
+  for (const int degree : {20, 30, 40}) {
+    INFO("degree " << degree);
+    int fallbacks = 0;
+    for (int iter = 0; iter < per_degree; ++iter) {
+      const bool all_left = iter % 2 == 0;
+      RootCounts expected;
+      const Polynomial p = random_product(
+          g, poly({Q(1)}), degree, [&] { return !all_left && g.uniform(0, 2) == 0; }, 8, expected);
+      const auto c = geom::count_roots_certified(p);
+      fallbacks += c.exact_fallback;
+      if (c.counts != expected || geom::count_roots_fraction_free(p) != expected) {
+        CHECK(show(c.counts) == show(expected));
+        FAIL("P(s) = " << geom::to_string(p));
+      }
+    }
+    // The factors come from a small set of rationals, so roots symmetric about the axis
+    // recur (an exact zero in the Routh table): those only the exact test decides.
+    if (degree >= 30) CHECK(fallbacks * 10 <= per_degree);  // at most 10 %
+  }
 }
