@@ -11,7 +11,15 @@ add_executable(stabgeom
   section_options.cpp
   claims_command.cpp
   files.cpp
+  cluster.cpp
 )
 target_link_libraries(stabgeom PRIVATE stabgeom_build_info)
 target_link_libraries(stabgeom PRIVATE stabgeom_catalogue stabgeom_proofs stabgeom_geom stabgeom_reports CLI11::CLI11 nlohmann_json::nlohmann_json
                       stabgeom_warnings)
+
+# MPI (Open MPI: libopenmpi-dev): `mpirun -n N stabgeom verify|prove|check ...` shares out
+# the work (cluster.cpp). Without it the same binary runs as one process.
+if(MPI_CXX_FOUND)
+  target_compile_definitions(stabgeom PRIVATE STABGEOM_HAVE_MPI=1)
+  target_link_libraries(stabgeom PRIVATE MPI::MPI_CXX)
+endif()

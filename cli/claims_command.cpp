@@ -2,12 +2,13 @@
 // stabgeom check CLAIM --params name=value,... [--expect holds|violated] [--json]
 // stabgeom check FILE... [--seed S] [--budget N] [--json]          (claim files)
 // stabgeom verify CLAIM... | --all [--seed S] [--budget N] [--out DIR] [--json]
-// stabgeom prove CLAIM|FILE... [--timeout S] [--backend z3|qepcad|all] [--json] [--out DIR]
+// stabgeom prove CLAIM|FILE... | --all [--timeout S] [--backend z3|qepcad|all] [--json] [--out DIR]
 #include <boost/uuid/detail/sha1.hpp>
 #include <nlohmann/json.hpp>
 
 #include <ostream>
 
+#include "cli/cluster.hpp"
 #include "cli/command_lines.hpp"
 #include "cli/commands.hpp"
 #include "cli/files.hpp"
@@ -28,6 +29,8 @@
 #include <cstring>
 #include <ctime>
 #include <map>
+#include <numeric>
+#include <optional>
 #include <csignal>
 
 #include <sys/stat.h>
@@ -348,20 +351,183 @@ std::string verdict_text(const proofs::Claim& c, const proofs::Verdict& v) {
   return t + parts_text(v);
 }
 
+// A unit's verdict rebuilt on rank 0 from what the unit sent (its JSON, text and report
+// data), as a checkpoint entry is: the merged output is the same for any number of ranks.
+// The unit is our own computation, so a verdict that does not survive is a bug.
+Rebuilt received(const Item& item, const ordered_json& unit) {
+  try {
+    Rebuilt r = rebuild(item, unit.at("json"), unit.at("report"));
+    STABGEOM_CHECK(verdict_json(*r.claim, r.verdict) == unit["json"] && verdict_text(*r.claim, r.verdict) == unit.at("text"),
+                   "the verdict of " + item.claim->id + " does not rebuild from its unit's result");
+    return r;
+  } catch (const Malformed& x) {
+    throw InternalError("the unit result of " + item.claim->id + " is malformed: " + x.what);
+  } catch (const nlohmann::json::exception& x) {
+    throw InternalError("the unit result of " + item.claim->id + " is malformed: " + x.what());
+  } catch (const Error& x) {
+    throw InternalError("the unit result of " + item.claim->id + " holds a point that is not the claim's: " + x.what());
+  }
+}
+
+// What a unit sends back: the verdict of `c` (a whole claim, or one part of a claim judged
+// in parts) as JSON, text and report data; `target` is what rebuilds it.
+ordered_json unit_result(const Item& target, const proofs::Claim& c, const proofs::Verdict& v, double seconds) {
+  return ordered_json{{"json", verdict_json(c, v)},
+                      {"text", verdict_text(c, v)},
+                      {"report", report_data(target, c, v, seconds)},
+                      {"interrupted", v.interrupted}};
+}
+
+// The units of a run: one per part of a claim judged in parts (a degree of a family, a
+// direction of an iff), one per other claim. Rank 0 combines a claim's verdict from its
+// parts' as a plain run does (judge_file_parts), from the verdicts rebuilt out of what
+// the units sent, so the output is the same for any number of ranks.
+class Plan {
+ public:
+  struct Unit {
+    std::size_t item;
+    const proofs::FileClaim::Part* part;  // null: the whole claim
+  };
+
+  Plan(const std::vector<Item>& items, const std::vector<std::uint64_t>& which) : items_(items) {
+    for (const auto k : which) {
+      const Item& item = items[k];
+      auto& mine = of_item_[k];
+      if (item.file)
+        for (const auto& inst : item.file->instances)
+          for (const auto& part : inst.parts) mine.push_back(units_.size()), units_.push_back({k, &part});
+      else
+        mine.push_back(units_.size()), units_.push_back({k, nullptr});
+    }
+    results_.resize(units_.size());
+  }
+
+  const std::vector<Unit>& units() const { return units_; }
+
+  // Expected cost, for the order in which ranks take units (longest first): the number of
+  // parameters searched, plus one.
+  std::vector<double> costs() const {
+    std::vector<double> c;
+    for (const Unit& u : units_) c.push_back(static_cast<double>(1 + claim_of(u).parameters.size()));
+    return c;
+  }
+
+  const proofs::Claim& claim_of(const Unit& u) const { return u.part ? u.part->claim : *items_[u.item].claim; }
+  // What rebuilds a unit's verdict: its part alone, or the claim.
+  Item target_of(const Unit& u) const { return u.part ? Item{&u.part->claim, nullptr} : items_[u.item]; }
+
+  // Rank 0: unit u finished. Returns its claim's index once every unit of the claim has.
+  std::optional<std::size_t> finished(std::size_t u, const ordered_json& result) {
+    results_[u] = result;
+    for (const auto k : of_item_.at(units_[u].item))
+      if (results_[k].is_null()) return std::nullopt;
+    return units_[u].item;
+  }
+
+  // Did a unit of claim k fail (an error, raised by combined())?
+  bool failed(std::size_t k) const {
+    for (const auto u : of_item_.at(k))
+      if (!results_[u].contains("ok")) return true;
+    return false;
+  }
+
+  // Claim k's verdict, combined from its units (once all are finished).
+  const Rebuilt& combined(std::size_t k) {
+    if (const auto it = combined_.find(k); it != combined_.end()) return it->second;
+    const Item& item = items_[k];
+    const auto& mine = of_item_.at(k);
+    Rebuilt r;
+    if (!item.file) {
+      r = received(item, cluster::raise(results_[mine.front()]));
+    } else {
+      std::map<const proofs::FileClaim::Part*, Rebuilt> parts;
+      for (const auto u : mine) {
+        parts.emplace(units_[u].part, received(target_of(units_[u]), cluster::raise(results_[u])));
+        r.seconds += parts.at(units_[u].part).seconds;
+      }
+      r.verdict = proofs::judge_file_parts(
+          *item.file, [&](const proofs::FileClaim::Part& p) { return parts.at(&p).verdict; }, r.claim);
+    }
+    return combined_.emplace(k, std::move(r)).first->second;
+  }
+
+  // Claim k's JSON, text and report data, as a checkpoint entry stores them.
+  ordered_json entry(std::size_t k) {
+    const Rebuilt& r = combined(k);
+    return unit_result(items_[k], *r.claim, r.verdict, r.seconds);
+  }
+
+  // The files its units sent (the solver inputs of prove --out), in part order.
+  std::vector<std::pair<std::string, std::string>> files(std::size_t k) const {
+    std::vector<std::pair<std::string, std::string>> f;
+    for (const auto u : of_item_.at(k))
+      if (results_[u].contains("ok") && results_[u]["ok"].contains("files"))
+        for (const auto& x : results_[u]["ok"]["files"]) f.push_back({x[0].get<std::string>(), x[1].get<std::string>()});
+    return f;
+  }
+
+  // The wall time of every unit that ran, for run.json.
+  std::vector<reports::RunRecord::Unit> unit_times() const {
+    std::vector<reports::RunRecord::Unit> t;
+    for (std::size_t u = 0; u < units_.size(); ++u)
+      if (results_[u].contains("ok"))
+        t.push_back({items_[units_[u].item].claim->id, units_[u].part ? units_[u].part->label : "",
+                     results_[u]["ok"]["report"].value("seconds", 0.0)});
+    return t;
+  }
+
+  // Rank 0, after the run: every unit's result (cluster::run's).
+  void take(std::vector<ordered_json> results) {
+    for (std::size_t u = 0; u < results.size(); ++u)
+      if (results_[u].is_null()) results_[u] = std::move(results[u]);
+  }
+
+ private:
+  const std::vector<Item>& items_;
+  std::vector<Unit> units_;
+  std::map<std::size_t, std::vector<std::size_t>> of_item_;
+  std::vector<ordered_json> results_;
+  std::map<std::size_t, Rebuilt> combined_;
+};
+
+// Under MPI the ranks are the parallelism: one search thread each unless told otherwise.
+int search_threads(int threads) { return threads == 0 && cluster::size() > 1 ? 1 : threads; }
+
 // check FILE...: every claim file judged by the same search and certification as the
 // built-in claims; the exit code says whether each verdict matched its file's `expect`.
 int run_check_files(const CheckOptions& o, std::ostream& out) {
-  check_budget(o.budget);
-  const auto files = proofs::load_claim_files(o.targets);  // all or nothing: bad input runs nothing
-  int code = 0;
+  std::vector<proofs::FileClaim> files;
+  cluster::agree_setup([&] {
+    check_budget(o.budget);
+    files = proofs::load_claim_files(o.targets);  // all or nothing: bad input runs nothing
+  });
+  // The units: the parts of every file; rank 0 combines each file's verdict.
+  std::vector<Item> items;
+  for (const auto& f : files) items.push_back({&f.claim, &f});
+  std::vector<std::uint64_t> every(items.size());
+  std::iota(every.begin(), every.end(), std::uint64_t{0});
+  Plan plan(items, every);
+  cluster::Units units;
+  units.cost = plan.costs();
+  const int threads = search_threads(o.threads);
+  units.work = [&](std::size_t u) {
+    const Plan::Unit& unit = plan.units()[u];
+    const auto start = std::chrono::steady_clock::now();
+    const proofs::Claim& c = plan.claim_of(unit);
+    const proofs::Verdict v = proofs::verify_search(c, {o.seed, o.budget, threads, 0, nullptr, false});
+    return unit_result(plan.target_of(unit), c, v, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  };
+  std::vector<ordered_json> judged = cluster::run(units);
+  if (cluster::rank() != 0) return 0;
+  plan.take(std::move(judged));
+  int code = 0;  // inconclusive (3) outranks not as expected (1)
   auto results = ordered_json::array();
   std::string text;
-  for (const auto& f : files) {
-    const proofs::Claim* worst = nullptr;
-    const proofs::Verdict v = proofs::judge_file_claim(
-        f, [&](const proofs::Claim& c) { return proofs::verify_search(c, {o.seed, o.budget, o.threads, 0, nullptr, false}); },
-        worst);
-    ordered_json j = verdict_json(*worst, v);
+  for (std::size_t k = 0; k < files.size(); ++k) {
+    const proofs::FileClaim& f = files[k];
+    const Rebuilt& r = plan.combined(k);
+    const proofs::Verdict& v = r.verdict;
+    ordered_json j = verdict_json(*r.claim, v);
     j["file"] = f.path;
     std::string status = "no expectation";
     if (f.expect) {
@@ -369,11 +535,11 @@ int run_check_files(const CheckOptions& o, std::ostream& out) {
       const bool matched = proofs::to_string(v.verdict) == *f.expect;
       j["matched"] = matched;
       if (matched) status = "as expected";
-      else if (v.verdict == proofs::Outcome::inconclusive) status = "INCONCLUSIVE, expected " + *f.expect, code = std::max(code, 3);
+      else if (v.verdict == proofs::Outcome::inconclusive) status = "INCONCLUSIVE, expected " + *f.expect, code = 3;
       else status = "NOT as expected (" + *f.expect + ")", code = code == 3 ? 3 : 1;
     }
-    text += f.path + ": " + f.claim.id + ": " + proofs::verdict_label(v.verdict, v.strength) + " — " +
-            status + "\n  " + v.reason + "\n";
+    text += f.path + ": " + f.claim.id + ": " + proofs::verdict_label(v.verdict, v.strength) + " — " + status + "\n  " +
+            v.reason + "\n";
     if (v.certificate) text += "  re-check: " + v.certificate->recheck + "\n";
     text += parts_text(v);
     results.push_back(j);
@@ -395,6 +561,7 @@ int run_check(const CheckOptions& o, std::ostream& out) {
       fail("bad-usage", "--expect", o.expect, "claim files declare their expectation", "--expect with --params");
     return run_check_files(o, out);
   }
+  if (cluster::rank() != 0) return 0;  // one point: rank 0 evaluates it alone
   if (o.targets.size() != 1)
     fail("bad-usage", "check", std::to_string(o.targets.size()) + " claims", "--params evaluates one claim",
          "check CLAIM --params ... or check FILE... (claim files)");
@@ -437,37 +604,45 @@ int run_check(const CheckOptions& o, std::ostream& out) {
 }
 
 int run_verify(const VerifyOptions& o, std::ostream& out) {
-  if ((o.all && !o.ids.empty()) || (!o.all && o.ids.empty() && o.claim_files.empty()))
-    fail("bad-usage", "verify", "", "give claim ids or --all, not both and not neither",
-         "verify CLAIM..., verify --all, or verify --claims FILE...");
-  check_budget(o.budget);
-  if (o.method != "search" && o.method != "random")
-    fail("bad-usage", "--method", o.method, "no such method", "search (the default) or random");
-  if (o.threads < 0 || o.threads > 256)
-    fail("bad-usage", "--threads", std::to_string(o.threads), "out of range", "0 (all cores) <= N <= 256");
-  if (!(o.seconds >= 0) || o.seconds > 1e6)
-    fail("bad-usage", "--seconds", std::to_string(o.seconds), "out of range", "0 (no limit) <= S <= 1e6");
-  // --out is checked before any claim is judged: a refusal costs nothing.
-  if (o.out_given) reports::check_report_dir(o.out, "--out");
+  std::vector<Item> items;
+  std::optional<std::vector<proofs::FileClaim>> files;
+  Checkpoint cp;
+  std::map<std::string, Rebuilt> resumed;
+  std::vector<std::uint64_t> pending;  // indices into items of the claims to judge
+  cluster::agree_setup([&] {
+    if ((o.all && !o.ids.empty()) || (!o.all && o.ids.empty() && o.claim_files.empty()))
+      fail("bad-usage", "verify", "", "give claim ids or --all, not both and not neither",
+           "verify CLAIM..., verify --all, or verify --claims FILE...");
+    check_budget(o.budget);
+    if (o.method != "search" && o.method != "random")
+      fail("bad-usage", "--method", o.method, "no such method", "search (the default) or random");
+    if (o.threads < 0 || o.threads > 256)
+      fail("bad-usage", "--threads", std::to_string(o.threads), "out of range", "0 (all cores) <= N <= 256");
+    if (!(o.seconds >= 0) || o.seconds > 1e6)
+      fail("bad-usage", "--seconds", std::to_string(o.seconds), "out of range", "0 (no limit) <= S <= 1e6");
+    // --out is checked before any claim is judged: a refusal costs nothing.
+    if (o.out_given && cluster::rank() == 0) reports::check_report_dir(o.out, "--out");
+    // What is judged: built-in claims, then claim files (each judged in its parts).
+    if (o.all)
+      for (const auto& c : proofs::catalogue()) items.push_back({&c, c.parts.get()});
+    for (const auto& id : o.ids) {
+      const proofs::Claim& c = claim_named(id, "verify");
+      items.push_back({&c, c.parts.get()});
+    }
+    files = proofs::load_claim_files(o.claim_files);  // bad files: nothing runs
+    for (const auto& f : *files) items.push_back({&f.claim, &f});
+    if (cluster::rank() != 0) return;
+    cp = load_checkpoint(o);
+    resumed = check_checkpoint(o, cp, items);
+    for (std::size_t k = 0; k < items.size(); ++k)
+      if (!resumed.count(items[k].claim->id)) pending.push_back(k);
+  });
+  cluster::share(pending);
   g_interrupt = false;
   const auto run_start = std::chrono::steady_clock::now();
-  std::vector<reports::ReportEntry> entries;
   std::signal(SIGINT, on_interrupt);
   std::signal(SIGTERM, on_interrupt);
-  // What is judged: built-in claims, then claim files (each judged in its parts).
-  std::vector<Item> items;
-  if (o.all)
-    for (const auto& c : proofs::catalogue()) items.push_back({&c, c.parts.get()});
-  for (const auto& id : o.ids) {
-    const proofs::Claim& c = claim_named(id, "verify");
-    items.push_back({&c, c.parts.get()});
-  }
-  const auto files = proofs::load_claim_files(o.claim_files);  // bad files: nothing runs
-  for (const auto& f : files) items.push_back({&f.claim, &f});
-  auto results = ordered_json::array();
-  std::string text;
-  Checkpoint cp = load_checkpoint(o);
-  const std::map<std::string, Rebuilt> resumed = check_checkpoint(o, cp, items);
+  const int threads = search_threads(o.threads);
   auto judge = [&](const proofs::Claim& c) {
     proofs::Verdict v;
     if (g_interrupt) {
@@ -478,56 +653,72 @@ int run_verify(const VerifyOptions& o, std::ostream& out) {
       v.seed = o.seed;
       v.budget = o.budget;
     } else if (o.method == "random") {
-      v = proofs::verify_random(c, {o.seed, o.budget});
+      v = proofs::verify_random(c, {o.seed, o.budget, &g_interrupt});
     } else {
-      v = proofs::verify_search(c, {o.seed, o.budget, o.threads, o.seconds, &g_interrupt, !o.json});
+      v = proofs::verify_search(c, {o.seed, o.budget, threads, o.seconds, &g_interrupt, !o.json});
     }
     return v;
   };
-  for (const Item& item : items) {
-    const proofs::Claim* c = item.claim;
-    if (const auto it = resumed.find(c->id); it != resumed.end()) {  // rebuilt and re-checked
-      const Rebuilt& r = it->second;
-      results.push_back(verdict_json(*r.claim, r.verdict));
-      text += verdict_text(*r.claim, r.verdict);
-      if (!o.out.empty()) entries.push_back({r.claim, r.verdict, r.seconds, {}});
-      continue;
-    }
+  // The units: a claim, or one part of a claim judged in parts.
+  Plan plan(items, pending);
+  cluster::Units units;
+  units.cost = plan.costs();
+  units.interrupt = &g_interrupt;
+  units.work = [&](std::size_t u) {
+    const Plan::Unit& unit = plan.units()[u];
     reports::fault_point("claim-judging");
-    const auto claim_start = std::chrono::steady_clock::now();
+    const auto start = std::chrono::steady_clock::now();
+    const proofs::Claim& c = plan.claim_of(unit);
     proofs::Verdict v;
-    if (item.file && o.prove && !g_interrupt) {
+    if (unit.part && o.prove && !g_interrupt) {
       proofs::ProveOptions po;
-      po.timeout = o.timeout, po.seed = o.seed, po.budget = o.budget, po.threads = o.threads;
-      v = proofs::prove_file_claim(*item.file, po, c);
-    } else if (item.file) {
-      v = proofs::judge_file_claim(*item.file, judge, c);
+      po.timeout = o.timeout, po.seed = o.seed, po.budget = o.budget, po.threads = threads;
+      v = proofs::prove_part(*unit.part, po);
     } else {
-      v = judge(*c);
+      v = judge(c);
     }
-    const std::string t = verdict_text(*c, v);
-    results.push_back(verdict_json(*c, v));
-    text += t;
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - claim_start).count();
-    if (!o.out.empty()) entries.push_back({c, v, seconds, {}});
-    // A claim cut short is not done: a resumed run judges it again.
-    if (!o.checkpoint.empty() && !v.interrupted) {
-      const ordered_json data = report_data(item, *c, v, seconds);
-      cp.done[item.claim->id] = {{"json", results.back()},
-                                 {"text", t},
-                                 {"report", data},
-                                 {"digest", entry_digest(*item.claim, checkpoint_options(o), results.back(), t + data.dump())}};
-      write_file(o.checkpoint, ordered_json{{"options", checkpoint_options(o)}, {"done", cp.done}}.dump(1) + "\n",
-                 "--checkpoint");
-    }
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return unit_result(plan.target_of(unit), c, v, seconds);
+  };
+  // Each finished claim goes into the checkpoint at once; a claim cut short is not done:
+  // a resumed run judges it again.
+  units.done = [&](std::size_t u, const ordered_json& result) {
+    const std::optional<std::size_t> k = plan.finished(u, result);
+    if (o.checkpoint.empty() || !k || plan.failed(*k) || plan.combined(*k).verdict.interrupted) return;
+    const ordered_json e = plan.entry(*k);
+    const proofs::Claim& claim = *items[*k].claim;
+    cp.done[claim.id] = {{"json", e["json"]},
+                         {"text", e["text"]},
+                         {"report", e["report"]},
+                         {"digest", entry_digest(claim, checkpoint_options(o), e["json"],
+                                                 e["text"].get<std::string>() + e["report"].dump())}};
+    write_file(o.checkpoint, ordered_json{{"options", checkpoint_options(o)}, {"done", cp.done}}.dump(1) + "\n",
+               "--checkpoint");
+  };
+  std::vector<ordered_json> judged = cluster::run(units);
+  // Under mpirun the handlers stay: a rank whose work is done waits for the others, and a
+  // scheduler's SIGTERM must not kill it there.
+  if (cluster::size() == 1) std::signal(SIGINT, SIG_DFL), std::signal(SIGTERM, SIG_DFL);
+  if (cluster::rank() != 0) return 0;
+  plan.take(std::move(judged));
+  // The merge, in the claims' order: resumed entries and judged units alike.
+  auto results = ordered_json::array();
+  std::string text;
+  std::vector<reports::ReportEntry> entries;
+  for (std::size_t k = 0; k < items.size(); ++k) {
+    const auto it = resumed.find(items[k].claim->id);  // rebuilt and re-checked
+    const Rebuilt& r = it != resumed.end() ? it->second : plan.combined(k);
+    results.push_back(verdict_json(*r.claim, r.verdict));
+    text += verdict_text(*r.claim, r.verdict);
+    if (!o.out.empty()) entries.push_back({r.claim, r.verdict, r.seconds, {}});
   }
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
   if (!o.out.empty()) {
     reports::RunRecord run;
     run.seed = o.seed, run.budget = o.budget, run.method = o.method, run.threads = o.threads;
     run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - run_start).count();
     run.started = utc_now();
+    run.ranks = cluster::size();
+    run.units = plan.unit_times();
     reports::write_report(o.out, entries, run, "--out");
   }
   if (o.json)
@@ -538,6 +729,7 @@ int run_verify(const VerifyOptions& o, std::ostream& out) {
 
 struct ProveCommandOptions {
   std::vector<std::string> targets;  // claim ids or claim files
+  bool all = false;                  // every built-in claim
   double timeout = 20;
   std::string backend = "all";
   std::uint64_t seed = 1;
@@ -551,69 +743,97 @@ struct ProveCommandOptions {
 // prove: every part of each claim stated in the claim language goes to the decision
 // procedure; a C++ claim has no formula to encode and keeps its sampling verdict.
 int run_prove(const ProveCommandOptions& o, std::ostream& out) {
-  check_budget(o.budget);
-  if (!(o.timeout > 0) || o.timeout > 3600)
-    fail("bad-usage", "--timeout", std::to_string(o.timeout), "out of range", "0 < S <= 3600 seconds per encoding and part");
-  if (o.backend != "z3" && o.backend != "qepcad" && o.backend != "all")
-    fail("bad-usage", "--backend", o.backend, "no such back-end", "z3, qepcad or all");
-  if (o.out_given) reports::check_report_dir(o.out, "--out");  // before any claim is judged
-  std::vector<std::string> file_paths;
-  for (const auto& t : o.targets)
-    if (!proofs::find_claim(t)) file_paths.push_back(t);
-  const auto files = proofs::load_claim_files(file_paths);  // bad input: nothing runs
   std::vector<Item> items;
-  std::size_t next_file = 0;
-  for (const auto& t : o.targets) {
-    if (const proofs::Claim* c = proofs::find_claim(t)) items.push_back({c, c->parts.get()});
-    else items.push_back({&files[next_file].claim, &files[next_file]}), ++next_file;
-  }
+  std::vector<proofs::FileClaim> files;
+  cluster::agree_setup([&] {
+    if (o.all == !o.targets.empty())
+      fail("bad-usage", "prove", "", "give claim ids or files, or --all; not both and not neither",
+           "prove CLAIM|FILE... or prove --all");
+    check_budget(o.budget);
+    if (!(o.timeout > 0) || o.timeout > 3600)
+      fail("bad-usage", "--timeout", std::to_string(o.timeout), "out of range", "0 < S <= 3600 seconds per encoding and part");
+    if (o.backend != "z3" && o.backend != "qepcad" && o.backend != "all")
+      fail("bad-usage", "--backend", o.backend, "no such back-end", "z3, qepcad or all");
+    if (o.out_given && cluster::rank() == 0) reports::check_report_dir(o.out, "--out");  // before any claim is judged
+    std::vector<std::string> file_paths;
+    for (const auto& t : o.targets)
+      if (!proofs::find_claim(t)) file_paths.push_back(t);
+    files = proofs::load_claim_files(file_paths);  // bad input: nothing runs
+    if (o.all)
+      for (const auto& c : proofs::catalogue()) items.push_back({&c, c.parts.get()});
+    std::size_t next_file = 0;
+    for (const auto& t : o.targets) {
+      if (const proofs::Claim* c = proofs::find_claim(t)) items.push_back({c, c->parts.get()});
+      else items.push_back({&files[next_file].claim, &files[next_file]}), ++next_file;
+    }
+  });
+  const int threads = search_threads(o.threads);
   proofs::ProveOptions po;
-  po.timeout = o.timeout, po.seed = o.seed, po.budget = o.budget, po.threads = o.threads;
+  po.timeout = o.timeout, po.seed = o.seed, po.budget = o.budget, po.threads = threads;
   po.backend = o.backend == "z3" ? proofs::Backend::z3 : o.backend == "qepcad" ? proofs::Backend::qepcad : proofs::Backend::all;
-  auto results = ordered_json::array();
-  std::string text;
-  std::vector<reports::ReportEntry> entries;
   const auto run_start = std::chrono::steady_clock::now();
-  for (const Item& item : items) {
+  // The units: a part of a claim in the claim language, or a C++ claim; with --out each
+  // part's solver inputs travel with its verdict.
+  std::vector<std::uint64_t> every(items.size());
+  std::iota(every.begin(), every.end(), std::uint64_t{0});
+  Plan plan(items, every);
+  cluster::Units units;
+  units.cost = plan.costs();
+  units.work = [&](std::size_t u) {
+    const Plan::Unit& unit = plan.units()[u];
     reports::fault_point("claim-judging");
     const auto start = std::chrono::steady_clock::now();
-    const proofs::Claim* c = item.claim;
+    const proofs::Claim& c = plan.claim_of(unit);
     proofs::Verdict v;
     std::vector<proofs::SolverInput> inputs;
-    if (item.file) {
-      v = proofs::prove_file_claim(*item.file, po, c, &inputs);
+    if (unit.part) {
+      v = proofs::prove_part(*unit.part, po, &inputs);
     } else {
-      v = proofs::verify_search(*c, {o.seed, o.budget, o.threads, 0, nullptr, false});
+      v = proofs::verify_search(c, {o.seed, o.budget, threads, 0, nullptr, false});
       v.reason += "; not tried by a decision procedure: a C++ claim, not stated in the claim language";
     }
-    text += verdict_text(*c, v);
-    results.push_back(verdict_json(*c, v));
-    if (!o.out.empty()) {
-      reports::ReportEntry e{c, v, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), {}};
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    auto report_files = ordered_json::array();
+    if (!o.out.empty())
       for (const auto& in : inputs) {
-        const std::string stem = command_lines::solver_input_stem(c->id, in.label) + "." + in.encoding;
+        const std::string stem = command_lines::solver_input_stem(c.id, in.label) + "." + in.encoding;
         if (in.format == "qepcad") {
           // QEPCAD B reads no comments: its informal description (the first line) says what it is.
           const std::string name = stem + ".qepcad";
-          e.files.push_back({name, in.text});
-          e.files.push_back({name + ".sh", "# " + c->id + (in.label.empty() ? "" : " (" + in.label + ")") +
-                                               ": QEPCAD B on the negation; FALSE is a proof.\n" +
-                                               proofs::solve::qepcad_command(name, in.qepcad_cells) + "\n"});
+          report_files.push_back({name, in.text});
+          report_files.push_back({name + ".sh", "# " + c.id + (in.label.empty() ? "" : " (" + in.label + ")") +
+                                                    ": QEPCAD B on the negation; FALSE is a proof.\n" +
+                                                    proofs::solve::qepcad_command(name, in.qepcad_cells) + "\n"});
         } else {
           const std::string name = stem + ".smt2";
-          e.files.push_back({name, "; " + c->id + (in.label.empty() ? "" : " (" + in.label + ")") + ", the " + in.encoding +
-                                       " encoding of the negation: unsat is a proof.\n; rerun without stabgeom: z3 " + name +
-                                       "\n" + in.text});
+          report_files.push_back({name, "; " + c.id + (in.label.empty() ? "" : " (" + in.label + ")") + ", the " +
+                                            in.encoding + " encoding of the negation: unsat is a proof.\n; rerun without stabgeom: z3 " +
+                                            name + "\n" + in.text});
         }
       }
-      entries.push_back(std::move(e));
-    }
+    ordered_json r = unit_result(plan.target_of(unit), c, v, seconds);
+    r["files"] = std::move(report_files);
+    return r;
+  };
+  std::vector<ordered_json> proved = cluster::run(units);
+  if (cluster::rank() != 0) return 0;
+  plan.take(std::move(proved));
+  auto results = ordered_json::array();
+  std::string text;
+  std::vector<reports::ReportEntry> entries;
+  for (std::size_t k = 0; k < items.size(); ++k) {
+    const Rebuilt& r = plan.combined(k);
+    text += verdict_text(*r.claim, r.verdict);
+    results.push_back(verdict_json(*r.claim, r.verdict));
+    if (!o.out.empty()) entries.push_back({r.claim, r.verdict, r.seconds, plan.files(k)});
   }
   if (!o.out.empty()) {
     reports::RunRecord run;
     run.seed = o.seed, run.budget = o.budget, run.method = "prove", run.threads = o.threads;
     run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - run_start).count();
     run.started = utc_now();
+    run.ranks = cluster::size();
+    run.units = plan.unit_times();
     reports::write_report(o.out, entries, run, "--out");
   }
   if (o.json)
@@ -644,7 +864,10 @@ void add_claims_commands(CLI::App& app, Action& action) {
     sub->add_option("--expect", o->expect,
                     "holds or violated: exit 0 when the evaluation matches, 1 when not, 3 when undecided");
     sub->add_flag("--json", o->json, "Print JSON: hypothesis, conclusion, violated, detail, witnesses, formulas");
-    sub->callback([o, &action] { action = [o](std::ostream& out) { return run_check(*o, out); }; });
+    sub->callback([o, &action] {
+      cluster::set_distributed();  // claim files are shared out; --params runs on rank 0
+      action = [o](std::ostream& out) { return run_check(*o, out); };
+    });
   }
   {
     auto o = std::make_shared<VerifyOptions>();
@@ -662,30 +885,33 @@ void add_claims_commands(CLI::App& app, Action& action) {
     sub->add_option("--claims", o->claim_files, "Claim files (TOML) to judge beside the built-in claims");
     sub->add_flag("--prove", o->prove, "Claims stated in the claim language go to the decision procedure (see prove)");
     sub->add_option("--timeout", o->timeout, "With --prove: seconds per encoding and part")->capture_default_str();
-    CLI::Option* out = sub->add_option(
+    CLI::Option* out_option = sub->add_option(
         "--out", o->out,
         "Write the report to DIR (new, empty, or a stabgeom report): index.html, report.json, claims/ID.md, junit.xml, run.json");
     sub->add_flag("--json", o->json, "Print JSON: seed, budget, and per claim id, verdict, strength, certificate, ...");
-    sub->callback([o, out, &action] {
-      o->out_given = out->count() > 0;
+    sub->callback([o, out_option, &action] {
+      o->out_given = out_option->count() > 0;
+      cluster::set_distributed();
       action = [o](std::ostream& out) { return run_verify(*o, out); };
     });
   }
   {
     auto o = std::make_shared<ProveCommandOptions>();
     CLI::App* sub = app.add_subcommand("prove", "Decide claims with decision procedures (Z3, QEPCAD B): proved, refuted, or the sampling verdict");
-    sub->add_option("claims", o->targets, "Claim ids or claim files (TOML)")->required();
+    sub->add_option("claims", o->targets, "Claim ids or claim files (TOML)");
+    sub->add_flag("--all", o->all, "Every built-in claim (those in C++ keep their sampling verdict)");
     sub->add_option("--timeout", o->timeout, "Seconds per encoding and part")->capture_default_str();
     sub->add_option("--backend", o->backend, "z3, qepcad (QEPCAD B) or all (each proof re-checked by the others)")
         ->capture_default_str();
     sub->add_option("--seed", o->seed, "Seed of the sampling verdict where the procedure gives up")->check(seed_validator())->capture_default_str();
     sub->add_option("--budget", o->budget, "Budget of that sampling verdict")->capture_default_str();
     sub->add_option("--threads", o->threads, "Search threads (0: all cores)")->capture_default_str();
-    CLI::Option* out =
+    CLI::Option* out_option =
         sub->add_option("--out", o->out, "Write the report to DIR, with each part's solver inputs as claims/*.smt2 and claims/*.qepcad");
     sub->add_flag("--json", o->json, "Print JSON: per claim id, verdict, strength, backend, encoding, seconds, certificate, degrees");
-    sub->callback([o, out, &action] {
-      o->out_given = out->count() > 0;
+    sub->callback([o, out_option, &action] {
+      o->out_given = out_option->count() > 0;
+      cluster::set_distributed();
       action = [o](std::ostream& out) { return run_prove(*o, out); };
     });
   }

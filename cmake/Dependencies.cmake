@@ -15,6 +15,13 @@ find_package(PkgConfig REQUIRED)          # GiNaC (libginac-dev) ships only a pk
 pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac>=1.8)
 pkg_check_modules(Z3 REQUIRED IMPORTED_TARGET z3>=4.8)   # libz3-dev: the decision procedure (proofs/solve_z3.cpp)
 
+# Open MPI (libopenmpi-dev), optional: with it the stabgeom executable also runs under mpirun.
+set(MPI_CXX_SKIP_MPICXX ON)  # the C API only (the C++ bindings are gone from MPI 3)
+find_package(MPI COMPONENTS CXX)
+if(NOT MPI_CXX_FOUND)
+  message(STATUS "stabgeom: MPI not found; stabgeom runs as one process only (install libopenmpi-dev)")
+endif()
+
 # Debian ships two NLoptConfig.cmake files (C and C++ builds); pin the C++ one.
 find_package(NLopt 2.7 REQUIRED CONFIG
              PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/nlopt_cxx NO_DEFAULT_PATH)

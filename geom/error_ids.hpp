@@ -35,6 +35,7 @@ inline constexpr ErrorId kErrorIds[] = {
     {"division-by-zero", "an exact expression that divides by zero"},
     {"degenerate-polynomial", "a polynomial whose leading coefficient vanishes where a degree is needed"},
     {"bad-altitude", "an altitude outside the aerodynamic model's range"},
+    {"rank-failed", "under mpirun, a rank other than 0 could not set up the run (it prints why)"},
 };
 
 inline bool is_error_id(std::string_view id) {

@@ -1,5 +1,6 @@
 #include "reports/output.hpp"
 
+#include <atomic>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -67,7 +68,19 @@ void fsync_path(const std::string& path, int flags) {
 
 void fault_point(const char* name) {
   const char* f = std::getenv("STABGEOM_FAULT");
-  if (f && std::strcmp(f, name) == 0) ::kill(::getpid(), SIGKILL);
+  if (!f) return;
+  const std::string spec = f;
+  const std::size_t colon = spec.find(':');
+  if (spec.substr(0, colon) != name) return;
+  // Only in one rank of an MPI job (Open MPI's or PMIx's rank variable), if asked.
+  if (const char* want = std::getenv("STABGEOM_FAULT_RANK")) {
+    const char* r = std::getenv("OMPI_COMM_WORLD_RANK");
+    if (!r) r = std::getenv("PMIX_RANK");
+    if (!r || std::strcmp(r, want) != 0) return;
+  }
+  static std::atomic<long> passed{0};
+  const long at = colon == std::string::npos ? 1 : std::atol(spec.c_str() + colon + 1);
+  if (++passed >= at) ::kill(::getpid(), SIGKILL);
 }
 
 std::string check_report_dir(const std::string& dir, const std::string& option) {

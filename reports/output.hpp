@@ -38,7 +38,9 @@ void write_report_dir(const std::string& dir, const std::string& option, Fill fi
 void write_file_atomically(const std::string& path, const std::string& content, const std::string& option);
 
 // Fault injection for the fault suite (tests/faults): when the environment variable
-// STABGEOM_FAULT names this point, the process kills itself (SIGKILL) here.
+// STABGEOM_FAULT names this point, the process kills itself (SIGKILL) here. NAME:K kills
+// at the K-th passage instead of the first; with STABGEOM_FAULT_RANK=R, only the process
+// that is rank R of an MPI job does.
 void fault_point(const char* name);
 
 // ---- implementation detail of write_report_dir ----

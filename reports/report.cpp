@@ -315,6 +315,8 @@ std::string junit(const std::vector<ReportEntry>& entries, const RunRecord& run)
 std::string run_json(const std::vector<ReportEntry>& entries, const RunRecord& run) {
   auto times = ordered_json::array();
   for (const auto& e : entries) times.push_back({{"id", e.claim->id}, {"seconds", e.seconds}});
+  auto units = ordered_json::array();
+  for (const auto& u : run.units) units.push_back({{"claim", u.claim}, {"part", u.part}, {"seconds", u.seconds}});
   return ordered_json{{"schema", "stabgeom-run/1"},
                       {"version", build::version},
                       {"git_hash", build::git_hash()},
@@ -329,7 +331,9 @@ std::string run_json(const std::vector<ReportEntry>& entries, const RunRecord& r
                       {"threads", run.threads},
                       {"started", run.started},
                       {"seconds", run.seconds},
-                      {"claims", times}}
+                      {"claims", times},
+                      {"ranks", run.ranks},
+                      {"units", units}}
              .dump(2) +
          "\n";
 }

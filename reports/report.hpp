@@ -40,6 +40,14 @@ struct RunRecord {
   int threads = 0;
   double seconds = 0;    // volatile: the whole run
   std::string started;   // volatile: UTC, ISO 8601
+  int ranks = 1;         // MPI ranks that shared the work (1: one process)
+  // Volatile: wall time of each work unit judged in this run (a claim, or one part of a
+  // claim judged in parts), for sizing a cluster run (bench/cluster_bench.cpp).
+  struct Unit {
+    std::string claim, part;  // part: empty for a whole claim
+    double seconds = 0;
+  };
+  std::vector<Unit> units;
 };
 
 // The command that reruns the verdict with the same seed, budget and method.

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs exactly the Debian packages stabgeom needs to build and test (qepcad is run by
-# `stabgeom prove`; z3 reruns a report's claims/*.smt2), plus any given as
+# `stabgeom prove`; z3 reruns a report's claims/*.smt2; Open MPI lets `mpirun` share out
+# verify, prove and check), plus any given as
 # arguments (tools/test.sh adds chromium for the browser test).
 # Idempotent: prints nothing and touches nothing when every package is present.
 #   tools/install-deps.sh [extra packages...]
@@ -14,6 +15,7 @@ packages=(
   libcli11-dev nlohmann-json3-dev libfmt-dev
   libtomlplusplus-dev libginac-dev libz3-dev
   qepcad z3
+  libopenmpi-dev openmpi-bin
   "$@"
 )
 

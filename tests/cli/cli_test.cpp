@@ -554,6 +554,12 @@ TEST_CASE("stabgeom verify --out writes the report, the same bytes on every run"
   CHECK(record["seed"] == 1);
   CHECK(record["budget"] == 20);
   CHECK(record["claims"].size() == 3);
+  CHECK(record["ranks"] == 1);
+  // One unit per part of nik23.stodola (n = 1 … 8), one per other claim.
+  REQUIRE(record["units"].size() == 10);
+  CHECK(record["units"][0]["claim"] == "nik23.stodola");
+  CHECK(record["units"][0]["part"] == "n = 1");
+  CHECK(record["units"][8]["part"] == "");
   CHECK(record.contains("git_hash"));
   CHECK(record["libraries"].contains("cgal"));
   const std::string junit = slurp(a + "/junit.xml", false);
@@ -789,6 +795,9 @@ TEST_CASE("stabgeom prove: the JSON contract, the solver inputs in --out, bad us
                   "--backend: no such back-end (read \"cvc5\"; expected z3, qepcad or all) [bad-usage]");
   check_bad_input({"prove", dir + "/midpoint_n2.toml", "--timeout", "0"},
                   "--timeout: out of range (read \"0.000000\"; expected 0 < S <= 3600 seconds per encoding and part) [bad-usage]");
+  check_bad_input({"prove"}, "prove: give claim ids or files, or --all; not both and not neither (expected prove CLAIM|FILE... or prove --all) [bad-usage]");
+  check_bad_input({"prove", "nik23.stodola", "--all"},
+                  "prove: give claim ids or files, or --all; not both and not neither (expected prove CLAIM|FILE... or prove --all) [bad-usage]");
 }
 
 TEST_CASE("every proof of the committed proofs report reruns in plain z3", "[cli][prove]") {
