@@ -389,6 +389,9 @@ class Plan {
     const proofs::FileClaim::Part* part;  // null: the whole claim
   };
 
+  // The units of every claim of `items`.
+  explicit Plan(const std::vector<Item>& items) : Plan(items, every(items.size())) {}
+  // The units of the claims which[0], which[1], ... of `items`.
   Plan(const std::vector<Item>& items, const std::vector<std::uint64_t>& which) : items_(items) {
     for (const auto k : which) {
       const Item& item = items[k];
@@ -483,6 +486,12 @@ class Plan {
   }
 
  private:
+  static std::vector<std::uint64_t> every(std::size_t n) {
+    std::vector<std::uint64_t> all(n);
+    std::iota(all.begin(), all.end(), std::uint64_t{0});
+    return all;
+  }
+
   const std::vector<Item>& items_;
   std::vector<Unit> units_;
   std::map<std::size_t, std::vector<std::size_t>> of_item_;
@@ -504,9 +513,7 @@ int run_check_files(const CheckOptions& o, std::ostream& out) {
   // The units: the parts of every file; rank 0 combines each file's verdict.
   std::vector<Item> items;
   for (const auto& f : files) items.push_back({&f.claim, &f});
-  std::vector<std::uint64_t> every(items.size());
-  std::iota(every.begin(), every.end(), std::uint64_t{0});
-  Plan plan(items, every);
+  Plan plan(items);
   cluster::Units units;
   units.cost = plan.costs();
   const int threads = search_threads(o.threads);
@@ -774,9 +781,7 @@ int run_prove(const ProveCommandOptions& o, std::ostream& out) {
   const auto run_start = std::chrono::steady_clock::now();
   // The units: a part of a claim in the claim language, or a C++ claim; with --out each
   // part's solver inputs travel with its verdict.
-  std::vector<std::uint64_t> every(items.size());
-  std::iota(every.begin(), every.end(), std::uint64_t{0});
-  Plan plan(items, every);
+  Plan plan(items);
   cluster::Units units;
   units.cost = plan.costs();
   units.work = [&](std::size_t u) {

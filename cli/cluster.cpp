@@ -33,7 +33,7 @@ namespace {
 using nlohmann::ordered_json;
 
 int g_rank = 0, g_size = 1;
-bool g_started = false, g_distributed = false;
+bool g_distributed = false;
 
 constexpr auto kPoll = std::chrono::milliseconds(1);
 
@@ -51,15 +51,16 @@ ordered_json compute(const Units& u, std::size_t i) {
   }
 }
 
+#ifdef STABGEOM_HAVE_MPI
+constexpr int kResult = 1, kAssign = 2;
+bool g_started = false;
+
 // Launched by mpirun (Open MPI) or srun (Slurm's PMI / PMIx)?
 bool launched_by_mpi() {
   for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK", "PMI_SIZE"})
     if (std::getenv(v)) return true;
   return false;
 }
-
-#ifdef STABGEOM_HAVE_MPI
-constexpr int kResult = 1, kAssign = 2;
 
 void polite_barrier() {
   MPI_Request r;
@@ -92,11 +93,10 @@ std::vector<ordered_json> coordinate(const Units& u) {
 
   std::mutex m;
   std::size_t next = 0;  // into order; guarded by m
-  bool stop_handing_out = false;  // after a failure on rank 0; guarded by m
   std::deque<std::pair<std::size_t, ordered_json>> local;  // rank 0's finished units; guarded by m
   auto take = [&]() -> std::int64_t {
     std::lock_guard<std::mutex> lock(m);
-    if (stop_handing_out || next == n) return -1;
+    if (next == n) return -1;
     return static_cast<std::int64_t>(order[next++]);
   };
 
@@ -121,8 +121,10 @@ std::vector<ordered_json> coordinate(const Units& u) {
       if (u.done) u.done(i, results[i]);
     } catch (...) {  // e.g. the checkpoint cannot be written: stop, and say why at the end
       failure = std::current_exception();
+      // Units not handed out yet never will be: nothing waits for them.
       std::lock_guard<std::mutex> lock(m);
-      stop_handing_out = true;
+      remaining -= n - next;
+      next = n;
     }
   };
   while (remaining > 0 || working > 0) {
@@ -154,14 +156,7 @@ std::vector<ordered_json> coordinate(const Units& u) {
       if (assign[0] < 0) --working;
       MPI_Send(assign, 2, MPI_INT64_T, st.MPI_SOURCE, kAssign, MPI_COMM_WORLD);
     }
-    if (!busy) {
-      // After a failure, units never handed out have no result: nothing waits for them.
-      {
-        std::lock_guard<std::mutex> lock(m);
-        if (stop_handing_out) remaining -= std::min(remaining, n - next), next = n;
-      }
-      std::this_thread::sleep_for(kPoll);
-    }
+    if (!busy) std::this_thread::sleep_for(kPoll);
   }
   own.join();
   if (failure) std::rethrow_exception(failure);
