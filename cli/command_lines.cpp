@@ -15,6 +15,11 @@ std::string list(std::span<const Q> c, const char* separator) {
 
 std::string hurwitz(std::span<const Q> ascending) { return "stabgeom hurwitz -- " + list(ascending, " "); }
 
+std::string hurwitz(std::span<const Q> ascending, std::string_view gamma_spec) {
+  if (gamma_spec == "hurwitz") return hurwitz(ascending);
+  return "stabgeom hurwitz --gamma " + std::string(gamma_spec) + " -- " + list(ascending, " ");
+}
+
 std::string plane(std::string_view command, std::span<const Q> a, int i, int j) {
   std::string coeffs;
   for (std::size_t k = 0; k < a.size(); ++k) {

@@ -15,6 +15,8 @@ namespace stabgeom::cli::command_lines {
 
 // "stabgeom hurwitz -- a0 a1 ... an" (ascending).
 std::string hurwitz(std::span<const Q> ascending);
+// The same with --gamma SPEC first, unless spec is "hurwitz".
+std::string hurwitz(std::span<const Q> ascending, std::string_view gamma_spec);
 // "stabgeom region|curve --plane ai,aj --coeffs c0,...,_,..." (the plane's entries as _).
 std::string plane(std::string_view command, std::span<const Q> ascending, int i, int j);
 // "stabgeom region|curve --section \"p0;p1;p2\"" (each a comma list, ascending; "0" if empty).

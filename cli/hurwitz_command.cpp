@@ -1,4 +1,4 @@
-// stabgeom hurwitz [--json] c0 c1 ... cn
+// stabgeom hurwitz [--json] [--gamma hurwitz|shift:SIGMA|sector:MU|disc:C,R] c0 c1 ... cn
 #include <nlohmann/json.hpp>
 #include <ostream>
 #include <string>
@@ -6,6 +6,7 @@
 
 #include "cli/commands.hpp"
 #include "geom/error.hpp"
+#include "geom/gamma.hpp"
 #include "geom/hurwitz.hpp"
 
 namespace stabgeom::cli {
@@ -14,6 +15,7 @@ namespace {
 struct HurwitzOptions {
   std::vector<std::string> coefficients;
   bool json = false;
+  std::string gamma = "hurwitz";
 };
 
 int run_hurwitz(const HurwitzOptions& o, std::ostream& out) {
@@ -28,6 +30,7 @@ int run_hurwitz(const HurwitzOptions& o, std::ostream& out) {
     fail("degree-too-large", "hurwitz", std::to_string(p.degree()),
          "the degree is beyond the limit", "degree <= " + std::to_string(kMaxInputDegree));
 
+  const geom::Gamma gamma = geom::parse_gamma(o.gamma, "--gamma");
   const auto result = geom::count_roots_certified(p);
   const auto& c = result.counts;
   const int given_degree = static_cast<int>(o.coefficients.size()) - 1;
@@ -41,6 +44,13 @@ int run_hurwitz(const HurwitzOptions& o, std::ostream& out) {
     j["given_degree"] = given_degree;
     j["polynomial"] = geom::to_string(p);
     j["method"] = result.exact_fallback ? "exact" : "interval";
+    if (!gamma.is_hurwitz()) {
+      // The counts stay those about the imaginary axis; `stable` is about Γ's region.
+      j["hurwitz"] = c.is_hurwitz();
+      j["stable"] = geom::is_gamma_stable(p, gamma);
+      j["gamma"] = gamma.spec();
+      j["gamma_region"] = gamma.region_text();
+    }
     out << j.dump(2) << '\n';
     return 0;
   }
@@ -52,6 +62,9 @@ int run_hurwitz(const HurwitzOptions& o, std::ostream& out) {
       << c.axis << " on the imaginary axis, " << c.lhp << " in the open left half-plane\n";
   out << (c.is_hurwitz() ? "stable (Hurwitz)" : "not stable") << "  [decided by "
       << (result.exact_fallback ? "the exact test" : "the interval filter") << "]\n";
+  if (!gamma.is_hurwitz())
+    out << (geom::is_gamma_stable(p, gamma) ? "" : "not ") << "stable in " << gamma.region_text() << " (" << gamma.spec()
+        << "; exact)\n";
   return 0;
 }
 
@@ -63,6 +76,10 @@ void add_hurwitz_command(CLI::App& app, Action& action) {
       "hurwitz", "Count the roots of c0 + c1 s + ... + cn s^n left of, on and right of the "
                  "imaginary axis, exactly");
   sub->add_flag("--json", opts->json, "Print JSON: stable, rhp, axis, lhp, degree, ...");
+  sub->add_option("--gamma", opts->gamma,
+                  "Also decide whether every root lies in Γ's region: shift:SIGMA (Re s < -SIGMA), sector:MU "
+                  "(|Im s| < MU |Re s|, Re s < 0), disc:C,R (|s - C| < R)")
+      ->capture_default_str();
   sub->add_option("coefficients", opts->coefficients,
                   "Coefficients c0 ... cn, ascending, exact rationals (3/2, -7, 0.125, 1e-3)");
   sub->callback([opts, &action] { action = [opts](std::ostream& out) { return run_hurwitz(*opts, out); }; });

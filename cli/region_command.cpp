@@ -1,5 +1,5 @@
 // stabgeom region --plane ai,aj --coeffs c0,...,cn | --section "p0;p1;p2"
-//                 [--json] [--svg FILE] [--grid N] [--seed S]
+//                 [--gamma hurwitz|shift:SIGMA|sector:MU|disc:C,R] [--json] [--svg FILE] [--grid N] [--seed S]
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
@@ -39,7 +39,7 @@ std::string hurwitz_command(const geom::Section& s, const geom::PointQ& p) {
   if (q.degree() != s.degree())
     return "none needed: the degree drops to " + std::to_string(q.degree()) + " < " + std::to_string(s.degree()) +
            " (the coefficient of s^" + std::to_string(s.degree()) + " vanishes)";
-  return command_lines::hurwitz(q.coefficients());
+  return command_lines::hurwitz(q.coefficients(), s.gamma.spec());
 }
 
 int run_region(const RegionOptions& o, std::ostream& out) {
@@ -55,6 +55,8 @@ int run_region(const RegionOptions& o, std::ostream& out) {
   nlohmann::ordered_json j;
   j["section"] = {{"p0", coefficients_json(s.p0)}, {"p1", coefficients_json(s.p1)}, {"p2", coefficients_json(s.p2)},
                   {"k1", s.k1_name}, {"k2", s.k2_name}, {"degree", s.degree()}};
+  j["gamma"] = s.gamma.spec();
+  j["gamma_region"] = s.gamma.region_text();
   j["empty"] = t.empty;
   j["components"] = t.components;
   j["unbounded"] = t.unbounded;
@@ -153,7 +155,9 @@ int run_region(const RegionOptions& o, std::ostream& out) {
     out << j.dump(2) << '\n';
     return 0;
   }
-  out << s.k1_name << ", " << s.k2_name << " section of degree " << s.degree() << '\n';
+  out << s.k1_name << ", " << s.k2_name << " section of degree " << s.degree();
+  if (!s.gamma.is_hurwitz()) out << ", roots in " << s.gamma.region_text() << " (" << s.gamma.spec() << ")";
+  out << '\n';
   if (t.never_stable) out << "empty: " << *t.never_stable << '\n';
   else if (t.empty) out << "empty: no stable face among " << t.faces << " faces (exact)\n";
   else

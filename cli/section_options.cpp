@@ -27,7 +27,20 @@ int parse_index(const std::string& token, const std::string& place) {
 
 }  // namespace
 
+namespace {
+geom::Section section_of(const SectionOptions& o, const std::string& command);
+}
+
 geom::Section section_from(const SectionOptions& o, const std::string& command) {
+  const geom::Gamma gamma = geom::parse_gamma(o.gamma, "--gamma");
+  geom::Section s = section_of(o, command);
+  s.gamma = gamma;
+  return s;
+}
+
+namespace {
+
+geom::Section section_of(const SectionOptions& o, const std::string& command) {
   if (o.plane.empty() == o.section.empty())
     fail("bad-usage", command, "", "give exactly one of --plane and --section", "--plane ai,aj --coeffs ... or --section \"p0;p1;p2\"");
   if (!o.plane.empty()) {
@@ -63,6 +76,8 @@ geom::Section section_from(const SectionOptions& o, const std::string& command) 
   }
   return s;
 }
+
+}  // namespace
 
 geom::ParametricCurve parametric_from(const std::string& spec, const std::string& range) {
   const auto parts = split(spec, ';');
@@ -100,6 +115,10 @@ void add_section_options(CLI::App& sub, SectionOptions& o) {
   sub.add_option("--plane", o.plane, "Two coefficients as coordinates, e.g. a0,a1");
   sub.add_option("--coeffs", o.coeffs, "c0,...,cn ascending; the entries at the plane's indices may be _");
   sub.add_option("--section", o.section, "\"p0;p1;p2\": P = p0 + k1 p1 + k2 p2, each c0,c1,... ascending");
+  sub.add_option("--gamma", o.gamma,
+                 "The root region: hurwitz (Re s < 0), shift:SIGMA (Re s < -SIGMA), sector:MU (|Im s| < MU |Re s|, "
+                 "Re s < 0) or disc:C,R (|s - C| < R)")
+      ->capture_default_str();
 }
 
 }  // namespace stabgeom::cli

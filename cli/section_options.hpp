@@ -12,11 +12,12 @@ namespace stabgeom::cli {
 
 struct SectionOptions {
   std::string plane, coeffs, section;
+  std::string gamma = "hurwitz";  // --gamma hurwitz|shift:SIGMA|sector:MU|disc:C,R
 };
 
 void add_section_options(CLI::App& sub, SectionOptions& o);
 
-// The section the options name; Error (exit 2) on bad input, naming the option.
+// The section the options name, along --gamma; Error (exit 2) on bad input, naming the option.
 geom::Section section_from(const SectionOptions& o, const std::string& command);
 
 // A plane parametric curve from --parametric "X;Y[;D]" (ascending coefficients in t;

@@ -7,6 +7,7 @@ add_library(stabgeom_geom
   hurwitz_exact.cpp
   hurwitz_float.cpp
   sector.cpp
+  gamma.cpp
   section.cpp
   roots.cpp
   region_exact.cpp

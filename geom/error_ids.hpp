@@ -21,6 +21,7 @@ inline constexpr ErrorId kErrorIds[] = {
     {"degree-too-large", "a polynomial of degree beyond the limit (200)"},
     {"bad-usage", "options or arguments that do not fit together, out of range or unknown"},
     {"bad-plane", "a --plane that does not name two distinct coefficients of the polynomial"},
+    {"bad-gamma", "a root region Γ (--gamma, or hurwitz/shift/sector/disc in a claim) that is malformed or out of range"},
     {"bad-section", "a --coeffs section that is malformed or does not fit the plane"},
     {"degenerate-section", "a section whose D-decomposition is degenerate (no curve can be drawn)"},
     {"cannot-write", "an output (--out, --svg, --checkpoint) that cannot or may not be written"},

@@ -85,6 +85,7 @@ std::vector<P2> boundary_polynomials(const DDecomposition& dd) {
     add(CGAL::resultant(linear_in_k(s.r0, s.r1, s.r2), constant_in_k(s.at)));
   if (dd.zero_root) add(line_polynomial(*dd.zero_root));
   if (dd.infinite_root) add(line_polynomial(*dd.infinite_root));
+  if (dd.degree_drop) add(line_polynomial(*dd.degree_drop));
   return out;
 }
 
@@ -418,7 +419,7 @@ std::vector<Breakpoint> curve_breakpoints(const DDecomposition& dd, const Q& wid
   const auto [gx, gy] = curve_velocity(dd);
   const Polynomial w = gx * gy.derivative() - gy * gx.derivative();
   std::vector<Polynomial> polys{dd.d, gx, gy, w};
-  for (const auto& line : {dd.zero_root, dd.infinite_root})
+  for (const auto& line : {dd.zero_root, dd.infinite_root, dd.degree_drop})
     if (line) polys.push_back(line->a * dd.n1 + line->b * dd.n2 + line->c * dd.d);
   for (const SingularLines& f : dd.singular) polys.push_back(family_crossings(dd, f));
 
@@ -469,7 +470,7 @@ BoundaryStructure ExactRegion::boundary() const {
   std::optional<P2> curve_poly;
   if (dd.has_curve()) curve_poly = canonical(im.polys.front());
   std::vector<std::pair<P2, Line>> lines;
-  for (const auto& line : {dd.zero_root, dd.infinite_root})
+  for (const auto& line : {dd.zero_root, dd.infinite_root, dd.degree_drop})
     if (line) lines.push_back({canonical(line_polynomial(*line)), *line});
 
   // Pieces, and which edge each lies on.

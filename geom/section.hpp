@@ -15,6 +15,19 @@
 //    line of the plane has the root jω0 (for same-parity planes such as (a0, a2) there is
 //    no curve, d ≡ 0, and these lines are the whole boundary);
 //  - the line P(0) = 0 (a root at s = 0) and the line where the coefficient of s^N vanishes.
+//
+// Along another contour Γ (gamma.hpp) the same structure holds, because Γ has a rational
+// parametrisation and the crossing conditions stay affine in (k1, k2):
+//  - shift and disc: the section's Hurwitz image (p0, p1, p2 each replaced by
+//    hurwitz_image) is decomposed; its x = ω² runs along Γ (for the disc x = 0 is s = C + R
+//    and x -> inf is s = C - R), its zero-root line is where P has a root at Γ's first real
+//    point (s = -SIGMA, s = C + R), its infinite-root line the other end (the disc's
+//    s = C - R; for the shift, the degree drop as before);
+//  - sector: with s = t(-1 + jMU) on the upper ray, P(s) = R(t) + j t I(t), and x = t in
+//    (0, inf); the zero-root line is the vertex s = 0. The lower ray is the conjugate.
+// Every point of the implicitised pieces (region.hpp) is still unstable: for a complex
+// parameter t the roots t(-1 + jMU) and t(-1 - jMU) are both roots and cannot both lie in
+// the open sector; for the transforms, as in the Hurwitz case.
 #pragma once
 
 #include <optional>
@@ -23,6 +36,7 @@
 #include <utility>
 #include <vector>
 
+#include "geom/gamma.hpp"
 #include "geom/polynomial.hpp"
 
 namespace stabgeom::geom {
@@ -32,6 +46,7 @@ using PointQ = std::pair<Q, Q>;
 struct Section {
   Polynomial p0, p1, p2;
   std::string k1_name = "k1", k2_name = "k2";
+  Gamma gamma;  // the root region; stable means Γ-stable
 
   // The (ai, aj) plane, i < j, of the polynomial with ascending `coefficients` (their
   // entries at i and j are ignored). The degree N is coefficients.size() - 1, so aj may be
@@ -40,7 +55,7 @@ struct Section {
 
   int degree() const;
   Polynomial at(const Q& k1, const Q& k2) const;
-  // Degree N at (k1, k2) and Hurwitz; decided exactly (certified test).
+  // Degree N at (k1, k2) and Γ-stable; decided exactly (certified test).
   bool is_stable_at(const Q& k1, const Q& k2) const;
 };
 
@@ -62,6 +77,10 @@ struct DDecomposition {
   std::vector<SingularLines> singular;
   std::optional<Line> zero_root;      // P(0) = 0; absent when P(0) does not depend on k
   std::optional<Line> infinite_root;  // coefficient of s^N = 0; absent when constant
+  // The disc only: P's own coefficient of s^N = 0, where the degree drops without a root
+  // crossing Γ (the root leaves through infinity, outside the disc). No point on it is
+  // stable by the degree convention, so it bounds faces like the other lines.
+  std::optional<Line> degree_drop;
   // Set when no point of the section can be stable, with the reason.
   std::optional<std::string> never_stable;
 
@@ -99,8 +118,9 @@ std::pair<Polynomial, Polynomial> curve_velocity(const DDecomposition& dd);
 // isolating intervals of width <= width.
 std::vector<std::pair<Q, Q>> critical_frequencies(const DDecomposition& dd, const Q& width);
 
-// Throws Error "degenerate-section" when p1 and p2 are linearly dependent (no 2-D section)
-// or when the crossing system is singular at every frequency (the boundary is not a curve).
+// Along section.gamma. Throws Error "degenerate-section" when p1 and p2 are linearly
+// dependent (no 2-D section) or when the crossing system is singular at every frequency
+// (the boundary is not a curve).
 DDecomposition decompose(const Section& section);
 
 }  // namespace stabgeom::geom

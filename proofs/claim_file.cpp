@@ -227,7 +227,7 @@ std::string read_claim_file(const std::string& path) {
 
 // Every region predicate that names a polynomial needs the [plane]; the section's take none.
 void check_regions(const Text& t, const F::Node& n, bool plane) {
-  if (n.kind == F::Node::Kind::call && F::is_region_predicate(n.name) && !n.args.empty() && !plane)
+  if (n.kind == F::Node::Kind::call && F::is_region_predicate(n.name) && F::polynomial_arguments(n) > 0 && !plane)
     bad(inside(t, n.pos), t.text, "region and curve predicates need a plane or a section", "a [plane] or [section] table");
   for (const auto& a : n.args) check_regions(t, a, plane);
 }

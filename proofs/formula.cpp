@@ -488,7 +488,31 @@ void resolve_name(Node& n, Scope& scope) {
                                                       ") or a function such as stable(P)");
 }
 
+void resolve_call_plain(Node& n, Scope& scope);
+
 void resolve_call(Node& n, Scope& scope) {
+  const Builtin* b = builtin(n.name);
+  if (!b || !b->region || n.args.empty() || n.args.back().kind != Node::Kind::call || !is_gamma_name(n.args.back().name)) {
+    resolve_call_plain(n, scope);
+    return;
+  }
+  // The root region: resolved here (its names are not functions), the rest as usual.
+  Node gamma = std::move(n.args.back());
+  n.args.pop_back();
+  const std::size_t want = gamma.name == "hurwitz" ? 0 : gamma.name == "disc" ? 2 : 1;
+  if (gamma.args.size() != want)
+    problem(gamma.pos, gamma.name + " with " + std::to_string(gamma.args.size()) + " arguments",
+            gamma.name == "hurwitz" ? "hurwitz()" : gamma.name == "disc" ? "disc(C, R)" : gamma.name + (gamma.name == "shift" ? "(SIGMA)" : "(MU)"));
+  for (Node& a : gamma.args) {
+    resolve(a, scope);
+    need(a, Type::scalar, "the argument of " + gamma.name);
+  }
+  gamma.type = Type::scalar;
+  resolve_call_plain(n, scope);
+  n.args.push_back(std::move(gamma));
+}
+
+void resolve_call_plain(Node& n, Scope& scope) {
   // A named polynomial called: composition P(q(s)), or its value P(x) at a scalar x.
   for (std::size_t i = 0; i < scope.visible_polynomials; ++i)
     if (scope.polynomials[i].name == n.name) {
@@ -664,6 +688,18 @@ Node parse(const std::string& text) {
 }
 
 bool is_builtin(const std::string& name) { return builtin(name) != nullptr; }
+bool is_gamma_name(const std::string& name) {
+  return name == "hurwitz" || name == "shift" || name == "sector" || name == "disc";
+}
+
+const Node* gamma_argument(const Node& call) {
+  if (call.kind != Node::Kind::call || !is_region_predicate(call.name) || call.args.empty()) return nullptr;
+  const Node& last = call.args.back();
+  return last.kind == Node::Kind::call && is_gamma_name(last.name) ? &last : nullptr;
+}
+
+std::size_t polynomial_arguments(const Node& call) { return call.args.size() - (gamma_argument(call) ? 1 : 0); }
+
 bool is_region_predicate(const std::string& name) {
   const Builtin* b = builtin(name);
   return b && b->region;

@@ -117,6 +117,13 @@ struct Scope {
 bool is_builtin(const std::string& name);
 // Region and curve predicates: they need a plane or a section, and have no floating view.
 bool is_region_predicate(const std::string& name);
+// A region predicate's optional last argument names the root region Γ (geom/gamma.hpp):
+// hurwitz(), shift(SIGMA), sector(MU) or disc(C, R), with scalar expressions, as in
+// region_empty(P, sector(2)) or region_convex(shift(1/2)). Absent: hurwitz.
+bool is_gamma_name(const std::string& name);
+// The call's Γ argument, or nullptr; and how many arguments come before it.
+const Node* gamma_argument(const Node& call);
+std::size_t polynomial_arguments(const Node& call);
 
 // The names that stand where an integer is needed (an exponent, an index, a sum's bounds),
 // added to `out`: the integer parameters among them are the family parameters (fixed per

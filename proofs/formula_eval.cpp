@@ -450,7 +450,13 @@ Truth Exact::call_truth(const Node& n) {
     return proofs::truth(m.size() == p.size() && (m.size() == 1 || geom::is_hurwitz(geom::Polynomial(m))));
   }
   if (is_region_predicate(f)) {
-    const PlaneRegion& r = region(n);
+    const PlaneRegion* found = nullptr;
+    try {
+      found = &region(n);
+    } catch (const Undecided&) {
+      return Truth::unknown;
+    }
+    const PlaneRegion& r = *found;
     if (f == "region_empty") return proofs::truth(r.topology.empty);
     if (f == "region_bounded") return proofs::truth(!r.topology.empty && !r.topology.unbounded);
     if (f == "region_convex")
@@ -459,12 +465,37 @@ Truth Exact::call_truth(const Node& n) {
   fail("bad-claim-file", "claim file", print(n), "not a predicate", "");  // unreachable after resolve
 }
 
+geom::Gamma Exact::gamma_of(const Node& call) {
+  const Node* g = gamma_argument(call);
+  if (!g || g->name == "hurwitz") return geom::Gamma::hurwitz();
+  std::vector<Q> v;
+  for (const Node& a : g->args) {
+    const Enclosure e = scalar(a);
+    if (!e.exact()) throw Undecided{};
+    v.push_back(e.lo);
+  }
+  const std::string place = "claim file: " + print(*g);
+  if (g->name == "shift") return geom::Gamma::shift(v[0]);
+  if (g->name == "sector") {
+    if (sgn(v[0]) <= 0) fail("bad-gamma", place, stabgeom::to_string(v[0]), "the sector's slope MU must be positive", "MU > 0");
+    return geom::Gamma::sector(v[0]);
+  }
+  if (sgn(v[1]) <= 0) fail("bad-gamma", place, stabgeom::to_string(v[1]), "the disc's radius R must be positive", "R > 0");
+  return geom::Gamma::disc(v[0], v[1]);
+}
+
+std::string Exact::region_key(const Node& call) {
+  const long slot = polynomial_arguments(call) == 0 ? -1 : static_cast<long>(call.args[0].slot);
+  return std::to_string(slot) + " " + gamma_of(call).spec();
+}
+
 geom::Section Exact::section_of(const Node& call) {
-  if (call.args.empty()) {
+  if (polynomial_arguments(call) == 0) {
     std::array<geom::Polynomial, 3> p;
     for (std::size_t k = 0; k < 3; ++k) p[k] = geom::Polynomial(polynomial((*plane_.section)[k]));
     geom::Section s;
     s.p0 = p[0], s.p1 = p[1], s.p2 = p[2];
+    s.gamma = gamma_of(call);
     return s;
   }
   const std::vector<Q> a = polynomial(call.args[0]);
@@ -472,25 +503,36 @@ geom::Section Exact::section_of(const Node& call) {
   if (static_cast<long>(a.size()) - 1 < j)
     fail("degenerate-polynomial", "claim file", print(call.args[0]),
          "the plane's axis a" + std::to_string(j) + " is above the polynomial's degree at this point", "");
-  return geom::Section::coefficient_plane(a, i, j);
+  geom::Section s = geom::Section::coefficient_plane(a, i, j);
+  s.gamma = gamma_of(call);
+  return s;
 }
 
 PlaneRegion& Exact::region(const Node& call) {
-  const long key = call.args.empty() ? -1 : static_cast<long>(call.args[0].slot);
+  const std::string key = region_key(call);
   if (const auto it = regions_.find(key); it != regions_.end()) return it->second;
   const geom::Section s = section_of(call);
   if (!plotted_) plotted_ = s;
-  if (!call.args.empty()) {
+  if (polynomial_arguments(call) > 0) {
     const std::vector<Q> a = polynomial(call.args[0]);
-    witness({"the plane of " + print(call.args[0]), "", plane_command("region", a, plane_.axes->first, plane_.axes->second)});
+    const std::string gamma = s.gamma.is_hurwitz() ? "" : " --gamma " + s.gamma.spec();
+    witness({"the plane of " + print(call.args[0]) + (gamma.empty() ? "" : " along " + s.gamma.spec()), "",
+             plane_command("region", a, plane_.axes->first, plane_.axes->second) + gamma});
   }
   return regions_.emplace(key, section_region(s, true)).first->second;
 }
 
 std::optional<Exact::Enclosure> Exact::region_number(const Node& n) {
-  const long key = n.args.empty() ? -1 : static_cast<long>(n.args[0].slot);
+  std::string key;
+  PlaneRegion* found = nullptr;
+  try {
+    key = region_key(n);
+    found = &region(n);
+  } catch (const Undecided&) {
+    return std::nullopt;
+  }
   const std::string& f = n.name;
-  PlaneRegion& r = region(n);
+  PlaneRegion& r = *found;
   auto exact = [](long v) { return Enclosure{Q(v), Q(v)}; };
   if (f == "region_components") return exact(r.topology.components);
   if (f.rfind("sup_", 0) == 0 || f.rfind("inf_", 0) == 0) {

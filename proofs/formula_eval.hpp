@@ -77,9 +77,10 @@ class Exact {
   const std::vector<Q>& point_;
   std::vector<long> bound_;  // the sums' index values
   std::map<std::size_t, std::vector<Q>> polynomials_;
-  std::map<long, PlaneRegion> regions_;  // by polynomial slot; -1: the section
-  std::map<long, std::optional<geom::ExactBox>> boxes_;
-  std::map<long, int> cusps_, crossings_;
+  // By region_key: the polynomial slot (-1: the section) and the root region Γ.
+  std::map<std::string, PlaneRegion> regions_;
+  std::map<std::string, std::optional<geom::ExactBox>> boxes_;
+  std::map<std::string, int> cusps_, crossings_;
   std::vector<Witness> witnesses_;
   std::optional<geom::Section> plotted_;
 
@@ -91,6 +92,8 @@ class Exact {
   std::optional<Enclosure> region_number(const Node& n);
   PlaneRegion& region(const Node& call);
   geom::Section section_of(const Node& call);
+  geom::Gamma gamma_of(const Node& call);  // throws Undecided when a parameter is not exact
+  std::string region_key(const Node& call);
   void witness(Witness w);
 };
 

@@ -160,6 +160,9 @@ std::string region_svg(const geom::Section& section, const geom::RegionSummary& 
   if (dd.infinite_root)
     draw_line(to_double(dd.infinite_root->a), to_double(dd.infinite_root->b), to_double(dd.infinite_root->c),
               "infinite-root", "#9467bd");
+  if (dd.degree_drop)
+    draw_line(to_double(dd.degree_drop->a), to_double(dd.degree_drop->b), to_double(dd.degree_drop->c), "degree-drop",
+              "#8c564b");
   for (const auto& sl : dd.singular)
     for (const auto& [lo, hi] : geom::isolate_positive_roots(sl.at, fraction(1, 1 << 30))) {
       const Q x = (lo + hi) / 2;

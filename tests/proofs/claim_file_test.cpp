@@ -260,3 +260,45 @@ TEST_CASE("the region's exact extremes are compared through their enclosures", "
   // The enclosure of sup a0 = 1 contains 1: an exact equality is not decided this way.
   CHECK(decide("sup_k1 != 1") != proofs::Truth::yes);
 }
+
+TEST_CASE("region predicates take the root region as a last argument", "[proofs][claim-files][gamma]") {
+  const std::string base = R"(id = "t.gamma"
+statement = "s"
+[parameters]
+c = ["1/2", "2"]
+[polynomial]
+coefficients = COEFFICIENTS
+[plane]
+axes = [0, 1]
+[claim]
+conclusion = "CONCLUSION"
+)";
+  auto file = [&](const std::string& coefficients, const std::string& conclusion) {
+    return replaced(replaced(base, "COEFFICIENTS", coefficients), "CONCLUSION", conclusion);
+  };
+  auto truth = [&](const std::string& coefficients, const std::string& conclusion, const char* point) {
+    const auto f = proofs::load_claim_text(file(coefficients, conclusion), "t.toml");
+    return f.claim.evaluate(proofs::parse_point(f.claim, point, "t")).conclusion;
+  };
+  // s^3 + 3 s^2 + a1 s + a0 in (a0, a1): Hurwitz, the wedge 0 < a0 < 3 a1; with margin c < 1,
+  // an affine image of the shifted cubic's wedge: convex either way.
+  const std::string cubic = "[0, 0, 3, 1]", quadratic = "[0, 0, 1]";
+  CHECK(truth(cubic, "region_convex(P) and region_convex(P, hurwitz())", "c=1") == proofs::Truth::yes);
+  CHECK(truth(cubic, "region_convex(P, shift(c)) and region_convex(P, shift(-c))", "c=1/2") == proofs::Truth::yes);
+  // s^2 + a1 s + a0 in the sector of slope c: also (1 + c^2) a1^2 > 4 a0, the region above a
+  // concave arc, not convex; Schur, a bounded triangle; far off the real axis, no pair of roots.
+  CHECK(truth(quadratic, "region_convex(P, sector(c))", "c=1") == proofs::Truth::no);
+  CHECK(truth(quadratic, "region_bounded(P, disc(0, 1)) and not region_bounded(P)", "c=1") == proofs::Truth::yes);
+  CHECK(truth(quadratic, "region_components(P, shift(c)) == 1 and region_components(P, disc(-2, c)) == 1", "c=1/2") ==
+        proofs::Truth::yes);
+  CHECK(truth(quadratic, "region_empty(P, disc(c, 1/10))", "c=1") == proofs::Truth::no);
+  CHECK(error_of(file(quadratic, "region_empty(P, sector())")) ==
+        "t.toml:10:31: sector with 0 arguments (read \"region_empty(P, sector())\"; expected sector(MU)) [bad-claim-file]");
+  CHECK(error_of(file(quadratic, "stable(sector(c))")).find("no function \"sector\"") != std::string::npos);
+  try {
+    truth(quadratic, "region_empty(P, sector(c - 1))", "c=1/2");
+    FAIL("a negative slope was accepted");
+  } catch (const stabgeom::Error& e) {
+    CHECK(e.id() == "bad-gamma");
+  }
+}

@@ -1,0 +1,117 @@
+#include "geom/gamma.hpp"
+
+#include <vector>
+
+#include "geom/error.hpp"
+#include "geom/hurwitz.hpp"
+
+namespace stabgeom::geom {
+namespace {
+
+[[noreturn]] void bad(std::string_view place, std::string_view read, const std::string& reason) {
+  fail("bad-gamma", place, read, reason, "hurwitz, shift:SIGMA, sector:MU (MU > 0) or disc:C,R (R > 0), exact rationals");
+}
+
+}  // namespace
+
+Gamma Gamma::sector(const Q& mu) {
+  if (sgn(mu) <= 0) bad("gamma", "sector:" + stabgeom::to_string(mu), "the sector's slope MU must be positive");
+  return {Kind::sector, mu, 0};
+}
+
+Gamma Gamma::disc(const Q& c, const Q& r) {
+  if (sgn(r) <= 0) bad("gamma", "disc:" + stabgeom::to_string(c) + "," + stabgeom::to_string(r), "the disc's radius R must be positive");
+  return {Kind::disc, c, r};
+}
+
+std::string Gamma::spec() const {
+  switch (kind) {
+    case Kind::hurwitz: return "hurwitz";
+    case Kind::shift: return "shift:" + stabgeom::to_string(a);
+    case Kind::sector: return "sector:" + stabgeom::to_string(a);
+    case Kind::disc: return "disc:" + stabgeom::to_string(a) + "," + stabgeom::to_string(b);
+  }
+  return "hurwitz";
+}
+
+std::string Gamma::region_text() const {
+  switch (kind) {
+    case Kind::hurwitz: return "Re s < 0";
+    case Kind::shift: return "Re s < " + stabgeom::to_string(Q(-a));
+    case Kind::sector: return "Re s < 0 and |Im s| < " + stabgeom::to_string(a) + " |Re s|";
+    case Kind::disc: return "|s - " + stabgeom::to_string(a) + "| < " + stabgeom::to_string(b);
+  }
+  return "Re s < 0";
+}
+
+Gamma parse_gamma(std::string_view text, std::string_view place) {
+  const auto colon = text.find(':');
+  const std::string_view name = text.substr(0, colon);
+  const std::string_view rest = colon == std::string_view::npos ? std::string_view() : text.substr(colon + 1);
+  auto number = [&](std::string_view t) {
+    try {
+      return parse_rational(t, place);
+    } catch (const Error&) {
+      bad(place, text, "\"" + std::string(t) + "\" is not an exact rational");
+    }
+  };
+  if (name == "hurwitz") {
+    if (colon != std::string_view::npos) bad(place, text, "hurwitz takes no parameter");
+    return Gamma::hurwitz();
+  }
+  if (colon == std::string_view::npos || rest.empty())
+    bad(place, text, name == "shift" || name == "sector" || name == "disc" ? std::string(name) + " needs its parameters after a colon"
+                                                                           : "an unknown root region");
+  if (name == "shift") return Gamma::shift(number(rest));
+  if (name == "sector") {
+    const Q mu = number(rest);
+    if (sgn(mu) <= 0) bad(place, text, "the sector's slope MU must be positive");
+    return Gamma::sector(mu);
+  }
+  if (name == "disc") {
+    const auto comma = rest.find(',');
+    if (comma == std::string_view::npos) bad(place, text, "disc needs a centre and a radius, C,R");
+    const Q c = number(rest.substr(0, comma)), r = number(rest.substr(comma + 1));
+    if (sgn(r) <= 0) bad(place, text, "the disc's radius R must be positive");
+    return Gamma::disc(c, r);
+  }
+  bad(place, text, "an unknown root region");
+}
+
+Polynomial hurwitz_image(const Polynomial& p, const Gamma& gamma, int n) {
+  STABGEOM_CHECK(gamma.kind == Gamma::Kind::shift || gamma.kind == Gamma::Kind::disc, "only shift and disc have a Hurwitz image");
+  STABGEOM_CHECK(n >= p.degree(), "the degree covers the polynomial");
+  if (gamma.kind == Gamma::Kind::shift) {
+    // Horner in s - SIGMA.
+    const Polynomial step({Q(-gamma.a), Q(1)});
+    Polynomial out;
+    for (int k = p.degree(); k >= 0; --k) out = out * step + Polynomial({p[k]});
+    return out;
+  }
+  // sum_k a_k L^k M^(n-k), L = (C + R) + (R - C) z, M = 1 - z.
+  const Polynomial l({gamma.a + gamma.b, gamma.b - gamma.a}), m({Q(1), Q(-1)});
+  std::vector<Polynomial> m_pow{Polynomial({Q(1)})};
+  for (int k = 1; k <= n; ++k) m_pow.push_back(m_pow.back() * m);
+  Polynomial out, l_pow({Q(1)});
+  for (int k = 0; k <= p.degree(); ++k) {
+    if (sgn(p[k]) != 0) out = out + p[k] * (l_pow * m_pow[static_cast<std::size_t>(n - k)]);
+    l_pow = l_pow * l;
+  }
+  return out;
+}
+
+bool is_gamma_stable(const Polynomial& p, const Gamma& gamma) {
+  switch (gamma.kind) {
+    case Gamma::Kind::hurwitz: return is_hurwitz(p);
+    case Gamma::Kind::sector: return is_sector_stable(p, gamma.a);
+    case Gamma::Kind::shift: return is_hurwitz(hurwitz_image(p, gamma, p.degree()));
+    case Gamma::Kind::disc: {
+      // A root of P at C - R would be a root of the image at infinity: the degree drops.
+      const Polynomial h = hurwitz_image(p, gamma, p.degree());
+      return h.degree() == p.degree() && is_hurwitz(h);
+    }
+  }
+  return false;
+}
+
+}  // namespace stabgeom::geom
