@@ -275,10 +275,21 @@ SelfIntersections find_self_intersections(const ParametricCurve& c) {
     return true;
   };
 
+  // Infinitely many double points when a common factor of the two equations has a real
+  // point where the conditions hold (then a whole arc of them, the conditions being open).
+  std::vector<P2> bounds;
+  for (const Condition& k : conditions) bounds.push_back(k.f);
+  auto arc_of_double_points = [&](const P2& common) {
+    return has_valid_point(square_free(common), bounds, [&](bool fixed_is_s, const Q& value, const Real& other) {
+      return valid_on_line(fixed_is_s, value, other);
+    });
+  };
   if (ex.is_zero() || ey.is_zero()) {
-    // A constant coordinate: every pair with equal other coordinate is a double point,
-    // and the curve retraces a segment of a line.
-    out.overlap = true;
+    // A constant coordinate: the curve lies on a line, and (t1, t2) is a double point
+    // wherever the other coordinate repeats. It retraces a segment iff that happens on a
+    // whole arc of pairs; otherwise (a coordinate monotone on the range) it has none.
+    const P2& other = ex.is_zero() ? ey : ex;
+    out.overlap = other.is_zero() || (CGAL::total_degree(other) > 0 && arc_of_double_points(other));
     return out;
   }
   const P2 g = CGAL::Polynomial_traits_d<P2>::Gcd_up_to_constant_factor()(ex, ey);
@@ -286,13 +297,7 @@ SelfIntersections find_self_intersections(const ParametricCurve& c) {
   if (CGAL::total_degree(g) > 0) {
     a = CGAL::integral_division(ex, g);
     b = CGAL::integral_division(ey, g);
-    // Infinitely many double points when the common factor has a real point where the
-    // conditions hold (then a whole arc of them, the conditions being open).
-    std::vector<P2> bounds;
-    for (const Condition& k : conditions) bounds.push_back(k.f);
-    out.overlap = has_valid_point(square_free(g), bounds, [&](bool fixed_is_s, const Q& value, const Real& other) {
-      return valid_on_line(fixed_is_s, value, other);
-    });
+    out.overlap = arc_of_double_points(g);
   }
   if (CGAL::total_degree(a) == 0 || CGAL::total_degree(b) == 0) return out;
   // Both free of p: coprime polynomials in s alone have no common root (and CGAL's

@@ -481,6 +481,12 @@ BoundaryStructure ExactRegion::boundary() const {
   // Named, not a structured binding: lambdas below capture them (clang 14 cannot capture bindings).
   const auto velocity = curve_velocity(dd);
   const Polynomial &gx = velocity.first, &gy = velocity.second;
+  // Whether the curve runs in CGAL's ARR_LEFT_TO_RIGHT direction at x: the lexicographic
+  // order, so upward along a vertical piece (a constant k1, gx = 0).
+  auto lexicographic = [&](const Q& x) {
+    const int sx = sgn(gx.evaluate(x));
+    return sx > 0 || (sx == 0 && sgn(gy.evaluate(x)) > 0);
+  };
   if (dd.has_curve()) {
     out.breaks = curve_breakpoints(dd, Q(fraction(1, 1 << 18) * fraction(1, 1 << 18)), out.unsupported);
     if (out.unsupported) {
@@ -535,8 +541,7 @@ BoundaryStructure ExactRegion::boundary() const {
           p.mid = p.hi ? midpoint(p.mid, *p.hi) : 2 * p.mid + 1;
           continue;
         }
-        const bool increasing_k1 = sgn(gx.evaluate(p.mid)) > 0;
-        const bool agree = increasing_k1 == ((*he)->direction() == CGAL::ARR_LEFT_TO_RIGHT);
+        const bool agree = lexicographic(p.mid) == ((*he)->direction() == CGAL::ARR_LEFT_TO_RIGHT);
         const auto left = agree ? (*he)->face() : (*he)->twin()->face();
         const auto right = agree ? (*he)->twin()->face() : (*he)->face();
         p.left = component(left);
@@ -570,11 +575,11 @@ BoundaryStructure ExactRegion::boundary() const {
           std::vector<int> ps = mapped->second;
           for (int i : ps) {
             const CurvePiece& p = out.pieces[static_cast<std::size_t>(i)];
-            const bool forward = (sgn(gx.evaluate(p.mid)) > 0) == l2r;
+            const bool forward = lexicographic(p.mid) == l2r;
             if ((forward ? p.left : p.right) != static_cast<int>(c))
               throw InternalError("ExactRegion: a boundary piece has its component on the wrong side");
           }
-          const bool forward = (sgn(gx.evaluate(out.pieces[static_cast<std::size_t>(ps.front())].mid)) > 0) == l2r;
+          const bool forward = lexicographic(out.pieces[static_cast<std::size_t>(ps.front())].mid) == l2r;
           std::sort(ps.begin(), ps.end());
           if (!forward) std::reverse(ps.begin(), ps.end());
           for (int i : ps) {

@@ -67,7 +67,19 @@ struct End {
   PointQ dir;           // for lines
 };
 
-End end_of(const BoundaryItem& it, const BoundaryStructure& b, bool at_start) {
+// A piece's end at x -> infinity, where the curve has a finite limit (along a circle Γ,
+// say): the breakpoint index that stands for it.
+constexpr int kAtInfinity = -2;
+
+// Whether the D-curve has a finite limit point as x -> infinity.
+bool finite_at_infinity(const DDecomposition& dd) {
+  return dd.has_curve() && dd.n1.degree() <= dd.d.degree() && dd.n2.degree() <= dd.d.degree();
+}
+
+// The sign of p as x -> infinity.
+int sign_at_infinity(const Polynomial& p) { return p.is_zero() ? 0 : sgn(p.leading()); }
+
+End end_of(const BoundaryItem& it, const BoundaryStructure& b, bool at_start, bool finite_end) {
   End e;
   if (it.kind == Kind::piece) {
     const CurvePiece& p = b.pieces[static_cast<std::size_t>(it.piece)];
@@ -77,6 +89,7 @@ End end_of(const BoundaryItem& it, const BoundaryStructure& b, bool at_start) {
     // Forward: starts at lo_break, ends at hi_break; backward the other way round.
     e.brk = (at_start == it.forward) ? p.lo_break : p.hi_break;
     e.known = e.brk >= 0;
+    if (e.brk < 0 && finite_end) e.known = true, e.brk = kAtInfinity;
   } else if (it.kind == Kind::line) {
     e.known = true;
     e.dir = {it.to.first - it.from.first, it.to.second - it.from.second};
@@ -101,6 +114,7 @@ Turn turn_at(const End& in, const End& out, const BoundaryStructure& b, const Ta
     return t;
   }
   if (in.on_piece && out.on_piece) {
+    if (in.brk == kAtInfinity || out.brk == kAtInfinity) return t;  // undecided
     const Breakpoint& bi = b.breaks[static_cast<std::size_t>(in.brk)];
     const Breakpoint& bo = b.breaks[static_cast<std::size_t>(out.brk)];
     if (in.brk == out.brk && in.orientation == out.orientation) {
@@ -139,11 +153,17 @@ Turn turn_at(const End& in, const End& out, const BoundaryStructure& b, const Ta
   // A piece and a line: cross(T(x), L) is the polynomial gx L_y - gy L_x at the breakpoint.
   const End& pe = in.on_piece ? in : out;
   const End& le = in.on_piece ? out : in;
-  const Breakpoint& br = b.breaks[static_cast<std::size_t>(pe.brk)];
   const Polynomial c = le.dir.second * tg.gx - le.dir.first * tg.gy;  // cross(T, L)
   const Polynomial d = le.dir.first * tg.gx + le.dir.second * tg.gy;  // dot(T, L)
   int cs, ds;
-  if (!br.poly.is_zero()) {
+  if (pe.brk == kAtInfinity) {
+    // The tangent's direction in the limit: the signs of the leading coefficients, where
+    // the limit direction is not along the line (cross(T, L) / |T| tends to a non-zero
+    // limit only when c keeps the velocity's full degree); else undecided.
+    if (c.degree() < std::max(tg.gx.degree(), tg.gy.degree())) return t;
+    cs = sign_at_infinity(c);
+    ds = sign_at_infinity(d);
+  } else if (const Breakpoint& br = b.breaks[static_cast<std::size_t>(pe.brk)]; !br.poly.is_zero()) {
     cs = sign_at(c, br);
     ds = sign_at(d, br);
   } else {
@@ -293,7 +313,8 @@ ConvexityVerdict decide_convexity(const Section& section, const DDecomposition& 
     const BoundaryItem& c = loop[(i + 1) % loop.size()];
     if (a.kind == Kind::infinity || c.kind == Kind::infinity || loop.size() == 1) continue;
     ++v.corners;
-    const Turn t = turn_at(end_of(a, b, false), end_of(c, b, true), b, tg);
+    const bool finite_end = finite_at_infinity(dd);
+    const Turn t = turn_at(end_of(a, b, false, finite_end), end_of(c, b, true, finite_end), b, tg);
     if (!t.decided) {
       ++v.undecided_corners;
       continue;

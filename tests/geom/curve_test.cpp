@@ -128,6 +128,22 @@ TEST_CASE("a curve that retraces itself is an overlap, not a count", "[geom][cur
   CHECK_FALSE(geom::find_self_intersections(half).overlap);
 }
 
+TEST_CASE("a curve on a line retraces only where its other coordinate turns", "[geom][curve][self-intersection]") {
+  // (1, t) and (t^3, 0): monotone along the line, no double point at all (the Schur
+  // triangle's D-curve, a0 = 1, is such a segment).
+  const ParametricCurve vertical{poly({Q(1)}), poly({Q(0), Q(1)}), one, Q(0), std::nullopt};
+  const auto v = geom::find_self_intersections(vertical);
+  CHECK_FALSE(v.overlap);
+  CHECK(v.points.empty());
+  const ParametricCurve horizontal{poly({Q(0), Q(0), Q(0), Q(1)}), poly({Q(0)}), one, Q(-1), Q(1)};
+  CHECK_FALSE(geom::find_self_intersections(horizontal).overlap);
+  // (2, t^2) on (-1, 1) runs down the line and back up: an overlap; on (0, 1) it does not.
+  const ParametricCurve folded{poly({Q(2)}), poly({Q(0), Q(0), Q(1)}), one, Q(-1), Q(1)};
+  CHECK(geom::find_self_intersections(folded).overlap);
+  const ParametricCurve half{folded.nx, folded.ny, one, Q(0), Q(1)};
+  CHECK_FALSE(geom::find_self_intersections(half).overlap);
+}
+
 TEST_CASE("a short arc run out and back is an overlap, however small", "[geom][curve][self-intersection]") {
   // The n = 5 (a0, a1) D-curve with a2 = a3 = 77/115, a4 = a5 = 1: both coordinates are
   // a x - x^2, so the curve runs along a0 = a1 to x = a/2 and back. The double points
