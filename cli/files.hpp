@@ -10,6 +10,10 @@ namespace stabgeom::cli {
 // Throws Error (cannot-write) naming `option` when the file cannot be written.
 void write_file(const std::string& path, const std::string& content, const std::string& option);
 
+// Renders `svg` to PNG with rsvg-convert (Debian's librsvg2-bin) and writes it as write_file
+// does. Throws Error (cannot-write) naming `option` when rsvg-convert is missing or fails.
+void write_png(const std::string& path, const std::string& svg, const std::string& option);
+
 // The whole file, or nullopt-like empty result with ok == false when it cannot be read.
 bool read_file(const std::string& path, std::string& content);
 

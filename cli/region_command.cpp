@@ -1,5 +1,5 @@
 // stabgeom region --plane ai,aj --coeffs c0,...,cn | --section "p0;p1;p2"
-//                 [--gamma hurwitz|shift:SIGMA|sector:MU|disc:C,R] [--json] [--svg FILE] [--grid N] [--seed S]
+//                 [--gamma hurwitz|shift:SIGMA|sector:MU|disc:C,R] [--json] [--svg FILE] [--png FILE] [--grid N] [--seed S]
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
@@ -19,7 +19,7 @@ namespace stabgeom::cli {
 namespace {
 
 struct RegionOptions : SectionOptions {
-  std::string svg;
+  std::string svg, png;
   bool json = false;
   int grid = 64;
   std::uint64_t seed = 1;
@@ -50,7 +50,10 @@ int run_region(const RegionOptions& o, std::ostream& out) {
   so.seed = o.seed;
   const geom::RegionSummary r = geom::summarise_region(s, so);
   const auto& t = r.topology;
-  const std::string svg = o.svg.empty() ? "" : reports::region_svg(s, r);
+  // With a Γ other than the imaginary axis, the Hurwitz region is drawn beside it.
+  const bool picture = !o.svg.empty() || !o.png.empty();
+  const auto outline = picture ? reports::hurwitz_outline(s, r) : std::nullopt;
+  const std::string svg = picture ? reports::region_svg(s, r, {}, "plot", {}, outline ? &*outline : nullptr) : "";
 
   nlohmann::ordered_json j;
   j["section"] = {{"p0", coefficients_json(s.p0)}, {"p1", coefficients_json(s.p1)}, {"p2", coefficients_json(s.p2)},
@@ -151,6 +154,7 @@ int run_region(const RegionOptions& o, std::ostream& out) {
                       {"samples", t.samples}, {"strength", "exact"}};
 
   if (!o.svg.empty()) write_file(o.svg, svg, "--svg");
+  if (!o.png.empty()) write_png(o.png, svg, "--png");
   if (o.json) {
     out << j.dump(2) << '\n';
     return 0;
@@ -188,6 +192,7 @@ void add_region_command(CLI::App& app, Action& action) {
   add_section_options(*sub, *o);
   sub->add_flag("--json", o->json, "Print JSON: empty, components, convex, certificate, bbox, unbounded, ...");
   sub->add_option("--svg", o->svg, "Write an SVG plot of the region to FILE");
+  sub->add_option("--png", o->png, "Write the plot as PNG to FILE (rendered by rsvg-convert, Debian's librsvg2-bin)");
   sub->add_option("--grid", o->grid, "Exact grid resolution of the sampled picture, bbox and convexity pool")->capture_default_str();
   sub->add_option("--seed", o->seed, "Seed of the convexity search")->check(seed_validator())->capture_default_str();
   sub->callback([o, &action] { action = [o](std::ostream& out) { return run_region(*o, out); }; });

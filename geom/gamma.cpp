@@ -39,7 +39,10 @@ std::string Gamma::region_text() const {
     case Kind::hurwitz: return "Re s < 0";
     case Kind::shift: return "Re s < " + stabgeom::to_string(Q(-a));
     case Kind::sector: return "Re s < 0 and |Im s| < " + stabgeom::to_string(a) + " |Re s|";
-    case Kind::disc: return "|s - " + stabgeom::to_string(a) + "| < " + stabgeom::to_string(b);
+    case Kind::disc: {
+      const std::string centre = sgn(a) == 0 ? "s" : sgn(a) > 0 ? "s - " + stabgeom::to_string(a) : "s + " + stabgeom::to_string(Q(-a));
+      return "|" + centre + "| < " + stabgeom::to_string(b);
+    }
   }
   return "Re s < 0";
 }

@@ -218,6 +218,8 @@ std::vector<CurveBranch> sample_dcurve(const DDecomposition& dd, const SamplingO
   }
   // Near x = 0 the curve starts at its x = 0 limit (on the zero-root line when defined).
   for (int k = 1; k <= 10; ++k) xs.push_back(Q(x_hi / (Z(1) << (4 * k))));
+  // Towards x = inf the curve runs off (clipped below) or, along a circle, ends at a point.
+  for (int k = 1; k <= 10; ++k) xs.push_back(Q(x_hi * (Z(1) << (4 * k))));
   std::sort(xs.begin(), xs.end());
   xs.erase(std::unique(xs.begin(), xs.end()), xs.end());
   xs.erase(std::remove_if(xs.begin(), xs.end(), [](const Q& x) { return sgn(x) <= 0; }), xs.end());
@@ -266,8 +268,18 @@ std::vector<CurveBranch> sample_dcurve(const DDecomposition& dd, const SamplingO
   };
   std::size_t total = 0;
   for (const auto& b : raw) total += b.size();
-  const double tol =
-      options.tolerance * (options.reference_size > 0 ? options.reference_size : std::max(diag(), 1e-300));
+  const bool scaled = options.scale_k1 > 0 && options.scale_k2 > 0;
+  const double sx = scaled ? options.scale_k1 : 1, sy = scaled ? options.scale_k2 : 1;
+  const double tol = scaled ? options.tolerance
+                            : options.tolerance *
+                                  (options.reference_size > 0 ? options.reference_size : std::max(diag(), 1e-300));
+  // Whether three points lie beyond one edge of the window (then the piece is not seen).
+  auto unseen = [&](double ax, double ay, double bx, double by, double mx, double my) {
+    if (!scaled) return false;
+    const auto& w = options.window;
+    return (ax < w[0] && bx < w[0] && mx < w[0]) || (ax > w[1] && bx > w[1] && mx > w[1]) ||
+           (ay < w[2] && by < w[2] && my < w[2]) || (ay > w[3] && by > w[3] && my > w[3]);
+  };
   bool refined = true;
   while (refined && total < static_cast<std::size_t>(options.max_points)) {
     refined = false;
@@ -279,9 +291,11 @@ std::vector<CurveBranch> sample_dcurve(const DDecomposition& dd, const SamplingO
         const Q xm = (b[i].x + b[i + 1].x) / 2;
         const auto pm = in_pole(xm) ? std::nullopt : dd.curve_point(xm);
         if (!usable(pm)) continue;
-        const double ax = to_double(b[i].p.first), ay = to_double(b[i].p.second);
-        const double bx = to_double(b[i + 1].p.first), by = to_double(b[i + 1].p.second);
-        const double mx = to_double(pm->first), my = to_double(pm->second);
+        const double ax0 = to_double(b[i].p.first), ay0 = to_double(b[i].p.second);
+        const double bx0 = to_double(b[i + 1].p.first), by0 = to_double(b[i + 1].p.second);
+        const double mx0 = to_double(pm->first), my0 = to_double(pm->second);
+        if (unseen(ax0, ay0, bx0, by0, mx0, my0)) continue;
+        const double ax = ax0 * sx, ay = ay0 * sy, bx = bx0 * sx, by = by0 * sy, mx = mx0 * sx, my = my0 * sy;
         const double len = std::hypot(bx - ax, by - ay);
         const double dev = len > 0 ? std::fabs((bx - ax) * (my - ay) - (by - ay) * (mx - ax)) / len
                                    : std::hypot(mx - ax, my - ay);

@@ -30,6 +30,7 @@
 // the open sector; for the transforms, as in the Hurwitz case.
 #pragma once
 
+#include <array>
 #include <optional>
 #include <span>
 #include <string>
@@ -107,6 +108,12 @@ struct SamplingOptions {
   // When positive, the tolerance is relative to this length (say, the plotted window's
   // diagonal) instead of the diagonal of the samples.
   double reference_size = 0;
+  // When both are positive, deviations are measured with k1 scaled by scale_k1 and k2 by
+  // scale_k2 (pixels per unit, for a plot) and `tolerance` is in those units (0.5: a chord
+  // error under half a pixel); then segments wholly on one side of `window` (k1_lo, k1_hi,
+  // k2_lo, k2_hi: the plotted window) are not refined.
+  double scale_k1 = 0, scale_k2 = 0;
+  std::array<double, 4> window{};
 };
 std::vector<CurveBranch> sample_dcurve(const DDecomposition& dd, const SamplingOptions& options);
 

@@ -85,12 +85,19 @@ Shown shown(const proofs::Claim& c, const proofs::Verdict& v, std::uint64_t seed
     }
     std::vector<SvgCurve> curves;
     for (const auto& k : e.curves) curves.push_back({k.what, k.points});
-    s.svg = region_svg(*e.plot, summary, marks, "plot-" + c.id, curves);
+    // A Γ-region is drawn with the Hurwitz region of the same plane beside it.
+    const std::optional<SvgOutline> outline = hurwitz_outline(*e.plot, summary);
+    s.svg = region_svg(*e.plot, summary, marks, "plot-" + c.id, curves, outline ? &*outline : nullptr);
+    const std::string stable_set = e.plot->gamma.is_hurwitz()
+                                       ? std::string("the stable set (shaded)")
+                                       : "the stable set with every root in " + e.plot->gamma.region_text() + " (" +
+                                             e.plot->gamma.spec() + ", exact, shaded orange), the Hurwitz stable set (grey)";
     s.plot_note = fmt::format(
-        "The {} at the {}: the stable set (shaded), the D-curve (red) with {} cusp(s) (green) and {} double point(s) "
+        "The {} at the {}: {}, the D-curve (red) with {} cusp(s) (green) and {} double point(s) "
         "(purple), boundary lines (dashed), {} stable component(s), each with a stable witness (blue){}{}.",
         e.plot->k1_name.empty() ? std::string("section") : "(" + e.plot->k1_name + ", " + e.plot->k2_name + ") plane",
-        s.point_role, cusps, doubles, summary.topology.components, e.marks.empty() ? "" : ", the instance's point (cross)",
+        s.point_role, stable_set, cusps, doubles, summary.topology.components,
+        e.marks.empty() ? "" : ", the instance's point (cross)",
         e.curves.empty() ? "" : ", " + e.curves.front().what + " (orange, dashed; floating, for the eye)");
   } catch (const Error& err) {
     s.plot_note = std::string("no plot: ") + err.what();

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "geom/roots.hpp"
@@ -10,12 +11,12 @@
 namespace stabgeom::reports {
 namespace {
 
-constexpr double kWidth = 640, kHeight = 480, kLeft = 70, kRight = 20, kTop = 30, kBottom = 50;
+constexpr double kWidth = 640, kPlotHeight = 470, kLeft = 70, kRight = 20, kTop = 16, kBottom = 50;
 
 struct Frame {
   double x0, x1, y0, y1;
   double px(double x) const { return kLeft + (x - x0) / (x1 - x0) * (kWidth - kLeft - kRight); }
-  double py(double y) const { return kHeight - kBottom - (y - y0) / (y1 - y0) * (kHeight - kTop - kBottom); }
+  double py(double y) const { return kPlotHeight - kBottom - (y - y0) / (y1 - y0) * (kPlotHeight - kTop - kBottom); }
 };
 
 // 1, 2 or 5 times a power of ten, about `count` ticks over [lo, hi].
@@ -59,29 +60,52 @@ bool clip_line(double a, double b, double c, const Frame& f, double out[4]) {
   return true;
 }
 
-}  // namespace
 
-std::string region_svg(const geom::Section& section, const geom::RegionSummary& s, const std::vector<SvgMark>& marks,
-                       const std::string& id, const std::vector<SvgCurve>& curves) {
-  const Frame f{to_double(s.view.k1_lo), to_double(s.view.k1_hi), to_double(s.view.k2_lo), to_double(s.view.k2_hi)};
-  std::string o = fmt::format(
-      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0}\" height=\"{1}\" viewBox=\"0 0 {0} {1}\" "
-      "font-family=\"sans-serif\" font-size=\"12\">\n",
-      kWidth, kHeight);
-  o += fmt::format("<rect x=\"0\" y=\"0\" width=\"{}\" height=\"{}\" fill=\"white\"/>\n", kWidth, kHeight);
-  o += fmt::format(
-      "<clipPath id=\"{}\"><rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\"/></clipPath>\n", id,
-      kLeft, kTop, kWidth - kLeft - kRight, kHeight - kTop - kBottom);
-  const std::string clip = "clip-path=\"url(#" + id + ")\"";
+// Where the horizontal line k2 = y meets the drawn boundary: the D-curve samples, the
+// zero-root, infinite-root and degree-drop lines and the singular lines; sorted.
+std::vector<double> boundary_crossings(const std::vector<geom::CurveBranch>& curve, const std::vector<geom::Line>& lines,
+                                       double y) {
+  std::vector<double> xs;
+  for (const auto& b : curve)
+    for (std::size_t i = 0; i + 1 < b.points.size(); ++i) {
+      const double x0 = to_double(b.points[i].first), y0 = to_double(b.points[i].second);
+      const double x1 = to_double(b.points[i + 1].first), y1 = to_double(b.points[i + 1].second);
+      if ((y0 - y) * (y1 - y) > 0 || y0 == y1) continue;
+      xs.push_back(x0 + (y - y0) * (x1 - x0) / (y1 - y0));
+    }
+  for (const auto& l : lines)
+    if (sgn(l.a) != 0) xs.push_back(-(to_double(l.b) * y + to_double(l.c)) / to_double(l.a));
+  std::sort(xs.begin(), xs.end());
+  return xs;
+}
 
-  // The stable set: the exact polygons when every component is bounded, else the exact
-  // grid's cells, merged along rows.
-  bool polygons = !s.polygons.empty();
-  for (const auto& p : s.polygons) polygons = polygons && p.has_value();
-  const int g = s.grid;
-  if (polygons) {
-    o += "<g " + clip + " fill=\"#9ecae1\" stroke=\"none\" fill-rule=\"evenodd\" class=\"region\">\n";
-    for (const auto& p : s.polygons) {
+// Every boundary line of a decomposition (singular lines at their frequencies' midpoints).
+std::vector<geom::Line> boundary_lines(const geom::DDecomposition& dd) {
+  std::vector<geom::Line> out;
+  for (const auto& l : {dd.zero_root, dd.infinite_root, dd.degree_drop})
+    if (l) out.push_back(*l);
+  for (const auto& sl : dd.singular)
+    for (const auto& [lo, hi] : geom::isolate_positive_roots(sl.at, fraction(1, 1 << 30))) {
+      const Q x = (lo + hi) / 2;
+      out.push_back({sl.r1.evaluate(x), sl.r2.evaluate(x), sl.r0.evaluate(x)});
+    }
+  return out;
+}
+
+bool has_polygons(const geom::RegionSummary& s);
+
+constexpr int kStrips = 240;  // horizontal strips of the shading, under 2 pixels each
+
+// The stable set: the exact polygons when asked and every component is bounded; else
+// horizontal strips, each cut where it meets the drawn boundary, and each piece between
+// two crossings shaded when the exact test finds its middle point stable (membership is
+// constant between crossings, the boundary being all of D-curve and lines).
+void draw_stable_set(std::string& o, const geom::Section& section, const geom::RegionSummary* polygons_of,
+                     const std::vector<geom::CurveBranch>& curve, const geom::DDecomposition& dd, const Frame& f,
+                     const std::string& clip, const char* colour, const char* cls) {
+  if (polygons_of && has_polygons(*polygons_of)) {
+    o += fmt::format("<g {} fill=\"{}\" stroke=\"none\" fill-rule=\"evenodd\" class=\"{}\">\n", clip, colour, cls);
+    for (const auto& p : polygons_of->polygons) {
       o += "<path d=\"";
       for (const auto& loop : p->loops) {
         char cmd = 'M';
@@ -94,122 +118,290 @@ std::string region_svg(const geom::Section& section, const geom::RegionSummary& 
       o += "\"/>\n";
     }
     o += "</g>\n";
-  } else {
-    o += "<g " + clip + " fill=\"#9ecae1\" stroke=\"none\" shape-rendering=\"crispEdges\" class=\"region\">\n";
-    const double cw = (f.x1 - f.x0) / std::max(g, 1), ch = (f.y1 - f.y0) / std::max(g, 1);
-    for (int j = 0; j < g; ++j)
-      for (int i = 0; i < g; ++i) {
-        if (!s.grid_stable[static_cast<std::size_t>(j * g + i)]) continue;
-        int k = i;
-        while (k + 1 < g && s.grid_stable[static_cast<std::size_t>(j * g + k + 1)]) ++k;
-        const double x = f.x0 + i * cw, y = f.y0 + (j + 1) * ch;
-        o += fmt::format("<rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\"/>\n", f.px(x), f.py(y),
-                         f.px(x + (k - i + 1) * cw) - f.px(x), f.py(f.y0) - f.py(f.y0 + ch));
-        i = k;
-      }
-    o += "</g>\n";
+    return;
   }
+  o += fmt::format("<g {} fill=\"{}\" stroke=\"none\" shape-rendering=\"crispEdges\" class=\"{}\">\n", clip, colour, cls);
+  const std::vector<geom::Line> lines = boundary_lines(dd);
+  const double h = (f.y1 - f.y0) / kStrips, min_width = (f.x1 - f.x0) / 2000;
+  for (int j = 0; j < kStrips; ++j) {
+    const double ylo = f.y0 + j * h, yhi = ylo + h, ym = (ylo + yhi) / 2;
+    std::vector<double> cuts{f.x0};
+    for (double x : boundary_crossings(curve, lines, ym))
+      if (x > cuts.back() && x < f.x1) cuts.push_back(x);
+    cuts.push_back(f.x1);
+    for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
+      if (cuts[k + 1] - cuts[k] < min_width) continue;
+      if (!section.is_stable_at(Q((cuts[k] + cuts[k + 1]) / 2), Q(ym))) continue;
+      o += fmt::format("<rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\"/>\n", f.px(cuts[k]), f.py(yhi),
+                       f.px(cuts[k + 1]) - f.px(cuts[k]), f.py(ylo) - f.py(yhi));
+    }
+  }
+  o += "</g>\n";
+}
+
+bool has_polygons(const geom::RegionSummary& s) {
+  bool polygons = !s.polygons.empty();
+  for (const auto& p : s.polygons) polygons = polygons && p.has_value();
+  return polygons;
+}
+
+// The D-curve sampled exactly for this frame: chord error under half a pixel.
+std::vector<geom::CurveBranch> frame_samples(const geom::DDecomposition& dd, const Frame& f) {
+  geom::SamplingOptions so;
+  so.max_points = 3000;
+  so.tolerance = 0.5;
+  so.scale_k1 = (kWidth - kLeft - kRight) / (f.x1 - f.x0);
+  so.scale_k2 = (kPlotHeight - kTop - kBottom) / (f.y1 - f.y0);
+  so.window = {f.x0, f.x1, f.y0, f.y1};
+  so.clip = std::max(so.clip, 1e3 * std::hypot(f.x1 - f.x0, f.y1 - f.y0));
+  return geom::sample_dcurve(dd, so);
+}
+
+void draw_curve(std::string& o, const std::vector<geom::CurveBranch>& branches, const Frame& f, const char* colour,
+                const char* cls, double width) {
+  for (const auto& b : branches) {
+    o += fmt::format("<polyline class=\"{}\" stroke=\"{}\" stroke-width=\"{}\" points=\"", cls, colour, width);
+    for (const auto& [a, c] : b.points) {
+      // Far points only pull the line towards the edge: clamp them a little outside.
+      const double X = std::clamp(f.px(to_double(a)), -kWidth, 2 * kWidth);
+      const double Y = std::clamp(f.py(to_double(c)), -kPlotHeight, 2 * kPlotHeight);
+      o += fmt::format("{:.2f},{:.2f} ", X, Y);
+    }
+    o += "\"/>\n";
+  }
+}
+
+// What each boundary line means along Γ.
+struct LineNames {
+  std::string zero_root, infinite_root;
+};
+LineNames line_names(const geom::Gamma& g) {
+  switch (g.kind) {
+    case geom::Gamma::Kind::shift:
+      return {"a root at s = " + to_string(Q(-g.a)), "the degree drops (a root at infinity)"};
+    case geom::Gamma::Kind::disc:
+      return {"a root at s = " + to_string(Q(g.a + g.b)), "a root at s = " + to_string(Q(g.a - g.b))};
+    case geom::Gamma::Kind::sector:
+      return {"a root at s = 0 (the sector's vertex)", "the degree drops (a root at infinity)"};
+    case geom::Gamma::Kind::hurwitz: break;
+  }
+  return {"a root at s = 0", "the degree drops (a root at infinity)"};
+}
+
+struct LegendItem {
+  enum class Swatch { fill, line, dashed, dot, cross, triangle, square, orange_dashed };
+  Swatch swatch;
+  std::string colour, text;
+};
+
+// Words wrapped at `width` characters; a longer word stands alone.
+std::vector<std::string> wrapped(const std::string& text, std::size_t width) {
+  std::vector<std::string> lines(1);
+  std::size_t i = 0;
+  while (i < text.size()) {
+    const std::size_t j = std::min(text.find(' ', i), text.size());
+    const std::string word = text.substr(i, j - i);
+    if (!lines.back().empty() && lines.back().size() + 1 + word.size() > width) lines.emplace_back();
+    lines.back() += (lines.back().empty() ? "" : " ") + word;
+    i = j + 1;
+  }
+  return lines;
+}
+
+std::string legend(const std::vector<LegendItem>& items, double top, double& height) {
+  constexpr double kLine = 15, kText = 34;
+  constexpr std::size_t kChars = 86;  // at 12 px sans-serif, within the 640 px width
+  std::string body;
+  double y = top + 14;
+  for (const auto& item : items) {
+    const double sy = y - 4;
+    switch (item.swatch) {
+      case LegendItem::Swatch::fill:
+        body += fmt::format("<rect x=\"14\" y=\"{:.2f}\" width=\"14\" height=\"10\" fill=\"{}\" stroke=\"#666\"/>\n", sy - 5, item.colour);
+        break;
+      case LegendItem::Swatch::line:
+        body += fmt::format("<line x1=\"12\" y1=\"{0:.2f}\" x2=\"30\" y2=\"{0:.2f}\" stroke=\"{1}\" stroke-width=\"2\"/>\n", sy, item.colour);
+        break;
+      case LegendItem::Swatch::dashed:
+      case LegendItem::Swatch::orange_dashed:
+        body += fmt::format(
+            "<line x1=\"12\" y1=\"{0:.2f}\" x2=\"30\" y2=\"{0:.2f}\" stroke=\"{1}\" stroke-width=\"1.5\" stroke-dasharray=\"{2}\"/>\n", sy,
+            item.colour, item.swatch == LegendItem::Swatch::dashed ? "6 3" : "4 2");
+        break;
+      case LegendItem::Swatch::dot:
+        body += fmt::format("<circle cx=\"21\" cy=\"{:.2f}\" r=\"3.5\" fill=\"{}\" stroke=\"black\"/>\n", sy, item.colour);
+        break;
+      case LegendItem::Swatch::cross:
+        body += fmt::format("<path d=\"M16,{0:.2f} l10,10 M26,{0:.2f} l-10,10\" stroke=\"black\" stroke-width=\"2\"/>\n", sy - 5);
+        break;
+      case LegendItem::Swatch::triangle:
+        body += fmt::format("<path d=\"M21,{:.2f} l5,9 l-10,0 Z\" fill=\"#2ca02c\" stroke=\"black\"/>\n", sy - 5);
+        break;
+      case LegendItem::Swatch::square:
+        body += fmt::format("<rect x=\"17\" y=\"{:.2f}\" width=\"8\" height=\"8\" fill=\"#9467bd\" stroke=\"black\"/>\n", sy - 4);
+        break;
+    }
+    for (const auto& line : wrapped(item.text, kChars)) {
+      body += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\">{}</text>\n", kText, y, escape(line));
+      y += kLine;
+    }
+  }
+  height = y - top;
+  return fmt::format("<g class=\"legend\">\n<rect x=\"6\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\" fill=\"white\" "
+                     "stroke=\"#999\"/>\n",
+                     top, kWidth - 12, height) +
+         body + "</g>\n";
+}
+
+}  // namespace
+
+std::optional<SvgOutline> hurwitz_outline(const geom::Section& section, const geom::RegionSummary& summary) {
+  if (section.gamma.is_hurwitz()) return std::nullopt;
+  (void)summary;
+  geom::Section hurwitz = section;
+  hurwitz.gamma = geom::Gamma::hurwitz();
+  return SvgOutline{hurwitz, geom::decompose(hurwitz)};
+}
+
+std::string region_svg(const geom::Section& section, const geom::RegionSummary& s, const std::vector<SvgMark>& marks,
+                       const std::string& id, const std::vector<SvgCurve>& curves, const SvgOutline* outline) {
+  const Frame f{to_double(s.view.k1_lo), to_double(s.view.k1_hi), to_double(s.view.k2_lo), to_double(s.view.k2_hi)};
+  const bool gamma = !section.gamma.is_hurwitz();
+  const bool with_outline = outline != nullptr;
+  const char* fill_colour = gamma ? "#fdae6b" : "#9ecae1";
+  std::vector<LegendItem> items;
+  using Sw = LegendItem::Swatch;
+
+  std::string o;  // the plot; the header comes last, when the legend's height is known
+  o += fmt::format("<rect x=\"0\" y=\"0\" width=\"{}\" height=\"{}\" fill=\"white\"/>\n", kWidth, kPlotHeight);
+  o += fmt::format(
+      "<clipPath id=\"{}\"><rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\"/></clipPath>\n", id,
+      kLeft, kTop, kWidth - kLeft - kRight, kPlotHeight - kTop - kBottom);
+  const std::string clip = "clip-path=\"url(#" + id + ")\"";
+
+  const geom::DDecomposition& dd = s.decomposition;
+  const auto branches = frame_samples(dd, f);
+  const auto outline_branches = with_outline ? frame_samples(outline->decomposition, f) : std::vector<geom::CurveBranch>{};
+  if (with_outline)
+    draw_stable_set(o, outline->section, nullptr, outline_branches, outline->decomposition, f, clip, "#e3e3e3",
+                    "hurwitz-region");
+  draw_stable_set(o, section, &s, branches, dd, f, clip, fill_colour, gamma ? "region gamma-region" : "region");
+  const std::string fill = has_polygons(s) ? std::string("exact polygons")
+                                           : "strips cut at the boundary, each piece's middle decided exactly";
+  items.push_back({Sw::fill, fill_colour,
+                   gamma ? "stable set: every root in " + section.gamma.region_text() + " (" + section.gamma.spec() + "), shaded: " + fill
+                         : "stable set (Hurwitz), shaded: " + fill});
+  if (with_outline)
+    items.push_back({Sw::fill, "#e3e3e3",
+                     "Hurwitz stable set (Re s < 0) of the same plane, for comparison, outlined by its D-curve (grey)"});
 
   // Axes frame, ticks, labels.
   o += fmt::format("<rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\" fill=\"none\" stroke=\"black\"/>\n",
-                   kLeft, kTop, kWidth - kLeft - kRight, kHeight - kTop - kBottom);
+                   kLeft, kTop, kWidth - kLeft - kRight, kPlotHeight - kTop - kBottom);
   const double sx = tick_step(f.x0, f.x1, 6), sy = tick_step(f.y0, f.y1, 6);
   for (double t = std::ceil(f.x0 / sx) * sx; t <= f.x1; t += sx)
     o += fmt::format("<line x1=\"{0:.2f}\" y1=\"{1:.2f}\" x2=\"{0:.2f}\" y2=\"{2:.2f}\" stroke=\"black\"/>"
                      "<text x=\"{0:.2f}\" y=\"{3:.2f}\" text-anchor=\"middle\">{4}</text>\n",
-                     f.px(t), kHeight - kBottom, kHeight - kBottom + 5, kHeight - kBottom + 18, number(t));
+                     f.px(t), kPlotHeight - kBottom, kPlotHeight - kBottom + 5, kPlotHeight - kBottom + 18, number(t));
   for (double t = std::ceil(f.y0 / sy) * sy; t <= f.y1; t += sy)
     o += fmt::format("<line x1=\"{0:.2f}\" y1=\"{1:.2f}\" x2=\"{2:.2f}\" y2=\"{1:.2f}\" stroke=\"black\"/>"
                      "<text x=\"{3:.2f}\" y=\"{4:.2f}\" text-anchor=\"end\">{5}</text>\n",
                      kLeft - 5, f.py(t), kLeft, kLeft - 8, f.py(t) + 4, number(t));
   o += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\" text-anchor=\"middle\" class=\"xlabel\">{}</text>\n",
-                   (kLeft + kWidth - kRight) / 2, kHeight - 12, escape(section.k1_name));
+                   (kLeft + kWidth - kRight) / 2, kPlotHeight - 12, escape(section.k1_name));
   o += fmt::format("<text x=\"14\" y=\"{:.2f}\" text-anchor=\"middle\" transform=\"rotate(-90 14 {:.2f})\" "
                    "class=\"ylabel\">{}</text>\n",
-                   (kTop + kHeight - kBottom) / 2, (kTop + kHeight - kBottom) / 2, escape(section.k2_name));
+                   (kTop + kPlotHeight - kBottom) / 2, (kTop + kPlotHeight - kBottom) / 2, escape(section.k2_name));
 
   // The boundary: D-curve branches and lines.
   o += "<g " + clip + " fill=\"none\" stroke-width=\"1.5\">\n";
-  for (const auto& b : s.curve) {
-    o += "<polyline class=\"dcurve\" stroke=\"#d62728\" points=\"";
-    for (const auto& [a, c] : b.points) {
-      const double x = to_double(a), y = to_double(c);
-      // Far points only pull the line towards the edge: clamp them a little outside.
-      const double X = std::clamp(f.px(x), -kWidth, 2 * kWidth), Y = std::clamp(f.py(y), -kHeight, 2 * kHeight);
-      o += fmt::format("{:.2f},{:.2f} ", X, Y);
-    }
-    o += "\"/>\n";
-  }
+  if (with_outline) draw_curve(o, outline_branches, f, "#888888", "hurwitz-dcurve", 1);
+  draw_curve(o, branches, f, "#d62728", "dcurve", 1.5);
+  if (!branches.empty())
+    items.push_back({Sw::line, "#d62728",
+                     gamma ? "D-curve along Γ: a root on the edge of " + section.gamma.region_text() +
+                                 " (exact samples, chord error under half a pixel)"
+                           : "D-curve: a root on the imaginary axis (exact samples, chord error under half a pixel)"});
   for (const auto& c : curves) {
     o += "<polyline class=\"extra-curve\" stroke=\"#ff7f0e\" stroke-dasharray=\"4 2\" points=\"";
     for (const auto& [x, y] : c.points) {
       if (!(std::isfinite(x) && std::isfinite(y))) continue;
-      o += fmt::format("{:.2f},{:.2f} ", std::clamp(f.px(x), -kWidth, 2 * kWidth), std::clamp(f.py(y), -kHeight, 2 * kHeight));
+      o += fmt::format("{:.2f},{:.2f} ", std::clamp(f.px(x), -kWidth, 2 * kWidth), std::clamp(f.py(y), -kPlotHeight, 2 * kPlotHeight));
     }
     o += "\"><title>" + escape(c.what) + "</title></polyline>\n";
+    items.push_back({Sw::orange_dashed, "#ff7f0e", c.what + " (floating, for the eye)"});
   }
-  const geom::DDecomposition& dd = s.decomposition;
-  auto draw_line = [&](double a, double b, double c, const char* cls, const char* colour) {
+  auto draw_line = [&](const geom::Line& l, const char* cls, const char* colour) {
     double seg[4];
-    if (clip_line(a, b, c, f, seg))
-      o += fmt::format("<line class=\"{}\" x1=\"{:.2f}\" y1=\"{:.2f}\" x2=\"{:.2f}\" y2=\"{:.2f}\" stroke=\"{}\" "
-                       "stroke-dasharray=\"6 3\"/>\n",
-                       cls, f.px(seg[0]), f.py(seg[1]), f.px(seg[2]), f.py(seg[3]), colour);
+    if (!clip_line(to_double(l.a), to_double(l.b), to_double(l.c), f, seg)) return false;
+    o += fmt::format("<line class=\"{}\" x1=\"{:.2f}\" y1=\"{:.2f}\" x2=\"{:.2f}\" y2=\"{:.2f}\" stroke=\"{}\" "
+                     "stroke-dasharray=\"6 3\"/>\n",
+                     cls, f.px(seg[0]), f.py(seg[1]), f.px(seg[2]), f.py(seg[3]), colour);
+    return true;
   };
-  if (dd.zero_root) draw_line(to_double(dd.zero_root->a), to_double(dd.zero_root->b), to_double(dd.zero_root->c), "zero-root", "#2ca02c");
-  if (dd.infinite_root)
-    draw_line(to_double(dd.infinite_root->a), to_double(dd.infinite_root->b), to_double(dd.infinite_root->c),
-              "infinite-root", "#9467bd");
-  if (dd.degree_drop)
-    draw_line(to_double(dd.degree_drop->a), to_double(dd.degree_drop->b), to_double(dd.degree_drop->c), "degree-drop",
-              "#8c564b");
+  const LineNames names = line_names(section.gamma);
+  if (dd.zero_root && draw_line(*dd.zero_root, "zero-root", "#2ca02c")) items.push_back({Sw::dashed, "#2ca02c", names.zero_root});
+  if (dd.infinite_root && draw_line(*dd.infinite_root, "infinite-root", "#9467bd"))
+    items.push_back({Sw::dashed, "#9467bd", names.infinite_root});
+  if (dd.degree_drop && draw_line(*dd.degree_drop, "degree-drop", "#8c564b"))
+    items.push_back({Sw::dashed, "#8c564b", "the degree drops (a root leaves through infinity, outside the disc)"});
+  bool singular = false;
   for (const auto& sl : dd.singular)
     for (const auto& [lo, hi] : geom::isolate_positive_roots(sl.at, fraction(1, 1 << 30))) {
       const Q x = (lo + hi) / 2;
-      draw_line(to_double(sl.r1.evaluate(x)), to_double(sl.r2.evaluate(x)), to_double(sl.r0.evaluate(x)), "singular",
-                "#ff7f0e");
+      singular = draw_line({sl.r1.evaluate(x), sl.r2.evaluate(x), sl.r0.evaluate(x)}, "singular", "#ff7f0e") || singular;
     }
+  if (singular) items.push_back({Sw::dashed, "#ff7f0e", "singular lines: a whole line with the same root on the boundary"});
   o += "</g>\n";
 
   // Witnesses and the non-convexity certificate.
   for (const auto& [a, c] : s.topology.component_witnesses)
     o += fmt::format("<circle class=\"witness\" cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"3.5\" fill=\"#1f77b4\" stroke=\"black\"/>\n",
                      f.px(to_double(a)), f.py(to_double(c)));
+  if (!s.topology.component_witnesses.empty())
+    items.push_back({Sw::dot, "#1f77b4", "a stable witness of each component (exact)"});
   if (s.nonconvexity) {
     const auto& n = *s.nonconvexity;
-    o += fmt::format("<line class=\"certificate\" x1=\"{:.2f}\" y1=\"{:.2f}\" x2=\"{:.2f}\" y2=\"{:.2f}\" stroke=\"black\"/>\n",
-                     f.px(to_double(n.p.first)), f.py(to_double(n.p.second)), f.px(to_double(n.q.first)),
+    o += fmt::format("<line class=\"certificate\" {} x1=\"{:.2f}\" y1=\"{:.2f}\" x2=\"{:.2f}\" y2=\"{:.2f}\" stroke=\"black\"/>\n",
+                     clip, f.px(to_double(n.p.first)), f.py(to_double(n.p.second)), f.px(to_double(n.q.first)),
                      f.py(to_double(n.q.second)));
     o += fmt::format("<circle class=\"certificate-unstable\" cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"4\" fill=\"red\"/>\n",
                      f.px(to_double(n.between.first)), f.py(to_double(n.between.second)));
+    items.push_back({Sw::dot, "red", "non-convexity certificate: an unstable point on the segment between two stable points"});
   }
   // The marks.
+  bool cusp = false, double_point = false;
   for (const auto& m : marks) {
     const double x = f.px(m.x), y = f.py(m.y);
     if (!(std::isfinite(x) && std::isfinite(y))) continue;
     const std::string title = "<title>" + escape(m.what) + "</title>";
-    if (m.kind == "cusp")
+    if (m.kind == "cusp") {
       o += fmt::format("<path class=\"mark cusp\" d=\"M{:.2f},{:.2f} l5,9 l-10,0 Z\" fill=\"#2ca02c\" stroke=\"black\">{}</path>\n", x,
                        y - 6, title);
-    else if (m.kind == "double-point")
+      cusp = true;
+    } else if (m.kind == "double-point") {
       o += fmt::format("<rect class=\"mark double-point\" x=\"{:.2f}\" y=\"{:.2f}\" width=\"8\" height=\"8\" fill=\"#9467bd\" "
                        "stroke=\"black\">{}</rect>\n",
                        x - 4, y - 4, title);
-    else
+      double_point = true;
+    } else {
       o += fmt::format("<path class=\"mark point\" d=\"M{0:.2f},{1:.2f} l10,10 M{2:.2f},{1:.2f} l-10,10\" stroke=\"black\" "
                        "stroke-width=\"2\">{3}</path>\n",
                        x - 5, y - 5, x + 5, title);
+      items.push_back({Sw::cross, "black", m.what});
+    }
   }
-  // Legend.
-  const std::string fill = polygons ? std::string("exact polygon") : fmt::format("{}x{} exact grid", g, g);
-  o += fmt::format("<text x=\"{:.2f}\" y=\"18\">stable set (shaded: {}), D-curve (red), "
-                   "lines (dashed), witnesses (blue){}</text>\n",
-                   kLeft, fill, marks.empty() ? "" : ", marks (hover)");
-  for (std::size_t i = 0; i < curves.size(); ++i)
-    o += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\" text-anchor=\"end\" fill=\"#ff7f0e\">{} (dashed)</text>\n",
-                     kWidth - kRight - 6, kTop + 16 + 14 * static_cast<double>(i), escape(curves[i].what));
-  o += "</svg>\n";
-  return o;
+  if (cusp) items.push_back({Sw::triangle, "#2ca02c", "cusps of the D-curve (singular points)"});
+  if (double_point) items.push_back({Sw::square, "#9467bd", "double points of the D-curve (self-intersections)"});
+
+  double legend_height = 0;
+  const std::string key = legend(items, kPlotHeight + 4, legend_height);
+  const double height = kPlotHeight + 4 + legend_height + 6;
+  return fmt::format("<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0}\" height=\"{1:.0f}\" viewBox=\"0 0 {0} {1:.0f}\" "
+                     "font-family=\"sans-serif\" font-size=\"12\">\n"
+                     "<rect x=\"0\" y=\"0\" width=\"{0}\" height=\"{1:.0f}\" fill=\"white\"/>\n",
+                     kWidth, std::ceil(height)) +
+         o + key + "</svg>\n";
 }
 
 }  // namespace stabgeom::reports

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs exactly the Debian packages stabgeom needs to build and test (qepcad is run by
+# Installs exactly the Debian packages stabgeom needs to build and test (rsvg-convert renders
+# region --png; qepcad is run by
 # `stabgeom prove`; z3 reruns a report's claims/*.smt2; Open MPI lets `mpirun` share out
 # verify, prove and check), plus any given as
 # arguments (tools/test.sh adds chromium for the browser test).
@@ -16,6 +17,7 @@ packages=(
   libtomlplusplus-dev libginac-dev libz3-dev
   qepcad z3
   libopenmpi-dev openmpi-bin
+  librsvg2-bin
   "$@"
 )
 

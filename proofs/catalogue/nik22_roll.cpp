@@ -350,27 +350,6 @@ geom::Section gain_section(const PlantAt& plant) {
   return s;
 }
 
-// The boundary of the sector region in the gains plane: where a root sits on the ray
-// s = t (-1 + j mu), t > 0 (floating, for the plot).
-PlotCurve sector_boundary(const geom::Section& s, double mu) {
-  PlotCurve c{fmt::format("sector boundary, mu = {:g}", mu), {}};
-  auto at = [](const geom::Polynomial& p, std::complex<double> z) {
-    std::complex<double> r = 0;
-    for (int k = p.degree(); k >= 0; --k) r = r * z + to_double(p[k]);
-    return r;
-  };
-  for (int i = 0; i <= 600; ++i) {
-    const double t = std::pow(10.0, -2 + 4.0 * i / 600);
-    const std::complex<double> z(-t, mu * t);
-    const auto r0 = at(s.p0, z), r1 = at(s.p1, z), r2 = at(s.p2, z);
-    const double det = r1.real() * r2.imag() - r2.real() * r1.imag();
-    if (det == 0) continue;
-    c.points.push_back({(-r0.real() * r2.imag() + r2.real() * r0.imag()) / det,
-                        (-r1.real() * r0.imag() + r0.real() * r1.imag()) / det});
-  }
-  return c;
-}
-
 std::string describe_gains(const aero::Gains& g) {
   return fmt::format("T_omega = {:.5g} s, C2 = {:.5g}, C3 = {:.5g}, C4 = {:.5g}, omega = {:.5g}, k_gamma = {:.5g}, "
                      "k_omega_x = {:.5g}",
@@ -476,13 +455,14 @@ Claim adaptation(const std::string& id, Plant plant, bool corrected, bool exampl
       const Coefficients sp(sector.coefficients().begin(), sector.coefficients().end());
       e.witnesses.push_back(polynomial_witness("|P(w (mu - j))|^2, Hurwitz iff P is in the sector", sp));
     }
+    // The plot: the exact sector region of the gains plane (the Hurwitz region beside it).
     e.plot = gain_section(plant_here);
+    e.plot->gamma = geom::Gamma::sector(mu);
     e.marks.push_back({"the algorithm's gains (k_gamma, k_omega_x)", {v.gains.k_gamma, v.gains.k_omega}});
     if (!setup.corrected) {
       const aero::Gains g = aero::adaptation_gains(f, corrected_options(setup.plant));
       e.marks.push_back({"the corrected algorithm's gains", {g.k_gamma, g.k_omega}});
     }
-    e.curves.push_back(sector_boundary(*e.plot, to_double(mu)));
     return e;
   };
   c.margin = [setup](const std::vector<double>& v) {

@@ -18,6 +18,9 @@ stabgeom::test::RunResult stabgeom_cli(const std::vector<std::string>& args) {
   return run(STABGEOM_EXE, args);
 }
 
+// A command line as a POSIX shell splits it (defined below).
+std::vector<std::string> shell_words(const std::string& line);
+
 void check_bad_input(const std::vector<std::string>& args, const std::string& message) {
   const auto r = stabgeom_cli(args);
   CHECK(r.exit_code == 2);
@@ -281,6 +284,66 @@ TEST_CASE("stabgeom region rejects bad input with exit code 2", "[cli][region][e
   std::remove(path.c_str());
   CHECK(stabgeom_cli({"region", "--section", "1;2", "--svg", path}).exit_code == 2);
   CHECK_FALSE(std::ifstream(path).good());
+}
+
+TEST_CASE("stabgeom region --gamma: the Γ-region's JSON, its witnesses' re-checks, and bad Γs", "[cli][region][gamma]") {
+  // The sector region of s^2 + a1 s + a0 with mu = 1: a0 > 0, a1 > 0, 2 a1^2 > 4 a0.
+  const auto r = stabgeom_cli({"region", "--plane", "a0,a1", "--coeffs", "_,_,1", "--gamma", "sector:1", "--json"});
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["gamma"] == "sector:1");
+  CHECK(j["gamma_region"] == "Re s < 0 and |Im s| < 1 |Re s|");
+  CHECK(j["components"] == 1);
+  CHECK(j["convex"] == false);
+  CHECK(j["convexity"]["strength"] == "exact");  // decided from the boundary, with a certificate
+  // Every printed re-check runs and says what the region says.
+  const auto& cert = j["convexity"]["certificate"];
+  for (const char* key : {"recheck_stable_p", "recheck_stable_q", "recheck_unstable"}) {
+    const std::string line = cert[key];
+    INFO(line);
+    CHECK(line.find("--gamma sector:1 ") != std::string::npos);
+    auto words = shell_words(line);
+    words.erase(words.begin());
+    words.insert(words.begin() + 1, "--json");
+    const auto check = stabgeom_cli(words);
+    REQUIRE(check.exit_code == 0);
+    CHECK(nlohmann::json::parse(check.out)["stable"] == (std::string(key) != "recheck_unstable"));
+  }
+  // The default is the imaginary axis, and says so.
+  const auto h = stabgeom_cli({"region", "--plane", "a0,a1", "--coeffs", "_,_,1", "--json"});
+  CHECK(nlohmann::json::parse(h.out)["gamma"] == "hurwitz");
+  check_bad_input({"region", "--plane", "a0,a1", "--coeffs", "_,_,1", "--gamma", "sector:0"},
+                  "--gamma: the sector's slope MU must be positive (read \"sector:0\"; expected hurwitz, shift:SIGMA, "
+                  "sector:MU (MU > 0) or disc:C,R (R > 0), exact rationals) [bad-gamma]");
+  check_bad_input({"hurwitz", "--gamma", "circle:1", "1", "1"},
+                  "--gamma: an unknown root region (read \"circle:1\"; expected hurwitz, shift:SIGMA, sector:MU (MU > 0) "
+                  "or disc:C,R (R > 0), exact rationals) [bad-gamma]");
+  // hurwitz --gamma: the counts stay about the axis, `stable` is about Γ's region.
+  const auto q = stabgeom_cli({"hurwitz", "--json", "--gamma", "disc:0,1", "--", "-1/4", "0", "1"});
+  REQUIRE(q.exit_code == 0);
+  const auto k = nlohmann::json::parse(q.out);
+  CHECK(k["stable"] == true);
+  CHECK(k["hurwitz"] == false);
+  CHECK(k["rhp"] == 1);
+}
+
+TEST_CASE("stabgeom region --png renders the plot, or fails without writing", "[cli][region]") {
+  const std::string path = "region_test_plot.png";
+  std::remove(path.c_str());
+  const auto r = stabgeom_cli({"region", "--plane", "a0,a1", "--coeffs", "_,_,1", "--gamma", "disc:0,1", "--png", path});
+  REQUIRE(r.exit_code == 0);
+  std::ifstream in(path, std::ios::binary);
+  std::string head(8, '\0');
+  REQUIRE(in.read(head.data(), 8));
+  CHECK(head == "\x89PNG\r\n\x1a\n");
+  // Without rsvg-convert on the PATH: cannot-write, exit 2, no file.
+  const std::string never = "region_test_never.png";
+  std::remove(never.c_str());
+  const auto bad = run("/usr/bin/env", {"PATH=/nonexistent", STABGEOM_EXE, "region", "--plane", "a0,a1", "--coeffs", "_,_,1",
+                                        "--png", never});
+  CHECK(bad.exit_code == 2);
+  CHECK(bad.err.find("[cannot-write]") != std::string::npos);
+  CHECK_FALSE(std::ifstream(never).good());
 }
 
 TEST_CASE("stabgeom curve --json lists the special points of the D-curve", "[cli][curve]") {
@@ -693,6 +756,7 @@ TEST_CASE("every re-check command line the layers print runs as the CLI parses i
   const std::vector<Q> cubic = {Q(1), Q(3), Q(3), Q(1)};  // (s + 1)^3
   const std::vector<std::string> lines = {
       cl::hurwitz(cubic),
+      cl::hurwitz(cubic, "sector:1/2"),
       cl::plane("region", cubic, 0, 1),
       cl::plane("curve", cubic, 0, 1),
       cl::section("region", cubic, std::vector<Q>{Q(1)}, std::vector<Q>{Q(0), Q(1)}),

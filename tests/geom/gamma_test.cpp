@@ -1,11 +1,14 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <functional>
 #include <random>
 
 #include "geom/error.hpp"
 #include "geom/gamma.hpp"
 #include "geom/region.hpp"
+#include "geom/region_geometry.hpp"
 #include "tests/support/seed.hpp"
 
 using stabgeom::fraction;
@@ -39,6 +42,9 @@ TEST_CASE("root regions read and print as hurwitz, shift:S, sector:M, disc:C,R",
   }
   CHECK(geom::parse_gamma("shift:0.25", "--gamma") == Gamma::shift(fraction(1, 4)));
   CHECK(geom::parse_gamma("disc:1,2", "x").region_text() == "|s - 1| < 2");
+  CHECK(geom::parse_gamma("disc:-1/2,2", "x").region_text() == "|s + 1/2| < 2");
+  CHECK(geom::parse_gamma("disc:0,1", "x").region_text() == "|s| < 1");
+  CHECK(geom::parse_gamma("sector:3", "x").region_text() == "Re s < 0 and |Im s| < 3 |Re s|");
   for (const char* bad : {"", "hurwitz:1", "shift", "shift:", "sector:0", "sector:-1", "disc:0", "disc:0,0", "disc:0,-1",
                           "disk:0,1", "shift:x", "sector:1/0"}) {
     INFO(bad);
@@ -181,4 +187,66 @@ TEST_CASE("Γ-regions agree with their closed forms and the exact point test on 
     CHECK(stable < static_cast<int>(pts.size()));
     CHECK(region.topology().components == c.components);
   }
+}
+
+TEST_CASE("convexity of Γ-regions is decided exactly, vertical D-curves and ends at x = inf included",
+          "[geom][gamma][convexity]") {
+  auto convexity = [](const Section& s) {
+    const geom::ExactRegion r(s);
+    return geom::decide_convexity(s, r.decomposition(), r.topology(), r.boundary());
+  };
+  // The Schur triangle of z^2 + a1 z + a0: its D-curve is the vertical segment a0 = 1 (a
+  // constant coordinate), which ends at x = inf in the corner (1, 2) where the root -1 is.
+  const auto triangle = convexity(plane({Q(0), Q(0), Q(1)}, 0, 1, Gamma::disc(Q(0), Q(1))));
+  CHECK(triangle.convex == std::optional<bool>(true));
+  CHECK(triangle.corners == 3);
+  CHECK(triangle.undecided_corners == 0);
+  // The Hurwitz quadrant of s^2 + a1 s + a0: a horizontal D-curve on a1 = 0.
+  CHECK(convexity(plane({Q(0), Q(0), Q(1)}, 0, 1, Gamma::hurwitz())).convex == std::optional<bool>(true));
+  // Jury's cubic slice with a2 = 1/2: the intersection of two half-planes, a strip, the
+  // region under a concave arc and the region over a convex one.
+  CHECK(convexity(plane({Q(0), Q(0), fraction(1, 2), Q(1)}, 0, 1, Gamma::disc(Q(0), Q(1)))).convex ==
+        std::optional<bool>(true));
+  // The sector region of quadratics lies over a concave arc (a1 = 2 sqrt(a0 / (1 + mu^2))).
+  const auto sector = convexity(plane({Q(0), Q(0), Q(1)}, 0, 1, Gamma::sector(Q(1))));
+  CHECK(sector.convex == std::optional<bool>(false));
+  REQUIRE(sector.certificate);
+  const Section s = plane({Q(0), Q(0), Q(1)}, 0, 1, Gamma::sector(Q(1)));
+  CHECK(s.is_stable_at(sector.certificate->p.first, sector.certificate->p.second));
+  CHECK(s.is_stable_at(sector.certificate->q.first, sector.certificate->q.second));
+  CHECK_FALSE(s.is_stable_at(sector.certificate->between.first, sector.certificate->between.second));
+}
+
+TEST_CASE("plot samples keep the chord error under half a pixel inside the window", "[geom][region][sampling]") {
+  // The n = 6 (a0, a1) D-curve, drawn 550 x 400 pixels over [0, 35] x [-5, 90].
+  const auto dd = geom::decompose(Section::coefficient_plane(
+      std::vector<Q>{Q(0), Q(0), Q(60), Q(54), Q(28), Q(8), Q(1)}, 0, 1));
+  geom::SamplingOptions so;
+  so.max_points = 20000;
+  so.tolerance = 0.5;
+  so.scale_k1 = 550.0 / 35, so.scale_k2 = 400.0 / 95;
+  so.window = {0, 35, -5, 90};
+  const auto branches = geom::sample_dcurve(dd, so);
+  std::size_t total = 0, inside = 0;
+  for (const auto& b : branches) {
+    total += b.points.size();
+    for (std::size_t i = 0; i + 1 < b.points.size(); ++i) {
+      const auto px = [&](const geom::PointQ& p) {
+        return std::pair{stabgeom::to_double(p.first) * so.scale_k1, stabgeom::to_double(p.second) * so.scale_k2};
+      };
+      const auto [ax, ay] = px(b.points[i]);
+      const auto [bx, by] = px(b.points[i + 1]);
+      const auto m = dd.curve_point((b.x[i] + b.x[i + 1]) / 2);
+      REQUIRE(m);
+      const auto [mx, my] = px(*m);
+      const bool seen = std::min({ax, bx, mx}) <= 35 * so.scale_k1 && std::max({ax, bx, mx}) >= 0 &&
+                        std::min({ay, by, my}) <= 90 * so.scale_k2 && std::max({ay, by, my}) >= -5 * so.scale_k2;
+      if (!seen) continue;
+      ++inside;
+      const double len = std::hypot(bx - ax, by - ay);
+      CHECK(std::fabs((bx - ax) * (my - ay) - (by - ay) * (mx - ax)) / len <= 0.5);
+    }
+  }
+  CHECK(total < static_cast<std::size_t>(so.max_points));  // the tolerance, not the cap, ended it
+  CHECK(inside > 20);
 }

@@ -13,3 +13,7 @@ target_compile_definitions(witness_test PRIVATE STABGEOM_EXE="$<TARGET_FILE:stab
                            STABGEOM_REPORTS="${PROJECT_SOURCE_DIR}/reports/catalogue")
 add_dependencies(witness_test stabgeom)
 catch_discover_tests(witness_test EXTRA_ARGS --warn NoAssertions PROPERTIES LABELS report TIMEOUT 1200)
+# The SVG writer on its own (cheap: small grids).
+add_executable(svg_test svg_test.cpp)
+target_link_libraries(svg_test PRIVATE stabgeom_test_main stabgeom_reports stabgeom_warnings)
+catch_discover_tests(svg_test EXTRA_ARGS --warn NoAssertions)
