@@ -1,7 +1,7 @@
 // The exact region and the exact D-curve sampling.
 //   build/bench/region_bench --benchmark_min_time=0.5
 // Instances: the (a0, a1) plane with a2..an of (s + 1)^n, for n = 6 and 10 (non-empty:
-// (a0, a1) = (1, n) is stable there).
+// (a0, a1) = (1, n) is stable there, also for every Γ of BM_GammaTopology: all roots at -1).
 #include <benchmark/benchmark.h>
 
 #include "geom/region.hpp"
@@ -87,8 +87,28 @@ void BM_PolygonalRegion(benchmark::State& state) {
                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
+// The exact topology along each contour Γ, side by side with the Hurwitz case (range(1) = 0).
+const char* const kGammas[] = {"hurwitz", "shift:1/2", "sector:2", "disc:-1,1/2"};
+
+void BM_GammaTopology(benchmark::State& state) {
+  const geom::Gamma gamma = geom::parse_gamma(kGammas[state.range(1)], "bench");
+  int components = 0;
+  for (auto _ : state) {
+    geom::Section s = binomial_plane(static_cast<int>(state.range(0)), stabgeom::bench::next_variant());
+    s.gamma = gamma;
+    const auto t = geom::region_topology(s);
+    components = t.components;
+    benchmark::DoNotOptimize(components);
+  }
+  state.SetLabel(gamma.spec());
+  state.counters["components"] = components;
+}
+
 }  // namespace
 
+BENCHMARK(BM_GammaTopology)
+    ->ArgsProduct({{6, 10}, {0, 1, 2, 3}})
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BoundaryStructure)->Arg(6)->Arg(10)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ExactConvexity)->Arg(6)->Arg(10)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PolygonalRegion)

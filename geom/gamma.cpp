@@ -81,26 +81,54 @@ Gamma parse_gamma(std::string_view text, std::string_view place) {
   bad(place, text, "an unknown root region");
 }
 
-Polynomial hurwitz_image(const Polynomial& p, const Gamma& gamma, int n) {
-  STABGEOM_CHECK(gamma.kind == Gamma::Kind::shift || gamma.kind == Gamma::Kind::disc, "only shift and disc have a Hurwitz image");
-  STABGEOM_CHECK(n >= p.degree(), "the degree covers the polynomial");
+namespace {
+
+// The images of 1, s, ..., s^n: (s - SIGMA)^k, or L^k M^(n - k) with L = (C + R) + (R - C) z
+// and M = 1 - z. Point tests call hurwitz_image thousands of times with one Γ and one n,
+// so the last basis is kept (per thread).
+const std::vector<Polynomial>& image_basis(const Gamma& gamma, int n) {
+  struct Basis {
+    Gamma gamma;
+    int n = -1;
+    std::vector<Polynomial> of;
+  };
+  thread_local Basis last;
+  if (last.n == n && last.gamma == gamma) return last.of;
+  last = Basis{gamma, n, {}};
   if (gamma.kind == Gamma::Kind::shift) {
-    // Horner in s - SIGMA.
     const Polynomial step({Q(-gamma.a), Q(1)});
-    Polynomial out;
-    for (int k = p.degree(); k >= 0; --k) out = out * step + Polynomial({p[k]});
-    return out;
+    Polynomial power({Q(1)});
+    for (int k = 0; k <= n; ++k) {
+      last.of.push_back(power);
+      power = power * step;
+    }
+    return last.of;
   }
-  // sum_k a_k L^k M^(n-k), L = (C + R) + (R - C) z, M = 1 - z.
   const Polynomial l({gamma.a + gamma.b, gamma.b - gamma.a}), m({Q(1), Q(-1)});
   std::vector<Polynomial> m_pow{Polynomial({Q(1)})};
   for (int k = 1; k <= n; ++k) m_pow.push_back(m_pow.back() * m);
-  Polynomial out, l_pow({Q(1)});
-  for (int k = 0; k <= p.degree(); ++k) {
-    if (sgn(p[k]) != 0) out = out + p[k] * (l_pow * m_pow[static_cast<std::size_t>(n - k)]);
+  Polynomial l_pow({Q(1)});
+  for (int k = 0; k <= n; ++k) {
+    last.of.push_back(l_pow * m_pow[static_cast<std::size_t>(n - k)]);
     l_pow = l_pow * l;
   }
-  return out;
+  return last.of;
+}
+
+}  // namespace
+
+Polynomial hurwitz_image(const Polynomial& p, const Gamma& gamma, int n) {
+  STABGEOM_CHECK(gamma.kind == Gamma::Kind::shift || gamma.kind == Gamma::Kind::disc, "only shift and disc have a Hurwitz image");
+  STABGEOM_CHECK(n >= p.degree(), "the degree covers the polynomial");
+  // For the shift the basis does not depend on n: use the polynomial's own degree.
+  const std::vector<Polynomial>& basis = image_basis(gamma, gamma.kind == Gamma::Kind::shift ? p.degree() : n);
+  std::vector<Q> out(static_cast<std::size_t>(n + 1));
+  for (int k = 0; k <= p.degree(); ++k) {
+    if (sgn(p[k]) == 0) continue;
+    const Polynomial& b = basis[static_cast<std::size_t>(k)];
+    for (int i = 0; i <= b.degree(); ++i) out[static_cast<std::size_t>(i)] += p[k] * b[i];
+  }
+  return Polynomial(std::move(out));
 }
 
 bool is_gamma_stable(const Polynomial& p, const Gamma& gamma) {

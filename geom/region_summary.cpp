@@ -107,8 +107,13 @@ RegionSummary summarise_region(const Section& section, const SummaryOptions& o) 
     const int bits = std::max(0, 20 - static_cast<int>(std::ceil(std::log2(std::max(w, h)))));
     return Box{round_to(cx - w / 2, bits), round_to(cx + w / 2, bits), round_to(cy - h / 2, bits), round_to(cy + h / 2, bits)};
   };
-  fill_grid();
-  if (!r.topology.empty && !r.topology.unbounded) {
+  if (!r.topology.empty && !r.topology.unbounded && r.exact_box) {
+    // The exact extremes frame it best (thin spikes and cusps escape any grid), and they
+    // are known before any grid: one fill, not the search below that they would overrule.
+    const ExactBox& e = *r.exact_box;
+    r.view = around(Box{e.k1_inf.lo, e.k1_sup.hi, e.k2_inf.lo, e.k2_sup.hi}, 1.15);
+    fill_grid();
+  } else if (fill_grid(); !r.topology.empty && !r.topology.unbounded) {
     // Fit the view to the bounded region: zoom in on the witnesses when the grid missed
     // the region, widen while the region touches the border, then frame it.
     if (!stable_bbox()) {
@@ -127,12 +132,7 @@ RegionSummary summarise_region(const Section& section, const SummaryOptions& o) 
       r.view = around(r.view, 2);
       fill_grid();
     }
-    if (r.exact_box) {
-      // The exact extremes frame it best: thin spikes and cusps escape any grid.
-      const ExactBox& e = *r.exact_box;
-      r.view = around(Box{e.k1_inf.lo, e.k1_sup.hi, e.k2_inf.lo, e.k2_sup.hi}, 1.15);
-      fill_grid();
-    } else if (auto b = stable_bbox()) {
+    if (auto b = stable_bbox()) {
       r.view = around(*b, 1.3);
       fill_grid();
     }
