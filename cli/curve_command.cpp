@@ -47,6 +47,7 @@ int run_curve(const CurveOptions& o, std::ostream& out) {
   std::string k1 = "X", k2 = "Y", var = "t";
   geom::ParametricCurve c;
   std::optional<geom::BoundaryStructure> boundary;
+  geom::Gamma gamma;  // the section's root region (for the parameter's meaning)
   if (parametric) {
     c = parametric_from(o.parametric, o.range);
   } else {
@@ -59,6 +60,7 @@ int run_curve(const CurveOptions& o, std::ostream& out) {
     c = geom::as_parametric(dd);
     boundary = region.boundary();
     k1 = s.k1_name, k2 = s.k2_name, var = "x";
+    gamma = s.gamma;
   }
   const geom::CurveAnalysis a = geom::analyse_curve(c);
   const geom::SelfIntersections si = geom::find_self_intersections(c);
@@ -70,9 +72,10 @@ int run_curve(const CurveOptions& o, std::ostream& out) {
   nlohmann::ordered_json j;
   auto poly = [&](const geom::Polynomial& p) { return geom::to_string(p, var); };
   const std::string range = "(" + to_string(c.t_lo) + ", " + (c.t_hi ? to_string(*c.t_hi) : std::string("inf")) + ")";
-  j["curve"] = {{"parameter", parametric ? "t in " + range : std::string("x = omega^2 > 0")},
+  j["curve"] = {{"parameter", parametric ? "t in " + range : gamma.parameter_text()},
                 {k1, "(" + poly(c.nx) + ") / (" + poly(c.d) + ")"},
                 {k2, "(" + poly(c.ny) + ") / (" + poly(c.d) + ")"}};
+  if (!parametric) j["gamma"] = gamma.spec();
   auto inter = nlohmann::ordered_json::array();
   std::vector<std::string> where;
   for (const auto& p : si.points) {

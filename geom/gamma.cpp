@@ -47,6 +47,17 @@ std::string Gamma::region_text() const {
   return "Re s < 0";
 }
 
+std::string Gamma::parameter_text() const {
+  switch (kind) {
+    case Kind::hurwitz: return "x = omega^2 > 0";
+    case Kind::shift: return "x = omega^2 > 0, s = " + stabgeom::to_string(Q(-a)) + " + j omega";
+    case Kind::sector: return "x = t > 0, s = t (-1 + j " + stabgeom::to_string(a) + ")";
+    case Kind::disc:
+      return "x = v^2 > 0, s = " + stabgeom::to_string(a) + " + " + stabgeom::to_string(b) + " (1 + j v) / (1 - j v)";
+  }
+  return "x = omega^2 > 0";
+}
+
 Gamma parse_gamma(std::string_view text, std::string_view place) {
   const auto colon = text.find(':');
   const std::string_view name = text.substr(0, colon);

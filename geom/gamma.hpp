@@ -34,8 +34,11 @@ struct Gamma {
   bool is_hurwitz() const noexcept { return kind == Kind::hurwitz; }
   // "hurwitz", "shift:1/2", "sector:2", "disc:0,1": parse_gamma(spec()) == *this.
   std::string spec() const;
-  // The root region in words, for reports: "Re s < -1/2", "|s - 0| < 1", ...
+  // The root region in words, for reports: "Re s < -1/2", "|s| < 1", ...
   std::string region_text() const;
+  // What the D-curve's parameter x means along Γ: "x = omega^2 > 0" for the imaginary
+  // axis, "x = t > 0, s = t (-1 + j 2)" on the sector's ray, ...
+  std::string parameter_text() const;
   friend bool operator==(const Gamma&, const Gamma&) = default;
 };
 

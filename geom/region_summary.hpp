@@ -41,7 +41,7 @@ struct RegionSummary {
   std::optional<NonConvexity> nonconvexity;
   int segments_checked = 0;
   std::vector<std::optional<ComponentPolygon>> polygons;  // per component; bounded ones
-  std::vector<CurveBranch> curve;   // exact D-curve samples for plotting
+  // (The plots sample the D-curve themselves, for their drawn size: reports/svg.hpp.)
 };
 
 struct SummaryOptions {
@@ -49,7 +49,6 @@ struct SummaryOptions {
   int segments = 2000;
   PolygonOptions polygon;
   std::uint64_t seed = 1;
-  SamplingOptions sampling;
 };
 
 RegionSummary summarise_region(const Section& section, const SummaryOptions& options);

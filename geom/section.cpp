@@ -69,7 +69,19 @@ Section Section::coefficient_plane(std::span<const Q> coefficients, int i, int j
 
 int Section::degree() const { return std::max({p0.degree(), p1.degree(), p2.degree()}); }
 
-Polynomial Section::at(const Q& k1, const Q& k2) const { return p0 + k1 * p1 + k2 * p2; }
+Polynomial Section::at(const Q& k1, const Q& k2) const {
+  // One pass over the coefficients (no temporary polynomials: point tests call this in bulk).
+  const int n = degree();
+  std::vector<Q> c(static_cast<std::size_t>(std::max(n + 1, 0)));
+  Q t;
+  for (int k = 0; k <= n; ++k) {
+    Q& out = c[static_cast<std::size_t>(k)];
+    out = p0[k];
+    if (sgn(p1[k]) != 0 && sgn(k1) != 0) mpq_mul(t.get_mpq_t(), k1.get_mpq_t(), p1[k].get_mpq_t()), out += t;
+    if (sgn(p2[k]) != 0 && sgn(k2) != 0) mpq_mul(t.get_mpq_t(), k2.get_mpq_t(), p2[k].get_mpq_t()), out += t;
+  }
+  return Polynomial(std::move(c));
+}
 
 bool Section::is_stable_at(const Q& k1, const Q& k2) const {
   const Polynomial p = at(k1, k2);
