@@ -388,7 +388,9 @@ std::string region_svg(const geom::Section& section, const geom::RegionSummary& 
       o += fmt::format("<path class=\"mark point\" d=\"M{0:.2f},{1:.2f} l10,10 M{2:.2f},{1:.2f} l-10,10\" stroke=\"black\" "
                        "stroke-width=\"2\">{3}</path>\n",
                        x - 5, y - 5, x + 5, title);
-      items.push_back({Sw::cross, "black", m.what});
+      const bool inside = m.x >= f.x0 && m.x <= f.x1 && m.y >= f.y0 && m.y <= f.y1;
+      items.push_back({Sw::cross, "black",
+                       inside ? m.what : m.what + fmt::format(" (outside the plotted window, at ({}, {}))", number(m.x), number(m.y))});
     }
   }
   if (cusp) items.push_back({Sw::triangle, "#2ca02c", "cusps of the D-curve (singular points)"});

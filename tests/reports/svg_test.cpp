@@ -80,6 +80,11 @@ TEST_CASE("the legend wraps long entries and never cuts them", "[reports][svg]")
   }
   CHECK(all.find(what + " ") != std::string::npos);  // every word, in order
   CHECK(all.find("a second mark") != std::string::npos);
+  // A mark outside the window is listed with where it is.
+  const auto far = legend_lines(reports::region_svg(s, summary, {{"point", "far away", 1e6, -2}}));
+  std::string far_text;
+  for (const auto& l : far) far_text += l + " ";
+  CHECK(far_text.find("far away (outside the plotted window, at (1e+06, -2))") != std::string::npos);
   // The picture grows to hold the legend.
   const std::regex height("height=\"([0-9]+)\"");
   std::smatch a, b;
