@@ -110,11 +110,29 @@ RegionSummary summarise_region(const Section& section, const SummaryOptions& o) 
     const int bits = std::max(0, 20 - static_cast<int>(std::ceil(std::log2(std::max(w, h)))));
     return Box{round_to(cx - w / 2, bits), round_to(cx + w / 2, bits), round_to(cy - h / 2, bits), round_to(cy + h / 2, bits)};
   };
+  // The box grown to hold the points to show that lie outside it but near (within three
+  // times its size); unchanged when there are none.
+  auto with_shown = [&](Box b) {
+    const double x0 = to_double(b.k1_lo), x1 = to_double(b.k1_hi), y0 = to_double(b.k2_lo), y1 = to_double(b.k2_hi);
+    const double reach = 3 * std::max({x1 - x0, y1 - y0, 1e-9});
+    for (const auto& p : o.show) {
+      const double u = to_double(p.first), v = to_double(p.second);
+      if (!(u >= x0 - reach && u <= x1 + reach && v >= y0 - reach && v <= y1 + reach)) continue;
+      b = {std::min(b.k1_lo, p.first), std::max(b.k1_hi, p.first), std::min(b.k2_lo, p.second), std::max(b.k2_hi, p.second)};
+    }
+    return b;
+  };
+  auto holds_shown = [&](const Box& b) {
+    const Box g = with_shown(b);
+    return g.k1_lo == b.k1_lo && g.k1_hi == b.k1_hi && g.k2_lo == b.k2_lo && g.k2_hi == b.k2_hi;
+  };
+  if (!holds_shown(r.view)) r.view = around(with_shown(r.view), 1.1);
   if (!r.topology.empty && !r.topology.unbounded && r.exact_box) {
     // The exact extremes frame it best (thin spikes and cusps escape any grid), and they
     // are known before any grid: one fill, not the search below that they would overrule.
     const ExactBox& e = *r.exact_box;
-    r.view = around(Box{e.k1_inf.lo, e.k1_sup.hi, e.k2_inf.lo, e.k2_sup.hi}, 1.15);
+    const Box box{e.k1_inf.lo, e.k1_sup.hi, e.k2_inf.lo, e.k2_sup.hi};
+    r.view = around(with_shown(box), holds_shown(box) ? 1.15 : 1.25);
     fill_grid();
   } else if (fill_grid(); !r.topology.empty && !r.topology.unbounded) {
     // Fit the view to the bounded region: zoom in on the witnesses when the grid missed

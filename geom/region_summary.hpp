@@ -49,6 +49,9 @@ struct SummaryOptions {
   int segments = 2000;
   PolygonOptions polygon;
   std::uint64_t seed = 1;
+  // Points the plotted window should also hold (a claim's instance marks), where they lie
+  // near the region: within three times the framed box's size of it.
+  std::vector<PointQ> show;
 };
 
 RegionSummary summarise_region(const Section& section, const SummaryOptions& options);

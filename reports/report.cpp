@@ -68,6 +68,7 @@ Shown shown(const proofs::Claim& c, const proofs::Verdict& v, std::uint64_t seed
     geom::SummaryOptions o;
     o.grid = 32, o.segments = 400, o.seed = seed;
     o.polygon.vertices = 400;  // enough for the eye; keeps the committed report small
+    for (const auto& m : e.marks) o.show.push_back(m.at);
     const geom::RegionSummary summary = geom::summarise_region(*e.plot, o);
     std::vector<SvgMark> marks;
     for (const auto& m : e.marks) marks.push_back({"point", m.what, to_double(m.at.first), to_double(m.at.second)});

@@ -371,6 +371,11 @@ std::string region_svg(const geom::Section& section, const geom::RegionSummary& 
   }
   // The marks.
   bool cusp = false, double_point = false;
+  // With more than one point mark, each is numbered beside its cross and in the legend.
+  const auto point_marks = std::count_if(marks.begin(), marks.end(), [](const SvgMark& m) {
+    return m.kind != "cusp" && m.kind != "double-point";
+  });
+  int point_number = 0;
   for (const auto& m : marks) {
     const double x = f.px(m.x), y = f.py(m.y);
     if (!(std::isfinite(x) && std::isfinite(y))) continue;
@@ -389,8 +394,17 @@ std::string region_svg(const geom::Section& section, const geom::RegionSummary& 
                        "stroke-width=\"2\">{3}</path>\n",
                        x - 5, y - 5, x + 5, title);
       const bool inside = m.x >= f.x0 && m.x <= f.x1 && m.y >= f.y0 && m.y <= f.y1;
+      std::string label;
+      if (point_marks > 1) {
+        label = std::to_string(++point_number);
+        if (inside)
+          o += fmt::format("<text class=\"mark-label\" x=\"{:.2f}\" y=\"{:.2f}\" font-weight=\"bold\">{}</text>\n", x + 8, y - 6,
+                           label);
+        label += ": ";
+      }
       items.push_back({Sw::cross, "black",
-                       inside ? m.what : m.what + fmt::format(" (outside the plotted window, at ({}, {}))", number(m.x), number(m.y))});
+                       label + (inside ? m.what
+                                       : m.what + fmt::format(" (outside the plotted window, at ({}, {}))", number(m.x), number(m.y)))});
     }
   }
   if (cusp) items.push_back({Sw::triangle, "#2ca02c", "cusps of the D-curve (singular points)"});

@@ -78,8 +78,9 @@ TEST_CASE("the legend wraps long entries and never cuts them", "[reports][svg]")
     CHECK(l.size() <= 86);
     all += l + " ";
   }
-  CHECK(all.find(what + " ") != std::string::npos);  // every word, in order
-  CHECK(all.find("a second mark") != std::string::npos);
+  CHECK(all.find("1: " + what + " ") != std::string::npos);  // every word, in order, numbered
+  CHECK(all.find("2: a second mark") != std::string::npos);
+  CHECK(more.find("class=\"mark-label\"") != std::string::npos);
   // A mark outside the window is listed with where it is.
   const auto far = legend_lines(reports::region_svg(s, summary, {{"point", "far away", 1e6, -2}}));
   std::string far_text;
