@@ -6,6 +6,7 @@ add_library(stabgeom_proofs
   formula.cpp
   formula_eval.cpp
   predicates.cpp
+  subprocess.cpp
   prove.cpp
   search.cpp
   solve_qepcad.cpp

@@ -2,25 +2,13 @@
 // from the same encoder as Z3's; here it is run as a subprocess and its answer read.
 // QEPCAD B is a separate program, so its answer is independent of Z3's procedure; it shares
 // the Lienard-Chipart encoding, and the Routh encoding (Z3) is the independent encoding.
-#include <cerrno>
 #include <algorithm>
 #include <chrono>
-#include <cstdio>
-#include <cstdlib>
-#include <fstream>
 #include <sstream>
 #include <string>
-#include <thread>
-
-#include <fcntl.h>
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include "proofs/solve.hpp"
-
-extern char** environ;
+#include "proofs/subprocess.hpp"
 
 namespace stabgeom::proofs::solve {
 namespace {
@@ -30,63 +18,11 @@ namespace {
 // is rerun once with 200M (about 800 MB) within what is left of its time.
 constexpr long kCells = 20000000, kMoreCells = 200000000;
 
-struct Run {
-  bool started = false, timed_out = false;
-  int status = 0;
-  std::string output;
-};
+using Run = ProgramRun;
 
 // Runs `qepcad +N<cells>` with `input` on its standard input, for at most `timeout` seconds.
 Run run_qepcad(const std::string& input, double timeout, long cells = kCells) {
-  Run r;
-  const char* tmp = std::getenv("TMPDIR");
-  std::string dir = std::string(tmp && *tmp ? tmp : "/tmp") + "/stabgeom-qepcad-XXXXXX";
-  if (!::mkdtemp(dir.data())) return r;
-  const std::string in = dir + "/input.qepcad", out = dir + "/output.txt";
-  {
-    std::ofstream f(in, std::ios::binary);
-    f << input;
-    if (!f) return r;
-  }
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 0, in.c_str(), O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
-  posix_spawn_file_actions_adddup2(&actions, 1, 2);
-  posix_spawnattr_t attr;
-  posix_spawnattr_init(&attr);
-  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP);  // its own group: a timeout kills all of it
-  posix_spawnattr_setpgroup(&attr, 0);
-  char prog[] = "qepcad";
-  std::string n = "+N" + std::to_string(cells);
-  char* argv[] = {prog, n.data(), nullptr};
-  pid_t pid = 0;
-  const int rc = posix_spawnp(&pid, prog, &actions, &attr, argv, environ);
-  posix_spawn_file_actions_destroy(&actions);
-  posix_spawnattr_destroy(&attr);
-  if (rc == 0) {
-    r.started = true;
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout);
-    for (;;) {
-      const pid_t w = ::waitpid(pid, &r.status, WNOHANG);
-      if (w == pid || (w < 0 && errno != EINTR)) break;
-      if (std::chrono::steady_clock::now() > deadline) {
-        r.timed_out = true;
-        ::kill(-pid, SIGKILL);
-        ::waitpid(pid, &r.status, 0);
-        break;
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
-    std::ifstream f(out, std::ios::binary);
-    std::ostringstream s;
-    s << f.rdbuf();
-    r.output = s.str();
-  }
-  std::remove(in.c_str());
-  std::remove(out.c_str());
-  ::rmdir(dir.c_str());
-  return r;
+  return run_program({"qepcad", "+N" + std::to_string(cells)}, input, timeout, true);
 }
 
 std::string trim(const std::string& s) {
