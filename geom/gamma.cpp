@@ -14,14 +14,16 @@ namespace {
 
 }  // namespace
 
-Gamma Gamma::sector(const Q& mu) {
-  if (sgn(mu) <= 0) bad("gamma", "sector:" + stabgeom::to_string(mu), "the sector's slope MU must be positive");
-  return {Kind::sector, mu, 0};
+Gamma Gamma::sector(const Q& mu, std::string_view place, std::string_view read) {
+  const Gamma g{Kind::sector, mu, 0};
+  if (sgn(mu) <= 0) bad(place, read.empty() ? std::string_view(g.spec()) : read, "the sector's slope MU must be positive");
+  return g;
 }
 
-Gamma Gamma::disc(const Q& c, const Q& r) {
-  if (sgn(r) <= 0) bad("gamma", "disc:" + stabgeom::to_string(c) + "," + stabgeom::to_string(r), "the disc's radius R must be positive");
-  return {Kind::disc, c, r};
+Gamma Gamma::disc(const Q& c, const Q& r, std::string_view place, std::string_view read) {
+  const Gamma g{Kind::disc, c, r};
+  if (sgn(r) <= 0) bad(place, read.empty() ? std::string_view(g.spec()) : read, "the disc's radius R must be positive");
+  return g;
 }
 
 std::string Gamma::spec() const {
@@ -77,17 +79,11 @@ Gamma parse_gamma(std::string_view text, std::string_view place) {
     bad(place, text, name == "shift" || name == "sector" || name == "disc" ? std::string(name) + " needs its parameters after a colon"
                                                                            : "an unknown root region");
   if (name == "shift") return Gamma::shift(number(rest));
-  if (name == "sector") {
-    const Q mu = number(rest);
-    if (sgn(mu) <= 0) bad(place, text, "the sector's slope MU must be positive");
-    return Gamma::sector(mu);
-  }
+  if (name == "sector") return Gamma::sector(number(rest), place, text);
   if (name == "disc") {
     const auto comma = rest.find(',');
     if (comma == std::string_view::npos) bad(place, text, "disc needs a centre and a radius, C,R");
-    const Q c = number(rest.substr(0, comma)), r = number(rest.substr(comma + 1));
-    if (sgn(r) <= 0) bad(place, text, "the disc's radius R must be positive");
-    return Gamma::disc(c, r);
+    return Gamma::disc(number(rest.substr(0, comma)), number(rest.substr(comma + 1)), place, text);
   }
   bad(place, text, "an unknown root region");
 }

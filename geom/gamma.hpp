@@ -28,8 +28,9 @@ struct Gamma {
 
   static Gamma hurwitz() { return {}; }
   static Gamma shift(const Q& sigma) { return {Kind::shift, sigma, 0}; }
-  static Gamma sector(const Q& mu);   // Error "bad-gamma" unless mu > 0
-  static Gamma disc(const Q& c, const Q& r);  // Error "bad-gamma" unless r > 0
+  // Error "bad-gamma" naming `place` and `read` (default: the spec) unless mu > 0, r > 0.
+  static Gamma sector(const Q& mu, std::string_view place = "gamma", std::string_view read = {});
+  static Gamma disc(const Q& c, const Q& r, std::string_view place = "gamma", std::string_view read = {});
 
   bool is_hurwitz() const noexcept { return kind == Kind::hurwitz; }
   // "hurwitz", "shift:1/2", "sector:2", "disc:0,1": parse_gamma(spec()) == *this.
