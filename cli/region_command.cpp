@@ -52,7 +52,7 @@ int run_region(const RegionOptions& o, std::ostream& out) {
   const auto& t = r.topology;
   // With a Γ other than the imaginary axis, the Hurwitz region is drawn beside it.
   const bool picture = !o.svg.empty() || !o.png.empty();
-  const auto outline = picture ? reports::hurwitz_outline(s, r) : std::nullopt;
+  const auto outline = picture ? reports::hurwitz_outline(s) : std::nullopt;
   const std::string svg = picture ? reports::region_svg(s, r, {}, "plot", {}, outline ? &*outline : nullptr) : "";
 
   nlohmann::ordered_json j;

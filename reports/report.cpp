@@ -86,7 +86,7 @@ Shown shown(const proofs::Claim& c, const proofs::Verdict& v, std::uint64_t seed
     std::vector<SvgCurve> curves;
     for (const auto& k : e.curves) curves.push_back({k.what, k.points});
     // A Γ-region is drawn with the Hurwitz region of the same plane beside it.
-    const std::optional<SvgOutline> outline = hurwitz_outline(*e.plot, summary);
+    const std::optional<SvgOutline> outline = hurwitz_outline(*e.plot);
     s.svg = region_svg(*e.plot, summary, marks, "plot-" + c.id, curves, outline ? &*outline : nullptr);
     const std::string stable_set = e.plot->gamma.is_hurwitz()
                                        ? std::string("the stable set (shaded)")

@@ -79,11 +79,9 @@ std::vector<double> boundary_crossings(const std::vector<geom::CurveBranch>& cur
   return xs;
 }
 
-// Every boundary line of a decomposition (singular lines at their frequencies' midpoints).
-std::vector<geom::Line> boundary_lines(const geom::DDecomposition& dd) {
+// The singular lines, each at the midpoint of its frequency's isolating interval.
+std::vector<geom::Line> singular_lines(const geom::DDecomposition& dd) {
   std::vector<geom::Line> out;
-  for (const auto& l : {dd.zero_root, dd.infinite_root, dd.degree_drop})
-    if (l) out.push_back(*l);
   for (const auto& sl : dd.singular)
     for (const auto& [lo, hi] : geom::isolate_positive_roots(sl.at, fraction(1, 1 << 30))) {
       const Q x = (lo + hi) / 2;
@@ -92,7 +90,19 @@ std::vector<geom::Line> boundary_lines(const geom::DDecomposition& dd) {
   return out;
 }
 
-bool has_polygons(const geom::RegionSummary& s);
+// Every boundary line of a decomposition.
+std::vector<geom::Line> boundary_lines(const geom::DDecomposition& dd) {
+  std::vector<geom::Line> out = singular_lines(dd);
+  for (const auto& l : {dd.zero_root, dd.infinite_root, dd.degree_drop})
+    if (l) out.push_back(*l);
+  return out;
+}
+
+bool has_polygons(const geom::RegionSummary& s) {
+  bool polygons = !s.polygons.empty();
+  for (const auto& p : s.polygons) polygons = polygons && p.has_value();
+  return polygons;
+}
 
 constexpr int kStrips = 240;  // horizontal strips of the shading, under 2 pixels each
 
@@ -137,12 +147,6 @@ void draw_stable_set(std::string& o, const geom::Section& section, const geom::R
     }
   }
   o += "</g>\n";
-}
-
-bool has_polygons(const geom::RegionSummary& s) {
-  bool polygons = !s.polygons.empty();
-  for (const auto& p : s.polygons) polygons = polygons && p.has_value();
-  return polygons;
 }
 
 // The D-curve sampled exactly for this frame: chord error under half a pixel.
@@ -255,9 +259,8 @@ std::string legend(const std::vector<LegendItem>& items, double top, double& hei
 
 }  // namespace
 
-std::optional<SvgOutline> hurwitz_outline(const geom::Section& section, const geom::RegionSummary& summary) {
+std::optional<SvgOutline> hurwitz_outline(const geom::Section& section) {
   if (section.gamma.is_hurwitz()) return std::nullopt;
-  (void)summary;
   geom::Section hurwitz = section;
   hurwitz.gamma = geom::Gamma::hurwitz();
   return SvgOutline{hurwitz, geom::decompose(hurwitz)};
@@ -346,11 +349,7 @@ std::string region_svg(const geom::Section& section, const geom::RegionSummary& 
   if (dd.degree_drop && draw_line(*dd.degree_drop, "degree-drop", "#8c564b"))
     items.push_back({Sw::dashed, "#8c564b", "the degree drops (a root leaves through infinity, outside the disc)"});
   bool singular = false;
-  for (const auto& sl : dd.singular)
-    for (const auto& [lo, hi] : geom::isolate_positive_roots(sl.at, fraction(1, 1 << 30))) {
-      const Q x = (lo + hi) / 2;
-      singular = draw_line({sl.r1.evaluate(x), sl.r2.evaluate(x), sl.r0.evaluate(x)}, "singular", "#ff7f0e") || singular;
-    }
+  for (const geom::Line& l : singular_lines(dd)) singular = draw_line(l, "singular", "#ff7f0e") || singular;
   if (singular) items.push_back({Sw::dashed, "#ff7f0e", "singular lines: a whole line with the same root on the boundary"});
   o += "</g>\n";
 

@@ -31,7 +31,7 @@ struct SvgOutline {
   geom::DDecomposition decomposition;
 };
 // The outline for a Γ-section's plot; nullopt for a Hurwitz section.
-std::optional<SvgOutline> hurwitz_outline(const geom::Section& section, const geom::RegionSummary& summary);
+std::optional<SvgOutline> hurwitz_outline(const geom::Section& section);
 
 // `id` prefixes the SVG's element ids, so that several plots can share one HTML page.
 // The D-curves are sampled exactly for the drawn size, to a chord error under half a

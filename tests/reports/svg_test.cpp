@@ -40,11 +40,11 @@ TEST_CASE("a Γ-region is shaded in its own colour with the Hurwitz region besid
   geom::SummaryOptions o;
   o.grid = 16, o.segments = 50;
   const geom::RegionSummary summary = geom::summarise_region(s, o);
-  const auto outline = reports::hurwitz_outline(s, summary);
+  const auto outline = reports::hurwitz_outline(s);
   REQUIRE(outline);
   CHECK(outline->section.gamma.is_hurwitz());
   CHECK(outline->section.p0 == s.p0);
-  CHECK_FALSE(reports::hurwitz_outline(quadratic(geom::Gamma::hurwitz()), summary));
+  CHECK_FALSE(reports::hurwitz_outline(quadratic(geom::Gamma::hurwitz())));
   const std::string svg = reports::region_svg(s, summary, {}, "p", {}, &*outline);
   CHECK(svg.find("class=\"region gamma-region\"") != std::string::npos);
   CHECK(svg.find("class=\"hurwitz-region\"") != std::string::npos);
