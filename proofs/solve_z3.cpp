@@ -5,9 +5,12 @@
 #include <algorithm>
 #include <cctype>
 #include <chrono>
-#include <optional>
+#include <condition_variable>
 #include <functional>
 #include <map>
+#include <mutex>
+#include <optional>
+#include <thread>
 
 #include "geom/error.hpp"
 #include "proofs/solve.hpp"
@@ -788,6 +791,52 @@ class QepcadWriter {
 std::optional<Encoding> g_broken;  // break_encoding_for_tests
 bool g_broken_qepcad = false;      // break_qepcad_for_tests: the negation is "true"
 
+// Interrupts z3 at a deadline, and again every 20 ms until the solver returns. Z3 4.8.12's
+// own `timeout` parameter is not used: its timer can fire while a tactic is still being set
+// up, before the procedure that runs next is listening, and that procedure then runs on
+// unbounded (a CI run hung on it under load). Z3_interrupt is the API's way in from another
+// thread; repeating it reaches whatever procedure is running by then.
+class Watchdog {
+ public:
+  Watchdog(z3::context& ctx, double seconds) : ctx_(ctx), thread_([this, seconds] { run(seconds); }) {}
+  Watchdog(const Watchdog&) = delete;
+  Watchdog& operator=(const Watchdog&) = delete;
+  ~Watchdog() { stop(); }
+
+  // Whether the deadline passed before stop().
+  bool fired() const { return fired_; }
+
+  // After this, no interrupt reaches the context.
+  void stop() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      done_ = true;
+    }
+    wake_.notify_all();
+    if (thread_.joinable()) thread_.join();
+  }
+
+ private:
+  void run(double seconds) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                                std::chrono::duration<double>(seconds));
+    if (wake_.wait_until(lock, deadline, [this] { return done_; })) return;
+    fired_ = true;
+    while (!done_) {
+      ctx_.interrupt();
+      wake_.wait_for(lock, std::chrono::milliseconds(20), [this] { return done_; });
+    }
+  }
+
+  z3::context& ctx_;
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  bool done_ = false;
+  bool fired_ = false;  // written under mutex_, read after the join
+  std::thread thread_;  // last: it starts once the members above exist
+};
+
 }  // namespace
 
 void break_encoding_for_tests(std::optional<Encoding> e) { g_broken = e; }
@@ -824,9 +873,6 @@ Attempt prove_part(const FileClaim::Part& part, Encoding encoding, double timeou
     const z3::expr box = enc.box(nullptr);
     const z3::expr negation = g_broken == encoding ? ctx.bool_val(false) : enc.negation();
     z3::solver s = enc.has_integers() ? z3::solver(ctx) : z3::tactic(ctx, "qfnra-nlsat").mk_solver();
-    z3::params p(ctx);
-    p.set("timeout", static_cast<unsigned>(std::max(1.0, timeout * 1000)));
-    s.set(p);
     s.add(box);
     s.add(negation);
     a.smt2 = s.to_smt2();
@@ -835,7 +881,9 @@ Attempt prove_part(const FileClaim::Part& part, Encoding encoding, double timeou
     if (!enc.has_integers())
       if (const auto at = a.smt2.rfind("(check-sat)"); at != std::string::npos)
         a.smt2.replace(at, 11, "(check-sat-using qfnra-nlsat)");
+    Watchdog watchdog(ctx, std::max(0.0, timeout - seconds()));
     const z3::check_result r = s.check();
+    watchdog.stop();
     a.seconds = seconds();
     if (r == z3::unsat) {
       a.answer = Answer::unsat;
@@ -843,7 +891,7 @@ Attempt prove_part(const FileClaim::Part& part, Encoding encoding, double timeou
     }
     if (r == z3::unknown) {
       a.answer = Answer::unknown;
-      a.note = s.reason_unknown();
+      a.note = watchdog.fired() ? "timeout" : s.reason_unknown();
       return a;
     }
     // A model: rationalised, then trusted only if the exact evaluator finds it violated.

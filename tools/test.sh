@@ -23,14 +23,17 @@ if [[ "${STABGEOM_NO_SANITIZE:-0}" != 1 ]]; then
        -DSTABGEOM_BUILD_BENCH=OFF &
   asan_pid=$!
 fi
+# A test without its own TIMEOUT gets 900 s (the slowest takes 150 s under the sanitizers):
+# a hang fails that test instead of holding the whole run until CI gives up.
+timeout=900
 status=0
-ctest --test-dir "$root/build" -j"$jobs" --output-on-failure || status=$?
+ctest --test-dir "$root/build" -j"$jobs" --timeout "$timeout" --output-on-failure || status=$?
 if [[ -n "$asan_pid" ]]; then
   wait "$asan_pid" || { echo "stabgeom: the sanitizer build failed" >&2; exit 1; }
   [[ $status == 0 ]] || exit "$status"
   echo "== the same suite under ASan + UBSan =="
   STABGEOM_TEST_SCALE=0.1 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
     LSAN_OPTIONS=suppressions="$root/tools/lsan.supp":print_suppressions=0 \
-    ctest --test-dir "$root/build-asan" -j"$jobs" --output-on-failure -LE "report|mpi"  # the report and mpirun: once is enough
+    ctest --test-dir "$root/build-asan" -j"$jobs" --timeout "$timeout" --output-on-failure -LE "report|mpi"  # the report and mpirun: once is enough
 fi
 exit "$status"
