@@ -13,6 +13,7 @@
 #include "cli/commands.hpp"
 #include "cli/files.hpp"
 #include "geom/error.hpp"
+#include "geom/rational.hpp"
 #include "proofs/claim.hpp"
 #include "proofs/claim_file.hpp"
 #include "proofs/prove.hpp"
@@ -517,7 +518,7 @@ int run_check_files(const CheckOptions& o, std::ostream& out) {
   cluster::Units units;
   units.cost = plan.costs();
   const int threads = search_threads(o.threads);
-  units.work = [&](std::size_t u) {
+  units.work = [&](std::size_t u, const std::vector<ordered_json>&) {
     const Plan::Unit& unit = plan.units()[u];
     const auto start = std::chrono::steady_clock::now();
     const proofs::Claim& c = plan.claim_of(unit);
@@ -671,7 +672,7 @@ int run_verify(const VerifyOptions& o, std::ostream& out) {
   cluster::Units units;
   units.cost = plan.costs();
   units.interrupt = &g_interrupt;
-  units.work = [&](std::size_t u) {
+  units.work = [&](std::size_t u, const std::vector<ordered_json>&) {
     const Plan::Unit& unit = plan.units()[u];
     reports::fault_point("claim-judging");
     const auto start = std::chrono::steady_clock::now();
@@ -734,6 +735,54 @@ int run_verify(const VerifyOptions& o, std::ostream& out) {
   return 0;
 }
 
+// A prover's answer as it travels between ranks, and back (the model's values exactly).
+ordered_json answered_json(const proofs::Answered& x) {
+  const auto& a = x.attempt;
+  ordered_json j{{"backend", x.backend},
+                 {"answer", std::string(proofs::solve::to_string(a.answer))},
+                 {"encoding", std::string(proofs::solve::to_string(a.encoding))},
+                 {"seconds", a.seconds},
+                 {"note", a.note},
+                 {"smt2", a.smt2},
+                 {"qepcad", a.qepcad},
+                 {"qepcad_cells", a.qepcad_cells}};
+  if (a.model) {
+    auto m = ordered_json::array();
+    for (const auto& q : a.model->values) m.push_back(to_string(q));
+    j["model"] = std::move(m);
+  }
+  return j;
+}
+
+proofs::Answered answered_of(const ordered_json& j, const proofs::Claim& claim) {
+  namespace solve = proofs::solve;
+  proofs::Answered x;
+  x.backend = j.at("backend").get<std::string>();
+  auto& a = x.attempt;
+  const std::string answer = j.at("answer").get<std::string>(), encoding = j.at("encoding").get<std::string>();
+  bool known = false;
+  for (const auto v : {solve::Answer::unsat, solve::Answer::sat, solve::Answer::bad_model, solve::Answer::exists,
+                       solve::Answer::unknown, solve::Answer::unsupported})
+    if (solve::to_string(v) == answer) a.answer = v, known = true;
+  STABGEOM_CHECK(known, "a prover's answer " + answer + " is not one stabgeom gives");
+  known = false;
+  for (const auto e : {solve::Encoding::lienard_chipart, solve::Encoding::routh})
+    if (solve::to_string(e) == encoding) a.encoding = e, known = true;
+  STABGEOM_CHECK(known, "a prover's encoding " + encoding + " is not one stabgeom has");
+  a.seconds = j.at("seconds").get<double>();
+  a.note = j.at("note").get<std::string>();
+  a.smt2 = j.at("smt2").get<std::string>();
+  a.qepcad = j.at("qepcad").get<std::string>();
+  a.qepcad_cells = j.at("qepcad_cells").get<long>();
+  if (j.contains("model")) {
+    proofs::Point p;
+    for (const auto& v : j["model"]) p.values.push_back(parse_rational(v.get<std::string>(), "a prover's model"));
+    STABGEOM_CHECK(p.values.size() == claim.parameters.size(), "a prover's model has the wrong number of values");
+    a.model = std::move(p);
+  }
+  return x;
+}
+
 struct ProveCommandOptions {
   std::vector<std::string> targets;  // claim ids or claim files
   bool all = false;                  // every built-in claim
@@ -779,25 +828,70 @@ int run_prove(const ProveCommandOptions& o, std::ostream& out) {
   po.timeout = o.timeout, po.seed = o.seed, po.budget = o.budget, po.threads = threads;
   po.backend = o.backend == "z3" ? proofs::Backend::z3 : o.backend == "qepcad" ? proofs::Backend::qepcad : proofs::Backend::all;
   const auto run_start = std::chrono::steady_clock::now();
-  // The units: a part of a claim in the claim language, or a C++ claim; with --out each
-  // part's solver inputs travel with its verdict.
+  // The units: each prover of the portfolio on each part of a claim in the claim language
+  // (one back-end with one encoding, side by side on the ranks), then the part's verdict
+  // from their answers; a C++ claim is one unit. With --out each part's solver inputs
+  // travel with its verdict.
   Plan plan(items);
+  const std::vector<proofs::Prover> provers = proofs::portfolio(po);
+  struct ProveUnit {
+    std::size_t of;  // the plan's unit
+    int prover;      // into provers; -1: the verdict
+  };
+  std::vector<ProveUnit> kinds;
+  std::vector<std::size_t> verdict_unit;  // by plan unit
   cluster::Units units;
-  units.cost = plan.costs();
-  units.work = [&](std::size_t u) {
-    const Plan::Unit& unit = plan.units()[u];
-    reports::fault_point("claim-judging");
+  const std::vector<double> plan_costs = plan.costs();
+  for (std::size_t p = 0; p < plan.units().size(); ++p) {
+    const double cost = plan_costs[p];
+    std::vector<std::size_t> asked;  // the part's prover units, by prover
+    if (plan.units()[p].part)
+      for (std::size_t k = 0; k < provers.size(); ++k) {
+        std::vector<std::size_t> waits;
+        for (const auto i : proofs::waits_for(provers, k)) waits.push_back(asked[i]);
+        asked.push_back(kinds.size());
+        kinds.push_back({p, static_cast<int>(k)});
+        units.cost.push_back(2 * cost);  // before the verdicts, which wait for them
+        units.after.push_back(std::move(waits));
+      }
+    verdict_unit.push_back(kinds.size());
+    kinds.push_back({p, -1});
+    units.cost.push_back(cost);
+    units.after.push_back(asked);
+  }
+  units.work = [&](std::size_t u, const std::vector<ordered_json>& answers) {
+    const ProveUnit& kind = kinds[u];
+    const Plan::Unit& unit = plan.units()[kind.of];
     const auto start = std::chrono::steady_clock::now();
+    auto since = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+    if (kind.prover >= 0) {
+      const proofs::Prover& prover = provers[static_cast<std::size_t>(kind.prover)];
+      std::vector<proofs::Answered> waited;
+      for (const auto& a : answers) waited.push_back(answered_of(cluster::raise(a), unit.part->claim));
+      if (!proofs::asked(prover, waited)) return ordered_json{{"asked", false}};
+      ordered_json a = answered_json(proofs::ask(*unit.part, prover, po.timeout));
+      a["wall"] = since();
+      return a;
+    }
+    reports::fault_point("claim-judging");
     const proofs::Claim& c = plan.claim_of(unit);
     proofs::Verdict v;
     std::vector<proofs::SolverInput> inputs;
+    double asked = 0;  // the provers' wall time: the part's time is theirs and this unit's
     if (unit.part) {
-      v = proofs::prove_part(*unit.part, po, &inputs);
+      std::vector<proofs::Answered> said;
+      for (const auto& a : answers) {
+        const ordered_json& ok = cluster::raise(a);
+        if (!ok.value("asked", true)) continue;
+        said.push_back(answered_of(ok, unit.part->claim));
+        asked += ok.value("wall", 0.0);
+      }
+      v = proofs::conclude(*unit.part, po, said, &inputs);
     } else {
       v = proofs::verify_search(c, {o.seed, o.budget, threads, 0, nullptr, false});
       v.reason += "; not tried by a decision procedure: a C++ claim, not stated in the claim language";
     }
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double seconds = asked + since();
     auto report_files = ordered_json::array();
     if (!o.out.empty())
       for (const auto& in : inputs) {
@@ -822,7 +916,9 @@ int run_prove(const ProveCommandOptions& o, std::ostream& out) {
   };
   std::vector<ordered_json> proved = cluster::run(units);
   if (cluster::rank() != 0) return 0;
-  plan.take(std::move(proved));
+  std::vector<ordered_json> verdicts;  // by plan unit
+  for (const std::size_t u : verdict_unit) verdicts.push_back(std::move(proved[u]));
+  plan.take(std::move(verdicts));
   auto results = ordered_json::array();
   std::string text;
   std::vector<reports::ReportEntry> entries;

@@ -3,7 +3,9 @@
 //
 // The protocol, on MPI_COMM_WORLD:
 //   rank k > 0 -> 0   kResult: "<unit>\n<result JSON>", or "-1\n" for the first request;
-//   rank 0 -> k       kAssign: {unit or -1 (no more work), interrupt flag} as two int64.
+//   rank 0 -> k       kAssign: "<unit or -1 (no more work)> <interrupt flag>\n<JSON array
+//                     of the results the unit needs>".
+// A rank asking while every unit left waits for others is answered when one is ready.
 // Rank 0 polls with MPI_Iprobe and sleeps between polls, and every rank ends in a
 // barrier that sleeps: Open MPI's blocking calls spin, which would take a core from the
 // ranks still computing on a machine with few cores.
@@ -37,10 +39,15 @@ bool g_distributed = false;
 
 constexpr auto kPoll = std::chrono::milliseconds(1);
 
-// Runs unit i, catching what it throws into the result.
-ordered_json compute(const Units& u, std::size_t i) {
+const std::vector<std::size_t>& needs(const Units& u, std::size_t i) {
+  static const std::vector<std::size_t> none;
+  return i < u.after.size() ? u.after[i] : none;
+}
+
+// Runs unit i from the results it needs, catching what it throws into the result.
+ordered_json compute(const Units& u, std::size_t i, const std::vector<ordered_json>& inputs) {
   try {
-    return ordered_json{{"ok", u.work(i)}};
+    return ordered_json{{"ok", u.work(i, inputs)}};
   } catch (const Error& e) {
     return ordered_json{{"error",
                          {{"id", e.id()}, {"place", e.place()}, {"read", e.read()}, {"reason", e.reason()}, {"expected", e.expected()}}}};
@@ -76,12 +83,23 @@ void worker(const Units& u) {
   std::string message = "-1\n";
   for (;;) {
     MPI_Send(message.data(), static_cast<int>(message.size()), MPI_CHAR, 0, kResult, MPI_COMM_WORLD);
-    std::int64_t assign[2];
-    MPI_Recv(assign, 2, MPI_INT64_T, 0, kAssign, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-    if (assign[0] < 0) return;
-    if (assign[1] && u.interrupt) *u.interrupt = true;
-    const auto i = static_cast<std::size_t>(assign[0]);
-    message = std::to_string(i) + "\n" + compute(u, i).dump();
+    MPI_Status st;
+    MPI_Probe(0, kAssign, MPI_COMM_WORLD, &st);
+    int count = 0;
+    MPI_Get_count(&st, MPI_CHAR, &count);
+    std::string assign(static_cast<std::size_t>(count), '\0');
+    MPI_Recv(assign.data(), count, MPI_CHAR, 0, kAssign, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    long long unit = -1;
+    int interrupt = 0;
+    STABGEOM_CHECK(std::sscanf(assign.c_str(), "%lld %d", &unit, &interrupt) == 2, "an assignment from rank 0 has no header");
+    if (unit < 0) return;
+    if (interrupt && u.interrupt) *u.interrupt = true;
+    const std::size_t newline = assign.find('\n');
+    STABGEOM_CHECK(newline != std::string::npos, "an assignment from rank 0 has no inputs");
+    const auto inputs = ordered_json::parse(assign.begin() + static_cast<long>(newline) + 1, assign.end())
+                            .get<std::vector<ordered_json>>();
+    const auto i = static_cast<std::size_t>(unit);
+    message = std::to_string(i) + "\n" + compute(u, i, inputs).dump();
   }
 }
 
@@ -91,30 +109,54 @@ std::vector<ordered_json> coordinate(const Units& u) {
   std::iota(order.begin(), order.end(), std::size_t{0});
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return u.cost[a] > u.cost[b]; });
 
+  // Guarded by m: which units are handed out and finished, and their results (rank 0's
+  // computing thread copies the inputs of what it takes).
   std::mutex m;
-  std::size_t next = 0;  // into order; guarded by m
-  std::deque<std::pair<std::size_t, ordered_json>> local;  // rank 0's finished units; guarded by m
-  auto take = [&]() -> std::int64_t {
+  std::vector<char> taken(n, 0), finished_unit(n, 0);
+  std::size_t handed = 0;
+  std::vector<ordered_json> results(n);
+  std::deque<std::pair<std::size_t, ordered_json>> local;  // rank 0's finished units
+  constexpr long long kNone = -1, kWait = -2;  // no unit left; none ready yet
+  // The longest unit whose inputs are finished, with them.
+  auto take = [&](std::vector<ordered_json>& inputs) -> long long {
     std::lock_guard<std::mutex> lock(m);
-    if (next == n) return -1;
-    return static_cast<std::int64_t>(order[next++]);
+    if (handed == n) return kNone;
+    for (const std::size_t i : order) {
+      if (taken[i]) continue;
+      const auto& need = needs(u, i);
+      if (!std::all_of(need.begin(), need.end(), [&](std::size_t j) { return finished_unit[j] != 0; })) continue;
+      taken[i] = 1, ++handed;
+      inputs.clear();
+      for (const std::size_t j : need) inputs.push_back(results[j]);
+      return static_cast<long long>(i);
+    }
+    return kWait;
   };
 
   // Rank 0 computes too, on a thread of its own; this thread only talks MPI.
   std::thread own([&] {
-    for (std::int64_t i; (i = take()) >= 0;) {
-      ordered_json r = compute(u, static_cast<std::size_t>(i));
+    std::vector<ordered_json> inputs;
+    for (long long i; (i = take(inputs)) != kNone;) {
+      if (i == kWait) {
+        std::this_thread::sleep_for(kPoll);
+        continue;
+      }
+      ordered_json r = compute(u, static_cast<std::size_t>(i), inputs);
       std::lock_guard<std::mutex> lock(m);
       local.emplace_back(static_cast<std::size_t>(i), std::move(r));
     }
   });
 
-  std::vector<ordered_json> results(n);
   std::size_t remaining = n;
   int working = g_size - 1;  // ranks that have not been told "no more work"
+  std::deque<int> idle;      // ranks waiting for a unit
   std::exception_ptr failure;
   auto finished = [&](std::size_t i, ordered_json r) {
-    results[i] = std::move(r);
+    {
+      std::lock_guard<std::mutex> lock(m);
+      results[i] = std::move(r);
+      finished_unit[i] = 1;
+    }
     --remaining;
     if (failure) return;
     try {
@@ -123,8 +165,8 @@ std::vector<ordered_json> coordinate(const Units& u) {
       failure = std::current_exception();
       // Units not handed out yet never will be: nothing waits for them.
       std::lock_guard<std::mutex> lock(m);
-      remaining -= n - next;
-      next = n;
+      for (std::size_t k = 0; k < n; ++k)
+        if (!taken[k]) taken[k] = 1, ++handed, --remaining;
     }
   };
   while (remaining > 0 || working > 0) {
@@ -148,13 +190,24 @@ std::vector<ordered_json> coordinate(const Units& u) {
       STABGEOM_CHECK(newline != std::string::npos, "a unit result from rank " + std::to_string(st.MPI_SOURCE) + " has no header");
       const long long unit = std::stoll(message.substr(0, newline));
       if (unit >= 0) {
-        STABGEOM_CHECK(static_cast<std::size_t>(unit) < n && results[static_cast<std::size_t>(unit)].is_null(),
+        STABGEOM_CHECK(static_cast<std::size_t>(unit) < n && taken[static_cast<std::size_t>(unit)] &&
+                           !finished_unit[static_cast<std::size_t>(unit)],
                        "rank " + std::to_string(st.MPI_SOURCE) + " returned a unit it was not given");
         finished(static_cast<std::size_t>(unit), ordered_json::parse(message.begin() + static_cast<long>(newline) + 1, message.end()));
       }
-      const std::int64_t assign[2] = {take(), u.interrupt && u.interrupt->load() ? 1 : 0};
-      if (assign[0] < 0) --working;
-      MPI_Send(assign, 2, MPI_INT64_T, st.MPI_SOURCE, kAssign, MPI_COMM_WORLD);
+      idle.push_back(st.MPI_SOURCE);
+    }
+    // Every waiting rank gets the longest ready unit, or "no more work".
+    while (!idle.empty()) {
+      std::vector<ordered_json> inputs;
+      const long long i = take(inputs);
+      if (i == kWait) break;
+      const std::string assign = std::to_string(i) + " " + (u.interrupt && u.interrupt->load() ? "1" : "0") + "\n" +
+                                 ordered_json(inputs).dump();
+      if (i == kNone) --working;
+      MPI_Send(assign.data(), static_cast<int>(assign.size()), MPI_CHAR, idle.front(), kAssign, MPI_COMM_WORLD);
+      idle.pop_front();
+      busy = true;
     }
     if (!busy) std::this_thread::sleep_for(kPoll);
   }
@@ -255,7 +308,12 @@ std::vector<ordered_json> run(const Units& u) {
   if (g_size == 1) {  // one process: the units in order, as a plain run
     std::vector<ordered_json> results(n);
     for (std::size_t i = 0; i < n; ++i) {
-      results[i] = compute(u, i);
+      std::vector<ordered_json> inputs;
+      for (const std::size_t j : needs(u, i)) {
+        STABGEOM_CHECK(j < i, "a unit needs a later one");
+        inputs.push_back(results[j]);
+      }
+      results[i] = compute(u, i, inputs);
       if (u.done) u.done(i, results[i]);
     }
     return results;

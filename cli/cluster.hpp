@@ -4,7 +4,8 @@
 // the same command. Each parses and validates its options; rank 0 then hands out the
 // command's work units from a dynamic queue, longest expected first, runs units itself
 // on a second thread, records each finished unit (the checkpoint), and merges the results
-// in the units' fixed order. The other ranks only compute units and print nothing. Without
+// in the units' fixed order. A unit may need others' results (a proof's verdict needs its
+// back-ends' answers): it waits for them, and they travel with it to its rank. The other ranks only compute units and print nothing. Without
 // mpirun (MPI's environment variables absent), or in a build without MPI, a process is
 // one rank of one and runs the units in order, as it always did.
 //
@@ -56,9 +57,13 @@ void share(std::vector<std::uint64_t>& v);
 // The work of a command, cut into units 0 … n-1.
 struct Units {
   std::vector<double> cost;  // expected cost of each unit (only the order matters)
-  // Computes unit i on any rank. An Error or another exception is caught and travels as
-  // the unit's result ({"error": ...} or {"internal": ...}); raise() rethrows it.
-  std::function<nlohmann::ordered_json(std::size_t)> work;
+  // The units each unit needs the results of (indices smaller than its own; none where
+  // `after` is empty or shorter). A unit is handed out once they are finished.
+  std::vector<std::vector<std::size_t>> after;
+  // Computes unit i on any rank, from the results of after[i] (in that order, as run()
+  // returns them: {"ok": ...} or an error). An Error or another exception is caught and
+  // travels as the unit's result ({"error": ...} or {"internal": ...}); raise() rethrows it.
+  std::function<nlohmann::ordered_json(std::size_t, const std::vector<nlohmann::ordered_json>&)> work;
   // Rank 0, main thread: unit i is finished (in the order units finish).
   std::function<void(std::size_t, const nlohmann::ordered_json&)> done;
   // Set by a signal handler; rank 0 passes it on with each unit it hands out, so that a

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 #include <stdexcept>
 #include <tuple>
 
@@ -23,9 +24,52 @@ std::string secs(double s) {
 
 }  // namespace
 
+std::vector<Prover> portfolio(const ProveOptions& o) {
+  std::vector<Prover> p;
+  if (o.backend != Backend::qepcad)
+    for (const auto e : {solve::Encoding::lienard_chipart, solve::Encoding::routh}) p.push_back({Backend::z3, e});
+  if (o.backend != Backend::z3) p.push_back({Backend::qepcad, solve::Encoding::lienard_chipart});
+  return p;
+}
+
+Answered ask(const FileClaim::Part& part, const Prover& p, double timeout) {
+  if (p.backend == Backend::qepcad) {
+    const std::string version = solve::qepcad_version();
+    return {version.empty() ? "qepcad" : version, solve::qepcad_part(part, timeout)};
+  }
+  return {solve::z3_version(), solve::prove_part(part, p.encoding, timeout)};
+}
+
+std::vector<std::size_t> waits_for(const std::vector<Prover>& portfolio, std::size_t k) {
+  std::vector<std::size_t> w;
+  if (portfolio.at(k).backend == Backend::qepcad)
+    for (std::size_t i = 0; i < k; ++i)
+      if (portfolio[i].backend == Backend::z3) w.push_back(i);
+  return w;
+}
+
+bool asked(const Prover& p, const std::vector<Answered>& waited) {
+  return p.backend != Backend::qepcad ||
+         std::none_of(waited.begin(), waited.end(), [](const Answered& a) { return a.attempt.answer == solve::Answer::sat; });
+}
+
 Verdict prove_part(const FileClaim::Part& part, const ProveOptions& o, std::vector<SolverInput>* inputs) {
-  // The portfolio: Z3 on both encodings, QEPCAD B on the Lienard-Chipart one. Each runs
-  // to its own answer: every proof is then re-checked by the others.
+  const std::vector<Prover> provers = portfolio(o);
+  std::vector<std::optional<Answered>> said(provers.size());
+  for (std::size_t k = 0; k < provers.size(); ++k) {
+    std::vector<Answered> waited;
+    for (const auto i : waits_for(provers, k)) waited.push_back(*said[i]);  // asked: every z3 prover is
+    if (asked(provers[k], waited)) said[k] = ask(part, provers[k], o.timeout);
+  }
+  std::vector<Answered> answers;
+  for (auto& a : said)
+    if (a) answers.push_back(std::move(*a));
+  return conclude(part, o, answers, inputs);
+}
+
+Verdict conclude(const FileClaim::Part& part, const ProveOptions& o, const std::vector<Answered>& answers,
+                 std::vector<SolverInput>* inputs) {
+  // Every proof is re-checked by the other answers; a refutation by a ground formula too.
   struct Tried {
     std::string backend;
     solve::Attempt a;
@@ -38,20 +82,14 @@ Verdict prove_part(const FileClaim::Part& part, const ProveOptions& o, std::vect
     bool refutes() const { return a.answer == solve::Answer::sat || a.answer == solve::Answer::exists; }
   };
   std::vector<Tried> tried;
-  if (o.backend != Backend::qepcad)
-    for (const auto e : {solve::Encoding::lienard_chipart, solve::Encoding::routh}) {
-      tried.push_back({solve::z3_version(), solve::prove_part(part, e, o.timeout)});
-      if (inputs && !tried.back().a.smt2.empty())
-        inputs->push_back({part.label, std::string(solve::to_string(e)), "smt2", tried.back().a.smt2});
-    }
-  // QEPCAD B is asked unless Z3 already has a certified counterexample (its refutation is
-  // re-checked as a ground formula; QEPCAD B would only say that one exists).
-  const bool z3_model = std::any_of(tried.begin(), tried.end(), [](const Tried& t) { return t.a.answer == solve::Answer::sat; });
-  if (o.backend != Backend::z3 && !z3_model) {
-    const std::string version = solve::qepcad_version();
-    tried.push_back({version.empty() ? "qepcad" : version, solve::qepcad_part(part, o.timeout)});
-    if (inputs && !tried.back().a.qepcad.empty())
-      inputs->push_back({part.label, "lienard-chipart", "qepcad", tried.back().a.qepcad, tried.back().a.qepcad_cells});
+  for (const Answered& x : answers) {
+    tried.push_back({x.backend, x.attempt});
+    if (!inputs) continue;
+    if (!x.attempt.smt2.empty())
+      inputs->push_back({part.label, std::string(solve::to_string(x.attempt.encoding)), "smt2", x.attempt.smt2});
+    if (!x.attempt.qepcad.empty())
+      inputs->push_back({part.label, std::string(solve::to_string(x.attempt.encoding)), "qepcad", x.attempt.qepcad,
+                         x.attempt.qepcad_cells});
   }
   const Tried* proof = nullptr;
   const Tried* model = nullptr;   // a counterexample the exact evaluator confirmed

@@ -33,7 +33,44 @@ struct SolverInput {
   long qepcad_cells = 0;  // for QEPCAD B: the memory it was run with (+N)
 };
 
-// Decides one part: a proof (confirmed, strength proved), a certified refutation, or the
+// One member of a part's portfolio: a back-end with an encoding.
+struct Prover {
+  Backend backend = Backend::z3;  // z3 or qepcad
+  solve::Encoding encoding = solve::Encoding::lienard_chipart;
+};
+
+// The portfolio of every part under `o`, in the order its answers are combined: Z3 on the
+// Lienard-Chipart and on the Routh encoding, QEPCAD B on the Lienard-Chipart one (those
+// that o.backend allows). Each runs to its own answer, independently of the others, so
+// that they can run side by side (on the ranks of an MPI job: cli/cluster.hpp), except
+// that QEPCAD B waits for Z3 (see asked()).
+std::vector<Prover> portfolio(const ProveOptions& o);
+
+// What one prover said of a part, and who it is ("z3 4.8.12", "qepcad B 1.74").
+struct Answered {
+  std::string backend;
+  solve::Attempt attempt;
+};
+Answered ask(const FileClaim::Part& part, const Prover& p, double timeout);
+
+// The members of the portfolio whose answers prover k waits for: for QEPCAD B, the Z3
+// ones before it (QEPCAD B is not asked once Z3 has a certified counterexample: it would
+// only say that one exists, while the refutation is re-checked as a ground formula).
+std::vector<std::size_t> waits_for(const std::vector<Prover>& portfolio, std::size_t k);
+// Whether prover `p` is asked, given the answers it waits for (in waits_for's order).
+bool asked(const Prover& p, const std::vector<Answered>& waited);
+
+// The part's verdict from the answers of the provers asked (in portfolio order): a proof
+// (confirmed, strength proved) re-checked by the other answers, a certified refutation
+// re-checked as a ground formula, or, where no answer decides, the sampling verdict with
+// every prover's reason. The solver inputs go to `inputs`, in the answers' order. Throws
+// InternalError when one answer proves what another refutes (both inputs saved).
+Verdict conclude(const FileClaim::Part& part, const ProveOptions& o, const std::vector<Answered>& answers,
+                 std::vector<SolverInput>* inputs = nullptr);
+
+// Decides one part: ask() each prover of the portfolio in turn (where asked()), then
+// conclude() from the answers given. A proof
+// (confirmed, strength proved), a certified refutation, or the
 // sampling verdict with the procedures' reasons. Throws InternalError-like Error
 // ("prover-disagreement") when one encoding proves what the other refutes with a model
 // that the exact evaluator confirms; both inputs are then in `inputs`.

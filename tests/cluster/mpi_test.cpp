@@ -100,14 +100,22 @@ TEST_CASE("prove and check FILE... print the same bytes and exit codes under mpi
   Scratch s("mpi_prove");
   const std::string files = std::string("'") + STABGEOM_EXAMPLES + "/routh_hurwitz_n3.toml' '" + STABGEOM_EXAMPLES +
                             "/midpoint_n3.toml' '" + STABGEOM_EXAMPLES + "/routh_hurwitz_wrong.toml'";
-  const std::string prove = "prove " + files + " --backend z3 --timeout 20 --json";
+  // Every back-end: each prover of each part is a unit of its own (20 units), QEPCAD B
+  // waits for Z3's answers (and is not asked where Z3 has a model: midpoint_n3), and each
+  // part's verdict waits for its provers.
+  const std::string prove = "prove " + files + " --timeout 20 --json";
   const RunResult plain = sh(s, with_ranks(0, prove + " --out plain"));
   REQUIRE(plain.exit_code == 0);
-  const RunResult three = sh(s, with_ranks(3, prove + " --out three"));
-  REQUIRE(three.exit_code == 0);
-  CHECK(without_times(three.out) == without_times(plain.out));
-  CHECK(without_times(stable_report(s / "three")) == without_times(stable_report(s / "plain")));
-  CHECK(fs::exists(s / "three/claims"));
+  CHECK(plain.out.find("agreed: qepcad B") != std::string::npos);
+  for (const int n : {2, 5}) {
+    INFO(n << " ranks");
+    const std::string dir = "ranks" + std::to_string(n);
+    const RunResult r = sh(s, with_ranks(n, prove + " --out " + dir));
+    REQUIRE(r.exit_code == 0);
+    CHECK(without_times(r.out) == without_times(plain.out));
+    CHECK(without_times(stable_report(s / dir)) == without_times(stable_report(s / "plain")));
+  }
+  CHECK(fs::exists(s / "ranks2/claims"));
 
   // check FILE...: the exit code is the merged one (an expectation not met is 1).
   const std::string check = "check " + files + " --budget 20";
