@@ -500,6 +500,115 @@ class Plan {
   std::map<std::size_t, Rebuilt> combined_;
 };
 
+// A sampled verdict in units: the exact baseline's points in pieces of
+// proofs::kBaselinePiece, side by side on the ranks, then the verdict unit, which waits for
+// them, joins them (baseline_verdict) and runs the NLopt search. In a plain run the units
+// run in index order, each claim's pieces just before its verdict: the work of
+// verify_search, in the same order.
+class Sampling {
+ public:
+  struct Slot {
+    std::size_t of;  // the plan's unit
+    long piece;      // -1: the verdict
+  };
+
+  // `sampled(p)`: whether plan unit p samples (a part that the decision procedure decides
+  // does not).
+  Sampling(const Plan& plan, const std::function<bool(std::size_t)>& sampled, long budget) : plan_(plan), budget_(budget) {
+    const std::vector<double> costs = plan.costs();
+    for (std::size_t p = 0; p < plan.units().size(); ++p) {
+      std::vector<std::size_t> mine;
+      if (sampled(p)) {
+        // A piece is expected to cost its share of the claim's points.
+        const long points = proofs::baseline_points(plan.claim_of(plan.units()[p]), budget);
+        for (long k = 0; k * proofs::kBaselinePiece < points; ++k) {
+          mine.push_back(slots_.size());
+          slots_.push_back({p, k});
+          const long size = std::min(proofs::kBaselinePiece, points - k * proofs::kBaselinePiece);
+          units.cost.push_back(costs[p] * static_cast<double>(size) / static_cast<double>(points));
+          units.after.emplace_back();
+        }
+      }
+      verdict_.push_back(slots_.size());
+      slots_.push_back({p, -1});
+      units.cost.push_back(costs[p]);
+      units.after.push_back(std::move(mine));
+    }
+  }
+
+  const Slot& slot(std::size_t u) const { return slots_[u]; }
+
+  // A piece's unit: its points, evaluated.
+  ordered_json piece(std::size_t u, std::uint64_t seed, const std::atomic<bool>* interrupt) const {
+    const auto start = std::chrono::steady_clock::now();
+    const Slot& s = slots_[u];
+    const proofs::Claim& c = plan_.claim_of(plan_.units()[s.of]);
+    const long points = proofs::baseline_points(c, budget_);
+    const long begin = s.piece * proofs::kBaselinePiece, end = std::min(points, begin + proofs::kBaselinePiece);
+    const proofs::BaselinePiece b = proofs::baseline_piece(c, {seed, budget_, interrupt}, begin, end);
+    auto point = [&](const std::optional<proofs::Point>& p) {
+      if (!p) return ordered_json();
+      auto a = ordered_json::array();
+      for (const auto& q : p->values) a.push_back(to_string(q));
+      return a;
+    };
+    return ordered_json{{"begin", b.begin},
+                        {"end", b.end},
+                        {"instances", b.instances},
+                        {"hypothesis_held", b.hypothesis_held},
+                        {"decided", b.decided},
+                        {"hypothesis_undecided", b.hypothesis_undecided},
+                        {"first_drawn", point(b.first_drawn)},
+                        {"first_decided", point(b.first_decided)},
+                        {"undecided_reason", b.undecided_reason},
+                        {"violated", point(b.violated)},
+                        {"interrupted", b.interrupted},
+                        {"wall", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()}};
+  }
+
+  // The verdict unit's pieces, back from their results; `wall` adds up their times.
+  static std::vector<proofs::BaselinePiece> pieces(const proofs::Claim& c, const std::vector<ordered_json>& results,
+                                                   double& wall) {
+    std::vector<proofs::BaselinePiece> v;
+    auto point = [&](const ordered_json& j) -> std::optional<proofs::Point> {
+      if (j.is_null()) return std::nullopt;
+      proofs::Point p;
+      for (const auto& x : j) p.values.push_back(parse_rational(x.get<std::string>(), "a baseline piece"));
+      STABGEOM_CHECK(p.values.size() == c.parameters.size(), "a baseline piece's point has the wrong number of values");
+      return p;
+    };
+    for (const auto& r : results) {
+      const ordered_json& j = cluster::raise(r);
+      proofs::BaselinePiece b;
+      b.begin = j.at("begin").get<long>(), b.end = j.at("end").get<long>();
+      b.instances = j.at("instances").get<long>(), b.hypothesis_held = j.at("hypothesis_held").get<long>();
+      b.decided = j.at("decided").get<long>(), b.hypothesis_undecided = j.at("hypothesis_undecided").get<long>();
+      b.first_drawn = point(j.at("first_drawn")), b.first_decided = point(j.at("first_decided"));
+      b.undecided_reason = j.at("undecided_reason").get<std::string>();
+      b.violated = point(j.at("violated"));
+      b.interrupted = j.at("interrupted").get<bool>();
+      wall += j.at("wall").get<double>();
+      v.push_back(std::move(b));
+    }
+    return v;
+  }
+
+  // By plan unit: the results of the verdict units.
+  std::vector<ordered_json> verdicts(std::vector<ordered_json>& results) const {
+    std::vector<ordered_json> v;
+    for (const auto u : verdict_) v.push_back(std::move(results[u]));
+    return v;
+  }
+
+  cluster::Units units;
+
+ private:
+  const Plan& plan_;
+  long budget_;
+  std::vector<Slot> slots_;
+  std::vector<std::size_t> verdict_;  // by plan unit
+};
+
 // Under MPI the ranks are the parallelism: one search thread each unless told otherwise.
 int search_threads(int threads) { return threads == 0 && cluster::size() > 1 ? 1 : threads; }
 
@@ -515,19 +624,24 @@ int run_check_files(const CheckOptions& o, std::ostream& out) {
   std::vector<Item> items;
   for (const auto& f : files) items.push_back({&f.claim, &f});
   Plan plan(items);
-  cluster::Units units;
-  units.cost = plan.costs();
+  Sampling sampling(plan, [](std::size_t) { return true; }, o.budget);
+  cluster::Units& units = sampling.units;
   const int threads = search_threads(o.threads);
-  units.work = [&](std::size_t u, const std::vector<ordered_json>&) {
-    const Plan::Unit& unit = plan.units()[u];
+  units.work = [&](std::size_t u, const std::vector<ordered_json>& pieces) {
+    if (sampling.slot(u).piece >= 0) return sampling.piece(u, o.seed, nullptr);
+    const Plan::Unit& unit = plan.units()[sampling.slot(u).of];
     const auto start = std::chrono::steady_clock::now();
     const proofs::Claim& c = plan.claim_of(unit);
-    const proofs::Verdict v = proofs::verify_search(c, {o.seed, o.budget, threads, 0, nullptr, false});
-    return unit_result(plan.target_of(unit), c, v, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    double wall = 0;
+    const proofs::SearchOptions so{o.seed, o.budget, threads, 0, nullptr, false};
+    const proofs::Verdict v = proofs::search_after(c, so, proofs::baseline_verdict(c, {o.seed, o.budget, nullptr},
+                                                                                   Sampling::pieces(c, pieces, wall)));
+    return unit_result(plan.target_of(unit), c, v,
+                       wall + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   };
   std::vector<ordered_json> judged = cluster::run(units);
   if (cluster::rank() != 0) return 0;
-  plan.take(std::move(judged));
+  plan.take(sampling.verdicts(judged));
   int code = 0;  // inconclusive (3) outranks not as expected (1)
   auto results = ordered_json::array();
   std::string text;
@@ -651,47 +765,44 @@ int run_verify(const VerifyOptions& o, std::ostream& out) {
   std::signal(SIGINT, on_interrupt);
   std::signal(SIGTERM, on_interrupt);
   const int threads = search_threads(o.threads);
-  auto judge = [&](const proofs::Claim& c) {
+  // The units: a claim, or one part of a claim judged in parts, each sampled in pieces
+  // (Sampling) unless the decision procedure decides it.
+  Plan plan(items, pending);
+  Sampling sampling(plan, [&](std::size_t p) { return !(o.prove && plan.units()[p].part); }, o.budget);
+  cluster::Units& units = sampling.units;
+  units.interrupt = &g_interrupt;
+  units.work = [&](std::size_t u, const std::vector<ordered_json>& pieces) {
+    if (sampling.slot(u).piece >= 0) return sampling.piece(u, o.seed, &g_interrupt);
+    const Plan::Unit& unit = plan.units()[sampling.slot(u).of];
+    reports::fault_point("claim-judging");
+    const auto start = std::chrono::steady_clock::now();
+    const proofs::Claim& c = plan.claim_of(unit);
     proofs::Verdict v;
-    if (g_interrupt) {
+    double wall = 0;  // the pieces' time
+    const std::vector<proofs::BaselinePiece> baseline = Sampling::pieces(c, pieces, wall);
+    if (g_interrupt && (baseline.empty() || (baseline.front().interrupted && baseline.front().instances == 0))) {
       v.id = c.id;
       v.verdict = proofs::Outcome::inconclusive;
       v.reason = "interrupted before this claim was judged";
       v.interrupted = true;
       v.seed = o.seed;
       v.budget = o.budget;
-    } else if (o.method == "random") {
-      v = proofs::verify_random(c, {o.seed, o.budget, &g_interrupt});
-    } else {
-      v = proofs::verify_search(c, {o.seed, o.budget, threads, o.seconds, &g_interrupt, !o.json});
-    }
-    return v;
-  };
-  // The units: a claim, or one part of a claim judged in parts.
-  Plan plan(items, pending);
-  cluster::Units units;
-  units.cost = plan.costs();
-  units.interrupt = &g_interrupt;
-  units.work = [&](std::size_t u, const std::vector<ordered_json>&) {
-    const Plan::Unit& unit = plan.units()[u];
-    reports::fault_point("claim-judging");
-    const auto start = std::chrono::steady_clock::now();
-    const proofs::Claim& c = plan.claim_of(unit);
-    proofs::Verdict v;
-    if (unit.part && o.prove && !g_interrupt) {
+    } else if (unit.part && o.prove) {
       proofs::ProveOptions po;
       po.timeout = o.timeout, po.seed = o.seed, po.budget = o.budget, po.threads = threads;
       v = proofs::prove_part(*unit.part, po);
     } else {
-      v = judge(c);
+      v = proofs::baseline_verdict(c, {o.seed, o.budget, &g_interrupt}, baseline);
+      if (o.method != "random") v = proofs::search_after(c, {o.seed, o.budget, threads, o.seconds, &g_interrupt, !o.json}, v);
     }
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double seconds = wall + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return unit_result(plan.target_of(unit), c, v, seconds);
   };
   // Each finished claim goes into the checkpoint at once; a claim cut short is not done:
   // a resumed run judges it again.
   units.done = [&](std::size_t u, const ordered_json& result) {
-    const std::optional<std::size_t> k = plan.finished(u, result);
+    if (sampling.slot(u).piece >= 0) return;
+    const std::optional<std::size_t> k = plan.finished(sampling.slot(u).of, result);
     if (o.checkpoint.empty() || !k || plan.failed(*k) || plan.combined(*k).verdict.interrupted) return;
     const ordered_json e = plan.entry(*k);
     const proofs::Claim& claim = *items[*k].claim;
@@ -708,7 +819,7 @@ int run_verify(const VerifyOptions& o, std::ostream& out) {
   // scheduler's SIGTERM must not kill it there.
   if (cluster::size() == 1) std::signal(SIGINT, SIG_DFL), std::signal(SIGTERM, SIG_DFL);
   if (cluster::rank() != 0) return 0;
-  plan.take(std::move(judged));
+  plan.take(sampling.verdicts(judged));
   // The merge, in the claims' order: resumed entries and judged units alike.
   auto results = ordered_json::array();
   std::string text;

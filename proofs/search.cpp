@@ -159,7 +159,10 @@ void execute(Run& run, const Space& space, Shared shared) {
 
 Verdict verify_search(const Claim& claim, const SearchOptions& o) {
   // The exact random baseline first: its points are decided exactly.
-  Verdict v = o.baseline ? verify_random(claim, {o.seed, o.budget, o.interrupt}) : Verdict{};
+  return search_after(claim, o, o.baseline ? verify_random(claim, {o.seed, o.budget, o.interrupt}) : Verdict{});
+}
+
+Verdict search_after(const Claim& claim, const SearchOptions& o, Verdict v) {
   if (v.interrupted) return v;
   if (!o.baseline) {
     v.id = claim.id, v.seed = o.seed, v.budget = o.budget, v.verdict = Outcome::confirmed, v.strength = Strength::no_counterexample;

@@ -45,4 +45,9 @@ struct SearchOptions {
 // search's worst case (Verdict::worst_case).
 Verdict verify_search(const Claim& claim, const SearchOptions& options);
 
+// The part of verify_search after the baseline, from the baseline's verdict (that of
+// verify_random, or of baseline_verdict over its pieces; an empty Verdict when
+// options.baseline is off).
+Verdict search_after(const Claim& claim, const SearchOptions& options, Verdict baseline);
+
 }  // namespace stabgeom::proofs

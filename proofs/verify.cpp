@@ -61,6 +61,14 @@ Point draw(const Claim& c, SplitMix& rng) {
   return p;
 }
 
+// How many numbers draw() takes from the generator: the same for every point of a claim.
+std::uint64_t draws_per_point(const Claim& c) {
+  std::uint64_t n = c.boundaries.empty() ? 0 : 1;
+  for (const Parameter& par : c.parameters)
+    if (par.lo != par.hi) n += par.integer || par.special.empty() ? 1 : 2;
+  return n;
+}
+
 }  // namespace
 
 std::string_view to_string(Outcome o) {
@@ -163,28 +171,22 @@ Certificate certificate_at(const Claim& claim, const Point& p) {
   return Certificate{p, claim.evaluate(p), check_command(claim, p)};
 }
 
-Verdict verify_random(const Claim& claim, const VerifyOptions& o) {
-  Verdict v;
-  v.id = claim.id;
-  v.seed = o.seed;
-  v.budget = o.budget;
+long baseline_points(const Claim& claim, long budget) { return is_one_point(claim.parameters) ? 1 : budget; }
+
+BaselinePiece baseline_piece(const Claim& claim, const VerifyOptions& o, long begin, long end) {
+  BaselinePiece piece;
+  piece.begin = begin, piece.end = end;
   SplitMix rng{o.seed ^ fnv1a(claim.id)};
-  std::string undecided_reason;
-  // A space of one point (every parameter fixed, or none) is decided by one evaluation.
-  const bool one_point = is_one_point(claim.parameters);
-  long hypothesis_undecided = 0;
-  for (long k = 0; k < (one_point ? 1 : o.budget); ++k) {
+  // Past the points before this piece: splitmix64 adds a constant per number drawn.
+  rng.state += static_cast<std::uint64_t>(begin) * draws_per_point(claim) * 0x9e3779b97f4a7c15ULL;
+  for (long k = begin; k < end; ++k) {
     if (o.interrupt && o.interrupt->load()) {
-      v.verdict = Outcome::inconclusive;
-      v.strength = Strength::none;
-      v.interrupted = true;
-      v.reason = "interrupted after " + std::to_string(k) + " of " + std::to_string(o.budget) +
-                 " exact points; no certificate yet";
-      return v;
+      piece.interrupted = true;
+      return piece;
     }
     const Point p = draw(claim, rng);
-    ++v.instances;
-    if (!v.representative) v.representative = p;
+    ++piece.instances;
+    if (!piece.first_drawn) piece.first_drawn = p;
     Evaluation e;
     try {
       e = claim.evaluate(p);
@@ -195,21 +197,58 @@ Verdict verify_random(const Claim& claim, const VerifyOptions& o) {
     }
     if (e.hypothesis != Truth::yes) {
       if (e.hypothesis == Truth::unknown) {
-        ++hypothesis_undecided;
-        if (undecided_reason.empty()) undecided_reason = e.detail;
+        ++piece.hypothesis_undecided;
+        if (piece.undecided_reason.empty()) piece.undecided_reason = e.detail;
       }
       continue;
     }
-    ++v.hypothesis_held;
+    ++piece.hypothesis_held;
     if (e.conclusion == Truth::unknown) {
-      if (undecided_reason.empty()) undecided_reason = e.detail;
+      if (piece.undecided_reason.empty()) piece.undecided_reason = e.detail;
       continue;
     }
-    ++v.decided;
-    if (v.decided == 1) v.representative = p;
+    ++piece.decided;
+    if (!piece.first_decided) piece.first_decided = p;
     if (e.conclusion == Truth::no) {
+      piece.violated = p;
+      return piece;
+    }
+  }
+  return piece;
+}
+
+Verdict verify_random(const Claim& claim, const VerifyOptions& o) {
+  return baseline_verdict(claim, o, {baseline_piece(claim, o, 0, baseline_points(claim, o.budget))});
+}
+
+Verdict baseline_verdict(const Claim& claim, const VerifyOptions& o, const std::vector<BaselinePiece>& pieces) {
+  Verdict v;
+  v.id = claim.id;
+  v.seed = o.seed;
+  v.budget = o.budget;
+  std::string undecided_reason;
+  const bool one_point = is_one_point(claim.parameters);
+  long hypothesis_undecided = 0;
+  for (const BaselinePiece& piece : pieces) {
+    if (piece.interrupted) {
+      v.verdict = Outcome::inconclusive;
+      v.strength = Strength::none;
+      v.interrupted = true;
+      v.reason = "interrupted after " + std::to_string(piece.begin + piece.instances) + " of " + std::to_string(o.budget) +
+                 " exact points; no certificate yet";
+      return v;
+    }
+    v.instances += piece.instances;
+    if (!v.representative) v.representative = piece.first_drawn;
+    if (piece.first_decided && v.decided == 0) v.representative = piece.first_decided;
+    v.hypothesis_held += piece.hypothesis_held;
+    v.decided += piece.decided;
+    hypothesis_undecided += piece.hypothesis_undecided;
+    if (undecided_reason.empty()) undecided_reason = piece.undecided_reason;
+    if (piece.violated) {
+      const Point& p = *piece.violated;
       v.verdict = Outcome::refuted;
-      v.found = Certificate{p, e, check_command(claim, p)};
+      v.found = Certificate{p, claim.evaluate(p), check_command(claim, p)};
       v.certificate = certificate_at(claim, shrink(claim, p));
       v.reason = v.certificate->evaluation.detail;
       return v;

@@ -126,6 +126,25 @@ struct VerifyOptions {
 
 Verdict verify_random(const Claim& claim, const VerifyOptions& options);
 
+// The same in pieces, for sharing one claim's points out (cli/cluster.hpp): a piece
+// evaluates the points [begin, end) of the sequence verify_random draws (the generator
+// jumps past the points before `begin` at no cost), and baseline_verdict joins the
+// pieces, in order, into verify_random's verdict.
+struct BaselinePiece {
+  long begin = 0, end = 0;
+  long instances = 0, hypothesis_held = 0, decided = 0, hypothesis_undecided = 0;
+  std::optional<Point> first_drawn, first_decided;
+  std::string undecided_reason;  // the first
+  std::optional<Point> violated;  // the first point that refutes: the piece stops there
+  bool interrupted = false;
+};
+// How many points the pieces of a baseline of `budget` points take each (the last fewer).
+inline constexpr long kBaselinePiece = 250;
+// The number of points verify_random evaluates: 1 for a space of one point, else budget.
+long baseline_points(const Claim& claim, long budget);
+BaselinePiece baseline_piece(const Claim& claim, const VerifyOptions& options, long begin, long end);
+Verdict baseline_verdict(const Claim& claim, const VerifyOptions& options, const std::vector<BaselinePiece>& pieces);
+
 // The command that evaluates a claim at a point: "stabgeom check ID --params ...".
 std::string check_command(const Claim& claim, const Point& p);
 

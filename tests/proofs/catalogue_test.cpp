@@ -1,6 +1,7 @@
 // The claim model, the built-in catalogue and the random verdicts.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <set>
@@ -85,6 +86,45 @@ TEST_CASE("verdicts are reproducible and certificates re-check", "[proofs][verif
     // A reviewer gets something to re-check beyond the claim's own evaluation.
     CHECK_FALSE(a.certificate->evaluation.witnesses.empty());
   }
+}
+
+TEST_CASE("the baseline in pieces is the baseline", "[proofs][verify]") {
+  // Claims with boundary manifolds, parameters with boundary cases and integer ones: the
+  // generator's jump past a piece's first points must land where drawing them would.
+  std::vector<const proofs::Claim*> claims;
+  for (const auto& c : proofs::catalogue()) {
+    bool special = false, integer = false;
+    for (const auto& p : c.parameters) special |= !p.special.empty(), integer |= p.integer && p.lo != p.hi;
+    if (c.id.rfind("nik22.n5.lemma2", 0) == 0 || c.id.rfind("gk23.radial", 0) == 0 || (special && claims.size() < 6) ||
+        (integer && claims.size() < 8))
+      claims.push_back(&c);
+  }
+  REQUIRE(claims.size() >= 4);
+  for (const proofs::Claim* c : claims) {
+    INFO(c->id);
+    const proofs::VerifyOptions o{3, 12};
+    const proofs::Verdict whole = proofs::verify_random(*c, o);
+    // One point a piece: the first decided point and the refuting one come from later pieces.
+    std::vector<proofs::BaselinePiece> pieces;
+    for (long k = 0; k < proofs::baseline_points(*c, 12); ++k) pieces.push_back(proofs::baseline_piece(*c, o, k, k + 1));
+    const proofs::Verdict joined = proofs::baseline_verdict(*c, o, pieces);
+    CHECK(joined.verdict == whole.verdict);
+    CHECK(joined.strength == whole.strength);
+    CHECK(joined.reason == whole.reason);
+    CHECK(joined.instances == whole.instances);
+    CHECK(joined.decided == whole.decided);
+    CHECK(joined.hypothesis_held == whole.hypothesis_held);
+    REQUIRE(joined.representative.has_value() == whole.representative.has_value());
+    if (whole.representative) CHECK(joined.representative->values == whole.representative->values);
+    REQUIRE(joined.certificate.has_value() == whole.certificate.has_value());
+    if (whole.certificate) CHECK(joined.certificate->point.values == whole.certificate->point.values);
+  }
+  // A piece that starts later draws the later points: not those of the first piece.
+  const proofs::Claim& c = **std::find_if(claims.begin(), claims.end(),
+                                          [](const proofs::Claim* x) { return proofs::baseline_points(*x, 12) == 12; });
+  const auto first = proofs::baseline_piece(c, {3, 12}, 0, 1), later = proofs::baseline_piece(c, {3, 12}, 5, 6);
+  REQUIRE((first.first_drawn && later.first_drawn));
+  CHECK(first.first_drawn->values != later.first_drawn->values);
 }
 
 TEST_CASE("the printed Stodola criterion fails on a classic cubic", "[proofs][catalogue]") {
