@@ -509,12 +509,16 @@ class Sampling {
  public:
   struct Slot {
     std::size_t of;  // the plan's unit
-    long piece;      // -1: the verdict
+    long piece;      // a piece of the baseline, or -1
+    int run = -1;    // a run of the search, or -1 (both -1: the verdict)
   };
 
   // `sampled(p)`: whether plan unit p samples (a part that the decision procedure decides
-  // does not).
-  Sampling(const Plan& plan, const std::function<bool(std::size_t)>& sampled, long budget) : plan_(plan), budget_(budget) {
+  // does not). With `runs`, each of the search's NLopt runs is a unit too (waiting for the
+  // pieces: whether the baseline refuted the claim steers them); without, the verdict
+  // unit runs them on its threads.
+  Sampling(const Plan& plan, const std::function<bool(std::size_t)>& sampled, long budget, bool runs = false)
+      : plan_(plan), budget_(budget) {
     const std::vector<double> costs = plan.costs();
     for (std::size_t p = 0; p < plan.units().size(); ++p) {
       std::vector<std::size_t> mine;
@@ -527,6 +531,15 @@ class Sampling {
           const long size = std::min(proofs::kBaselinePiece, points - k * proofs::kBaselinePiece);
           units.cost.push_back(costs[p] * static_cast<double>(size) / static_cast<double>(points));
           units.after.emplace_back();
+        }
+        if (runs) {
+          const std::vector<std::size_t> pieces = mine;
+          for (int r = 0; r < proofs::kSearchRuns; ++r) {
+            mine.push_back(slots_.size());
+            slots_.push_back({p, -1, r});
+            units.cost.push_back(costs[p] / proofs::kSearchRuns);
+            units.after.push_back(pieces);
+          }
         }
       }
       verdict_.push_back(slots_.size());
@@ -564,6 +577,88 @@ class Sampling {
                         {"violated", point(b.violated)},
                         {"interrupted", b.interrupted},
                         {"wall", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()}};
+  }
+
+  // A run's unit, from the pieces' results: the run, or null where the search makes none.
+  ordered_json run(std::size_t u, const proofs::SearchOptions& so, const std::vector<ordered_json>& pieces) const {
+    const auto start = std::chrono::steady_clock::now();
+    const Slot& s = slots_[u];
+    const proofs::Claim& c = plan_.claim_of(plan_.units()[s.of]);
+    double wall = 0;
+    bool refuted = false;  // as baseline_verdict decides: the first piece cut short or refuting
+    for (const auto& b : Sampling::pieces(c, pieces, wall)) {
+      if (b.interrupted) return ordered_json{{"run", nullptr}, {"wall", 0.0}};  // the verdict is "interrupted"
+      if (b.violated) {
+        refuted = true;
+        break;
+      }
+    }
+    const auto r = proofs::search_run(c, so, refuted, s.run);
+    if (!r) return ordered_json{{"run", nullptr}, {"wall", 0.0}};
+    auto hex = [](double x) {
+      char b[40];
+      std::snprintf(b, sizeof b, "%a", x);  // exact: the merge must see the bits the run saw
+      return std::string(b);
+    };
+    auto hexes = [&](const std::vector<double>& u) {
+      auto a = ordered_json::array();
+      for (const double x : u) a.push_back(hex(x));
+      return a;
+    };
+    auto candidates = ordered_json::array();
+    for (const auto& x : r->candidates) candidates.push_back(hexes(x));
+    return ordered_json{{"run",
+                         {{"candidates", candidates},
+                          {"candidate_at", r->candidate_at},
+                          {"best", hex(r->best)},
+                          {"best_u", hexes(r->best_u)},
+                          {"best_at", r->best_at},
+                          {"evaluations", r->evaluations}}},
+                        {"wall", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()}};
+  }
+
+  // The verdict unit's inputs: the pieces' results, then (with runs) the runs'.
+  std::pair<std::vector<ordered_json>, std::vector<ordered_json>> inputs(std::size_t u, const std::vector<ordered_json>& all) const {
+    std::vector<ordered_json> pieces, runs;
+    for (std::size_t i = 0; i < all.size(); ++i) {
+      const Slot& s = slots_[units.after[u][i]];
+      (s.run >= 0 ? runs : pieces).push_back(all[i]);
+    }
+    return {pieces, runs};
+  }
+
+  // The runs back from their results (all of them, or none where the search made none).
+  static std::optional<std::vector<proofs::SearchRunResult>> runs(const std::vector<ordered_json>& results, double& wall) {
+    std::vector<proofs::SearchRunResult> v;
+    auto real = [](const ordered_json& j) {
+      const std::string t = j.get<std::string>();
+      char* end = nullptr;
+      const double x = std::strtod(t.c_str(), &end);
+      STABGEOM_CHECK(end && *end == '\0', "a search run's number " + t + " does not read back");
+      return x;
+    };
+    auto reals = [&](const ordered_json& a) {
+      std::vector<double> u;
+      for (const auto& x : a) u.push_back(real(x));
+      return u;
+    };
+    for (const auto& r : results) {
+      const ordered_json& j = cluster::raise(r);
+      wall += j.at("wall").get<double>();
+      if (j.at("run").is_null()) continue;
+      const ordered_json& x = j["run"];
+      proofs::SearchRunResult run;
+      for (const auto& c : x.at("candidates")) run.candidates.push_back(reals(c));
+      run.candidate_at = x.at("candidate_at").get<std::vector<long>>();
+      run.best = real(x.at("best"));
+      run.best_u = reals(x.at("best_u"));
+      run.best_at = x.at("best_at").get<long>();
+      run.evaluations = x.at("evaluations").get<long>();
+      v.push_back(std::move(run));
+    }
+    if (v.empty()) return std::nullopt;
+    STABGEOM_CHECK(v.size() == results.size(), "some runs of a search were made and some not");
+    return v;
   }
 
   // The verdict unit's pieces, back from their results; `wall` adds up their times.
@@ -624,18 +719,22 @@ int run_check_files(const CheckOptions& o, std::ostream& out) {
   std::vector<Item> items;
   for (const auto& f : files) items.push_back({&f.claim, &f});
   Plan plan(items);
-  Sampling sampling(plan, [](std::size_t) { return true; }, o.budget);
+  Sampling sampling(plan, [](std::size_t) { return true; }, o.budget, cluster::size() > 1);
   cluster::Units& units = sampling.units;
   const int threads = search_threads(o.threads);
-  units.work = [&](std::size_t u, const std::vector<ordered_json>& pieces) {
+  const proofs::SearchOptions so{o.seed, o.budget, threads, 0, nullptr, false};
+  units.work = [&](std::size_t u, const std::vector<ordered_json>& inputs) {
     if (sampling.slot(u).piece >= 0) return sampling.piece(u, o.seed, nullptr);
+    if (sampling.slot(u).run >= 0) return sampling.run(u, so, inputs);
     const Plan::Unit& unit = plan.units()[sampling.slot(u).of];
     const auto start = std::chrono::steady_clock::now();
     const proofs::Claim& c = plan.claim_of(unit);
     double wall = 0;
-    const proofs::SearchOptions so{o.seed, o.budget, threads, 0, nullptr, false};
-    const proofs::Verdict v = proofs::search_after(c, so, proofs::baseline_verdict(c, {o.seed, o.budget, nullptr},
-                                                                                   Sampling::pieces(c, pieces, wall)));
+    const auto [pieces, run_results] = sampling.inputs(u, inputs);
+    const auto baseline = Sampling::pieces(c, pieces, wall);
+    const auto runs = Sampling::runs(run_results, wall);
+    const proofs::Verdict v =
+        proofs::search_after(c, so, proofs::baseline_verdict(c, {o.seed, o.budget, nullptr}, baseline), runs ? &*runs : nullptr);
     return unit_result(plan.target_of(unit), c, v,
                        wall + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   };
@@ -768,18 +867,24 @@ int run_verify(const VerifyOptions& o, std::ostream& out) {
   // The units: a claim, or one part of a claim judged in parts, each sampled in pieces
   // (Sampling) unless the decision procedure decides it.
   Plan plan(items, pending);
-  Sampling sampling(plan, [&](std::size_t p) { return !(o.prove && plan.units()[p].part); }, o.budget);
+  // Under mpirun the NLopt runs are units too, unless --seconds limits the search as a whole.
+  const bool split_runs = cluster::size() > 1 && o.method != "random" && o.seconds == 0;
+  Sampling sampling(plan, [&](std::size_t p) { return !(o.prove && plan.units()[p].part); }, o.budget, split_runs);
   cluster::Units& units = sampling.units;
   units.interrupt = &g_interrupt;
-  units.work = [&](std::size_t u, const std::vector<ordered_json>& pieces) {
+  const proofs::SearchOptions so{o.seed, o.budget, threads, o.seconds, &g_interrupt, !o.json};
+  units.work = [&](std::size_t u, const std::vector<ordered_json>& inputs) {
     if (sampling.slot(u).piece >= 0) return sampling.piece(u, o.seed, &g_interrupt);
+    if (sampling.slot(u).run >= 0) return sampling.run(u, so, inputs);
     const Plan::Unit& unit = plan.units()[sampling.slot(u).of];
     reports::fault_point("claim-judging");
     const auto start = std::chrono::steady_clock::now();
     const proofs::Claim& c = plan.claim_of(unit);
     proofs::Verdict v;
-    double wall = 0;  // the pieces' time
+    double wall = 0;  // the pieces' and the runs' time
+    const auto [pieces, run_results] = sampling.inputs(u, inputs);
     const std::vector<proofs::BaselinePiece> baseline = Sampling::pieces(c, pieces, wall);
+    const auto runs = Sampling::runs(run_results, wall);
     if (g_interrupt && (baseline.empty() || (baseline.front().interrupted && baseline.front().instances == 0))) {
       v.id = c.id;
       v.verdict = proofs::Outcome::inconclusive;
@@ -793,7 +898,7 @@ int run_verify(const VerifyOptions& o, std::ostream& out) {
       v = proofs::prove_part(*unit.part, po);
     } else {
       v = proofs::baseline_verdict(c, {o.seed, o.budget, &g_interrupt}, baseline);
-      if (o.method != "random") v = proofs::search_after(c, {o.seed, o.budget, threads, o.seconds, &g_interrupt, !o.json}, v);
+      if (o.method != "random") v = proofs::search_after(c, so, v, runs ? &*runs : nullptr);
     }
     const double seconds = wall + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return unit_result(plan.target_of(unit), c, v, seconds);
@@ -801,7 +906,7 @@ int run_verify(const VerifyOptions& o, std::ostream& out) {
   // Each finished claim goes into the checkpoint at once; a claim cut short is not done:
   // a resumed run judges it again.
   units.done = [&](std::size_t u, const ordered_json& result) {
-    if (sampling.slot(u).piece >= 0) return;
+    if (sampling.slot(u).piece >= 0 || sampling.slot(u).run >= 0) return;  // not a verdict
     const std::optional<std::size_t> k = plan.finished(sampling.slot(u).of, result);
     if (o.checkpoint.empty() || !k || plan.failed(*k) || plan.combined(*k).verdict.interrupted) return;
     const ordered_json e = plan.entry(*k);

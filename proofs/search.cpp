@@ -162,59 +162,12 @@ Verdict verify_search(const Claim& claim, const SearchOptions& o) {
   return search_after(claim, o, o.baseline ? verify_random(claim, {o.seed, o.budget, o.interrupt}) : Verdict{});
 }
 
-Verdict search_after(const Claim& claim, const SearchOptions& o, Verdict v) {
-  if (v.interrupted) return v;
-  if (!o.baseline) {
-    v.id = claim.id, v.seed = o.seed, v.budget = o.budget, v.verdict = Outcome::confirmed, v.strength = Strength::no_counterexample;
-    v.reason = "search only (no exact baseline)";
-  }
-  const bool refuted_by_baseline = v.verdict == Outcome::refuted;
-  if ((refuted_by_baseline && !o.worst_case) || !claim.margin || (claim.proof && o.baseline)) {
-    if (!claim.margin) v.method = "random (no margin)";
-    return v;
-  }
-  v.method = "search";
-  Space space;
-  space.claim = &claim;
-  for (std::size_t i = 0; i < claim.parameters.size(); ++i)
-    if (claim.parameters[i].lo != claim.parameters[i].hi) space.free.push_back(i);
-  if (space.free.empty()) return v;
+namespace {
 
-  // The portfolio, restarted from seeded random points.
-  const nlopt::algorithm portfolio[] = {nlopt::GN_DIRECT_L, nlopt::GN_CRS2_LM, nlopt::GN_ISRES, nlopt::G_MLSL_LDS};
-  const long total = 20 * o.budget;
-  const int starts = 8;
-  std::vector<Run> runs;
-  std::uint64_t state = o.seed * 0x9e3779b97f4a7c15ULL + 0x632be59bd9b4e019ULL;
-  auto next = [&] {
-    state ^= state << 13, state ^= state >> 7, state ^= state << 17;
-    return state;
-  };
-  {
-    // Run 0: a uniform scan of the margin, an eighth of the budget, so that violations that
-    // are not thin cost about what random sampling pays for them.
-    Run r;
-    r.scan = true;
-    r.algorithm = nlopt::GN_DIRECT_L;  // unused
-    r.seed = next();
-    r.budget = std::max(20L, total / starts);
-    r.maximise = refuted_by_baseline;
-    runs.push_back(std::move(r));
-  }
-  for (int s = 0; s < starts; ++s) {
-    Run r;
-    r.algorithm = portfolio[s % 4];
-    r.seed = next();
-    r.budget = std::max(20L, total / starts);
-    for (std::size_t k = 0; k < space.free.size(); ++k) r.start.push_back(static_cast<double>(next() >> 11) * 0x1.0p-53);
-    r.maximise = refuted_by_baseline;
-    runs.push_back(std::move(r));
-  }
-  std::atomic<long> evaluations{0};
-  std::atomic<bool> stop{false};
-  const auto begin = Clock::now();
-  Shared shared{&space, nullptr, begin + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.seconds)),
-                o.seconds > 0, o.interrupt, &evaluations, &stop};
+// The runs on `o.threads` threads (0: all cores), with a live progress line on a terminal.
+void run_threads(std::vector<Run>& runs, const Space& space, const Shared& shared, const SearchOptions& o, const Claim& claim,
+                 long total, Clock::time_point begin) {
+  const std::atomic<long>& evaluations = *shared.total_evaluations;
   const unsigned threads = o.threads > 0 ? static_cast<unsigned>(o.threads)
                                          : std::max(1u, std::thread::hardware_concurrency());
   std::vector<std::thread> pool;
@@ -242,6 +195,110 @@ Verdict search_after(const Claim& claim, const SearchOptions& o, Verdict v) {
   if (ticker.joinable()) {
     ticker.join();
     std::fprintf(stderr, "\r%*s\r", 80, "");
+  }
+}
+
+// The space and the runs that search_after makes after a baseline; nullopt where it does
+// not search (see search_after for when).
+struct SearchPlan {
+  Space space;
+  std::vector<Run> runs;
+};
+
+bool searches(const Claim& claim, const SearchOptions& o, bool refuted_by_baseline) {
+  return !((refuted_by_baseline && !o.worst_case) || !claim.margin || (claim.proof && o.baseline));
+}
+
+std::optional<SearchPlan> plan_search(const Claim& claim, const SearchOptions& o, bool refuted_by_baseline) {
+  if (!searches(claim, o, refuted_by_baseline)) return std::nullopt;
+  SearchPlan plan;
+  Space& space = plan.space;
+  space.claim = &claim;
+  for (std::size_t i = 0; i < claim.parameters.size(); ++i)
+    if (claim.parameters[i].lo != claim.parameters[i].hi) space.free.push_back(i);
+  if (space.free.empty()) return std::nullopt;
+
+  // The portfolio, restarted from seeded random points.
+  const nlopt::algorithm portfolio[] = {nlopt::GN_DIRECT_L, nlopt::GN_CRS2_LM, nlopt::GN_ISRES, nlopt::G_MLSL_LDS};
+  const long total = 20 * o.budget;
+  const int starts = kSearchRuns - 1;
+  std::vector<Run>& runs = plan.runs;
+  std::uint64_t state = o.seed * 0x9e3779b97f4a7c15ULL + 0x632be59bd9b4e019ULL;
+  auto next = [&] {
+    state ^= state << 13, state ^= state >> 7, state ^= state << 17;
+    return state;
+  };
+  {
+    // Run 0: a uniform scan of the margin, an eighth of the budget, so that violations that
+    // are not thin cost about what random sampling pays for them.
+    Run r;
+    r.scan = true;
+    r.algorithm = nlopt::GN_DIRECT_L;  // unused
+    r.seed = next();
+    r.budget = std::max(20L, total / starts);
+    r.maximise = refuted_by_baseline;
+    runs.push_back(std::move(r));
+  }
+  for (int s = 0; s < starts; ++s) {
+    Run r;
+    r.algorithm = portfolio[s % 4];
+    r.seed = next();
+    r.budget = std::max(20L, total / starts);
+    for (std::size_t k = 0; k < space.free.size(); ++k) r.start.push_back(static_cast<double>(next() >> 11) * 0x1.0p-53);
+    r.maximise = refuted_by_baseline;
+    runs.push_back(std::move(r));
+  }
+  return plan;
+}
+
+}  // namespace
+
+std::optional<SearchRunResult> search_run(const Claim& claim, const SearchOptions& o, bool refuted_by_baseline, int r) {
+  auto plan = plan_search(claim, o, refuted_by_baseline);
+  if (!plan || r < 0 || static_cast<std::size_t>(r) >= plan->runs.size()) return std::nullopt;
+  std::atomic<long> evaluations{0};
+  std::atomic<bool> stop{false};
+  Shared shared{&plan->space, nullptr,
+                Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.seconds)),
+                o.seconds > 0, o.interrupt, &evaluations, &stop};
+  Run& run = plan->runs[static_cast<std::size_t>(r)];
+  execute(run, plan->space, shared);
+  return SearchRunResult{run.candidates, run.candidate_at, run.best, run.best_u, run.best_at, run.evaluations};
+}
+
+Verdict search_after(const Claim& claim, const SearchOptions& o, Verdict v, const std::vector<SearchRunResult>* given) {
+  if (v.interrupted) return v;
+  if (!o.baseline) {
+    v.id = claim.id, v.seed = o.seed, v.budget = o.budget, v.verdict = Outcome::confirmed, v.strength = Strength::no_counterexample;
+    v.reason = "search only (no exact baseline)";
+  }
+  const bool refuted_by_baseline = v.verdict == Outcome::refuted;
+  if (!searches(claim, o, refuted_by_baseline)) {
+    if (!claim.margin) v.method = "random (no margin)";
+    return v;
+  }
+  v.method = "search";
+  auto plan = plan_search(claim, o, refuted_by_baseline);
+  if (!plan) return v;
+  const Space& space = plan->space;
+  std::vector<Run>& runs = plan->runs;
+  const long total = 20 * o.budget;
+  std::atomic<long> evaluations{0};
+  std::atomic<bool> stop{false};
+  const auto begin = Clock::now();
+  Shared shared{&space, nullptr, begin + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.seconds)),
+                o.seconds > 0, o.interrupt, &evaluations, &stop};
+  if (given) {  // the runs ran elsewhere (search_run): their results, in run order
+    STABGEOM_CHECK(given->size() == runs.size(), "a search was given " + std::to_string(given->size()) + " runs' results");
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+      const SearchRunResult& g = (*given)[i];
+      Run& r = runs[i];
+      r.candidates = g.candidates, r.candidate_at = g.candidate_at, r.best = g.best, r.best_u = g.best_u;
+      r.best_at = g.best_at, r.evaluations = g.evaluations;
+      evaluations += g.evaluations;
+    }
+  } else {
+    run_threads(runs, space, shared, o, claim, total, begin);
   }
   v.evaluations = evaluations.load();
   v.interrupted = (o.interrupt && o.interrupt->load()) || (o.seconds > 0 && Clock::now() > shared.deadline);

@@ -17,6 +17,8 @@
 
 #include <atomic>
 #include <cstdint>
+#include <optional>
+#include <vector>
 
 #include "proofs/verify.hpp"
 
@@ -45,9 +47,29 @@ struct SearchOptions {
 // search's worst case (Verdict::worst_case).
 Verdict verify_search(const Claim& claim, const SearchOptions& options);
 
+// The NLopt runs of a search: kSearchRuns of them (the uniform scan, then the eight NLopt
+// starts), each deterministic given the claim, the options and whether the baseline
+// refuted the claim. What a run found:
+inline constexpr int kSearchRuns = 9;
+struct SearchRunResult {
+  std::vector<std::vector<double>> candidates;  // points u in [0, 1]^free with a positive margin
+  std::vector<long> candidate_at;               // the run's evaluation count at each
+  double best = 0;                              // the largest margin, at best_u
+  std::vector<double> best_u;
+  long best_at = 0;
+  long evaluations = 0;
+};
+
 // The part of verify_search after the baseline, from the baseline's verdict (that of
 // verify_random, or of baseline_verdict over its pieces; an empty Verdict when
-// options.baseline is off).
-Verdict search_after(const Claim& claim, const SearchOptions& options, Verdict baseline);
+// options.baseline is off). With `runs`, the runs' results computed apart (search_run),
+// in run order, instead of running them: the same verdict.
+Verdict search_after(const Claim& claim, const SearchOptions& options, Verdict baseline,
+                     const std::vector<SearchRunResult>* runs = nullptr);
+
+// Run r of the search after a baseline that refuted the claim or not, for sharing the runs
+// out (cli/cluster.hpp); nullopt where search_after makes no run r. With options.seconds
+// the limit is per run, not per claim.
+std::optional<SearchRunResult> search_run(const Claim& claim, const SearchOptions& options, bool refuted_by_baseline, int r);
 
 }  // namespace stabgeom::proofs
