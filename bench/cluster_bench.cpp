@@ -7,11 +7,14 @@
 //   efficiency against the plain run of the same workload, measured just before.
 //     verify-all:    verify --all (the default budget 200);
 //     prove-all:     prove --all --timeout 2;
-//     search-large:  verify nik22.lemma3 --budget 5000 (one claim: one unit).
-// - Bound/<workload>/<N>: from the unit times of the plain run (its run.json: one time
-//   per work unit, a claim or one part of a claim judged in parts), the makespan of longest-first list scheduling on N ranks, and
-//   speedup_bound = (sum of the unit times) / makespan; it can never pass
-//   sum / longest unit (counter longest_s, the longest unit named in the label).
+//     search-large:  verify nik22.lemma3 --budget 5000 (one claim: 20 baseline pieces and
+//                    9 search runs under mpirun).
+// - Bound/<workload>/<N>: from the work units of the 2-rank run (its run.json's
+//   work_units: baseline pieces, search runs, provers, verdicts, each with its stage), the
+//   makespan of longest-first list scheduling on N ranks, and the longest chain of units
+//   that wait for each other (per claim or part, the longest unit of each stage, added).
+//   speedup_bound = (sum of the unit times) / max(makespan, chain); it can never pass
+//   sum / chain (counter chain_s, the longest chain named in the label).
 #include <benchmark/benchmark.h>
 
 #include <nlohmann/json.hpp>
@@ -44,7 +47,12 @@ const Workload kWorkloads[] = {
 };
 
 std::map<std::string, double> g_plain_seconds;             // workload -> plain wall time
-std::map<std::string, std::vector<std::pair<double, std::string>>> g_units;  // workload -> unit times
+struct WorkUnit {
+  std::string owner;  // claim (part)
+  int stage;
+  double seconds;
+};
+std::map<std::string, std::vector<WorkUnit>> g_units;  // workload -> the 2-rank run's work units
 
 std::string scratch(const std::string& name) { return (fs::temp_directory_path() / ("stabgeom-cluster-bench-" + name)).string(); }
 
@@ -71,17 +79,20 @@ void cluster(benchmark::State& state, const Workload& w, int ranks) {
   }
   if (ranks == 0) {
     g_plain_seconds[w.name] = seconds;
+  } else if (const auto it = g_plain_seconds.find(w.name); it != g_plain_seconds.end()) {
+    state.counters["speedup"] = it->second / seconds;
+    state.counters["efficiency"] = it->second / seconds / ranks;
+  }
+  if (ranks == 2) {  // the units as they are shared out
     std::ifstream in(out + "/run.json");
     const auto run = nlohmann::json::parse(in);
     auto& units = g_units[w.name];
     units.clear();
-    for (const auto& t : run["units"]) {
+    for (const auto& t : run["work_units"]) {
       const std::string part = t["part"].get<std::string>();
-      units.push_back({t["seconds"].get<double>(), t["claim"].get<std::string>() + (part.empty() ? "" : " (" + part + ")")});
+      units.push_back({t["claim"].get<std::string>() + (part.empty() ? "" : " (" + part + ")"), t["stage"].get<int>(),
+                       t["seconds"].get<double>()});
     }
-  } else if (const auto it = g_plain_seconds.find(w.name); it != g_plain_seconds.end()) {
-    state.counters["speedup"] = it->second / seconds;
-    state.counters["efficiency"] = it->second / seconds / ranks;
   }
   fs::remove_all(out);
 }
@@ -104,21 +115,31 @@ double makespan(std::vector<double> t, int n) {
 void bound(benchmark::State& state, const Workload& w, int ranks) {
   const auto it = g_units.find(w.name);
   if (it == g_units.end() || it->second.empty()) {
-    state.SkipWithError("run Cluster/<workload>/plain first (same filter)");
+    state.SkipWithError("run Cluster/<workload>/mpirun-2 first (same filter)");
     return;
   }
   std::vector<double> t;
   double sum = 0;
-  std::pair<double, std::string> longest{0, ""};
-  for (const auto& u : it->second) t.push_back(u.first), sum += u.first, longest = std::max(longest, u);
+  std::map<std::string, std::map<int, double>> stages;  // owner -> stage -> its longest unit
+  for (const auto& u : it->second) {
+    t.push_back(u.seconds), sum += u.seconds;
+    double& longest = stages[u.owner][u.stage];
+    longest = std::max(longest, u.seconds);
+  }
+  std::pair<double, std::string> chain{0, ""};
+  for (const auto& [owner, by_stage] : stages) {
+    double c = 0;
+    for (const auto& [stage, s] : by_stage) c += s;
+    chain = std::max(chain, {c, owner});
+  }
   double m = 0;
   for (auto _ : state) benchmark::DoNotOptimize(m = makespan(t, ranks));
   state.counters["units"] = static_cast<double>(t.size());
   state.counters["work_s"] = sum;
   state.counters["makespan_s"] = m;
-  state.counters["speedup_bound"] = sum / m;
-  state.counters["longest_s"] = longest.first;
-  state.SetLabel("longest unit: " + longest.second);
+  state.counters["chain_s"] = chain.first;
+  state.counters["speedup_bound"] = sum / std::max(m, chain.first);
+  state.SetLabel("longest chain: " + chain.second);
 }
 
 const int kRegistered = [] {

@@ -688,6 +688,21 @@ class Sampling {
     return v;
   }
 
+  // Every unit's wall time, for run.json (before verdicts() takes the results).
+  std::vector<reports::RunRecord::Work> work(const std::vector<ordered_json>& results) const {
+    std::vector<reports::RunRecord::Work> w;
+    for (std::size_t u = 0; u < slots_.size() && u < results.size(); ++u) {
+      const Slot& s = slots_[u];
+      const Plan::Unit& unit = plan_.units()[s.of];
+      const std::string what = s.piece >= 0 ? "baseline piece " + std::to_string(s.piece)
+                               : s.run >= 0 ? "search run " + std::to_string(s.run)
+                                            : "verdict";
+      w.push_back({plan_.claim_of(unit).id, unit.part ? unit.part->label : "", what, s.piece >= 0 ? 0 : s.run >= 0 ? 1 : 2,
+                   results[u].value("seconds", 0.0)});
+    }
+    return w;
+  }
+
   // By plan unit: the results of the verdict units.
   std::vector<ordered_json> verdicts(std::vector<ordered_json>& results) const {
     std::vector<ordered_json> v;
@@ -924,6 +939,7 @@ int run_verify(const VerifyOptions& o, std::ostream& out) {
   // scheduler's SIGTERM must not kill it there.
   if (cluster::size() == 1) std::signal(SIGINT, SIG_DFL), std::signal(SIGTERM, SIG_DFL);
   if (cluster::rank() != 0) return 0;
+  const std::vector<reports::RunRecord::Work> work = sampling.work(judged);
   plan.take(sampling.verdicts(judged));
   // The merge, in the claims' order: resumed entries and judged units alike.
   auto results = ordered_json::array();
@@ -943,6 +959,7 @@ int run_verify(const VerifyOptions& o, std::ostream& out) {
     run.started = utc_now();
     run.ranks = cluster::size();
     run.units = plan.unit_times();
+    run.work = work;
     reports::write_report(o.out, entries, run, "--out");
   }
   if (o.json)
@@ -1132,6 +1149,19 @@ int run_prove(const ProveCommandOptions& o, std::ostream& out) {
   };
   std::vector<ordered_json> proved = cluster::run(units);
   if (cluster::rank() != 0) return 0;
+  std::vector<reports::RunRecord::Work> work;  // every unit's wall time, for run.json
+  for (std::size_t u = 0; u < kinds.size() && u < proved.size(); ++u) {
+    const Plan::Unit& unit = plan.units()[kinds[u].of];
+    std::string what = "verdict";
+    int stage = 2;
+    if (kinds[u].prover >= 0) {
+      const proofs::Prover& p = provers[static_cast<std::size_t>(kinds[u].prover)];
+      what = std::string(p.backend == proofs::Backend::qepcad ? "qepcad" : "z3") + " (" +
+             std::string(proofs::solve::to_string(p.encoding)) + ")";
+      stage = p.backend == proofs::Backend::qepcad ? 1 : 0;
+    }
+    work.push_back({plan.claim_of(unit).id, unit.part ? unit.part->label : "", what, stage, proved[u].value("seconds", 0.0)});
+  }
   std::vector<ordered_json> verdicts;  // by plan unit
   for (const std::size_t u : verdict_unit) verdicts.push_back(std::move(proved[u]));
   plan.take(std::move(verdicts));
@@ -1151,6 +1181,7 @@ int run_prove(const ProveCommandOptions& o, std::ostream& out) {
     run.started = utc_now();
     run.ranks = cluster::size();
     run.units = plan.unit_times();
+    run.work = work;
     reports::write_report(o.out, entries, run, "--out");
   }
   if (o.json)

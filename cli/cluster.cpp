@@ -45,7 +45,7 @@ const std::vector<std::size_t>& needs(const Units& u, std::size_t i) {
 }
 
 // Runs unit i from the results it needs, catching what it throws into the result.
-ordered_json compute(const Units& u, std::size_t i, const std::vector<ordered_json>& inputs) {
+ordered_json compute_unit(const Units& u, std::size_t i, const std::vector<ordered_json>& inputs) {
   try {
     return ordered_json{{"ok", u.work(i, inputs)}};
   } catch (const Error& e) {
@@ -56,6 +56,14 @@ ordered_json compute(const Units& u, std::size_t i, const std::vector<ordered_js
   } catch (...) {
     return ordered_json{{"internal", "an unknown exception (from a library)"}};
   }
+}
+
+// The same, with the unit's wall time beside its result ("seconds").
+ordered_json compute(const Units& u, std::size_t i, const std::vector<ordered_json>& inputs) {
+  const auto start = std::chrono::steady_clock::now();
+  ordered_json r = compute_unit(u, i, inputs);
+  r["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r;
 }
 
 #ifdef STABGEOM_HAVE_MPI

@@ -71,8 +71,8 @@ struct Units {
   std::atomic<bool>* interrupt = nullptr;
 };
 
-// Runs every unit once across the ranks. On rank 0, the results by unit index; on the
-// other ranks, an empty vector. Collective.
+// Runs every unit once across the ranks. On rank 0, the results by unit index, each with
+// the unit's wall time ("seconds"); on the other ranks, an empty vector. Collective.
 std::vector<nlohmann::ordered_json> run(const Units& units);
 
 // A result that is an error: rethrows it (Error or InternalError); otherwise returns it.

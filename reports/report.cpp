@@ -324,6 +324,9 @@ std::string run_json(const std::vector<ReportEntry>& entries, const RunRecord& r
   for (const auto& e : entries) times.push_back({{"id", e.claim->id}, {"seconds", e.seconds}});
   auto units = ordered_json::array();
   for (const auto& u : run.units) units.push_back({{"claim", u.claim}, {"part", u.part}, {"seconds", u.seconds}});
+  auto work = ordered_json::array();
+  for (const auto& w : run.work)
+    work.push_back({{"claim", w.claim}, {"part", w.part}, {"what", w.what}, {"stage", w.stage}, {"seconds", w.seconds}});
   return ordered_json{{"schema", "stabgeom-run/1"},
                       {"version", build::version},
                       {"git_hash", build::git_hash()},
@@ -340,7 +343,8 @@ std::string run_json(const std::vector<ReportEntry>& entries, const RunRecord& r
                       {"seconds", run.seconds},
                       {"claims", times},
                       {"ranks", run.ranks},
-                      {"units", units}}
+                      {"units", units},
+                      {"work_units", work}}
              .dump(2) +
          "\n";
 }

@@ -48,6 +48,15 @@ struct RunRecord {
     double seconds = 0;
   };
   std::vector<Unit> units;
+  // Volatile: every unit of work as the run shared it out (cli/cluster.hpp): a piece of a
+  // claim's baseline, a search run, a prover on a part, a verdict; `stage` orders the
+  // units of one claim or part that wait for each other (0 first).
+  struct Work {
+    std::string claim, part, what;
+    int stage = 0;
+    double seconds = 0;
+  };
+  std::vector<Work> work;
 };
 
 // The command that reruns the verdict with the same seed, budget and method.
