@@ -26,9 +26,11 @@ using stabgeom::test::slurp;
 
 namespace {
 
-// A shell command in the scratch directory.
+// A shell command in the scratch directory. Not "cd DIR && COMMAND": a COMMAND that starts
+// with "X & ..." would run X in DIR and the rest where the test runs (the SIGTERM test
+// then waited 60 s for a checkpoint in the wrong directory).
 RunResult sh(const Scratch& s, const std::string& command) {
-  return run("/bin/sh", {"-c", "cd '" + s.dir.string() + "' && " + command});
+  return run("/bin/sh", {"-c", "cd '" + s.dir.string() + "' || exit 2; " + command});
 }
 
 const std::string kExe = std::string("'") + STABGEOM_EXE + "'";
