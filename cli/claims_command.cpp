@@ -500,6 +500,31 @@ class Plan {
   std::map<std::size_t, Rebuilt> combined_;
 };
 
+// A point as it travels between ranks: its values as exact rationals, in parameter order.
+ordered_json point_json(const proofs::Point& p) {
+  auto a = ordered_json::array();
+  for (const auto& q : p.values) a.push_back(to_string(q));
+  return a;
+}
+
+proofs::Point point_of(const ordered_json& j, const proofs::Claim& c, const std::string& what) {
+  proofs::Point p;
+  for (const auto& x : j) p.values.push_back(parse_rational(x.get<std::string>(), what));
+  STABGEOM_CHECK(p.values.size() == c.parameters.size(), what + " has the wrong number of values");
+  return p;
+}
+
+// A unit's wall time, as cluster::run measured it beside its result.
+double unit_seconds(const ordered_json& result) { return result.value("seconds", 0.0); }
+
+// The time of the units a unit waited for (a verdict's pieces and runs, a part's provers):
+// a claim's time is theirs and its verdict's.
+double waited_seconds(const std::vector<ordered_json>& inputs) {
+  double t = 0;
+  for (const auto& r : inputs) t += unit_seconds(r);
+  return t;
+}
+
 // A sampled verdict in units: the exact baseline's points in pieces of
 // proofs::kBaselinePiece, side by side on the ranks, then the verdict unit, which waits for
 // them, joins them (baseline_verdict) and runs the NLopt search. In a plain run the units
@@ -553,20 +578,13 @@ class Sampling {
 
   // A piece's unit: its points, evaluated.
   ordered_json piece(std::size_t u, std::uint64_t seed, const std::atomic<bool>* interrupt) const {
-    const auto start = std::chrono::steady_clock::now();
     const Slot& s = slots_[u];
     const proofs::Claim& c = plan_.claim_of(plan_.units()[s.of]);
     const long points = proofs::baseline_points(c, budget_);
     const long begin = s.piece * proofs::kBaselinePiece, end = std::min(points, begin + proofs::kBaselinePiece);
     const proofs::BaselinePiece b = proofs::baseline_piece(c, {seed, budget_, interrupt}, begin, end);
-    auto point = [&](const std::optional<proofs::Point>& p) {
-      if (!p) return ordered_json();
-      auto a = ordered_json::array();
-      for (const auto& q : p->values) a.push_back(to_string(q));
-      return a;
-    };
+    auto point = [](const std::optional<proofs::Point>& p) { return p ? point_json(*p) : ordered_json(); };
     return ordered_json{{"begin", b.begin},
-                        {"end", b.end},
                         {"instances", b.instances},
                         {"hypothesis_held", b.hypothesis_held},
                         {"decided", b.decided},
@@ -575,34 +593,25 @@ class Sampling {
                         {"first_decided", point(b.first_decided)},
                         {"undecided_reason", b.undecided_reason},
                         {"violated", point(b.violated)},
-                        {"interrupted", b.interrupted},
-                        {"wall", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()}};
+                        {"interrupted", b.interrupted}};
   }
 
   // A run's unit, from the pieces' results: the run, or null where the search makes none.
   ordered_json run(std::size_t u, const proofs::SearchOptions& so, const std::vector<ordered_json>& pieces) const {
-    const auto start = std::chrono::steady_clock::now();
     const Slot& s = slots_[u];
     const proofs::Claim& c = plan_.claim_of(plan_.units()[s.of]);
-    double wall = 0;
-    bool refuted = false;  // as baseline_verdict decides: the first piece cut short or refuting
-    for (const auto& b : Sampling::pieces(c, pieces, wall)) {
-      if (b.interrupted) return ordered_json{{"run", nullptr}, {"wall", 0.0}};  // the verdict is "interrupted"
-      if (b.violated) {
-        refuted = true;
-        break;
-      }
-    }
-    const auto r = proofs::search_run(c, so, refuted, s.run);
-    if (!r) return ordered_json{{"run", nullptr}, {"wall", 0.0}};
+    const std::optional<bool> refuted = proofs::baseline_refutes(Sampling::pieces(c, pieces));
+    if (!refuted) return ordered_json{{"run", nullptr}};  // the verdict is "interrupted"
+    const auto r = proofs::search_run(c, so, *refuted, s.run);
+    if (!r) return ordered_json{{"run", nullptr}};
     auto hex = [](double x) {
       char b[40];
       std::snprintf(b, sizeof b, "%a", x);  // exact: the merge must see the bits the run saw
       return std::string(b);
     };
-    auto hexes = [&](const std::vector<double>& u) {
+    auto hexes = [&](const std::vector<double>& xs) {
       auto a = ordered_json::array();
-      for (const double x : u) a.push_back(hex(x));
+      for (const double x : xs) a.push_back(hex(x));
       return a;
     };
     auto candidates = ordered_json::array();
@@ -613,8 +622,7 @@ class Sampling {
                           {"best", hex(r->best)},
                           {"best_u", hexes(r->best_u)},
                           {"best_at", r->best_at},
-                          {"evaluations", r->evaluations}}},
-                        {"wall", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()}};
+                          {"evaluations", r->evaluations}}}};
   }
 
   // The verdict unit's inputs: the pieces' results, then (with runs) the runs'.
@@ -628,7 +636,7 @@ class Sampling {
   }
 
   // The runs back from their results (all of them, or none where the search made none).
-  static std::optional<std::vector<proofs::SearchRunResult>> runs(const std::vector<ordered_json>& results, double& wall) {
+  static std::optional<std::vector<proofs::SearchRunResult>> runs(const std::vector<ordered_json>& results) {
     std::vector<proofs::SearchRunResult> v;
     auto real = [](const ordered_json& j) {
       const std::string t = j.get<std::string>();
@@ -644,7 +652,6 @@ class Sampling {
     };
     for (const auto& r : results) {
       const ordered_json& j = cluster::raise(r);
-      wall += j.at("wall").get<double>();
       if (j.at("run").is_null()) continue;
       const ordered_json& x = j["run"];
       proofs::SearchRunResult run;
@@ -661,28 +668,23 @@ class Sampling {
     return v;
   }
 
-  // The verdict unit's pieces, back from their results; `wall` adds up their times.
-  static std::vector<proofs::BaselinePiece> pieces(const proofs::Claim& c, const std::vector<ordered_json>& results,
-                                                   double& wall) {
+  // The pieces back from their results.
+  static std::vector<proofs::BaselinePiece> pieces(const proofs::Claim& c, const std::vector<ordered_json>& results) {
     std::vector<proofs::BaselinePiece> v;
     auto point = [&](const ordered_json& j) -> std::optional<proofs::Point> {
       if (j.is_null()) return std::nullopt;
-      proofs::Point p;
-      for (const auto& x : j) p.values.push_back(parse_rational(x.get<std::string>(), "a baseline piece"));
-      STABGEOM_CHECK(p.values.size() == c.parameters.size(), "a baseline piece's point has the wrong number of values");
-      return p;
+      return point_of(j, c, "a baseline piece's point");
     };
     for (const auto& r : results) {
       const ordered_json& j = cluster::raise(r);
       proofs::BaselinePiece b;
-      b.begin = j.at("begin").get<long>(), b.end = j.at("end").get<long>();
+      b.begin = j.at("begin").get<long>();
       b.instances = j.at("instances").get<long>(), b.hypothesis_held = j.at("hypothesis_held").get<long>();
       b.decided = j.at("decided").get<long>(), b.hypothesis_undecided = j.at("hypothesis_undecided").get<long>();
       b.first_drawn = point(j.at("first_drawn")), b.first_decided = point(j.at("first_decided"));
       b.undecided_reason = j.at("undecided_reason").get<std::string>();
       b.violated = point(j.at("violated"));
       b.interrupted = j.at("interrupted").get<bool>();
-      wall += j.at("wall").get<double>();
       v.push_back(std::move(b));
     }
     return v;
@@ -698,7 +700,7 @@ class Sampling {
                                : s.run >= 0 ? "search run " + std::to_string(s.run)
                                             : "verdict";
       w.push_back({plan_.claim_of(unit).id, unit.part ? unit.part->label : "", what, s.piece >= 0 ? 0 : s.run >= 0 ? 1 : 2,
-                   results[u].value("seconds", 0.0)});
+                   unit_seconds(results[u])});
     }
     return w;
   }
@@ -744,14 +746,13 @@ int run_check_files(const CheckOptions& o, std::ostream& out) {
     const Plan::Unit& unit = plan.units()[sampling.slot(u).of];
     const auto start = std::chrono::steady_clock::now();
     const proofs::Claim& c = plan.claim_of(unit);
-    double wall = 0;
     const auto [pieces, run_results] = sampling.inputs(u, inputs);
-    const auto baseline = Sampling::pieces(c, pieces, wall);
-    const auto runs = Sampling::runs(run_results, wall);
+    const auto baseline = Sampling::pieces(c, pieces);
+    const auto runs = Sampling::runs(run_results);
     const proofs::Verdict v =
         proofs::search_after(c, so, proofs::baseline_verdict(c, {o.seed, o.budget, nullptr}, baseline), runs ? &*runs : nullptr);
     return unit_result(plan.target_of(unit), c, v,
-                       wall + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+                       waited_seconds(inputs) + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   };
   std::vector<ordered_json> judged = cluster::run(units);
   if (cluster::rank() != 0) return 0;
@@ -896,10 +897,9 @@ int run_verify(const VerifyOptions& o, std::ostream& out) {
     const auto start = std::chrono::steady_clock::now();
     const proofs::Claim& c = plan.claim_of(unit);
     proofs::Verdict v;
-    double wall = 0;  // the pieces' and the runs' time
     const auto [pieces, run_results] = sampling.inputs(u, inputs);
-    const std::vector<proofs::BaselinePiece> baseline = Sampling::pieces(c, pieces, wall);
-    const auto runs = Sampling::runs(run_results, wall);
+    const std::vector<proofs::BaselinePiece> baseline = Sampling::pieces(c, pieces);
+    const auto runs = Sampling::runs(run_results);
     if (g_interrupt && (baseline.empty() || (baseline.front().interrupted && baseline.front().instances == 0))) {
       v.id = c.id;
       v.verdict = proofs::Outcome::inconclusive;
@@ -915,7 +915,8 @@ int run_verify(const VerifyOptions& o, std::ostream& out) {
       v = proofs::baseline_verdict(c, {o.seed, o.budget, &g_interrupt}, baseline);
       if (o.method != "random") v = proofs::search_after(c, so, v, runs ? &*runs : nullptr);
     }
-    const double seconds = wall + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double seconds =
+        waited_seconds(inputs) + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return unit_result(plan.target_of(unit), c, v, seconds);
   };
   // Each finished claim goes into the checkpoint at once; a claim cut short is not done:
@@ -979,11 +980,7 @@ ordered_json answered_json(const proofs::Answered& x) {
                  {"smt2", a.smt2},
                  {"qepcad", a.qepcad},
                  {"qepcad_cells", a.qepcad_cells}};
-  if (a.model) {
-    auto m = ordered_json::array();
-    for (const auto& q : a.model->values) m.push_back(to_string(q));
-    j["model"] = std::move(m);
-  }
+  if (a.model) j["model"] = point_json(*a.model);
   return j;
 }
 
@@ -1007,12 +1004,7 @@ proofs::Answered answered_of(const ordered_json& j, const proofs::Claim& claim) 
   a.smt2 = j.at("smt2").get<std::string>();
   a.qepcad = j.at("qepcad").get<std::string>();
   a.qepcad_cells = j.at("qepcad_cells").get<long>();
-  if (j.contains("model")) {
-    proofs::Point p;
-    for (const auto& v : j["model"]) p.values.push_back(parse_rational(v.get<std::string>(), "a prover's model"));
-    STABGEOM_CHECK(p.values.size() == claim.parameters.size(), "a prover's model has the wrong number of values");
-    a.model = std::move(p);
-  }
+  if (j.contains("model")) a.model = point_of(j["model"], claim, "a prover's model");
   return x;
 }
 
@@ -1102,29 +1094,24 @@ int run_prove(const ProveCommandOptions& o, std::ostream& out) {
       std::vector<proofs::Answered> waited;
       for (const auto& a : answers) waited.push_back(answered_of(cluster::raise(a), unit.part->claim));
       if (!proofs::asked(prover, waited)) return ordered_json{{"asked", false}};
-      ordered_json a = answered_json(proofs::ask(*unit.part, prover, po.timeout));
-      a["wall"] = since();
-      return a;
+      return answered_json(proofs::ask(*unit.part, prover, po.timeout));
     }
     reports::fault_point("claim-judging");
     const proofs::Claim& c = plan.claim_of(unit);
     proofs::Verdict v;
     std::vector<proofs::SolverInput> inputs;
-    double asked = 0;  // the provers' wall time: the part's time is theirs and this unit's
     if (unit.part) {
       std::vector<proofs::Answered> said;
       for (const auto& a : answers) {
         const ordered_json& ok = cluster::raise(a);
-        if (!ok.value("asked", true)) continue;
-        said.push_back(answered_of(ok, unit.part->claim));
-        asked += ok.value("wall", 0.0);
+        if (ok.value("asked", true)) said.push_back(answered_of(ok, unit.part->claim));
       }
       v = proofs::conclude(*unit.part, po, said, &inputs);
     } else {
       v = proofs::verify_search(c, {o.seed, o.budget, threads, 0, nullptr, false});
       v.reason += "; not tried by a decision procedure: a C++ claim, not stated in the claim language";
     }
-    const double seconds = asked + since();
+    const double seconds = waited_seconds(answers) + since();  // the provers' time and this unit's
     auto report_files = ordered_json::array();
     if (!o.out.empty())
       for (const auto& in : inputs) {
@@ -1160,7 +1147,7 @@ int run_prove(const ProveCommandOptions& o, std::ostream& out) {
              std::string(proofs::solve::to_string(p.encoding)) + ")";
       stage = p.backend == proofs::Backend::qepcad ? 1 : 0;
     }
-    work.push_back({plan.claim_of(unit).id, unit.part ? unit.part->label : "", what, stage, proved[u].value("seconds", 0.0)});
+    work.push_back({plan.claim_of(unit).id, unit.part ? unit.part->label : "", what, stage, unit_seconds(proved[u])});
   }
   std::vector<ordered_json> verdicts;  // by plan unit
   for (const std::size_t u : verdict_unit) verdicts.push_back(std::move(proved[u]));

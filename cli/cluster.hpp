@@ -5,9 +5,10 @@
 // command's work units from a dynamic queue, longest expected first, runs units itself
 // on a second thread, records each finished unit (the checkpoint), and merges the results
 // in the units' fixed order. A unit may need others' results (a proof's verdict needs its
-// back-ends' answers): it waits for them, and they travel with it to its rank. The other ranks only compute units and print nothing. Without
-// mpirun (MPI's environment variables absent), or in a build without MPI, a process is
-// one rank of one and runs the units in order, as it always did.
+// back-ends' answers): it waits for them, and they travel with it to its rank. The other
+// ranks only compute units and print nothing. Without mpirun (MPI's environment variables
+// absent), or in a build without MPI, a process is one rank of one and runs the units in
+// order, as it always did.
 //
 // Results travel as JSON text; what a unit computes must be rebuilt from it on rank 0
 // (the callers check that the rebuilt verdict prints as the unit printed it).

@@ -29,6 +29,7 @@ std::uint64_t fnv1a(std::string_view s) {
   return h;
 }
 
+// (draws_per_point below counts the numbers this takes: keep the two together.)
 Point draw(const Claim& c, SplitMix& rng) {
   Point p;
   for (const Parameter& par : c.parameters) {
@@ -175,7 +176,7 @@ long baseline_points(const Claim& claim, long budget) { return is_one_point(clai
 
 BaselinePiece baseline_piece(const Claim& claim, const VerifyOptions& o, long begin, long end) {
   BaselinePiece piece;
-  piece.begin = begin, piece.end = end;
+  piece.begin = begin;
   SplitMix rng{o.seed ^ fnv1a(claim.id)};
   // Past the points before this piece: splitmix64 adds a constant per number drawn.
   rng.state += static_cast<std::uint64_t>(begin) * draws_per_point(claim) * 0x9e3779b97f4a7c15ULL;
@@ -221,6 +222,14 @@ Verdict verify_random(const Claim& claim, const VerifyOptions& o) {
   return baseline_verdict(claim, o, {baseline_piece(claim, o, 0, baseline_points(claim, o.budget))});
 }
 
+std::optional<bool> baseline_refutes(const std::vector<BaselinePiece>& pieces) {
+  for (const BaselinePiece& piece : pieces) {  // in baseline_verdict's order
+    if (piece.interrupted) return std::nullopt;
+    if (piece.violated) return true;
+  }
+  return false;
+}
+
 Verdict baseline_verdict(const Claim& claim, const VerifyOptions& o, const std::vector<BaselinePiece>& pieces) {
   Verdict v;
   v.id = claim.id;
@@ -248,7 +257,7 @@ Verdict baseline_verdict(const Claim& claim, const VerifyOptions& o, const std::
     if (piece.violated) {
       const Point& p = *piece.violated;
       v.verdict = Outcome::refuted;
-      v.found = Certificate{p, claim.evaluate(p), check_command(claim, p)};
+      v.found = certificate_at(claim, p);  // evaluated again: a piece sends its point only
       v.certificate = certificate_at(claim, shrink(claim, p));
       v.reason = v.certificate->evaluation.detail;
       return v;

@@ -131,7 +131,7 @@ Verdict verify_random(const Claim& claim, const VerifyOptions& options);
 // jumps past the points before `begin` at no cost), and baseline_verdict joins the
 // pieces, in order, into verify_random's verdict.
 struct BaselinePiece {
-  long begin = 0, end = 0;
+  long begin = 0;  // the index of its first point
   long instances = 0, hypothesis_held = 0, decided = 0, hypothesis_undecided = 0;
   std::optional<Point> first_drawn, first_decided;
   std::string undecided_reason;  // the first
@@ -144,6 +144,9 @@ inline constexpr long kBaselinePiece = 250;
 long baseline_points(const Claim& claim, long budget);
 BaselinePiece baseline_piece(const Claim& claim, const VerifyOptions& options, long begin, long end);
 Verdict baseline_verdict(const Claim& claim, const VerifyOptions& options, const std::vector<BaselinePiece>& pieces);
+// What baseline_verdict will say of the pieces, without its certificate: nullopt when it
+// says "interrupted" (a piece cut short before any refuted), else whether it refutes.
+std::optional<bool> baseline_refutes(const std::vector<BaselinePiece>& pieces);
 
 // The command that evaluates a claim at a point: "stabgeom check ID --params ...".
 std::string check_command(const Claim& claim, const Point& p);

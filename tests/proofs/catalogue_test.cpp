@@ -108,6 +108,7 @@ TEST_CASE("the baseline in pieces is the baseline", "[proofs][verify]") {
     std::vector<proofs::BaselinePiece> pieces;
     for (long k = 0; k < proofs::baseline_points(*c, 12); ++k) pieces.push_back(proofs::baseline_piece(*c, o, k, k + 1));
     const proofs::Verdict joined = proofs::baseline_verdict(*c, o, pieces);
+    CHECK(proofs::baseline_refutes(pieces) == std::optional<bool>(whole.verdict == stabgeom::proofs::Outcome::refuted));
     CHECK(joined.verdict == whole.verdict);
     CHECK(joined.strength == whole.strength);
     CHECK(joined.reason == whole.reason);
