@@ -63,7 +63,9 @@ int run_curve(const CurveOptions& o, std::ostream& out) {
     gamma = s.gamma;
   }
   const geom::CurveAnalysis a = geom::analyse_curve(c);
-  const geom::SelfIntersections si = geom::find_self_intersections(c);
+  // The D-curve's double points are part of its boundary structure: computed once.
+  const geom::SelfIntersections si =
+      boundary && boundary->self_intersections ? *boundary->self_intersections : geom::find_self_intersections(c);
   const Locator locate = [&](const geom::AlgebraicNumber& t) -> nlohmann::ordered_json {
     if (!boundary) return nullptr;
     return geom::locate_on_curve(*boundary, t);

@@ -11,6 +11,7 @@ add_library(stabgeom_geom
   section.cpp
   roots.cpp
   region_exact.cpp
+  region_boundary.cpp
   region_summary.cpp
   region_geometry.cpp
   curve.cpp
@@ -27,7 +28,7 @@ if(STABGEOM_SANITIZE)
   # ever set (Curve_analysis_2_rep's Degeneracy_strategy enum, the bool flags of
   # Status_line_CA_1 and Status_line_CPA_1), which UBSan's enum and bool checks report
   # inside CGAL's headers; and its DCEL iterators downcast base records to Vertex, which
-  # the vptr check reports. Only those checks, only in the two files that include them.
-  set_source_files_properties(region_exact.cpp curve_exact.cpp PROPERTIES COMPILE_OPTIONS
+  # the vptr check reports. Only those checks, only in the three files that include them.
+  set_source_files_properties(region_exact.cpp region_boundary.cpp curve_exact.cpp PROPERTIES COMPILE_OPTIONS
                               -fno-sanitize=enum,bool,vptr)
 endif()

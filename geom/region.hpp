@@ -28,6 +28,7 @@
 #include <string>
 #include <vector>
 
+#include "geom/curve.hpp"
 #include "geom/section.hpp"
 
 namespace stabgeom::geom {
@@ -109,6 +110,8 @@ struct BoundaryStructure {
   std::vector<Breakpoint> breaks;  // sorted; breaks[0] is x = 0
   std::vector<CurvePiece> pieces;  // sorted by x
   std::vector<ComponentBoundary> components;  // as in RegionTopology::component_witnesses
+  // The D-curve's double points, which cut it into pieces (absent without a D-curve).
+  std::optional<SelfIntersections> self_intersections;
   // Set when the structure could not be built, with the reason (then the vectors are
   // empty): the curve retraces itself, or a piece's point fell on a vertex repeatedly.
   std::optional<std::string> unsupported;

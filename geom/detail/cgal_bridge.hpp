@@ -1,5 +1,6 @@
 // Internal: the bridge between stabgeom's exact types and CGAL's algebraic kernels, for
-// the translation units that include those (region_exact.cpp, curve_exact.cpp). Not part
+// the translation units that include those (region_exact.cpp, region_boundary.cpp,
+// curve_exact.cpp). Not part
 // of the public headers: it drags in CGAL's polynomial and kernel headers.
 #pragma once
 
