@@ -2,25 +2,50 @@
 # All tests: sets everything up, builds, runs the suite with ctest (including the browser
 # test and the committed report's reproduction) while the AddressSanitizer +
 # UndefinedBehaviorSanitizer build compiles beside it, then the suite again under the
-# sanitizers, without the report (skip that pass with STABGEOM_NO_SANITIZE=1).
+# sanitizers, without the report (skip that pass with STABGEOM_NO_SANITIZE=1). Ends with
+# the wall time of each phase.
 #   bash tools/test.sh
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 jobs=$(nproc 2>/dev/null || echo 2)
 
+# The wall time of each phase, printed at the end (also when a phase fails).
+phases=()
+phase_start=$SECONDS
+phase_done() {
+  phases+=("$(printf '  %-42s %6d s' "$1" $((SECONDS - phase_start)))")
+  phase_start=$SECONDS
+}
+print_phases() {
+  local status=$?
+  echo "== phase timings (wall) =="
+  printf '%s\n' "${phases[@]}"
+  if [[ -s "$root/build-asan/phase-seconds" ]]; then
+    printf '  %-42s %6d s\n' "(beside them) the sanitizer build" "$(cat "$root/build-asan/phase-seconds")"
+  fi
+  printf '  %-42s %6d s\n' "total" "$SECONDS"
+  return "$status"
+}
+trap print_phases EXIT
+
 # The browser test renders the HTML report in Debian's chromium (and a font for its text).
 bash "$root/tools/install-deps.sh" chromium fonts-dejavu-core
+phase_done "packages"
 bash "$root/tools/build.sh" "$root/build"
+phase_done "the Release build"
 
 # The sanitizer build starts at once, beside the Release tests (CPU that the tests' serial
 # tail leaves idle); its tests run after both.
 asan_pid=
+rm -f "$root/build-asan/phase-seconds"
 if [[ "${STABGEOM_NO_SANITIZE:-0}" != 1 ]]; then
   # RelWithDebInfo at -O1: asserts stay on (no NDEBUG), stacks stay readable; -g1 (lines
   # only) halves the debug information CGAL's templates cost.
-  bash "$root/tools/build.sh" "$root/build-asan" -DSTABGEOM_SANITIZE=address,undefined \
-       -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
-       -DSTABGEOM_BUILD_BENCH=OFF &
+  ( start=$SECONDS
+    bash "$root/tools/build.sh" "$root/build-asan" -DSTABGEOM_SANITIZE=address,undefined \
+         -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
+         -DSTABGEOM_BUILD_BENCH=OFF
+    echo $((SECONDS - start)) > "$root/build-asan/phase-seconds" ) &
   asan_pid=$!
 fi
 # A test without its own TIMEOUT gets 900 s (the slowest takes 150 s under the sanitizers):
@@ -28,12 +53,15 @@ fi
 timeout=900
 status=0
 ctest --test-dir "$root/build" -j"$jobs" --timeout "$timeout" --output-on-failure || status=$?
+phase_done "the Release tests (sanitizer build beside)"
 if [[ -n "$asan_pid" ]]; then
   wait "$asan_pid" || { echo "stabgeom: the sanitizer build failed" >&2; exit 1; }
+  phase_done "waiting for the sanitizer build"
   [[ $status == 0 ]] || exit "$status"
   echo "== the same suite under ASan + UBSan =="
   STABGEOM_TEST_SCALE=0.1 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
     LSAN_OPTIONS=suppressions="$root/tools/lsan.supp":print_suppressions=0 \
-    ctest --test-dir "$root/build-asan" -j"$jobs" --timeout "$timeout" --output-on-failure -LE "report|mpi"  # the report and mpirun: once is enough
+    ctest --test-dir "$root/build-asan" -j"$jobs" --timeout "$timeout" --output-on-failure -LE "report|mpi" || status=$?  # the report and mpirun: once is enough
+  phase_done "the sanitizer tests"
 fi
 exit "$status"
