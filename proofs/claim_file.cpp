@@ -832,6 +832,7 @@ FileClaim load_claim_text(const std::string& text, const std::string& path, bool
       st.instance = shared.get();
       st.hypotheses = g.hypotheses;
       st.conclusion = g.conclusion;
+      st.plane = &model->plane;
       st.keep = std::make_shared<std::pair<std::shared_ptr<Model>, std::shared_ptr<F::Instance>>>(model, shared);
       inst.parts.push_back({label, direction, std::move(part), std::move(st)});
     };

@@ -45,6 +45,7 @@ struct Statement {
   const formula::Instance* instance = nullptr;
   std::vector<const formula::Node*> hypotheses;  // all must hold
   const formula::Node* conclusion = nullptr;
+  const formula::Plane* plane = nullptr;  // what region predicates look at ([plane] or [section])
   std::shared_ptr<const void> keep;
 };
 

@@ -16,8 +16,12 @@
 //  - shifted_stable(P, sigma): stable(P(s - sigma));
 //  - sector_stable(P, mu): stable(|P(w (mu - j))|^2) (geom::sector_polynomial);
 //  - schur_stable(P): the Moebius image (w - 1)^d P((w + 1)/(w - 1)) Hurwitz of degree d.
-// Region and curve predicates and the root counts have no encoding yet: such a part is
-// "unsupported" and keeps its sampling verdict.
+//  - region_empty(P) (Hurwitz, on a plane or section of fixed degree): "non-empty" is
+//    stable(P) at existential plane coordinates, "empty" unstable at universal ones; each
+//    occurs with its own polarity, so the negation is prenex (E params)(E k)(A k). Z3
+//    takes the parts without universal coordinates, QEPCAD B all.
+// The other region and curve predicates and the root counts have no encoding yet: such a
+// part is "unsupported" and keeps its sampling verdict.
 //
 // Z3 (its C++ API, the nlsat decision procedure for nonlinear real arithmetic) decides the
 // encodings. A model (a counterexample) is rationalised and trusted only after the exact

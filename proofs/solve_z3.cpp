@@ -10,6 +10,7 @@
 #include <map>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <thread>
 
 #include "geom/error.hpp"
@@ -75,6 +76,10 @@ class Encoder {
   }
 
   const std::vector<std::pair<std::size_t, z3::expr>>& free() const { return free_; }
+  // The plane coordinates that region predicates introduce: "some stable point" (the
+  // negation may pick it: existential) and "every point unstable" (universal).
+  const std::vector<z3::expr>& some_points() const { return some_; }
+  const std::vector<z3::expr>& every_points() const { return every_; }
   bool has_integers() const {
     for (const auto& [i, x] : free_)
       if (claim_.parameters[i].integer) return true;
@@ -91,6 +96,8 @@ class Encoder {
   std::vector<long> bound_;
   std::map<std::size_t, Poly> polys_;
   int aux_ = 0;
+  std::vector<z3::expr> some_, every_;
+  int regions_ = 0;
 
   z3::expr num(const Q& q) { return ctx_.real_val(stabgeom::to_string(q).c_str()); }
   z3::expr zero() { return ctx_.real_val(0); }
@@ -520,7 +527,57 @@ class Encoder {
       };
       return stable(polynomial(n.args[0]), moebius, kept);
     }
+    if (f == "region_empty") return region_empty(n);
     throw Unsupported{f + " (no encoding yet)"};
+  }
+
+  // ---- Region predicates ----
+
+  // The polynomial of a region predicate's plane (or section) at the coordinates (k1, k2).
+  // Only where its degree cannot change with them, so that "stable at (k1, k2)" means what
+  // the exact region means: a leading coefficient that is a non-zero number, above the
+  // plane's axes (above p1 and p2 for a section).
+  Poly plane_at(const F& call, const z3::expr& k1, const z3::expr& k2) {
+    if (!st_.plane) throw Unsupported{"a region predicate without a plane"};
+    const std::string fixed_degree = "a region predicate whose polynomial can change degree in the plane (its leading "
+                                     "coefficient must be a non-zero number above the plane's coordinates)";
+    if (formula::polynomial_arguments(call) == 0) {
+      if (!st_.plane->section) throw Unsupported{"a region predicate without a section"};
+      const auto& sec = *st_.plane->section;
+      Poly p0 = polynomial(sec[0]), p1 = polynomial(sec[1]), p2 = polynomial(sec[2]);
+      p0.c = trimmed(p0.c), p1.c = trimmed(p1.c), p2.c = trimmed(p2.c);
+      if (p0.c.empty() || !nonzero_numeral(p0.c.back()) || p1.c.size() >= p0.c.size() || p2.c.size() >= p0.c.size())
+        throw Unsupported{fixed_degree};
+      if (p1.c.empty()) p1.c.push_back(zero());
+      if (p2.c.empty()) p2.c.push_back(zero());
+      return add(p0, add(multiply(Poly{{k1}, t()}, p1), multiply(Poly{{k2}, t()}, p2), 1), 1);
+    }
+    if (!st_.plane->axes) throw Unsupported{"a region predicate without a [plane]"};
+    Poly p = polynomial(call.args[0]);
+    p.c = trimmed(p.c);
+    const auto [i, j] = *st_.plane->axes;
+    if (p.c.empty() || !nonzero_numeral(p.c.back()) || static_cast<std::size_t>(j) + 1 >= p.c.size())
+      throw Unsupported{fixed_degree};
+    p.c[static_cast<std::size_t>(i)] = k1;
+    p.c[static_cast<std::size_t>(j)] = k2;
+    return p;
+  }
+
+  // region_empty (Hurwitz): empty is "every point of the plane unstable", with universal
+  // coordinates; non-empty is "some point stable", with existential ones. A formula uses
+  // each only where its polarity puts it (Truth3 is monotone in both), so the negation can
+  // be put in prenex form: Z3 takes the existential ones, QEPCAD B both.
+  Truth3 region_empty(const F& call) {
+    if (const F* g = formula::gamma_argument(call); g && g->name != "hurwitz")
+      throw Unsupported{"region_empty along " + g->name + "(...) (only the Hurwitz region has an encoding)"};
+    const std::string id = std::to_string(regions_++);
+    const z3::expr s1 = ctx_.real_const(("k1_some" + id).c_str()), s2 = ctx_.real_const(("k2_some" + id).c_str());
+    const z3::expr e1 = ctx_.real_const(("k1_every" + id).c_str()), e2 = ctx_.real_const(("k2_every" + id).c_str());
+    const Truth3 some = stable(plane_at(call, s1, s2), identity);
+    const Truth3 every = stable(plane_at(call, e1, e2), identity);
+    some_.push_back(s1), some_.push_back(s2);
+    every_.push_back(e1), every_.push_back(e2);
+    return {every.no, some.yes};
   }
 
   Truth3 truth(const F& n) {
@@ -603,6 +660,32 @@ std::optional<Q> rational_of(const z3::expr& v) {
   }
 }
 
+// The variables among `vars` that the formula mentions.
+std::vector<z3::expr> mentioned(const z3::expr& e, const std::vector<z3::expr>& vars) {
+  std::set<unsigned> ids, seen;
+  for (const z3::expr& v : vars) ids.insert(v.id());
+  std::set<unsigned> found;
+  std::vector<z3::expr> stack{e};
+  while (!stack.empty()) {
+    const z3::expr x = stack.back();
+    stack.pop_back();
+    if (!seen.insert(x.id()).second) continue;
+    if (ids.count(x.id())) found.insert(x.id());
+    if (x.is_app())
+      for (unsigned i = 0; i < x.num_args(); ++i) stack.push_back(x.arg(i));
+  }
+  std::vector<z3::expr> out;
+  for (const z3::expr& v : vars)
+    if (found.count(v.id())) out.push_back(v);
+  return out;
+}
+
+// Z3's nlsat decides existential formulas only.
+void require_existential(const z3::expr& negation, const std::vector<z3::expr>& every) {
+  if (!mentioned(negation, every).empty())
+    throw Unsupported{"a region predicate whose negation needs every point of the plane unstable (a universal "
+                      "quantifier: QEPCAD B decides it, nlsat does not)"};
+}
 
 // ---- The same negation as a QEPCAD B input ----
 // QEPCAD takes a prenex formula over polynomials with integer coefficients. The encoder's
@@ -872,6 +955,7 @@ Attempt prove_part(const FileClaim::Part& part, Encoding encoding, double timeou
     Encoder enc(ctx, part.statement, part.claim, encoding);
     const z3::expr box = enc.box(nullptr);
     const z3::expr negation = g_broken == encoding ? ctx.bool_val(false) : enc.negation();
+    require_existential(negation, enc.every_points());
     z3::solver s = enc.has_integers() ? z3::solver(ctx) : z3::tactic(ctx, "qfnra-nlsat").mk_solver();
     s.add(box);
     s.add(negation);
@@ -944,22 +1028,37 @@ std::string qepcad_input(const FileClaim::Part& part, std::string& why, double s
     if (enc.has_integers()) throw Unsupported{"integer parameters (QEPCAD B decides real ones only)"};
     if (enc.free().empty()) throw Unsupported{"no free parameter to quantify"};
     const z3::expr negation = g_broken_qepcad ? ctx.bool_val(true) : enc.negation();
-    std::vector<std::string> solver_names, names;
+    // The parameters and the existential plane coordinates first, then the universal ones:
+    // each occurs where its polarity puts it (Encoder::region_empty), so this prenex form
+    // is the negation itself.
+    std::vector<std::string> solver_names, names, quantifier_of;
+    auto add = [&](const std::string& n, std::string shown, const char* quantifier) {
+      while (std::find(names.begin(), names.end(), shown) != names.end()) shown += "x";
+      solver_names.push_back(n), names.push_back(shown), quantifier_of.push_back(quantifier);
+    };
     for (const auto& [i, x] : enc.free()) {
       const std::string& n = part.claim.parameters[i].name;
       bool plain = std::isalpha(static_cast<unsigned char>(n[0])) && n != "E" && n != "A";
       for (char c : n) plain = plain && std::isalnum(static_cast<unsigned char>(c));
-      std::string shown = plain ? n : "x" + std::to_string(i);
-      while (std::find(names.begin(), names.end(), shown) != names.end()) shown += "x";
-      solver_names.push_back(n), names.push_back(shown);
+      add(n, plain ? n : "x" + std::to_string(i), "E");
     }
+    const z3::expr whole = box && negation;
+    auto shown = [](const z3::expr& v) {  // k1_some0 -> ks10
+      std::string n = v.decl().name().str(), s;
+      for (char c : n)
+        if (std::isalnum(static_cast<unsigned char>(c))) s += c;
+      return s;
+    };
+    for (const z3::expr& v : mentioned(whole, enc.some_points())) add(v.decl().name().str(), shown(v), "E");
+    for (const z3::expr& v : mentioned(whole, enc.every_points())) add(v.decl().name().str(), shown(v), "A");
     QepcadWriter w(solver_names, names, deadline);
-    const std::string body = w.formula((box && negation).simplify());
+    const std::string body = w.formula(whole.simplify());
     std::string title = part.claim.id + (part.label.empty() ? "" : " (" + part.label + ")");
     for (char& c : title)
       if (c == '[' || c == ']' || c == '\n') c = ' ';
     std::string vars, quantifiers;
-    for (const auto& n : names) vars += (vars.empty() ? "" : ",") + n, quantifiers += "(E " + n + ")";
+    for (std::size_t k = 0; k < names.size(); ++k)
+      vars += (vars.empty() ? "" : ",") + names[k], quantifiers += "(" + quantifier_of[k] + " " + names[k] + ")";
     return "[ " + title + ": the lienard-chipart encoding of the negation; FALSE is a proof ]\n(" + vars + ")\n0\n" +
            quantifiers + (body[0] == '[' ? body : "[" + body + "]") + ".\nfinish\n";
   } catch (const Unsupported& u) {
@@ -978,8 +1077,10 @@ bool ground_violation(const FileClaim::Part& part, const Point& p, Encoding enco
   try {
     Encoder enc(ctx, part.statement, part.claim, encoding);
     (void)enc.box(&p);
+    const z3::expr negation = enc.negation();
+    require_existential(negation, enc.every_points());
     z3::solver s = z3::tactic(ctx, "qfnra-nlsat").mk_solver();
-    s.add(enc.negation());
+    s.add(negation);
     return s.check() == z3::sat;
   } catch (const Unsupported&) {
     return false;

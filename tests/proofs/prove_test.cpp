@@ -220,3 +220,74 @@ TEST_CASE("a degree family's verdict is summarised per degree, in runs", "[proof
   }
   CHECK(proofs::degree_summary(mixed) == "exact-instances for n = 3 … 4; proved for n = 5 (z3 4.8.12)");
 }
+
+namespace {
+
+// A quartic's (a0, a1) plane, a2 and a3 in the box: `claim` is the [claim] table.
+proofs::FileClaim quartic_plane(const std::string& params, const std::string& polynomial, const std::string& claim) {
+  return proofs::load_claim_text("id = \"t.region\"\nstatement = \"s\"\n[parameters]\n" + params + "[polynomials]\nP = \"" +
+                                     polynomial + "\"\nH = \"2*s^2 + a3*s + a2\"\n[plane]\naxes = [0, 1]\n[claim]\n" + claim,
+                                 "t.toml");
+}
+
+}  // namespace
+
+TEST_CASE("region_empty: non-empty is existential for both back-ends, empty universal for QEPCAD B only",
+          "[proofs][prove][qepcad]") {
+  const std::string box = "a2 = [\"1/64\", 64]\na3 = [\"-1\", 64]\n";
+  // Lemma 3.2's necessity at n = 4: a non-empty region makes P-hat stable. The negation
+  // asks for some stable point of the plane: Z3 takes its coordinates as variables.
+  const auto necessity =
+      quartic_plane(box, "s^4 + a3*s^3 + a2*s^2", "hypotheses = \"not region_empty(P)\"\nconclusion = \"stable(H)\"\n");
+  const auto& part = necessity.instances.front().parts.front();
+  const auto z = solve::prove_part(part, solve::Encoding::lienard_chipart, 20);
+  CHECK(z.answer == solve::Answer::unsat);
+  CHECK(z.smt2.find("k1_some0") != std::string::npos);
+  const auto v = proved(necessity, 20, proofs::Backend::all);
+  CHECK(v.strength == stabgeom::proofs::Strength::proved);
+  CHECK(has_prefix(v.agreed, "z3 4.8.12 (routh)"));
+  CHECK(has_prefix(v.agreed, "qepcad B 1.74 (lienard-chipart)"));
+
+  // "The region is non-empty for every a2, a3 > 0": the negation needs every point of the
+  // plane unstable. Z3 says why it cannot; QEPCAD B quantifies the coordinates universally.
+  const std::string positive = "a2 = [\"1/64\", 64]\na3 = [\"1/64\", 64]\n";
+  const auto nonempty = quartic_plane(positive, "s^4 + a3*s^3 + a2*s^2", "conclusion = \"not region_empty(P)\"\n");
+  const auto& all = nonempty.instances.front().parts.front();
+  const auto u = solve::prove_part(all, solve::Encoding::routh, 20);
+  CHECK(u.answer == solve::Answer::unsupported);
+  CHECK(u.note.find("QEPCAD B decides it") != std::string::npos);
+  const auto q = solve::qepcad_part(all, 20);
+  CHECK(q.answer == solve::Answer::unsat);
+  CHECK(q.qepcad.find("(E a2)(E a3)(A k1every0)(A k2every0)") != std::string::npos);
+  const auto w = proved(nonempty, 20, proofs::Backend::all);
+  CHECK(w.strength == stabgeom::proofs::Strength::proved);
+  CHECK(w.backend.rfind("qepcad B ", 0) == 0);
+
+  // The same at n = 5 is false (Example 2: empty where a2 >= a3 a4): QEPCAD B finds that a
+  // counterexample exists, and the sampling refutes it with a certificate.
+  const auto quintic = proofs::load_claim_text(
+      "id = \"t.region5\"\nstatement = \"s\"\n[parameters]\na2 = [\"1/4\", 4]\na3 = [\"1/4\", 4]\na4 = [\"1/4\", 4]\n"
+      "[polynomials]\nP = \"s^5 + a4*s^4 + a3*s^3 + a2*s^2\"\n[plane]\naxes = [0, 1]\n[claim]\n"
+      "conclusion = \"not region_empty(P)\"\n",
+      "t5.toml");
+  const auto& false_part = quintic.instances.front().parts.front();
+  CHECK(solve::qepcad_part(false_part, 20).answer == solve::Answer::exists);
+  const auto r = proofs::prove_part(false_part, options(20, 50, proofs::Backend::all));
+  CHECK(r.verdict == stabgeom::proofs::Outcome::refuted);
+  REQUIRE(r.certificate);
+  CHECK(r.reason.find("qepcad B 1.74 (lienard-chipart): exists after") != std::string::npos);
+
+  // Where the degree can change in the plane, or along another root region, no encoding.
+  const auto top = proofs::load_claim_text(
+      "id = \"t.top\"\nstatement = \"s\"\n[parameters]\nc = [1, 2]\n[polynomials]\nP = \"s^2 + c*s + 1\"\n"
+      "[plane]\naxes = [0, 2]\n[claim]\nconclusion = \"not region_empty(P)\"\n",
+      "top.toml");
+  const auto t = solve::prove_part(top.instances.front().parts.front(), solve::Encoding::lienard_chipart, 5);
+  CHECK(t.answer == solve::Answer::unsupported);
+  CHECK(t.note.find("can change degree") != std::string::npos);
+  const auto sector =
+      quartic_plane(positive, "s^4 + a3*s^3 + a2*s^2", "conclusion = \"not region_empty(P, sector(1))\"\n");
+  const auto g = solve::prove_part(sector.instances.front().parts.front(), solve::Encoding::lienard_chipart, 5);
+  CHECK(g.answer == solve::Answer::unsupported);
+  CHECK(g.note.find("only the Hurwitz region") != std::string::npos);
+}
