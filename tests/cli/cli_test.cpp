@@ -897,3 +897,31 @@ TEST_CASE("every proof of the committed proofs report reruns in plain z3", "[cli
   }
   CHECK(proofs >= 20);
 }
+
+TEST_CASE("every proof that QEPCAD B gave alone reruns in plain qepcad", "[cli][prove][qepcad]") {
+  // The parts of reports/proofs that no Z3 encoding could take (a universally quantified
+  // region predicate): their .qepcad.sh beside them answers FALSE, the proof.
+  const std::string dir = STABGEOM_PROOFS;
+  std::ifstream report_file(dir + "/report.json");
+  REQUIRE(report_file);
+  const auto report = nlohmann::json::parse(report_file);
+  int proofs = 0;
+  for (const auto& claim : report["claims"]) {
+    const std::string id = claim["id"];
+    auto parts = claim.contains("parts") ? claim["parts"] : nlohmann::json::array({claim});
+    for (const auto& part : parts) {
+      if (part.value("strength", "") != "proved" || part.value("backend", "").rfind("qepcad ", 0) != 0) continue;
+      const std::string file = stabgeom::cli::command_lines::solver_input_stem(id, part.value("label", "")) +
+                               ".lienard-chipart.qepcad.sh";
+      INFO(file);
+      REQUIRE(std::filesystem::exists(dir + "/claims/" + file));
+      const auto r = run("/bin/sh", {"-c", "cd '" + dir + "/claims' && sh '" + file + "'"});
+      const auto at = r.out.find("An equivalent quantifier-free formula:");
+      REQUIRE(at != std::string::npos);
+      CHECK(r.out.find("FALSE", at) != std::string::npos);
+      CHECK(r.out.find("TRUE", at) == std::string::npos);
+      ++proofs;
+    }
+  }
+  CHECK(proofs >= 2);  // nik23.example2.sufficient.fixed-degree and the "<=" of nik22.n5.a2a1...
+}

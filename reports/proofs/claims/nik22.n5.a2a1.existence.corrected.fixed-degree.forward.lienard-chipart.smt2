@@ -1,0 +1,33 @@
+; nik22.n5.a2a1.existence.corrected.fixed-degree (=>), the lienard-chipart encoding of the negation: unsat is a proof.
+; rerun without stabgeom: z3 nik22.n5.a2a1.existence.corrected.fixed-degree.forward.lienard-chipart.smt2
+; 
+(set-info :status unknown)
+(declare-fun a4 () Real)
+(declare-fun a3 () Real)
+(declare-fun a0 () Real)
+(declare-fun k2_some0 () Real)
+(declare-fun k1_some0 () Real)
+(assert
+ (and (>= a0 (/ 1.0 64.0)) (<= a0 64.0) (>= a3 (/ 1.0 64.0)) (<= a3 64.0) (>= a4 (/ 1.0 64.0)) (<= a4 64.0)))
+(assert
+ (let (($x148 (and true (and (and (and true true) true) (and (distinct 4.0 0.0) true)))))
+ (let (($x152 (and $x148 (not (< a0 (/ (* (* (* 1.0 a3) a3) a4) 4.0))))))
+ (let (($x97 (> (+ (* a3 a4) (* (- 1.0) k2_some0)) 0.0)))
+ (let ((?x71 (* (- 1.0) (* a0 a3))))
+ (let ((?x72 (+ (* k1_some0 k2_some0) ?x71)))
+ (let ((?x86 (* k2_some0 ?x72)))
+ (let ((?x82 (+ (* a3 ?x72) (* (- 1.0) (* k1_some0 (+ (* a4 k1_some0) (* (- 1.0) a0)))))))
+ (let ((?x96 (+ (* a4 ?x82) (* (- 1.0) ?x86) (* a0 (+ (* a4 k1_some0) (* (- 1.0) a0))))))
+ (let (($x90 (> ?x96 0.0)))
+ (let (($x103 (< 1.0 0.0)))
+ (let (($x109 (and (< (+ (+ (+ 0.0 0.0) 0.0) a0) 0.0) (< k1_some0 0.0) (< k2_some0 0.0) (< (+ (+ 0.0 0.0) a3) 0.0) (< (+ 0.0 a4) 0.0) $x103 $x90 $x97)))
+ (let (($x58 (> 1.0 0.0)))
+ (let (($x98 (and (> (+ (+ (+ 0.0 0.0) 0.0) a0) 0.0) (> k1_some0 0.0) (> k2_some0 0.0) (> (+ (+ 0.0 0.0) a3) 0.0) (> (+ 0.0 a4) 0.0) $x58 $x90 $x97)))
+ (let (($x114 (and (and (and true (and (distinct 1.0 0.0) true)) true) (or (and $x58 $x98) (and $x103 $x109)))))
+ (let (($x27 (and true true)))
+ (let (($x33 (and $x27 true)))
+ (let (($x35 (and $x33 true)))
+ (let (($x41 (and $x35 true)))
+ (let (($x54 (and (and (and (and $x41 true) (and true $x41)) (and true $x35)) true)))
+ (and (and (and $x54 (or (and (distinct 1.0 0.0) true))) (or $x114)) (or $x152))))))))))))))))))))))
+(check-sat-using qfnra-nlsat)

@@ -1,0 +1,31 @@
+; nik23.hb-phase.monotone.fixed-degree (n = 3), the lienard-chipart encoding of the negation: unsat is a proof.
+; rerun without stabgeom: z3 nik23.hb-phase.monotone.fixed-degree.n3.lienard-chipart.smt2
+; 
+(set-info :status unknown)
+(declare-fun |a[2]| () Real)
+(declare-fun |a[1]| () Real)
+(declare-fun |a[0]| () Real)
+(declare-fun x () Real)
+(assert
+ (and (>= x 0.0) (<= x 65536.0) (>= |a[0]| (/ 1.0 64.0)) (<= |a[0]| 64.0) (>= |a[1]| (/ 1.0 64.0)) (<= |a[1]| 64.0) (>= |a[2]| (/ 1.0 64.0)) (<= |a[2]| 64.0)))
+(assert
+ (let ((?x73 (* (- 1.0) |a[0]|)))
+ (let ((?x136 (- ?x73 (* (- 1.0) (* |a[1]| |a[2]|)))))
+ (let (($x146 (not (> (+ (* (+ (* 0.0 x) (- |a[2]| |a[2]|)) x) ?x136) 0.0))))
+ (let (($x26 (and true true)))
+ (let (($x27 (and true $x26)))
+ (let (($x37 (and $x27 $x27)))
+ (let (($x57 (and (and (and $x26 true) true) (and $x37 (and true (and $x26 true))))))
+ (let (($x97 (and true (and $x57 true))))
+ (let (($x103 (and $x97 (and $x57 $x26))))
+ (let (($x104 (and $x103 $x26)))
+ (let (($x129 (and $x104 $x104)))
+ (let (($x135 (and $x129 $x129)))
+ (let (($x69 (> (+ (* |a[1]| |a[2]|) ?x73) 0.0)))
+ (let (($x76 (< 1.0 0.0)))
+ (let (($x80 (and (< (+ 0.0 (+ (+ (+ 0.0 |a[0]|) 0.0) 0.0)) 0.0) (< (+ 0.0 (+ (+ 0.0 |a[1]|) 0.0)) 0.0) (< (+ 0.0 (+ 0.0 |a[2]|)) 0.0) $x76 $x69)))
+ (let (($x63 (> 1.0 0.0)))
+ (let (($x70 (and (> (+ 0.0 (+ (+ (+ 0.0 |a[0]|) 0.0) 0.0)) 0.0) (> (+ 0.0 (+ (+ 0.0 |a[1]|) 0.0)) 0.0) (> (+ 0.0 (+ 0.0 |a[2]|)) 0.0) $x63 $x69)))
+ (let (($x85 (and (and (and true (and (distinct 1.0 0.0) true)) true) (or (and $x63 $x70) (and $x76 $x80)))))
+ (and (and (and $x57 (or (and (distinct 1.0 0.0) true))) (or $x85)) (and (and $x26 (> x 0.0))) (or (and (and (and $x135 true) true) $x146))))))))))))))))))))))
+(check-sat-using qfnra-nlsat)

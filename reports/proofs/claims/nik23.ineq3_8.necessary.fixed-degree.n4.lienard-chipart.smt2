@@ -1,0 +1,32 @@
+; nik23.ineq3_8.necessary.fixed-degree (n = 4), the lienard-chipart encoding of the negation: unsat is a proof.
+; rerun without stabgeom: z3 nik23.ineq3_8.necessary.fixed-degree.n4.lienard-chipart.smt2
+; 
+(set-info :status unknown)
+(declare-fun |a[3]| () Real)
+(declare-fun |a[2]| () Real)
+(declare-fun x () Real)
+(assert
+ (and (>= x 0.0) (<= x 65536.0) (>= |a[2]| (/ 1.0 64.0)) (<= |a[2]| 64.0) (>= |a[3]| (/ 1.0 64.0)) (<= |a[3]| 64.0)))
+(assert
+ (let (($x170 (> (+ (* (+ (* 0.0 x) 0.0) x) (- 0.0 (* (- 2.0) |a[3]|))) 0.0)))
+ (let (($x22 (and true true)))
+ (let (($x25 (and $x22 true)))
+ (let (($x93 (and (and (and $x25 true) true) (and (and true (and true $x25)) (and true (and $x25 true))))))
+ (let (($x98 (and true (and $x93 true))))
+ (let (($x104 (and $x98 (and $x93 $x22))))
+ (let (($x106 (and $x104 (and $x93 $x25))))
+ (let (($x109 (and $x106 $x22)))
+ (let (($x131 (and true $x109)))
+ (let (($x140 (and $x104 $x22)))
+ (let (($x151 (and true $x140)))
+ (let (($x157 (and $x151 $x131)))
+ (let (($x162 (and $x157 $x157)))
+ (let (($x62 (< 2.0 0.0)))
+ (let (($x66 (and (< (+ 0.0 (+ (+ 0.0 |a[2]|) 0.0)) 0.0) (< (+ 0.0 (+ 0.0 |a[3]|)) 0.0) $x62 (< |a[3]| 0.0))))
+ (let (($x56 (> 2.0 0.0)))
+ (let (($x60 (and (> (+ 0.0 (+ (+ 0.0 |a[2]|) 0.0)) 0.0) (> (+ 0.0 (+ 0.0 |a[3]|)) 0.0) $x56 (> |a[3]| 0.0))))
+ (let (($x71 (and (and (and true (and (distinct 2.0 0.0) true)) true) (or (and $x56 $x60) (and $x62 $x66)))))
+ (let (($x26 (and true $x25)))
+ (let (($x51 (and $x26 (and $x26 (and $x22 $x22)))))
+ (and (and (and $x51 (or (and (distinct 2.0 0.0) true))) (or $x71)) (or (and (and (and $x162 true) true) (not $x170)))))))))))))))))))))))))
+(check-sat-using qfnra-nlsat)
