@@ -141,16 +141,46 @@ std::pair<Q, Q> sqrt_bounds(const Q& v, int bits) {
   return {lo, hi};
 }
 
+// The cell [k 2^-prec, (k + 1) 2^-prec] of the dyadic grid that holds v, or [v, v] when v
+// is a grid point, decided exactly. The kernel's own enclosures are its current isolating
+// intervals, whose refinement depends on the order of earlier queries (and so on
+// addresses): printed, or cut into breakpoints, they would differ from run to run.
+template <class Approximate, class IsAt>
+std::pair<Q, Q> grid_cell(const Approximate& approximate, const IsAt& is_at, long prec) {
+  const Q g(Z(1), Z(1) << prec);
+  auto cell_of = [&](const Q& q) {  // floor(q / g)
+    Z k;
+    mpz_fdiv_q(k.get_mpz_t(), Z(q.get_num() << prec).get_mpz_t(), q.get_den_mpz_t());
+    return k;
+  };
+  for (long p = prec + 2;; p *= 2) {
+    const auto [a, b] = approximate(p);
+    const Z ka = cell_of(from_bound(a)), kb = cell_of(from_bound(b));
+    if (ka == kb) {
+      const Q c = Q(ka) * g;
+      if (is_at(c)) return {c, c};
+      return {c, c + g};
+    }
+    const Q c = Q(kb) * g;  // a grid point in (a, b]
+    if (kb == ka + 1 && is_at(c)) return {c, c};
+  }
+}
+
 // Enclosures of t1 < t2 = (s -+ sqrt(s^2 - 4p)) / 2 from the solution (s, p), refined until
-// they are narrow (s^2 > 4p is known for the solutions kept, so this terminates).
+// they are narrow (s^2 > 4p is known for the solutions kept, so this terminates). The same
+// in every run: (s, p) are enclosed in grid cells (grid_cell), not in the kernel's intervals.
 void enclose_parameters(const AK2& ak, const AK2::Algebraic_real_2& r, SelfIntersection& si) {
   const auto approx_x = ak.approximate_absolute_x_2_object();
   const auto approx_y = ak.approximate_absolute_y_2_object();
+  const auto zero_at = ak.is_zero_at_2_object();
+  const AK1 ak1;
+  auto x_is = [&](const Q& c) { return ak1.compare_1_object()(r.x(), Real(to_bound(c))) == CGAL::EQUAL; };
+  auto y_is = [&](const Q& c) {  // den y - num vanishes at r
+    return zero_at(P2(P1(Integer(Z(-c.get_num()).get_mpz_t())), P1(Integer(c.get_den_mpz_t()))), r);
+  };
   for (long prec = 64;; prec *= 2) {
-    const auto sx = approx_x(r, prec);
-    const auto py = approx_y(r, prec);
-    const Q s_lo = from_bound(sx.first), s_hi = from_bound(sx.second);
-    const Q p_lo = from_bound(py.first), p_hi = from_bound(py.second);
+    const auto [s_lo, s_hi] = grid_cell([&](long p) { return approx_x(r, static_cast<int>(p)); }, x_is, prec);
+    const auto [p_lo, p_hi] = grid_cell([&](long p) { return approx_y(r, static_cast<int>(p)); }, y_is, prec);
     // s^2 over [s_lo, s_hi], then the discriminant's bounds.
     const Q a = s_lo * s_lo, b = s_hi * s_hi;
     Q sq_lo = std::min(a, b), sq_hi = std::max(a, b);

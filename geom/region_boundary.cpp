@@ -296,7 +296,7 @@ class BoundaryWalker {
       return {Q(-(L.b * q.second + L.c) / L.a), q.second};
     };
     auto approx = [](Arrangement::Vertex_const_handle v) {
-      const auto xy = v->point().to_double();
+      const auto xy = stable_doubles(v->point());
       return PointQ{Q(xy.first), Q(xy.second)};
     };
     // Direction along h: +k1 when left to right (upward for vertical segments).

@@ -4,6 +4,7 @@
 // algebraic arrangement headers (geom/detail/arrangement.hpp), which cost about a minute
 // to compile, and nothing else does.
 #include <CGAL/Arr_batched_point_location.h>
+#include <mpfr.h>
 
 #include <algorithm>
 #include <stdexcept>
@@ -121,8 +122,8 @@ struct Classified {
 };
 
 // Samples every face of `arr` (built from `polys`), classifies it and stores the result in
-// the face. With `swapped`, the arrangement's x is the section's k2.
-Classified classify(Arrangement& arr, const std::vector<P2>& polys, const Section& section, bool swapped) {
+// the face.
+Classified classify(Arrangement& arr, const std::vector<P2>& polys, const Section& section) {
   // Critical abscissae: finite vertices, and roots of each curve's leading coefficient in
   // y (vertical asymptotes and vertical components).
   const AK1 ak;
@@ -151,7 +152,7 @@ Classified classify(Arrangement& arr, const std::vector<P2>& polys, const Sectio
   for (std::size_t i = 0; i < samples.size(); ++i) {
     const std::optional<Face> face = face_at(located[i]);
     if (!face) throw InternalError("ExactRegion: a sample fell on a curve");
-    const PointQ k = swapped ? PointQ{samples[i].second, samples[i].first} : samples[i];
+    const PointQ& k = samples[i];
     const bool stable = section.is_stable_at(k.first, k.second);
     FaceData& data = arr.non_const_handle(*face)->data();
     if (data.classified) {
@@ -175,7 +176,7 @@ Classified classify(Arrangement& arr, const std::vector<P2>& polys, const Sectio
 ExtremeValue extreme_of(const Arrangement::Vertex& v, bool swapped) {
   const AK1 ak;
   const auto [lo, hi] = ak.approximate_relative_1_object()(v.point().x(), 40);
-  const auto xy = v.point().to_double();
+  const auto xy = stable_doubles(v.point());
   ExtremeValue e;
   e.lo = from_bound(lo);
   e.hi = from_bound(hi);
@@ -232,6 +233,36 @@ std::vector<Location> locate_sorted(const Arrangement& arr, const std::vector<Po
   return out;
 }
 
+std::pair<double, double> stable_doubles(const Arrangement::Point_2& p) {
+  // Refined until both ends of the enclosure round to the same double: that double is then
+  // the exact value's, whatever the refinement history. Only a value exactly halfway
+  // between two doubles never settles; after many refinements its lower end is taken.
+  auto nearest = [](const Bound& b) {
+    mpfr_t t;
+    mpfr_init2(t, 53);
+    mpfr_set_q(t, b.mpq(), MPFR_RNDN);
+    const double d = mpfr_get_d(t, MPFR_RNDN);
+    mpfr_clear(t);
+    return d;
+  };
+  const AK1 ak;
+  double x = 0;
+  for (int bits = 64;; bits *= 2) {
+    const auto [lo, hi] = ak.approximate_relative_1_object()(p.x(), bits);
+    x = nearest(lo);
+    if (x == nearest(hi) || bits >= 4096) break;
+  }
+  const auto& xy = p.xy();
+  double y = 0;
+  if (!xy.is_y_zero())
+    for (int step = 0;; ++step) {
+      y = nearest(xy.lower_bound_y());
+      if (y == nearest(xy.upper_bound_y()) || step == 256) break;
+      xy.refine_y();
+    }
+  return {x, y};
+}
+
 std::optional<Face> face_at(const Location& l) {
   if (const auto* face = boost::get<Face>(&l)) return *face;
   return std::nullopt;
@@ -261,7 +292,7 @@ ExactRegion::ExactRegion(const Section& section) : impl_(std::make_unique<Impl>(
   t.edges = static_cast<int>(arr.number_of_edges());
   t.faces = static_cast<int>(arr.number_of_faces());
 
-  Classified c = classify(arr, polys, section, false);
+  Classified c = classify(arr, polys, section);
   t.samples = c.samples;
   t.component_witnesses = c.witnesses;
   t.component_unbounded = c.unbounded;
@@ -278,16 +309,25 @@ std::optional<ExactBox> ExactRegion::exact_box() const {
   const auto [k1_inf, k1_sup] = x_extremes(impl_->arr, false);
   // The same curves with k1 and k2 swapped: its x-extremes are the k2-extremes.
   const auto make_curve = impl_->traits.construct_curve_2_object();
-  std::vector<P2> swapped_polys;
   std::vector<Traits::Curve_2> swapped_curves;
-  for (const P2& f : impl_->polys) {
-    swapped_polys.push_back(transposed(f));
-    swapped_curves.push_back(make_curve(swapped_polys.back()));
-  }
+  for (const P2& f : impl_->polys) swapped_curves.push_back(make_curve(transposed(f)));
   Arrangement swapped_arr(&impl_->traits);
   CGAL::insert(swapped_arr, swapped_curves.begin(), swapped_curves.end());
-  const Classified sc = classify(swapped_arr, swapped_polys, impl_->section, true);
-  if (static_cast<int>(sc.witnesses.size()) != t.components)
+  // Its faces mirror the topology's, so its stable faces are those of the components'
+  // witnesses, swapped: located, not sampled and classified again.
+  std::vector<PointQ> mirrored;
+  for (const PointQ& w : t.component_witnesses) mirrored.push_back({w.second, w.first});
+  std::sort(mirrored.begin(), mirrored.end());
+  int stable_faces = 0;
+  for (const Location& l : locate_sorted(swapped_arr, mirrored)) {
+    const std::optional<Face> face = face_at(l);
+    if (!face) throw InternalError("ExactRegion: a component's witness lies on a swapped curve");
+    FaceData& data = swapped_arr.non_const_handle(*face)->data();
+    if (data.stable) throw InternalError("ExactRegion: two components' witnesses share a swapped face");
+    data.classified = data.stable = true;
+    ++stable_faces;
+  }
+  if (stable_faces != t.components)
     throw InternalError("ExactRegion: the swapped arrangement disagrees on the components");
   const auto [k2_inf, k2_sup] = x_extremes(swapped_arr, true);
   return ExactBox{k1_inf, k1_sup, k2_inf, k2_sup};

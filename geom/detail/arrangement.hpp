@@ -43,6 +43,11 @@ std::vector<Location> locate_sorted(const Arrangement& arr, const std::vector<Po
 // The face a location lies in; empty on a vertex or an edge.
 std::optional<Face> face_at(const Location& l);
 
+// A vertex's coordinates as the nearest doubles, the same in every run.
+// CGAL's Point_2::to_double() rounds its current isolating intervals, whose refinement
+// depends on the order of earlier queries (and that on addresses): its last bits vary.
+std::pair<double, double> stable_doubles(const Arrangement::Point_2& p);
+
 }  // namespace stabgeom::geom::detail
 
 namespace stabgeom::geom {

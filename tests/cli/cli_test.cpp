@@ -362,6 +362,20 @@ TEST_CASE("stabgeom curve --json lists the special points of the D-curve", "[cli
   CHECK(j["curve"]["a0"] == "(x - x^2) / (1)");
 }
 
+TEST_CASE("curve and region print the same bytes in every run, whatever the addresses", "[cli][curve]") {
+  // n = 16, a2..an of (s + 1)^16: a double point, whose enclosures once were the kernel's
+  // current isolating intervals, and vertices printed from its current approximations.
+  // Both depend on the order of earlier refinements, which followed the addresses: five
+  // runs printed three different outputs. Each run is a new process (new addresses).
+  const std::string coeffs = "_,_,120,560,1820,4368,8008,11440,12870,11440,8008,4368,1820,560,120,16,1";
+  for (const char* command : {"curve", "region"}) {
+    INFO(command);
+    const auto first = stabgeom_cli({command, "--plane", "a0,a1", "--coeffs", coeffs, "--json"});
+    REQUIRE(first.exit_code == 0);
+    for (int run = 0; run < 2; ++run) CHECK(stabgeom_cli({command, "--plane", "a0,a1", "--coeffs", coeffs, "--json"}).out == first.out);
+  }
+}
+
 TEST_CASE("stabgeom curve locates special points relative to the region", "[cli][curve]") {
   // n = 5, a2 = a3 = 10, a4 = 5, a5 = 1: a0 = 10x - 5x^2, a1 = 10x - x^2. The region is
   // bounded by the arc x in (0, 2); the horizontal tangent at x = 5 lies beyond it.
