@@ -346,7 +346,7 @@ double sector_margin(const Coefficients& a, double mu) {
 geom::Section gain_section(const PlantAt& plant) {
   const geom::Polynomial p0 = polynomial(plant(Q(0), Q(0)));
   geom::Section s{p0, polynomial(plant(Q(1), Q(0))) - p0, polynomial(plant(Q(0), Q(1))) - p0,
-                  "k_gamma", "k_omega_x"};
+                  "k_gamma", "k_omega_x", geom::Gamma::hurwitz()};
   return s;
 }
 
