@@ -80,15 +80,31 @@ void BM_FractionFree(benchmark::State& s) {
 void BM_Rational(benchmark::State& s) {
   run(s, [](const Instance& x) { return geom::count_roots_rational(x.exact).is_hurwitz(); });
 }
-void BM_Certified(benchmark::State& s) {
+// A certified test's runs, with the share of them that went exact: `test` answers
+// {stable, exact_fallback}.
+template <class Test>
+void run_certified(benchmark::State& s, Test test) {
   int fallbacks = 0, tests = 0;
   run(s, [&](const Instance& x) {
-    const auto r = geom::count_roots_certified(x.exact, x.view);
-    fallbacks += r.exact_fallback;
+    const auto [stable, fallback] = test(x);
+    fallbacks += fallback;
     ++tests;
-    return r.counts.is_hurwitz();
+    return stable;
   });
   s.counters["fallback_share"] = static_cast<double>(fallbacks) / tests;
+}
+void BM_Certified(benchmark::State& s) {
+  run_certified(s, [](const Instance& x) {
+    const auto r = geom::count_roots_certified(x.exact, x.view);
+    return std::pair{r.counts.is_hurwitz(), r.exact_fallback};
+  });
+}
+// The same question as the anchor's: yes or no, certified (is_hurwitz_certified).
+void BM_CertifiedYesNo(benchmark::State& s) {
+  run_certified(s, [](const Instance& x) {
+    const auto r = geom::is_hurwitz_certified(x.exact, x.view);
+    return std::pair{r.hurwitz, r.exact_fallback};
+  });
 }
 void BM_Floating(benchmark::State& s) {
   run(s, [](const Instance& x) { return geom::count_roots_floating(x.floating).is_hurwitz(); });
@@ -131,6 +147,7 @@ BENCHMARK(BM_Anchor) STABGEOM_DEGREES;
 BENCHMARK(BM_FractionFree) STABGEOM_DEGREES;
 BENCHMARK(BM_Rational) STABGEOM_DEGREES;
 BENCHMARK(BM_Certified) STABGEOM_DEGREES;
+BENCHMARK(BM_CertifiedYesNo) STABGEOM_DEGREES;
 BENCHMARK(BM_Floating) STABGEOM_DEGREES;
 BENCHMARK(BM_Eigen) STABGEOM_DEGREES;
 BENCHMARK_MAIN();

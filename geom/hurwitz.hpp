@@ -69,15 +69,23 @@ struct CertifiedCounts {
 };
 
 // Certified fast test: the regular Routh scheme in interval arithmetic, first in double
-// intervals (CGAL::Interval_nt), then, where a sign is not certain there, in MPFI at 212
-// bits from the exact coefficients; when a first-column entry's sign is still not certain
-// (an exact zero, a degenerate case, or too little precision) it answers with
-// count_roots_fraction_free.
+// intervals (CGAL::Interval_nt); where a sign is not certain there, the same scheme on P
+// shifted by +d and by -d (a small power of two), which decides the tables that break
+// down because roots lie symmetric about the axis off it; then in MPFI at 212 bits from
+// the exact coefficients; when a first-column entry's sign is still not certain (an exact
+// zero, axis roots, or too little precision) it answers with count_roots_fraction_free.
 // Precondition for the two-argument form: `view` was built from `p`.
 CertifiedCounts count_roots_certified(const Polynomial& p);
 CertifiedCounts count_roots_certified(const Polynomial& p, const IntervalView& view);
 
-// The certified test's verdict alone.
+// The certified test's verdict alone, for a yes/no question: the interval stages stop at
+// the first first-column sign that rules stability out, so an unstable polynomial usually
+// costs a fraction of a table. The same answer as count_roots_certified(p).counts.is_hurwitz().
+struct CertifiedVerdict {
+  bool hurwitz = false;
+  bool exact_fallback = false;  // as in CertifiedCounts
+};
+CertifiedVerdict is_hurwitz_certified(const Polynomial& p, const IntervalView& view);
 bool is_hurwitz(const Polynomial& p);
 
 // Plain floating Routh array, in place (no allocation): ε for a zero first-column entry,

@@ -3,6 +3,7 @@
 #include <mpfi.h>
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <utility>
@@ -128,43 +129,48 @@ namespace {
 
 using Interval = CGAL::Interval_nt<false>;  // needs rounding towards +inf: see the guard below
 
+// What a filter stage is asked: the root counts, or only whether P is Hurwitz. A yes/no
+// question can stop at the first first-column entry whose sign certainly differs from the
+// one above it: a Hurwitz polynomial has a regular table with one sign down its column,
+// so a certain change (or a certain zero) there means "not Hurwitz" whatever the rest of
+// the table holds.
+enum class Ask { counts, yes_no };
+
+// What a stage found. `undecided`: some first-column sign it needed was not certain.
+enum class Found { counts, not_hurwitz, undecided };
+
 // The sign changes down the first column of a regular Routh table kept in two rows of
-// some interval type: `sign` is an entry's certain sign (0: not certain) and
-// `next(upper, lower)` overwrites `upper` with the row after `lower`. False as soon as a
-// sign is not certain.
-template <class Row, class Sign, class Next>
-bool routh_changes(int n, Row upper, Row lower, Sign sign, Next next, int& changes) {
+// some interval type: `sign` is an entry's certain sign (0: not certain), `zero` whether
+// it is certainly zero, and `next(upper, lower, live)` overwrites upper[0, live) with the
+// row after `lower` (row k has (n - k) / 2 + 1 entries; those beyond are exact zeros).
+template <class Row, class Sign, class Zero, class Next>
+Found walk_column(int n, Row upper, Row lower, Ask ask, Sign sign, Zero zero, Next next, int& changes) {
   int prev = sign(upper[0]);
   changes = 0;
   for (int row = 1; row <= n; ++row) {
     const int s = sign(lower[0]);
-    if (s == 0) return false;
-    changes += s != prev;
+    if (s == 0) return ask == Ask::yes_no && zero(lower[0]) ? Found::not_hurwitz : Found::undecided;
+    if (s != prev) {
+      if (ask == Ask::yes_no) return Found::not_hurwitz;
+      ++changes;
+    }
     prev = s;
-    next(upper, lower);
+    next(upper, lower, (n - row - 1) / 2 + 1);
     std::swap(upper, lower);
   }
-  return true;
+  return Found::counts;
 }
 
-// The regular Routh scheme in intervals. True, with `out` set, when every first-column
-// entry has a certain sign; false when some entry's interval contains zero (or is not
-// finite), which covers every degenerate case: those have an exact zero there.
-bool routh_interval(const IntervalView& v, RootCounts& out) {
-  std::size_t first = 0;
-  const std::size_t last = v.lo.size() - 1;
-  while (v.lo[first] == 0.0 && v.hi[first] == 0.0) ++first;  // exact zeros: roots at s = 0
-  const int n = static_cast<int>(last - first);
-  if (n == 0) {
-    out = {0, static_cast<int>(first), 0};
-    return true;
-  }
-  CGAL::Protect_FPU_rounding<true> guard;  // Interval_nt<false> assumes upward rounding
+// The regular Routh scheme in double intervals, on the coefficients coeff(0..n)
+// (ascending, coeff(0) certainly not zero, n >= 1). `changes` gets the sign changes when
+// the whole column is certain. The rows shrink by one entry every second row (the entries
+// beyond are exact zeros), so only the live part is computed.
+template <class Coeff>
+Found routh_interval(Coeff coeff, int n, Ask ask, int& changes) {
   std::array<Interval, kRowCapacity> buf0, buf1;
   Interval* upper = buf0.data();
   Interval* lower = buf1.data();
   const int width = n / 2 + 1;
-  auto coeff = [&](int k) { return Interval(v.lo[first + k], v.hi[first + k]); };
   for (int j = 0; j < width; ++j) {
     upper[j] = coeff(n - 2 * j);
     lower[j] = n - 2 * j - 1 >= 0 ? coeff(n - 2 * j - 1) : Interval(0);
@@ -173,15 +179,91 @@ bool routh_interval(const IntervalView& v, RootCounts& out) {
     if (!(std::isfinite(x.inf()) && std::isfinite(x.sup()))) return 0;
     return x.inf() > 0 ? 1 : (x.sup() < 0 ? -1 : 0);
   };
-  auto next = [width](Interval* up, const Interval* low) {
+  auto certain_zero = [](const Interval& x) { return x.inf() == 0.0 && x.sup() == 0.0; };
+  auto next = [width](Interval* up, const Interval* low, int live) {
     const Interval q = up[0] / low[0];
-    for (int j = 0; j + 1 < width; ++j) up[j] = up[j + 1] - q * low[j + 1];
-    up[width - 1] = Interval(0);
+    for (int j = 0; j < live; ++j) up[j] = up[j + 1] - q * low[j + 1];
+    if (live < width) up[live] = Interval(0);  // the one stale entry the next rows read
   };
+  return walk_column(n, upper, lower, ask, certain_sign, certain_zero, next, changes);
+}
+
+// The Taylor shift b(s) = a(s + d) in intervals, d a power of two (so that d * x is exact
+// and only the sums round). Horner's scheme, n (n + 1) / 2 interval additions.
+template <class Coeff>
+void taylor_shift(Coeff a, int n, double d, Interval* b) {
+  for (int k = 0; k <= n; ++k) b[k] = a(k);
+  for (int i = 0; i < n; ++i)
+    for (int j = n - 1; j >= i; --j) b[j] += d * b[j + 1];
+}
+
+// The strip stage, for the tables that break down: roots symmetric about the axis (r and
+// -conj(r), both off it) give an exact zero in the first column, which no interval
+// decides. Moved by +d and by -d, the same roots are not symmetric any more:
+// Q+(s) = P(s + d) has the roots of P with Re > d in its right half-plane, and
+// Q-(s) = P(s - d) those with Re > -d. If both tables are certain and count alike, no root
+// of P has |Re| <= d: P has that many roots right of the axis, none on it. For a yes/no
+// question one shift can settle it: Q+ not Hurwitz means a root with Re >= d; Q- Hurwitz
+// means every root has Re < -d. Sound for every d > 0; d only decides how often it works.
+template <class Coeff>
+Found routh_strip_at(Coeff a, int n, double d, Ask ask, int& changes) {
+  std::array<Interval, kMaxFloatingDegree + 1> shifted;
+  auto from_shifted = [&](int k) { return shifted[k]; };
+  int right_of_plus = 0, right_of_minus = 0;
+  taylor_shift(a, n, d, shifted.data());
+  const Found plus = routh_interval(from_shifted, n, ask, right_of_plus);
+  if (ask == Ask::yes_no) {
+    if (plus == Found::not_hurwitz) return Found::not_hurwitz;  // a root with Re >= d
+    taylor_shift(a, n, -d, shifted.data());
+    const Found minus = routh_interval(from_shifted, n, Ask::yes_no, right_of_minus);
+    if (minus != Found::counts) return Found::undecided;
+    changes = 0;  // every root has Re < -d
+    return Found::counts;
+  }
+  if (plus != Found::counts) return Found::undecided;
+  taylor_shift(a, n, -d, shifted.data());
+  const Found minus = routh_interval(from_shifted, n, Ask::counts, right_of_minus);
+  if (minus != Found::counts || right_of_plus != right_of_minus) return Found::undecided;
+  changes = right_of_plus;
+  return Found::counts;
+}
+
+// The strip's half-width: d = 2^(e - 6), with 2^e about the roots' geometric mean modulus
+// |a0 / an|^(1/n). On hurwitz_bench's set at n = 20 it leaves 1.6 % of the counts to the
+// exact test, where 2^(e - 8) left 3.1 % and no strip 6.3 % (a second try at 2^(e - 10)
+// decided none of the rest: bench/README.md).
+template <class Coeff>
+Found routh_strip(Coeff a, int n, const IntervalView& v, std::size_t first, Ask ask, int& changes) {
+  const double a0 = std::fabs(v.lo[first]) > std::fabs(v.hi[first]) ? v.lo[first] : v.hi[first];
+  const double an = v.hi.back();
+  int e0 = 0, en = 0;
+  (void)std::frexp(a0, &e0);
+  (void)std::frexp(an, &en);
+  const double d = std::ldexp(1.0, (e0 - en) / n - 6);
+  if (!(d > 0.0 && std::isfinite(d))) return Found::undecided;
+  return routh_strip_at(a, n, d, ask, changes);
+}
+
+// The double-interval stages: the plain table, then the strip.
+Found certify_double(const IntervalView& v, Ask ask, RootCounts& out) {
+  std::size_t first = 0;
+  const std::size_t last = v.lo.size() - 1;
+  while (v.lo[first] == 0.0 && v.hi[first] == 0.0) ++first;  // exact zeros: roots at s = 0
+  const int n = static_cast<int>(last - first);
+  const int zeros = static_cast<int>(first);
+  if (ask == Ask::yes_no && zeros > 0) return Found::not_hurwitz;
+  if (n == 0) {
+    out = {0, zeros, 0};
+    return Found::counts;
+  }
+  if (v.lo[first] <= 0.0 && v.hi[first] >= 0.0) return Found::undecided;  // a0 may be zero
+  CGAL::Protect_FPU_rounding<true> guard;  // Interval_nt<false> assumes upward rounding
+  auto coeff = [&](int k) { return Interval(v.lo[first + k], v.hi[first + k]); };
   int changes = 0;
-  if (!routh_changes(n, upper, lower, certain_sign, next, changes)) return false;
-  out = {changes, static_cast<int>(first), n - changes};
-  return true;
+  Found found = routh_interval(coeff, n, ask, changes);
+  if (found == Found::undecided) found = routh_strip(coeff, n, v, first, ask, changes);
+  if (found == Found::counts) out = {changes, zeros, n - changes};
+  return found;
 }
 
 // The second filter stage: the same interval Routh scheme in MPFI at kPreciseBits, from
@@ -216,12 +298,13 @@ struct PreciseRows {
   PreciseRows& operator=(const PreciseRows&) = delete;
 };
 
-bool routh_precise(const Polynomial& p, RootCounts& out) {
+Found routh_precise(const Polynomial& p, Ask ask, RootCounts& out) {
   const auto c = p.coefficients();
   std::size_t first = 0;
   while (c[first] == 0) ++first;  // exact zeros: roots at s = 0
   const int n = static_cast<int>(c.size() - 1 - first);
-  if (n < kPreciseFromDegree || n > kMaxFloatingDegree) return false;
+  if (n < kPreciseFromDegree || n > kMaxFloatingDegree) return Found::undecided;
+  if (ask == Ask::yes_no && first > 0) return Found::not_hurwitz;
   thread_local PreciseRows rows;
   mpfi_t* upper = rows.upper.data();
   mpfi_t* lower = rows.lower.data();
@@ -235,18 +318,19 @@ bool routh_precise(const Polynomial& p, RootCounts& out) {
     if (mpfi_nan_p(x) || mpfi_inf_p(x)) return 0;
     return mpfi_is_strictly_pos(x) ? 1 : (mpfi_is_strictly_neg(x) ? -1 : 0);
   };
-  auto next = [width](mpfi_t* up, mpfi_t* low) {  // (rows: thread_local, not captured)
+  auto certain_zero = [](const mpfi_t x) { return mpfi_is_zero(x) > 0; };
+  auto next = [width](mpfi_t* up, mpfi_t* low, int live) {  // (rows: thread_local, not captured)
     mpfi_div(rows.q, up[0], low[0]);
-    for (int j = 0; j + 1 < width; ++j) {
+    for (int j = 0; j < live; ++j) {
       mpfi_mul(rows.t, rows.q, low[j + 1]);
       mpfi_sub(up[j], up[j + 1], rows.t);
     }
-    mpfi_set_ui(up[width - 1], 0);
+    if (live < width) mpfi_set_ui(up[live], 0);  // the one stale entry the next rows read
   };
   int changes = 0;
-  if (!routh_changes(n, upper, lower, certain_sign, next, changes)) return false;
-  out = {changes, static_cast<int>(first), n - changes};
-  return true;
+  const Found found = walk_column(n, upper, lower, ask, certain_sign, certain_zero, next, changes);
+  if (found == Found::counts) out = {changes, static_cast<int>(first), n - changes};
+  return found;
 }
 
 }  // namespace
@@ -254,8 +338,8 @@ bool routh_precise(const Polynomial& p, RootCounts& out) {
 CertifiedCounts count_roots_certified(const Polynomial& p, const IntervalView& view) {
   if (p.is_zero()) zero_polynomial();
   RootCounts r;
-  if (view.usable && routh_interval(view, r)) return {r, false};
-  if (routh_precise(p, r)) return {r, false};
+  if (view.usable && certify_double(view, Ask::counts, r) == Found::counts) return {r, false};
+  if (routh_precise(p, Ask::counts, r) == Found::counts) return {r, false};
   return {count_roots_fraction_free(p), true};
 }
 
@@ -264,6 +348,23 @@ CertifiedCounts count_roots_certified(const Polynomial& p) {
   return count_roots_certified(p, IntervalView(p));
 }
 
-bool is_hurwitz(const Polynomial& p) { return count_roots_certified(p).counts.is_hurwitz(); }
+CertifiedVerdict is_hurwitz_certified(const Polynomial& p, const IntervalView& view) {
+  if (p.is_zero()) zero_polynomial();
+  RootCounts r;
+  if (view.usable) {
+    const Found found = certify_double(view, Ask::yes_no, r);
+    if (found == Found::not_hurwitz) return {false, false};
+    if (found == Found::counts) return {r.is_hurwitz(), false};
+  }
+  const Found precise = routh_precise(p, Ask::yes_no, r);
+  if (precise == Found::not_hurwitz) return {false, false};
+  if (precise == Found::counts) return {r.is_hurwitz(), false};
+  return {count_roots_fraction_free(p).is_hurwitz(), true};
+}
+
+bool is_hurwitz(const Polynomial& p) {
+  if (p.is_zero()) zero_polynomial();
+  return is_hurwitz_certified(p, IntervalView(p)).hurwitz;
+}
 
 }  // namespace stabgeom::geom

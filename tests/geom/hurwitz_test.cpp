@@ -51,6 +51,8 @@ void check_exact(const Polynomial& p, RootCounts expected) {
   CHECK(ff == expected);
   CHECK(ra == expected);
   CHECK(ce.counts == expected);
+  CHECK(geom::is_hurwitz_certified(p, geom::IntervalView(p)).hurwitz == expected.is_hurwitz());
+  CHECK(geom::is_hurwitz(p) == expected.is_hurwitz());
 }
 
 // Random rationals p/q with p in [lo, hi], q in [1, 16].
@@ -140,6 +142,33 @@ TEST_CASE("the exact tests handle an all-zero Routh row", "[geom][hurwitz]") {
   // (s^2 + 1)(s^2 - 2s + 5)(s^2 + 2s + 5): an axis pair and a quadruple symmetric about 0.
   check_exact(poly({Q(1), Q(0), Q(1)}) * poly({Q(5), Q(-2), Q(1)}) * poly({Q(5), Q(2), Q(1)}),
               {2, 2, 2});
+}
+
+TEST_CASE("the strip stage decides tables broken by roots symmetric about the axis",
+          "[geom][hurwitz]") {
+  // r and -conj(r) off the axis put an exact zero (or a zero row) in the Routh table; P
+  // shifted by +d and -d has regular tables that count alike, so no exact test is needed.
+  const Polynomial shifted_pair = poly({Q(-1), Q(0), Q(1)}) * poly({Q(3), Q(1)});  // (s^2 - 1)(s + 3)
+  const Polynomial quadruple = poly({Q(5), Q(-2), Q(1)}) * poly({Q(5), Q(2), Q(1)}) * poly({Q(2), Q(1)});
+  for (const auto& [p, expected] : {std::pair{shifted_pair, RootCounts{1, 0, 2}},
+                                    std::pair{quadruple, RootCounts{2, 0, 3}}}) {
+    INFO("P(s) = " << geom::to_string(p));
+    const auto c = geom::count_roots_certified(p);
+    CHECK(c.counts == expected);
+    CHECK_FALSE(c.exact_fallback);
+    const auto v = geom::is_hurwitz_certified(p, geom::IntervalView(p));
+    CHECK_FALSE(v.hurwitz);
+    CHECK_FALSE(v.exact_fallback);
+  }
+  // Roots on the axis stay in the strip for every d: only the exact test counts them.
+  const Polynomial axis = poly({Q(1), Q(0), Q(1)}) * poly({Q(1), Q(1)});
+  const auto c = geom::count_roots_certified(axis);
+  CHECK(c.counts == RootCounts{0, 2, 1});
+  CHECK(c.exact_fallback);
+  // The yes/no question needs no count: s^3 + s^2 + s + 1's table has a certain exact zero.
+  const auto v = geom::is_hurwitz_certified(axis, geom::IntervalView(axis));
+  CHECK_FALSE(v.hurwitz);
+  CHECK_FALSE(v.exact_fallback);
 }
 
 TEST_CASE("negative leading coefficients and leading zeros change nothing", "[geom][hurwitz]") {
@@ -234,7 +263,8 @@ TEST_CASE("all tests agree on random polynomials straddling the stability bounda
     fallbacks += ce.exact_fallback;
     const auto d = p.to_doubles();
     // REQUIRE-style single check keeps 10^5 iterations' output small on success.
-    const bool all_agree = geom::count_roots_fraction_free(p) == expected &&
+    const bool all_agree = geom::is_hurwitz(p) == expected.is_hurwitz() &&
+                           geom::count_roots_fraction_free(p) == expected &&
                            geom::count_roots_rational(p) == expected && ce.counts == expected &&
                            geom::count_roots_floating(d) == expected &&
                            geom::count_roots_eigen(d) == expected;
@@ -281,6 +311,7 @@ TEST_CASE("the certified test agrees with the exact one on random near-degenerat
     }
     INFO("iteration " << iter << ": P(s) = " << geom::to_string(p) << ", expected " << show(expected));
     const bool ok = geom::count_roots_certified(p).counts == expected &&
+                    geom::is_hurwitz(p) == expected.is_hurwitz() &&
                     geom::count_roots_fraction_free(p) == expected &&
                     geom::count_roots_rational(p) == expected;
     if (!ok) check_exact(p, expected);
@@ -351,13 +382,15 @@ TEST_CASE("the certified test at degree 20 to 40: right, and rarely exact", "[ge
           g, poly({Q(1)}), degree, [&] { return !all_left && g.uniform(0, 2) == 0; }, 8, expected);
       const auto c = geom::count_roots_certified(p);
       fallbacks += c.exact_fallback;
-      if (c.counts != expected || geom::count_roots_fraction_free(p) != expected) {
+      if (c.counts != expected || geom::count_roots_fraction_free(p) != expected ||
+          geom::is_hurwitz(p) != expected.is_hurwitz()) {
         CHECK(show(c.counts) == show(expected));
         FAIL("P(s) = " << geom::to_string(p));
       }
     }
     // The factors come from a small set of rationals, so roots symmetric about the axis
-    // recur (an exact zero in the Routh table): those only the exact test decides.
+    // recur (an exact zero in the Routh table): the strip stage decides most of those, the
+    // exact test the rest.
     if (degree >= 30) CHECK(fallbacks * 10 <= per_degree);  // at most 10 %
   }
 }
