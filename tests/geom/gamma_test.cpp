@@ -155,9 +155,9 @@ TEST_CASE("Γ-regions agree with their closed forms and the exact point test on 
   // The disc in a plane through the leading coefficient, 1/4 + a1 z + a2 z^2: the points with
   // a2 = 0 have degree 1 and are not stable, though their neighbours may be.
   cases.push_back({"Schur (a1, a2)", plane({fraction(1, 4), Q(0), Q(0)}, 1, 2, Gamma::disc(Q(0), Q(1))),
-                   [](const Q& a1, const Q& a2) {
-                     if (sgn(a2) == 0) return false;
-                     const Q c0 = fraction(1, 4) / a2, c1 = a1 / a2;
+                   [](const Q& a1, const Q& lead) {
+                     if (sgn(lead) == 0) return false;
+                     const Q c0 = fraction(1, 4) / lead, c1 = a1 / lead;
                      return abs(c0) < 1 && abs(c1) < 1 + c0;
                    },
                    3,
