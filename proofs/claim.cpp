@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <mutex>
 #include <sstream>
 #include <stdexcept>
 
@@ -14,6 +15,20 @@ namespace {
 std::vector<Claim>& registry() {
   static std::vector<Claim> claims;
   return claims;
+}
+
+std::vector<void (*)()>& loaders() {
+  static std::vector<void (*)()> l;
+  return l;
+}
+
+// The registry with every deferred loader run (once, on first use).
+const std::vector<Claim>& loaded() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    for (void (*load)() : loaders()) load();
+  });
+  return registry();
 }
 
 }  // namespace
@@ -55,10 +70,15 @@ bool register_claim(Claim claim) {
   return true;
 }
 
-const std::vector<Claim>& catalogue() { return registry(); }
+bool register_loader(void (*load)()) {
+  loaders().push_back(load);
+  return true;
+}
+
+const std::vector<Claim>& catalogue() { return loaded(); }
 
 const Claim* find_claim(std::string_view id) {
-  for (const Claim& c : registry())
+  for (const Claim& c : loaded())
     if (c.id == id) return &c;
   return nullptr;
 }

@@ -151,6 +151,10 @@ const Claim* find_claim(std::string_view id);
 
 // Registration, for catalogue files: `const bool registered = register_claim(make());`.
 bool register_claim(Claim claim);
+// A loader that registers claims when the catalogue is first used rather than at
+// start-up (the data files, whose parsing costs every command about 10 ms):
+// `const bool registered = register_loader(load);`. Loaders run once, in order.
+bool register_loader(void (*load)());
 
 // Parses "name=value,name=value" into a point of c's space. Every parameter that is not
 // fixed must be given; values are exact rationals inside the ranges. Throws Error

@@ -12,7 +12,7 @@
 namespace stabgeom::proofs::builtin {
 namespace {
 
-bool register_data_claims() {
+void register_data_claims() {
   for (const DataFile& f : data_files()) {
     try {
       auto fc = std::make_shared<FileClaim>(
@@ -25,10 +25,9 @@ bool register_data_claims() {
       std::abort();
     }
   }
-  return true;
 }
 
-const bool registered = register_data_claims();
+const bool registered = register_loader(register_data_claims);
 
 }  // namespace
 }  // namespace stabgeom::proofs::builtin
