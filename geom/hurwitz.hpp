@@ -20,6 +20,7 @@
 //    they can be wrong near the boundary (and are, see tests/geom/hurwitz_test.cpp).
 #pragma once
 
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -87,6 +88,23 @@ struct CertifiedVerdict {
 };
 CertifiedVerdict is_hurwitz_certified(const Polynomial& p, const IntervalView& view);
 bool is_hurwitz(const Polynomial& p);
+
+// The double-interval stages of is_hurwitz_certified for the affine family
+// p0 + k1 p1 + k2 p2 at many rational points (grids, segment checks, pictures): the
+// coefficients' enclosures are built once, and each point's polynomial is enclosed from
+// them without exact arithmetic. is_hurwitz_at answers whether the point's polynomial has
+// degree max(deg p0, deg p1, deg p2) and is Hurwitz; nullopt where the intervals leave
+// that open (then ask the exact test, e.g. Section::is_stable_at). Never wrong.
+class AffineHurwitzFilter {
+ public:
+  AffineHurwitzFilter(const Polynomial& p0, const Polynomial& p1, const Polynomial& p2);
+  std::optional<bool> is_hurwitz_at(const Q& k1, const Q& k2) const;
+
+ private:
+  int degree_;
+  bool usable_ = false;
+  std::vector<double> enclosures_;  // per coefficient: p0 lo, hi, p1 lo, hi, p2 lo, hi
+};
 
 // Plain floating Routh array, in place (no allocation): ε for a zero first-column entry,
 // the auxiliary polynomial's derivative for an all-zero row. Coefficients ascending.

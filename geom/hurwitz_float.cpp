@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
 #include <utility>
 
 #include "geom/error.hpp"
@@ -233,9 +234,9 @@ Found routh_strip_at(Coeff a, int n, double d, Ask ask, int& changes) {
 // exact test, where 2^(e - 8) left 3.1 % and no strip 6.3 % (a second try at 2^(e - 10)
 // decided none of the rest: bench/README.md).
 template <class Coeff>
-Found routh_strip(Coeff a, int n, const IntervalView& v, std::size_t first, Ask ask, int& changes) {
-  const double a0 = std::fabs(v.lo[first]) > std::fabs(v.hi[first]) ? v.lo[first] : v.hi[first];
-  const double an = v.hi.back();
+Found routh_strip(Coeff a, int n, Ask ask, int& changes) {
+  const double a0 = a(0).sup() > 0 ? a(0).sup() : a(0).inf();  // (0 is not in a(0))
+  const double an = a(n).sup();
   int e0 = 0, en = 0;
   (void)std::frexp(a0, &e0);
   (void)std::frexp(an, &en);
@@ -245,10 +246,11 @@ Found routh_strip(Coeff a, int n, const IntervalView& v, std::size_t first, Ask 
 }
 
 // The double-interval stages: the plain table, then the strip.
-Found certify_double(const IntervalView& v, Ask ask, RootCounts& out) {
+// `lo` and `hi` enclose the coefficients, ascending; the leading one is not zero.
+Found certify_double(std::span<const double> lo, std::span<const double> hi, Ask ask, RootCounts& out) {
   std::size_t first = 0;
-  const std::size_t last = v.lo.size() - 1;
-  while (v.lo[first] == 0.0 && v.hi[first] == 0.0) ++first;  // exact zeros: roots at s = 0
+  const std::size_t last = lo.size() - 1;
+  while (lo[first] == 0.0 && hi[first] == 0.0) ++first;  // exact zeros: roots at s = 0
   const int n = static_cast<int>(last - first);
   const int zeros = static_cast<int>(first);
   if (ask == Ask::yes_no && zeros > 0) return Found::not_hurwitz;
@@ -256,12 +258,12 @@ Found certify_double(const IntervalView& v, Ask ask, RootCounts& out) {
     out = {0, zeros, 0};
     return Found::counts;
   }
-  if (v.lo[first] <= 0.0 && v.hi[first] >= 0.0) return Found::undecided;  // a0 may be zero
+  if (lo[first] <= 0.0 && hi[first] >= 0.0) return Found::undecided;  // a0 may be zero
   CGAL::Protect_FPU_rounding<true> guard;  // Interval_nt<false> assumes upward rounding
-  auto coeff = [&](int k) { return Interval(v.lo[first + k], v.hi[first + k]); };
+  auto coeff = [&](int k) { return Interval(lo[first + k], hi[first + k]); };
   int changes = 0;
   Found found = routh_interval(coeff, n, ask, changes);
-  if (found == Found::undecided) found = routh_strip(coeff, n, v, first, ask, changes);
+  if (found == Found::undecided) found = routh_strip(coeff, n, ask, changes);
   if (found == Found::counts) out = {changes, zeros, n - changes};
   return found;
 }
@@ -338,7 +340,7 @@ Found routh_precise(const Polynomial& p, Ask ask, RootCounts& out) {
 CertifiedCounts count_roots_certified(const Polynomial& p, const IntervalView& view) {
   if (p.is_zero()) zero_polynomial();
   RootCounts r;
-  if (view.usable && certify_double(view, Ask::counts, r) == Found::counts) return {r, false};
+  if (view.usable && certify_double(view.lo, view.hi, Ask::counts, r) == Found::counts) return {r, false};
   if (routh_precise(p, Ask::counts, r) == Found::counts) return {r, false};
   return {count_roots_fraction_free(p), true};
 }
@@ -352,7 +354,7 @@ CertifiedVerdict is_hurwitz_certified(const Polynomial& p, const IntervalView& v
   if (p.is_zero()) zero_polynomial();
   RootCounts r;
   if (view.usable) {
-    const Found found = certify_double(view, Ask::yes_no, r);
+    const Found found = certify_double(view.lo, view.hi, Ask::yes_no, r);
     if (found == Found::not_hurwitz) return {false, false};
     if (found == Found::counts) return {r.is_hurwitz(), false};
   }
@@ -360,6 +362,45 @@ CertifiedVerdict is_hurwitz_certified(const Polynomial& p, const IntervalView& v
   if (precise == Found::not_hurwitz) return {false, false};
   if (precise == Found::counts) return {r.is_hurwitz(), false};
   return {count_roots_fraction_free(p).is_hurwitz(), true};
+}
+
+AffineHurwitzFilter::AffineHurwitzFilter(const Polynomial& p0, const Polynomial& p1, const Polynomial& p2)
+    : degree_(std::max({p0.degree(), p1.degree(), p2.degree()})) {
+  usable_ = degree_ >= 0 && degree_ <= kMaxFloatingDegree;
+  for (int k = 0; k <= degree_ && usable_; ++k)
+    for (const Polynomial* p : {&p0, &p1, &p2}) {
+      double lo = 0, hi = 0;
+      usable_ = usable_ && to_enclosure((*p)[k], lo, hi);
+      enclosures_.push_back(lo);
+      enclosures_.push_back(hi);
+    }
+}
+
+std::optional<bool> AffineHurwitzFilter::is_hurwitz_at(const Q& k1, const Q& k2) const {
+  double k1_lo = 0, k1_hi = 0, k2_lo = 0, k2_hi = 0;
+  if (!usable_ || !to_enclosure(k1, k1_lo, k1_hi) || !to_enclosure(k2, k2_lo, k2_hi)) return std::nullopt;
+  std::array<double, kMaxFloatingDegree + 1> lo, hi;
+  const std::size_t size = static_cast<std::size_t>(degree_) + 1;
+  {
+    CGAL::Protect_FPU_rounding<true> guard;
+    const Interval x(k1_lo, k1_hi), y(k2_lo, k2_hi);
+    const double* e = enclosures_.data();
+    for (std::size_t k = 0; k < size; ++k, e += 6) {
+      const Interval c = Interval(e[0], e[1]) + x * Interval(e[2], e[3]) + y * Interval(e[4], e[5]);
+      if (!(std::isfinite(c.inf()) && std::isfinite(c.sup()))) return std::nullopt;
+      lo[k] = c.inf();
+      hi[k] = c.sup();
+    }
+  }
+  // Degree N at the point, certainly; otherwise (or with a zero polynomial) ask exactly.
+  if (lo[size - 1] <= 0.0 && hi[size - 1] >= 0.0) return std::nullopt;
+  RootCounts r;
+  switch (certify_double({lo.data(), size}, {hi.data(), size}, Ask::yes_no, r)) {
+    case Found::not_hurwitz: return false;
+    case Found::counts: return r.is_hurwitz();
+    case Found::undecided: return std::nullopt;
+  }
+  return std::nullopt;
 }
 
 bool is_hurwitz(const Polynomial& p) {

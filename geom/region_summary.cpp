@@ -46,7 +46,7 @@ Box view_of(const RegionTopology& t, const DDecomposition& dd) {
           round_to(cy + 0.65 * h, bits)};
 }
 
-std::optional<NonConvexity> check_segment(const Section& s, const PointQ& p, const PointQ& q, int steps) {
+std::optional<NonConvexity> check_segment(const StabilityProbe& s, const PointQ& p, const PointQ& q, int steps) {
   for (int i = 1; i < steps; ++i) {
     const Q t = fraction(i, steps);
     const PointQ m{p.first + t * (q.first - p.first), p.second + t * (q.second - p.second)};
@@ -69,6 +69,7 @@ RegionSummary summarise_region(const Section& section, const SummaryOptions& o) 
   r.convexity = decide_convexity(section, dd, r.topology, r.boundary);
   if (r.topology.never_stable) return r;
   r.polygons = polygonal_region(dd, r.boundary, o.polygon);
+  const StabilityProbe probe(section);
 
   // The grid: cell centres of a grid x grid partition of the view; membership exact.
   r.grid = o.grid;
@@ -78,10 +79,11 @@ RegionSummary summarise_region(const Section& section, const SummaryOptions& o) 
     for (int j = 0; j < o.grid; ++j)
       for (int i = 0; i < o.grid; ++i)
         r.grid_points.push_back({r.view.k1_lo + dx * (2 * i + 1) / 2, r.view.k2_lo + dy * (2 * j + 1) / 2});
-    // The exact point test: the same answers as locating each point in the arrangement
-    // (tests/geom/region_test.cpp compares them), at a tenth of the cost.
+    // The point test (interval filter, then exact): the same answers as locating each
+    // point in the arrangement (tests/geom/region_test.cpp compares them), at a fraction
+    // of the cost.
     r.grid_stable.clear();
-    for (const auto& p : r.grid_points) r.grid_stable.push_back(section.is_stable_at(p.first, p.second));
+    for (const auto& p : r.grid_points) r.grid_stable.push_back(probe.is_stable_at(p.first, p.second));
   };
   auto stable_bbox = [&]() -> std::optional<Box> {
     std::optional<Box> b;
@@ -168,7 +170,7 @@ RegionSummary summarise_region(const Section& section, const SummaryOptions& o) 
   const auto& w = r.topology.component_witnesses;
   for (std::size_t i = 0; i + 1 < w.size() && !r.nonconvexity; ++i) {
     ++r.segments_checked;
-    r.nonconvexity = check_segment(section, w[i], w[i + 1], 256);
+    r.nonconvexity = check_segment(probe, w[i], w[i + 1], 256);
   }
   std::mt19937_64 rng(o.seed);
   for (int k = 0; k < o.segments && !r.nonconvexity && stable.size() >= 2; ++k) {
@@ -176,7 +178,7 @@ RegionSummary summarise_region(const Section& section, const SummaryOptions& o) 
     const std::size_t a = pick(rng), b = pick(rng);
     if (a == b) continue;
     ++r.segments_checked;
-    r.nonconvexity = check_segment(section, stable[a], stable[b], 8);
+    r.nonconvexity = check_segment(probe, stable[a], stable[b], 8);
   }
   if (r.nonconvexity && r.convexity.convex == true)
     throw InternalError("summarise_region: a non-convexity certificate for a region decided convex");

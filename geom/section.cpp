@@ -89,6 +89,16 @@ bool Section::is_stable_at(const Q& k1, const Q& k2) const {
   return is_gamma_stable(p, gamma);
 }
 
+StabilityProbe::StabilityProbe(const Section& section) : section_(section) {
+  if (section.gamma.is_hurwitz()) filter_.emplace(section.p0, section.p1, section.p2);
+}
+
+bool StabilityProbe::is_stable_at(const Q& k1, const Q& k2) const {
+  if (filter_)
+    if (const std::optional<bool> stable = filter_->is_hurwitz_at(k1, k2)) return *stable;
+  return section_.is_stable_at(k1, k2);
+}
+
 std::optional<PointQ> DDecomposition::curve_point(const Q& x) const {
   if (!has_curve()) return std::nullopt;
   const Q den = d.evaluate(x);

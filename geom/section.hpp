@@ -38,6 +38,7 @@
 #include <vector>
 
 #include "geom/gamma.hpp"
+#include "geom/hurwitz.hpp"
 #include "geom/polynomial.hpp"
 
 namespace stabgeom::geom {
@@ -58,6 +59,21 @@ struct Section {
   Polynomial at(const Q& k1, const Q& k2) const;
   // Degree N at (k1, k2) and Γ-stable; decided exactly (certified test).
   bool is_stable_at(const Q& k1, const Q& k2) const;
+};
+
+// Many stability questions on one section (grids, segment checks, pictures): the same
+// answers as Section::is_stable_at. For the Hurwitz region the double-interval filter
+// answers first, from enclosures of p0, p1, p2 built once (no exact polynomial per point);
+// the exact test answers where it cannot, and for every other region. Holds a reference:
+// the section must outlive the probe.
+class StabilityProbe {
+ public:
+  explicit StabilityProbe(const Section& section);
+  bool is_stable_at(const Q& k1, const Q& k2) const;
+
+ private:
+  const Section& section_;
+  std::optional<AffineHurwitzFilter> filter_;
 };
 
 // a k1 + b k2 + c = 0, not both a and b zero.

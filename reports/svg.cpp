@@ -133,6 +133,7 @@ void draw_stable_set(std::string& o, const geom::Section& section, const geom::R
   o += fmt::format("<g {} fill=\"{}\" stroke=\"none\" shape-rendering=\"crispEdges\" class=\"{}\">\n", clip, colour, cls);
   const std::vector<geom::Line> lines = boundary_lines(dd);
   const double h = (f.y1 - f.y0) / kStrips, min_width = (f.x1 - f.x0) / 2000;
+  const geom::StabilityProbe probe(section);
   for (int j = 0; j < kStrips; ++j) {
     const double ylo = f.y0 + j * h, yhi = ylo + h, ym = (ylo + yhi) / 2;
     std::vector<double> cuts{f.x0};
@@ -141,7 +142,7 @@ void draw_stable_set(std::string& o, const geom::Section& section, const geom::R
     cuts.push_back(f.x1);
     for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
       if (cuts[k + 1] - cuts[k] < min_width) continue;
-      if (!section.is_stable_at(Q((cuts[k] + cuts[k + 1]) / 2), Q(ym))) continue;
+      if (!probe.is_stable_at(Q((cuts[k] + cuts[k + 1]) / 2), Q(ym))) continue;
       o += fmt::format("<rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\"/>\n", f.px(cuts[k]), f.py(yhi),
                        f.px(cuts[k + 1]) - f.px(cuts[k]), f.py(ylo) - f.py(yhi));
     }

@@ -125,18 +125,51 @@ TEST_CASE("exact membership agrees with the stability test on 10^4 random points
     std::vector<stabgeom::geom::PointQ> pts;
     for (int i = 0; i < stabgeom::test::scaled(10000, 500); ++i) pts.push_back({coord(inst.span), coord(inst.span)});
     const std::vector<bool> inside = region.contains(pts);
-    int stable = 0, disagreements = 0;
+    const geom::StabilityProbe probe(inst.s);
+    const geom::AffineHurwitzFilter filter(inst.s.p0, inst.s.p1, inst.s.p2);
+    int stable = 0, disagreements = 0, filtered = 0;
     for (std::size_t i = 0; i < pts.size(); ++i) {
       const bool exact = inst.s.is_stable_at(pts[i].first, pts[i].second);
+      const std::optional<bool> fast = filter.is_hurwitz_at(pts[i].first, pts[i].second);
       stable += exact;
-      if (exact != inside[i]) {
+      filtered += fast.has_value();
+      if (exact != inside[i] || exact != probe.is_stable_at(pts[i].first, pts[i].second) ||
+          (fast && *fast != exact)) {
         ++disagreements;
         UNSCOPED_INFO("point " << pts[i].first << ", " << pts[i].second << ": stable " << exact);
       }
     }
     CHECK(disagreements == 0);
     CHECK(stable > 0);  // the box is not all outside: the check means something
+    CHECK(filtered * 10 >= static_cast<int>(pts.size()) * 9);  // the filter decides most points
   }
+}
+
+TEST_CASE("the stability probe agrees with the exact test on the boundary and off Hurwitz",
+          "[geom][region]") {
+  // n = 3, (a0, a1) with a2 = 2, a3 = 1: stable iff 0 < a0 < 2 a1. On a0 = 2 a1 the
+  // polynomial has roots on the axis, and at a0 = 0 a root at zero: never stable, whatever
+  // the intervals say. A leading coefficient that vanishes (k1 + k2 s + k1 s^2 at k1 = 0)
+  // drops the degree: not stable either.
+  const Section n3 = plane({Q(0), Q(0), Q(2), Q(1)}, 0, 1);
+  const geom::StabilityProbe probe(n3);
+  for (const Q& t : {fraction(1, 3), Q(1), fraction(7, 2), fraction(1, 1024), Q(1000)}) {
+    INFO("t = " << t);
+    CHECK_FALSE(probe.is_stable_at(2 * t, t));
+    CHECK_FALSE(probe.is_stable_at(Q(0), t));
+    CHECK(probe.is_stable_at(t, t));
+    CHECK(probe.is_stable_at(2 * t - fraction(1, 1 << 30), t));
+    CHECK_FALSE(probe.is_stable_at(2 * t + fraction(1, 1 << 30), t));
+  }
+  const Section drop = section({}, {Q(1), Q(0), Q(1)}, {Q(0), Q(1)});
+  CHECK_FALSE(geom::StabilityProbe(drop).is_stable_at(Q(0), Q(1)));
+  CHECK(geom::StabilityProbe(drop).is_stable_at(Q(1), Q(1)));
+  // Another root region goes exact: the sector mu = 1 around the negative axis.
+  Section sector = plane({Q(0), Q(0), Q(2), Q(1)}, 0, 1);
+  sector.gamma = geom::Gamma::sector(Q(1), "test");
+  const geom::StabilityProbe sector_probe(sector);
+  for (const auto& [k1, k2] : {std::pair{Q(1), Q(1)}, std::pair{fraction(1, 4), Q(1)}, std::pair{Q(2), Q(3)}})
+    CHECK(sector_probe.is_stable_at(k1, k2) == sector.is_stable_at(k1, k2));
 }
 
 TEST_CASE("sampled D-curve points lie exactly on the closed-form boundary", "[geom][region][sampling]") {
