@@ -12,9 +12,12 @@
 //  - the zero polynomial has no root count: Error id "zero-polynomial".
 //
 // Which test to use:
-//  - count_roots_certified: the default. An interval Routh scheme (double intervals, then
-//    MPFI at 212 bits) answers when every sign it uses is certain; otherwise it falls back
-//    to the exact test. Never wrong.
+//  - count_roots_certified: the default. An interval Routh scheme (double intervals, the
+//    same on P shifted off the axis both ways, then MPFI at 212 bits) answers when every
+//    sign it uses is certain; otherwise it falls back to the exact test. Never wrong.
+//  - is_hurwitz / is_hurwitz_certified: the same stages for a yes/no question, stopping at
+//    the first sign that rules stability out; AffineHurwitzFilter: their interval stages
+//    for many points of a family p0 + k1 p1 + k2 p2.
 //  - count_roots_fraction_free / count_roots_rational: exact, every degenerate case.
 //  - count_roots_floating / count_roots_eigen: plain floating point, for comparison only;
 //    they can be wrong near the boundary (and are, see tests/geom/hurwitz_test.cpp).
