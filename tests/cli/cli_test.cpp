@@ -878,37 +878,49 @@ TEST_CASE("stabgeom prove: the JSON contract, the solver inputs in --out, bad us
                   "prove: give claim ids or files, or --all; not both and not neither (expected prove CLAIM|FILE... or prove --all) [bad-usage]");
 }
 
-TEST_CASE("every proof of the committed proofs report reruns in plain z3", "[cli][prove]") {
-  // reports/proofs (tools/prove_catalogue.sh): each part proved there has its solver inputs
-  // beside it, and z3 alone answers unsat on one of them; QEPCAD B's inputs are checked to
-  // be the same negation's (the first line names the part).
-  const std::string dir = STABGEOM_PROOFS;
-  std::ifstream report_file(dir + "/report.json");
+namespace {
+// Calls back with (solver input stem, part) for every part of the committed proofs report
+// (reports/proofs, tools/prove_catalogue.sh) that a back-end whose name starts with
+// `backend` proved; returns how many there were.
+template <class Part>
+int for_each_proved_part(const std::string& backend, Part each) {
+  std::ifstream report_file(std::string(STABGEOM_PROOFS) + "/report.json");
   REQUIRE(report_file);
   const auto report = nlohmann::json::parse(report_file);
   int proofs = 0;
   for (const auto& claim : report["claims"]) {
     const std::string id = claim["id"];
-    auto parts = claim.contains("parts") ? claim["parts"] : nlohmann::json::array({claim});
+    const auto parts = claim.contains("parts") ? claim["parts"] : nlohmann::json::array({claim});
     for (const auto& part : parts) {
-      if (part.value("strength", "") != "proved" || part.value("backend", "").rfind("z3 ", 0) != 0) continue;
-      const std::string stem = stabgeom::cli::command_lines::solver_input_stem(id, part.value("label", ""));
-      INFO(stem);
-      // The encoding that proved it first (parts name it), then the other; the first unsat
-      // is the rerun proof (the other encoding may time out: that is why there are two).
-      std::vector<std::string> order{part.value("encoding", std::string("lienard-chipart"))};
-      order.push_back(order[0] == "routh" ? "lienard-chipart" : "routh");
-      bool unsat = false;
-      for (const auto& encoding : order) {
-        const std::string file = stem + "." + encoding + ".smt2";
-        if (unsat || !std::filesystem::exists(dir + "/claims/" + file)) continue;
-        const auto r = run("/bin/sh", {"-c", "cd '" + dir + "/claims' && z3 -T:20 '" + file + "'"});
-        unsat = r.out == "unsat\n";
-      }
-      CHECK(unsat);
+      if (part.value("strength", "") != "proved" || part.value("backend", "").rfind(backend, 0) != 0) continue;
+      each(stabgeom::cli::command_lines::solver_input_stem(id, part.value("label", "")), part);
       ++proofs;
     }
   }
+  return proofs;
+}
+}  // namespace
+
+TEST_CASE("every proof of the committed proofs report reruns in plain z3", "[cli][prove]") {
+  // Each part proved there has its solver inputs beside it, and z3 alone answers unsat on
+  // one of them; QEPCAD B's inputs are checked to be the same negation's (the first line
+  // names the part).
+  const std::string dir = STABGEOM_PROOFS;
+  const int proofs = for_each_proved_part("z3 ", [&](const std::string& stem, const nlohmann::json& part) {
+    INFO(stem);
+    // The encoding that proved it first (parts name it), then the other; the first unsat
+    // is the rerun proof (the other encoding may time out: that is why there are two).
+    std::vector<std::string> order{part.value("encoding", std::string("lienard-chipart"))};
+    order.push_back(order[0] == "routh" ? "lienard-chipart" : "routh");
+    bool unsat = false;
+    for (const auto& encoding : order) {
+      const std::string file = stem + "." + encoding + ".smt2";
+      if (unsat || !std::filesystem::exists(dir + "/claims/" + file)) continue;
+      const auto r = run("/bin/sh", {"-c", "cd '" + dir + "/claims' && z3 -T:20 '" + file + "'"});
+      unsat = r.out == "unsat\n";
+    }
+    CHECK(unsat);
+  });
   CHECK(proofs >= 20);
 }
 
@@ -916,26 +928,15 @@ TEST_CASE("every proof that QEPCAD B gave alone reruns in plain qepcad", "[cli][
   // The parts of reports/proofs that no Z3 encoding could take (a universally quantified
   // region predicate): their .qepcad.sh beside them answers FALSE, the proof.
   const std::string dir = STABGEOM_PROOFS;
-  std::ifstream report_file(dir + "/report.json");
-  REQUIRE(report_file);
-  const auto report = nlohmann::json::parse(report_file);
-  int proofs = 0;
-  for (const auto& claim : report["claims"]) {
-    const std::string id = claim["id"];
-    auto parts = claim.contains("parts") ? claim["parts"] : nlohmann::json::array({claim});
-    for (const auto& part : parts) {
-      if (part.value("strength", "") != "proved" || part.value("backend", "").rfind("qepcad ", 0) != 0) continue;
-      const std::string file = stabgeom::cli::command_lines::solver_input_stem(id, part.value("label", "")) +
-                               ".lienard-chipart.qepcad.sh";
-      INFO(file);
-      REQUIRE(std::filesystem::exists(dir + "/claims/" + file));
-      const auto r = run("/bin/sh", {"-c", "cd '" + dir + "/claims' && sh '" + file + "'"});
-      const auto at = r.out.find("An equivalent quantifier-free formula:");
-      REQUIRE(at != std::string::npos);
-      CHECK(r.out.find("FALSE", at) != std::string::npos);
-      CHECK(r.out.find("TRUE", at) == std::string::npos);
-      ++proofs;
-    }
-  }
+  const int proofs = for_each_proved_part("qepcad ", [&](const std::string& stem, const nlohmann::json&) {
+    const std::string file = stem + ".lienard-chipart.qepcad.sh";
+    INFO(file);
+    REQUIRE(std::filesystem::exists(dir + "/claims/" + file));
+    const auto r = run("/bin/sh", {"-c", "cd '" + dir + "/claims' && sh '" + file + "'"});
+    const auto at = r.out.find("An equivalent quantifier-free formula:");
+    REQUIRE(at != std::string::npos);
+    CHECK(r.out.find("FALSE", at) != std::string::npos);
+    CHECK(r.out.find("TRUE", at) == std::string::npos);
+  });
   CHECK(proofs >= 2);  // nik23.example2.sufficient.fixed-degree and the "<=" of nik22.n5.a2a1...
 }
