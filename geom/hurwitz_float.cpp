@@ -213,19 +213,14 @@ Found routh_strip_at(Coeff a, int n, double d, Ask ask, int& changes) {
   int right_of_plus = 0, right_of_minus = 0;
   taylor_shift(a, n, d, shifted.data());
   const Found plus = routh_interval(from_shifted, n, ask, right_of_plus);
-  if (ask == Ask::yes_no) {
-    if (plus == Found::not_hurwitz) return Found::not_hurwitz;  // a root with Re >= d
-    taylor_shift(a, n, -d, shifted.data());
-    const Found minus = routh_interval(from_shifted, n, Ask::yes_no, right_of_minus);
-    if (minus != Found::counts) return Found::undecided;
-    changes = 0;  // every root has Re < -d
-    return Found::counts;
-  }
-  if (plus != Found::counts) return Found::undecided;
+  if (plus == Found::not_hurwitz) return Found::not_hurwitz;  // (yes/no) a root with Re >= d
+  if (ask == Ask::counts && plus != Found::counts) return Found::undecided;
   taylor_shift(a, n, -d, shifted.data());
-  const Found minus = routh_interval(from_shifted, n, Ask::counts, right_of_minus);
-  if (minus != Found::counts || right_of_plus != right_of_minus) return Found::undecided;
-  changes = right_of_plus;
+  const Found minus = routh_interval(from_shifted, n, ask, right_of_minus);
+  if (minus != Found::counts) return Found::undecided;
+  // yes/no: Q- is Hurwitz, every root has Re < -d; counts: both tables certain.
+  if (ask == Ask::counts && right_of_plus != right_of_minus) return Found::undecided;
+  changes = right_of_minus;
   return Found::counts;
 }
 
@@ -350,17 +345,27 @@ CertifiedCounts count_roots_certified(const Polynomial& p) {
   return count_roots_certified(p, IntervalView(p));
 }
 
+namespace {
+
+// A yes/no stage's answer (`r`: its counts when it found them); nullopt when it left the
+// question open.
+std::optional<bool> verdict_of(Found found, const RootCounts& r) {
+  switch (found) {
+    case Found::not_hurwitz: return false;
+    case Found::counts: return r.is_hurwitz();
+    case Found::undecided: return std::nullopt;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
 CertifiedVerdict is_hurwitz_certified(const Polynomial& p, const IntervalView& view) {
   if (p.is_zero()) zero_polynomial();
   RootCounts r;
-  if (view.usable) {
-    const Found found = certify_double(view.lo, view.hi, Ask::yes_no, r);
-    if (found == Found::not_hurwitz) return {false, false};
-    if (found == Found::counts) return {r.is_hurwitz(), false};
-  }
-  const Found precise = routh_precise(p, Ask::yes_no, r);
-  if (precise == Found::not_hurwitz) return {false, false};
-  if (precise == Found::counts) return {r.is_hurwitz(), false};
+  if (view.usable)
+    if (const auto v = verdict_of(certify_double(view.lo, view.hi, Ask::yes_no, r), r)) return {*v, false};
+  if (const auto v = verdict_of(routh_precise(p, Ask::yes_no, r), r)) return {*v, false};
   return {count_roots_fraction_free(p).is_hurwitz(), true};
 }
 
@@ -395,17 +400,9 @@ std::optional<bool> AffineHurwitzFilter::is_hurwitz_at(const Q& k1, const Q& k2)
   // Degree N at the point, certainly; otherwise (or with a zero polynomial) ask exactly.
   if (lo[size - 1] <= 0.0 && hi[size - 1] >= 0.0) return std::nullopt;
   RootCounts r;
-  switch (certify_double({lo.data(), size}, {hi.data(), size}, Ask::yes_no, r)) {
-    case Found::not_hurwitz: return false;
-    case Found::counts: return r.is_hurwitz();
-    case Found::undecided: return std::nullopt;
-  }
-  return std::nullopt;
+  return verdict_of(certify_double({lo.data(), size}, {hi.data(), size}, Ask::yes_no, r), r);
 }
 
-bool is_hurwitz(const Polynomial& p) {
-  if (p.is_zero()) zero_polynomial();
-  return is_hurwitz_certified(p, IntervalView(p)).hurwitz;
-}
+bool is_hurwitz(const Polynomial& p) { return is_hurwitz_certified(p, IntervalView(p)).hurwitz; }
 
 }  // namespace stabgeom::geom
