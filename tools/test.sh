@@ -61,7 +61,7 @@ if [[ -n "$asan_pid" ]]; then
   echo "== the same suite under ASan + UBSan =="
   STABGEOM_TEST_SCALE=0.1 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
     LSAN_OPTIONS=suppressions="$root/tools/lsan.supp":print_suppressions=0 \
-    ctest --test-dir "$root/build-asan" -j"$jobs" --timeout "$timeout" --output-on-failure -LE "report|mpi" || status=$?  # the report and mpirun: once is enough
+    ctest --test-dir "$root/build-asan" -j"$jobs" --timeout "$timeout" --output-on-failure -LE "report|mpi|browser" || status=$?  # the report, mpirun and chromium: once is enough
   phase_done "the sanitizer tests"
 fi
 exit "$status"

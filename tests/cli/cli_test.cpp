@@ -10,6 +10,7 @@
 
 #include "cli/command_lines.hpp"
 #include "tests/support/run.hpp"
+#include "tests/support/seed.hpp"
 
 using stabgeom::test::run;
 
@@ -366,13 +367,14 @@ TEST_CASE("curve and region print the same bytes in every run, whatever the addr
   // n = 16, a2..an of (s + 1)^16: a double point, whose enclosures once were the kernel's
   // current isolating intervals, and vertices printed from its current approximations.
   // Both depend on the order of earlier refinements, which followed the addresses: five
-  // runs printed three different outputs. Each run is a new process (new addresses).
+  // runs printed three different outputs. Each run is a new process (new addresses);
+  // the sanitizer pass (whose allocator moves the addresses too) compares two.
   const std::string coeffs = "_,_,120,560,1820,4368,8008,11440,12870,11440,8008,4368,1820,560,120,16,1";
   for (const char* command : {"curve", "region"}) {
     INFO(command);
     const auto first = stabgeom_cli({command, "--plane", "a0,a1", "--coeffs", coeffs, "--json"});
     REQUIRE(first.exit_code == 0);
-    for (int run = 0; run < 2; ++run) CHECK(stabgeom_cli({command, "--plane", "a0,a1", "--coeffs", coeffs, "--json"}).out == first.out);
+    for (int run = 0; run < stabgeom::test::scaled(2); ++run) CHECK(stabgeom_cli({command, "--plane", "a0,a1", "--coeffs", coeffs, "--json"}).out == first.out);
   }
 }
 

@@ -18,6 +18,7 @@
 
 #include "tests/support/run.hpp"
 #include "tests/support/scratch.hpp"
+#include "tests/support/seed.hpp"
 
 namespace fs = std::filesystem;
 using stabgeom::test::run;
@@ -125,7 +126,9 @@ TEST_CASE("a kill at any point of the swap leaves the old report or the new one"
 
 TEST_CASE("concurrent runs with one --out DIR both succeed, and DIR is whole", "[faults]") {
   Scratch s("faults_out_concurrent");
-  for (int pair = 0; pair < 6; ++pair) {
+  // Six pairs; the sanitizer pass (scale 0.1) races two: one to create DIR, one to replace it.
+  const int pairs = 2 * stabgeom::test::scaled(3);
+  for (int pair = 0; pair < pairs; ++pair) {
     INFO(pair);
     if (pair % 2 == 0) fs::remove_all(s / "rep");  // half of them race to create DIR
     const std::string exe = std::string("'") + STABGEOM_EXE + "'";

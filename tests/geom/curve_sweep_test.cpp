@@ -50,7 +50,8 @@ TEST_CASE("exact self-intersections agree with the sweep of the sampled polyline
   const Q lo(-2), hi(2);
   const Q step = (hi - lo) / samples;
   int agreed = 0, explained = 0, curves_with_points = 0;
-  for (int round = 0; round < 200; ++round) {
+  const int rounds = stabgeom::test::scaled(200, 100);
+  for (int round = 0; round < rounds; ++round) {
     const int dx = 2 + round % 3, dy = 3 + (round / 3) % 2;
     std::vector<Q> cx(static_cast<std::size_t>(dx) + 1), cy(static_cast<std::size_t>(dy) + 1);
     for (auto& q : cx) q = coefficient();
@@ -119,7 +120,7 @@ TEST_CASE("exact self-intersections agree with the sweep of the sampled polyline
     }
   }
   INFO(agreed << " agreed, " << explained << " explained");
-  CHECK(curves_with_points >= 30);
-  CHECK(agreed >= 30);
+  CHECK(curves_with_points >= 30 * rounds / 200);
+  CHECK(agreed >= 30 * rounds / 200);
   CHECK(explained <= agreed / 4);
 }

@@ -12,6 +12,7 @@
 #include "proofs/claim_file.hpp"
 #include "proofs/predicates.hpp"
 #include "proofs/verify.hpp"
+#include "tests/support/seed.hpp"
 
 namespace proofs = stabgeom::proofs;
 using stabgeom::fraction;
@@ -65,10 +66,14 @@ TEST_CASE("every built-in claim belongs to a catalogue id and is fully described
 }
 
 TEST_CASE("verdicts are reproducible and certificates re-check", "[proofs][verify]") {
+  // 24 points a claim; under the sanitizers (scale 0.1) 8, which still refutes the
+  // claims that the first points refute.
+  const long budget = stabgeom::test::scaled(24, 8);
+  int certificates = 0;
   for (const auto& c : proofs::catalogue()) {
     INFO(c.id);
-    const proofs::Verdict a = proofs::verify_random(c, {7, 24});
-    const proofs::Verdict b = proofs::verify_random(c, {7, 24});
+    const proofs::Verdict a = proofs::verify_random(c, {7, budget});
+    const proofs::Verdict b = proofs::verify_random(c, {7, budget});
     CHECK(a.verdict == b.verdict);
     CHECK(a.instances == b.instances);
     CHECK(a.decided == b.decided);
@@ -85,7 +90,9 @@ TEST_CASE("verdicts are reproducible and certificates re-check", "[proofs][verif
     CHECK(a.certificate->recheck == "stabgeom check " + c.id + " --params " + (quoted ? "'" + params + "'" : params));
     // A reviewer gets something to re-check beyond the claim's own evaluation.
     CHECK_FALSE(a.certificate->evaluation.witnesses.empty());
+    ++certificates;
   }
+  CHECK(certificates >= 10);  // the check above ran on many refutations, not on none
 }
 
 TEST_CASE("the baseline in pieces is the baseline", "[proofs][verify]") {

@@ -9,6 +9,7 @@
 #include "geom/error.hpp"
 #include "proofs/claim_file.hpp"
 #include "proofs/search.hpp"
+#include "tests/support/seed.hpp"
 
 namespace proofs = stabgeom::proofs;
 using stabgeom::Q;
@@ -63,8 +64,12 @@ TEST_CASE("every example claim file gets the verdict it expects", "[proofs][clai
   for (const auto& f : files) {
     INFO(f.path);
     REQUIRE(f.expect);
+    // A refutation needs the full budget to be found. A confirmation at fewer points (the
+    // sanitizer pass's scale; 40 is the least at which every example's hypothesis holds
+    // often enough to confirm) still checks that nothing true is refuted.
+    const long budget = *f.expect == "confirmed" ? stabgeom::test::scaled(200, 40) : 200;
     const proofs::Claim* worst = nullptr;
-    const auto v = proofs::judge_file_claim(f, [](const proofs::Claim& c) { return proofs::verify_search(c, {1, 200, 1}); }, worst);
+    const auto v = proofs::judge_file_claim(f, [&](const proofs::Claim& c) { return proofs::verify_search(c, {1, budget, 1}); }, worst);
     CHECK(proofs::to_string(v.verdict) == *f.expect);
     if (v.certificate) {
       ++refuted;
