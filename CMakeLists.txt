@@ -24,7 +24,10 @@ endif()
 if(STABGEOM_SANITIZE)
   add_compile_options(-fsanitize=${STABGEOM_SANITIZE} -fno-omit-frame-pointer
                       -fno-sanitize-recover=all)
-  add_link_options(-fsanitize=${STABGEOM_SANITIZE})
+  # Not position-independent: a PIE stabgeom carries 1.6 million relative relocations
+  # (CGAL's and the sanitizers' tables), which the loader applied at every start, about
+  # 0.2 of the 0.65 s that each process of the sanitizer pass took before its first line.
+  add_link_options(-fsanitize=${STABGEOM_SANITIZE} -no-pie)
 endif()
 
 include(cmake/Dependencies.cmake)
