@@ -13,8 +13,19 @@ endif()
 option(STABGEOM_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(STABGEOM_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(STABGEOM_BUILD_FUZZ "Build the libFuzzer targets (clang only; see fuzz/)" OFF)
+option(STABGEOM_ASSERTIONS "Keep assertions (CGAL's, Boost's, assert()) in Release builds; tools/test.sh's tree has them" OFF)
 set(STABGEOM_SANITIZE "" CACHE STRING
     "Comma-separated sanitizers for every target, e.g. address,undefined")
+
+# The tests' Release tree (tools/test.sh) keeps assertions, so that the full-scale pass
+# checks CGAL's preconditions too, not only the sanitizer pass at a tenth of the cases.
+# Eigen's per-coefficient range checks stay off (EIGEN_NO_DEBUG): they would slow the
+# margins' eigenvalue loops several times over for checks of our own fixed-size indexing.
+# Measured: verify --all costs 113 s of CPU instead of 89 with them.
+if(STABGEOM_ASSERTIONS)
+  string(REGEX REPLACE "(^| )-DNDEBUG( |$)" " " CMAKE_CXX_FLAGS_RELEASE "${CMAKE_CXX_FLAGS_RELEASE}")
+  add_compile_definitions(EIGEN_NO_DEBUG)
+endif()
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)

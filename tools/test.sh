@@ -31,8 +31,10 @@ trap print_phases EXIT
 # The browser test renders the HTML report in Debian's chromium (and a font for its text).
 bash "$root/tools/install-deps.sh" chromium fonts-dejavu-core
 phase_done "packages"
-bash "$root/tools/build.sh" "$root/build"
-phase_done "the Release build"
+# The tests' Release tree keeps assertions (CGAL's preconditions among them); build/ (the
+# main job's, tools/run.sh, and the benchmarks') stays without them.
+bash "$root/tools/build.sh" "$root/build-test" -DSTABGEOM_ASSERTIONS=ON
+phase_done "the Release build (assertions on)"
 
 # The sanitizer build starts at once, beside the Release tests (CPU that the tests' serial
 # tail leaves idle); its tests run after both.
@@ -52,7 +54,7 @@ fi
 # a hang fails that test instead of holding the whole run until CI gives up.
 timeout=900
 status=0
-ctest --test-dir "$root/build" -j"$jobs" --timeout "$timeout" --output-on-failure || status=$?
+ctest --test-dir "$root/build-test" -j"$jobs" --timeout "$timeout" --output-on-failure || status=$?
 phase_done "the Release tests (sanitizer build beside)"
 if [[ -n "$asan_pid" ]]; then
   wait "$asan_pid" || { echo "stabgeom: the sanitizer build failed" >&2; exit 1; }
