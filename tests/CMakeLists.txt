@@ -1,4 +1,10 @@
 # Test programs mirror the layers. Each links the shared runner, which prints the seed.
+# Under the sanitizers the test programs' own code compiles at -O0 (the libraries stay at
+# the build's -O1): their 28 units then build in 129 s instead of 209 s, and the pass runs
+# 308 s instead of 265 s, a net 37 s less per CI run. -O0 hides no sanitizer check.
+if(STABGEOM_SANITIZE)
+  add_compile_options(-O0)
+endif()
 add_library(stabgeom_test_main OBJECT support/main.cpp support/run.cpp)
 target_include_directories(stabgeom_test_main PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(stabgeom_test_main PUBLIC Catch2::Catch2)

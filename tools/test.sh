@@ -61,6 +61,12 @@ if [[ -n "$asan_pid" ]]; then
   phase_done "waiting for the sanitizer build"
   [[ $status == 0 ]] || exit "$status"
   echo "== the same suite under ASan + UBSan =="
+  # The Release pass's timings order the sanitizer pass too (longest first), so that no
+  # slow test starts last and runs alone; a fresh build-asan has none of its own.
+  if [[ ! -s "$root/build-asan/Testing/Temporary/CTestCostData.txt" && -s "$root/build-test/Testing/Temporary/CTestCostData.txt" ]]; then
+    mkdir -p "$root/build-asan/Testing/Temporary"
+    cp "$root/build-test/Testing/Temporary/CTestCostData.txt" "$root/build-asan/Testing/Temporary/"
+  fi
   STABGEOM_TEST_SCALE=0.1 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
     LSAN_OPTIONS=suppressions="$root/tools/lsan.supp":print_suppressions=0 \
     ctest --test-dir "$root/build-asan" -j"$jobs" --timeout "$timeout" --output-on-failure -LE "report|mpi|browser" || status=$?  # the report, mpirun and chromium: once is enough

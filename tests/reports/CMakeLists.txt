@@ -5,7 +5,9 @@ add_test(NAME report_renders_in_chromium
 set_tests_properties(report_renders_in_chromium PROPERTIES SKIP_RETURN_CODE 77 LABELS browser TIMEOUT 600)
 add_test(NAME committed_report_is_reproduced
          COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check-report.sh $<TARGET_FILE:stabgeom>)
-set_tests_properties(committed_report_is_reproduced PROPERTIES LABELS report TIMEOUT 1200)
+# COST: the longest test (the whole catalogue) starts first, also in a fresh clone, where
+# ctest has no timings yet and would otherwise start it last, as a serial tail.
+set_tests_properties(committed_report_is_reproduced PROPERTIES LABELS report TIMEOUT 1200 COST 1000)
 # Every re-check command of the committed report, run (labelled "report" too: once).
 add_executable(witness_test witness_test.cpp)
 target_link_libraries(witness_test PRIVATE stabgeom_test_main nlohmann_json::nlohmann_json stabgeom_warnings)
