@@ -52,9 +52,15 @@ std::vector<std::string> example_files() {
 
 }  // namespace
 
+// A claim file judged by the search (seed 1, one thread); `worst` is the part whose verdict
+// decided it.
+proofs::Verdict judged(const proofs::FileClaim& f, long budget, const proofs::Claim*& worst) {
+  return proofs::judge_file_claim(f, [&](const proofs::Claim& c) { return proofs::verify_search(c, {1, budget, 1}); }, worst);
+}
+
 proofs::Verdict judged(const proofs::FileClaim& f, long budget = 200) {
   const proofs::Claim* worst = nullptr;
-  return proofs::judge_file_claim(f, [&](const proofs::Claim& c) { return proofs::verify_search(c, {1, budget, 1}); }, worst);
+  return judged(f, budget, worst);
 }
 
 TEST_CASE("every example claim file gets the verdict it expects", "[proofs][claim-files]") {
@@ -69,7 +75,7 @@ TEST_CASE("every example claim file gets the verdict it expects", "[proofs][clai
     // often enough to confirm) still checks that nothing true is refuted.
     const long budget = *f.expect == "confirmed" ? stabgeom::test::scaled(200, 40) : 200;
     const proofs::Claim* worst = nullptr;
-    const auto v = proofs::judge_file_claim(f, [&](const proofs::Claim& c) { return proofs::verify_search(c, {1, budget, 1}); }, worst);
+    const auto v = judged(f, budget, worst);
     CHECK(proofs::to_string(v.verdict) == *f.expect);
     if (v.certificate) {
       ++refuted;
@@ -97,11 +103,7 @@ TEST_CASE("claim files that restate catalogue claims get the built-in verdicts",
     const auto f = proofs::load_claim_files({std::string(STABGEOM_EXAMPLES) + "/" + file});
     const proofs::Claim* builtin = proofs::find_claim(id);
     REQUIRE(builtin);
-    const proofs::Claim* worst = nullptr;
-    const auto expected = builtin->parts ? proofs::judge_file_claim(*builtin->parts, [](const proofs::Claim& c) {
-                                             return proofs::verify_search(c, {1, 30, 1});
-                                           }, worst)
-                                         : proofs::verify_search(*builtin, {1, 30, 1});
+    const auto expected = builtin->parts ? judged(*builtin->parts, 30) : proofs::verify_search(*builtin, {1, 30, 1});
     CHECK(judged(f[0], 30).verdict == expected.verdict);
   }
 }
