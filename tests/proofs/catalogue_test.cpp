@@ -66,8 +66,8 @@ TEST_CASE("every built-in claim belongs to a catalogue id and is fully described
 }
 
 TEST_CASE("verdicts are reproducible and certificates re-check", "[proofs][verify]") {
-  // 24 points a claim; under the sanitizers (scale 0.1) 8, which still refutes the
-  // claims that the first points refute.
+  // 24 points a claim; under the sanitizers (scale 0.1) 8, which still refutes 21 claims
+  // (24 points: 23; stabgeom verify --all --method random --seed 7): enough to re-check.
   const long budget = stabgeom::test::scaled(24, 8);
   int certificates = 0;
   for (const auto& c : proofs::catalogue()) {
