@@ -131,15 +131,24 @@ TEST_CASE("a rank killed mid-run loses only its unit: the resumed run prints the
   Scratch s("mpi_kill");
   const RunResult plain = sh(s, with_ranks(0, kVerify));
   REQUIRE(plain.exit_code == 0);
-  // Rank 2 kills itself (SIGKILL) as it starts its second unit (of about 27): mpirun ends
-  // the job.
-  const RunResult killed =
-      sh(s, with_ranks(3, kVerify + " --checkpoint cp.json", "STABGEOM_FAULT=claim-judging:2 STABGEOM_FAULT_RANK=2"));
+  // Rank 2 kills itself (SIGKILL) as it starts judging its second claim or part: mpirun
+  // ends the job. The ranks take units as they come, so rank 2 may judge only one in a run
+  // (measured: 2 runs in 10 on an idle machine, which then end with exit 0 and every claim
+  // done); it then dies at its first, in a run where it judges one.
+  RunResult killed;
+  for (const char* at : {"2", "1", "1", "1"}) {
+    fs::remove(s / "cp.json");
+    killed = sh(s, with_ranks(3, kVerify + " --checkpoint cp.json",
+                              std::string("STABGEOM_FAULT=claim-judging:") + at + " STABGEOM_FAULT_RANK=2"));
+    if (killed.exit_code != 0) break;
+  }
   CHECK(killed.exit_code != 0);
   REQUIRE(fs::exists(s / "cp.json"));
   const auto done = nlohmann::json::parse(slurp(s / "cp.json"))["done"];
-  CHECK(done.size() >= 1);  // claims whose units were all finished before the kill
-  CHECK(done.size() < 8);   // the claim of the unit rank 2 died in is not done
+  CHECK(done.size() < 8);  // the claim of the unit rank 2 died in is not done
+  // Claims whose units were all finished before the kill (usually 7): the resume below
+  // skips them. None, if rank 2 died first; the resume is then a whole run.
+  if (done.empty()) WARN("rank 2 died before any claim was finished");
   const RunResult resumed = sh(s, with_ranks(3, kVerify + " --checkpoint cp.json"));
   CHECK(resumed.exit_code == 0);
   CHECK(resumed.out == plain.out);
