@@ -370,6 +370,8 @@ const std::vector<Builtin>& builtins() {
       {"schur_stable", {Type::polynomial}, Type::boolean},
       {"sector_stable", {Type::polynomial, Type::scalar}, Type::boolean},
       {"shifted_stable", {Type::polynomial, Type::scalar}, Type::boolean},
+      {"real_simple_roots", {Type::polynomial}, Type::boolean},
+      {"interlaced", {Type::polynomial, Type::polynomial}, Type::boolean},
       {"rhp_roots", {Type::polynomial}, Type::scalar},
       {"axis_roots", {Type::polynomial}, Type::scalar},
       {"lhp_roots", {Type::polynomial}, Type::scalar},

@@ -10,6 +10,7 @@
 #include "geom/error.hpp"
 #include "geom/hurwitz.hpp"
 #include "geom/region.hpp"
+#include "geom/roots.hpp"
 
 namespace stabgeom::proofs::formula {
 namespace {
@@ -113,6 +114,32 @@ std::vector<T> moebius(const std::vector<T>& a) {
 const Node& let_tree(const Scope& s, const Node& n) { return s.lets[n.slot].tree; }
 
 using TopLevel = OutsideSums;
+
+// deg p distinct real roots (Sturm, below the Cauchy bound): all real, none repeated.
+bool real_simple(const geom::Polynomial& p) {
+  if (p.degree() <= 0) return true;
+  const Q b = geom::cauchy_bound(p);
+  return geom::count_real_roots(p, -b, b) == p.degree();
+}
+
+// The sign of q at each real root of p, in increasing order. Precondition: p non-zero with
+// simple roots, q without a root in common with p (so no sign is 0).
+std::vector<int> signs_at_roots(const geom::Polynomial& p, const geom::Polynomial& q) {
+  std::vector<int> out;
+  if (p.degree() <= 0) return out;
+  const Q b = geom::cauchy_bound(p);
+  for (auto [lo, hi] : geom::isolate_real_roots(p, -b, b, fraction(1, 1 << 10))) {
+    // Halve p's interval (lo, hi] until q has no root in it: then q(root) has q(hi)'s sign.
+    while (lo != hi && geom::has_root_in(q, lo, hi)) {
+      const Q mid = (lo + hi) / 2;
+      if (sgn(p.evaluate(mid)) == 0) lo = hi = mid;
+      else if (geom::has_root_in(p, lo, mid)) hi = mid;
+      else lo = mid;
+    }
+    out.push_back(sgn(q.evaluate(hi)));
+  }
+  return out;
+}
 
 }  // namespace
 
@@ -449,6 +476,34 @@ Truth Exact::call_truth(const Node& n) {
                                m.empty() ? std::vector<Q>{Q(0)} : m));
     return proofs::truth(m.size() == p.size() && (m.size() == 1 || geom::is_hurwitz(geom::Polynomial(m))));
   }
+  if (f == "real_simple_roots" || f == "interlaced") {
+    std::vector<geom::Polynomial> ps;
+    try {
+      for (const Node& a : n.args) ps.emplace_back(polynomial(a));
+    } catch (const Undecided&) {
+      return Truth::unknown;
+    }
+    for (std::size_t k = 0; k < ps.size(); ++k) {
+      const std::string name = print(n.args[k]);
+      if (ps[k].is_zero()) degenerate(name);
+      const auto& c = ps[k].coefficients();
+      witness(polynomial_witness(name + " at the point", std::vector<Q>(c.begin(), c.end())));
+    }
+    for (const auto& p : ps)
+      if (!real_simple(p)) return Truth::no;
+    if (f == "real_simple_roots") return Truth::yes;
+    // Strict alternation: no common root, and the other polynomial changes sign between
+    // any two consecutive roots of either (an odd number of its roots in every gap, which
+    // with both counts leaves exactly one).
+    if (geom::gcd(ps[0], ps[1]).degree() > 0) return Truth::no;
+    auto alternates = [](const geom::Polynomial& p, const geom::Polynomial& q) {
+      const std::vector<int> s = signs_at_roots(p, q);
+      for (std::size_t i = 0; i + 1 < s.size(); ++i)
+        if (s[i] * s[i + 1] >= 0) return false;
+      return true;
+    };
+    return proofs::truth(alternates(ps[0], ps[1]) && alternates(ps[1], ps[0]));
+  }
   if (is_region_predicate(f)) {
     const PlaneRegion* found = nullptr;
     try {
@@ -677,6 +732,45 @@ struct Floating {
     return m;
   }
 
+  // real_simple_roots: the smallest gap between the real roots, relative to their size,
+  // where every root is real to rounding (a double root has gap 0); minus the largest
+  // relative imaginary part where some root is not.
+  double simple_real_margin(const std::vector<double>& p) {
+    if (p.empty()) return std::numeric_limits<double>::quiet_NaN();
+    const std::vector<std::complex<double>> z = float_roots(p);
+    if (z.size() <= 1) return HUGE_VAL;
+    double imaginary = 0, size = 1;
+    std::vector<double> re;
+    for (const auto& r : z) {
+      imaginary = std::max(imaginary, std::fabs(r.imag()) / (1 + std::abs(r)));
+      size = std::max(size, 1 + std::abs(r));
+      re.push_back(r.real());
+    }
+    if (imaginary > 1e-7) return -imaginary;
+    std::sort(re.begin(), re.end());
+    double gap = HUGE_VAL;
+    for (std::size_t i = 0; i + 1 < re.size(); ++i) gap = std::min(gap, (re[i + 1] - re[i]) / size);
+    return gap;
+  }
+
+  // interlaced: both real_simple_roots margins and the smallest gap of the merged roots,
+  // relative to their size; -1 where the merged list does not alternate.
+  double interlaced_margin(const std::vector<double>& p, const std::vector<double>& q) {
+    const double m = std::min(simple_real_margin(p), simple_real_margin(q));
+    if (!(m > 0)) return m;
+    std::vector<std::pair<double, int>> merged;
+    double size = 1;
+    for (int k = 0; k < 2; ++k)
+      for (const auto& z : float_roots(k == 0 ? p : q)) merged.push_back({z.real(), k}), size = std::max(size, 1 + std::abs(z));
+    std::sort(merged.begin(), merged.end());
+    double gap = HUGE_VAL;
+    for (std::size_t i = 0; i + 1 < merged.size(); ++i) {
+      if (merged[i].second == merged[i + 1].second) return -1;
+      gap = std::min(gap, (merged[i + 1].first - merged[i].first) / size);
+    }
+    return std::min(m, gap);
+  }
+
   double truth(const Node& n) {
     switch (n.kind) {
       case K::boolean: return n.truth ? 1 : -1;
@@ -742,6 +836,8 @@ struct Floating {
           return -worst_root(p, [&](std::complex<double> z) { return (std::fabs(z.imag()) + mu * z.real()) / norm; });
         }
         if (n.name == "schur_stable") return -worst_root(p, [](std::complex<double> z) { return std::abs(z) - 1; });
+        if (n.name == "real_simple_roots") return simple_real_margin(p);
+        if (n.name == "interlaced") return interlaced_margin(p, poly(n.args[1]));
         break;
       }
       default: break;

@@ -16,6 +16,13 @@
 //  - shifted_stable(P, sigma): stable(P(s - sigma));
 //  - sector_stable(P, mu): stable(|P(w (mu - j))|^2) (geom::sector_polynomial);
 //  - schur_stable(P): the Moebius image (w - 1)^d P((w + 1)/(w - 1)) Hurwitz of degree d.
+//  - real_simple_roots(P), at each degree d >= 2: true is "P = a_d (s - r_1) ... (s - r_d)
+//    with r_1 < ... < r_d", false is "P(u + jv) = 0 with v > 0, or P(w) = P'(w) = 0"; the
+//    roots r, u, v and w are fresh existential variables in both polarities, so the
+//    negation stays existential (QEPCAD B quantifies them with E).
+//  - interlaced(P, Q): with the sorted root variables r of P and t of Q, true is
+//    Q(r_i) != 0, Q(r_i) Q(r_i+1) < 0 and P(t_j) P(t_j+1) < 0; false is either not
+//    real_simple_roots, or one of those failing.
 //  - region_empty(P) (Hurwitz, on a plane or section of fixed degree): "non-empty" is
 //    stable(P) at existential plane coordinates, "empty" unstable at universal ones; each
 //    occurs with its own polarity, so the negation is prenex (E params)(E k)(A k). Z3

@@ -527,8 +527,116 @@ class Encoder {
       };
       return stable(polynomial(n.args[0]), moebius, kept);
     }
+    if (f == "real_simple_roots") return real_simple_roots(polynomial(n.args[0]));
+    if (f == "interlaced") return interlaced(polynomial(n.args[0]), polynomial(n.args[1]));
     if (f == "region_empty") return region_empty(n);
     throw Unsupported{f + " (no encoding yet)"};
+  }
+
+  // real_simple_roots and interlaced, both ways existential (fresh variables, quantified
+  // like a region's "some point"). At degree d, real_simple_roots is true iff the
+  // polynomial is a_d (s - r_1) ... (s - r_d) for some r_1 < ... < r_d, and false iff it
+  // has a root u + jv with v > 0, or a real root w that its derivative shares.
+  z3::expr fresh(const std::string& stem) {
+    z3::expr x = ctx_.real_const((stem + "!" + std::to_string(aux_++)).c_str());
+    some_.push_back(x);
+    return x;
+  }
+  z3::expr at(const std::vector<z3::expr>& c, const z3::expr& x) {  // Horner
+    z3::expr v = zero();
+    for (std::size_t k = c.size(); k-- > 0;) v = k + 1 == c.size() ? c[k] : v * x + c[k];
+    return v;
+  }
+  // The degree cases of p: for each d it can have at the point, "exactly d" and its head
+  // c_0 ... c_d (highest first, stopping at a non-zero numeral).
+  std::vector<std::pair<z3::expr, std::vector<z3::expr>>> degree_cases(const std::vector<z3::expr>& c) {
+    std::vector<std::pair<z3::expr, std::vector<z3::expr>>> out;
+    for (std::size_t d = c.size(); d-- > 0;) {
+      z3::expr_vector above(ctx_);
+      for (std::size_t k = d + 1; k < c.size(); ++k) above.push_back(c[k] == 0);
+      out.push_back({(above.empty() ? t() : z3::mk_and(above)) && c[d] != 0,
+                     std::vector<z3::expr>(c.begin(), c.begin() + static_cast<long>(d) + 1)});
+      if (nonzero_numeral(c[d])) break;  // the degree cannot drop below a non-zero numeral
+    }
+    return out;
+  }
+  // Sorted real root variables r_1 < ... < r_d and "the head is a_d (s - r_1) ... (s - r_d)".
+  std::pair<std::vector<z3::expr>, z3::expr> factored(const std::vector<z3::expr>& head) {
+    const std::size_t d = head.size() - 1;
+    std::vector<z3::expr> r, prod{head[d]};
+    z3::expr_vector facts(ctx_);
+    for (std::size_t i = 0; i < d; ++i) {
+      r.push_back(fresh("root"));
+      if (i > 0) facts.push_back(r[i - 1] < r[i]);
+      std::vector<z3::expr> next(prod.size() + 1, zero());
+      for (std::size_t k = 0; k < prod.size(); ++k) {
+        next[k + 1] = next[k + 1] + prod[k];
+        next[k] = next[k] - r[i] * prod[k];
+      }
+      for (auto& x : next) x = x.simplify();
+      prod = std::move(next);
+    }
+    for (std::size_t k = 0; k < d; ++k) facts.push_back(head[k] == prod[k]);
+    return {r, facts.empty() ? t() : z3::mk_and(facts)};
+  }
+  Truth3 real_simple_roots(const Poly& p) {
+    const std::vector<z3::expr> c = trimmed(p.c);
+    if (c.empty()) return {ctx_.bool_val(false), ctx_.bool_val(false)};  // the zero polynomial: undecided
+    z3::expr_vector yes(ctx_), no(ctx_), nonzero(ctx_);
+    for (const auto& [exactly_d, head] : degree_cases(c)) {
+      const std::size_t d = head.size() - 1;
+      nonzero.push_back(head.back() != 0);
+      if (d <= 1) {
+        yes.push_back(exactly_d);  // a non-zero constant has no roots, a line one real root
+        continue;
+      }
+      yes.push_back(exactly_d && factored(head).second);
+      // P(u + jv) = A + jB by powers of u + jv; P(w) and P'(w) by Horner.
+      const z3::expr u = fresh("re"), v = fresh("im"), w = fresh("double");
+      z3::expr pr = ctx_.real_val(1), pi = zero(), re = zero(), im = zero();
+      std::vector<z3::expr> slope;
+      for (std::size_t k = 0; k <= d; ++k) {
+        re = re + head[k] * pr, im = im + head[k] * pi;
+        if (k > 0) slope.push_back(head[k] * ctx_.real_val(static_cast<int>(k)));
+        const z3::expr nr = pr * u - pi * v, ni = pr * v + pi * u;
+        pr = nr.simplify(), pi = ni.simplify();
+      }
+      no.push_back(exactly_d && ((v > 0 && re == 0 && im == 0) || (at(head, w) == 0 && at(slope, w) == 0)));
+    }
+    const z3::expr defined = p.ok && z3::mk_or(nonzero);
+    return {defined && z3::mk_or(yes), defined && (no.empty() ? ctx_.bool_val(false) : z3::mk_or(no))};
+  }
+  // interlaced(P, Q): both real_simple_roots, and with their sorted roots r and t: Q(r_i) != 0,
+  // Q(r_i) Q(r_i+1) < 0 and P(t_j) P(t_j+1) < 0 (the exact evaluator's criterion).
+  Truth3 interlaced(const Poly& p, const Poly& q) {
+    const std::vector<z3::expr> a = trimmed(p.c), b = trimmed(q.c);
+    if (a.empty() || b.empty()) return {ctx_.bool_val(false), ctx_.bool_val(false)};
+    const Truth3 rp = real_simple_roots(p), rq = real_simple_roots(q);
+    z3::expr_vector yes(ctx_), no(ctx_);
+    no.push_back(rp.no), no.push_back(rq.no);
+    for (const auto& [p_d, p_head] : degree_cases(a))
+      for (const auto& [q_d, q_head] : degree_cases(b)) {
+        const auto [r, p_facts] = factored(p_head);
+        const auto [t_, q_facts] = factored(q_head);
+        z3::expr_vector holds(ctx_), fails(ctx_);
+        for (std::size_t i = 0; i < r.size(); ++i) {
+          const z3::expr here = at(q_head, r[i]);
+          holds.push_back(here != 0), fails.push_back(here == 0);
+          if (i + 1 < r.size()) {
+            const z3::expr product = here * at(q_head, r[i + 1]);
+            holds.push_back(product < 0), fails.push_back(product >= 0);
+          }
+        }
+        for (std::size_t j = 0; j + 1 < t_.size(); ++j) {
+          const z3::expr product = at(p_head, t_[j]) * at(p_head, t_[j + 1]);
+          holds.push_back(product < 0), fails.push_back(product >= 0);
+        }
+        const z3::expr both = p_d && q_d && p_facts && q_facts;
+        yes.push_back(both && (holds.empty() ? t() : z3::mk_and(holds)));
+        if (!fails.empty()) no.push_back(both && z3::mk_or(fails));
+      }
+    // Each case's factorisations are real_simple_roots' "true" already.
+    return {p.ok && q.ok && z3::mk_or(yes), p.ok && q.ok && z3::mk_or(no)};
   }
 
   // ---- Region predicates ----

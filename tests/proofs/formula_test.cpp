@@ -159,6 +159,31 @@ TEST_CASE("the root predicates decide exactly, at their boundaries too", "[proof
   // Counts: s^2 - 1 has one root on each side; s^3 + s has 0 and +-j on the axis.
   CHECK(roots("s^2 - 1", "rhp_roots(P) == 1 and lhp_roots(P) == 1 and axis_roots(P) == 0") == Truth::yes);
   CHECK(roots("s^3 + s", "axis_roots(P) == 3 and degree(P) == 3") == Truth::yes);
+  // Real and simple: (s - 1)(s - 2) and x s^2 - 1 at x = 1; not the double root of (s - 1)^2
+  // nor s^2 + 1; a constant has no roots to fail; x s^2 + s - 1 at x = 0 is the line s - 1.
+  CHECK(roots("(s - 1)*(s - 2)", "real_simple_roots(P)") == Truth::yes);
+  CHECK(roots("(s - 1)^2*(s + 3)", "real_simple_roots(P)") == Truth::no);
+  CHECK(roots("s^2 + 1", "real_simple_roots(P)") == Truth::no);
+  CHECK(roots("(s - 1/3)*(s - 1/3 - 1/1000000)*(s + 7)", "real_simple_roots(P)") == Truth::yes);
+  CHECK(roots("3", "real_simple_roots(P)") == Truth::yes);
+  CHECK(decide("P = \"x*s^2 + s - 1\"", "real_simple_roots(P) and degree(P) == 1", "x=0,y=0") == Truth::yes);
+  // Interlaced: real, simple roots that strictly alternate, either one first.
+  auto both = [](const std::string& p, const std::string& q) {
+    return decide("P = \"" + p + "\"\nQ = \"" + q + "\"", "interlaced(P, Q)");
+  };
+  CHECK(both("s^2 - 1", "s") == Truth::yes);
+  CHECK(both("s^2 - 1", "s - 2") == Truth::no);
+  CHECK(both("(s - 1)*(s - 3)", "(s - 2)*(s - 4)") == Truth::yes);
+  CHECK(both("(s - 2)*(s - 4)", "(s - 1)*(s - 3)") == Truth::yes);
+  CHECK(both("(s - 1)*(s - 2)", "(s - 3)*(s - 4)") == Truth::no);
+  CHECK(both("(s - 1)*(s - 4)", "(s - 2)*(s - 3)") == Truth::no);
+  CHECK(both("s^2 - 1", "s - 1") == Truth::no);  // a common root
+  CHECK(both("(s - 1)^2", "s") == Truth::no);    // a double root
+  CHECK(both("s^2 + 1", "s") == Truth::no);
+  CHECK(both("3", "s - 5") == Truth::yes);
+  CHECK(both("3", "(s - 1)*(s - 2)") == Truth::no);
+  // Roots 10^-6 apart still alternate: 1/3 < 1/3 + 10^-6 < 1/3 + 2 10^-6.
+  CHECK(both("(s - 1/3)*(s - 1/3 - 2/1000000)", "s - 1/3 - 1/1000000") == Truth::yes);
   // The degree at the point: x s^2 + s + 1 at x = 0 is the stable s + 1.
   CHECK(decide("P = \"x*s^2 + s + 1\"", "degree(P) == 1 and stable(P)", "x=0,y=0") == Truth::yes);
   CHECK(load_error("P = \"s\"", "sector_stable(P)").find("sector_stable with 1 arguments") != std::string::npos);

@@ -232,6 +232,43 @@ proofs::FileClaim quartic_plane(const std::string& params, const std::string& po
 
 }  // namespace
 
+TEST_CASE("real_simple_roots and interlaced are existential both ways: proved, refuted, re-checked", "[proofs][prove][qepcad]") {
+  // A quadratic's roots are real and simple iff its discriminant is positive: both
+  // directions use both polarities (the roots as variables; a complex or a double root).
+  const auto quadratic = text("b = [-4, 4]\nc = [-4, 4]\n", "Q = \"s^2 + b*s + c\"\n",
+                              "conclusion = \"real_simple_roots(Q) iff b^2 > 4*c\"\n");
+  const auto v = proved(quadratic, 20, proofs::Backend::all);
+  CHECK(v.strength == stabgeom::proofs::Strength::proved);
+  for (const auto& p : v.parts) {
+    INFO(p.label);
+    CHECK(p.strength == stabgeom::proofs::Strength::proved);
+    CHECK(has_prefix(p.agreed, "z3 4"));
+    CHECK(has_prefix(p.agreed, "qepcad B 1.74 (lienard-chipart)"));
+  }
+  // s^3 - p s has the roots 0 and +-sqrt p: three real ones for p > 0, a triple one at p = 0.
+  const auto cubic = text("p = [-4, 4]\n", "Q = \"s^3 - p*s\"\n", "conclusion = \"real_simple_roots(Q) iff p > 0\"\n");
+  CHECK(proved(cubic).strength == stabgeom::proofs::Strength::proved);
+  // The roots +-1 and those of a monic quadratic alternate iff exactly one of the latter
+  // lies between -1 and 1; a sign change at one end alone does not say so.
+  const auto inter = [&](const std::string& conclusion) {
+    return text("b = [-4, 4]\nc = [-4, 4]\n", "P = \"s^2 - 1\"\nQ = \"s^2 + b*s + c\"\n",
+                "conclusion = \"" + conclusion + "\"\n");
+  };
+  CHECK(proved(inter("interlaced(P, Q) iff Q(1)*Q(-1) < 0")).strength == stabgeom::proofs::Strength::proved);
+  const auto one_end = proved(inter("interlaced(P, Q) iff Q(1) < 0"));
+  REQUIRE(one_end.verdict == stabgeom::proofs::Outcome::refuted);
+  CHECK(one_end.method == "prove");
+  // Real roots need not be negative: z3's model is rationalised and certified exactly.
+  const auto wrong = text("b = [-4, 4]\nc = [-4, 4]\n", "Q = \"s^2 + b*s + c\"\n",
+                          "hypotheses = \"real_simple_roots(Q)\"\nconclusion = \"stable(Q)\"\n");
+  const proofs::Claim* worst = nullptr;
+  const auto r = proofs::prove_file_claim(wrong, options(20, 50, proofs::Backend::z3), worst);
+  REQUIRE(r.verdict == stabgeom::proofs::Outcome::refuted);
+  REQUIRE(r.certificate);
+  CHECK(worst->evaluate(r.certificate->point).violated());
+  CHECK(r.method == "prove");
+}
+
 TEST_CASE("region_empty: non-empty is existential for both back-ends, empty universal for QEPCAD B only",
           "[proofs][prove][qepcad]") {
   const std::string box = "a2 = [\"1/64\", 64]\na3 = [\"-1\", 64]\n";
