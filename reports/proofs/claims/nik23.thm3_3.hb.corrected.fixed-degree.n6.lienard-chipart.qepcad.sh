@@ -1,2 +1,0 @@
-# nik23.thm3_3.hb.corrected.fixed-degree (n = 6): QEPCAD B on the negation; FALSE is a proof.
-qepcad +N20000000 < nik23.thm3_3.hb.corrected.fixed-degree.n6.lienard-chipart.qepcad
