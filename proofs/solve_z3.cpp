@@ -200,9 +200,7 @@ class Encoder {
     if (n.ref == Ref::polynomial) {  // P(x)
       const Poly p = definition(n.slot);
       const Scalar x = scalar(n.args[0]);
-      z3::expr v = zero();
-      for (std::size_t k = p.c.size(); k-- > 0;) v = v * x.v + p.c[k];
-      return {v, p.ok && x.ok};
+      return {at(p.c, x.v), p.ok && x.ok};
     }
     if (n.name == "sum" || n.name == "prod") {
       const bool sum = n.name == "sum";
@@ -542,9 +540,10 @@ class Encoder {
     some_.push_back(x);
     return x;
   }
-  z3::expr at(const std::vector<z3::expr>& c, const z3::expr& x) {  // Horner
+  // c_0 + c_1 x + ... by Horner (P(x) in a formula, and the root predicates' evaluations).
+  z3::expr at(const std::vector<z3::expr>& c, const z3::expr& x) {
     z3::expr v = zero();
-    for (std::size_t k = c.size(); k-- > 0;) v = k + 1 == c.size() ? c[k] : v * x + c[k];
+    for (std::size_t k = c.size(); k-- > 0;) v = v * x + c[k];
     return v;
   }
   // The degree cases of p: for each d it can have at the point, "exactly d" and its head

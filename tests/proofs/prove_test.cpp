@@ -43,6 +43,18 @@ proofs::FileClaim text(const std::string& params, const std::string& polynomials
                                  "t.toml");
 }
 
+// A false claim: refuted through a z3 model that the exact evaluator certifies, and that
+// z3 re-checks as a ground formula.
+void refuted_through_model(const proofs::FileClaim& f) {
+  const proofs::Claim* worst = nullptr;
+  const auto v = proofs::prove_file_claim(f, options(20, 50, proofs::Backend::z3), worst);
+  REQUIRE(v.verdict == stabgeom::proofs::Outcome::refuted);
+  REQUIRE(v.certificate);
+  CHECK(worst->evaluate(v.certificate->point).violated());
+  CHECK(v.method == "prove");
+  CHECK(v.confirmation.rfind("re-checked by z3 as a ground formula", 0) == 0);
+}
+
 }  // namespace
 
 TEST_CASE("theorems are proved, each part confirmed by the other encoding", "[proofs][prove]") {
@@ -80,14 +92,7 @@ TEST_CASE("theorems are proved, each part confirmed by the other encoding", "[pr
 TEST_CASE("falsehoods are refuted through models the exact evaluator certifies", "[proofs][prove]") {
   for (const char* name : {"midpoint_n3.toml", "routh_hurwitz_wrong.toml"}) {
     INFO(name);
-    const auto f = example(name);
-    const proofs::Claim* worst = nullptr;
-    const auto v = proofs::prove_file_claim(f, options(20, 50, proofs::Backend::z3), worst);
-    REQUIRE(v.verdict == stabgeom::proofs::Outcome::refuted);
-    REQUIRE(v.certificate);
-    CHECK(worst->evaluate(v.certificate->point).violated());
-    CHECK(v.method == "prove");
-    CHECK(v.confirmation.rfind("re-checked by z3 as a ground formula", 0) == 0);
+    refuted_through_model(example(name));
   }
 }
 
@@ -255,18 +260,10 @@ TEST_CASE("real_simple_roots and interlaced are existential both ways: proved, r
                 "conclusion = \"" + conclusion + "\"\n");
   };
   CHECK(proved(inter("interlaced(P, Q) iff Q(1)*Q(-1) < 0")).strength == stabgeom::proofs::Strength::proved);
-  const auto one_end = proved(inter("interlaced(P, Q) iff Q(1) < 0"));
-  REQUIRE(one_end.verdict == stabgeom::proofs::Outcome::refuted);
-  CHECK(one_end.method == "prove");
+  refuted_through_model(inter("interlaced(P, Q) iff Q(1) < 0"));
   // Real roots need not be negative: z3's model is rationalised and certified exactly.
-  const auto wrong = text("b = [-4, 4]\nc = [-4, 4]\n", "Q = \"s^2 + b*s + c\"\n",
-                          "hypotheses = \"real_simple_roots(Q)\"\nconclusion = \"stable(Q)\"\n");
-  const proofs::Claim* worst = nullptr;
-  const auto r = proofs::prove_file_claim(wrong, options(20, 50, proofs::Backend::z3), worst);
-  REQUIRE(r.verdict == stabgeom::proofs::Outcome::refuted);
-  REQUIRE(r.certificate);
-  CHECK(worst->evaluate(r.certificate->point).violated());
-  CHECK(r.method == "prove");
+  refuted_through_model(text("b = [-4, 4]\nc = [-4, 4]\n", "Q = \"s^2 + b*s + c\"\n",
+                             "hypotheses = \"real_simple_roots(Q)\"\nconclusion = \"stable(Q)\"\n"));
 }
 
 TEST_CASE("region_empty: non-empty is existential for both back-ends, empty universal for QEPCAD B only",
