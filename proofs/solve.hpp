@@ -31,8 +31,12 @@
 // part is "unsupported" and keeps its sampling verdict.
 //
 // Z3 (its C++ API, the nlsat decision procedure for nonlinear real arithmetic) decides the
-// encodings. A model (a counterexample) is rationalised and trusted only after the exact
-// evaluator finds the point violated.
+// encodings. What decides is the SMT-LIB file written for the reader, run as the plain
+// `z3 FILE` runs it (Z3_eval_smtlib2_string in a context of its own): nlsat's course
+// depends on how its input came to be, and neither a proof of the encoder's own terms nor
+// one of the parsed file given to a solver object need rerun from the file. A model (a
+// counterexample) is then taken from the encoder's terms, rationalised, and trusted only
+// after the exact evaluator finds the point violated.
 #pragma once
 
 #include <optional>
@@ -62,7 +66,7 @@ struct Attempt {
   double seconds = 0;
   std::string note;                 // why unknown or unsupported, what the bad model was
   std::optional<Point> model;       // for sat: the rationalised counterexample
-  std::string smt2;                 // the solver's input (SMT-LIB 2), for a reader to rerun
+  std::string smt2;                 // the solver's input (SMT-LIB 2), for a reader to rerun: what was decided
   std::string qepcad;               // or QEPCAD B's input
   long qepcad_cells = 0;            // and the memory (+N cells) QEPCAD B was last run with
 };

@@ -981,6 +981,13 @@ class QepcadWriter {
 std::optional<Encoding> g_broken;  // break_encoding_for_tests
 bool g_broken_qepcad = false;      // break_qepcad_for_tests: the negation is "true"
 
+// z3's printed answer on one line, without its last newline (for a note).
+std::string one_line(std::string text) {
+  while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back()))) text.pop_back();
+  std::replace(text.begin(), text.end(), '\n', ' ');
+  return text.empty() ? "nothing" : text;
+}
+
 // Interrupts z3 at a deadline, and again every 20 ms until the solver returns. Z3 4.8.12's
 // own `timeout` parameter is not used: its timer can fire while a tactic is still being set
 // up, before the procedure that runs next is listening, and that procedure then runs on
@@ -1072,17 +1079,35 @@ Attempt prove_part(const FileClaim::Part& part, Encoding encoding, double timeou
     if (!enc.has_integers())
       if (const auto at = a.smt2.rfind("(check-sat)"); at != std::string::npos)
         a.smt2.replace(at, 11, "(check-sat-using qfnra-nlsat)");
-    Watchdog watchdog(ctx, std::max(0.0, timeout - seconds()));
-    const z3::check_result r = s.check();
+    // What decides is the written file, run as the z3 binary runs it (its commands, in a
+    // context of its own), not the encoder's terms: nlsat's course depends on how its input
+    // came to be. A proof of the terms in 0.2 s once had a file that z3 could not rerun in
+    // 120 s; a solver given the parsed file (Z3_solver_from_string) proved in 0.3 s what
+    // the binary does not decide in 20 s.
+    z3::context run;
+    Watchdog watchdog(run, std::max(0.0, timeout - seconds()));
+    const std::string said = Z3_eval_smtlib2_string(run, a.smt2.c_str());
     watchdog.stop();
     a.seconds = seconds();
-    if (r == z3::unsat) {
+    if (said == "unsat\n") {
       a.answer = Answer::unsat;
       return a;
     }
-    if (r == z3::unknown) {
+    if (said != "sat\n") {
       a.answer = Answer::unknown;
-      a.note = watchdog.fired() ? "timeout" : s.reason_unknown();
+      a.note = watchdog.fired() ? "timeout" : "z3 answered " + one_line(said);
+      return a;
+    }
+    // A counterexample exists. The model comes from the encoder's terms (the file's run
+    // gives only text); whichever run found it, it is trusted only after the exact check.
+    Watchdog model_watchdog(ctx, std::max(0.0, timeout - seconds()));
+    const z3::check_result r = s.check();
+    model_watchdog.stop();
+    a.seconds = seconds();
+    if (r != z3::sat) {
+      a.answer = Answer::unknown;
+      a.note = "the file is satisfiable, but no model came " +
+               std::string(model_watchdog.fired() ? "in time" : "(" + s.reason_unknown() + ")");
       return a;
     }
     // A model: rationalised, then trusted only if the exact evaluator finds it violated.
