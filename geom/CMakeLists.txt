@@ -6,6 +6,7 @@ add_library(stabgeom_geom
   polynomial.cpp
   hurwitz_exact.cpp
   hurwitz_float.cpp
+  companion.cpp
   sector.cpp
   gamma.cpp
   section.cpp

@@ -2,13 +2,15 @@
 #include <CGAL/Interval_nt.h>
 #include <mpfi.h>
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <complex>
 #include <optional>
 #include <utility>
+#include <vector>
 
+#include "geom/companion.hpp"
 #include "geom/error.hpp"
 #include "geom/hurwitz.hpp"
 
@@ -105,10 +107,7 @@ RootCounts count_roots_eigen(std::span<const double> ascending) {
   const Trimmed t = trim_doubles(ascending);
   const int n = t.n;
   if (n == 0) return {0, t.zeros, 0};
-  Eigen::MatrixXd companion = Eigen::MatrixXd::Zero(n, n);
-  for (int i = 1; i < n; ++i) companion(i, i - 1) = 1.0;
-  for (int i = 0; i < n; ++i) companion(i, n - 1) = -t.a[i] / t.a[n];
-  const Eigen::VectorXcd roots = Eigen::EigenSolver<Eigen::MatrixXd>(companion, false).eigenvalues();
+  const std::vector<std::complex<double>> roots = companion_roots(std::span<const double>(t.a, static_cast<std::size_t>(n) + 1));
   RootCounts r{0, t.zeros, 0};
   for (const auto& z : roots) {
     if (std::fabs(z.real()) <= 1e-8 * (1.0 + std::abs(z))) ++r.axis;

@@ -15,7 +15,7 @@ add_library(stabgeom_proofs
 )
 target_include_directories(stabgeom_proofs PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Threads REQUIRED)
-target_link_libraries(stabgeom_proofs PUBLIC stabgeom_geom stabgeom_aero stabgeom_command_lines PRIVATE NLopt::nlopt_cxx Threads::Threads Eigen3::Eigen
+target_link_libraries(stabgeom_proofs PUBLIC stabgeom_geom stabgeom_aero stabgeom_command_lines PRIVATE NLopt::nlopt_cxx Threads::Threads
                       tomlplusplus::tomlplusplus PkgConfig::GINAC PkgConfig::Z3 stabgeom_warnings)
 
 # The built-in catalogue: one file per claim, each registering itself at start-up. An

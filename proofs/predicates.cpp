@@ -2,13 +2,13 @@
 
 #include "cli/command_lines.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <nlopt.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <functional>
 
+#include "geom/companion.hpp"
 #include "geom/error.hpp"
 #include "geom/hurwitz.hpp"
 
@@ -90,23 +90,11 @@ Coefficients p_hat(const Coefficients& a) {
 
 namespace {
 
-// The roots of a0 + a1 s + ... + an s^n (n >= 1, an != 0): eigenvalues of the companion
-// matrix, for real or complex coefficients.
-template <class T>
-std::vector<std::complex<double>> companion_roots(const std::vector<T>& a) {
-  const int n = static_cast<int>(a.size()) - 1;
-  Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> c = Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>::Zero(n, n);
-  for (int i = 1; i < n; ++i) c(i, i - 1) = 1;
-  for (int i = 0; i < n; ++i) c(i, n - 1) = -a[static_cast<std::size_t>(i)] / a.back();
-  const Eigen::VectorXcd e = c.eigenvalues();
-  return std::vector<std::complex<double>>(e.data(), e.data() + n);
-}
-
 template <class T>
 double max_real_part_of(const std::vector<T>& a) {
   if (a.size() < 2 || a.back() == T(0)) return HUGE_VAL;
   double m = -HUGE_VAL;
-  for (const auto& z : companion_roots(a)) m = std::max(m, z.real());
+  for (const auto& z : geom::companion_roots(a)) m = std::max(m, z.real());
   return m;
 }
 
@@ -152,7 +140,7 @@ double root_bound(const FloatPoly& p0) {
 
 std::vector<std::complex<double>> roots_of(const FloatPoly& p0) {
   const FloatPoly p = trimmed(p0);
-  return p.size() < 2 ? std::vector<std::complex<double>>() : companion_roots(p);
+  return p.size() < 2 ? std::vector<std::complex<double>>() : geom::companion_roots(p);
 }
 
 }  // namespace

@@ -2,12 +2,11 @@
 // independently of the claim's code (the derivation is the comment above each check).
 #include <catch2/catch.hpp>
 
-#include <Eigen/Dense>
-
 #include <cmath>
 #include <map>
 #include <set>
 
+#include "geom/companion.hpp"
 #include "proofs/claim.hpp"
 #include "proofs/claim_file.hpp"
 #include "proofs/predicates.hpp"
@@ -207,12 +206,8 @@ void the_free_coefficient_s_complex_region_at_hand_derived_instances() {
 // The oscillation degree max |Im| / -Re of a polynomial's roots (companion matrix, Eigen):
 // an independent floating view of what the adaptation claims decide exactly.
 double oscillation_degree(const std::vector<double>& a) {
-  const int n = static_cast<int>(a.size()) - 1;
-  Eigen::MatrixXd c = Eigen::MatrixXd::Zero(n, n);
-  for (int i = 1; i < n; ++i) c(i, i - 1) = 1;
-  for (int i = 0; i < n; ++i) c(i, n - 1) = -a[static_cast<std::size_t>(i)] / a.back();
   double m = 0;
-  for (const auto& z : c.eigenvalues()) m = z.real() >= 0 ? INFINITY : std::max(m, std::abs(z.imag()) / -z.real());
+  for (const auto& z : stabgeom::geom::companion_roots(a)) m = z.real() >= 0 ? INFINITY : std::max(m, std::abs(z.imag()) / -z.real());
   return m;
 }
 
