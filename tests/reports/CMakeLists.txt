@@ -8,13 +8,16 @@ add_test(NAME committed_report_is_reproduced
 # COST: the longest test (the whole catalogue) starts first, also in a fresh clone, where
 # ctest has no timings yet and would otherwise start it last, as a serial tail.
 set_tests_properties(committed_report_is_reproduced PROPERTIES LABELS report TIMEOUT 1200 COST 1000)
-# Every re-check command of the committed report, run (labelled "report" too: once).
-add_executable(witness_test witness_test.cpp)
-target_link_libraries(witness_test PRIVATE stabgeom_test_main nlohmann_json::nlohmann_json stabgeom_warnings)
-target_compile_definitions(witness_test PRIVATE STABGEOM_EXE="$<TARGET_FILE:stabgeom>"
-                           STABGEOM_REPORTS="${PROJECT_SOURCE_DIR}/reports/catalogue")
-add_dependencies(witness_test stabgeom)
-catch_discover_tests(witness_test EXTRA_ARGS --warn NoAssertions PROPERTIES LABELS report TIMEOUT 1200)
+# Every re-check command of the committed report, run (labelled "report" too: once, in the
+# Release pass, so a sanitizer tree does not build it).
+if(NOT STABGEOM_SANITIZE)
+  add_executable(witness_test witness_test.cpp)
+  target_link_libraries(witness_test PRIVATE stabgeom_test_main nlohmann_json::nlohmann_json stabgeom_warnings)
+  target_compile_definitions(witness_test PRIVATE STABGEOM_EXE="$<TARGET_FILE:stabgeom>"
+                             STABGEOM_REPORTS="${PROJECT_SOURCE_DIR}/reports/catalogue")
+  add_dependencies(witness_test stabgeom)
+  catch_discover_tests(witness_test EXTRA_ARGS --warn NoAssertions PROPERTIES LABELS report TIMEOUT 1200)
+endif()
 # The SVG writer on its own (cheap: small grids).
 add_executable(svg_test svg_test.cpp)
 target_link_libraries(svg_test PRIVATE stabgeom_test_main stabgeom_reports stabgeom_warnings)
