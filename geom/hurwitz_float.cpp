@@ -107,7 +107,8 @@ RootCounts count_roots_eigen(std::span<const double> ascending) {
   const Trimmed t = trim_doubles(ascending);
   const int n = t.n;
   if (n == 0) return {0, t.zeros, 0};
-  const std::vector<std::complex<double>> roots = companion_roots(std::span<const double>(t.a, static_cast<std::size_t>(n) + 1));
+  const std::vector<std::complex<double>> roots =
+      companion_roots(std::span<const double>(t.a, static_cast<std::size_t>(n) + 1));
   RootCounts r{0, t.zeros, 0};
   for (const auto& z : roots) {
     if (std::fabs(z.real()) <= 1e-8 * (1.0 + std::abs(z))) ++r.axis;

@@ -5,15 +5,13 @@
 #include <catch2/catch.hpp>
 
 #include <filesystem>
-#include <fstream>
 #include <stdexcept>
-
-#include <unistd.h>
 
 #include "geom/error.hpp"
 #include "proofs/claim_file.hpp"
 #include "proofs/prove.hpp"
 #include "tests/support/run.hpp"
+#include "tests/support/scratch.hpp"
 
 namespace proofs = stabgeom::proofs;
 namespace solve = stabgeom::proofs::solve;
@@ -130,8 +128,7 @@ TEST_CASE("a model that fails the exact check is not a counterexample", "[proofs
 TEST_CASE("the written SMT-LIB text is what z3 decided: the plain z3 binary gives the same answer", "[proofs][prove]") {
   // A proof and a refutation, each part in both encodings: the file a reader gets, run by
   // `z3 FILE`, answers what stabgeom's answer was (unsat, or sat for a certified model).
-  const auto dir = std::filesystem::temp_directory_path() / ("stabgeom-smt2-" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
+  const stabgeom::test::Scratch scratch("prove-smt2-rerun");
   int decided = 0;
   for (const auto& [name, expected] : {std::pair{"routh_hurwitz_n4.toml", solve::Answer::unsat},
                                        std::pair{"midpoint_n3.toml", solve::Answer::sat}}) {
@@ -142,13 +139,12 @@ TEST_CASE("the written SMT-LIB text is what z3 decided: the plain z3 binary give
         const auto a = solve::prove_part(part, e, 20);
         if (a.answer != expected) continue;  // an encoding may give up (it never answers otherwise)
         ++decided;
-        const auto file = dir / "part.smt2";
-        std::ofstream(file) << a.smt2;
-        const auto r = stabgeom::test::run("/bin/sh", {"-c", "z3 -T:20 '" + file.string() + "'"});
+        const std::string file = scratch / "part.smt2";
+        stabgeom::test::spit(file, a.smt2);
+        const auto r = stabgeom::test::run("/bin/sh", {"-c", "z3 -T:20 '" + file + "'"});
         CHECK(r.out.rfind(expected == solve::Answer::unsat ? "unsat\n" : "sat\n", 0) == 0);
       }
   }
-  std::filesystem::remove_all(dir);
   CHECK(decided >= 4);  // both parts of the theorem and the falsehood, in at least one encoding
 }
 
