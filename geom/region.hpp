@@ -34,7 +34,9 @@
 namespace stabgeom::geom {
 
 // An extreme value of a coordinate over the (bounded) region: an algebraic number inside
-// [lo, hi] (width <= 2^-40 relative), approached at the boundary point (at_k1, at_k2).
+// [lo, hi], the cell of the dyadic grid of spacing 2^(E - 40) that holds it (2^E <= |v| <
+// 2^(E+1); lo == hi when v is a grid point), a function of the number alone; `value` is
+// its nearest double. It is attained at the boundary point (at_k1, at_k2).
 struct ExtremeValue {
   Q lo, hi;
   double value = 0;
@@ -43,8 +45,13 @@ struct ExtremeValue {
 
 // Exact bounding box of a bounded, non-empty region: the infimum and supremum of each
 // coordinate. Faces are bounded by x-monotone arcs, so the extremes of k1 over a face are
-// attained at vertices; the extremes of k2 come from the same arrangement with the
-// coordinates swapped.
+// attained at vertices. The extremes of k2 come from horizontal strips: between
+// consecutive critical values of k2 (horizontal tangents, singular points, crossings and
+// asymptotes of the curves, as roots of univariate resultants) a horizontal line meets
+// the stable set for all or none of its positions, which one rational line per strip
+// decides. `at` is the boundary point where the extreme is attained, as doubles: a vertex
+// of the arrangement for k1 (correctly rounded); for k2, the extreme correctly rounded and
+// the simplest rational on the region's chord within 2^-200 (relative) of it.
 struct ExactBox {
   ExtremeValue k1_inf, k1_sup, k2_inf, k2_sup;
 };
@@ -128,10 +135,14 @@ class ExactRegion {
   const Section& section() const;
   const DDecomposition& decomposition() const;
   const RegionTopology& topology() const;
-  // The exact box when the region is non-empty and bounded. Computed on each call: it
-  // builds a second arrangement (the swapped curves), which costs about as much again
-  // as the topology, so the topology alone does not pay for it.
+  // The exact box when the region is non-empty and bounded. Computed on each call
+  // (univariate resultants and root isolation; the topology alone does not pay for it).
   std::optional<ExactBox> exact_box() const;
+  // The same box from a second arrangement of the swapped curves, whose vertices of least
+  // and greatest x are the k2-extremes: what exact_box() did until 2026-12-18, at about the
+  // cost of the topology again. exact_box() falls back on it when two curves share a
+  // component (a resultant vanishes); the tests compare the two.
+  std::optional<ExactBox> exact_box_by_swapping() const;
   // Whether each point lies in the stable set, answered by locating it in the arrangement
   // (a point on a curve is not stable). Shares nothing with the stability test except the
   // face classification, so tests compare the two.

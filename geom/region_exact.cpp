@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <tuple>
 #include <type_traits>
 
 #include "geom/detail/arrangement.hpp"
@@ -173,14 +174,76 @@ Classified classify(Arrangement& arr, const std::vector<P2>& polys, const Sectio
   return c;
 }
 
-ExtremeValue extreme_of(const Arrangement::Vertex& v, bool swapped) {
+// 2^k as an exact rational.
+Q pow2(long k) { return k >= 0 ? Q(Z(1) << k) : Q(Z(1), Z(1) << -k); }
+
+// floor(log2 |q|) for q != 0.
+long binary_exponent(const Q& q) {
+  const Q m = abs(q);
+  long e = static_cast<long>(mpz_sizeinbase(m.get_num_mpz_t(), 2)) -
+           static_cast<long>(mpz_sizeinbase(m.get_den_mpz_t(), 2));
+  if (m < pow2(e)) --e;  // now 2^e <= |q| < 2^(e+1)
+  return e;
+}
+
+// The enclosure of an algebraic number by the cell of the dyadic grid of spacing
+// 2^(E - bits), where 2^E <= |v| < 2^(E+1): within 2^-bits relative, and a function of v
+// alone. CGAL's own approximations start from the number's current isolating interval,
+// whose refinement depends on earlier queries (two calls on one vertex gave different
+// ends), so they would make the printed box depend on what was asked before it.
+std::pair<Q, Q> dyadic_enclosure(const Real& v, int bits) {
   const AK1 ak;
-  const auto [lo, hi] = ak.approximate_relative_1_object()(v.point().x(), 40);
+  if (v == Real(0)) return {Q(0), Q(0)};
+  // The binade of v, exactly: from a rough enclosure, compared with 2^E where it is
+  // ambiguous.
+  const auto [rlo, rhi] = ak.approximate_relative_1_object()(v, 8);
+  const bool negative = v < Real(0);
+  long e = std::max(binary_exponent(from_bound(rlo)), binary_exponent(from_bound(rhi)));
+  const Real edge(to_bound(negative ? Q(-pow2(e)) : pow2(e)));
+  if (negative ? edge < v : v < edge) --e;
+  const Q w = pow2(e - bits);
+  // An enclosure narrower than half a cell holds at most one grid point.
+  const auto [alo, ahi] = ak.approximate_relative_1_object()(v, bits + 2);
+  const Q lo = from_bound(alo), hi = from_bound(ahi);
+  Z i;  // the least grid index at or above lo
+  const Q t = lo / w;
+  mpz_cdiv_q(i.get_mpz_t(), t.get_num_mpz_t(), t.get_den_mpz_t());
+  const Q g = Q(i) * w;
+  if (g > hi) return {g - w, g};  // no grid point in [lo, hi]: v is inside one cell
+  const Real grid(to_bound(g));
+  if (v < grid) return {g - w, g};
+  if (grid < v) return {g, g + w};
+  return {g, g};
+}
+
+// The nearest double to `b`.
+double nearest_double(const Bound& b) {
+  mpfr_t t;
+  mpfr_init2(t, 53);
+  mpfr_set_q(t, b.mpq(), MPFR_RNDN);
+  const double d = mpfr_get_d(t, MPFR_RNDN);
+  mpfr_clear(t);
+  return d;
+}
+
+// An algebraic number as the nearest double, the same in every run: refined until both
+// ends of the enclosure round to the same double, which is then the exact value's, whatever
+// the refinement history. Only a value exactly halfway between two doubles never settles;
+// after many refinements its lower end is taken.
+double stable_double(const Real& v) {
+  const AK1 ak;
+  for (int bits = 64;; bits *= 2) {
+    const auto [lo, hi] = ak.approximate_relative_1_object()(v, bits);
+    const double d = nearest_double(lo);
+    if (d == nearest_double(hi) || bits >= 4096) return d;
+  }
+}
+
+ExtremeValue extreme_of(const Arrangement::Vertex& v, bool swapped) {
   const auto xy = stable_doubles(v.point());
   ExtremeValue e;
-  e.lo = from_bound(lo);
-  e.hi = from_bound(hi);
-  e.value = to_double((e.lo + e.hi) / 2);
+  std::tie(e.lo, e.hi) = dyadic_enclosure(v.point().x(), 40);
+  e.value = xy.first;
   e.at_k1 = swapped ? xy.second : xy.first;
   e.at_k2 = swapped ? xy.first : xy.second;
   return e;
@@ -204,6 +267,131 @@ std::pair<ExtremeValue, ExtremeValue> x_extremes(const Arrangement& arr, bool sw
 }
 
 P2 transposed(const P2& f) { return CGAL::Polynomial_traits_d<P2>::Swap()(f, 0, 1); }
+
+// The extremes of k2 over a bounded, non-empty stable set, from horizontal strips: a
+// cylindrical decomposition with k2 first. Its critical values are the k2 of the curves'
+// horizontal tangents and singular points, of their crossings, of their horizontal
+// asymptotes and of their horizontal components (the roots of discriminants, resultants,
+// leading coefficients and contents, all taken in k1). Between two consecutive critical
+// values the curves cross a horizontal line in the same number of points, which move
+// without meeting, so each chord between consecutive crossings stays in one face and the
+// line k2 = r meets the stable set for every r of a strip or for none. One rational line
+// per strip, its chords tested by the exact stability test, therefore decides which
+// strips meet the set, and the supremum (infimum) of k2 is the upper (lower) end of the
+// highest (lowest) such strip. Each strip costs univariate root isolation only; CGAL's
+// arrangement of the swapped curves, which the box needed before, analysed every curve
+// and every pair of curves in two variables again.
+class HorizontalStrips {
+ public:
+  HorizontalStrips(const std::vector<P2>& polys, const Section& section) : section_(section) {
+    for (const P2& f : polys) rows_.push_back(transposed(f));  // outer k1, inner k2
+  }
+
+  // The box's k2 extremes, or nothing when two curves share a component (a resultant
+  // vanishes); the caller then takes the swapped arrangement.
+  std::optional<std::pair<ExtremeValue, ExtremeValue>> extremes(const std::vector<PointQ>& witnesses) {
+    std::vector<Real> critical;
+    if (!critical_values(critical)) return std::nullopt;
+    const std::vector<Bound> samples = separating_rationals(ak_, critical);  // one per strip
+    auto meets = [&](std::size_t s) { return chord_point(samples[s]).has_value(); };
+    std::size_t top = samples.size();
+    for (std::size_t s = samples.size(); s-- > 0;)
+      if (meets(s)) {
+        top = s;
+        break;
+      }
+    if (top == samples.size()) throw InternalError("ExactRegion: no horizontal strip meets a non-empty region");
+    std::size_t bottom = top;
+    for (std::size_t s = 0; s < top; ++s)
+      if (meets(s)) {
+        bottom = s;
+        break;
+      }
+    if (bottom == 0 || top + 1 == samples.size())
+      throw InternalError("ExactRegion: the horizontal strips of a bounded region reach infinity");
+    const Real& sup = critical[top];         // strip s is (critical[s - 1], critical[s])
+    const Real& inf = critical[bottom - 1];
+    for (const PointQ& w : witnesses) {
+      const Real k2(to_bound(w.second));
+      if (!(inf < k2 && k2 < sup)) throw InternalError("ExactRegion: a witness lies outside the strips' extremes");
+    }
+    return std::pair{extreme(inf, samples[bottom], false), extreme(sup, samples[top], true)};
+  }
+
+ private:
+  void add_roots(const P1& p, std::vector<Real>& out) const {
+    for (const Real& r : real_roots(ak_, p)) out.push_back(r);
+  }
+
+  bool critical_values(std::vector<Real>& out) const {
+    using PT = CGAL::Polynomial_traits_d<P2>;
+    std::vector<P2> primitive;
+    for (const P2& t : rows_) {
+      const P1 content = PT::Univariate_content()(t);  // the horizontal components
+      add_roots(content, out);
+      const P2 p = CGAL::integral_division(t, P2(content));
+      if (p.degree() <= 0) continue;
+      add_roots(p.lcoeff(), out);
+      const P1 disc = CGAL::resultant(p, CGAL::differentiate(p));
+      if (disc.is_zero()) return false;
+      add_roots(disc, out);
+      for (const P2& q : primitive) {
+        const P1 r = CGAL::resultant(p, q);
+        if (r.is_zero()) return false;
+        add_roots(r, out);
+      }
+      primitive.push_back(p);
+    }
+    sort_unique(out);
+    return true;
+  }
+
+  // A point of the first stable chord of the line k2 = r, when it has one: the simplest
+  // rational (least denominator) between its ends, each enclosed to 2^-80 relative, so
+  // that a chord next to an exact corner such as k1 = 0 gives that corner.
+  std::optional<double> chord_point(const Bound& r) const {
+    std::vector<Real> crossings;
+    for (const P2& t : rows_) add_roots(restrict_to_vertical(t, r), crossings);
+    sort_unique(crossings);
+    const std::vector<Bound> xs = separating_rationals(ak_, crossings);
+    const Q k2 = from_bound(r);
+    for (std::size_t i = 0; i < xs.size(); ++i) {
+      if (!section_.is_stable_at(from_bound(xs[i]), k2)) continue;
+      if (i == 0 || i + 1 == xs.size())
+        throw InternalError("ExactRegion: a bounded region's chord reaches infinity");
+      const Bound lo = ak_.approximate_relative_1_object()(crossings[i - 1], 80).first;
+      const Bound hi = ak_.approximate_relative_1_object()(crossings[i], 80).second;
+      return nearest_double(to_bound(simplest_between(from_bound(lo), from_bound(hi))));
+    }
+    return std::nullopt;
+  }
+
+  // The extreme `v`, the end of the strip sampled at `inside`; the boundary point where it
+  // is attained is taken from a chord within 2^-200 (relative) of it.
+  ExtremeValue extreme(const Real& v, const Bound& inside, bool upper) const {
+    ExtremeValue e;
+    std::tie(e.lo, e.hi) = dyadic_enclosure(v, 40);
+    e.value = e.at_k2 = stable_double(v);
+    // A line between the strip's sample and the extreme, within 2^-200 (relative) of it.
+    const auto [near_lo, near_hi] = ak_.approximate_relative_1_object()(v, 200);
+    Bound r = inside;
+    if (near_lo == near_hi) {  // v is that rational
+      const Bound step = CGAL::abs(near_lo - inside);
+      const Bound eps = CGAL::max(CGAL::abs(near_lo), Bound(1)) / Bound(to_cgal(Z(1) << 200));
+      r = upper ? near_lo - CGAL::min(step, eps) / 2 : near_lo + CGAL::min(step, eps) / 2;
+    } else if (upper ? inside < near_lo && Real(near_lo) < v : near_hi < inside && v < Real(near_hi)) {
+      r = upper ? near_lo : near_hi;
+    }
+    const std::optional<double> at = chord_point(r);
+    if (!at) throw InternalError("ExactRegion: a strip meets the region at one line and not at another");
+    e.at_k1 = *at;
+    return e;
+  }
+
+  const Section& section_;
+  std::vector<P2> rows_;
+  AK1 ak_;
+};
 
 }  // namespace
 
@@ -234,30 +422,14 @@ std::vector<Location> locate_sorted(const Arrangement& arr, const std::vector<Po
 }
 
 std::pair<double, double> stable_doubles(const Arrangement::Point_2& p) {
-  // Refined until both ends of the enclosure round to the same double: that double is then
-  // the exact value's, whatever the refinement history. Only a value exactly halfway
-  // between two doubles never settles; after many refinements its lower end is taken.
-  auto nearest = [](const Bound& b) {
-    mpfr_t t;
-    mpfr_init2(t, 53);
-    mpfr_set_q(t, b.mpq(), MPFR_RNDN);
-    const double d = mpfr_get_d(t, MPFR_RNDN);
-    mpfr_clear(t);
-    return d;
-  };
-  const AK1 ak;
-  double x = 0;
-  for (int bits = 64;; bits *= 2) {
-    const auto [lo, hi] = ak.approximate_relative_1_object()(p.x(), bits);
-    x = nearest(lo);
-    if (x == nearest(hi) || bits >= 4096) break;
-  }
+  // As stable_double, for both coordinates.
+  const double x = stable_double(p.x());
   const auto& xy = p.xy();
   double y = 0;
   if (!xy.is_y_zero())
     for (int step = 0;; ++step) {
-      y = nearest(xy.lower_bound_y());
-      if (y == nearest(xy.upper_bound_y()) || step == 256) break;
+      y = nearest_double(xy.lower_bound_y());
+      if (y == nearest_double(xy.upper_bound_y()) || step == 256) break;
       xy.refine_y();
     }
   return {x, y};
@@ -304,6 +476,15 @@ ExactRegion::ExactRegion(const Section& section) : impl_(std::make_unique<Impl>(
 }
 
 std::optional<ExactBox> ExactRegion::exact_box() const {
+  const RegionTopology& t = impl_->topology;
+  if (t.empty || t.unbounded) return std::nullopt;
+  const auto [k1_inf, k1_sup] = x_extremes(impl_->arr, false);
+  if (auto k2 = HorizontalStrips(impl_->polys, impl_->section).extremes(t.component_witnesses))
+    return ExactBox{k1_inf, k1_sup, k2->first, k2->second};
+  return exact_box_by_swapping();
+}
+
+std::optional<ExactBox> ExactRegion::exact_box_by_swapping() const {
   const RegionTopology& t = impl_->topology;
   if (t.empty || t.unbounded) return std::nullopt;
   const auto [k1_inf, k1_sup] = x_extremes(impl_->arr, false);

@@ -235,3 +235,63 @@ TEST_CASE("the exact box of a bounded region holds its extreme values", "[geom][
   CHECK_FALSE(geom::ExactRegion(plane({Q(0), Q(0), Q(2), Q(1)}, 0, 1)).exact_box());
   CHECK_FALSE(geom::ExactRegion(plane({Q(0), Q(0), Q(0), Q(1)}, 0, 1)).exact_box());
 }
+
+TEST_CASE("the box's k2 extremes from horizontal strips are those of the swapped arrangement",
+          "[geom][region]") {
+  // Two independent methods: univariate resultants and one chord test per strip, against
+  // the vertices of least and greatest x of a second CGAL arrangement, with k1 and k2
+  // swapped. The same algebraic number has the same enclosure (a dyadic cell, a function of
+  // the number alone) and the same correctly rounded double; the boundary points may
+  // differ where the extreme is attained along a segment, but lie inside the k1 box.
+  auto with_gamma = [](Section s, geom::Gamma g) {
+    s.gamma = g;
+    return s;
+  };
+  struct Instance {
+    const char* name;
+    Section s;
+  };
+  const std::vector<Instance> instances{
+      {"n=4 (a0,a1)", plane({Q(0), Q(0), Q(1), Q(1), Q(1)}, 0, 1)},
+      {"n=5 (a0,a1)", plane({Q(0), Q(0), Q(10), Q(10), Q(5), Q(1)}, 0, 1)},
+      {"n=6 (a0,a1)", plane({Q(0), Q(0), Q(60), Q(54), Q(28), Q(8), Q(1)}, 0, 1)},
+      {"n=8 (a0,a1)", plane({Q(0), Q(0), Q(28), Q(56), Q(70), Q(56), Q(28), Q(8), Q(1)}, 0, 1)},
+      {"n=6 (a1,a2)", plane({Q(1), Q(0), Q(0), Q(54), Q(28), Q(8), Q(1)}, 1, 2)},
+      {"n=5 (a2,a3)", plane({Q(1), Q(5), Q(0), Q(0), Q(5), Q(1)}, 2, 3)},
+      {"n=5 (a0,a1) in a sector", with_gamma(plane({Q(0), Q(0), Q(10), Q(10), Q(5), Q(1)}, 0, 1),
+                                             geom::Gamma::sector(fraction(1, 2)))},
+      {"n=4 (a0,a1) shifted", with_gamma(plane({Q(0), Q(0), Q(6), Q(4), Q(1)}, 0, 1),
+                                         geom::Gamma::shift(fraction(1, 4)))},
+      {"n=3 (a0,a1) in a disc", with_gamma(plane({Q(0), Q(0), Q(3), Q(1)}, 0, 1),
+                                           geom::Gamma::disc(Q(-2), Q(1)))},
+  };
+  int compared = 0;
+  std::string skipped;
+  for (const auto& inst : instances) {
+    INFO(inst.name);
+    const geom::ExactRegion region(inst.s);
+    const auto strips = region.exact_box();
+    const auto swapped = region.exact_box_by_swapping();
+    REQUIRE(strips.has_value() == swapped.has_value());
+    if (!strips) {
+      skipped += std::string(" ") + inst.name;
+      continue;
+    }
+    ++compared;
+    auto same = [&](const geom::ExtremeValue& a, const geom::ExtremeValue& b) {
+      CHECK(a.lo == b.lo);
+      CHECK(a.hi == b.hi);
+      CHECK(a.at_k2 == b.at_k2);
+      CHECK(a.at_k1 >= strips->k1_inf.value - 1e-9);
+      CHECK(a.at_k1 <= strips->k1_sup.value + 1e-9);
+    };
+    same(strips->k2_inf, swapped->k2_inf);
+    same(strips->k2_sup, swapped->k2_sup);
+    CHECK(strips->k2_inf.lo < strips->k2_sup.hi);
+    // The k1 extremes are computed the same way in both, after different queries.
+    CHECK(strips->k1_inf.lo == swapped->k1_inf.lo);
+    CHECK(strips->k1_sup.hi == swapped->k1_sup.hi);
+  }
+  INFO("unbounded or empty:" << skipped);
+  CHECK(compared >= 7);  // most instances are bounded: the comparison means something
+}
