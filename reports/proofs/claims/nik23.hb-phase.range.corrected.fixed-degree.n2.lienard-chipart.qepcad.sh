@@ -1,0 +1,2 @@
+# nik23.hb-phase.range.corrected.fixed-degree (n = 2): QEPCAD B on the negation; FALSE is a proof.
+qepcad +N20000000 < nik23.hb-phase.range.corrected.fixed-degree.n2.lienard-chipart.qepcad
