@@ -295,3 +295,44 @@ TEST_CASE("the box's k2 extremes from horizontal strips are those of the swapped
   INFO("unbounded or empty:" << skipped);
   CHECK(compared >= 7);  // most instances are bounded: the comparison means something
 }
+
+TEST_CASE("horizontal strips and the swapped arrangement agree on random coefficient planes",
+          "[geom][region][random]") {
+  // Random planes (ai, aj) of random polynomials with small positive integer coefficients,
+  // a third of them along the shifted axis: whenever the region is bounded and non-empty,
+  // both methods give the same k2 extremes.
+  std::mt19937_64 rng(stabgeom::test::seed() + 11);
+  auto uniform = [&](int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); };
+  int bounded = 0;
+  const int instances = stabgeom::test::scaled(200, 20);
+  for (int k = 0; k < instances; ++k) {
+    const int n = uniform(3, 6);
+    std::vector<Q> c(static_cast<std::size_t>(n) + 1);
+    for (auto& q : c) q = Q(uniform(1, 9));
+    c.back() = Q(1);
+    const int i = uniform(0, n - 2);
+    const int j = uniform(i + 1, n - 1);
+    std::string name = "n=" + std::to_string(n) + " (a" + std::to_string(i) + ",a" + std::to_string(j) + ") of";
+    for (const Q& q : c) name += " " + stabgeom::to_string(q);
+    Section sec = plane(c, i, j);
+    if (uniform(0, 2) == 0) {
+      sec.gamma = geom::Gamma::shift(fraction(1, 4));
+      name += ", shift:1/4";
+    }
+    INFO(name);
+    const geom::ExactRegion region(sec);
+    const auto strips = region.exact_box();
+    const auto swapped = region.exact_box_by_swapping();
+    REQUIRE(strips.has_value() == swapped.has_value());
+    if (!strips) continue;
+    ++bounded;
+    CHECK(strips->k2_inf.lo == swapped->k2_inf.lo);
+    CHECK(strips->k2_inf.hi == swapped->k2_inf.hi);
+    CHECK(strips->k2_sup.lo == swapped->k2_sup.lo);
+    CHECK(strips->k2_sup.hi == swapped->k2_sup.hi);
+    CHECK(strips->k2_inf.at_k2 == swapped->k2_inf.at_k2);
+    CHECK(strips->k2_sup.at_k2 == swapped->k2_sup.at_k2);
+  }
+  INFO(bounded << " of " << instances << " bounded");
+  CHECK(bounded * 10 >= instances);  // enough bounded regions for the comparison to mean something
+}
