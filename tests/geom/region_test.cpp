@@ -21,6 +21,26 @@ Section section(std::vector<Q> p0, std::vector<Q> p1, std::vector<Q> p2) {
   s.p2 = Polynomial(std::move(p2));
   return s;
 }
+
+// The box from horizontal strips against the one from the swapped arrangement: the same
+// algebraic numbers have the same enclosures (dyadic cells, functions of the numbers
+// alone) and the same correctly rounded doubles; the boundary points may differ where an
+// extreme is attained along a segment, but lie inside the k1 box. The k1 extremes are
+// computed the same way in both, after different queries.
+void check_same_box(const geom::ExactBox& strips, const geom::ExactBox& swapped) {
+  auto same = [&](const geom::ExtremeValue& a, const geom::ExtremeValue& b) {
+    CHECK(a.lo == b.lo);
+    CHECK(a.hi == b.hi);
+    CHECK(a.at_k2 == b.at_k2);
+    CHECK(a.at_k1 >= strips.k1_inf.value - 1e-9);
+    CHECK(a.at_k1 <= strips.k1_sup.value + 1e-9);
+  };
+  same(strips.k2_inf, swapped.k2_inf);
+  same(strips.k2_sup, swapped.k2_sup);
+  CHECK(strips.k2_inf.lo < strips.k2_sup.hi);
+  CHECK(strips.k1_inf.lo == swapped.k1_inf.lo);
+  CHECK(strips.k1_sup.hi == swapped.k1_sup.hi);
+}
 }  // namespace
 
 TEST_CASE("the n = 3 region in (a0, a1) is one unbounded component", "[geom][region]") {
@@ -240,9 +260,7 @@ TEST_CASE("the box's k2 extremes from horizontal strips are those of the swapped
           "[geom][region]") {
   // Two independent methods: univariate resultants and one chord test per strip, against
   // the vertices of least and greatest x of a second CGAL arrangement, with k1 and k2
-  // swapped. The same algebraic number has the same enclosure (a dyadic cell, a function of
-  // the number alone) and the same correctly rounded double; the boundary points may
-  // differ where the extreme is attained along a segment, but lie inside the k1 box.
+  // swapped (check_same_box says what must agree).
   auto with_gamma = [](Section s, geom::Gamma g) {
     s.gamma = g;
     return s;
@@ -278,19 +296,7 @@ TEST_CASE("the box's k2 extremes from horizontal strips are those of the swapped
       continue;
     }
     ++compared;
-    auto same = [&](const geom::ExtremeValue& a, const geom::ExtremeValue& b) {
-      CHECK(a.lo == b.lo);
-      CHECK(a.hi == b.hi);
-      CHECK(a.at_k2 == b.at_k2);
-      CHECK(a.at_k1 >= strips->k1_inf.value - 1e-9);
-      CHECK(a.at_k1 <= strips->k1_sup.value + 1e-9);
-    };
-    same(strips->k2_inf, swapped->k2_inf);
-    same(strips->k2_sup, swapped->k2_sup);
-    CHECK(strips->k2_inf.lo < strips->k2_sup.hi);
-    // The k1 extremes are computed the same way in both, after different queries.
-    CHECK(strips->k1_inf.lo == swapped->k1_inf.lo);
-    CHECK(strips->k1_sup.hi == swapped->k1_sup.hi);
+    check_same_box(*strips, *swapped);
   }
   INFO("unbounded or empty:" << skipped);
   CHECK(compared >= 7);  // most instances are bounded: the comparison means something
@@ -326,12 +332,7 @@ TEST_CASE("horizontal strips and the swapped arrangement agree on random coeffic
     REQUIRE(strips.has_value() == swapped.has_value());
     if (!strips) continue;
     ++bounded;
-    CHECK(strips->k2_inf.lo == swapped->k2_inf.lo);
-    CHECK(strips->k2_inf.hi == swapped->k2_inf.hi);
-    CHECK(strips->k2_sup.lo == swapped->k2_sup.lo);
-    CHECK(strips->k2_sup.hi == swapped->k2_sup.hi);
-    CHECK(strips->k2_inf.at_k2 == swapped->k2_inf.at_k2);
-    CHECK(strips->k2_sup.at_k2 == swapped->k2_sup.at_k2);
+    check_same_box(*strips, *swapped);
   }
   INFO(bounded << " of " << instances << " bounded");
   CHECK(bounded * 10 >= instances);  // enough bounded regions for the comparison to mean something
