@@ -4,6 +4,10 @@
 // (a0, a1) = (1, n) is stable there, also for every Γ of BM_GammaTopology: all roots at -1).
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <random>
+#include <vector>
+
 #include "geom/region.hpp"
 #include "geom/region_geometry.hpp"
 #include "geom/section.hpp"
@@ -24,6 +28,30 @@ void BM_ExactTopology(benchmark::State& state) {
     benchmark::DoNotOptimize(components);
   }
   state.counters["components"] = components;
+}
+
+// Membership of 1000 random rational points in the box around the region (fresh points in
+// each iteration: CGAL caches what it built for a point): by vertical slabs (method 0,
+// contains) or by CGAL's batched sweep (method 1, contains_by_sweep).
+void BM_Contains(benchmark::State& state) {
+  const geom::ExactRegion region(binomial_plane(static_cast<int>(state.range(0))));
+  const auto box = region.exact_box();
+  const double x0 = box->k1_inf.value, x1 = box->k1_sup.value, y0 = box->k2_inf.value, y1 = box->k2_sup.value;
+  std::mt19937_64 rng(1);
+  std::uniform_real_distribution<double> u(-0.1, 1.1);
+  const bool sweep = state.range(1) == 1;
+  int inside = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    std::vector<geom::PointQ> pts;
+    for (int i = 0; i < 1000; ++i) pts.push_back({Q(x0 + u(rng) * (x1 - x0)), Q(y0 + u(rng) * (y1 - y0))});
+    state.ResumeTiming();
+    const std::vector<bool> in = sweep ? region.contains_by_sweep(pts) : region.contains(pts);
+    inside = static_cast<int>(std::count(in.begin(), in.end(), true));
+    benchmark::DoNotOptimize(inside);
+  }
+  state.SetLabel(sweep ? "sweep" : "slabs");
+  state.counters["inside"] = inside;
 }
 
 void BM_SampleDCurve(benchmark::State& state) {
@@ -115,5 +143,6 @@ BENCHMARK(BM_PolygonalRegion)
     ->Args({6, 100})->Args({6, 1000})->Args({6, 10000})->Args({6, 100000})->Args({10, 10000})
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ExactTopology)->Arg(6)->Arg(10)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Contains)->ArgsProduct({{6, 10}, {0, 1}})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SampleDCurve)->Arg(100)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

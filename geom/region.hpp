@@ -15,9 +15,9 @@
 // Each face gets rational sample points: vertical lines at rationals between consecutive
 // critical abscissae (vertices, vertical asymptotes and vertical components), and on each
 // such line rationals between consecutive crossings. Every face is met (its leftmost point
-// is a vertex or an asymptote), each sample is located in the arrangement (batched sweep)
-// and classified by the exact stability test; two samples of one face that disagree would
-// be a bug and raise an internal error.
+// is a vertex or an asymptote), each sample is located in the arrangement (by vertical
+// slabs, see contains()) and classified by the exact stability test; two samples of one
+// face that disagree would be a bug and raise an internal error.
 //
 // Cost: dominated by the arrangement; for the (a0, a1) plane of degree n the D-curve has
 // degree about n/2 in each coordinate.
@@ -146,12 +146,20 @@ class ExactRegion {
   // Whether each point lies in the stable set, answered by locating it in the arrangement
   // (a point on a curve is not stable). Shares nothing with the stability test except the
   // face classification, so tests compare the two.
+  // Rational points off the critical verticals (vertices, asymptotes) are located by
+  // vertical slabs (one root isolation per curve and vertical line); the rest, and every
+  // point in contains_by_sweep(), by CGAL's batched point location. The same faces either
+  // way, which the tests compare; the slabs take 0.4 to 0.5 of the sweep's time
+  // (bench/region_bench, BM_Contains), their cost the root isolations.
   std::vector<bool> contains(const std::vector<PointQ>& points) const;
+  std::vector<bool> contains_by_sweep(const std::vector<PointQ>& points) const;
   // How the D-curve borders the stable components, and the components' boundary loops.
   // Computed on each call (a few point locations and univariate root isolations).
   BoundaryStructure boundary() const;
 
  private:
+  std::vector<bool> contains_impl(const std::vector<PointQ>& points, bool sweep) const;
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

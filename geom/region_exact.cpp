@@ -115,6 +115,137 @@ std::vector<Bound> separating_rationals(const AK1& ak, const std::vector<Real>& 
   return out;
 }
 
+// The critical abscissae of an arrangement of `polys`: the x of every finite vertex, and the
+// roots of each curve's leading coefficient in y (its vertical asymptotes and vertical
+// components), sorted and distinct.
+std::vector<Real> critical_abscissae(const Arrangement& arr, const std::vector<P2>& polys) {
+  const AK1 ak;
+  std::vector<Real> critical;
+  for (auto v = arr.vertices_begin(); v != arr.vertices_end(); ++v)
+    if (!v->is_at_open_boundary()) critical.push_back(v->point().x());
+  for (const P2& f : polys)
+    for (const Real& r : real_roots(ak, f[f.degree()])) critical.push_back(r);
+  sort_unique(critical);
+  return critical;
+}
+
+// The faces below and above a non-vertical edge: a halfedge's face lies on its left, so
+// they are the faces of its halfedges directed right to left and left to right.
+Face face_below(Halfedge h) { return (h->direction() == CGAL::ARR_RIGHT_TO_LEFT ? h : h->twin())->face(); }
+Face face_above(Halfedge h) { return (h->direction() == CGAL::ARR_LEFT_TO_RIGHT ? h : h->twin())->face(); }
+
+// Faces of rational points, found by vertical slabs instead of CGAL's point location.
+// Between two consecutive critical abscissae no edge starts, ends or meets another, every
+// edge spans the whole slab, and an edge is the arc number k (from below) of its supporting
+// curve f there: over a rational x = a in the slab its height is the k-th real root of
+// f(a, y). So a point (a, b) lies in the face below the lowest edge above it, or above the
+// highest edge below it, and on a curve when b is one of those roots. The batched sweep
+// instead builds a curve for every point (the horizontal line through it) and analyses it
+// against every curve, about 0.2 ms a point even among conics; here a vertical line costs
+// one root isolation per curve. Points on a critical vertical, slabs that no edge crosses,
+// and a vertical line whose roots do not match the edges' arc numbers (which would be a
+// bug) are left to the sweep: the same faces either way (tests compare the two).
+class SlabLocator {
+ public:
+  SlabLocator(const Arrangement& arr, const std::vector<Real>& critical) : arr_(arr), critical_(critical) {}
+
+  // The face of each point of `sorted` (xy-lexicographic order); empty on a curve.
+  std::vector<std::optional<Face>> faces(const std::vector<PointQ>& sorted) const {
+    std::vector<std::optional<Face>> out(sorted.size());
+    std::vector<std::size_t> left;  // indices for the sweep
+    for (std::size_t i = 0; i < sorted.size();) {
+      std::size_t j = i;
+      while (j < sorted.size() && sorted[j].first == sorted[i].first) ++j;
+      if (!vertical_line(sorted, i, j, out))
+        for (std::size_t k = i; k < j; ++k) left.push_back(k);
+      i = j;
+    }
+    if (!left.empty()) {
+      std::vector<PointQ> rest;
+      for (std::size_t k : left) rest.push_back(sorted[k]);
+      const std::vector<Location> located = locate_sorted(arr_, rest);
+      for (std::size_t k = 0; k < left.size(); ++k) out[left[k]] = face_at(located[k]);
+    }
+    return out;
+  }
+
+ private:
+  struct SlabEdge {
+    Halfedge edge;
+    std::size_t curve;  // index into the slab's supporting curves
+    int arcno;
+  };
+
+  // Points [i, j) of `sorted`, all with x = a: false when they are left to the sweep.
+  bool vertical_line(const std::vector<PointQ>& sorted, std::size_t i, std::size_t j,
+                     std::vector<std::optional<Face>>& out) const {
+    const Bound a = to_bound(sorted[i].first);
+    const Real ra(a);
+    const auto slab = std::lower_bound(critical_.begin(), critical_.end(), ra);
+    if (slab != critical_.end() && *slab == ra) return false;  // on a critical vertical
+
+    // The edges over x = a, and their supporting curves.
+    std::vector<SlabEdge> edges;
+    std::vector<Traits::Curve_2> curves;
+    for (auto e = arr_.edges_begin(); e != arr_.edges_end(); ++e) {
+      const auto& arc = e->curve();
+      if (arc.is_vertical()) continue;
+      if (arc.location(CGAL::ARR_MIN_END) != CGAL::ARR_LEFT_BOUNDARY && !(arc.curve_end_x(CGAL::ARR_MIN_END) < ra))
+        continue;
+      if (arc.location(CGAL::ARR_MAX_END) != CGAL::ARR_RIGHT_BOUNDARY && !(ra < arc.curve_end_x(CGAL::ARR_MAX_END)))
+        continue;
+      std::size_t c = 0;
+      while (c < curves.size() && curves[c].id() != arc.curve().id()) ++c;
+      if (c == curves.size()) curves.push_back(arc.curve());
+      edges.push_back({e, c, arc.arcno()});
+    }
+    if (edges.empty()) return false;
+
+    // Each curve's heights over x = a; its edges must be its arcs 0 .. m-1, once each.
+    const AK1 ak;
+    std::vector<std::vector<Real>> heights;
+    for (const auto& c : curves) {
+      heights.push_back(real_roots(ak, restrict_to_vertical(c.polynomial_2(), a)));
+      std::sort(heights.back().begin(), heights.back().end());
+    }
+    std::vector<std::vector<int>> edge_of(curves.size());
+    for (std::size_t c = 0; c < curves.size(); ++c) edge_of[c].assign(heights[c].size(), -1);
+    for (std::size_t k = 0; k < edges.size(); ++k) {
+      const SlabEdge& e = edges[k];
+      if (e.arcno < 0 || e.arcno >= static_cast<int>(heights[e.curve].size()) || edge_of[e.curve][e.arcno] != -1)
+        return false;
+      edge_of[e.curve][e.arcno] = static_cast<int>(k);
+    }
+    for (const auto& v : edge_of)
+      if (std::find(v.begin(), v.end(), -1) != v.end()) return false;
+
+    for (std::size_t p = i; p < j; ++p) {
+      const Real b(to_bound(sorted[p].second));
+      // The lowest height above b and the highest below it, over all curves.
+      const Real* above = nullptr;
+      const Real* below = nullptr;
+      int above_edge = -1, below_edge = -1;
+      bool on_curve = false;
+      for (std::size_t c = 0; c < curves.size() && !on_curve; ++c) {
+        const auto& h = heights[c];
+        const auto up = std::upper_bound(h.begin(), h.end(), b);
+        if (up != h.begin() && *(up - 1) == b) on_curve = true;
+        if (up != h.end() && (!above || *up < *above))
+          above = &*up, above_edge = edge_of[c][static_cast<std::size_t>(up - h.begin())];
+        if (up != h.begin() && (!below || *below < *(up - 1)))
+          below = &*(up - 1), below_edge = edge_of[c][static_cast<std::size_t>(up - h.begin()) - 1];
+      }
+      if (on_curve) out[p] = std::nullopt;
+      else if (above_edge >= 0) out[p] = face_below(edges[static_cast<std::size_t>(above_edge)].edge);
+      else out[p] = face_above(edges[static_cast<std::size_t>(below_edge)].edge);
+    }
+    return true;
+  }
+
+  const Arrangement& arr_;
+  const std::vector<Real>& critical_;
+};
+
 struct Classified {
   std::vector<Face> component_faces;  // the stable faces, in witness order
   std::vector<PointQ> witnesses;      // one per stable face, in the section's coordinates
@@ -124,18 +255,10 @@ struct Classified {
 
 // Samples every face of `arr` (built from `polys`), classifies it and stores the result in
 // the face.
-Classified classify(Arrangement& arr, const std::vector<P2>& polys, const Section& section) {
-  // Critical abscissae: finite vertices, and roots of each curve's leading coefficient in
-  // y (vertical asymptotes and vertical components).
-  const AK1 ak;
-  std::vector<Real> critical;
-  for (auto v = arr.vertices_begin(); v != arr.vertices_end(); ++v)
-    if (!v->is_at_open_boundary()) critical.push_back(v->point().x());
-  for (const P2& f : polys)
-    for (const Real& r : real_roots(ak, f[f.degree()])) critical.push_back(r);
-  sort_unique(critical);
-
+Classified classify(Arrangement& arr, const std::vector<P2>& polys, const std::vector<Real>& critical,
+                    const Section& section) {
   // Sample points in xy-lexicographic order.
+  const AK1 ak;
   std::vector<PointQ> samples;
   for (const Bound& r : separating_rationals(ak, critical)) {
     std::vector<Real> crossings;
@@ -144,14 +267,14 @@ Classified classify(Arrangement& arr, const std::vector<P2>& polys, const Sectio
     sort_unique(crossings);
     for (const Bound& y : separating_rationals(ak, crossings)) samples.push_back({from_bound(r), from_bound(y)});
   }
-  const std::vector<Location> located = locate_sorted(arr, samples);
+  const std::vector<std::optional<Face>> located = SlabLocator(arr, critical).faces(samples);
 
   // Faces in the order of their first sample: deterministic.
   Classified c;
   c.samples = static_cast<int>(samples.size());
   std::size_t classified = 0;
   for (std::size_t i = 0; i < samples.size(); ++i) {
-    const std::optional<Face> face = face_at(located[i]);
+    const std::optional<Face>& face = located[i];
     if (!face) throw InternalError("ExactRegion: a sample fell on a curve");
     const PointQ& k = samples[i];
     const bool stable = section.is_stable_at(k.first, k.second);
@@ -464,7 +587,8 @@ ExactRegion::ExactRegion(const Section& section) : impl_(std::make_unique<Impl>(
   t.edges = static_cast<int>(arr.number_of_edges());
   t.faces = static_cast<int>(arr.number_of_faces());
 
-  Classified c = classify(arr, polys, section);
+  impl_->critical = critical_abscissae(arr, polys);
+  Classified c = classify(arr, polys, impl_->critical, section);
   t.samples = c.samples;
   t.component_witnesses = c.witnesses;
   t.component_unbounded = c.unbounded;
@@ -523,6 +647,14 @@ const DDecomposition& ExactRegion::decomposition() const { return impl_->dd; }
 const RegionTopology& ExactRegion::topology() const { return impl_->topology; }
 
 std::vector<bool> ExactRegion::contains(const std::vector<PointQ>& points) const {
+  return contains_impl(points, false);
+}
+
+std::vector<bool> ExactRegion::contains_by_sweep(const std::vector<PointQ>& points) const {
+  return contains_impl(points, true);
+}
+
+std::vector<bool> ExactRegion::contains_impl(const std::vector<PointQ>& points, bool sweep) const {
   std::vector<bool> out(points.size(), false);
   if (impl_->topology.never_stable) return out;
   std::vector<std::size_t> order(points.size());
@@ -530,13 +662,16 @@ std::vector<bool> ExactRegion::contains(const std::vector<PointQ>& points) const
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return points[a] < points[b]; });
   std::vector<PointQ> sorted;
   for (std::size_t i : order) sorted.push_back(points[i]);
-  // Equal points would be reported once; locate distinct ones.
+  // Equal points would be reported once by the sweep; locate distinct ones.
   sorted.erase(std::unique(sorted.begin(), sorted.end()), sorted.end());
-  const std::vector<Location> located = locate_sorted(impl_->arr, sorted);
+  std::vector<std::optional<Face>> faces;
+  if (sweep)
+    for (const Location& l : locate_sorted(impl_->arr, sorted)) faces.push_back(face_at(l));
+  else
+    faces = SlabLocator(impl_->arr, impl_->critical).faces(sorted);
   for (std::size_t i = 0, k = 0; i < order.size(); ++i) {
     while (sorted[k] != points[order[i]]) ++k;
-    const std::optional<Face> face = face_at(located[k]);
-    out[order[i]] = face && (*face)->data().stable;
+    out[order[i]] = faces[k] && (*faces[k])->data().stable;
   }
   return out;
 }

@@ -60,6 +60,7 @@ struct ExactRegion::Impl {
   detail::Traits traits;
   detail::Arrangement arr{&traits};
   std::vector<detail::Face> component_faces;  // the stable faces, in witness order
+  std::vector<detail::Real> critical;  // the arrangement's critical abscissae, sorted
 };
 
 }  // namespace stabgeom::geom

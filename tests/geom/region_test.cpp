@@ -165,6 +165,54 @@ TEST_CASE("exact membership agrees with the stability test on 10^4 random points
   }
 }
 
+TEST_CASE("vertical slabs and CGAL's sweep locate points in the same faces", "[geom][region][random]") {
+  // contains() locates by vertical slabs and leaves points on critical verticals to the
+  // sweep; contains_by_sweep() locates every point by the sweep. Coordinates on a coarse
+  // grid put many points on the critical verticals (k1 = 0 is a vertex's abscissa or a
+  // vertical line in most of these), on the curves and on their crossings.
+  std::mt19937_64 rng(stabgeom::test::seed() + 11);
+  auto along = [](Section s, geom::Gamma g) {
+    s.gamma = std::move(g);
+    return s;
+  };
+  struct Instance {
+    const char* name;
+    Section s;
+    int span;
+  };
+  const std::vector<Instance> instances{
+      {"n=4 (a0,a1)", plane({Q(0), Q(0), Q(1), Q(1), Q(1)}, 0, 1), 1},
+      {"n=6 (a0,a1)", plane({Q(0), Q(0), Q(60), Q(54), Q(28), Q(8), Q(1)}, 0, 1), 80},
+      {"n=5 (a1,a2)", plane({Q(1), Q(0), Q(0), Q(4), Q(3), Q(1)}, 1, 2), 6},
+      {"k1 + k2 s + k1 s^2", section({}, {Q(1), Q(0), Q(1)}, {Q(0), Q(1)}), 2},
+      {"n=3 (a0,a2)", plane({Q(0), Q(1), Q(0), Q(1)}, 0, 2), 3},
+      {"sector n=3 (a0,a1)", along(plane({Q(0), Q(0), Q(3), Q(1)}, 0, 1), geom::Gamma::sector(Q(2))), 4},
+      {"Schur (a1,a2)", along(plane({fraction(1, 4), Q(0), Q(0)}, 1, 2), geom::Gamma::disc(Q(0), Q(1))), 3},
+  };
+  for (const auto& inst : instances) {
+    INFO(inst.name);
+    const geom::ExactRegion region(inst.s);
+    std::vector<stabgeom::geom::PointQ> pts;
+    for (const int den : {4, 256}) {
+      std::uniform_int_distribution<long> c(-inst.span * den, inst.span * den);
+      for (int i = 0; i < stabgeom::test::scaled(1000, 100); ++i)
+        pts.push_back({fraction(c(rng), den), fraction(c(rng), den)});
+    }
+    for (const auto& w : region.topology().component_witnesses) pts.push_back(w);
+    const std::vector<bool> slabs = region.contains(pts), sweep = region.contains_by_sweep(pts);
+    int differ = 0, inside = 0;
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      inside += slabs[i];
+      if (slabs[i] != sweep[i]) {
+        ++differ;
+        UNSCOPED_INFO("point " << pts[i].first << ", " << pts[i].second << ": slabs " << slabs[i]);
+      }
+    }
+    CHECK(differ == 0);
+    CHECK(inside > 0);
+  }
+}
+
 TEST_CASE("the stability probe agrees with the exact test on the boundary and off Hurwitz",
           "[geom][region]") {
   // n = 3, (a0, a1) with a2 = 2, a3 = 1: stable iff 0 < a0 < 2 a1. On a0 = 2 a1 the
