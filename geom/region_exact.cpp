@@ -152,11 +152,12 @@ class SlabLocator {
   // The face of each point of `sorted` (xy-lexicographic order); empty on a curve.
   std::vector<std::optional<Face>> faces(const std::vector<PointQ>& sorted) const {
     std::vector<std::optional<Face>> out(sorted.size());
+    std::vector<std::optional<Slab>> slabs(critical_.size() + 1);  // built on first use
     std::vector<std::size_t> left;  // indices for the sweep
     for (std::size_t i = 0; i < sorted.size();) {
       std::size_t j = i;
       while (j < sorted.size() && sorted[j].first == sorted[i].first) ++j;
-      if (!vertical_line(sorted, i, j, out))
+      if (!vertical_line(sorted, i, j, slabs, out))
         for (std::size_t k = i; k < j; ++k) left.push_back(k);
       i = j;
     }
@@ -170,54 +171,65 @@ class SlabLocator {
   }
 
  private:
-  struct SlabEdge {
-    Halfedge edge;
-    std::size_t curve;  // index into the slab's supporting curves
-    int arcno;
+  // The edges over one slab, and their supporting curves: edge_of[c][k] is the index in
+  // `edges` of arc k of curves[c]. Empty `edges` when the slab is left to the sweep: no
+  // edge crosses it, or a curve's arc numbers are not 0 .. m-1, once each.
+  struct Slab {
+    std::vector<Halfedge> edges;
+    std::vector<Traits::Curve_2> curves;
+    std::vector<std::vector<int>> edge_of;
   };
 
-  // Points [i, j) of `sorted`, all with x = a: false when they are left to the sweep.
-  bool vertical_line(const std::vector<PointQ>& sorted, std::size_t i, std::size_t j,
-                     std::vector<std::optional<Face>>& out) const {
-    const Bound a = to_bound(sorted[i].first);
-    const Real ra(a);
-    const auto slab = std::lower_bound(critical_.begin(), critical_.end(), ra);
-    if (slab != critical_.end() && *slab == ra) return false;  // on a critical vertical
-
-    // The edges over x = a, and their supporting curves.
-    std::vector<SlabEdge> edges;
-    std::vector<Traits::Curve_2> curves;
+  // The slab that holds the rational abscissa a (critical_ holds none of its points).
+  Slab slab_at(const Real& a) const {
+    Slab slab;
+    std::vector<std::pair<std::size_t, int>> arcs;  // (curve, arc number) of each edge
     for (auto e = arr_.edges_begin(); e != arr_.edges_end(); ++e) {
       const auto& arc = e->curve();
       if (arc.is_vertical()) continue;
-      if (arc.location(CGAL::ARR_MIN_END) != CGAL::ARR_LEFT_BOUNDARY && !(arc.curve_end_x(CGAL::ARR_MIN_END) < ra))
+      if (arc.location(CGAL::ARR_MIN_END) != CGAL::ARR_LEFT_BOUNDARY && !(arc.curve_end_x(CGAL::ARR_MIN_END) < a))
         continue;
-      if (arc.location(CGAL::ARR_MAX_END) != CGAL::ARR_RIGHT_BOUNDARY && !(ra < arc.curve_end_x(CGAL::ARR_MAX_END)))
+      if (arc.location(CGAL::ARR_MAX_END) != CGAL::ARR_RIGHT_BOUNDARY && !(a < arc.curve_end_x(CGAL::ARR_MAX_END)))
         continue;
       std::size_t c = 0;
-      while (c < curves.size() && curves[c].id() != arc.curve().id()) ++c;
-      if (c == curves.size()) curves.push_back(arc.curve());
-      edges.push_back({e, c, arc.arcno()});
+      while (c < slab.curves.size() && slab.curves[c].id() != arc.curve().id()) ++c;
+      if (c == slab.curves.size()) slab.curves.push_back(arc.curve());
+      slab.edges.push_back(e);
+      arcs.push_back({c, arc.arcno()});
     }
-    if (edges.empty()) return false;
+    slab.edge_of.resize(slab.curves.size());
+    for (const auto& [c, k] : arcs)
+      if (k >= 0) slab.edge_of[c].resize(std::max(slab.edge_of[c].size(), static_cast<std::size_t>(k) + 1), -1);
+    for (std::size_t e = 0; e < arcs.size(); ++e) {
+      const auto& [c, k] = arcs[e];
+      if (k < 0 || slab.edge_of[c][static_cast<std::size_t>(k)] != -1) return {};
+      slab.edge_of[c][static_cast<std::size_t>(k)] = static_cast<int>(e);
+    }
+    for (const auto& v : slab.edge_of)
+      if (std::find(v.begin(), v.end(), -1) != v.end()) return {};
+    return slab;
+  }
 
-    // Each curve's heights over x = a; its edges must be its arcs 0 .. m-1, once each.
+  // Points [i, j) of `sorted`, all with x = a: false when they are left to the sweep.
+  bool vertical_line(const std::vector<PointQ>& sorted, std::size_t i, std::size_t j,
+                     std::vector<std::optional<Slab>>& slabs, std::vector<std::optional<Face>>& out) const {
+    const Bound a = to_bound(sorted[i].first);
+    const Real ra(a);
+    const auto next = std::lower_bound(critical_.begin(), critical_.end(), ra);
+    if (next != critical_.end() && *next == ra) return false;  // on a critical vertical
+    std::optional<Slab>& cached = slabs[static_cast<std::size_t>(next - critical_.begin())];
+    if (!cached) cached = slab_at(ra);
+    const Slab& slab = *cached;
+    if (slab.edges.empty()) return false;
+
+    // Each curve's heights over x = a: as many as it has arcs over the slab.
     const AK1 ak;
     std::vector<std::vector<Real>> heights;
-    for (const auto& c : curves) {
-      heights.push_back(real_roots(ak, restrict_to_vertical(c.polynomial_2(), a)));
+    for (std::size_t c = 0; c < slab.curves.size(); ++c) {
+      heights.push_back(real_roots(ak, restrict_to_vertical(slab.curves[c].polynomial_2(), a)));
       std::sort(heights.back().begin(), heights.back().end());
+      if (heights.back().size() != slab.edge_of[c].size()) return false;
     }
-    std::vector<std::vector<int>> edge_of(curves.size());
-    for (std::size_t c = 0; c < curves.size(); ++c) edge_of[c].assign(heights[c].size(), -1);
-    for (std::size_t k = 0; k < edges.size(); ++k) {
-      const SlabEdge& e = edges[k];
-      if (e.arcno < 0 || e.arcno >= static_cast<int>(heights[e.curve].size()) || edge_of[e.curve][e.arcno] != -1)
-        return false;
-      edge_of[e.curve][e.arcno] = static_cast<int>(k);
-    }
-    for (const auto& v : edge_of)
-      if (std::find(v.begin(), v.end(), -1) != v.end()) return false;
 
     for (std::size_t p = i; p < j; ++p) {
       const Real b(to_bound(sorted[p].second));
@@ -226,18 +238,17 @@ class SlabLocator {
       const Real* below = nullptr;
       int above_edge = -1, below_edge = -1;
       bool on_curve = false;
-      for (std::size_t c = 0; c < curves.size() && !on_curve; ++c) {
+      for (std::size_t c = 0; c < slab.curves.size() && !on_curve; ++c) {
         const auto& h = heights[c];
         const auto up = std::upper_bound(h.begin(), h.end(), b);
+        const auto k = static_cast<std::size_t>(up - h.begin());
         if (up != h.begin() && *(up - 1) == b) on_curve = true;
-        if (up != h.end() && (!above || *up < *above))
-          above = &*up, above_edge = edge_of[c][static_cast<std::size_t>(up - h.begin())];
-        if (up != h.begin() && (!below || *below < *(up - 1)))
-          below = &*(up - 1), below_edge = edge_of[c][static_cast<std::size_t>(up - h.begin()) - 1];
+        if (up != h.end() && (!above || *up < *above)) above = &*up, above_edge = slab.edge_of[c][k];
+        if (up != h.begin() && (!below || *below < *(up - 1))) below = &*(up - 1), below_edge = slab.edge_of[c][k - 1];
       }
       if (on_curve) out[p] = std::nullopt;
-      else if (above_edge >= 0) out[p] = face_below(edges[static_cast<std::size_t>(above_edge)].edge);
-      else out[p] = face_above(edges[static_cast<std::size_t>(below_edge)].edge);
+      else if (above_edge >= 0) out[p] = face_below(slab.edges[static_cast<std::size_t>(above_edge)]);
+      else out[p] = face_above(slab.edges[static_cast<std::size_t>(below_edge)]);
     }
     return true;
   }
