@@ -30,19 +30,22 @@ void BM_ExactTopology(benchmark::State& state) {
   state.counters["components"] = components;
 }
 
-// Membership of 1000 random rational points in the box around the region (fresh points in
-// each iteration: CGAL caches what it built for a point): by vertical slabs (method 0,
-// contains) or by CGAL's batched sweep (method 1, contains_by_sweep).
+// Membership of 1000 random rational points in the box around the region, by vertical
+// slabs (method 0, contains) or by CGAL's batched sweep (method 1, contains_by_sweep). Each
+// iteration queries a fresh variant's region, built untimed: CGAL caches its analyses of
+// curves and of curve pairs across calls, and one region queried again and again measures
+// those caches (the sweep's time falls by a factor of four within a few iterations), not a
+// query made once after building the region, as the tests and `region` make it.
 void BM_Contains(benchmark::State& state) {
-  const geom::ExactRegion region(binomial_plane(static_cast<int>(state.range(0))));
-  const auto box = region.exact_box();
-  const double x0 = box->k1_inf.value, x1 = box->k1_sup.value, y0 = box->k2_inf.value, y1 = box->k2_sup.value;
   std::mt19937_64 rng(1);
   std::uniform_real_distribution<double> u(-0.1, 1.1);
   const bool sweep = state.range(1) == 1;
   int inside = 0;
   for (auto _ : state) {
     state.PauseTiming();
+    const geom::ExactRegion region(binomial_plane(static_cast<int>(state.range(0)), stabgeom::bench::next_variant()));
+    const auto box = region.exact_box();
+    const double x0 = box->k1_inf.value, x1 = box->k1_sup.value, y0 = box->k2_inf.value, y1 = box->k2_sup.value;
     std::vector<geom::PointQ> pts;
     for (int i = 0; i < 1000; ++i) pts.push_back({Q(x0 + u(rng) * (x1 - x0)), Q(y0 + u(rng) * (y1 - y0))});
     state.ResumeTiming();

@@ -149,8 +149,8 @@ class ExactRegion {
   // Rational points off the critical verticals (vertices, asymptotes) are located by
   // vertical slabs (one root isolation per curve and vertical line); the rest, and every
   // point in contains_by_sweep(), by CGAL's batched point location. The same faces either
-  // way, which the tests compare; the slabs take 0.4 to 0.5 of the sweep's time
-  // (bench/region_bench, BM_Contains), their cost the root isolations.
+  // way, which the tests compare; the slabs take 0.3 to 0.5 of the sweep's time on a
+  // freshly built region (bench/region_bench, BM_Contains), their cost the root isolations.
   std::vector<bool> contains(const std::vector<PointQ>& points) const;
   std::vector<bool> contains_by_sweep(const std::vector<PointQ>& points) const;
   // How the D-curve borders the stable components, and the components' boundary loops.
