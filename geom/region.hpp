@@ -72,7 +72,7 @@ struct RegionTopology {
 // inflections, its crossings with the boundary lines, and its double points. Between two
 // consecutive breakpoints a piece meets no other boundary piece and does not turn, so it
 // borders the same faces all along; one rational point of each piece is located exactly
-// in the arrangement to find them.
+// in the arrangement (by the vertical slabs of contains(), on an edge) to find them.
 struct Breakpoint {
   Q lo, hi;         // the breakpoint lies in [lo, hi] (lo == hi: exactly that rational)
   Polynomial poly;  // its only root in [lo, hi]; zero when only the enclosure is known

@@ -167,8 +167,9 @@ const Arrangement::Halfedge* edge_key(Halfedge h) { return std::min(&*h, &*h->tw
 // boundary loops of each component.
 class BoundaryWalker {
  public:
-  BoundaryWalker(const Arrangement& arr, const DDecomposition& dd, const std::vector<P2>& polys)
-      : arr_(arr), dd_(dd), velocity_(curve_velocity(dd)) {
+  BoundaryWalker(const Arrangement& arr, const std::vector<Real>& critical, const DDecomposition& dd,
+                 const std::vector<P2>& polys)
+      : arr_(arr), critical_(critical), dd_(dd), velocity_(curve_velocity(dd)) {
     if (dd.has_curve()) curve_poly_ = canonical(polys.front());
     for (const auto& line : {dd.zero_root, dd.infinite_root, dd.degree_drop})
       if (line) lines_.push_back({canonical(line_polynomial(*line)), *line});
@@ -186,7 +187,7 @@ class BoundaryWalker {
       std::sort(pts.begin(), pts.end());
       std::vector<PointQ> sorted;
       for (const auto& q : pts) sorted.push_back(q.first);
-      const std::vector<Location> located = locate_sorted(arr_, sorted);
+      const std::vector<Location> located = locate_by_slabs(arr_, critical_, sorted);
       std::vector<int> again;
       for (std::size_t k = 0; k < located.size(); ++k) {
         CurvePiece& p = pieces[static_cast<std::size_t>(pts[k].second)];
@@ -341,6 +342,7 @@ class BoundaryWalker {
   }
 
   const Arrangement& arr_;
+  const std::vector<Real>& critical_;
   const DDecomposition& dd_;
   const std::pair<Polynomial, Polynomial> velocity_;
   std::optional<P2> curve_poly_;
@@ -356,7 +358,7 @@ BoundaryStructure ExactRegion::boundary() const {
   const DDecomposition& dd = im.dd;
   if (im.topology.never_stable) return out;
   out.components.resize(im.component_faces.size());
-  BoundaryWalker walker(im.arr, dd, im.polys);
+  BoundaryWalker walker(im.arr, im.critical, dd, im.polys);
   if (dd.has_curve()) {
     out.self_intersections = find_self_intersections(as_parametric(dd));
     if (out.self_intersections->overlap) {

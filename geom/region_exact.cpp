@@ -149,9 +149,10 @@ class SlabLocator {
  public:
   SlabLocator(const Arrangement& arr, const std::vector<Real>& critical) : arr_(arr), critical_(critical) {}
 
-  // The face of each point of `sorted` (xy-lexicographic order); empty on a curve.
-  std::vector<std::optional<Face>> faces(const std::vector<PointQ>& sorted) const {
-    std::vector<std::optional<Face>> out(sorted.size());
+  // The location of each point of `sorted` (xy-lexicographic order): a face, or, on a
+  // curve, an edge (a point of a slab's interior is no vertex) or a vertex.
+  std::vector<Location> locate(const std::vector<PointQ>& sorted) const {
+    std::vector<Location> out(sorted.size());
     std::vector<std::optional<Slab>> slabs(critical_.size() + 1);  // built on first use
     std::vector<std::size_t> left;  // indices for the sweep
     for (std::size_t i = 0; i < sorted.size();) {
@@ -164,8 +165,8 @@ class SlabLocator {
     if (!left.empty()) {
       std::vector<PointQ> rest;
       for (std::size_t k : left) rest.push_back(sorted[k]);
-      const std::vector<Location> located = locate_sorted(arr_, rest);
-      for (std::size_t k = 0; k < left.size(); ++k) out[left[k]] = face_at(located[k]);
+      std::vector<Location> located = locate_sorted(arr_, rest);
+      for (std::size_t k = 0; k < left.size(); ++k) out[left[k]] = std::move(located[k]);
     }
     return out;
   }
@@ -212,7 +213,7 @@ class SlabLocator {
 
   // Points [i, j) of `sorted`, all with x = a: false when they are left to the sweep.
   bool vertical_line(const std::vector<PointQ>& sorted, std::size_t i, std::size_t j,
-                     std::vector<std::optional<Slab>>& slabs, std::vector<std::optional<Face>>& out) const {
+                     std::vector<std::optional<Slab>>& slabs, std::vector<Location>& out) const {
     const Bound a = to_bound(sorted[i].first);
     const Real ra(a);
     const auto next = std::lower_bound(critical_.begin(), critical_.end(), ra);
@@ -237,16 +238,16 @@ class SlabLocator {
       const Real* above = nullptr;
       const Real* below = nullptr;
       int above_edge = -1, below_edge = -1;
-      bool on_curve = false;
-      for (std::size_t c = 0; c < slab.curves.size() && !on_curve; ++c) {
+      int on_edge = -1;
+      for (std::size_t c = 0; c < slab.curves.size() && on_edge < 0; ++c) {
         const auto& h = heights[c];
         const auto up = std::upper_bound(h.begin(), h.end(), b);
         const auto k = static_cast<std::size_t>(up - h.begin());
-        if (up != h.begin() && *(up - 1) == b) on_curve = true;
+        if (up != h.begin() && *(up - 1) == b) on_edge = slab.edge_of[c][k - 1];
         if (up != h.end() && (!above || *up < *above)) above = &*up, above_edge = slab.edge_of[c][k];
         if (up != h.begin() && (!below || *below < *(up - 1))) below = &*(up - 1), below_edge = slab.edge_of[c][k - 1];
       }
-      if (on_curve) out[p] = std::nullopt;
+      if (on_edge >= 0) out[p] = slab.edges[static_cast<std::size_t>(on_edge)];
       else if (above_edge >= 0) out[p] = face_below(slab.edges[static_cast<std::size_t>(above_edge)]);
       else out[p] = face_above(slab.edges[static_cast<std::size_t>(below_edge)]);
     }
@@ -278,14 +279,14 @@ Classified classify(Arrangement& arr, const std::vector<P2>& polys, const std::v
     sort_unique(crossings);
     for (const Bound& y : separating_rationals(ak, crossings)) samples.push_back({from_bound(r), from_bound(y)});
   }
-  const std::vector<std::optional<Face>> located = SlabLocator(arr, critical).faces(samples);
+  const std::vector<Location> located = locate_by_slabs(arr, critical, samples);
 
   // Faces in the order of their first sample: deterministic.
   Classified c;
   c.samples = static_cast<int>(samples.size());
   std::size_t classified = 0;
   for (std::size_t i = 0; i < samples.size(); ++i) {
-    const std::optional<Face>& face = located[i];
+    const std::optional<Face> face = face_at(located[i]);
     if (!face) throw InternalError("ExactRegion: a sample fell on a curve");
     const PointQ& k = samples[i];
     const bool stable = section.is_stable_at(k.first, k.second);
@@ -555,6 +556,11 @@ std::vector<Location> locate_sorted(const Arrangement& arr, const std::vector<Po
   return out;
 }
 
+std::vector<Location> locate_by_slabs(const Arrangement& arr, const std::vector<Real>& critical,
+                                      const std::vector<PointQ>& sorted) {
+  return SlabLocator(arr, critical).locate(sorted);
+}
+
 std::pair<double, double> stable_doubles(const Arrangement::Point_2& p) {
   // As stable_double, for both coordinates.
   const double x = stable_double(p.x());
@@ -676,10 +682,8 @@ std::vector<bool> ExactRegion::contains_impl(const std::vector<PointQ>& points, 
   // Equal points would be reported once by the sweep; locate distinct ones.
   sorted.erase(std::unique(sorted.begin(), sorted.end()), sorted.end());
   std::vector<std::optional<Face>> faces;
-  if (sweep)
-    for (const Location& l : locate_sorted(impl_->arr, sorted)) faces.push_back(face_at(l));
-  else
-    faces = SlabLocator(impl_->arr, impl_->critical).faces(sorted);
+  for (const Location& l : sweep ? locate_sorted(impl_->arr, sorted) : locate_by_slabs(impl_->arr, impl_->critical, sorted))
+    faces.push_back(face_at(l));
   for (std::size_t i = 0, k = 0; i < order.size(); ++i) {
     while (sorted[k] != points[order[i]]) ++k;
     out[order[i]] = faces[k] && (*faces[k])->data().stable;

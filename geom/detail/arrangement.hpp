@@ -40,6 +40,12 @@ P2 line_polynomial(const Line& line);
 // order, which is checked.
 std::vector<Location> locate_sorted(const Arrangement& arr, const std::vector<PointQ>& pts);
 
+// The same locations, found by vertical slabs between the arrangement's `critical`
+// abscissae (sorted: ExactRegion::Impl::critical); points on a critical vertical and slabs
+// that cannot be read off are left to the sweep.
+std::vector<Location> locate_by_slabs(const Arrangement& arr, const std::vector<Real>& critical,
+                                      const std::vector<PointQ>& sorted);
+
 // The face a location lies in; empty on a vertex or an edge.
 std::optional<Face> face_at(const Location& l);
 
