@@ -25,7 +25,7 @@ std::vector<AlgebraicNumber> roots_in_range(const Polynomial& p, const Parametri
 // whose roots are among r.poly's, and r is the only one of those in (lo, hi].
 bool is_root_of(const AlgebraicNumber& r, const Polynomial& q) {
   if (q.is_zero()) return true;
-  if (r.lo == r.hi) return sgn(q.evaluate(r.lo)) == 0;
+  if (r.lo == r.hi) return q.sign_at(r.lo) == 0;
   return count_real_roots(gcd(r.poly, q), r.lo, r.hi) > 0;
 }
 
@@ -106,8 +106,8 @@ CurveAnalysis analyse_curve(const ParametricCurve& c) {
   for (const Q& t : probes) {
     // Skip exact zeros of w at a probe (a non-crossing root): step aside a little.
     Q s = t;
-    for (int i = 0; i < 8 && !a.straight && sgn(w.evaluate(s)) == 0; ++i) s += fraction(1, 1 << (20 + i));
-    a.arc_curvature_sign.push_back(a.straight ? 0 : sgn(w.evaluate(s)));
+    for (int i = 0; i < 8 && !a.straight && w.sign_at(s) == 0; ++i) s += fraction(1, 1 << (20 + i));
+    a.arc_curvature_sign.push_back(a.straight ? 0 : w.sign_at(s));
   }
   return a;
 }

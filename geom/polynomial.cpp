@@ -31,42 +31,60 @@ const Q& Polynomial::operator[](int k) const {
   return k <= degree() ? c_[static_cast<std::size_t>(k)] : kZero;
 }
 
-Q Polynomial::evaluate(const Q& s) const {
-  // Horner's rule in integers. With s = p/q and the coefficients over their common
-  // denominator D (c_k = m_k / D), the value is (sum of m_k p^k q^(n-k)) / (D q^n): one
-  // reduction at the end instead of three per step, each of GMP's rational operations
-  // reducing its result by a gcd (bench/curve_bench, BM_Evaluate).
-  if (c_.empty()) return 0;
+namespace {
+
+// Horner's rule in integers. With s = p/q and the coefficients over their common
+// denominator D (c_k = m_k / D), the value is (sum of m_k p^k q^(n-k)) / (D q^n): one
+// reduction at the end instead of three per step, each of GMP's rational operations
+// reducing its result by a gcd (bench/curve_bench, BM_Evaluate). Sets `num` to the sum and
+// `den` to D q^n (positive), unreduced; `c` is not empty.
+void evaluate_unreduced(const std::vector<Q>& c, const Q& s, Z& num, Z& den) {
   const mpz_srcptr p = mpq_numref(s.get_mpq_t()), q = mpq_denref(s.get_mpq_t());
   const bool integer_s = mpz_cmp_ui(q, 1) == 0;
   Z d = 1;
-  for (const Q& c : c_)
-    if (mpz_cmp_ui(mpq_denref(c.get_mpq_t()), 1) != 0) mpz_lcm(d.get_mpz_t(), d.get_mpz_t(), mpq_denref(c.get_mpq_t()));
+  for (const Q& ck : c)
+    if (mpz_cmp_ui(mpq_denref(ck.get_mpq_t()), 1) != 0) mpz_lcm(d.get_mpz_t(), d.get_mpz_t(), mpq_denref(ck.get_mpq_t()));
   const bool integer_c = d == 1;
   // m_k, the numerator of c_k over D, into `out`.
-  auto scaled = [&](const Q& c, Z& out) {
+  auto scaled = [&](const Q& ck, Z& out) {
     if (integer_c) {
-      mpz_set(out.get_mpz_t(), mpq_numref(c.get_mpq_t()));
+      mpz_set(out.get_mpz_t(), mpq_numref(ck.get_mpq_t()));
     } else {
-      mpz_divexact(out.get_mpz_t(), d.get_mpz_t(), mpq_denref(c.get_mpq_t()));
-      mpz_mul(out.get_mpz_t(), out.get_mpz_t(), mpq_numref(c.get_mpq_t()));
+      mpz_divexact(out.get_mpz_t(), d.get_mpz_t(), mpq_denref(ck.get_mpq_t()));
+      mpz_mul(out.get_mpz_t(), out.get_mpz_t(), mpq_numref(ck.get_mpq_t()));
     }
   };
-  Z acc, term, qpow = 1;
-  scaled(c_.back(), acc);
-  for (auto it = c_.rbegin() + 1; it != c_.rend(); ++it) {
-    mpz_mul(acc.get_mpz_t(), acc.get_mpz_t(), p);
+  Z term, qpow = 1;
+  scaled(c.back(), num);
+  for (auto it = c.rbegin() + 1; it != c.rend(); ++it) {
+    mpz_mul(num.get_mpz_t(), num.get_mpz_t(), p);
     if (!integer_s) mpz_mul(qpow.get_mpz_t(), qpow.get_mpz_t(), q);
     if (sgn(*it) == 0) continue;
     scaled(*it, term);
     if (!integer_s) mpz_mul(term.get_mpz_t(), term.get_mpz_t(), qpow.get_mpz_t());
-    mpz_add(acc.get_mpz_t(), acc.get_mpz_t(), term.get_mpz_t());
+    mpz_add(num.get_mpz_t(), num.get_mpz_t(), term.get_mpz_t());
   }
+  mpz_mul(den.get_mpz_t(), d.get_mpz_t(), qpow.get_mpz_t());
+}
+
+}  // namespace
+
+Q Polynomial::evaluate(const Q& s) const {
+  if (c_.empty()) return 0;
+  Z num, den;
+  evaluate_unreduced(c_, s, num, den);
   Q out;
-  mpz_swap(mpq_numref(out.get_mpq_t()), acc.get_mpz_t());
-  mpz_mul(mpq_denref(out.get_mpq_t()), d.get_mpz_t(), qpow.get_mpz_t());
+  mpz_swap(mpq_numref(out.get_mpq_t()), num.get_mpz_t());
+  mpz_swap(mpq_denref(out.get_mpq_t()), den.get_mpz_t());
   out.canonicalize();
   return out;
+}
+
+int Polynomial::sign_at(const Q& s) const {
+  if (c_.empty()) return 0;
+  Z num, den;  // den > 0: the sign is the numerator's, no reduction needed
+  evaluate_unreduced(c_, s, num, den);
+  return sgn(num);
 }
 
 Polynomial Polynomial::derivative() const {

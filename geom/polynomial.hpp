@@ -25,6 +25,8 @@ class Polynomial {
   const Q& leading() const { return c_.back(); }
 
   Q evaluate(const Q& s) const;
+  // The sign of evaluate(s), -1, 0 or 1, without reducing the value.
+  int sign_at(const Q& s) const;
   Polynomial derivative() const;
   // p(-s): odd coefficients negated.
   Polynomial reflected() const;

@@ -53,7 +53,7 @@ bool holds_root(const Breakpoint& b, const Polynomial& g) { return has_root_in(g
 void refine(Breakpoint& b) {
   if (b.lo == b.hi) return;
   const Q m = (b.lo + b.hi) / 2;
-  if (sgn(b.poly.evaluate(m)) == 0) b.lo = b.hi = m;
+  if (b.poly.sign_at(m) == 0) b.lo = b.hi = m;
   else if (count_real_roots(b.poly, b.lo, m) > 0) b.hi = m;
   else b.lo = m;
 }
@@ -80,7 +80,7 @@ std::vector<Breakpoint> disjoint(std::vector<Breakpoint> bs) {
       }
       const Polynomial g = gcd(a.poly, b.poly);
       Breakpoint common{std::max(a.lo, b.lo), std::min(a.hi, b.hi), g};
-      const bool same = common.lo == common.hi ? sgn(g.evaluate(common.lo)) == 0
+      const bool same = common.lo == common.hi ? g.sign_at(common.lo) == 0
                                                : common.lo < common.hi && holds_root(common, g);
       if (same && holds_root(a, g) && holds_root(b, g)) {
         a = common;
@@ -144,7 +144,7 @@ std::vector<CurvePiece> cut_pieces(const std::vector<Breakpoint>& breaks, const 
     } else {
       p.mid = 2 * p.lo + 1;
     }
-    p.curvature = w.is_zero() ? 0 : sgn(w.evaluate(p.mid));
+    p.curvature = w.is_zero() ? 0 : w.sign_at(p.mid);
     pieces.push_back(p);
   }
   return pieces;
@@ -222,8 +222,8 @@ class BoundaryWalker {
   // Whether the curve runs in CGAL's ARR_LEFT_TO_RIGHT direction at x: the lexicographic
   // order, so upward along a vertical piece (a constant k1, gx = 0).
   bool lexicographic(const Q& x) const {
-    const int sx = sgn(velocity_.first.evaluate(x));
-    return sx > 0 || (sx == 0 && sgn(velocity_.second.evaluate(x)) > 0);
+    const int sx = velocity_.first.sign_at(x);
+    return sx > 0 || (sx == 0 && velocity_.second.sign_at(x) > 0);
   }
 
   static void push_infinity(std::vector<BoundaryItem>& loop) {

@@ -46,15 +46,15 @@ bool holds_root(const Breakpoint& b, const Polynomial& g) { return has_root_in(g
 // of q; otherwise the sign on an isolating interval of b that q does not vanish on.
 int sign_at(const Polynomial& q, Breakpoint b) {
   if (q.is_zero()) return 0;
-  if (b.lo == b.hi) return sgn(q.evaluate(b.lo));
+  if (b.lo == b.hi) return q.sign_at(b.lo);
   if (holds_root(b, gcd(q, b.poly))) return 0;
   while (q.degree() > 0 && count_real_roots(q, b.lo, b.hi) > 0) {
     const Q m = (b.lo + b.hi) / 2;
-    if (sgn(b.poly.evaluate(m)) == 0) return sgn(q.evaluate(m));
+    if (b.poly.sign_at(m) == 0) return q.sign_at(m);
     if (count_real_roots(b.poly, b.lo, m) > 0) b.hi = m;
     else b.lo = m;
   }
-  return sgn(q.evaluate((b.lo + b.hi) / 2));
+  return q.sign_at((b.lo + b.hi) / 2);
 }
 
 // The direction of the walk at the start or the end of an item, as polynomials (for a
@@ -460,14 +460,14 @@ std::string locate_on_curve(const BoundaryStructure& b, AlgebraicNumber t) {
       } else {
         const Breakpoint common{std::max(br.lo, t.lo), std::min(br.hi, t.hi), gcd(br.poly, t.poly)};
         same = common.lo <= common.hi && holds_root(common, common.poly) &&
-               (common.lo < common.hi || sgn(common.poly.evaluate(common.lo)) == 0);
+               (common.lo < common.hi || common.poly.sign_at(common.lo) == 0);
       }
       if (same) return borders(static_cast<int>(k) - 1) || borders(static_cast<int>(k)) ? "boundary" : "outside";
     }
     // Neither yet: narrow t.
     if (t.poly.is_zero() || t.lo == t.hi) break;
     const Q m = (t.lo + t.hi) / 2;
-    if (sgn(t.poly.evaluate(m)) == 0) t.lo = t.hi = m;
+    if (t.poly.sign_at(m) == 0) t.lo = t.hi = m;
     else if (count_real_roots(t.poly, t.lo, m) > 0) t.hi = m;
     else t.lo = m;
   }

@@ -21,7 +21,7 @@ std::vector<Polynomial> sturm_sequence(const Polynomial& p) {
 int variations(const std::vector<Polynomial>& s, const Q& x) {
   int v = 0, prev = 0;
   for (const auto& f : s) {
-    const int sg = sgn(f.evaluate(x));
+    const int sg = f.sign_at(x);
     if (sg == 0) continue;
     if (prev != 0 && sg != prev) ++v;
     prev = sg;
@@ -42,7 +42,7 @@ int count_real_roots(const Polynomial& p, const Q& a, const Q& b) {
 
 bool has_root_in(const Polynomial& p, const Q& lo, const Q& hi) {
   if (p.degree() <= 0) return false;
-  if (lo == hi) return sgn(p.evaluate(lo)) == 0;
+  if (lo == hi) return p.sign_at(lo) == 0;
   return count_real_roots(p, lo, hi) > 0;
 }
 
@@ -67,7 +67,7 @@ std::vector<std::pair<Q, Q>> isolate_real_roots(const Polynomial& p, const Q& lo
     stack.pop_back();
     const int c = count(s, a, b);
     if (c == 0) continue;
-    if (c == 1 && sgn(sf.evaluate(b)) == 0) {
+    if (c == 1 && sf.sign_at(b) == 0) {
       if (b != hi) out.push_back({b, b});
       continue;
     }

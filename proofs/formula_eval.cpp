@@ -132,11 +132,11 @@ std::vector<int> signs_at_roots(const geom::Polynomial& p, const geom::Polynomia
     // Halve p's interval (lo, hi] until q has no root in it: then q(root) has q(hi)'s sign.
     while (lo != hi && geom::has_root_in(q, lo, hi)) {
       const Q mid = (lo + hi) / 2;
-      if (sgn(p.evaluate(mid)) == 0) lo = hi = mid;
+      if (p.sign_at(mid) == 0) lo = hi = mid;
       else if (geom::has_root_in(p, lo, mid)) hi = mid;
       else lo = mid;
     }
-    out.push_back(sgn(q.evaluate(hi)));
+    out.push_back(q.sign_at(hi));
   }
   return out;
 }

@@ -79,7 +79,7 @@ std::optional<Point> with_parameter(const std::vector<Parameter>& ps, Point p, s
 
 bool equals(const geom::AlgebraicNumber& a, const Q& v) {
   if (a.lo == a.hi) return a.lo == v;
-  return a.lo < v && v <= a.hi && sgn(a.poly.evaluate(v)) == 0;
+  return a.lo < v && v <= a.hi && a.poly.sign_at(v) == 0;
 }
 
 std::optional<std::vector<int>> merged_positive_roots(const geom::Polynomial& p, const geom::Polynomial& q) {

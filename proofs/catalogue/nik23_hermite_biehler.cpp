@@ -26,7 +26,7 @@ RealRoots real_roots(const geom::Polynomial& p) {
   int positive = 0;
   for (const auto& iv : r.roots) positive += sgn(iv.first) >= 0 && sgn(iv.second) > 0 ? 1 : 0;
   r.all_real_positive_simple = positive == p.degree() && static_cast<int>(r.roots.size()) == p.degree() &&
-                               sgn(p.evaluate(Q(0))) != 0;
+                               p.sign_at(Q(0)) != 0;
   return r;
 }
 
@@ -59,7 +59,7 @@ Claim statement_3_6() {
     const geom::Polynomial vh = Q(-1) * hermite_biehler(a, 1).derivative();
     const RealRoots ru = real_roots(uh), rv = real_roots(vh);
     const bool inter = interlace(uh, vh);
-    e.conclusion = truth(ru.all_real_positive_simple && rv.all_real_positive_simple && inter && sgn(uh.evaluate(Q(0))) > 0);
+    e.conclusion = truth(ru.all_real_positive_simple && rv.all_real_positive_simple && inter && uh.sign_at(Q(0)) > 0);
     e.detail = describe(a) + ": Û = " + geom::to_string(uh, "x") + " (" + std::to_string(ru.roots.size()) +
                " real roots), V̂ = " + geom::to_string(vh, "x") + " (" + std::to_string(rv.roots.size()) +
                " real roots), interlacing: " + (inter ? "yes" : "no");

@@ -22,8 +22,8 @@ int distinct_positive_roots(const Polynomial& p) {
 // w > 0 at every x > 0 (and at 0 when `at_zero`): no positive root and positive at 1.
 bool positive_on_half_line(const Polynomial& w, bool at_zero) {
   if (w.is_zero()) return false;
-  if (at_zero && sgn(w.evaluate(Q(0))) <= 0) return false;
-  return distinct_positive_roots(w) == 0 && sgn(w.evaluate(Q(1))) > 0;
+  if (at_zero && w.sign_at(Q(0)) <= 0) return false;
+  return distinct_positive_roots(w) == 0 && w.sign_at(Q(1)) > 0;
 }
 
 // Every positive root of p has even multiplicity: p keeps its sign on (0, inf).
@@ -33,7 +33,7 @@ bool no_sign_change(const Polynomial& p) {
     int m = 0;
     for (Polynomial q = p; !q.is_zero(); q = q.derivative()) {
       const Polynomial g = geom::gcd(q, p);
-      const bool root = lo == hi ? sgn(q.evaluate(lo)) == 0 : (g.degree() > 0 && geom::count_real_roots(g, lo, hi) > 0);
+      const bool root = lo == hi ? q.sign_at(lo) == 0 : (g.degree() > 0 && geom::count_real_roots(g, lo, hi) > 0);
       if (!root) break;
       ++m;
     }
@@ -113,8 +113,8 @@ Claim lemma3_11() {
     const Polynomial n = vh * uh.derivative() - uh * vh.derivative();
     Evaluation e;
     e.hypothesis = truth(is_stable(p_hat(a)));
-    const bool holds = !n.is_zero() && no_sign_change(n) && sgn(n.evaluate(Q(1))) <= 0 &&
-                       (sgn(n.evaluate(Q(1))) < 0 || sgn(n.evaluate(fraction(1, 2))) < 0);
+    const bool holds = !n.is_zero() && no_sign_change(n) && n.sign_at(Q(1)) <= 0 &&
+                       (n.sign_at(Q(1)) < 0 || n.sign_at(fraction(1, 2)) < 0);
     e.conclusion = truth(holds);
     e.detail = describe(a) + ": N = " + geom::to_string(n, "x") + (holds ? " <= 0" : " changes sign or is positive") +
                " on (0, inf)";
@@ -256,7 +256,7 @@ Claim thm3_3(int part) {
   c.evaluate = [part](const Point& p) {
     const Coefficients a = drawn(p, part == 1 || part == 2);
     const Phase f = phase_of(a);
-    const bool hb4 = f.interlacing && sgn(f.u.evaluate(Q(0))) > 0;
+    const bool hb4 = f.interlacing && f.u.sign_at(Q(0)) > 0;
     const bool stable = is_stable(a);
     Evaluation e;
     e.detail = phase_detail(f) + "; P is " + (stable ? "stable" : "not stable");

@@ -170,7 +170,7 @@ Claim sec2b_cusp() {
     const auto pt = cb.dd.curve_point(x);
     const Q a0 = a3 * a3 * a4 / (4 * a5 * a5), a1 = a3 * a3 / (4 * a5);
     Evaluation e;
-    const bool singular = sgn(cb.gx.evaluate(x)) == 0 && sgn(cb.gy.evaluate(x)) == 0;
+    const bool singular = cb.gx.sign_at(x) == 0 && cb.gy.sign_at(x) == 0;
     e.formulas.push_back({"P1", "(" + to_string(a0) + ", " + to_string(a1) + ")",
                           pt ? "(" + to_string(pt->first) + ", " + to_string(pt->second) + ") at x = " + to_string(x) : "none",
                           pt && pt->first == a0 && pt->second == a1});

@@ -29,7 +29,7 @@ TEST_CASE("polynomial arithmetic is exact", "[geom][polynomial]") {
   CHECK(stabgeom::geom::to_string(ab) == "-1/3 - 1/3*s + 2*s^2 + 2*s^3");
 }
 
-TEST_CASE("evaluate agrees with Horner's rule in rationals", "[geom][polynomial][random]") {
+TEST_CASE("evaluate and sign_at agree with Horner's rule in rationals", "[geom][polynomial][random]") {
   // evaluate() runs Horner's rule in integers over a common denominator; the reference
   // runs it in GMP's rationals. Integer and fractional coefficients and points, zero
   // coefficients, signs, degrees 0 to 12, and numbers of up to 80 bits.
@@ -53,6 +53,7 @@ TEST_CASE("evaluate agrees with Horner's rule in rationals", "[geom][polynomial]
     return acc;
   };
   CHECK(Polynomial().evaluate(Q(3, 7)) == 0);
+  CHECK(Polynomial().sign_at(Q(3, 7)) == 0);
   for (int i = 0; i < stabgeom::test::scaled(2000, 200); ++i) {
     const int degree = static_cast<int>(rng() % 13);
     const bool integer_coefficients = rng() % 2 == 0, integer_point = rng() % 3 == 0;
@@ -63,6 +64,7 @@ TEST_CASE("evaluate agrees with Horner's rule in rationals", "[geom][polynomial]
     const Q value = p.evaluate(s);
     INFO("p = " << stabgeom::geom::to_string(p) << ", s = " << s);
     CHECK(value == horner(p, s));
+    CHECK(p.sign_at(s) == sgn(value));
     // Canonical, as every Q must be: lowest terms, positive denominator.
     Q copy = value;
     copy.canonicalize();
