@@ -4,6 +4,7 @@ add_library(stabgeom_geom
   error.cpp
   rational.cpp
   polynomial.cpp
+  homogeneous_sign.cpp
   hurwitz_exact.cpp
   hurwitz_float.cpp
   companion.cpp

@@ -1,5 +1,7 @@
 // Self-intersections of rational parametric curves, with CGAL's bivariate algebraic
 // kernel. One of the few translation units that pay for CGAL's algebraic headers.
+#include "geom/detail/cgal_refine.hpp"  // before any CGAL header: it specialises one of their templates
+
 #include <CGAL/Polynomial_traits_d.h>
 
 #include <algorithm>

@@ -2,6 +2,8 @@
 // arrangement, and the boundary loops of each stable component. The arrangement itself is
 // built in region_exact.cpp; both include CGAL's algebraic arrangement headers through
 // geom/detail/arrangement.hpp, and nothing else does.
+#include "geom/detail/cgal_refine.hpp"  // before any CGAL header: it specialises one of their templates
+
 #include <CGAL/Arr_batched_point_location.h>
 
 #include <algorithm>

@@ -3,6 +3,8 @@
 // the exact box). The boundary walks are in region_boundary.cpp; both include CGAL's
 // algebraic arrangement headers (geom/detail/arrangement.hpp), which cost about a minute
 // to compile, and nothing else does.
+#include "geom/detail/cgal_refine.hpp"  // before any CGAL header: it specialises one of their templates
+
 #include <CGAL/Arr_batched_point_location.h>
 #include <mpfr.h>
 

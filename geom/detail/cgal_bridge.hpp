@@ -4,6 +4,8 @@
 // of the public headers: it drags in CGAL's polynomial and kernel headers.
 #pragma once
 
+#include "geom/detail/cgal_refine.hpp"  // first: it specialises a CGAL template
+
 #include <CGAL/Algebraic_kernel_d_1.h>
 #include <CGAL/Algebraic_kernel_d/Algebraic_curve_kernel_2.h>
 #include <CGAL/Gmpq.h>
