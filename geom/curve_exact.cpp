@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <vector>
 
 #include "geom/curve.hpp"
 #include "geom/detail/cgal_bridge.hpp"
@@ -197,7 +199,17 @@ void enclose_parameters(const AK2& ak, const AK2::Algebraic_real_2& r, SelfInter
     auto narrow = [](const Q& lo, const Q& hi) {
       return to_double(hi - lo) <= std::ldexp(1.0, -40) * (1 + std::fabs(to_double(lo)));
     };
-    if (narrow(si.t1_lo, si.t1_hi) && narrow(si.t2_lo, si.t2_hi)) return;
+    if (narrow(si.t1_lo, si.t1_hi) && narrow(si.t2_lo, si.t2_hi)) {
+      // The product's isolating interval cut to p's cell: still only its root there, and
+      // as narrow as the cell (the same in every run, as the cell is).
+      if (p_lo == p_hi) {
+        si.product.lo = si.product.hi = p_lo;
+      } else {
+        si.product.lo = std::max(si.product.lo, p_lo);
+        si.product.hi = std::min(si.product.hi, p_hi);
+      }
+      return;
+    }
   }
 }
 
@@ -342,6 +354,32 @@ SelfIntersections find_self_intersections(const ParametricCurve& c) {
                                          c.ny.derivative() * c.d - c.ny * c.d.derivative());
   std::vector<std::pair<AK2::Algebraic_real_2, unsigned int>> solutions;
   ak.solve_2_object()(a, b, std::back_inserter(solutions));
+  // The p-coordinate of a solution as a root of res_s(a, b), whose real roots are isolated
+  // once for all solutions: the one whose isolating interval meets ever finer enclosures
+  // of the solution's p. (CGAL's r.y() takes res_s(a, s_polynomial(s)) instead, of degree
+  // deg_p(a) deg(s_polynomial): 546 against at most 182 at n = 30, and isolating its roots
+  // was half of `curve` there.)
+  std::optional<std::vector<Real>> p_roots;
+  auto p_coordinate = [&](const AK2::Algebraic_real_2& r) {
+    if (!p_roots) {
+      using PT = CGAL::Polynomial_traits_d<P2>;
+      const P1 eliminated = CGAL::make_square_free(CGAL::resultant(PT::Swap()(a, 0, 1), PT::Swap()(b, 0, 1)));
+      STABGEOM_CHECK(!eliminated.is_zero(), "coprime equations for the double points");
+      p_roots.emplace();
+      ak1.solve_1_object()(eliminated, true, std::back_inserter(*p_roots));
+    }
+    const auto approx_y = ak.approximate_absolute_y_2_object();
+    std::vector<const Real*> candidates;
+    for (const Real& root : *p_roots) candidates.push_back(&root);
+    for (long prec = 16;; prec *= 2) {
+      const auto [lo, hi] = approx_y(r, static_cast<int>(prec));
+      candidates.erase(std::remove_if(candidates.begin(), candidates.end(),
+                                      [&](const Real* root) { return root->high() < lo || hi < root->low(); }),
+                       candidates.end());
+      STABGEOM_CHECK(!candidates.empty(), "the p-coordinate among the roots of the resultant");
+      if (candidates.size() == 1) return *candidates.front();
+    }
+  };
   for (const auto& [r, mult] : solutions) {
     (void)mult;
     bool ok = true;
@@ -353,7 +391,7 @@ SelfIntersections find_self_intersections(const ParametricCurve& c) {
     SelfIntersection si;
     const Real sr = r.x();
     si.sum = AlgebraicNumber{to_rational(sr.polynomial()), from_bound(sr.low()), from_bound(sr.high())};
-    const Real pr = r.y();
+    const Real pr = p_coordinate(r);
     si.product = AlgebraicNumber{to_rational(pr.polynomial()), from_bound(pr.low()), from_bound(pr.high())};
     enclose_parameters(ak, r, si);
     si.t1 = to_double((si.t1_lo + si.t1_hi) / 2);

@@ -1,6 +1,9 @@
 #include <catch2/catch.hpp>
 
 #include "geom/curve.hpp"
+#include "geom/region.hpp"
+#include "geom/roots.hpp"
+#include "geom/section.hpp"
 #include "tests/support/polynomials.hpp"
 
 using stabgeom::fraction;
@@ -183,4 +186,28 @@ TEST_CASE("a figure-eight's tangential contact is labelled", "[geom][curve][self
   const auto si = geom::find_self_intersections(c);
   REQUIRE(si.points.size() == 1);
   CHECK(si.points[0].tangential);
+}
+
+TEST_CASE("a double point's exact t1 t2 is narrow and rounds to t1 times t2", "[geom][curve][self-intersection]") {
+  // The (a0, a1) D-curve of (s + 1)^16 has one double point. Its product p = t1 t2 is
+  // printed as an algebraic number and rounded (curve --json: t1_times_t2_exact,
+  // t1_times_t2). It used to carry the coarse isolating interval (0, 1/16] of a resultant
+  // of degree 80, so that the rounded value, its midpoint, was 0.031 for t1 t2 = 0.00126.
+  std::vector<Q> c;
+  Q b = 1;
+  for (int k = 0; k <= 16; ++k) {
+    c.push_back(b);
+    b = b * (16 - k) / (k + 1);
+  }
+  const auto si = geom::find_self_intersections(geom::as_parametric(geom::decompose(geom::Section::coefficient_plane(c, 0, 1))));
+  REQUIRE(si.points.size() == 1);
+  const auto& p = si.points[0];
+  const Q t1t2_lo = p.t1_lo * p.t2_lo, t1t2_hi = p.t1_hi * p.t2_hi;  // t1, t2 > 0
+  REQUIRE(sgn(p.t1_lo) > 0);
+  CHECK(p.product.lo <= t1t2_hi);
+  CHECK(t1t2_lo <= p.product.hi);
+  CHECK(geom::has_root_in(p.product.poly, p.product.lo, p.product.hi));
+  CHECK(p.product.hi - p.product.lo <= fraction(1, 1L << 60));
+  CHECK(p.product.approx() == Approx(p.t1 * p.t2).epsilon(1e-12));
+  CHECK(p.sum.approx() == Approx(p.t1 + p.t2).epsilon(1e-12));
 }
