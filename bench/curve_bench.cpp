@@ -83,7 +83,7 @@ void BM_EvaluateRationalHorner(benchmark::State& state) { evaluate_curve<true>(s
 // The sign of an integer polynomial at a rational, as CGAL's bisection asks for it, at the
 // sizes profiled in `curve` at n = 24: (degree, bits of the coefficients, bits of the
 // point's numerator; the denominator a power of two of as many bits) = (11, 366, 958),
-// (55, 1931, 908), (275, 1909, 4). Reference row: Horner's rule in GMP's rationals, which
+// (55, 1931, 908), (275, 1909, 4), the calls that took the time. Reference row: Horner's rule in GMP's rationals, which
 // is what CGAL's Polynomial<Gmpz>::sign_at(Gmpq) did.
 struct SignCase {
   std::vector<stabgeom::Z> c;
@@ -108,6 +108,11 @@ SignCase sign_case(int degree, int coefficient_bits, int point_bits) {
 
 SignCase sign_case(const benchmark::State& state) {
   return sign_case(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), static_cast<int>(state.range(2)));
+}
+
+// The profiled sizes, and two more that show where Horner's rule wins: small points.
+void sign_cases(benchmark::internal::Benchmark* b) {
+  b->Args({11, 366, 958})->Args({55, 1931, 908})->Args({55, 1931, 300})->Args({55, 1931, 64})->Args({275, 1909, 4});
 }
 
 void BM_SignAtRational(benchmark::State& state) {
@@ -178,9 +183,9 @@ BENCHMARK(BM_Evaluate)->Arg(6)->Arg(10)->Arg(20)->Arg(30)->Unit(benchmark::kMicr
 BENCHMARK(BM_EvaluateRationalHorner)->Arg(6)->Arg(10)->Arg(20)->Arg(30)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_AnalyseCurve)->Arg(6)->Arg(10)->Arg(14)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SelfIntersections)->Arg(6)->Arg(10)->Arg(14)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_SignAtRational)->Args({11, 366, 958})->Args({55, 1931, 908})->Args({275, 1909, 4})->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_SignAtHorner)->Args({11, 366, 958})->Args({55, 1931, 908})->Args({275, 1909, 4})->Args({55, 1931, 64})->Args({55, 1931, 300})->Args({55, 1931, 500})->Args({55, 200, 300})->Args({30, 200, 300})->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_SignAtSplit)->Args({11, 366, 958})->Args({55, 1931, 908})->Args({275, 1909, 4})->Args({55, 1931, 64})->Args({55, 1931, 300})->Args({55, 1931, 500})->Args({55, 200, 300})->Args({30, 200, 300})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SignAtRational)->Apply(sign_cases)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SignAtHorner)->Apply(sign_cases)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SignAtSplit)->Apply(sign_cases)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_RefineByBisection)->Arg(64)->Arg(900)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RefineByEnclosure)->Arg(64)->Arg(900)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();
