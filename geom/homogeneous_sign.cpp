@@ -80,6 +80,10 @@ Value method_for(std::size_t count) { return count <= kSplitDegree ? value_horne
 
 }  // namespace
 
+void homogeneous_value(const mpz_srcptr* c, std::size_t count, mpz_srcptr a, mpz_srcptr b, Z& out) {
+  value_horner(c, count, a, b, out);
+}
+
 int homogeneous_sign_horner(const mpz_srcptr* c, std::size_t count, mpz_srcptr a, mpz_srcptr b) {
   Z y;
   value_horner(c, count, a, b, y);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <string>
 
+#include "geom/detail/homogeneous_sign.hpp"
 #include "geom/error.hpp"
 
 namespace stabgeom::geom {
@@ -33,58 +34,55 @@ const Q& Polynomial::operator[](int k) const {
 
 namespace {
 
-// Horner's rule in integers. With s = p/q and the coefficients over their common
-// denominator D (c_k = m_k / D), the value is (sum of m_k p^k q^(n-k)) / (D q^n): one
-// reduction at the end instead of three per step, each of GMP's rational operations
-// reducing its result by a gcd (bench/curve_bench, BM_Evaluate). Sets `num` to the sum and
-// `den` to D q^n (positive), unreduced; `c` is not empty.
-void evaluate_unreduced(const std::vector<Q>& c, const Q& s, Z& num, Z& den) {
-  const mpz_srcptr p = mpq_numref(s.get_mpq_t()), q = mpq_denref(s.get_mpq_t());
-  const bool integer_s = mpz_cmp_ui(q, 1) == 0;
+// The coefficients' numerators over their common denominator D (c_k = m_k / D): pointers
+// into `c` when D = 1, else into `scaled`. Returns D.
+Z common_numerators(const std::vector<Q>& c, std::vector<Z>& scaled, std::vector<mpz_srcptr>& m) {
   Z d = 1;
   for (const Q& ck : c)
     if (mpz_cmp_ui(mpq_denref(ck.get_mpq_t()), 1) != 0) mpz_lcm(d.get_mpz_t(), d.get_mpz_t(), mpq_denref(ck.get_mpq_t()));
-  const bool integer_c = d == 1;
-  // m_k, the numerator of c_k over D, into `out`.
-  auto scaled = [&](const Q& ck, Z& out) {
-    if (integer_c) {
-      mpz_set(out.get_mpz_t(), mpq_numref(ck.get_mpq_t()));
-    } else {
-      mpz_divexact(out.get_mpz_t(), d.get_mpz_t(), mpq_denref(ck.get_mpq_t()));
-      mpz_mul(out.get_mpz_t(), out.get_mpz_t(), mpq_numref(ck.get_mpq_t()));
-    }
-  };
-  Z term, qpow = 1;
-  scaled(c.back(), num);
-  for (auto it = c.rbegin() + 1; it != c.rend(); ++it) {
-    mpz_mul(num.get_mpz_t(), num.get_mpz_t(), p);
-    if (!integer_s) mpz_mul(qpow.get_mpz_t(), qpow.get_mpz_t(), q);
-    if (sgn(*it) == 0) continue;
-    scaled(*it, term);
-    if (!integer_s) mpz_mul(term.get_mpz_t(), term.get_mpz_t(), qpow.get_mpz_t());
-    mpz_add(num.get_mpz_t(), num.get_mpz_t(), term.get_mpz_t());
+  m.resize(c.size());
+  if (d == 1) {
+    for (std::size_t k = 0; k < c.size(); ++k) m[k] = mpq_numref(c[k].get_mpq_t());
+    return d;
   }
-  mpz_mul(den.get_mpz_t(), d.get_mpz_t(), qpow.get_mpz_t());
+  scaled.resize(c.size());
+  for (std::size_t k = 0; k < c.size(); ++k) {
+    mpz_divexact(scaled[k].get_mpz_t(), d.get_mpz_t(), mpq_denref(c[k].get_mpq_t()));
+    mpz_mul(scaled[k].get_mpz_t(), scaled[k].get_mpz_t(), mpq_numref(c[k].get_mpq_t()));
+    m[k] = scaled[k].get_mpz_t();
+  }
+  return d;
 }
 
 }  // namespace
 
+// Horner's rule in integers: with s = p/q, the value is (sum of m_k p^k q^(n-k)) / (D q^n),
+// reduced once at the end instead of three times per step, as each of GMP's rational
+// operations would (bench/curve_bench, BM_Evaluate).
 Q Polynomial::evaluate(const Q& s) const {
   if (c_.empty()) return 0;
-  Z num, den;
-  evaluate_unreduced(c_, s, num, den);
+  std::vector<Z> scaled;
+  std::vector<mpz_srcptr> m;
+  const Z d = common_numerators(c_, scaled, m);
+  const mpz_srcptr p = mpq_numref(s.get_mpq_t()), q = mpq_denref(s.get_mpq_t());
   Q out;
+  Z num, den;
+  detail::homogeneous_value(m.data(), m.size(), p, q, num);
+  mpz_pow_ui(den.get_mpz_t(), q, static_cast<unsigned long>(degree()));
+  den *= d;
   mpz_swap(mpq_numref(out.get_mpq_t()), num.get_mpz_t());
   mpz_swap(mpq_denref(out.get_mpq_t()), den.get_mpz_t());
   out.canonicalize();
   return out;
 }
 
+// The sign of the same numerator (the denominator is positive), with no reduction at all.
 int Polynomial::sign_at(const Q& s) const {
   if (c_.empty()) return 0;
-  Z num, den;  // den > 0: the sign is the numerator's, no reduction needed
-  evaluate_unreduced(c_, s, num, den);
-  return sgn(num);
+  std::vector<Z> scaled;
+  std::vector<mpz_srcptr> m;
+  common_numerators(c_, scaled, m);
+  return detail::homogeneous_sign(m.data(), m.size(), mpq_numref(s.get_mpq_t()), mpq_denref(s.get_mpq_t()));
 }
 
 Polynomial Polynomial::derivative() const {

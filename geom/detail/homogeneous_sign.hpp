@@ -21,6 +21,10 @@ namespace stabgeom::geom::detail {
 // otherwise (it wins where the products by a small a are cheap; bench/README.md).
 int homogeneous_sign(const mpz_srcptr* c, std::size_t count, mpz_srcptr a, mpz_srcptr b);
 
+// The integer sum_k c[k] a^k b^(d-k) itself, for b > 0, by Horner's rule (in `out`; 0 for
+// count == 0): Polynomial::evaluate's value over the point's denominator.
+void homogeneous_value(const mpz_srcptr* c, std::size_t count, mpz_srcptr a, mpz_srcptr b, Z& out);
+
 // The two methods, for the tests and benchmarks that compare them.
 // Horner's rule: one product by a and one by b^(d-k) (a shift if b is a power of two) per
 // coefficient. Its partial values grow to the full size, so at degree d with L-bit a and b
