@@ -40,6 +40,21 @@ if(STABGEOM_SANITIZE)
   # 0.2 of the 0.65 s that each process of the sanitizer pass took before its first line.
   add_link_options(-fsanitize=${STABGEOM_SANITIZE} -no-pie)
 endif()
+# Under the sanitizers, units that cost far more to compile than their code costs the tests
+# at run time compile at -O0 (the rest of the libraries stay at the build's -O1): the CLI's
+# options and output, the report writers, the claim-file parser, and the three CGAL units
+# (geom/CMakeLists.txt). Every check stays; -O0 hides none. bench/README.md has the numbers.
+set(STABGEOM_SANITIZE_O0 "")
+if(STABGEOM_SANITIZE)
+  set(STABGEOM_SANITIZE_O0 -O0)
+endif()
+# Every executable of an AddressSanitizer build gets tools/lsan_startup.cpp: LeakSanitizer
+# then ignores what shared libraries allocate in their own initialisation (libcln's leak in
+# every process, which cost 0.16 s of symbolisation at each exit).
+set(STABGEOM_LSAN_STARTUP "")
+if(STABGEOM_SANITIZE MATCHES "address")
+  set(STABGEOM_LSAN_STARTUP ${PROJECT_SOURCE_DIR}/tools/lsan_startup.cpp)
+endif()
 
 include(cmake/Dependencies.cmake)
 include(cmake/Version.cmake)

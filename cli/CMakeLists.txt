@@ -12,8 +12,10 @@ add_executable(stabgeom
   claims_command.cpp
   files.cpp
   cluster.cpp
+  ${STABGEOM_LSAN_STARTUP}
 )
 target_link_libraries(stabgeom PRIVATE stabgeom_build_info)
+target_compile_options(stabgeom PRIVATE ${STABGEOM_SANITIZE_O0})
 target_link_libraries(stabgeom PRIVATE stabgeom_catalogue stabgeom_proofs stabgeom_geom stabgeom_reports CLI11::CLI11 nlohmann_json::nlohmann_json
                       stabgeom_warnings)
 

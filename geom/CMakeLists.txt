@@ -32,5 +32,5 @@ if(STABGEOM_SANITIZE)
   # inside CGAL's headers; and its DCEL iterators downcast base records to Vertex, which
   # the vptr check reports. Only those checks, only in the three files that include them.
   set_source_files_properties(region_exact.cpp region_boundary.cpp curve_exact.cpp PROPERTIES COMPILE_OPTIONS
-                              -fno-sanitize=enum,bool,vptr)
+                              "-fno-sanitize=enum,bool,vptr;${STABGEOM_SANITIZE_O0}")
 endif()

@@ -17,6 +17,7 @@ target_include_directories(stabgeom_proofs PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Threads REQUIRED)
 target_link_libraries(stabgeom_proofs PUBLIC stabgeom_geom stabgeom_aero stabgeom_command_lines PRIVATE NLopt::nlopt_cxx Threads::Threads
                       tomlplusplus::tomlplusplus PkgConfig::GINAC PkgConfig::Z3 stabgeom_warnings)
+set_source_files_properties(claim_file.cpp PROPERTIES COMPILE_OPTIONS "${STABGEOM_SANITIZE_O0}")
 
 # The built-in catalogue: one file per claim, each registering itself at start-up. An
 # OBJECT library, because a static library would silently drop files nothing references.

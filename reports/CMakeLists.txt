@@ -4,3 +4,4 @@ add_library(stabgeom_reports svg.cpp claim_json.cpp output.cpp report.cpp)
 target_include_directories(stabgeom_reports PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(stabgeom_reports PUBLIC stabgeom_geom stabgeom_proofs nlohmann_json::nlohmann_json
                       stabgeom_build_info PRIVATE fmt::fmt stabgeom_warnings)
+target_compile_options(stabgeom_reports PRIVATE ${STABGEOM_SANITIZE_O0})

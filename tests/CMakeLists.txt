@@ -9,9 +9,23 @@ if(STABGEOM_SANITIZE)
 elseif(CMAKE_BUILD_TYPE STREQUAL "Release")
   add_compile_options(-O1)
 endif()
-add_library(stabgeom_test_main OBJECT support/main.cpp support/run.cpp)
+add_library(stabgeom_test_main OBJECT support/main.cpp support/run.cpp ${STABGEOM_LSAN_STARTUP})
+if(STABGEOM_SANITIZE)
+  # The runner's unit is Catch2's implementation (catch.hpp with CATCH_CONFIG_RUNNER), not
+  # code under test: uninstrumented it compiles in 9 s instead of 19 s. The tests' own
+  # units, and support/run.cpp, stay instrumented.
+  set_source_files_properties(support/main.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=all)
+endif()
 target_include_directories(stabgeom_test_main PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(stabgeom_test_main PUBLIC Catch2::Catch2)
+
+if(STABGEOM_LSAN_STARTUP)
+  # What lsan_startup.cpp ignores must end where our code begins: a program that leaks in a
+  # static initialiser of its own and in main gets both leaks reported.
+  add_executable(lsan_startup_check support/lsan_startup_check.cpp ${STABGEOM_LSAN_STARTUP})
+  add_test(NAME lsan_startup_leaves_our_leaks_reported
+           COMMAND sh -c "out=$($<TARGET_FILE:lsan_startup_check> 2>&1); echo \"$out\"; case $out in *'leak of 33 byte'*) ;; *) exit 1;; esac; case $out in *'leak of 77 byte'*) ;; *) exit 1;; esac")
+endif()
 
 function(stabgeom_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
