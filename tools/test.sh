@@ -69,7 +69,10 @@ if [[ -n "$asan_pid" ]]; then
   fi
   STABGEOM_TEST_SCALE=0.1 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
     LSAN_OPTIONS=suppressions="$root/tools/lsan.supp":print_suppressions=0 \
-    ctest --test-dir "$root/build-asan" -j"$jobs" --timeout "$timeout" --output-on-failure -LE "report|mpi|browser" || status=$?  # the report, mpirun and chromium: once is enough
+    ctest --test-dir "$root/build-asan" -j"$jobs" --timeout "$timeout" --output-on-failure -LE "report|mpi|browser" \
+          -E "reruns in plain (z3|qepcad)$" || status=$?
+  # Once is enough for the report, mpirun and chromium, and for the two tests that only rerun
+  # the committed proofs' solver inputs in plain z3 and qepcad (none of stabgeom's code runs there).
   phase_done "the sanitizer tests"
 fi
 exit "$status"
