@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-namespace stabgeom::proofs::builtin {
+namespace stabgeom::proofs::builtin::convexity {
 namespace {
 
 Evaluation convexity_at(const Point& p) {
@@ -85,4 +85,4 @@ const bool registered =
                         "For every n the (a0, a1) stability region is a convex set.", 10));
 
 }  // namespace
-}  // namespace stabgeom::proofs::builtin
+}  // namespace stabgeom::proofs::builtin::convexity

@@ -9,7 +9,7 @@
 #include "proofs/catalogue/data_files.hpp"
 #include "proofs/claim_file.hpp"
 
-namespace stabgeom::proofs::builtin {
+namespace stabgeom::proofs::builtin::data_claims {
 namespace {
 
 void register_data_claims() {
@@ -30,4 +30,4 @@ void register_data_claims() {
 const bool registered = register_loader(register_data_claims);
 
 }  // namespace
-}  // namespace stabgeom::proofs::builtin
+}  // namespace stabgeom::proofs::builtin::data_claims

@@ -10,7 +10,7 @@
 #include "geom/roots.hpp"
 #include "proofs/catalogue/common.hpp"
 
-namespace stabgeom::proofs::builtin {
+namespace stabgeom::proofs::builtin::gk23_gyro {
 namespace {
 
 const std::string kRadial = kSourceB2 + ", radial correction";
@@ -343,4 +343,4 @@ const bool registered = register_claim(radial()) && register_claim(time_constant
                         register_claim(response(true));
 
 }  // namespace
-}  // namespace stabgeom::proofs::builtin
+}  // namespace stabgeom::proofs::builtin::gk23_gyro

@@ -1,7 +1,7 @@
 // nik22.n3.region: the n = 3 (a0, a1) region is 0 < a0 < a1 a2 / a3 (with a1 > 0).
 #include "proofs/catalogue/common.hpp"
 
-namespace stabgeom::proofs::builtin {
+namespace stabgeom::proofs::builtin::nik22_n3_region {
 namespace {
 
 Claim make() {
@@ -46,4 +46,4 @@ Claim make() {
 const bool registered = register_claim(make());
 
 }  // namespace
-}  // namespace stabgeom::proofs::builtin
+}  // namespace stabgeom::proofs::builtin::nik22_n3_region

@@ -1,7 +1,7 @@
 // nik22.n4.parabola and nik22.n4.lemma1: the n = 4 (a0, a1) D-curve.
 #include "proofs/catalogue/common.hpp"
 
-namespace stabgeom::proofs::builtin {
+namespace stabgeom::proofs::builtin::nik22_n4 {
 namespace {
 
 std::vector<Parameter> space() {
@@ -98,4 +98,4 @@ Claim lemma1() {
 const bool registered = register_claim(parabola()) && register_claim(lemma1());
 
 }  // namespace
-}  // namespace stabgeom::proofs::builtin
+}  // namespace stabgeom::proofs::builtin::nik22_n4

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-namespace stabgeom::proofs::builtin {
+namespace stabgeom::proofs::builtin::nik22_n5_a2a1 {
 namespace {
 
 // a4 = a5 = 1 by the scaling; a0 = r a3^2 a4 / (4 a5^2), so r = 1 is the printed bound.
@@ -151,4 +151,4 @@ const bool registered = register_claim(frequencies()) && register_claim(existenc
                         register_claim(existence(false)) && register_claim(existence_corrected());
 
 }  // namespace
-}  // namespace stabgeom::proofs::builtin
+}  // namespace stabgeom::proofs::builtin::nik22_n5_a2a1

@@ -2,7 +2,7 @@
 #include "cli/command_lines.hpp"
 #include "proofs/catalogue/common.hpp"
 
-namespace stabgeom::proofs::builtin {
+namespace stabgeom::proofs::builtin::nik22_n5_curvature {
 namespace {
 
 std::vector<Parameter> space() {
@@ -95,4 +95,4 @@ Claim corrected() {
 const bool registered = register_claim(printed()) && register_claim(corrected());
 
 }  // namespace
-}  // namespace stabgeom::proofs::builtin
+}  // namespace stabgeom::proofs::builtin::nik22_n5_curvature

@@ -2,7 +2,7 @@
 // no self-intersection iff mu2 < 1. Split into its two directions, and corrected.
 #include "proofs/catalogue/common.hpp"
 
-namespace stabgeom::proofs::builtin {
+namespace stabgeom::proofs::builtin::nik22_n5_lemma2 {
 namespace {
 
 // The curve depends on a2..a5 only; a4 = a5 = 1 by the scaling, so mu2 = a2 / a3.
@@ -122,4 +122,4 @@ Claim corrected() {
 const bool registered = register_claim(sufficient()) && register_claim(necessary()) && register_claim(corrected());
 
 }  // namespace
-}  // namespace stabgeom::proofs::builtin
+}  // namespace stabgeom::proofs::builtin::nik22_n5_lemma2

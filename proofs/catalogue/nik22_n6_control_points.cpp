@@ -1,7 +1,7 @@
 // nik22.n6.control-points: the characteristic points A, A1, B, B1 of the (a2, a3) plane, n = 6.
 #include "proofs/catalogue/common.hpp"
 
-namespace stabgeom::proofs::builtin {
+namespace stabgeom::proofs::builtin::nik22_n6_control_points {
 namespace {
 
 std::vector<Parameter> space() {
@@ -89,4 +89,4 @@ Claim point_a1() {
 const bool registered = register_claim(point(false)) && register_claim(point_a1()) && register_claim(b_points());
 
 }  // namespace
-}  // namespace stabgeom::proofs::builtin
+}  // namespace stabgeom::proofs::builtin::nik22_n6_control_points

@@ -2,7 +2,7 @@
 // has no self-intersection iff mu2 + mu3 < 1; its double points satisfy (30)-(32).
 #include "proofs/catalogue/common.hpp"
 
-namespace stabgeom::proofs::builtin {
+namespace stabgeom::proofs::builtin::nik22_n6_lemma2 {
 namespace {
 
 // a5 = a6 = 1 by the scaling; mu2 = a2 / (a3 a4), mu3 = a3 / a4.
@@ -158,4 +158,4 @@ const bool registered = register_claim(direction(true)) && register_claim(direct
                         register_claim(corrected()) && register_claim(frequencies());
 
 }  // namespace
-}  // namespace stabgeom::proofs::builtin
+}  // namespace stabgeom::proofs::builtin::nik22_n6_lemma2

@@ -14,7 +14,7 @@
 #include "geom/hurwitz.hpp"
 #include "proofs/catalogue/common.hpp"
 
-namespace stabgeom::proofs::builtin {
+namespace stabgeom::proofs::builtin::nik22_roll {
 namespace {
 
 using aero::FlightPoint;
@@ -485,4 +485,4 @@ const bool registered =
     register_claim(adaptation("nik22.roll.adaptation.physical.corrected", Plant::physical, true, false));
 
 }  // namespace
-}  // namespace stabgeom::proofs::builtin
+}  // namespace stabgeom::proofs::builtin::nik22_roll

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-namespace stabgeom::proofs::builtin {
+namespace stabgeom::proofs::builtin::nik22_sup_point {
 namespace {
 
 Z binomial(int m, int k) {
@@ -137,4 +137,4 @@ Claim bounded() {
 const bool registered = register_claim(sup_point()) && register_claim(bounded());
 
 }  // namespace
-}  // namespace stabgeom::proofs::builtin
+}  // namespace stabgeom::proofs::builtin::nik22_sup_point

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <complex>
 
-namespace stabgeom::proofs::builtin {
+namespace stabgeom::proofs::builtin::nik23_free_coefficient {
 namespace {
 
 constexpr int kMaxN = 8;
@@ -104,4 +104,4 @@ Claim make() {
 const bool registered = register_claim(make());
 
 }  // namespace
-}  // namespace stabgeom::proofs::builtin
+}  // namespace stabgeom::proofs::builtin::nik23_free_coefficient

@@ -6,7 +6,7 @@
 
 #include "geom/roots.hpp"
 
-namespace stabgeom::proofs::builtin {
+namespace stabgeom::proofs::builtin::nik23_hermite_biehler {
 namespace {
 
 // The distinct real roots of p, as isolating intervals, and whether all roots are real,
@@ -117,4 +117,4 @@ Claim statement_3_7() {
 const bool registered = register_claim(statement_3_6()) && register_claim(statement_3_7());
 
 }  // namespace
-}  // namespace stabgeom::proofs::builtin
+}  // namespace stabgeom::proofs::builtin::nik23_hermite_biehler

@@ -2,7 +2,7 @@
 // iff the auxiliary polynomial P̂ of degree n - 2 is stable. Each "iff" is two claims.
 #include "proofs/catalogue/common.hpp"
 
-namespace stabgeom::proofs::builtin {
+namespace stabgeom::proofs::builtin::nik23_lemma3_2 {
 namespace {
 
 struct Facts {
@@ -112,4 +112,4 @@ const bool registered = register_claim(lemma(true)) && register_claim(lemma(fals
                         register_claim(example(6, true)) && register_claim(example(6, false));
 
 }  // namespace
-}  // namespace stabgeom::proofs::builtin
+}  // namespace stabgeom::proofs::builtin::nik23_lemma3_2

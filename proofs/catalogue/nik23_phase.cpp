@@ -7,7 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace stabgeom::proofs::builtin {
+namespace stabgeom::proofs::builtin::nik23_phase {
 namespace {
 
 using geom::Polynomial;
@@ -313,4 +313,4 @@ const bool registered = register_claim(ineq(true)) && register_claim(ineq(false)
                         register_claim(thm3_3(3));
 
 }  // namespace
-}  // namespace stabgeom::proofs::builtin
+}  // namespace stabgeom::proofs::builtin::nik23_phase

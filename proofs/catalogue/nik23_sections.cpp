@@ -8,7 +8,7 @@
 
 #include "geom/roots.hpp"
 
-namespace stabgeom::proofs::builtin {
+namespace stabgeom::proofs::builtin::nik23_sections {
 namespace {
 
 // ---- §2 a): the plane -a0/A0 + a1/A1 + a2/A2 = 1, projected to (a1, a2) ----
@@ -239,4 +239,4 @@ const bool registered = register_claim(sec2a()) && register_claim(sec2b_nonconve
                         register_claim(sec2b_p2(true)) && register_claim(sec2b_p2(false));
 
 }  // namespace
-}  // namespace stabgeom::proofs::builtin
+}  // namespace stabgeom::proofs::builtin::nik23_sections

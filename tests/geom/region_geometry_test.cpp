@@ -17,7 +17,7 @@ namespace geom = stabgeom::geom;
 
 namespace {
 
-Section plane(std::vector<Q> c, int i, int j) { return Section::coefficient_plane(c, i, j); }
+Section coefficient_plane_of(std::vector<Q> c, int i, int j) { return Section::coefficient_plane(c, i, j); }
 
 struct Analysed {
   Section section;
@@ -47,7 +47,7 @@ void check_certificate(const Section& s, const geom::NonConvexity& c) {
 TEST_CASE("the n = 4 region is convex, exactly, and its polygon is inscribed", "[geom][region][convexity]") {
   // a1 = a3 x, a0 = a2 x - a4 x^2 with a2 = 11, a3 = 6, a4 = 1: a parabolic segment of
   // area a3 a2^3 / (6 a4^2) = 1331 (the integral of a0 da1 over x in (0, a2 / a4)).
-  const Analysed a = analyse(plane({Q(0), Q(0), Q(11), Q(6), Q(1)}, 0, 1));
+  const Analysed a = analyse(coefficient_plane_of({Q(0), Q(0), Q(11), Q(6), Q(1)}, 0, 1));
   REQUIRE(a.convexity.convex.has_value());
   CHECK(*a.convexity.convex);
   CHECK(a.convexity.strength == "exact");
@@ -73,7 +73,7 @@ TEST_CASE("the n = 4 region is convex, exactly, and its polygon is inscribed", "
 }
 
 TEST_CASE("the n = 3 wedge is convex and unbounded: no polygon", "[geom][region][convexity]") {
-  const Analysed a = analyse(plane({Q(0), Q(0), Q(2), Q(1)}, 0, 1));
+  const Analysed a = analyse(coefficient_plane_of({Q(0), Q(0), Q(2), Q(1)}, 0, 1));
   REQUIRE(a.convexity.convex.has_value());
   CHECK(*a.convexity.convex);
   const auto polys = geom::polygonal_region(a.dd, a.boundary, {});
@@ -102,7 +102,7 @@ TEST_CASE("two components are not convex; an empty region is", "[geom][region][c
   const Analysed a = analyse(two);
   REQUIRE(a.convexity.convex.has_value());
   CHECK_FALSE(*a.convexity.convex);
-  const Analysed e = analyse(plane({Q(0), Q(0), Q(0), Q(1)}, 0, 1));
+  const Analysed e = analyse(coefficient_plane_of({Q(0), Q(0), Q(0), Q(1)}, 0, 1));
   REQUIRE(e.convexity.convex.has_value());
   CHECK(*e.convexity.convex);
 }
@@ -118,7 +118,7 @@ TEST_CASE("exact convexity agrees with a random segment search", "[geom][region]
     const int n = 4 + round % 4;
     std::vector<Q> c(static_cast<std::size_t>(n) + 1);
     for (auto& q : c) q = positive();
-    Section s = plane(c, 0, 1);
+    Section s = coefficient_plane_of(c, 0, 1);
     if (round % 3 == 2) s.p2 = s.p2 + Polynomial({Q(0), Q(0), positive()});  // a2 tied to a1
     const Analysed a = analyse(s);
     INFO("round " << round << ", reason: " << a.convexity.reason);
@@ -155,7 +155,7 @@ TEST_CASE("exact convexity agrees with a random segment search", "[geom][region]
 }
 
 TEST_CASE("polygon vertices are unstable boundary points", "[geom][region][polygon]") {
-  const Analysed a = analyse(plane({Q(0), Q(0), Q(60), Q(54), Q(20), Q(3), fraction(1, 10)}, 0, 1));
+  const Analysed a = analyse(coefficient_plane_of({Q(0), Q(0), Q(60), Q(54), Q(20), Q(3), fraction(1, 10)}, 0, 1));
   const auto polys = geom::polygonal_region(a.dd, a.boundary, {500});
   REQUIRE(polys.at(0));
   for (const auto& v : polys[0]->loops.at(0)) CHECK_FALSE(a.section.is_stable_at(v.first, v.second));
@@ -167,7 +167,7 @@ TEST_CASE("special points of the D-curve are located on the boundary or outside"
   // n = 5, a2 = a3 = 10, a4 = 5, a5 = 1: a0 = 10 x - 5 x^2, a1 = 10 x - x^2. The region is
   // bounded by the arc x in (0, 2) and the a1 axis; the vertical tangent (x = 1) is on that
   // arc, the horizontal one (x = 5) beyond it.
-  const Section s = plane({Q(0), Q(0), Q(10), Q(10), Q(5), Q(1)}, 0, 1);
+  const Section s = coefficient_plane_of({Q(0), Q(0), Q(10), Q(10), Q(5), Q(1)}, 0, 1);
   const Analysed a = analyse(s);
   const auto c = geom::analyse_curve(geom::as_parametric(a.dd));
   REQUIRE(c.vertical_tangents.size() == 1);
