@@ -13,6 +13,7 @@ endif()
 option(STABGEOM_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(STABGEOM_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(STABGEOM_BUILD_FUZZ "Build the libFuzzer targets (clang only; see fuzz/)" OFF)
+option(STABGEOM_UNITY_BUILD "Compile the built-in catalogue and each test program as one unit (CPU: about a third)" ON)
 option(STABGEOM_ASSERTIONS "Keep assertions (CGAL's, Boost's, assert()) in Release builds; tools/test.sh's tree has them" OFF)
 set(STABGEOM_SANITIZE "" CACHE STRING
     "Comma-separated sanitizers for every target, e.g. address,undefined")

@@ -32,3 +32,9 @@ add_custom_command(OUTPUT ${STABGEOM_CATALOGUE_EMBEDDED}
   COMMENT "Embedding the catalogue's data files")
 add_library(stabgeom_catalogue OBJECT ${STABGEOM_CATALOGUE_SOURCES} ${STABGEOM_CATALOGUE_EMBEDDED})
 target_link_libraries(stabgeom_catalogue PUBLIC stabgeom_proofs PRIVATE stabgeom_warnings)
+if(STABGEOM_UNITY_BUILD)
+  # The 18 claim files compile as one unit: they share common.hpp, the claim model and its
+  # std::function instantiations, so one unit costs 11 s of CPU where 18 cost 48 s
+  # (Release). Each file keeps its helpers in a namespace named after it.
+  set_target_properties(stabgeom_catalogue PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
+endif()
