@@ -33,7 +33,7 @@ function(stabgeom_add_test name)
   target_link_libraries(${name} PRIVATE stabgeom_test_main ${T_LIBS} stabgeom_warnings)
   if(STABGEOM_UNITY_BUILD)
     # One unit per test program: its files share catch.hpp, the layers' headers and most
-    # template instantiations (geom_test's 11 files: 10.5 s of CPU instead of 25 s).
+    # template instantiations (geom_test's 11 files: 11.0 s of CPU instead of about 25 s).
     set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
   endif()
   catch_discover_tests(${name} EXTRA_ARGS --warn NoAssertions)

@@ -5,8 +5,8 @@
 // Why: libcln (under GiNaC) leaks one object of 26 bytes in its own initialisation, in every
 // process. LeakSanitizer reports it at exit, and before it can match the report against
 // tools/lsan.supp it symbolises the stack, reading debug information: 0.16 s of the 0.30 s
-// that a sanitized `stabgeom --version` took, in each of the 230 processes of the pass
-// that had nothing else to report.
+// that a sanitized `stabgeom --version` took, in each of the 232 processes of the pass
+// that reported it.
 //
 // How: an executable's .preinit_array runs before the initialisers of its shared libraries,
 // and its .init_array after all of them. In between, the main thread (the only one)
