@@ -1,0 +1,31 @@
+; nik23.kuznetsov-nikolaev.fixed-degree (n = 4), the lienard-chipart encoding of the negation: unsat is a proof.
+; rerun without stabgeom: z3 nik23.kuznetsov-nikolaev.fixed-degree.n4.lienard-chipart.smt2
+; 
+(set-info :status unknown)
+(declare-fun |a[3]| () Real)
+(declare-fun |a[2]| () Real)
+(declare-fun |a[1]| () Real)
+(declare-fun |a[0]| () Real)
+(assert
+ (and (>= |a[0]| (/ 1.0 64.0)) (<= |a[0]| 64.0) (>= |a[1]| (/ 1.0 64.0)) (<= |a[1]| 64.0) (>= |a[2]| (/ 1.0 64.0)) (<= |a[2]| 64.0) (>= |a[3]| (/ 1.0 64.0)) (<= |a[3]| 64.0)))
+(assert
+ (let ((?x71 (+ 0.0 (+ 0.0 |a[3]|))))
+ (let ((?x70 (+ 0.0 (+ (+ 0.0 |a[2]|) 0.0))))
+ (let (($x126 (< (* (+ 0.0 (+ (+ (+ 0.0 |a[1]|) 0.0) 0.0)) 1.0) (* ?x70 ?x71))))
+ (let (($x25 (and true true)))
+ (let (($x26 (and true $x25)))
+ (let (($x36 (and $x26 $x26)))
+ (let (($x50 (and $x36 (and true (and $x25 true)))))
+ (let (($x67 (and (and (and (and $x25 true) true) true) (and $x50 (and true (and (and $x25 true) true))))))
+ (let (($x111 (and $x67 $x67)))
+ (let (($x112 (and $x111 $x111)))
+ (let ((?x68 (+ 0.0 (+ (+ (+ (+ 0.0 |a[0]|) 0.0) 0.0) 0.0))))
+ (let (($x113 (< (* ?x68 ?x71) (* (+ 0.0 (+ (+ (+ 0.0 |a[1]|) 0.0) 0.0)) ?x70))))
+ (let ((?x95 (+ (* |a[3]| (+ (* |a[1]| |a[2]|) (* (- 1.0) (* |a[0]| |a[3]|)))) (* (- 1.0) (* |a[1]| |a[1]|)))))
+ (let (($x98 (< 1.0 0.0)))
+ (let (($x105 (and (< ?x68 0.0) (< (+ 0.0 (+ (+ (+ 0.0 |a[1]|) 0.0) 0.0)) 0.0) (< ?x70 0.0) (< ?x71 0.0) $x98 (< ?x95 0.0) (< |a[3]| 0.0))))
+ (let (($x74 (> 1.0 0.0)))
+ (let (($x96 (and (> ?x68 0.0) (> (+ 0.0 (+ (+ (+ 0.0 |a[1]|) 0.0) 0.0)) 0.0) (> ?x70 0.0) (> ?x71 0.0) $x74 (> ?x95 0.0) (> |a[3]| 0.0))))
+ (let (($x110 (and (and (and true (and (distinct 1.0 0.0) true)) true) (or (and $x74 $x96) (and $x98 $x105)))))
+ (and (and (and $x67 (or (and (distinct 1.0 0.0) true))) (or $x110)) (or (or (and $x112 (not $x113))) (or (and $x112 (not $x126))))))))))))))))))))))))
+(check-sat-using qfnra-nlsat)

@@ -1,0 +1,2 @@
+# nik23.kuznetsov-nikolaev.fixed-degree (n = 6): QEPCAD B on the negation; FALSE is a proof.
+qepcad +N20000000 < nik23.kuznetsov-nikolaev.fixed-degree.n6.lienard-chipart.qepcad

@@ -1,0 +1,2 @@
+# nik23.kuznetsov-nikolaev.fixed-degree (n = 8): QEPCAD B on the negation; FALSE is a proof.
+qepcad +N20000000 < nik23.kuznetsov-nikolaev.fixed-degree.n8.lienard-chipart.qepcad
