@@ -6,9 +6,10 @@
 # so no test reproduces it; tests/cli checks that z3 reruns every proof in it.
 # The timeout is 60 s, the issue's measure of "decided": every degree that z3 or QEPCAD B
 # decides within 60 s is then proved in the report (each undecided part costs 3 x 60 s).
-#   bash tools/prove_catalogue.sh            (about 90 minutes; under mpirun -n 2, half that)
+#   RANKS=2 bash tools/prove_catalogue.sh    (under mpirun -n 2, whose output is a plain
+#                                             run's: 58 min, 105 min of CPU, 2026-12-22)
+#   bash tools/prove_catalogue.sh            (one process: about the CPU time above)
 #   TIMEOUT=20 bash tools/prove_catalogue.sh (stabgeom prove's own default)
-#   RANKS=2 bash tools/prove_catalogue.sh    (under mpirun -n 2: the same report, sooner)
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 bash "$root/tools/build.sh" "$root/build"
