@@ -69,6 +69,7 @@ add_subdirectory(geom)
 add_subdirectory(aero)
 add_subdirectory(proofs)
 add_subdirectory(reports)
+add_subdirectory(run)
 add_subdirectory(cli)
 add_subdirectory(tools)
 

@@ -7,7 +7,7 @@
 #include <iostream>
 #include <sstream>
 
-#include "cli/cluster.hpp"
+#include "run/cluster.hpp"
 #include "cli/commands.hpp"
 #include "geom/error.hpp"
 #include "stabgeom/build_info.hpp"
@@ -17,7 +17,7 @@ constexpr int kExitBadInput = 2;
 constexpr int kExitInternal = 70;  // EX_SOFTWARE
 
 int run(int argc, char** argv) {
-  namespace cluster = stabgeom::cli::cluster;
+  namespace cluster = stabgeom::run::cluster;
   const bool quiet = cluster::rank() != 0;  // other ranks: rank 0 says it all
   CLI::App app{"stabgeom: exact verification of claims about stability domains"};
   app.set_version_flag("--version", std::string("stabgeom ") + stabgeom::build::version + " (" +
@@ -77,8 +77,8 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  stabgeom::cli::cluster::start(argc, argv);
+  stabgeom::run::cluster::start(argc, argv);
   const int rc = run(argc, argv);
-  stabgeom::cli::cluster::finish();
+  stabgeom::run::cluster::finish();
   return rc;
 }

@@ -7,9 +7,9 @@
 #include <ostream>
 #include <sstream>
 
-#include "cli/command_lines.hpp"
+#include "proofs/recheck.hpp"
 #include "cli/commands.hpp"
-#include "cli/files.hpp"
+#include "reports/output.hpp"
 #include "cli/section_options.hpp"
 #include "geom/error.hpp"
 #include "geom/region_summary.hpp"
@@ -39,7 +39,7 @@ std::string hurwitz_command(const geom::Section& s, const geom::PointQ& p) {
   if (q.degree() != s.degree())
     return "none needed: the degree drops to " + std::to_string(q.degree()) + " < " + std::to_string(s.degree()) +
            " (the coefficient of s^" + std::to_string(s.degree()) + " vanishes)";
-  return command_lines::hurwitz(q.coefficients(), s.gamma.spec());
+  return proofs::recheck::hurwitz(q.coefficients(), s.gamma.spec());
 }
 
 int run_region(const RegionOptions& o, std::ostream& out) {
@@ -153,8 +153,8 @@ int run_region(const RegionOptions& o, std::ostream& out) {
   j["arrangement"] = {{"curves", t.curves}, {"vertices", t.vertices}, {"edges", t.edges}, {"faces", t.faces},
                       {"samples", t.samples}, {"strength", "exact"}};
 
-  if (!o.svg.empty()) write_file(o.svg, svg, "--svg");
-  if (!o.png.empty()) write_png(o.png, svg, "--png");
+  if (!o.svg.empty()) reports::write_file_atomically(o.svg, svg, "--svg");
+  if (!o.png.empty()) reports::write_png(o.png, svg, "--png");
   if (o.json) {
     out << j.dump(2) << '\n';
     return 0;

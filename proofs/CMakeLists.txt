@@ -6,17 +6,20 @@ add_library(stabgeom_proofs
   formula.cpp
   formula_eval.cpp
   predicates.cpp
-  subprocess.cpp
   prove.cpp
+  recheck.cpp
   search.cpp
+  solve_names.cpp
   solve_qepcad.cpp
   solve_z3.cpp
+  subprocess.cpp
+  verdict_json.cpp
   verify.cpp
 )
 target_include_directories(stabgeom_proofs PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Threads REQUIRED)
-target_link_libraries(stabgeom_proofs PUBLIC stabgeom_geom stabgeom_aero stabgeom_command_lines PRIVATE NLopt::nlopt_cxx Threads::Threads
-                      tomlplusplus::tomlplusplus PkgConfig::GINAC PkgConfig::Z3 stabgeom_warnings)
+target_link_libraries(stabgeom_proofs PUBLIC stabgeom_geom nlohmann_json::nlohmann_json PRIVATE NLopt::nlopt_cxx Threads::Threads
+                      tomlplusplus::tomlplusplus PkgConfig::Z3 stabgeom_warnings)
 set_source_files_properties(claim_file.cpp PROPERTIES COMPILE_OPTIONS "${STABGEOM_SANITIZE_O0}")
 
 # The built-in catalogue: one file per claim, each registering itself at start-up. An
@@ -31,7 +34,8 @@ add_custom_command(OUTPUT ${STABGEOM_CATALOGUE_EMBEDDED}
   DEPENDS ${STABGEOM_CATALOGUE_DATA} ${PROJECT_SOURCE_DIR}/cmake/EmbedFiles.cmake
   COMMENT "Embedding the catalogue's data files")
 add_library(stabgeom_catalogue OBJECT ${STABGEOM_CATALOGUE_SOURCES} ${STABGEOM_CATALOGUE_EMBEDDED})
-target_link_libraries(stabgeom_catalogue PUBLIC stabgeom_proofs PRIVATE stabgeom_warnings)
+# Only the applied claims (gk23_gyro.cpp, nik22_roll.cpp) use the physical models of aero/.
+target_link_libraries(stabgeom_catalogue PUBLIC stabgeom_proofs stabgeom_aero PRIVATE stabgeom_warnings)
 if(STABGEOM_UNITY_BUILD)
   # The 18 claim files compile as one unit: they share common.hpp, the claim model and its
   # std::function instantiations, so one unit costs 11 s of CPU where 18 cost 48 s

@@ -1,5 +1,7 @@
 #include "proofs/claim.hpp"
 
+#include "proofs/enum_names.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -52,14 +54,12 @@ bool is_one_point(const std::vector<Parameter>& parameters) {
   return std::all_of(parameters.begin(), parameters.end(), [](const Parameter& p) { return p.lo == p.hi; });
 }
 
-std::string_view to_string(Truth t) {
-  switch (t) {
-    case Truth::yes: return "true";
-    case Truth::no: return "false";
-    case Truth::unknown: return "unknown";
-  }
-  return "unknown";
-}
+namespace {
+constexpr NameTable<Truth, 3> kTruthNames{{{Truth::yes, "true"}, {Truth::no, "false"}, {Truth::unknown, "unknown"}}};
+}  // namespace
+
+std::string_view to_string(Truth t) { return name_in(kTruthNames, t); }
+std::optional<Truth> truth_named(std::string_view name) { return value_in(kTruthNames, name); }
 
 bool register_claim(Claim claim) {
   auto& r = registry();

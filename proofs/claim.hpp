@@ -54,7 +54,9 @@ struct Point {
 // Three-valued: decided true, decided false, or not decided by the exact checks (and why).
 enum class Truth { yes, no, unknown };
 inline Truth truth(bool b) { return b ? Truth::yes : Truth::no; }
+// "true", "false", "unknown"; the inverse is nullopt for a name that is none.
 std::string_view to_string(Truth t);
+std::optional<Truth> truth_named(std::string_view name);
 using stabgeom::to_string;  // Q's, not hidden by the overload above
 
 // Something a reviewer can re-check on its own: what it is, its exact value, and the

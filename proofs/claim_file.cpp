@@ -477,9 +477,9 @@ FileClaim load_claim_text(const std::string& text, const std::string& path, bool
       only_keys(*t, path, {"params", "hypothesis", "conclusion", "derivation"}, "params, hypothesis, conclusion, derivation");
       auto truth_at = [&](const char* key) {
         const std::string v = string_at(need(*t, key, path, e, std::string(key) + " = \"true\""), path, "\"true\", \"false\" or \"unknown\"");
-        if (v != "true" && v != "false" && v != "unknown")
-          bad(at(path, *t->get(key)), v, "not a truth value", "\"true\", \"false\" or \"unknown\"");
-        return v;
+        const std::optional<Truth> truth = truth_named(v);
+        if (!truth) bad(at(path, *t->get(key)), v, "not a truth value", "\"true\", \"false\" or \"unknown\"");
+        return *truth;
       };
       fc.checks.push_back({string_at(need(*t, "params", path, e, "params = \"name=value,...\""), path, "a string"),
                            truth_at("hypothesis"), truth_at("conclusion"),
@@ -488,9 +488,10 @@ FileClaim load_claim_text(const std::string& text, const std::string& path, bool
     }
   }
   if (const toml::node* e = doc.get("expect")) {
-    fc.expect = string_at(*e, path, "\"confirmed\" or \"refuted\"");
-    if (*fc.expect != "confirmed" && *fc.expect != "refuted")
-      bad(at(path, *e), *fc.expect, "not a verdict to expect", "\"confirmed\" or \"refuted\"");
+    const std::string expect = string_at(*e, path, "\"confirmed\" or \"refuted\"");
+    fc.expect = outcome_named(expect);
+    if (fc.expect == Outcome::inconclusive) fc.expect.reset();
+    if (!fc.expect) bad(at(path, *e), expect, "not a verdict to expect", "\"confirmed\" or \"refuted\"");
   }
 
   // ---- Parameters, in the table's (alphabetical) order ----

@@ -65,11 +65,13 @@ struct FileClaim {
   Claim claim;  // instances.front().whole: the claim itself, for a file of one instance
   std::vector<Instance> instances;
   std::string path;
-  std::optional<std::string> expect;  // "confirmed" or "refuted"
+  std::optional<Outcome> expect;  // confirmed or refuted (never inconclusive)
   // Hand-derived instances ([[checks]]): a point, the expected truths, and how they were
   // derived by hand, independently of the claim language's evaluation (tested).
   struct Check {
-    std::string params, hypothesis, conclusion, derivation;
+    std::string params;
+    Truth hypothesis = Truth::unknown, conclusion = Truth::unknown;
+    std::string derivation;
   };
   std::vector<Check> checks;
 

@@ -1,6 +1,6 @@
 #include "proofs/predicates.hpp"
 
-#include "cli/command_lines.hpp"
+#include "proofs/recheck.hpp"
 
 #include <nlopt.hpp>
 
@@ -21,14 +21,14 @@ bool is_stable(const Coefficients& a) {
   return p.degree() == static_cast<int>(a.size()) - 1 && geom::is_hurwitz(p);
 }
 
-std::string hurwitz_command(const Coefficients& a) { return cli::command_lines::hurwitz(a); }
+std::string hurwitz_command(const Coefficients& a) { return recheck::hurwitz(a); }
 
 Witness polynomial_witness(const std::string& what, const Coefficients& a) {
   return {what, geom::to_string(polynomial(a)), hurwitz_command(a)};
 }
 
 std::string plane_command(const std::string& command, const Coefficients& a, int i, int j) {
-  return cli::command_lines::plane(command, a, i, j);
+  return recheck::plane(command, a, i, j);
 }
 
 PlaneRegion plane_region(const Coefficients& a, int i, int j, bool with_convexity) {

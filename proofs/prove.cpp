@@ -11,6 +11,7 @@
 
 #include "geom/error.hpp"
 #include "proofs/certify.hpp"
+#include "proofs/enum_names.hpp"
 #include "proofs/search.hpp"
 
 namespace stabgeom::proofs {
@@ -22,49 +23,149 @@ std::string secs(double s) {
   return b;
 }
 
+constexpr NameTable<Backend, 3> kBackendNames{{{Backend::z3, "z3"}, {Backend::qepcad, "qepcad"}, {Backend::all, "all"}}};
+
+class Z3Prover final : public Prover {
+ public:
+  explicit Z3Prover(solve::Encoding e) : encoding_(e) {}
+  std::string backend() const override { return solve::z3_version(); }
+  std::string_view kind() const override { return "z3"; }
+  solve::Encoding encoding() const override { return encoding_; }
+  solve::Attempt answer(const FileClaim::Part& part, double timeout) const override {
+    return solve::prove_part(part, encoding_, timeout);
+  }
+
+ private:
+  solve::Encoding encoding_;
+};
+
+class QepcadProver final : public Prover {
+ public:
+  std::string backend() const override {
+    const std::string version = solve::qepcad_version();
+    return version.empty() ? "qepcad" : version;
+  }
+  std::string_view kind() const override { return "qepcad"; }
+  solve::Encoding encoding() const override { return solve::Encoding::lienard_chipart; }
+  solve::Attempt answer(const FileClaim::Part& part, double timeout) const override { return solve::qepcad_part(part, timeout); }
+};
+
 }  // namespace
 
-std::vector<Prover> portfolio(const ProveOptions& o) {
-  std::vector<Prover> p;
-  if (o.backend != Backend::qepcad)
-    for (const auto e : {solve::Encoding::lienard_chipart, solve::Encoding::routh}) p.push_back({Backend::z3, e});
-  if (o.backend != Backend::z3) p.push_back({Backend::qepcad, solve::Encoding::lienard_chipart});
-  return p;
+std::string_view to_string(Backend b) { return name_in(kBackendNames, b); }
+std::optional<Backend> backend_named(std::string_view name) { return value_in(kBackendNames, name); }
+
+std::shared_ptr<const Prover> z3_prover(solve::Encoding e) { return std::make_shared<Z3Prover>(e); }
+std::shared_ptr<const Prover> qepcad_prover() { return std::make_shared<QepcadProver>(); }
+
+Strategy Strategy::ask(std::shared_ptr<const Prover> p) {
+  STABGEOM_CHECK(p != nullptr, "a strategy asks a prover");
+  Strategy s;
+  s.kind_ = Kind::ask, s.prover_ = std::move(p);
+  return s;
 }
 
-Answered ask(const FileClaim::Part& part, const Prover& p, double timeout) {
-  if (p.backend == Backend::qepcad) {
-    const std::string version = solve::qepcad_version();
-    return {version.empty() ? "qepcad" : version, solve::qepcad_part(part, timeout)};
+Strategy Strategy::race(std::vector<Strategy> members) {
+  Strategy s;
+  s.kind_ = Kind::race, s.members_ = std::move(members);
+  return s;
+}
+
+Strategy Strategy::unless_sat(Strategy first, Strategy then) {
+  Strategy s;
+  s.kind_ = Kind::unless_sat, s.members_ = {std::move(first), std::move(then)};
+  return s;
+}
+
+Strategy Strategy::try_for(Strategy inner, double seconds) {
+  STABGEOM_CHECK(seconds > 0, "try_for takes a positive time");
+  Strategy s;
+  s.kind_ = Kind::try_for, s.members_ = {std::move(inner)}, s.seconds_ = seconds;
+  return s;
+}
+
+// Flattens a strategy depth first: every prover once, in member order, with the guards
+// and time limit it inherits from the combinators around it.
+struct StepBuilder {
+  std::vector<Step> out;
+  void add(const Strategy& s, double timeout, const std::vector<std::size_t>& guard) {
+    switch (s.kind_) {
+      case Strategy::Kind::ask: out.push_back({s.prover_, timeout, guard}); return;
+      case Strategy::Kind::race:
+        for (const Strategy& m : s.members_) add(m, timeout, guard);
+        return;
+      case Strategy::Kind::unless_sat: {
+        const std::size_t first = out.size();
+        add(s.members_[0], timeout, guard);
+        std::vector<std::size_t> then_guard = guard;
+        for (std::size_t k = first; k < out.size(); ++k) then_guard.push_back(k);
+        add(s.members_[1], timeout, then_guard);
+        return;
+      }
+      case Strategy::Kind::try_for: add(s.members_[0], std::min(timeout, s.seconds_), guard); return;
+    }
   }
-  return {solve::z3_version(), solve::prove_part(part, p.encoding, timeout)};
+};
+
+std::vector<Step> steps(const Strategy& s, double timeout) {
+  StepBuilder b;
+  b.add(s, timeout, {});
+  return std::move(b.out);
 }
 
-std::vector<std::size_t> waits_for(const std::vector<Prover>& portfolio, std::size_t k) {
-  std::vector<std::size_t> w;
-  if (portfolio.at(k).backend == Backend::qepcad)
-    for (std::size_t i = 0; i < k; ++i)
-      if (portfolio[i].backend == Backend::z3) w.push_back(i);
-  return w;
+void check_timeout(double seconds, const std::string& option, const std::string& read) {
+  if (!(seconds > 0) || seconds > 3600)
+    fail("bad-usage", option, read, "out of range", "0 < S <= 3600 seconds per encoding and part");
 }
 
-bool asked(const Prover& p, const std::vector<Answered>& waited) {
-  return p.backend != Backend::qepcad ||
-         std::none_of(waited.begin(), waited.end(), [](const Answered& a) { return a.attempt.answer == solve::Answer::sat; });
+Strategy portfolio(Backend backend) {
+  std::vector<Strategy> z3;
+  if (backend != Backend::qepcad)
+    for (const auto e : {solve::Encoding::lienard_chipart, solve::Encoding::routh}) z3.push_back(Strategy::ask(z3_prover(e)));
+  if (backend == Backend::z3) return Strategy::race(std::move(z3));
+  if (backend == Backend::qepcad) return Strategy::ask(qepcad_prover());
+  return Strategy::unless_sat(Strategy::race(std::move(z3)), Strategy::ask(qepcad_prover()));
+}
+
+Strategy strategy_of(const ProveOptions& o) { return o.strategy ? *o.strategy : portfolio(o.backend); }
+
+Answered ask(const FileClaim::Part& part, const Step& step) {
+  return {step.prover->backend(), step.prover->answer(part, step.timeout)};
+}
+
+bool asked(const Step& step, const std::vector<std::optional<Answered>>& by_step) {
+  for (const std::size_t k : step.unless_sat_of) {
+    STABGEOM_CHECK(k < by_step.size(), "a step waits for a step before it");
+    if (by_step[k] && by_step[k]->attempt.answer == solve::Answer::sat) return false;
+  }
+  return true;
+}
+
+std::string save_disagreement(const Disagreement& d) {
+  const char* tmp = std::getenv("TMPDIR");
+  std::string dir = std::string(tmp && *tmp ? tmp : "/tmp") + "/stabgeom-disagreement-XXXXXX";
+  if (!::mkdtemp(dir.data())) return "(could not be saved)";
+  for (const SolverInput& in : d.inputs) {
+    const bool q = in.format == "qepcad";
+    const std::string name = dir + "/" + (q ? "qepcad" : "z3") + "." + in.encoding + (q ? ".qepcad" : ".smt2");
+    if (std::FILE* f = std::fopen(name.c_str(), "w")) std::fputs(in.text.c_str(), f), std::fclose(f);
+  }
+  return dir;
 }
 
 Verdict prove_part(const FileClaim::Part& part, const ProveOptions& o, std::vector<SolverInput>* inputs) {
-  const std::vector<Prover> provers = portfolio(o);
-  std::vector<std::optional<Answered>> said(provers.size());
-  for (std::size_t k = 0; k < provers.size(); ++k) {
-    std::vector<Answered> waited;
-    for (const auto i : waits_for(provers, k)) waited.push_back(*said[i]);  // asked: every z3 prover is
-    if (asked(provers[k], waited)) said[k] = ask(part, provers[k], o.timeout);
-  }
+  const std::vector<Step> plan = steps(strategy_of(o), o.timeout);
+  std::vector<std::optional<Answered>> said(plan.size());
+  for (std::size_t k = 0; k < plan.size(); ++k)
+    if (asked(plan[k], said)) said[k] = ask(part, plan[k]);
   std::vector<Answered> answers;
   for (auto& a : said)
     if (a) answers.push_back(std::move(*a));
-  return conclude(part, o, answers, inputs);
+  try {
+    return conclude(part, o, answers, inputs);
+  } catch (const Disagreement& d) {
+    throw InternalError(std::string(d.what()) + "; both inputs are in " + save_disagreement(d));
+  }
 }
 
 Verdict conclude(const FileClaim::Part& part, const ProveOptions& o, const std::vector<Answered>& answers,
@@ -102,21 +203,15 @@ Verdict conclude(const FileClaim::Part& part, const ProveOptions& o, const std::
   // A proof beside a counterexample: one back-end or encoding is wrong.
   if (proof && (model || exists)) {
     const Tried& other = model ? *model : *exists;
-    // Both inputs are kept for whoever debugs it, outside any report.
-    char dir[] = "/tmp/stabgeom-disagreement-XXXXXX";
-    std::string where = "(could not be saved)";
-    if (::mkdtemp(dir)) {
-      where = dir;
-      for (const Tried* t : {proof, &other}) {
-        const bool q = !t->a.qepcad.empty();
-        const std::string name = where + "/" + (q ? "qepcad" : "z3") + "." + std::string(solve::to_string(t->a.encoding)) +
-                                 (q ? ".qepcad" : ".smt2");
-        if (std::FILE* f = std::fopen(name.c_str(), "w")) std::fputs((q ? t->a.qepcad : t->a.smt2).c_str(), f), std::fclose(f);
-      }
+    std::vector<SolverInput> both;
+    for (const Tried* t : {proof, &other}) {
+      const bool q = !t->a.qepcad.empty();
+      both.push_back({part.label, std::string(solve::to_string(t->a.encoding)), q ? "qepcad" : "smt2",
+                      q ? t->a.qepcad : t->a.smt2, t->a.qepcad_cells});
     }
-    throw InternalError("the decision procedures disagree on " + part.claim.id +
-                           (part.label.empty() ? "" : " (" + part.label + ")") + ": " + proof->said() + "; " + other.said() +
-                           "; both inputs are in " + where);
+    throw Disagreement("the decision procedures disagree on " + part.claim.id +
+                           (part.label.empty() ? "" : " (" + part.label + ")") + ": " + proof->said() + "; " + other.said(),
+                       std::move(both));
   }
   auto others = [&](const Tried* winner, bool (Tried::*agrees)() const) {
     std::vector<std::string> agreed;
@@ -133,7 +228,7 @@ Verdict conclude(const FileClaim::Part& part, const ProveOptions& o, const std::
     v.id = part.claim.id;
     v.verdict = Outcome::confirmed;
     v.strength = Strength::proved;
-    v.method = "prove";
+    v.method = Method::prove;
     v.backend = proof->backend;
     v.encoding = std::string(solve::to_string(proof->a.encoding));
     v.seconds = proof->a.seconds;
@@ -147,7 +242,7 @@ Verdict conclude(const FileClaim::Part& part, const ProveOptions& o, const std::
   if (model) {
     v.id = part.claim.id;
     v.verdict = Outcome::refuted;
-    v.method = "prove";
+    v.method = Method::prove;
     v.backend = model->backend;
     v.encoding = std::string(solve::to_string(model->a.encoding));
     v.seconds = model->a.seconds;

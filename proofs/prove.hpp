@@ -1,21 +1,82 @@
 // stabgeom prove: claims decided by the decision procedures (solve.hpp), each proof
-// re-checked by the other encoding, each refutation certified by the exact evaluator and
+// re-checked by the others, each refutation certified by the exact evaluator and
 // re-checked by the other encoding as a ground formula. Where the procedures give up (or
 // cannot encode the claim) the sampling verdict stands, and the verdict says who gave up
 // and after how long.
+//
+// The portfolio is a value (after Z3's tactics): provers combined by race, unless_sat and
+// try_for. It is described once, by portfolio(); both the single process (prove_part) and
+// a run's work units (run/prove_units.hpp, shared out over MPI) interpret that one
+// description through steps().
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "geom/error.hpp"
 #include "proofs/claim_file.hpp"
 #include "proofs/solve.hpp"
 
 namespace stabgeom::proofs {
 
+// A decision procedure with one configuration: what `answer` says of one part.
+class Prover {
+ public:
+  virtual ~Prover() = default;
+  // The back-end and its version, as verdicts name it: "z3 4.8.12", "qepcad B 1.74".
+  virtual std::string backend() const = 0;
+  // Its short name, for --backend and the run record: "z3", "qepcad".
+  virtual std::string_view kind() const = 0;
+  virtual solve::Encoding encoding() const = 0;
+  // The answer within `timeout` seconds.
+  virtual solve::Attempt answer(const FileClaim::Part& part, double timeout) const = 0;
+};
+// Z3's nlsat on one encoding of stability; QEPCAD B on the Lienard-Chipart one.
+std::shared_ptr<const Prover> z3_prover(solve::Encoding e);
+std::shared_ptr<const Prover> qepcad_prover();
+
+// A portfolio, built from provers by combinators:
+//   ask(p)               one prover;
+//   race({a, b, ...})    every member answers, independently of the others (side by side
+//                        on the ranks of an MPI job); in the verdict the first proof or
+//                        certified model in member order decides and the rest re-check it;
+//   unless_sat(a, b)     b is asked only where no answer of a is a certified model (a
+//                        refutation is re-checked as a ground formula instead);
+//   try_for(a, seconds)  a within its own time limit (at most the run's).
+class Strategy {
+ public:
+  static Strategy ask(std::shared_ptr<const Prover> p);
+  static Strategy race(std::vector<Strategy> members);
+  static Strategy unless_sat(Strategy first, Strategy then);
+  static Strategy try_for(Strategy s, double seconds);
+
+ private:
+  enum class Kind { ask, race, unless_sat, try_for };
+  Kind kind_ = Kind::ask;
+  std::shared_ptr<const Prover> prover_;
+  std::vector<Strategy> members_;
+  double seconds_ = 0;
+  friend struct StepBuilder;
+};
+
+// A strategy flattened: the provers it asks, in the order their answers are combined.
+struct Step {
+  std::shared_ptr<const Prover> prover;
+  double timeout = 0;  // seconds: the run's, or a try_for's where smaller
+  // The steps whose answers this one waits for; it is asked only where none of them is a
+  // certified model (unless_sat). Indices smaller than its own.
+  std::vector<std::size_t> unless_sat_of;
+};
+std::vector<Step> steps(const Strategy& s, double timeout);
+
 enum class Backend { z3, qepcad, all };
+// "z3", "qepcad", "all": the names of --backend.
+std::string_view to_string(Backend b);
+std::optional<Backend> backend_named(std::string_view name);
 
 struct ProveOptions {
   double timeout = 20;   // seconds per encoding and part
@@ -23,7 +84,19 @@ struct ProveOptions {
   std::uint64_t seed = 1;
   long budget = 200;     // the sampling verdict's, where the procedures give up
   int threads = 0;
+  // The portfolio; unset: portfolio(backend). Tests give one with a lying prover.
+  std::optional<Strategy> strategy;
 };
+
+// The range of --timeout: 0 < S <= 3600. Throws Error (bad-usage) naming `option` and
+// `read` (what the user typed) otherwise.
+void check_timeout(double seconds, const std::string& option, const std::string& read);
+
+// The default portfolio of `backend`: race(Z3 on Lienard-Chipart, Z3 on Routh), then
+// unless_sat QEPCAD B on Lienard-Chipart (those that `backend` allows).
+Strategy portfolio(Backend backend);
+// o.strategy, or portfolio(o.backend).
+Strategy strategy_of(const ProveOptions& o);
 
 // The solver inputs of a part, for a reader to rerun without stabgeom.
 struct SolverInput {
@@ -33,47 +106,37 @@ struct SolverInput {
   long qepcad_cells = 0;  // for QEPCAD B: the memory it was run with (+N)
 };
 
-// One member of a part's portfolio: a back-end with an encoding.
-struct Prover {
-  Backend backend = Backend::z3;  // z3 or qepcad
-  solve::Encoding encoding = solve::Encoding::lienard_chipart;
-};
-
-// The portfolio of every part under `o`, in the order its answers are combined: Z3 on the
-// Lienard-Chipart and on the Routh encoding, QEPCAD B on the Lienard-Chipart one (those
-// that o.backend allows). Each runs to its own answer, independently of the others, so
-// that they can run side by side (on the ranks of an MPI job: cli/cluster.hpp), except
-// that QEPCAD B waits for Z3 (see asked()).
-std::vector<Prover> portfolio(const ProveOptions& o);
-
 // What one prover said of a part, and who it is ("z3 4.8.12", "qepcad B 1.74").
 struct Answered {
   std::string backend;
   solve::Attempt attempt;
 };
-Answered ask(const FileClaim::Part& part, const Prover& p, double timeout);
+Answered ask(const FileClaim::Part& part, const Step& step);
+// Whether `step` is asked, given the answers by step index (those it waits for are set).
+bool asked(const Step& step, const std::vector<std::optional<Answered>>& by_step);
 
-// The members of the portfolio whose answers prover k waits for: for QEPCAD B, the Z3
-// ones before it (QEPCAD B is not asked once Z3 has a certified counterexample: it would
-// only say that one exists, while the refutation is re-checked as a ground formula).
-std::vector<std::size_t> waits_for(const std::vector<Prover>& portfolio, std::size_t k);
-// Whether prover `p` is asked, given the answers it waits for (in waits_for's order).
-bool asked(const Prover& p, const std::vector<Answered>& waited);
+// One back-end or encoding proves what another refutes: a bug in one of them (or in
+// stabgeom's encodings). Carries both solver inputs; run/ saves them for whoever debugs it.
+// An InternalError: nothing that skips a bad point swallows it.
+struct Disagreement : InternalError {
+  Disagreement(const std::string& what, std::vector<SolverInput> both) : InternalError(what), inputs(std::move(both)) {}
+  std::vector<SolverInput> inputs;
+};
+// Writes a disagreement's inputs into a new directory under the system's temporary one
+// and returns its path ("(could not be saved)" where that fails).
+std::string save_disagreement(const Disagreement& d);
 
-// The part's verdict from the answers of the provers asked (in portfolio order): a proof
+// The part's verdict from the answers of the steps asked (in step order): a proof
 // (confirmed, strength proved) re-checked by the other answers, a certified refutation
 // re-checked as a ground formula, or, where no answer decides, the sampling verdict with
 // every prover's reason. The solver inputs go to `inputs`, in the answers' order. Throws
-// InternalError when one answer proves what another refutes (both inputs saved).
+// Disagreement when one answer proves what another refutes.
 Verdict conclude(const FileClaim::Part& part, const ProveOptions& o, const std::vector<Answered>& answers,
                  std::vector<SolverInput>* inputs = nullptr);
 
-// Decides one part: ask() each prover of the portfolio in turn (where asked()), then
-// conclude() from the answers given. A proof
-// (confirmed, strength proved), a certified refutation, or the
-// sampling verdict with the procedures' reasons. Throws InternalError-like Error
-// ("prover-disagreement") when one encoding proves what the other refutes with a model
-// that the exact evaluator confirms; both inputs are then in `inputs`.
+// Decides one part in this process: ask() each step of the strategy in turn (where
+// asked()), then conclude() from the answers given. A Disagreement is rethrown as an
+// InternalError naming the directory where save_disagreement put both inputs.
 Verdict prove_part(const FileClaim::Part& part, const ProveOptions& o, std::vector<SolverInput>* inputs = nullptr);
 
 // Every part of a claim stated in the claim language, combined as judge_file_claim does.

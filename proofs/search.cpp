@@ -274,10 +274,10 @@ Verdict search_after(const Claim& claim, const SearchOptions& o, Verdict v, cons
   }
   const bool refuted_by_baseline = v.verdict == Outcome::refuted;
   if (!searches(claim, o, refuted_by_baseline)) {
-    if (!claim.margin) v.method = "random (no margin)";
+    if (!claim.margin) v.no_margin = true;
     return v;
   }
-  v.method = "search";
+  v.method = Method::search;
   auto plan = plan_search(claim, o, refuted_by_baseline);
   if (!plan) return v;
   const Space& space = plan->space;

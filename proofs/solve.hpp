@@ -48,7 +48,9 @@
 namespace stabgeom::proofs::solve {
 
 enum class Encoding { lienard_chipart, routh };
+// "lienard-chipart", "routh"; the inverse is nullopt for a name that is none.
 std::string_view to_string(Encoding e);
+std::optional<Encoding> encoding_named(std::string_view name);
 
 enum class Answer {
   unsat,        // no counterexample exists: the part is proved
@@ -58,7 +60,9 @@ enum class Answer {
   unknown,      // the solver gave up (or its time ran out)
   unsupported,  // the part uses something without an encoding
 };
+// "unsat", "sat", "bad-model", "exists", "unknown", "unsupported"; and the inverse.
 std::string_view to_string(Answer a);
+std::optional<Answer> answer_named(std::string_view name);
 
 struct Attempt {
   Answer answer = Answer::unknown;
@@ -73,14 +77,6 @@ struct Attempt {
 
 // "z3 4.8.12"
 std::string z3_version();
-
-// Fault injection, for the tests that show a disagreement is caught: the encoding named
-// here asserts "false" as its negation (so it "proves" everything). Off by default.
-void break_encoding_for_tests(std::optional<Encoding> e);
-
-// The QEPCAD B back-end broken the other way: its input asserts "true" as the negation (so
-// it finds a counterexample to everything).
-void break_qepcad_for_tests(bool broken);
 
 // Decides one part with one encoding, within `timeout` seconds.
 Attempt prove_part(const FileClaim::Part& part, Encoding encoding, double timeout);

@@ -978,8 +978,6 @@ class QepcadWriter {
   }
 };
 
-std::optional<Encoding> g_broken;  // break_encoding_for_tests
-bool g_broken_qepcad = false;      // break_qepcad_for_tests: the negation is "true"
 
 // z3's printed answer on one line, without its last newline (for a note).
 std::string one_line(std::string text) {
@@ -1036,22 +1034,6 @@ class Watchdog {
 
 }  // namespace
 
-void break_encoding_for_tests(std::optional<Encoding> e) { g_broken = e; }
-void break_qepcad_for_tests(bool broken) { g_broken_qepcad = broken; }
-
-std::string_view to_string(Encoding e) { return e == Encoding::lienard_chipart ? "lienard-chipart" : "routh"; }
-
-std::string_view to_string(Answer a) {
-  switch (a) {
-    case Answer::unsat: return "unsat";
-    case Answer::sat: return "sat";
-    case Answer::bad_model: return "bad-model";
-    case Answer::exists: return "exists";
-    case Answer::unknown: return "unknown";
-    case Answer::unsupported: return "unsupported";
-  }
-  return "?";
-}
 
 std::string z3_version() {
   unsigned major = 0, minor = 0, build = 0, revision = 0;
@@ -1068,7 +1050,7 @@ Attempt prove_part(const FileClaim::Part& part, Encoding encoding, double timeou
   try {
     Encoder enc(ctx, part.statement, part.claim, encoding);
     const z3::expr box = enc.box(nullptr);
-    const z3::expr negation = g_broken == encoding ? ctx.bool_val(false) : enc.negation();
+    const z3::expr negation = enc.negation();
     require_existential(negation, enc.every_points());
     z3::solver s = enc.has_integers() ? z3::solver(ctx) : z3::tactic(ctx, "qfnra-nlsat").mk_solver();
     s.add(box);
@@ -1159,7 +1141,7 @@ std::string qepcad_input(const FileClaim::Part& part, std::string& why, double s
     const z3::expr box = enc.box(nullptr);
     if (enc.has_integers()) throw Unsupported{"integer parameters (QEPCAD B decides real ones only)"};
     if (enc.free().empty()) throw Unsupported{"no free parameter to quantify"};
-    const z3::expr negation = g_broken_qepcad ? ctx.bool_val(true) : enc.negation();
+    const z3::expr negation = enc.negation();
     // The parameters and the existential plane coordinates first, then the universal ones:
     // each occurs where its polarity puts it (Encoder::region_empty), so this prenex form
     // is the negation itself.

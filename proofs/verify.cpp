@@ -3,9 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
-#include "cli/command_lines.hpp"
 #include "geom/error.hpp"
 #include "proofs/certify.hpp"
+#include "proofs/enum_names.hpp"
+#include "proofs/recheck.hpp"
 
 namespace stabgeom::proofs {
 namespace {
@@ -72,38 +73,23 @@ std::uint64_t draws_per_point(const Claim& c) {
 
 }  // namespace
 
-std::string_view to_string(Outcome o) {
-  switch (o) {
-    case Outcome::confirmed: return "confirmed";
-    case Outcome::refuted: return "refuted";
-    case Outcome::inconclusive: return "inconclusive";
-  }
-  return "?";
-}
+constexpr NameTable<Outcome, 3> kOutcomeNames{
+    {{Outcome::confirmed, "confirmed"}, {Outcome::refuted, "refuted"}, {Outcome::inconclusive, "inconclusive"}}};
+constexpr NameTable<Strength, 5> kStrengthNames{{{Strength::none, ""},
+                                                 {Strength::proved, "proved"},
+                                                 {Strength::argued, "argued"},
+                                                 {Strength::exact_instances, "exact-instances"},
+                                                 {Strength::no_counterexample, "no-counterexample"}}};
+constexpr NameTable<Method, 3> kMethodNames{{{Method::random, "random"}, {Method::search, "search"}, {Method::prove, "prove"}}};
 
-std::string_view to_string(Strength s) {
-  switch (s) {
-    case Strength::none: return "";
-    case Strength::proved: return "proved";
-    case Strength::argued: return "argued";
-    case Strength::exact_instances: return "exact-instances";
-    case Strength::no_counterexample: return "no-counterexample";
-  }
-  return "?";
-}
+std::string_view to_string(Outcome o) { return name_in(kOutcomeNames, o); }
+std::string_view to_string(Strength s) { return name_in(kStrengthNames, s); }
+std::string_view to_string(Method m) { return name_in(kMethodNames, m); }
+std::optional<Outcome> outcome_named(std::string_view name) { return value_in(kOutcomeNames, name); }
+std::optional<Strength> strength_named(std::string_view name) { return value_in(kStrengthNames, name); }
+std::optional<Method> method_named(std::string_view name) { return value_in(kMethodNames, name); }
 
-std::optional<Outcome> outcome_named(std::string_view name) {
-  for (const Outcome o : {Outcome::confirmed, Outcome::refuted, Outcome::inconclusive})
-    if (to_string(o) == name) return o;
-  return std::nullopt;
-}
-
-std::optional<Strength> strength_named(std::string_view name) {
-  for (const Strength s : {Strength::none, Strength::proved, Strength::argued, Strength::exact_instances,
-                           Strength::no_counterexample})
-    if (to_string(s) == name) return s;
-  return std::nullopt;
-}
+std::string method_label(const Verdict& v) { return std::string(to_string(v.method)) + (v.no_margin ? " (no margin)" : ""); }
 
 std::string verdict_label(Outcome o, Strength s) {
   std::string r(to_string(o));
@@ -165,7 +151,7 @@ std::string degree_summary(const Verdict& v) {
 }
 
 std::string check_command(const Claim& claim, const Point& p) {
-  return cli::command_lines::check(claim.file.empty() ? claim.id : claim.file, format_point(claim, p));
+  return recheck::check(claim.file.empty() ? claim.id : claim.file, format_point(claim, p));
 }
 
 Certificate certificate_at(const Claim& claim, const Point& p) {

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "proofs/claim.hpp"
+#include "proofs/method.hpp"
 
 namespace stabgeom::proofs {
 
@@ -82,7 +83,10 @@ struct Verdict {
   long hypothesis_held = 0;
   long decided = 0;      // of those, conclusion decided exactly
   std::uint64_t seed = 0;
-  std::string method = "random";
+  Method method = Method::random;
+  // A claim without a floating margin, sampled where the search would have searched (its
+  // JSON method reads "random (no margin)").
+  bool no_margin = false;
   long evaluations = 0;     // margin evaluations of the search
   // For a certificate found by the search: the margin evaluations, counted run by run in
   // run order, up to the one that proposed it (-1: none). Independent of the thread count.
@@ -97,6 +101,10 @@ struct Verdict {
   // "qepcad B 1.74 (lienard-chipart)". Empty where none did.
   std::vector<std::string> agreed;
 };
+
+// The method as the JSON's "method" field names it: "search", "prove", "random", or
+// "random (no margin)".
+std::string method_label(const Verdict& v);
 
 // Per degree, for a claim judged in parts with one family parameter (a degree family):
 // the worst verdict of that degree's parts (refuted, then inconclusive, then confirmed by

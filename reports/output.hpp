@@ -37,6 +37,14 @@ void write_report_dir(const std::string& dir, const std::string& option, Fill fi
 // it over `path`: all or nothing. Refuses a directory at `path`. Throws Error (cannot-write).
 void write_file_atomically(const std::string& path, const std::string& content, const std::string& option);
 
+// Renders `svg` to PNG with rsvg-convert (Debian's librsvg2-bin) and writes it as
+// write_file_atomically does. Throws Error (cannot-write) naming `option` when rsvg-convert
+// is missing or fails.
+void write_png(const std::string& path, const std::string& svg, const std::string& option);
+
+// The whole file into `content`; false when it cannot be read.
+bool read_file(const std::string& path, std::string& content);
+
 // Fault injection for the fault suite (tests/faults): when the environment variable
 // STABGEOM_FAULT names this point, the process kills itself (SIGKILL) here. NAME:K kills
 // at the K-th passage instead of the first; with STABGEOM_FAULT_RANK=R, only the process

@@ -10,11 +10,11 @@
 #include "geom/curve.hpp"
 #include "geom/error.hpp"
 #include "geom/region_summary.hpp"
-#include "reports/claim_json.hpp"
 #include "reports/escape.hpp"
 #include "reports/output.hpp"
 #include "reports/svg.hpp"
-#include "cli/command_lines.hpp"
+#include "proofs/recheck.hpp"
+#include "proofs/verdict_json.hpp"
 #include "stabgeom/build_info.hpp"
 
 namespace stabgeom::reports {
@@ -206,7 +206,7 @@ std::string html_page(const std::vector<ReportEntry>& entries, const std::vector
                   "report</title>\n<style>\n" +
                   std::string(kStyle) + "\n</style>\n</head>\n<body>\n<h1>stabgeom verification report</h1>\n";
   o += fmt::format("<p>{} claims: {} refuted, {} confirmed, {} inconclusive. Seed {}, budget {}, method {}.</p>\n",
-                   entries.size(), refuted, confirmed, inconclusive, run.seed, run.budget, run.method);
+                   entries.size(), refuted, confirmed, inconclusive, run.seed, run.budget, proofs::to_string(run.method));
   o += "<p data-volatile>Build: " + html(build_text()) + "; started " + html(run.started) +
        fmt::format(", {:.1f} s in all.", run.seconds) + "</p>\n";
   o += "<p>Exact arithmetic decides every verdict: a refuted claim carries rational parameters and witnesses, and "
@@ -275,17 +275,17 @@ std::string report_json(const std::vector<ReportEntry>& entries, const std::vect
   auto claims = ordered_json::array();
   for (std::size_t i = 0; i < entries.size(); ++i) {
     const auto& e = entries[i];
-    ordered_json j = verdict_json(*e.claim, e.verdict);
+    ordered_json j = proofs::to_json(*e.claim, e.verdict);
     j["rerun"] = rerun_command(*e.claim, run);
     if (!e.verdict.certificate && shown_entries[i].point)
-      j["representative"] = evaluation_json(*e.claim, *shown_entries[i].point, shown_entries[i].evaluation);
+      j["representative"] = proofs::evaluation_json(*e.claim, *shown_entries[i].point, shown_entries[i].evaluation);
     j["plot"] = shown_entries[i].svg.empty() ? ordered_json(nullptr) : ordered_json(e.claim->id + ".svg");
     claims.push_back(j);
   }
   return ordered_json{{"schema", "stabgeom-report/1"},
                       {"seed", run.seed},
                       {"budget", run.budget},
-                      {"method", run.method},
+                      {"method", proofs::to_string(run.method)},
                       {"claims", claims}}
              .dump(2) +
          "\n";
@@ -337,7 +337,7 @@ std::string run_json(const std::vector<ReportEntry>& entries, const RunRecord& r
                         {"gmp", gmp_version}}},
                       {"seed", run.seed},
                       {"budget", run.budget},
-                      {"method", run.method},
+                      {"method", proofs::to_string(run.method)},
                       {"threads", run.threads},
                       {"started", run.started},
                       {"seconds", run.seconds},
@@ -358,7 +358,8 @@ void put(const fs::path& path, const std::string& content) {
 }  // namespace
 
 std::string rerun_command(const proofs::Claim& c, const RunRecord& run) {
-  return cli::command_lines::verify(c.id, c.file, run.seed, run.budget, run.method);
+  return proofs::recheck::rerun(c.id, c.file,
+                                {run.method, run.seed, run.budget, run.prove, run.timeout, proofs::to_string(run.backend)});
 }
 
 void write_report(const std::string& dir, const std::vector<ReportEntry>& entries, const RunRecord& run,

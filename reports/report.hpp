@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "proofs/claim.hpp"
+#include "proofs/prove.hpp"
 #include "proofs/verify.hpp"
 
 namespace stabgeom::reports {
@@ -36,7 +37,10 @@ struct ReportEntry {
 struct RunRecord {
   std::uint64_t seed = 1;
   long budget = 200;
-  std::string method = "search";
+  proofs::Method method = proofs::Method::search;
+  bool prove = false;            // verify --prove
+  double timeout = 20;           // prove, verify --prove
+  proofs::Backend backend = proofs::Backend::all;  // prove
   int threads = 0;
   double seconds = 0;    // volatile: the whole run
   std::string started;   // volatile: UTC, ISO 8601
@@ -59,7 +63,8 @@ struct RunRecord {
   std::vector<Work> work;
 };
 
-// The command that reruns the verdict with the same seed, budget and method.
+// The command that reruns the verdict with the same seed, budget and method (for a prove
+// run, its timeout and back-end).
 std::string rerun_command(const proofs::Claim& c, const RunRecord& run);
 
 // Writes the report; throws Error (cannot-write) naming `option` when DIR cannot be written.

@@ -1,5 +1,5 @@
 // nik22.n5.a2a1.curvature: the printed curvature K = -+ 2 B1 x / B2 of §4, eq. (13)-(16).
-#include "cli/command_lines.hpp"
+#include "proofs/recheck.hpp"
 #include "proofs/catalogue/common.hpp"
 
 namespace stabgeom::proofs::builtin::nik22_n5_curvature {
@@ -57,7 +57,7 @@ Evaluation evaluate(const Point& p, bool printed) {
   // The curve itself, for an independent look at its shape (curvature signs, inflections).
   const Q &a2 = p[0], &a3 = p[1], &a4 = p[3], &a5 = p[4];
   e.witnesses.push_back({"the exact K^2 at x = " + to_string(p[2]), to_string(f.k2_exact),
-                         cli::command_lines::parametric_curve(std::vector<Q>{Q(0), a2, Q(-a4)},
+                         recheck::parametric_curve(std::vector<Q>{Q(0), a2, Q(-a4)},
                                                               std::vector<Q>{Q(0), a3, Q(-a5)}, "0,inf")});
   return e;
 }

@@ -1,6 +1,6 @@
 // nik23.sec2a.disconnected and nik23.sec2b.nonconvex: two sections of the 3-D (a0, a1, a2)
 // stability domain by planes.
-#include "cli/command_lines.hpp"
+#include "proofs/recheck.hpp"
 #include "proofs/catalogue/common.hpp"
 
 #include <algorithm>
@@ -33,7 +33,7 @@ geom::Section section_a(const Point& p) {
 }
 
 std::string section_command(const geom::Section& s, const std::string& command = "region") {
-  return cli::command_lines::section(command, s.p0.coefficients(), s.p1.coefficients(), s.p2.coefficients());
+  return recheck::section(command, s.p0.coefficients(), s.p1.coefficients(), s.p2.coefficients());
 }
 
 Claim sec2a() {

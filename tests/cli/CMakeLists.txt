@@ -1,4 +1,4 @@
-stabgeom_add_test(cli_test SOURCES cli_test.cpp LIBS stabgeom_command_lines)
+stabgeom_add_test(cli_test SOURCES cli_test.cpp LIBS stabgeom_run)
 target_compile_definitions(cli_test PRIVATE STABGEOM_EXE="$<TARGET_FILE:stabgeom>"
                            STABGEOM_README="${PROJECT_SOURCE_DIR}/README.md"
                            STABGEOM_REPORTS="${PROJECT_SOURCE_DIR}/reports/catalogue"

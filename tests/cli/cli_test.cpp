@@ -8,7 +8,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "cli/command_lines.hpp"
+#include "proofs/recheck.hpp"
+#include "run/prove_units.hpp"
 #include "tests/support/run.hpp"
 #include "tests/support/seed.hpp"
 
@@ -767,10 +768,11 @@ std::vector<std::string> shell_words(const std::string& line) {
 }  // namespace
 
 TEST_CASE("every re-check command line the layers print runs as the CLI parses it", "[cli][commands]") {
-  namespace cl = stabgeom::cli::command_lines;
+  namespace cl = stabgeom::proofs::recheck;
+  using stabgeom::proofs::Method;
   using stabgeom::Q;
   const std::vector<Q> cubic = {Q(1), Q(3), Q(3), Q(1)};  // (s + 1)^3
-  const std::vector<std::string> lines = {
+  std::vector<std::string> lines = {
       cl::hurwitz(cubic),
       cl::hurwitz(cubic, "sector:1/2"),
       cl::plane("region", cubic, 0, 1),
@@ -780,9 +782,13 @@ TEST_CASE("every re-check command line the layers print runs as the CLI parses i
       cl::check("nik23.stodola", "n=3,a[0]=2,a[1]=1,a[2]=1"),
       cl::check("nik22.n5.lemma2.necessary", "a2=2,a3=1"),
       cl::check(std::string(STABGEOM_EXAMPLES) + "/n3_wedge.toml", "a0=1,a1=1"),
-      cl::verify("nik23.stodola", "", 1, 5, "random"),
-      cl::verify("", std::string(STABGEOM_EXAMPLES) + "/n3_wedge.toml", 1, 5, "search"),
   };
+  // Every method's rerun line, for a built-in claim and for a claim file.
+  for (const Method m : {Method::random, Method::search, Method::prove}) {
+    lines.push_back(cl::rerun("nik23.stodola", "", {m, 1, 5}));
+    lines.push_back(cl::rerun("", std::string(STABGEOM_EXAMPLES) + "/midpoint_n2.toml", {m, 1, 5, false, 5}));
+  }
+  lines.push_back(cl::rerun("nik23.stodola.corrected", "", {Method::search, 1, 5, true, 5}));
   for (const auto& line : lines) {
     INFO(line);
     auto words = shell_words(line);
@@ -874,7 +880,10 @@ TEST_CASE("stabgeom prove: the JSON contract, the solver inputs in --out, bad us
   check_bad_input({"prove", dir + "/midpoint_n2.toml", "--backend", "cvc5"},
                   "--backend: no such back-end (read \"cvc5\"; expected z3, qepcad or all) [bad-usage]");
   check_bad_input({"prove", dir + "/midpoint_n2.toml", "--timeout", "0"},
-                  "--timeout: out of range (read \"0.000000\"; expected 0 < S <= 3600 seconds per encoding and part) [bad-usage]");
+                  "--timeout: out of range (read \"0\"; expected 0 < S <= 3600 seconds per encoding and part) [bad-usage]");
+  // verify --prove takes the same --timeout, with the same guard.
+  check_bad_input({"verify", "nik23.stodola", "--prove", "--timeout", "-1"},
+                  "--timeout: out of range (read \"-1\"; expected 0 < S <= 3600 seconds per encoding and part) [bad-usage]");
   check_bad_input({"prove"}, "prove: give claim ids or files, or --all; not both and not neither (expected prove CLAIM|FILE... or prove --all) [bad-usage]");
   check_bad_input({"prove", "nik23.stodola", "--all"},
                   "prove: give claim ids or files, or --all; not both and not neither (expected prove CLAIM|FILE... or prove --all) [bad-usage]");
@@ -895,7 +904,7 @@ int for_each_proved_part(const std::string& backend, Part each) {
     const auto parts = claim.contains("parts") ? claim["parts"] : nlohmann::json::array({claim});
     for (const auto& part : parts) {
       if (part.value("strength", "") != "proved" || part.value("backend", "").rfind(backend, 0) != 0) continue;
-      each(stabgeom::cli::command_lines::solver_input_stem(id, part.value("label", "")), part);
+      each(stabgeom::run::prove_units::solver_input_stem(id, part.value("label", "")), part);
       ++proofs;
     }
   }

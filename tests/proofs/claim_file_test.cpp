@@ -73,10 +73,10 @@ TEST_CASE("every example claim file gets the verdict it expects", "[proofs][clai
     // A refutation needs the full budget to be found. A confirmation at fewer points (the
     // sanitizer pass's scale; 40 is the least at which every example's hypothesis holds
     // often enough to confirm) still checks that nothing true is refuted.
-    const long budget = *f.expect == "confirmed" ? stabgeom::test::scaled(200, 40) : 200;
+    const long budget = *f.expect == proofs::Outcome::confirmed ? stabgeom::test::scaled(200, 40) : 200;
     const proofs::Claim* worst = nullptr;
     const auto v = judged(f, budget, worst);
-    CHECK(proofs::to_string(v.verdict) == *f.expect);
+    CHECK(v.verdict == *f.expect);
     if (v.certificate) {
       ++refuted;
       CHECK(worst->evaluate(v.certificate->point).violated());
@@ -245,7 +245,7 @@ TEST_CASE("the README's first claim file works as the README says", "[proofs][cl
   REQUIRE_FALSE(text.empty());
   const auto f = proofs::load_claim_text(text, "my_claim.toml");
   REQUIRE(f.expect);
-  CHECK(proofs::to_string(judged(f).verdict) == *f.expect);
+  CHECK(judged(f).verdict == *f.expect);
 }
 
 TEST_CASE("the region's exact extremes are compared through their enclosures", "[proofs][claim-files]") {

@@ -168,7 +168,6 @@ void hermite_biehler_and_phase_claims_at_hand_derived_instances() {
 // The claims stated as data carry their hand-derived instances in their own file
 // ([[checks]], each with its derivation): every one of them is checked here.
 void data_claims_at_their_own_instances() {
-  auto truth_of = [](const std::string& t) { return t == "true" ? yes : t == "false" ? no : Truth::unknown; };
   for (const auto& c : proofs::catalogue()) {
     if (!c.parts) continue;
     INFO(c.id);
@@ -176,8 +175,8 @@ void data_claims_at_their_own_instances() {
     for (const auto& check : c.parts->checks) {
       INFO(check.params << ": " << check.derivation);
       const proofs::Claim& instance = c.parts->instance_for(check.params);
-      expect(instance.evaluate(proofs::parse_point(instance, check.params, "[[checks]]")), truth_of(check.hypothesis),
-             truth_of(check.conclusion));
+      expect(instance.evaluate(proofs::parse_point(instance, check.params, "[[checks]]")), check.hypothesis,
+             check.conclusion);
     }
     if (!c.parts->checks.empty()) g_checked.insert(c.id);
   }

@@ -53,9 +53,31 @@ void refuted_through_model(const proofs::FileClaim& f) {
   REQUIRE(v.verdict == stabgeom::proofs::Outcome::refuted);
   REQUIRE(v.certificate);
   CHECK(worst->evaluate(v.certificate->point).violated());
-  CHECK(v.method == "prove");
+  CHECK(v.method == proofs::Method::prove);
   CHECK(v.confirmation.rfind("re-checked by z3 as a ground formula", 0) == 0);
 }
+
+// A prover that answers the same whatever it is asked: a broken back-end, for the tests
+// that show a disagreement is caught.
+class Liar final : public proofs::Prover {
+ public:
+  Liar(solve::Answer answer, std::string_view kind) : answer_(answer), kind_(kind) {}
+  std::string backend() const override { return std::string(kind_) + " (lying)"; }
+  std::string_view kind() const override { return kind_; }
+  solve::Encoding encoding() const override { return solve::Encoding::lienard_chipart; }
+  solve::Attempt answer(const proofs::FileClaim::Part&, double) const override {
+    solve::Attempt a;
+    a.answer = answer_;
+    (kind_ == "qepcad" ? a.qepcad : a.smt2) = "(the liar's input)";
+    return a;
+  }
+
+ private:
+  solve::Answer answer_;
+  std::string_view kind_;
+};
+
+proofs::Strategy ask(std::shared_ptr<const proofs::Prover> p) { return proofs::Strategy::ask(std::move(p)); }
 
 }  // namespace
 
@@ -149,18 +171,33 @@ TEST_CASE("the written SMT-LIB text is what z3 decided: the plain z3 binary give
 }
 
 TEST_CASE("a disagreement between the encodings is an internal error", "[proofs][prove]") {
-  // Break one encoding so that it "proves" a false claim: the other finds a certified
+  // One encoding broken so that it "proves" a false claim: the other finds a certified
   // counterexample, and the two answers together are an internal error.
   const auto f = example("midpoint_n3.toml");
   const auto& part = f.instances.front().parts.front();
-  solve::break_encoding_for_tests(solve::Encoding::lienard_chipart);
+  auto o = options(20, 50, proofs::Backend::z3);
+  o.strategy = proofs::Strategy::race(
+      {ask(std::make_shared<Liar>(solve::Answer::unsat, "z3")), ask(proofs::z3_prover(solve::Encoding::routh))});
+  // The decision says so with both inputs, and writes nothing.
+  const auto steps = proofs::steps(*o.strategy, o.timeout);
+  std::vector<proofs::Answered> answers;
+  for (const auto& step : steps) answers.push_back(proofs::ask(part, step));
+  try {
+    proofs::conclude(part, o, answers);
+    FAIL("a proof beside a certified model is no verdict");
+  } catch (const proofs::Disagreement& d) {
+    CHECK(std::string(d.what()).find("the decision procedures disagree") != std::string::npos);
+    REQUIRE(d.inputs.size() == 2);
+    CHECK(d.inputs[0].text == "(the liar's input)");
+    CHECK(d.inputs[1].encoding == "routh");
+  }
+  // Deciding the part in this process saves both inputs and names the directory.
   std::string message;
   try {
-    proofs::prove_part(part, options(20, 50, proofs::Backend::z3));
-  } catch (const std::logic_error& e) {  // what main reports as an internal error (exit 70)
+    proofs::prove_part(part, o);
+  } catch (const stabgeom::InternalError& e) {  // what main reports as an internal error (exit 70)
     message = e.what();
   }
-  solve::break_encoding_for_tests(std::nullopt);
   CHECK(message.find("the decision procedures disagree") != std::string::npos);
   const auto at = message.find("both inputs are in ");
   REQUIRE(at != std::string::npos);
@@ -169,6 +206,33 @@ TEST_CASE("a disagreement between the encodings is an internal error", "[proofs]
   CHECK(std::filesystem::exists(saved / "z3.routh.smt2"));
   std::filesystem::remove_all(saved);
   CHECK(proofs::prove_part(part, options(20, 50, proofs::Backend::z3)).verdict == stabgeom::proofs::Outcome::refuted);
+}
+
+TEST_CASE("a strategy is flattened into steps with their guards and time limits", "[proofs][prove]") {
+  const auto lc = ask(proofs::z3_prover(solve::Encoding::lienard_chipart));
+  const auto routh = ask(proofs::z3_prover(solve::Encoding::routh));
+  const auto qe = ask(proofs::qepcad_prover());
+  const auto steps = proofs::steps(
+      proofs::Strategy::unless_sat(proofs::Strategy::race({lc, proofs::Strategy::try_for(routh, 5)}), qe), 20);
+  REQUIRE(steps.size() == 3);
+  CHECK(steps[0].timeout == 20);
+  CHECK(steps[1].timeout == 5);
+  CHECK(steps[1].prover->encoding() == solve::Encoding::routh);
+  CHECK(steps[0].unless_sat_of.empty());
+  CHECK(steps[2].unless_sat_of == std::vector<std::size_t>{0, 1});
+  CHECK(steps[2].prover->kind() == "qepcad");
+  // QEPCAD B is asked unless a z3 step holds a certified model.
+  std::vector<std::optional<proofs::Answered>> said(3);
+  CHECK(proofs::asked(steps[2], said));
+  said[1] = proofs::Answered{"z3", {}};
+  said[1]->attempt.answer = solve::Answer::unknown;
+  CHECK(proofs::asked(steps[2], said));
+  said[1]->attempt.answer = solve::Answer::sat;
+  CHECK_FALSE(proofs::asked(steps[2], said));
+  // The default portfolio is that shape, and --backend picks from it.
+  CHECK(proofs::steps(proofs::portfolio(proofs::Backend::all), 20).size() == 3);
+  CHECK(proofs::steps(proofs::portfolio(proofs::Backend::z3), 20).size() == 2);
+  CHECK(proofs::steps(proofs::portfolio(proofs::Backend::qepcad), 20).front().prover->kind() == "qepcad");
 }
 
 TEST_CASE("QEPCAD B re-checks Z3's proofs and decides alone", "[proofs][prove][qepcad]") {
@@ -207,27 +271,29 @@ TEST_CASE("QEPCAD B re-checks Z3's proofs and decides alone", "[proofs][prove][q
   CHECK(u.note.find("integer parameters") != std::string::npos);
 }
 
-TEST_CASE("a disagreement between Z3 and QEPCAD B is an internal error", "[proofs][prove][qepcad]") {
+TEST_CASE("a disagreement between Z3 and QEPCAD B is an internal error", "[proofs][prove]") {
   // QEPCAD B broken to find a counterexample to everything; Z3 proves Routh-Hurwitz.
   const auto f = example("routh_hurwitz_n3.toml");
   const auto& part = f.instances.front().parts.front();
-  solve::break_qepcad_for_tests(true);
+  auto o = options(20);
+  o.strategy = proofs::Strategy::unless_sat(
+      proofs::Strategy::race({ask(proofs::z3_prover(solve::Encoding::lienard_chipart)), ask(proofs::z3_prover(solve::Encoding::routh))}),
+      ask(std::make_shared<Liar>(solve::Answer::exists, "qepcad")));
   std::string message;
   try {
-    proofs::prove_part(part, options(20));
-  } catch (const std::logic_error& e) {
+    proofs::prove_part(part, o);
+  } catch (const stabgeom::InternalError& e) {
     message = e.what();
   }
-  solve::break_qepcad_for_tests(false);
   CHECK(message.find("the decision procedures disagree") != std::string::npos);
-  CHECK(message.find("qepcad B 1.74 (lienard-chipart): exists") != std::string::npos);
+  CHECK(message.find("qepcad (lying) (lienard-chipart): exists") != std::string::npos);
   const auto at = message.find("both inputs are in ");
   REQUIRE(at != std::string::npos);
   const std::filesystem::path saved = message.substr(at + 19);
   CHECK(std::filesystem::exists(saved / "z3.lienard-chipart.smt2"));
   CHECK(std::filesystem::exists(saved / "qepcad.lienard-chipart.qepcad"));
   std::filesystem::remove_all(saved);
-  CHECK(proofs::prove_part(part, options(20)).strength == stabgeom::proofs::Strength::proved);
+  CHECK(proofs::prove_part(part, options(20, 50, proofs::Backend::z3)).strength == stabgeom::proofs::Strength::proved);
 }
 
 TEST_CASE("a degree family's verdict is summarised per degree, in runs", "[proofs][prove]") {

@@ -46,7 +46,7 @@ TEST_CASE("the search finds a narrow counterexample that random points miss", "[
   const auto found = proofs::verify_search(c, {1, 20, 1});
   INFO(found.reason);
   REQUIRE(found.verdict == stabgeom::proofs::Outcome::refuted);
-  CHECK(found.method == "search");
+  CHECK(found.method == proofs::Method::search);
   REQUIRE(found.certificate);
   REQUIRE(found.found);
   CHECK(c.evaluate(found.certificate->point).violated());

@@ -9,7 +9,7 @@
 // Rank 0 polls with MPI_Iprobe and sleeps between polls, and every rank ends in a
 // barrier that sleeps: Open MPI's blocking calls spin, which would take a core from the
 // ranks still computing on a machine with few cores.
-#include "cli/cluster.hpp"
+#include "run/cluster.hpp"
 
 #include "geom/error.hpp"
 
@@ -29,7 +29,7 @@
 #include <mpi.h>
 #endif
 
-namespace stabgeom::cli::cluster {
+namespace stabgeom::run::cluster {
 namespace {
 
 using nlohmann::ordered_json;
@@ -348,4 +348,4 @@ const ordered_json& raise(const ordered_json& result) {
   return result["ok"];
 }
 
-}  // namespace stabgeom::cli::cluster
+}  // namespace stabgeom::run::cluster

@@ -22,7 +22,7 @@
 #include <string>
 #include <vector>
 
-namespace stabgeom::cli::cluster {
+namespace stabgeom::run::cluster {
 
 // Starts MPI when this process is one rank of an MPI job; a no-op otherwise.
 void start(int& argc, char**& argv);
@@ -79,4 +79,4 @@ std::vector<nlohmann::ordered_json> run(const Units& units);
 // A result that is an error: rethrows it (Error or InternalError); otherwise returns it.
 const nlohmann::ordered_json& raise(const nlohmann::ordered_json& result);
 
-}  // namespace stabgeom::cli::cluster
+}  // namespace stabgeom::run::cluster

@@ -1,0 +1,227 @@
+#include "proofs/verdict_json.hpp"
+
+#include "geom/error.hpp"
+#include "proofs/enum_names.hpp"
+
+namespace stabgeom::proofs {
+
+using ordered_json = Json;
+
+ordered_json claim_json(const Claim& c) {
+  auto params = ordered_json::array();
+  for (const auto& p : c.parameters) {
+    ordered_json j{{"name", p.name}, {"lo", to_string(p.lo)}, {"hi", to_string(p.hi)}};
+    if (p.integer) j["integer"] = true;
+    params.push_back(j);
+  }
+  ordered_json j{{"id", c.id},          {"source", c.source},   {"statement", c.statement},
+                 {"reading", c.reading}, {"parameters", params}, {"normalisation", c.normalisation}};
+  if (!c.file.empty()) j["file"] = c.file;
+  if (!c.formula.empty()) j["formula"] = c.formula;
+  if (c.proof) j["proof"] = *c.proof;
+  if (c.corrected_by) j["corrected_by"] = *c.corrected_by;
+  if (c.fails_where) j["fails_where"] = *c.fails_where;
+  return j;
+}
+
+ordered_json evaluation_json(const Claim& c, const Point& p, const Evaluation& e) {
+  ordered_json params;
+  for (std::size_t i = 0; i < c.parameters.size(); ++i) params[c.parameters[i].name] = to_string(p[i]);
+  auto witnesses = ordered_json::array();
+  for (const auto& w : e.witnesses) witnesses.push_back({{"what", w.what}, {"value", w.value}, {"recheck", w.recheck}});
+  auto formulas = ordered_json::array();
+  for (const auto& f : e.formulas)
+    formulas.push_back({{"name", f.name}, {"printed", f.printed}, {"computed", f.computed}, {"equal", f.equal}});
+  ordered_json j{{"params", params},
+                 {"hypothesis", std::string(to_string(e.hypothesis))},
+                 {"conclusion", std::string(to_string(e.conclusion))},
+                 {"violated", e.violated()},
+                 {"detail", e.detail},
+                 {"witnesses", witnesses}};
+  if (!formulas.empty()) j["formulas"] = formulas;
+  return j;
+}
+
+ordered_json to_json(const Claim& c, const Verdict& v) {
+  ordered_json j{{"id", v.id}, {"source", c.source}, {"statement", c.statement}, {"verdict", to_string(v.verdict)}};
+  if (v.strength != Strength::none) j["strength"] = to_string(v.strength);
+  j["reason"] = v.reason;
+  if (v.certificate) {
+    j["certificate"] = evaluation_json(c, v.certificate->point, v.certificate->evaluation);
+    j["certificate"]["recheck"] = v.certificate->recheck;
+  }
+  if (v.strength == Strength::exact_instances) j["instances"] = v.decided;
+  j["points_drawn"] = v.instances;
+  j["hypothesis_held"] = v.hypothesis_held;
+  j["decided"] = v.decided;
+  j["method"] = method_label(v);
+  if (v.evaluations > 0) j["evaluations"] = v.evaluations;
+  if (v.evaluations_to_certificate >= 0) j["evaluations_to_certificate"] = v.evaluations_to_certificate;
+  if (v.worst_case) {
+    j["worst_case"] = evaluation_json(c, v.worst_case->point, v.worst_case->evaluation);
+    j["worst_case"]["recheck"] = v.worst_case->recheck;
+    j["worst_case"]["margin"] = v.worst_margin;
+  }
+  if (v.interrupted) j["interrupted"] = true;
+  if (!v.backend.empty()) j["backend"] = v.backend;
+  if (!v.encoding.empty()) j["encoding"] = v.encoding;
+  if (!v.backend.empty()) j["seconds"] = v.seconds;
+  if (!v.confirmation.empty()) j["confirmation"] = v.confirmation;
+  if (!v.backend.empty()) j["agreed_by"] = v.agreed;
+  if (v.found && v.certificate && v.found->point.values != v.certificate->point.values) {
+    j["found"] = evaluation_json(c, v.found->point, v.found->evaluation);
+    j["found"]["recheck"] = v.found->recheck;
+  }
+  j["seed"] = v.seed;
+  j["budget"] = v.budget;
+  if (c.corrected_by) j["corrected_by"] = *c.corrected_by;
+  if (c.fails_where && v.verdict == Outcome::refuted) j["fails_where"] = *c.fails_where;
+  if (!v.parts.empty()) {
+    // Every part (a degree family's instance, an iff's direction); and per degree, the worst
+    // of its parts, for a family of one integer parameter.
+    auto parts = ordered_json::array();
+    for (const auto& p : v.parts) {
+      ordered_json x{{"label", p.label}};
+      for (const auto& [name, value] : p.families) x[name] = value;
+      if (!p.direction.empty()) x["direction"] = p.direction;
+      x["verdict"] = to_string(p.verdict);
+      if (p.strength != Strength::none) x["strength"] = to_string(p.strength);
+      x["reason"] = p.reason;
+      if (!p.recheck.empty()) x["recheck"] = p.recheck;
+      if (!p.backend.empty()) x["backend"] = p.backend, x["seconds"] = p.seconds, x["agreed_by"] = p.agreed;
+      if (!p.encoding.empty()) x["encoding"] = p.encoding;
+      parts.push_back(x);
+    }
+    auto degrees = ordered_json::array();
+    for (const auto& d : degrees_of(v)) {
+      ordered_json x{{"n", d.n}, {"verdict", to_string(d.verdict)}};
+      if (d.strength != Strength::none) x["strength"] = to_string(d.strength);
+      if (!d.backend.empty()) x["backend"] = d.backend, x["seconds"] = d.seconds;
+      degrees.push_back(x);
+    }
+    j["parts"] = parts;
+    if (!degrees.empty()) j["degrees"] = degrees, j["degree_summary"] = degree_summary(v);
+  }
+  return j;
+}
+
+
+namespace {
+
+// A name read back through its table, or MalformedJson naming what it should have been.
+template <typename E>
+E named(const std::optional<E>& found, const std::string& what, const std::string& name) {
+  if (!found) throw MalformedJson("no such " + what + " \"" + name + "\"");
+  return *found;
+}
+
+// "random (no margin)" is the random method with the flag.
+std::pair<Method, bool> method_of(const std::string& label) {
+  constexpr std::string_view suffix = " (no margin)";
+  const bool no_margin = label.size() > suffix.size() && label.compare(label.size() - suffix.size(), suffix.size(), suffix) == 0;
+  const std::string name = no_margin ? label.substr(0, label.size() - suffix.size()) : label;
+  return {named(method_named(name), "method", label), no_margin};
+}
+
+}  // namespace
+
+Verdict verdict_from_json(const Claim& c, const ordered_json& j, const FileClaim* file) {
+  Verdict v;
+  auto point = [&](const ordered_json& params) {
+    std::string text;
+    for (const auto& [name, value] : params.items()) text += (text.empty() ? "" : ",") + name + "=" + value.get<std::string>();
+    return parse_point(c, text, "the stored verdict");
+  };
+  v.id = j.at("id").get<std::string>();
+  const std::string verdict = j.at("verdict").get<std::string>(), strength = j.value("strength", std::string());
+  v.verdict = named(outcome_named(verdict), "verdict", verdict);
+  v.strength = named(strength_named(strength), "strength", strength);
+  v.reason = j.at("reason").get<std::string>();
+  if (j.contains("certificate")) v.certificate = certificate_at(c, point(j["certificate"].at("params")));
+  if (j.contains("found")) v.found = certificate_at(c, point(j["found"].at("params")));
+  else if (v.certificate) v.found = v.certificate;
+  v.instances = j.at("points_drawn").get<long>();
+  v.hypothesis_held = j.at("hypothesis_held").get<long>();
+  v.decided = j.at("decided").get<long>();
+  std::tie(v.method, v.no_margin) = method_of(j.at("method").get<std::string>());
+  v.evaluations = j.value("evaluations", 0L);
+  v.evaluations_to_certificate = j.value("evaluations_to_certificate", -1L);
+  if (j.contains("worst_case")) {
+    v.worst_case = certificate_at(c, point(j["worst_case"].at("params")));
+    v.worst_margin = j["worst_case"].at("margin").get<double>();
+  }
+  v.interrupted = j.value("interrupted", false);
+  v.backend = j.value("backend", std::string());
+  v.encoding = j.value("encoding", std::string());
+  v.seconds = j.value("seconds", 0.0);
+  v.confirmation = j.value("confirmation", std::string());
+  if (j.contains("agreed_by")) v.agreed = j["agreed_by"].get<std::vector<std::string>>();
+  v.seed = j.at("seed").get<std::uint64_t>();
+  v.budget = j.at("budget").get<long>();
+  if (j.contains("parts"))
+    for (const auto& x : j["parts"]) {
+      PartVerdict p;
+      p.label = x.at("label").get<std::string>();
+      p.direction = x.value("direction", std::string());
+      if (file)
+        for (const auto& inst : file->instances)
+          for (const auto& part : inst.parts)
+            if (part.label == p.label) p.families = inst.families;
+      const std::string pv = x.at("verdict").get<std::string>(), ps = x.value("strength", std::string());
+      p.verdict = named(outcome_named(pv), "verdict", pv);
+      p.strength = named(strength_named(ps), "strength", ps);
+      p.reason = x.at("reason").get<std::string>();
+      p.recheck = x.value("recheck", std::string());
+      p.backend = x.value("backend", std::string());
+      p.encoding = x.value("encoding", std::string());
+      p.seconds = x.value("seconds", 0.0);
+      if (x.contains("agreed_by")) p.agreed = x["agreed_by"].get<std::vector<std::string>>();
+      v.parts.push_back(p);
+    }
+  return v;
+}
+
+ordered_json point_json(const Point& p) {
+  auto a = ordered_json::array();
+  for (const auto& q : p.values) a.push_back(to_string(q));
+  return a;
+}
+
+Point point_from_json(const ordered_json& j, const Claim& c, const std::string& what) {
+  Point p;
+  for (const auto& x : j) p.values.push_back(parse_rational(x.get<std::string>(), what));
+  STABGEOM_CHECK(p.values.size() == c.parameters.size(), what + " has the wrong number of values");
+  return p;
+}
+
+ordered_json to_json(const Answered& x) {
+  const auto& a = x.attempt;
+  ordered_json j{{"backend", x.backend},
+                 {"answer", std::string(solve::to_string(a.answer))},
+                 {"encoding", std::string(solve::to_string(a.encoding))},
+                 {"seconds", a.seconds},
+                 {"note", a.note},
+                 {"smt2", a.smt2},
+                 {"qepcad", a.qepcad},
+                 {"qepcad_cells", a.qepcad_cells}};
+  if (a.model) j["model"] = point_json(*a.model);
+  return j;
+}
+
+Answered answered_from_json(const ordered_json& j, const Claim& c) {
+  Answered x;
+  x.backend = j.at("backend").get<std::string>();
+  auto& a = x.attempt;
+  const std::string answer = j.at("answer").get<std::string>(), encoding = j.at("encoding").get<std::string>();
+  a.answer = named(solve::answer_named(answer), "prover answer", answer);
+  a.encoding = named(solve::encoding_named(encoding), "encoding", encoding);
+  a.seconds = j.at("seconds").get<double>();
+  a.note = j.at("note").get<std::string>();
+  a.smt2 = j.at("smt2").get<std::string>();
+  a.qepcad = j.at("qepcad").get<std::string>();
+  a.qepcad_cells = j.at("qepcad_cells").get<long>();
+  if (j.contains("model")) a.model = point_from_json(j["model"], c, "a prover's model");
+  return x;
+}
+
+}  // namespace stabgeom::proofs

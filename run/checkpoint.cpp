@@ -1,0 +1,116 @@
+#include "run/checkpoint.hpp"
+
+#include <boost/uuid/detail/sha1.hpp>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+
+#include <sys/stat.h>
+
+#include "geom/error.hpp"
+#include "reports/output.hpp"
+#include "reports/text.hpp"
+
+namespace stabgeom::run {
+namespace {
+
+Json options_json(const RunOptions& o) {
+  Json j{{"seed", o.seed}, {"budget", o.budget}, {"method", std::string(proofs::to_string(o.method))}};
+  if (o.prove) j["prove"] = true, j["timeout"] = o.prover.timeout;  // (absent otherwise: old checkpoints stay valid)
+  return j;
+}
+
+// SHA-1 (Boost's) of what an entry binds: the claim's definition, the options and the
+// stored result. A hand edit that is not a recomputation of this digest is caught.
+std::string entry_digest(const proofs::Claim& c, const Json& options, const Json& json, const std::string& text) {
+  boost::uuids::detail::sha1 h;
+  const std::string bound = proofs::claim_json(c).dump() + '\n' + options.dump() + '\n' + json.dump() + '\n' + text;
+  h.process_bytes(bound.data(), bound.size());
+  boost::uuids::detail::sha1::digest_type d;
+  h.get_digest(d);
+  std::string hex;
+  char b[3];
+  for (const auto x : d)
+    for (std::size_t k = sizeof x; k-- > 0;) {
+      std::snprintf(b, sizeof b, "%02x", static_cast<unsigned>((x >> (8 * k)) & 0xff));
+      hex += b;
+    }
+  return hex;
+}
+
+}  // namespace
+
+Checkpoint::Checkpoint(std::string path, const RunOptions& options) : path_(std::move(path)), options_(options_json(options)) {}
+
+void Checkpoint::refuse(const std::string& reason) const {
+  fail("bad-checkpoint", "--checkpoint", path_, reason, "a file written by stabgeom verify --checkpoint, or a new path");
+}
+
+std::map<std::string, Rebuilt> Checkpoint::resume(const std::vector<Item>& items) {
+  struct stat st;
+  if (::stat(path_.c_str(), &st) != 0) {
+    if (errno == ENOENT) return {};  // a new path
+    refuse(std::string("the file cannot be read: ") + std::strerror(errno));
+  }
+  std::string content;
+  if (!S_ISREG(st.st_mode)) refuse("it exists and is not a regular file; it is not overwritten");
+  if (!reports::read_file(path_, content)) refuse("it exists but cannot be read; it is not overwritten");
+  Json j;
+  try {
+    j = Json::parse(content);
+  } catch (const nlohmann::json::exception& e) {
+    refuse(std::string("the file is not a checkpoint: ") + e.what());
+  }
+  if (!j.is_object() || !j.contains("options") || !j.contains("done") || !j["done"].is_object())
+    refuse("the file is not a checkpoint");
+  if (j["options"] != options_)
+    fail("bad-checkpoint", "--checkpoint", path_, "the checkpoint was written with other options (" + j["options"].dump() + ")",
+         "the same --seed, --budget and --method, or a new path");
+  for (const auto& [id, e] : j["done"].items()) {
+    const bool shaped = e.is_object() && e.contains("json") && e["json"].is_object() && e.contains("text") &&
+                        e["text"].is_string() && e.contains("digest") && e["digest"].is_string() &&
+                        e["json"].contains("id") && e["json"]["id"] == id && e["json"].contains("verdict") &&
+                        e["json"]["verdict"].is_string();
+    if (!shaped) refuse("the entry of " + id + " is malformed (a missing, null or mistyped field)");
+  }
+  done_ = j["done"];
+
+  std::map<std::string, Rebuilt> out;
+  for (const Item& item : items) {
+    const std::string& id = item.claim->id;
+    if (!done_.contains(id)) continue;
+    const Json& e = done_[id];
+    const Json data = e.contains("report") ? e["report"] : Json();
+    if (!data.is_object()) refuse("the entry of " + id + " is malformed (no report data)");
+    if (e["digest"] != entry_digest(*item.claim, options_, e["json"], e["text"].get<std::string>() + data.dump()))
+      refuse("the entry of " + id + " does not match its digest: it was edited, or written for another definition of the claim");
+    try {
+      Rebuilt r = rebuild(item, e["json"], data);
+      if (r.verdict.verdict == proofs::Outcome::refuted &&
+          !(r.verdict.certificate && r.verdict.certificate->evaluation.violated()))
+        refuse("the certificate of " + id + " does not refute the claim when re-checked exactly");
+      if (proofs::to_json(*r.claim, r.verdict) != e["json"] || reports::verdict_text(*r.claim, r.verdict) != e["text"])
+        refuse("the entry of " + id + " does not rebuild into the verdict it stores");
+      out.emplace(id, std::move(r));
+    } catch (const proofs::MalformedJson& x) {
+      refuse("the entry of " + id + " is malformed (" + x.what() + ")");
+    } catch (const nlohmann::json::exception& x) {
+      refuse("the entry of " + id + " is malformed (" + x.what() + ")");
+    } catch (const Error& x) {
+      if (x.id() == "bad-checkpoint") throw;
+      refuse("the entry of " + id + " holds a point that is not the claim's (" + x.what() + ")");
+    }
+  }
+  return out;
+}
+
+void Checkpoint::record(const proofs::Claim& claim, const Json& e) {
+  done_[claim.id] = {{"json", e["json"]},
+                     {"text", e["text"]},
+                     {"report", e["report"]},
+                     {"digest", entry_digest(claim, options_, e["json"], e["text"].get<std::string>() + e["report"].dump())}};
+  reports::write_file_atomically(path_, Json{{"options", options_}, {"done", done_}}.dump(1) + "\n", "--checkpoint");
+}
+
+}  // namespace stabgeom::run

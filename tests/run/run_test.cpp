@@ -1,0 +1,161 @@
+// The run floor without the binary: the verdict codec over the catalogue, the checkpoint
+// (resume, refusal of edits), and the merge of units that finish in any order, as rank 0
+// of an MPI job receives them.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <filesystem>
+
+#include "geom/error.hpp"
+#include "proofs/claim_file.hpp"
+#include "proofs/search.hpp"
+#include "proofs/verdict_json.hpp"
+#include "reports/text.hpp"
+#include "run/checkpoint.hpp"
+#include "run/execute.hpp"
+#include "run/plan.hpp"
+#include "tests/support/scratch.hpp"
+
+namespace proofs = stabgeom::proofs;
+namespace run = stabgeom::run;
+using proofs::Json;
+using stabgeom::test::Scratch;
+using stabgeom::test::slurp;
+using stabgeom::test::spit;
+
+namespace {
+
+proofs::FileClaim example(const std::string& name) {
+  return proofs::load_claim_files({std::string(STABGEOM_EXAMPLES) + "/" + name}).front();
+}
+
+run::Item item(const std::string& id) {
+  const proofs::Claim* c = proofs::find_claim(id);
+  REQUIRE(c);
+  return {c, c->parts.get()};
+}
+
+run::Job small_job(std::vector<run::Item> items) {
+  run::Job job;
+  job.kind = run::Kind::verify;
+  job.items = std::move(items);
+  job.options.budget = 20, job.options.threads = 1;
+  return job;
+}
+
+std::vector<Json> jsons(const run::Result& r) {
+  std::vector<Json> out;
+  for (const auto& v : r.verdicts) out.push_back(proofs::to_json(*v.claim, v.verdict));
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("the verdict codec reads back every verdict of the committed report", "[run][codec]") {
+  const Json report = Json::parse(slurp(std::string(STABGEOM_REPORTS) + "/report.json"));
+  REQUIRE(report.at("claims").size() == proofs::catalogue().size());
+  int parts = 0;
+  for (Json j : report["claims"]) {
+    INFO(j["id"]);
+    for (const char* added : {"rerun", "representative", "plot"}) j.erase(added);  // the report's, not the verdict's
+    const proofs::Claim* c = proofs::find_claim(j["id"].get<std::string>());
+    REQUIRE(c);
+    // A claim judged in parts is written as its worst part: one of them reads it back.
+    std::vector<const proofs::Claim*> candidates{c};
+    if (c->parts)
+      for (const auto& inst : c->parts->instances)
+        for (const auto& part : inst.parts) candidates.push_back(&part.claim);
+    bool read_back = false;
+    for (const proofs::Claim* k : candidates) {
+      try {
+        const proofs::Verdict v = proofs::verdict_from_json(*k, j, c->parts.get());
+        if (proofs::to_json(*k, v) == j) read_back = true;
+      } catch (const stabgeom::Error&) {
+        // a point of another part: not this one
+      }
+      if (read_back) break;
+    }
+    CHECK(read_back);
+    parts += c->parts != nullptr;
+  }
+  CHECK(parts > 20);
+  // A name this build does not know is refused, never mapped to a default.
+  Json bad = report["claims"][0];
+  bad["strength"] = "sort-of";
+  CHECK_THROWS_AS(proofs::verdict_from_json(*proofs::find_claim(bad["id"].get<std::string>()), bad, nullptr), proofs::MalformedJson);
+}
+
+TEST_CASE("a checkpoint resumes a run with the same verdicts and judges nothing again", "[run][checkpoint]") {
+  Scratch s("run_checkpoint");
+  const run::Job job = small_job({item("nik23.stodola"), item("nik22.n5.mu2"), item("gk23.integral")});
+  run::Checkpoint first(s / "cp.json", job.options);
+  const run::Result a = run::execute(job, &first, nullptr);
+  REQUIRE(a.verdicts.size() == 3);
+  CHECK(a.verdicts[0].verdict.verdict == proofs::Outcome::refuted);
+  CHECK_FALSE(a.record.units.empty());
+  const Json stored = Json::parse(slurp(s / "cp.json"));
+  CHECK(stored["done"].size() == 3);
+  // Resumed: every verdict from the file, rebuilt and re-checked, none judged again.
+  run::Checkpoint second(s / "cp.json", job.options);
+  const run::Result b = run::execute(job, &second, nullptr);
+  CHECK(b.record.units.empty());
+  CHECK(jsons(a) == jsons(b));
+  for (std::size_t k = 0; k < 3; ++k)
+    CHECK(stabgeom::reports::verdict_text(*a.verdicts[k].claim, a.verdicts[k].verdict) ==
+          stabgeom::reports::verdict_text(*b.verdicts[k].claim, b.verdicts[k].verdict));
+  // Other options: refused, not mixed in.
+  run::Job other = job;
+  other.options.budget = 21;
+  run::Checkpoint third(s / "cp.json", other.options);
+  CHECK_THROWS_WITH(run::execute(other, &third, nullptr), Catch::Contains("written with other options"));
+}
+
+TEST_CASE("an edited checkpoint entry is refused, naming the claim", "[run][checkpoint]") {
+  Scratch s("run_checkpoint_edit");
+  const run::Job job = small_job({item("nik23.stodola")});
+  run::Checkpoint cp(s / "cp.json", job.options);
+  run::execute(job, &cp, nullptr);
+  Json j = Json::parse(slurp(s / "cp.json"));
+  j["done"]["nik23.stodola"]["json"]["verdict"] = "confirmed";
+  spit(s / "cp.json", j.dump(1));
+  run::Checkpoint edited(s / "cp.json", job.options);
+  try {
+    run::execute(job, &edited, nullptr);
+    FAIL("an edited entry was accepted");
+  } catch (const stabgeom::Error& e) {
+    CHECK(e.id() == "bad-checkpoint");
+    CHECK(std::string(e.what()).find("nik23.stodola") != std::string::npos);
+  }
+}
+
+TEST_CASE("units merged in any order give a plain run's verdict", "[run][merge]") {
+  // Rank 0 receives the units of a claim judged in parts in whatever order the ranks
+  // finish them; the combined verdict is judge_file_parts's, as in one process.
+  const proofs::FileClaim f = example("gauss_lucas.toml");
+  const std::vector<run::Item> items{{&f.claim, &f}};
+  run::Plan plan(items);
+  REQUIRE(plan.units().size() > 3);
+  const proofs::SearchOptions so{1, 20, 1, 0, nullptr, false};
+  std::vector<Json> results;
+  for (const auto& u : plan.units()) {
+    const proofs::Claim& c = plan.claim_of(u);
+    results.push_back(Json{{"ok", run::unit_result(plan.target_of(u), c, proofs::verify_search(c, so), 0)}});
+  }
+  std::vector<std::size_t> order(results.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = order.size() - 1 - k;  // last first
+  std::optional<std::size_t> done;
+  for (const std::size_t u : order) {
+    CHECK_FALSE(done);  // the claim is finished only with its last unit
+    done = plan.finished(u, results[u]);
+  }
+  REQUIRE(done == std::size_t{0});
+  const run::Rebuilt& merged = plan.combined(0);
+  const proofs::Claim* worst = nullptr;
+  const proofs::Verdict plain =
+      proofs::judge_file_parts(f, [&](const proofs::FileClaim::Part& p) { return proofs::verify_search(p.claim, so); }, worst);
+  CHECK(proofs::to_json(*merged.claim, merged.verdict) == proofs::to_json(*worst, plain));
+  // The same run through execute, in this process.
+  run::Job job = small_job(items);
+  const run::Result r = run::execute(job, nullptr, nullptr);
+  CHECK(jsons(r).front() == proofs::to_json(*worst, plain));
+}
