@@ -76,9 +76,7 @@ void add_hurwitz_command(CLI::App& app, Action& action) {
       "hurwitz", "Count the roots of c0 + c1 s + ... + cn s^n left of, on and right of the "
                  "imaginary axis, exactly");
   sub->add_flag("--json", opts->json, "Print JSON: stable, rhp, axis, lhp, degree, ...");
-  sub->add_option("--gamma", opts->gamma,
-                  "Also decide whether every root lies in Γ's region: shift:SIGMA (Re s < -SIGMA), sector:MU "
-                  "(|Im s| < MU |Re s|, Re s < 0), disc:C,R (|s - C| < R)")
+  sub->add_option("--gamma", opts->gamma, "Also decide whether every root lies in Γ's region: " + geom::gamma_help())
       ->capture_default_str();
   sub->add_option("coefficients", opts->coefficients,
                   "Coefficients c0 ... cn, ascending, exact rationals (3/2, -7, 0.125, 1e-3)");

@@ -4,6 +4,7 @@
 
 #include "cli/commands.hpp"
 #include "geom/error.hpp"
+#include "geom/gamma.hpp"
 
 namespace stabgeom::cli {
 namespace {
@@ -115,9 +116,7 @@ void add_section_options(CLI::App& sub, SectionOptions& o) {
   sub.add_option("--plane", o.plane, "Two coefficients as coordinates, e.g. a0,a1");
   sub.add_option("--coeffs", o.coeffs, "c0,...,cn ascending; the entries at the plane's indices may be _");
   sub.add_option("--section", o.section, "\"p0;p1;p2\": P = p0 + k1 p1 + k2 p2, each c0,c1,... ascending");
-  sub.add_option("--gamma", o.gamma,
-                 "The root region: hurwitz (Re s < 0), shift:SIGMA (Re s < -SIGMA), sector:MU (|Im s| < MU |Re s|, "
-                 "Re s < 0) or disc:C,R (|s - C| < R)")
+  sub.add_option("--gamma", o.gamma, "The root region: " + geom::gamma_help())
       ->capture_default_str();
 }
 

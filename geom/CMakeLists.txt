@@ -1,5 +1,7 @@
 # stabgeom_geom: the mathematics. Knows nothing of claims, NLopt or reports,
 # and must not link them.
+# The root regions Γ: one file per model and the registry (geom/gamma/registry.cpp).
+file(GLOB STABGEOM_GAMMA_MODELS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gamma/*.cpp)
 add_library(stabgeom_geom
   error.cpp
   rational.cpp
@@ -10,6 +12,7 @@ add_library(stabgeom_geom
   companion.cpp
   sector.cpp
   gamma.cpp
+  ${STABGEOM_GAMMA_MODELS}
   section.cpp
   roots.cpp
   region_exact.cpp

@@ -12,32 +12,6 @@
 namespace stabgeom::geom {
 namespace {
 
-// P(jω) = R(x) + jω I(x), x = ω²: R = c0 - c2 x + c4 x^2 - ..., I = c1 - c3 x + c5 x^2 - ...
-void split_on_axis(const Polynomial& p, Polynomial& re, Polynomial& im) {
-  std::vector<Q> r, i;
-  for (int k = 0; k <= p.degree(); ++k) {
-    const bool negate = (k / 2) % 2 == 1;
-    std::vector<Q>& target = k % 2 == 0 ? r : i;
-    target.push_back(negate ? Q(-p[k]) : p[k]);
-  }
-  re = Polynomial(std::move(r));
-  im = Polynomial(std::move(i));
-}
-
-// On the sector's upper ray s = t w, w = -1 + j mu: P(t w) = R(t) + j t I(t).
-void split_on_ray(const Polynomial& p, const Q& mu, Polynomial& re, Polynomial& im) {
-  std::vector<Q> r, i;
-  Q alpha = 1, beta = 0;  // w^k = alpha + j beta
-  for (int k = 0; k <= p.degree(); ++k) {
-    r.push_back(p[k] * alpha);
-    if (k > 0) i.push_back(p[k] * beta);
-    const Q next_alpha = -alpha - beta * mu, next_beta = alpha * mu - beta;
-    alpha = next_alpha, beta = next_beta;
-  }
-  re = Polynomial(std::move(r));
-  im = Polynomial(std::move(i));
-}
-
 std::optional<Line> line_of(const Q& c0, const Q& c1, const Q& c2) {
   if (sgn(c1) == 0 && sgn(c2) == 0) return std::nullopt;
   return Line{c1, c2, c0};
@@ -108,9 +82,9 @@ std::optional<PointQ> DDecomposition::curve_point(const Q& x) const {
 
 namespace {
 
-// The D-decomposition along the imaginary axis (gamma hurwitz) or the sector's ray.
+// The D-decomposition along the contour of Γ (the imaginary axis, the sector's ray).
 DDecomposition decompose_along(const Section& s) {
-  const bool ray = s.gamma.kind == Gamma::Kind::sector;
+  const RootRegion& region = s.gamma.region();
   const int n = s.degree();
   DDecomposition dd;
   if (n < 0) fail("degenerate-section", "section", "", "all three polynomials are zero", "a non-zero polynomial");
@@ -131,15 +105,9 @@ DDecomposition decompose_along(const Section& s) {
   dd.infinite_root = line_of(s.p0[n], s.p1[n], s.p2[n]);
 
   Polynomial re0, im0, re1, im1, re2, im2;
-  if (ray) {
-    split_on_ray(s.p0, s.gamma.a, re0, im0);
-    split_on_ray(s.p1, s.gamma.a, re1, im1);
-    split_on_ray(s.p2, s.gamma.a, re2, im2);
-  } else {
-    split_on_axis(s.p0, re0, im0);
-    split_on_axis(s.p1, re1, im1);
-    split_on_axis(s.p2, re2, im2);
-  }
+  region.split(s.p0, s.gamma.params(), re0, im0);
+  region.split(s.p1, s.gamma.params(), re1, im1);
+  region.split(s.p2, s.gamma.params(), re2, im2);
   const Polynomial det = re1 * im2 - re2 * im1;
   const Polynomial m1 = re2 * im0 - re0 * im2;  // k1 * det
   const Polynomial m2 = re0 * im1 - re1 * im0;  // k2 * det
@@ -176,8 +144,7 @@ DDecomposition decompose_along(const Section& s) {
       const Polynomial g_line = exact_quotient(g_im, g_zero);
       if (g_line.degree() > 0) dd.singular.push_back({g_line, im0, im1, im2});
       if (g_zero.degree() > 0 && has_positive_root(gcd(gcd(g_zero, re0), im0)))
-        dd.never_stable = ray ? "P(t0 (-1 + j" + stabgeom::to_string(s.gamma.a) + ")) = 0 for every point at some t0 > 0: a root on the sector's edge"
-                              : "P(jω0) = 0 for every point at some ω0 > 0: a root on the axis";
+        dd.never_stable = region.edge_root_text(s.gamma.params());
     }
   }
   return dd;
@@ -186,8 +153,9 @@ DDecomposition decompose_along(const Section& s) {
 }  // namespace
 
 DDecomposition decompose(const Section& s) {
-  if (s.gamma.kind == Gamma::Kind::hurwitz || s.gamma.kind == Gamma::Kind::sector) return decompose_along(s);
-  // Shift and disc: the Hurwitz image, whose Hurwitz region is the section's Γ-region.
+  const RootRegion& region = s.gamma.region();
+  if (region.decomposition() == RootRegion::Decomposition::along_contour) return decompose_along(s);
+  // The Hurwitz image, whose Hurwitz region is the section's Γ-region.
   const int n = s.degree();
   if (n < 0) fail("degenerate-section", "section", "", "all three polynomials are zero", "a non-zero polynomial");
   Section image = s;
@@ -195,16 +163,14 @@ DDecomposition decompose(const Section& s) {
   image.p0 = hurwitz_image(s.p0, s.gamma, n);
   image.p1 = hurwitz_image(s.p1, s.gamma, n);
   image.p2 = hurwitz_image(s.p2, s.gamma, n);
-  const std::string where = s.gamma.kind == Gamma::Kind::shift ? "P(s - " + stabgeom::to_string(s.gamma.a) + ")"
-                                                               : "the disc's Hurwitz image (1 - z)^n P(C + R(1 + z)/(1 - z))";
   if (image.degree() < n) {
     DDecomposition dd;
-    dd.never_stable = "P(" + stabgeom::to_string(Q(s.gamma.a - s.gamma.b)) + ") = 0 for every point: a root on the circle";
+    dd.never_stable = region.lost_degree_text(s.gamma.params());
     return dd;
   }
   DDecomposition dd = decompose_along(image);
-  if (dd.never_stable) dd.never_stable = "in " + where + ": " + *dd.never_stable;
-  if (s.gamma.kind == Gamma::Kind::disc) dd.degree_drop = line_of(s.p0[n], s.p1[n], s.p2[n]);
+  if (dd.never_stable) dd.never_stable = "in " + region.image_text(s.gamma.params()) + ": " + *dd.never_stable;
+  if (region.degree_drop_bounds()) dd.degree_drop = line_of(s.p0[n], s.p1[n], s.p2[n]);
   return dd;
 }
 

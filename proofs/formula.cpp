@@ -1,6 +1,8 @@
 // The claim language's parser, resolver and canonical printer (formula.hpp).
 #include "proofs/formula.hpp"
 
+#include "geom/gamma.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <optional>
@@ -501,10 +503,12 @@ void resolve_call(Node& n, Scope& scope) {
   // The root region: resolved here (its names are not functions), the rest as usual.
   Node gamma = std::move(n.args.back());
   n.args.pop_back();
-  const std::size_t want = gamma.name == "hurwitz" ? 0 : gamma.name == "disc" ? 2 : 1;
-  if (gamma.args.size() != want)
-    problem(gamma.pos, gamma.name + " with " + std::to_string(gamma.args.size()) + " arguments",
-            gamma.name == "hurwitz" ? "hurwitz()" : gamma.name == "disc" ? "disc(C, R)" : gamma.name + (gamma.name == "shift" ? "(SIGMA)" : "(MU)"));
+  const std::vector<std::string_view> params = geom::root_region_named(gamma.name)->parameters();
+  if (gamma.args.size() != params.size()) {
+    std::string usage = gamma.name + "(";
+    for (std::size_t k = 0; k < params.size(); ++k) usage += (k ? ", " : "") + std::string(params[k]);
+    problem(gamma.pos, gamma.name + " with " + std::to_string(gamma.args.size()) + " arguments", usage + ")");
+  }
   for (Node& a : gamma.args) {
     resolve(a, scope);
     need(a, Type::scalar, "the argument of " + gamma.name);
@@ -690,9 +694,7 @@ Node parse(const std::string& text) {
 }
 
 bool is_builtin(const std::string& name) { return builtin(name) != nullptr; }
-bool is_gamma_name(const std::string& name) {
-  return name == "hurwitz" || name == "shift" || name == "sector" || name == "disc";
-}
+bool is_gamma_name(const std::string& name) { return geom::root_region_named(name) != nullptr; }
 
 const Node* gamma_argument(const Node& call) {
   if (call.kind != Node::Kind::call || !is_region_predicate(call.name) || call.args.empty()) return nullptr;

@@ -522,21 +522,18 @@ Truth Exact::call_truth(const Node& n) {
 
 geom::Gamma Exact::gamma_of(const Node& call) {
   const Node* g = gamma_argument(call);
-  if (!g || g->name == "hurwitz") return geom::Gamma::hurwitz();
+  if (!g) return geom::Gamma::hurwitz();
   std::vector<Q> v;
   for (const Node& a : g->args) {
     const Enclosure e = scalar(a);
     if (!e.exact()) throw Undecided{};
     v.push_back(e.lo);
   }
-  const std::string place = "claim file: " + print(*g);
-  if (g->name == "shift") return geom::Gamma::shift(v[0]);
-  if (g->name == "sector") {
-    if (sgn(v[0]) <= 0) fail("bad-gamma", place, stabgeom::to_string(v[0]), "the sector's slope MU must be positive", "MU > 0");
-    return geom::Gamma::sector(v[0]);
-  }
-  if (sgn(v[1]) <= 0) fail("bad-gamma", place, stabgeom::to_string(v[1]), "the disc's radius R must be positive", "R > 0");
-  return geom::Gamma::disc(v[0], v[1]);
+  // The region's own check: bad-gamma with the values it read (sector(c - 1) at c = 1/2).
+  const geom::RootRegion& region = *geom::root_region_named(g->name);
+  std::string values;
+  for (const Q& q : v) values += (values.empty() ? "" : ", ") + stabgeom::to_string(q);
+  return geom::Gamma(region, std::move(v), "claim file: " + print(*g), g->name + "(" + values + ")");
 }
 
 std::string Exact::region_key(const Node& call) {

@@ -181,16 +181,7 @@ struct LineNames {
   std::string zero_root, infinite_root;
 };
 LineNames line_names(const geom::Gamma& g) {
-  switch (g.kind) {
-    case geom::Gamma::Kind::shift:
-      return {"a root at s = " + to_string(Q(-g.a)), "the degree drops (a root at infinity)"};
-    case geom::Gamma::Kind::disc:
-      return {"a root at s = " + to_string(Q(g.a + g.b)), "a root at s = " + to_string(Q(g.a - g.b))};
-    case geom::Gamma::Kind::sector:
-      return {"a root at s = 0 (the sector's vertex)", "the degree drops (a root at infinity)"};
-    case geom::Gamma::Kind::hurwitz: break;
-  }
-  return {"a root at s = 0", "the degree drops (a root at infinity)"};
+  return {g.region().zero_root_text(g.params()), g.region().infinite_root_text(g.params())};
 }
 
 struct LegendItem {

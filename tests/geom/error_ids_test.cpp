@@ -31,7 +31,7 @@ TEST_CASE("every error id thrown is in the one table and in the README", "[error
   std::set<std::string> thrown;
   const std::regex call(R"re(\b(?:fail|Error)\("([a-z0-9-]+)")re");
   const std::filesystem::path root = STABGEOM_SOURCE_DIR;
-  for (const char* layer : {"geom", "proofs", "reports", "cli", "aero", "tools"})
+  for (const char* layer : {"geom", "proofs", "reports", "run", "cli", "aero", "tools"})
     for (const auto& f : std::filesystem::recursive_directory_iterator(root / layer)) {
       const auto ext = f.path().extension();
       if (ext != ".cpp" && ext != ".hpp") continue;

@@ -1,0 +1,18 @@
+// The registry of root regions: one line per model (hurwitz first: the default). A new Γ is
+// a new file in this folder and its line here; --gamma, the claim language and the help
+// texts read their names from this list.
+#include "geom/gamma/model.hpp"
+
+namespace stabgeom::geom {
+
+const std::vector<const RootRegion*>& root_regions() {
+  static const std::vector<const RootRegion*> all = {
+      &gamma::hurwitz(),
+      &gamma::shift(),
+      &gamma::sector(),
+      &gamma::disc(),
+  };
+  return all;
+}
+
+}  // namespace stabgeom::geom
