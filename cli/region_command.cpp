@@ -64,13 +64,13 @@ int run_region(const RegionOptions& o, std::ostream& out) {
   j["components"] = t.components;
   j["unbounded"] = t.unbounded;
   const geom::ConvexityVerdict& cv = r.convexity;
-  if (cv.convex) j["convex"] = *cv.convex;
+  if (const auto convex = decided(cv.convex)) j["convex"] = *convex;
   else if (r.nonconvexity) j["convex"] = false;
   else j["convex"] = nullptr;
   nlohmann::ordered_json conv;
   // exact: decided from the boundary structure; certificate: only the sampled search's
   // certificate decides; sampled: nothing decided, no violation found.
-  conv["strength"] = cv.convex ? "exact" : r.nonconvexity ? "certificate" : "sampled";
+  conv["strength"] = is_decided(cv.convex) ? "exact" : r.nonconvexity ? "certificate" : "sampled";
   conv["reason"] = cv.reason;
   if (cv.where) conv["where"] = {cv.where->first, cv.where->second};
   conv["arcs"] = cv.arcs;
@@ -85,9 +85,9 @@ int run_region(const RegionOptions& o, std::ostream& out) {
                            {"recheck_stable_p", hurwitz_command(s, n.p)},
                            {"recheck_stable_q", hurwitz_command(s, n.q)},
                            {"recheck_unstable", hurwitz_command(s, n.between)}};
-  } else if (cv.convex == false) {
+  } else if (cv.convex == Truth::no) {
     conv["note"] = "not convex (exact); no rational certificate was constructed";
-  } else if (!cv.convex) {
+  } else if (!is_decided(cv.convex)) {
     conv["note"] = "not decided exactly; no violation found by sampling (not a proof)";
   }
   j["convexity"] = conv;
@@ -172,12 +172,12 @@ int run_region(const RegionOptions& o, std::ostream& out) {
         << "] (exact extremes, rounded)\n";
   for (const auto& w : t.component_witnesses)
     out << "  stable witness (" << to_string(w.first) << ", " << to_string(w.second) << "): " << hurwitz_command(s, w) << '\n';
-  if (cv.convex == true && !t.empty) out << "convex (exact): " << cv.reason << '\n';
-  if (cv.convex == false) out << "not convex (exact): " << cv.reason << '\n';
+  if (certainly(cv.convex) && !t.empty) out << "convex (exact): " << cv.reason << '\n';
+  if (cv.convex == Truth::no) out << "not convex (exact): " << cv.reason << '\n';
   if (r.nonconvexity)
     out << "  certificate: (" << to_string(r.nonconvexity->between.first) << ", "
         << to_string(r.nonconvexity->between.second) << ") is unstable between two stable points\n";
-  if (!cv.convex && !r.nonconvexity)
+  if (!is_decided(cv.convex) && !r.nonconvexity)
     out << "convexity: not decided exactly (" << cv.reason << "); no violation in " << r.segments_checked
         << " sampled segments (not a proof)\n";
   if (area_known) out << "  area " << total_area << " (polygon with exact vertices on the boundary)\n";

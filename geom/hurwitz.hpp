@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "geom/polynomial.hpp"
+#include "geom/uncertain.hpp"
 
 namespace stabgeom::geom {
 
@@ -96,12 +97,12 @@ bool is_hurwitz(const Polynomial& p);
 // p0 + k1 p1 + k2 p2 at many rational points (grids, segment checks, pictures): the
 // coefficients' enclosures are built once, and each point's polynomial is enclosed from
 // them without exact arithmetic. is_hurwitz_at answers whether the point's polynomial has
-// degree max(deg p0, deg p1, deg p2) and is Hurwitz; nullopt where the intervals leave
+// degree max(deg p0, deg p1, deg p2) and is Hurwitz; unknown where the intervals leave
 // that open (then ask the exact test, e.g. Section::is_stable_at). Never wrong.
 class AffineHurwitzFilter {
  public:
   AffineHurwitzFilter(const Polynomial& p0, const Polynomial& p1, const Polynomial& p2);
-  std::optional<bool> is_hurwitz_at(const Q& k1, const Q& k2) const;
+  Truth is_hurwitz_at(const Q& k1, const Q& k2) const;
 
  private:
   int degree_;

@@ -381,9 +381,9 @@ AffineHurwitzFilter::AffineHurwitzFilter(const Polynomial& p0, const Polynomial&
     }
 }
 
-std::optional<bool> AffineHurwitzFilter::is_hurwitz_at(const Q& k1, const Q& k2) const {
+Truth AffineHurwitzFilter::is_hurwitz_at(const Q& k1, const Q& k2) const {
   double k1_lo = 0, k1_hi = 0, k2_lo = 0, k2_hi = 0;
-  if (!usable_ || !to_enclosure(k1, k1_lo, k1_hi) || !to_enclosure(k2, k2_lo, k2_hi)) return std::nullopt;
+  if (!usable_ || !to_enclosure(k1, k1_lo, k1_hi) || !to_enclosure(k2, k2_lo, k2_hi)) return Truth::unknown;
   std::array<double, kMaxFloatingDegree + 1> lo, hi;
   const std::size_t size = static_cast<std::size_t>(degree_) + 1;
   {
@@ -392,15 +392,16 @@ std::optional<bool> AffineHurwitzFilter::is_hurwitz_at(const Q& k1, const Q& k2)
     const double* e = enclosures_.data();
     for (std::size_t k = 0; k < size; ++k, e += 6) {
       const Interval c = Interval(e[0], e[1]) + x * Interval(e[2], e[3]) + y * Interval(e[4], e[5]);
-      if (!(std::isfinite(c.inf()) && std::isfinite(c.sup()))) return std::nullopt;
+      if (!(std::isfinite(c.inf()) && std::isfinite(c.sup()))) return Truth::unknown;
       lo[k] = c.inf();
       hi[k] = c.sup();
     }
   }
   // Degree N at the point, certainly; otherwise (or with a zero polynomial) ask exactly.
-  if (lo[size - 1] <= 0.0 && hi[size - 1] >= 0.0) return std::nullopt;
+  if (lo[size - 1] <= 0.0 && hi[size - 1] >= 0.0) return Truth::unknown;
   RootCounts r;
-  return verdict_of(certify_double({lo.data(), size}, {hi.data(), size}, Ask::yes_no, r), r);
+  const std::optional<bool> v = verdict_of(certify_double({lo.data(), size}, {hi.data(), size}, Ask::yes_no, r), r);
+  return v ? truth(*v) : Truth::unknown;
 }
 
 bool is_hurwitz(const Polynomial& p) { return is_hurwitz_certified(p, IntervalView(p)).hurwitz; }

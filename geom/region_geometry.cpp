@@ -251,18 +251,18 @@ ConvexityVerdict decide_convexity(const Section& section, const DDecomposition& 
   ConvexityVerdict v;
   v.strength = "exact";
   if (topology.never_stable || topology.empty) {
-    v.convex = true;
+    v.convex = Truth::yes;
     v.reason = "the region is empty (the empty set is convex)";
     return v;
   }
   if (topology.components > 1) {
-    v.convex = false;
+    v.convex = Truth::no;
     v.reason = std::to_string(topology.components) + " connected components (a convex set is connected)";
     return v;
   }
   if (!dd.has_curve()) {
     // Every boundary piece is a whole line, so each face is an intersection of half-planes.
-    v.convex = true;
+    v.convex = Truth::yes;
     v.reason = "one component, bounded by whole lines only (a face of a line arrangement is convex)";
     return v;
   }
@@ -274,7 +274,7 @@ ConvexityVerdict decide_convexity(const Section& section, const DDecomposition& 
   const ComponentBoundary& cb = b.components.front();
   const Tangent tg(dd);
   auto fail_at = [&](const std::string& why, const std::optional<PointQ>& where) {
-    v.convex = false;
+    v.convex = Truth::no;
     v.reason = why;
     if (where) v.where = std::pair{to_double(where->first), to_double(where->second)};
   };
@@ -294,7 +294,7 @@ ConvexityVerdict decide_convexity(const Section& section, const DDecomposition& 
     ++v.arcs;
     const CurvePiece& p = b.pieces[static_cast<std::size_t>(it.piece)];
     const int turn = it.forward ? p.curvature : -p.curvature;
-    if (turn < 0 && !v.convex.has_value()) {
+    if (turn < 0 && !is_decided(v.convex)) {
       fail_at("the D-curve bends away from the region on x in (" + stabgeom::to_string(p.lo) + ", " +
                   (p.hi ? stabgeom::to_string(*p.hi) : std::string("inf")) + ")",
               dd.curve_point(p.mid));
@@ -320,7 +320,7 @@ ConvexityVerdict decide_convexity(const Section& section, const DDecomposition& 
       continue;
     }
     if (t.cross > 0 || (t.cross == 0 && t.dot > 0)) continue;
-    if (v.convex.has_value()) continue;
+    if (is_decided(v.convex)) continue;
     const auto pa = probe(a, b, dd, tg, false, fraction(1, 1 << 20));
     fail_at(t.cross < 0 ? "a reflex corner of the boundary (the walk turns right)"
                         : "a cusp of the boundary (the walk turns back)",
@@ -331,14 +331,14 @@ ConvexityVerdict decide_convexity(const Section& section, const DDecomposition& 
       if (x && y) v.certificate = offset_certificate(section, *x, *y);
     }
   }
-  if (v.convex.has_value()) return v;
+  if (is_decided(v.convex)) return v;
   if (v.undecided_corners > 0) {
     v.strength = "undecided";
     v.reason = std::to_string(v.undecided_corners) + " of " + std::to_string(v.corners) +
                " corner(s) could not be decided exactly (tangential contact, or an irrational line)";
     return v;
   }
-  v.convex = true;
+  v.convex = Truth::yes;
   v.reason = "one component without holes; all " + std::to_string(v.arcs) + " curve arc(s) bend towards it and all " +
              std::to_string(v.corners) + " corner(s) turn towards it (locally convex and connected, so convex)";
   return v;

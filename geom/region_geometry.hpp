@@ -27,6 +27,7 @@
 
 #include "geom/curve.hpp"
 #include "geom/region.hpp"
+#include "geom/uncertain.hpp"
 
 namespace stabgeom::geom {
 
@@ -40,7 +41,7 @@ struct NonConvexity {
 std::optional<NonConvexity> midpoint_certificate(const Section& s, const PointQ& p, const PointQ& q);
 
 struct ConvexityVerdict {
-  std::optional<bool> convex;  // null: not decided exactly (see undecided_corners)
+  Truth convex = Truth::unknown;  // unknown: not decided exactly (see undecided_corners)
   // "exact" (every arc and corner decided exactly), or "undecided" when some corners
   // could not be settled (then convex is null unless a violation was found elsewhere).
   std::string strength;

@@ -180,7 +180,7 @@ RegionSummary summarise_region(const Section& section, const SummaryOptions& o) 
     ++r.segments_checked;
     r.nonconvexity = check_segment(probe, stable[a], stable[b], 8);
   }
-  if (r.nonconvexity && r.convexity.convex == true)
+  if (r.nonconvexity && certainly(r.convexity.convex))
     throw InternalError("summarise_region: a non-convexity certificate for a region decided convex");
   if (r.convexity.certificate) r.nonconvexity = r.convexity.certificate;
   return r;

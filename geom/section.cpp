@@ -69,7 +69,7 @@ StabilityProbe::StabilityProbe(const Section& section) : section_(section) {
 
 bool StabilityProbe::is_stable_at(const Q& k1, const Q& k2) const {
   if (filter_)
-    if (const std::optional<bool> stable = filter_->is_hurwitz_at(k1, k2)) return *stable;
+    if (const std::optional<bool> stable = decided(filter_->is_hurwitz_at(k1, k2))) return *stable;
   return section_.is_stable_at(k1, k2);
 }
 

@@ -18,6 +18,7 @@
 
 #include "geom/rational.hpp"
 #include "geom/section.hpp"
+#include "geom/uncertain.hpp"
 
 namespace stabgeom::proofs {
 
@@ -52,8 +53,8 @@ struct Point {
 };
 
 // Three-valued: decided true, decided false, or not decided by the exact checks (and why).
-enum class Truth { yes, no, unknown };
-inline Truth truth(bool b) { return b ? Truth::yes : Truth::no; }
+using stabgeom::Truth;
+using stabgeom::truth;
 // "true", "false", "unknown"; the inverse is nullopt for a name that is none.
 std::string_view to_string(Truth t);
 std::optional<Truth> truth_named(std::string_view name);

@@ -515,7 +515,7 @@ Truth Exact::call_truth(const Node& n) {
     if (f == "region_empty") return proofs::truth(r.topology.empty);
     if (f == "region_bounded") return proofs::truth(!r.topology.empty && !r.topology.unbounded);
     if (f == "region_convex")
-      return r.topology.empty ? Truth::yes : r.convexity.convex ? proofs::truth(*r.convexity.convex) : Truth::unknown;
+      return r.topology.empty ? Truth::yes : r.convexity.convex;
   }
   fail("bad-claim-file", "claim file", print(n), "not a predicate", "");  // unreachable after resolve
 }

@@ -40,8 +40,11 @@ struct Poly {
   std::vector<z3::expr> c;  // ascending; the top ones may vanish at a point
   z3::expr ok;
 };
+// A formula's three-valued truth (stabgeom::Truth) as two solver terms over the free
+// variables: where it is definitely true, where definitely false (neither: undecided). A
+// symbolic encoding of Truth, not a value of it.
 struct Truth3 {
-  z3::expr yes, no;  // definitely true, definitely false (both false: undecided)
+  z3::expr yes, no;
 };
 
 class Encoder {

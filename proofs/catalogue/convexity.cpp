@@ -13,7 +13,7 @@ Evaluation convexity_at(const Point& p) {
   const PlaneRegion r = plane_region(a, 0, 1, true);
   Evaluation e;
   const auto& v = r.convexity;
-  e.conclusion = v.convex ? truth(*v.convex) : Truth::unknown;
+  e.conclusion = v.convex;
   e.detail = "n = " + std::to_string(n) + ", " + describe(a) + ": " + v.reason + " (" + v.strength + ")";
   e.witnesses.push_back(region_witness(r, a, 0, 1));
   plot_plane(e, a, 0, 1, false);

@@ -126,7 +126,7 @@ Claim sec2b_nonconvex() {
     const auto v = geom::decide_convexity(s, r.decomposition(), r.topology(), r.boundary());
     Evaluation e;
     e.hypothesis = truth(!r.topology().empty);
-    e.conclusion = v.convex ? truth(!*v.convex) : Truth::unknown;
+    e.conclusion = !v.convex;
     e.detail = v.reason + " (" + v.strength + ")";
     if (v.certificate) {
       auto at = [&](const geom::PointQ& q) {

@@ -198,18 +198,18 @@ TEST_CASE("convexity of Γ-regions is decided exactly, vertical D-curves and end
   // The Schur triangle of z^2 + a1 z + a0: its D-curve is the vertical segment a0 = 1 (a
   // constant coordinate), which ends at x = inf in the corner (1, 2) where the root -1 is.
   const auto triangle = convexity(plane({Q(0), Q(0), Q(1)}, 0, 1, Gamma::disc(Q(0), Q(1))));
-  CHECK(triangle.convex == std::optional<bool>(true));
+  CHECK(triangle.convex == stabgeom::Truth::yes);
   CHECK(triangle.corners == 3);
   CHECK(triangle.undecided_corners == 0);
   // The Hurwitz quadrant of s^2 + a1 s + a0: a horizontal D-curve on a1 = 0.
-  CHECK(convexity(plane({Q(0), Q(0), Q(1)}, 0, 1, Gamma::hurwitz())).convex == std::optional<bool>(true));
+  CHECK(convexity(plane({Q(0), Q(0), Q(1)}, 0, 1, Gamma::hurwitz())).convex == stabgeom::Truth::yes);
   // Jury's cubic slice with a2 = 1/2: the intersection of two half-planes, a strip, the
   // region under a concave arc and the region over a convex one.
   CHECK(convexity(plane({Q(0), Q(0), fraction(1, 2), Q(1)}, 0, 1, Gamma::disc(Q(0), Q(1)))).convex ==
-        std::optional<bool>(true));
+        stabgeom::Truth::yes);
   // The sector region of quadratics lies over a concave arc (a1 = 2 sqrt(a0 / (1 + mu^2))).
   const auto sector = convexity(plane({Q(0), Q(0), Q(1)}, 0, 1, Gamma::sector(Q(1))));
-  CHECK(sector.convex == std::optional<bool>(false));
+  CHECK(sector.convex == stabgeom::Truth::no);
   REQUIRE(sector.certificate);
   const Section s = plane({Q(0), Q(0), Q(1)}, 0, 1, Gamma::sector(Q(1)));
   CHECK(s.is_stable_at(sector.certificate->p.first, sector.certificate->p.second));

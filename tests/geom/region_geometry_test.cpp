@@ -48,8 +48,7 @@ TEST_CASE("the n = 4 region is convex, exactly, and its polygon is inscribed", "
   // a1 = a3 x, a0 = a2 x - a4 x^2 with a2 = 11, a3 = 6, a4 = 1: a parabolic segment of
   // area a3 a2^3 / (6 a4^2) = 1331 (the integral of a0 da1 over x in (0, a2 / a4)).
   const Analysed a = analyse(coefficient_plane_of({Q(0), Q(0), Q(11), Q(6), Q(1)}, 0, 1));
-  REQUIRE(a.convexity.convex.has_value());
-  CHECK(*a.convexity.convex);
+  CHECK(a.convexity.convex == stabgeom::Truth::yes);
   CHECK(a.convexity.strength == "exact");
   CHECK(a.convexity.undecided_corners == 0);
   const auto polys = geom::polygonal_region(a.dd, a.boundary, {4000});
@@ -74,8 +73,7 @@ TEST_CASE("the n = 4 region is convex, exactly, and its polygon is inscribed", "
 
 TEST_CASE("the n = 3 wedge is convex and unbounded: no polygon", "[geom][region][convexity]") {
   const Analysed a = analyse(coefficient_plane_of({Q(0), Q(0), Q(2), Q(1)}, 0, 1));
-  REQUIRE(a.convexity.convex.has_value());
-  CHECK(*a.convexity.convex);
+  CHECK(a.convexity.convex == stabgeom::Truth::yes);
   const auto polys = geom::polygonal_region(a.dd, a.boundary, {});
   REQUIRE(polys.size() == 1);
   CHECK_FALSE(polys[0]);
@@ -89,8 +87,7 @@ TEST_CASE("a section by a1 = a2 a3 / (4 a4) is not convex, with a certificate", 
   s.p2 = Polynomial({Q(0), Q(1), Q(2)});
   const Analysed a = analyse(s);
   REQUIRE(a.topology.components == 1);
-  REQUIRE(a.convexity.convex.has_value());
-  CHECK_FALSE(*a.convexity.convex);
+  CHECK(a.convexity.convex == stabgeom::Truth::no);
   REQUIRE(a.convexity.certificate);
   check_certificate(s, *a.convexity.certificate);
 }
@@ -100,11 +97,9 @@ TEST_CASE("two components are not convex; an empty region is", "[geom][region][c
   two.p1 = Polynomial({Q(1), Q(0), Q(1)});
   two.p2 = Polynomial({Q(0), Q(1)});
   const Analysed a = analyse(two);
-  REQUIRE(a.convexity.convex.has_value());
-  CHECK_FALSE(*a.convexity.convex);
+  CHECK(a.convexity.convex == stabgeom::Truth::no);
   const Analysed e = analyse(coefficient_plane_of({Q(0), Q(0), Q(0), Q(1)}, 0, 1));
-  REQUIRE(e.convexity.convex.has_value());
-  CHECK(*e.convexity.convex);
+  CHECK(e.convexity.convex == stabgeom::Truth::yes);
 }
 
 TEST_CASE("exact convexity agrees with a random segment search", "[geom][region][convexity][random]") {
@@ -122,9 +117,9 @@ TEST_CASE("exact convexity agrees with a random segment search", "[geom][region]
     if (round % 3 == 2) s.p2 = s.p2 + Polynomial({Q(0), Q(0), positive()});  // a2 tied to a1
     const Analysed a = analyse(s);
     INFO("round " << round << ", reason: " << a.convexity.reason);
-    if (!a.convexity.convex) continue;
+    if (!is_decided(a.convexity.convex)) continue;
     ++decided;
-    if (!*a.convexity.convex) {
+    if (a.convexity.convex == stabgeom::Truth::no) {
       if (a.convexity.certificate) check_certificate(s, *a.convexity.certificate);
       continue;
     }

@@ -150,7 +150,7 @@ TEST_CASE("exact membership agrees with the stability test on 10^4 random points
     int stable = 0, disagreements = 0, filtered = 0;
     for (std::size_t i = 0; i < pts.size(); ++i) {
       const bool exact = inst.s.is_stable_at(pts[i].first, pts[i].second);
-      const std::optional<bool> fast = filter.is_hurwitz_at(pts[i].first, pts[i].second);
+      const std::optional<bool> fast = decided(filter.is_hurwitz_at(pts[i].first, pts[i].second));
       stable += exact;
       filtered += fast.has_value();
       if (exact != inside[i] || exact != probe.is_stable_at(pts[i].first, pts[i].second) ||
