@@ -63,7 +63,10 @@ include(cmake/Version.cmake)
 # Warnings for our own targets only.
 add_library(stabgeom_warnings INTERFACE)
 # -Wno-restrict: GCC 12 reports false positives inside std::string's operator+ (GCC PR 105329).
-target_compile_options(stabgeom_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
+# -Werror=switch: a switch over a closed enum (a built-in of the claim language, a Method, a
+# root region's decomposition) that misses a value does not compile.
+target_compile_options(stabgeom_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Werror=switch
+                       $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 
 add_subdirectory(geom)
 add_subdirectory(aero)

@@ -26,6 +26,6 @@ constexpr Truth operator&(Truth a, Truth b) {
   if (a == Truth::no || b == Truth::no) return Truth::no;
   return a == Truth::yes && b == Truth::yes ? Truth::yes : Truth::unknown;
 }
-constexpr Truth operator|(Truth a, Truth b) { return !(!a & !b); }
+constexpr Truth operator|(Truth a, Truth b) { return !((!a) & (!b)); }
 
 }  // namespace stabgeom

@@ -1,6 +1,7 @@
 // The claim language's parser, resolver and canonical printer (formula.hpp).
 #include "proofs/formula.hpp"
 
+#include "geom/error.hpp"
 #include "geom/gamma.hpp"
 
 #include <algorithm>
@@ -359,55 +360,64 @@ class Parser {
 
 // ---- Built-in functions ----
 
-struct Builtin {
-  const char* name;
-  std::vector<Type> args;  // polynomial arguments may be omitted where the default applies
-  Type result;
-  bool region = false;
-};
+using B = BuiltinId;
+using T = Type;
+
+}  // namespace
 
 const std::vector<Builtin>& builtins() {
+  // id, name, arguments, result, region (needs a plane or section; no margin), z3.
   static const std::vector<Builtin> b = {
-      {"stable", {Type::polynomial}, Type::boolean},
-      {"schur_stable", {Type::polynomial}, Type::boolean},
-      {"sector_stable", {Type::polynomial, Type::scalar}, Type::boolean},
-      {"shifted_stable", {Type::polynomial, Type::scalar}, Type::boolean},
-      {"real_simple_roots", {Type::polynomial}, Type::boolean},
-      {"interlaced", {Type::polynomial, Type::polynomial}, Type::boolean},
-      {"rhp_roots", {Type::polynomial}, Type::scalar},
-      {"axis_roots", {Type::polynomial}, Type::scalar},
-      {"lhp_roots", {Type::polynomial}, Type::scalar},
-      {"degree", {Type::polynomial}, Type::scalar},
-      {"diff", {Type::polynomial}, Type::polynomial},
-      {"coeff", {Type::polynomial, Type::integer}, Type::scalar},
-      {"floor", {Type::integer}, Type::integer},
-      {"sum", {}, Type::scalar},
-      {"prod", {}, Type::scalar},
-      {"all", {}, Type::boolean},
-      {"any", {}, Type::boolean},
-      {"region_empty", {Type::polynomial}, Type::boolean, true},
-      {"region_convex", {Type::polynomial}, Type::boolean, true},
-      {"region_bounded", {Type::polynomial}, Type::boolean, true},
-      {"region_components", {Type::polynomial}, Type::scalar, true},
-      {"curve_self_intersections", {Type::polynomial}, Type::scalar, true},
-      {"curve_cusps", {Type::polynomial}, Type::scalar, true},
-      {"sup_k1", {Type::polynomial}, Type::scalar, true},
-      {"inf_k1", {Type::polynomial}, Type::scalar, true},
-      {"sup_k2", {Type::polynomial}, Type::scalar, true},
-      {"inf_k2", {Type::polynomial}, Type::scalar, true},
+      {B::stable, "stable", {T::polynomial}, T::boolean, false, true},
+      {B::schur_stable, "schur_stable", {T::polynomial}, T::boolean, false, true},
+      {B::sector_stable, "sector_stable", {T::polynomial, T::scalar}, T::boolean, false, true},
+      {B::shifted_stable, "shifted_stable", {T::polynomial, T::scalar}, T::boolean, false, true},
+      {B::real_simple_roots, "real_simple_roots", {T::polynomial}, T::boolean, false, true},
+      {B::interlaced, "interlaced", {T::polynomial, T::polynomial}, T::boolean, false, true},
+      {B::rhp_roots, "rhp_roots", {T::polynomial}, T::scalar, false, false},
+      {B::axis_roots, "axis_roots", {T::polynomial}, T::scalar, false, false},
+      {B::lhp_roots, "lhp_roots", {T::polynomial}, T::scalar, false, false},
+      {B::degree, "degree", {T::polynomial}, T::scalar, false, true},
+      {B::diff, "diff", {T::polynomial}, T::polynomial, false, true},
+      {B::coeff, "coeff", {T::polynomial, T::integer}, T::scalar, false, true},
+      {B::floor, "floor", {T::integer}, T::integer, false, true},
+      {B::sum, "sum", {}, T::scalar, false, true},
+      {B::prod, "prod", {}, T::scalar, false, true},
+      {B::all, "all", {}, T::boolean, false, true},
+      {B::any, "any", {}, T::boolean, false, true},
+      {B::region_empty, "region_empty", {T::polynomial}, T::boolean, true, true},
+      {B::region_convex, "region_convex", {T::polynomial}, T::boolean, true, false},
+      {B::region_bounded, "region_bounded", {T::polynomial}, T::boolean, true, false},
+      {B::region_components, "region_components", {T::polynomial}, T::scalar, true, false},
+      {B::curve_self_intersections, "curve_self_intersections", {T::polynomial}, T::scalar, true, false},
+      {B::curve_cusps, "curve_cusps", {T::polynomial}, T::scalar, true, false},
+      {B::sup_k1, "sup_k1", {T::polynomial}, T::scalar, true, false},
+      {B::inf_k1, "inf_k1", {T::polynomial}, T::scalar, true, false},
+      {B::sup_k2, "sup_k2", {T::polynomial}, T::scalar, true, false},
+      {B::inf_k2, "inf_k2", {T::polynomial}, T::scalar, true, false},
   };
   return b;
 }
 
-const Builtin* builtin(const std::string& name) {
+const Builtin& builtin_of(BuiltinId id) {
+  for (const auto& b : builtins())
+    if (b.id == id) return b;
+  throw InternalError("no built-in with this id");
+}
+
+const Builtin* builtin_named(std::string_view name) {
   for (const auto& b : builtins())
     if (name == b.name) return &b;
   return nullptr;
 }
 
+namespace {
+
+const Builtin* builtin(const std::string& name) { return builtin_named(name); }
+
 std::string signature(const Builtin& b) {
-  if (std::string(b.name) == "sum" || std::string(b.name) == "prod") return std::string(b.name) + "(expression, k, lo, hi)";
-  if (std::string(b.name) == "all" || std::string(b.name) == "any") return std::string(b.name) + "(formula, k, lo, hi)";
+  if (b.id == B::sum || b.id == B::prod) return std::string(b.name) + "(expression, k, lo, hi)";
+  if (b.id == B::all || b.id == B::any) return std::string(b.name) + "(formula, k, lo, hi)";
   std::string s = std::string(b.name) + "(";
   for (std::size_t i = 0; i < b.args.size(); ++i)
     s += (i ? ", " : "") + std::string(b.args[i] == Type::polynomial ? "P" : b.args[i] == Type::integer ? "k" : "x");
@@ -535,8 +545,9 @@ void resolve_call_plain(Node& n, Scope& scope) {
     for (const auto& f : builtins()) names += (names.empty() ? "" : ", ") + std::string(f.name);
     problem(n.pos, "no function \"" + n.name + "\"", "a named polynomial or one of " + names);
   }
-  if (n.name == "sum" || n.name == "prod" || n.name == "all" || n.name == "any") {
-    const bool quantifier = n.name == "all" || n.name == "any";
+  n.builtin = b->id;
+  if (b->id == B::sum || b->id == B::prod || b->id == B::all || b->id == B::any) {
+    const bool quantifier = b->id == B::all || b->id == B::any;
     if (n.args.size() != 4 || n.args[1].kind != Node::Kind::name)
       problem(n.pos, n.name + " takes " + (quantifier ? "a formula" : "an expression") + ", an index name and two bounds",
               signature(*b));
@@ -718,10 +729,11 @@ void integer_context_names(const Node& n, std::vector<std::string>& out) {
   auto all = [&](const Node& m) { names_in(m, out); };
   if (n.kind == Node::Kind::pow) all(n.args[1]);
   if (n.kind == Node::Kind::index) all(n.args[0]);
-  if (n.kind == Node::Kind::call && (n.name == "sum" || n.name == "prod" || n.name == "all" || n.name == "any") &&
-      n.args.size() == 4)
+  // (on the unresolved tree: looked up by name)
+  const Builtin* b = n.kind == Node::Kind::call ? builtin_named(n.name) : nullptr;
+  if (b && (b->id == B::sum || b->id == B::prod || b->id == B::all || b->id == B::any) && n.args.size() == 4)
     all(n.args[2]), all(n.args[3]);
-  if (n.kind == Node::Kind::call && n.name == "coeff" && n.args.size() == 2) all(n.args[1]);
+  if (b && b->id == B::coeff && n.args.size() == 2) all(n.args[1]);
   for (const Node& a : n.args) integer_context_names(a, out);
 }
 

@@ -45,6 +45,33 @@ std::string_view to_string(Type t);
 
 enum class Rel { lt, le, gt, ge, eq, ne };
 
+// The built-in functions of the claim language. resolve() looks a call's name up once and
+// stores its id in the Node; every evaluator (exact, floating margin, Z3, QEPCAD B)
+// switches on the id, compiled with -Werror=switch, so a new function is a compile error
+// at every evaluator that has no case for it.
+enum class BuiltinId {
+  none,  // not a built-in: a named polynomial called, or not resolved yet
+  stable, schur_stable, sector_stable, shifted_stable, real_simple_roots, interlaced,
+  rhp_roots, axis_roots, lhp_roots, degree, diff, coeff, floor, sum, prod, all, any,
+  region_empty, region_convex, region_bounded, region_components, curve_self_intersections, curve_cusps,
+  sup_k1, inf_k1, sup_k2, inf_k2,
+};
+
+// What a built-in is: its name, argument and result types, and which evaluations it has
+// beyond the exact one, in one table (formula.cpp). `region`: it needs a plane or a
+// section, and has no floating margin (a claim that uses one is sampled, not searched);
+// `z3`: it has an encoding for the decision procedures (QEPCAD B takes the same negation,
+// except conditional terms such as degree's); a part that uses a function without one is
+// "unsupported" there and keeps its sampling verdict.
+struct Builtin {
+  BuiltinId id = BuiltinId::none;
+  const char* name = "";
+  std::vector<Type> args;  // polynomial arguments may be omitted where a default applies
+  Type result = Type::scalar;
+  bool region = false;
+  bool z3 = false;
+};
+
 // What a resolved name stands for.
 enum class Ref {
   none,        // not resolved (yet)
@@ -73,6 +100,7 @@ struct Node {
   Type type = Type::scalar;
   Ref ref = Ref::none;
   std::size_t slot = 0;
+  BuiltinId builtin = BuiltinId::none;  // a call of a built-in function
 };
 
 // A syntax error or a type error: where (an offset into the text), why, what was expected.
@@ -113,7 +141,10 @@ struct Scope {
   bool has_section = false;  // region predicates without an argument use the [section]
 };
 
-// The built-in functions, each with its argument types and result type.
+// The built-in functions, in the table's order; the one with an id, or with a name (null).
+const std::vector<Builtin>& builtins();
+const Builtin& builtin_of(BuiltinId id);
+const Builtin* builtin_named(std::string_view name);
 bool is_builtin(const std::string& name);
 // Region and curve predicates: they need a plane or a section, and have no floating view.
 bool is_region_predicate(const std::string& name);

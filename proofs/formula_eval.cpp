@@ -16,6 +16,7 @@ namespace stabgeom::proofs::formula {
 namespace {
 
 using K = Node::Kind;
+using B = BuiltinId;
 
 // Exact values stay below this many bits (an "absurd size" guard: a^256 nested twice).
 constexpr std::size_t kMaxBits = 1 << 16;
@@ -224,8 +225,40 @@ Exact::Enclosure Exact::scalar(const Node& n) {
         if (!x.exact()) throw Undecided{};
         return exact(value_at(polynomial_of_slot(n.slot), x.lo));
       }
-      if (n.name == "sum" || n.name == "prod") {
-        const bool sum = n.name == "sum";
+      switch (n.builtin) {
+        case B::sum: case B::prod: break;
+        case B::coeff: {
+          const std::vector<Q> p = polynomial(n.args[0]);
+          const long k = integer(n.args[1]);
+          if (k < 0) fail("bad-claim-file", "claim file", std::to_string(k), "coeff of a negative power", "k >= 0");
+          return exact(k < static_cast<long>(p.size()) ? p[static_cast<std::size_t>(k)] : Q(0));
+        }
+        case B::floor: {
+          const Enclosure x = scalar(n.args[0]);
+          if (!x.exact()) throw Undecided{};
+          mpz_class f;
+          mpz_fdiv_q(f.get_mpz_t(), x.lo.get_num_mpz_t(), x.lo.get_den_mpz_t());
+          return exact(Q(f));
+        }
+        case B::degree: return exact(Q(static_cast<long>(polynomial(n.args[0]).size()) - 1));
+        case B::rhp_roots: case B::axis_roots: case B::lhp_roots: {
+          const std::vector<Q> p = polynomial(n.args[0]);
+          if (p.empty()) degenerate(print(n.args[0]));
+          const geom::RootCounts c = geom::count_roots_certified(geom::Polynomial(p)).counts;
+          witness(polynomial_witness(print(n.args[0]) + " at the point", p));
+          return exact(Q(n.builtin == B::rhp_roots ? c.rhp : n.builtin == B::axis_roots ? c.axis : c.lhp));
+        }
+        case B::region_components: case B::curve_self_intersections: case B::curve_cusps:
+        case B::sup_k1: case B::inf_k1: case B::sup_k2: case B::inf_k2:
+          if (const auto v = region_number(n)) return *v;
+          throw Undecided{};
+        case B::none: case B::stable: case B::schur_stable: case B::sector_stable: case B::shifted_stable:
+        case B::real_simple_roots: case B::interlaced: case B::diff: case B::all: case B::any:
+        case B::region_empty: case B::region_convex: case B::region_bounded:
+          fail("bad-claim-file", "claim file", print(n), "not a scalar", "");  // unreachable after resolve
+      }
+      {
+        const bool sum = n.builtin == B::sum;
         const long lo = integer(n.args[2]), hi = integer(n.args[3]);
         if (hi - lo >= kMaxSumTerms) fail("number-too-large", "claim file", print(n), "a sum or product of more than 256 terms", "");
         Enclosure total = exact(Q(sum ? 0 : 1));
@@ -243,29 +276,6 @@ Exact::Enclosure Exact::scalar(const Node& n) {
         bound_.pop_back();
         return total;
       }
-      if (n.name == "coeff") {
-        const std::vector<Q> p = polynomial(n.args[0]);
-        const long k = integer(n.args[1]);
-        if (k < 0) fail("bad-claim-file", "claim file", std::to_string(k), "coeff of a negative power", "k >= 0");
-        return exact(k < static_cast<long>(p.size()) ? p[static_cast<std::size_t>(k)] : Q(0));
-      }
-      if (n.name == "floor") {
-        const Enclosure x = scalar(n.args[0]);
-        if (!x.exact()) throw Undecided{};
-        mpz_class f;
-        mpz_fdiv_q(f.get_mpz_t(), x.lo.get_num_mpz_t(), x.lo.get_den_mpz_t());
-        return exact(Q(f));
-      }
-      if (n.name == "degree") return exact(Q(static_cast<long>(polynomial(n.args[0]).size()) - 1));
-      if (n.name == "rhp_roots" || n.name == "axis_roots" || n.name == "lhp_roots") {
-        const std::vector<Q> p = polynomial(n.args[0]);
-        if (p.empty()) degenerate(print(n.args[0]));
-        const geom::RootCounts c = geom::count_roots_certified(geom::Polynomial(p)).counts;
-        witness(polynomial_witness(print(n.args[0]) + " at the point", p));
-        return exact(Q(n.name == "rhp_roots" ? c.rhp : n.name == "axis_roots" ? c.axis : c.lhp));
-      }
-      if (const auto v = region_number(n)) return *v;
-      throw Undecided{};
     }
     default: break;
   }
@@ -315,9 +325,9 @@ std::vector<Q> Exact::polynomial(const Node& n) {
     }
     case K::call:
       if (n.ref == Ref::polynomial) return compose(polynomial_of_slot(n.slot), polynomial(n.args[0]));
-      if (n.name == "diff") return derivative(polynomial(n.args[0]));
-      if (n.name == "sum" || n.name == "prod") {
-        const bool sum = n.name == "sum";
+      if (n.builtin == B::diff) return derivative(polynomial(n.args[0]));
+      if (n.builtin == B::sum || n.builtin == B::prod) {
+        const bool sum = n.builtin == B::sum;
         const long lo = integer(n.args[2]), hi = integer(n.args[3]);
         if (hi - lo >= kMaxSumTerms) fail("number-too-large", "claim file", print(n), "a sum or product of more than 256 terms", "");
         std::vector<Q> total = sum ? std::vector<Q>{} : std::vector<Q>{Q(1)};
@@ -413,109 +423,112 @@ Truth Exact::chain(const Node& n) {
 }
 
 Truth Exact::call_truth(const Node& n) {
-  const std::string& f = n.name;
-  if (f == "all" || f == "any") {
-    // Kleene over the index range: a decided false (true) settles all (any).
-    const Truth settle = f == "all" ? Truth::no : Truth::yes;
-    Truth r = settle == Truth::no ? Truth::yes : Truth::no;
-    const long lo = integer(n.args[2]), hi = integer(n.args[3]);
-    if (hi - lo >= kMaxSumTerms) fail("number-too-large", "claim file", print(n), "a range of more than 256 indices", "");
-    bound_.push_back(0);
-    for (long k = lo; k <= hi; ++k) {
-      bound_.back() = k;
-      Truth t = Truth::unknown;
+  switch (n.builtin) {
+    case B::all: case B::any: {
+      // Kleene over the index range: a decided false (true) settles all (any).
+      const Truth settle = n.builtin == B::all ? Truth::no : Truth::yes;
+      Truth r = settle == Truth::no ? Truth::yes : Truth::no;
+      const long lo = integer(n.args[2]), hi = integer(n.args[3]);
+      if (hi - lo >= kMaxSumTerms) fail("number-too-large", "claim file", print(n), "a range of more than 256 indices", "");
+      bound_.push_back(0);
+      for (long k = lo; k <= hi; ++k) {
+        bound_.back() = k;
+        Truth t = Truth::unknown;
+        try {
+          t = truth(n.args[0]);
+        } catch (const Undecided&) {
+        }
+        if (t == settle) {
+          r = settle;
+          break;
+        }
+        if (t == Truth::unknown) r = Truth::unknown;
+      }
+      bound_.pop_back();
+      return r;
+    }
+    case B::stable: case B::schur_stable: case B::sector_stable: case B::shifted_stable: {
+      std::vector<Q> p;
       try {
-        t = truth(n.args[0]);
+        p = polynomial(n.args[0]);
       } catch (const Undecided&) {
+        return Truth::unknown;
       }
-      if (t == settle) {
-        r = settle;
-        break;
+      const std::string name = print(n.args[0]);
+      if (p.empty()) degenerate(name);
+      if (n.builtin == B::stable) {
+        witness(polynomial_witness(name + " at the point", p));
+        return proofs::truth(geom::is_hurwitz(geom::Polynomial(p)));
       }
-      if (t == Truth::unknown) r = Truth::unknown;
+      const Enclosure x = n.builtin == B::schur_stable ? Enclosure{} : scalar(n.args[1]);
+      if (!x.exact()) return Truth::unknown;
+      if (n.builtin == B::shifted_stable) {
+        // Re s < -sigma for every root of P  <=>  P(s - sigma) is Hurwitz.
+        const std::vector<Q> h = compose(p, std::vector<Q>{-x.lo, Q(1)});
+        witness(polynomial_witness(name + "(s - " + stabgeom::to_string(x.lo) + ") at the point (Hurwitz iff " + name +
+                                       " is stable with margin " + stabgeom::to_string(x.lo) + ")",
+                                   h));
+        return proofs::truth(geom::is_hurwitz(geom::Polynomial(h)));
+      }
+      if (n.builtin == B::sector_stable) {
+        if (x.lo <= 0)
+          fail("bad-claim-file", "claim file", stabgeom::to_string(x.lo), "sector_stable needs mu > 0 (the sector's slope)", "mu > 0");
+        const geom::Polynomial sp = geom::sector_polynomial(geom::Polynomial(p), x.lo);
+        const std::vector<Q> c(sp.coefficients().begin(), sp.coefficients().end());
+        witness(polynomial_witness("|" + name + "(w (" + stabgeom::to_string(x.lo) + " - j))|^2 at the point (Hurwitz iff " + name +
+                                       " is in the sector)",
+                                   c));
+        return proofs::truth(geom::is_hurwitz(sp));
+      }
+      const std::vector<Q> m = moebius(p);
+      witness(polynomial_witness("the Moebius image (w - 1)^n " + name + "((w + 1)/(w - 1)) at the point (Hurwitz of degree " +
+                                     std::to_string(p.size() - 1) + " iff " + name + " is Schur stable)",
+                                 m.empty() ? std::vector<Q>{Q(0)} : m));
+      return proofs::truth(m.size() == p.size() && (m.size() == 1 || geom::is_hurwitz(geom::Polynomial(m))));
     }
-    bound_.pop_back();
-    return r;
-  }
-  if (f == "stable" || f == "schur_stable" || f == "sector_stable" || f == "shifted_stable") {
-    std::vector<Q> p;
-    try {
-      p = polynomial(n.args[0]);
-    } catch (const Undecided&) {
-      return Truth::unknown;
+    case B::real_simple_roots: case B::interlaced: {
+      std::vector<geom::Polynomial> ps;
+      try {
+        for (const Node& a : n.args) ps.emplace_back(polynomial(a));
+      } catch (const Undecided&) {
+        return Truth::unknown;
+      }
+      for (std::size_t k = 0; k < ps.size(); ++k) {
+        const std::string name = print(n.args[k]);
+        if (ps[k].is_zero()) degenerate(name);
+        const auto& c = ps[k].coefficients();
+        witness(polynomial_witness(name + " at the point", std::vector<Q>(c.begin(), c.end())));
+      }
+      for (const auto& p : ps)
+        if (!real_simple(p)) return Truth::no;
+      if (n.builtin == B::real_simple_roots) return Truth::yes;
+      // Strict alternation: no common root, and the other polynomial changes sign between
+      // any two consecutive roots of either (an odd number of its roots in every gap, which
+      // with both counts leaves exactly one).
+      if (geom::gcd(ps[0], ps[1]).degree() > 0) return Truth::no;
+      auto alternates = [](const geom::Polynomial& p, const geom::Polynomial& q) {
+        const std::vector<int> s = signs_at_roots(p, q);
+        for (std::size_t i = 0; i + 1 < s.size(); ++i)
+          if (s[i] * s[i + 1] >= 0) return false;
+        return true;
+      };
+      return proofs::truth(alternates(ps[0], ps[1]) && alternates(ps[1], ps[0]));
     }
-    const std::string name = print(n.args[0]);
-    if (p.empty()) degenerate(name);
-    if (f == "stable") {
-      witness(polynomial_witness(name + " at the point", p));
-      return proofs::truth(geom::is_hurwitz(geom::Polynomial(p)));
+    case B::region_empty: case B::region_convex: case B::region_bounded: {
+      const PlaneRegion* found = nullptr;
+      try {
+        found = &region(n);
+      } catch (const Undecided&) {
+        return Truth::unknown;
+      }
+      const PlaneRegion& r = *found;
+      if (n.builtin == B::region_empty) return proofs::truth(r.topology.empty);
+      if (n.builtin == B::region_bounded) return proofs::truth(!r.topology.empty && !r.topology.unbounded);
+      return r.topology.empty ? Truth::yes : r.convexity.convex;  // region_convex
     }
-    const Enclosure x = f == "schur_stable" ? Enclosure{} : scalar(n.args[1]);
-    if (!x.exact()) return Truth::unknown;
-    if (f == "shifted_stable") {
-      // Re s < -sigma for every root of P  <=>  P(s - sigma) is Hurwitz.
-      const std::vector<Q> h = compose(p, std::vector<Q>{-x.lo, Q(1)});
-      witness(polynomial_witness(name + "(s - " + stabgeom::to_string(x.lo) + ") at the point (Hurwitz iff " + name +
-                                     " is stable with margin " + stabgeom::to_string(x.lo) + ")",
-                                 h));
-      return proofs::truth(geom::is_hurwitz(geom::Polynomial(h)));
-    }
-    if (f == "sector_stable") {
-      if (x.lo <= 0)
-        fail("bad-claim-file", "claim file", stabgeom::to_string(x.lo), "sector_stable needs mu > 0 (the sector's slope)", "mu > 0");
-      const geom::Polynomial sp = geom::sector_polynomial(geom::Polynomial(p), x.lo);
-      const std::vector<Q> c(sp.coefficients().begin(), sp.coefficients().end());
-      witness(polynomial_witness("|" + name + "(w (" + stabgeom::to_string(x.lo) + " - j))|^2 at the point (Hurwitz iff " + name +
-                                     " is in the sector)",
-                                 c));
-      return proofs::truth(geom::is_hurwitz(sp));
-    }
-    const std::vector<Q> m = moebius(p);
-    witness(polynomial_witness("the Moebius image (w - 1)^n " + name + "((w + 1)/(w - 1)) at the point (Hurwitz of degree " +
-                                   std::to_string(p.size() - 1) + " iff " + name + " is Schur stable)",
-                               m.empty() ? std::vector<Q>{Q(0)} : m));
-    return proofs::truth(m.size() == p.size() && (m.size() == 1 || geom::is_hurwitz(geom::Polynomial(m))));
-  }
-  if (f == "real_simple_roots" || f == "interlaced") {
-    std::vector<geom::Polynomial> ps;
-    try {
-      for (const Node& a : n.args) ps.emplace_back(polynomial(a));
-    } catch (const Undecided&) {
-      return Truth::unknown;
-    }
-    for (std::size_t k = 0; k < ps.size(); ++k) {
-      const std::string name = print(n.args[k]);
-      if (ps[k].is_zero()) degenerate(name);
-      const auto& c = ps[k].coefficients();
-      witness(polynomial_witness(name + " at the point", std::vector<Q>(c.begin(), c.end())));
-    }
-    for (const auto& p : ps)
-      if (!real_simple(p)) return Truth::no;
-    if (f == "real_simple_roots") return Truth::yes;
-    // Strict alternation: no common root, and the other polynomial changes sign between
-    // any two consecutive roots of either (an odd number of its roots in every gap, which
-    // with both counts leaves exactly one).
-    if (geom::gcd(ps[0], ps[1]).degree() > 0) return Truth::no;
-    auto alternates = [](const geom::Polynomial& p, const geom::Polynomial& q) {
-      const std::vector<int> s = signs_at_roots(p, q);
-      for (std::size_t i = 0; i + 1 < s.size(); ++i)
-        if (s[i] * s[i + 1] >= 0) return false;
-      return true;
-    };
-    return proofs::truth(alternates(ps[0], ps[1]) && alternates(ps[1], ps[0]));
-  }
-  if (is_region_predicate(f)) {
-    const PlaneRegion* found = nullptr;
-    try {
-      found = &region(n);
-    } catch (const Undecided&) {
-      return Truth::unknown;
-    }
-    const PlaneRegion& r = *found;
-    if (f == "region_empty") return proofs::truth(r.topology.empty);
-    if (f == "region_bounded") return proofs::truth(!r.topology.empty && !r.topology.unbounded);
-    if (f == "region_convex")
-      return r.topology.empty ? Truth::yes : r.convexity.convex;
+    case B::none: case B::rhp_roots: case B::axis_roots: case B::lhp_roots: case B::degree: case B::diff: case B::coeff:
+    case B::floor: case B::sum: case B::prod: case B::region_components: case B::curve_self_intersections:
+    case B::curve_cusps: case B::sup_k1: case B::inf_k1: case B::sup_k2: case B::inf_k2: break;
   }
   fail("bad-claim-file", "claim file", print(n), "not a predicate", "");  // unreachable after resolve
 }
@@ -583,20 +596,31 @@ std::optional<Exact::Enclosure> Exact::region_number(const Node& n) {
   } catch (const Undecided&) {
     return std::nullopt;
   }
-  const std::string& f = n.name;
   PlaneRegion& r = *found;
   auto exact = [](long v) { return Enclosure{Q(v), Q(v)}; };
-  if (f == "region_components") return exact(r.topology.components);
-  if (f.rfind("sup_", 0) == 0 || f.rfind("inf_", 0) == 0) {
-    // The exact extremes of a bounded, non-empty region; otherwise undecided.
+  // The exact extremes of a bounded, non-empty region; otherwise undecided.
+  auto extreme = [&](geom::ExtremeValue geom::ExactBox::*which) -> std::optional<Enclosure> {
     if (!boxes_.count(key)) boxes_[key] = geom::ExactRegion(r.section).exact_box();
     const auto& box = boxes_[key];
     if (!box) return std::nullopt;
-    const geom::ExtremeValue& e = f == "sup_k1" ? box->k1_sup : f == "inf_k1" ? box->k1_inf : f == "sup_k2" ? box->k2_sup : box->k2_inf;
+    const geom::ExtremeValue& e = (*box).*which;
     return Enclosure{e.lo, e.hi};
+  };
+  switch (n.builtin) {
+    case B::region_components: return exact(r.topology.components);
+    case B::sup_k1: return extreme(&geom::ExactBox::k1_sup);
+    case B::inf_k1: return extreme(&geom::ExactBox::k1_inf);
+    case B::sup_k2: return extreme(&geom::ExactBox::k2_sup);
+    case B::inf_k2: return extreme(&geom::ExactBox::k2_inf);
+    case B::curve_cusps: case B::curve_self_intersections: break;
+    case B::none: case B::stable: case B::schur_stable: case B::sector_stable: case B::shifted_stable:
+    case B::real_simple_roots: case B::interlaced: case B::rhp_roots: case B::axis_roots: case B::lhp_roots:
+    case B::degree: case B::diff: case B::coeff: case B::floor: case B::sum: case B::prod: case B::all: case B::any:
+    case B::region_empty: case B::region_convex: case B::region_bounded:
+      throw InternalError("region_number of " + print(n));
   }
   const geom::ParametricCurve curve = geom::as_parametric(r.dd);
-  if (f == "curve_cusps") {
+  if (n.builtin == B::curve_cusps) {
     if (!cusps_.count(key)) cusps_[key] = static_cast<int>(geom::analyse_curve(curve).singular.size());
     return exact(cusps_[key]);
   }
@@ -654,8 +678,8 @@ struct Floating {
       case K::pow: return std::pow(scalar(n.args[0]), static_cast<double>(integer(n.args[1])));
       case K::call: {
         if (n.ref == Ref::polynomial) return value_at(definition(n.slot), scalar(n.args[0]));
-        if (n.name == "sum" || n.name == "prod") {
-          const bool sum = n.name == "sum";
+        if (n.builtin == B::sum || n.builtin == B::prod) {
+          const bool sum = n.builtin == B::sum;
           double total = sum ? 0 : 1;
           const long lo = integer(n.args[2]), hi = std::min(integer(n.args[3]), lo + kMaxSumTerms);
           bound.push_back(0);
@@ -663,16 +687,28 @@ struct Floating {
           bound.pop_back();
           return total;
         }
-        if (n.name == "floor") return std::floor(scalar(n.args[0]));
+        if (n.builtin == B::floor) return std::floor(scalar(n.args[0]));
         const std::vector<double> p = poly(n.args[0]);
-        if (n.name == "coeff") {
+        if (n.builtin == B::coeff) {
           const long k = integer(n.args[1]);
           return k >= 0 && k < static_cast<long>(p.size()) ? p[static_cast<std::size_t>(k)] : 0.0;
         }
-        if (n.name == "degree") return static_cast<double>(p.size()) - 1;
+        if (n.builtin == B::degree) return static_cast<double>(p.size()) - 1;
         if (p.empty()) return std::numeric_limits<double>::quiet_NaN();
         const geom::RootCounts c = geom::count_roots_eigen(p);
-        return n.name == "rhp_roots" ? c.rhp : n.name == "axis_roots" ? c.axis : c.lhp;
+        switch (n.builtin) {
+          case B::rhp_roots: return c.rhp;
+          case B::axis_roots: return c.axis;
+          case B::lhp_roots: return c.lhp;
+          // Region numbers have no floating view (Builtin::region): such claims are sampled.
+          case B::region_components: case B::curve_self_intersections: case B::curve_cusps: case B::sup_k1:
+          case B::inf_k1: case B::sup_k2: case B::inf_k2:
+          case B::none: case B::stable: case B::schur_stable: case B::sector_stable: case B::shifted_stable:
+          case B::real_simple_roots: case B::interlaced: case B::degree: case B::diff: case B::coeff: case B::floor:
+          case B::sum: case B::prod: case B::all: case B::any: case B::region_empty: case B::region_convex:
+          case B::region_bounded: break;
+        }
+        return std::numeric_limits<double>::quiet_NaN();
       }
       default: break;
     }
@@ -702,9 +738,9 @@ struct Floating {
       case K::pow: return power(poly(n.args[0]), std::clamp(integer(n.args[1]), 0L, kMaxPower));
       case K::call:
         if (n.ref == Ref::polynomial) return compose(definition(n.slot), poly(n.args[0]));
-        if (n.name == "diff") return derivative(poly(n.args[0]));
-        if (n.name == "sum" || n.name == "prod") {
-          const bool sum = n.name == "sum";
+        if (n.builtin == B::diff) return derivative(poly(n.args[0]));
+        if (n.builtin == B::sum || n.builtin == B::prod) {
+          const bool sum = n.builtin == B::sum;
           std::vector<double> total = sum ? std::vector<double>{} : std::vector<double>{1.0};
           const long lo = integer(n.args[2]), hi = std::min(integer(n.args[3]), lo + kMaxSumTerms);
           bound.push_back(0);
@@ -812,8 +848,8 @@ struct Floating {
         return m;
       }
       case K::call: {
-        if (n.name == "all" || n.name == "any") {
-          const bool all = n.name == "all";
+        if (n.builtin == B::all || n.builtin == B::any) {
+          const bool all = n.builtin == B::all;
           double m = all ? HUGE_VAL : -HUGE_VAL;
           const long lo = integer(n.args[2]), hi = std::min(integer(n.args[3]), lo + kMaxSumTerms);
           bound.push_back(0);
@@ -823,18 +859,26 @@ struct Floating {
         }
         const std::vector<double> p = poly(n.args[0]);
         // The rightmost root in the predicate's region gives the margin, as for stable.
-        if (n.name == "stable") return -worst_root(p, [](std::complex<double> z) { return z.real(); });
-        if (n.name == "shifted_stable") {
-          const double sigma = scalar(n.args[1]);
-          return -worst_root(p, [&](std::complex<double> z) { return z.real() + sigma; });
+        switch (n.builtin) {
+          case B::stable: return -worst_root(p, [](std::complex<double> z) { return z.real(); });
+          case B::shifted_stable: {
+            const double sigma = scalar(n.args[1]);
+            return -worst_root(p, [&](std::complex<double> z) { return z.real() + sigma; });
+          }
+          case B::sector_stable: {
+            const double mu = scalar(n.args[1]), norm = std::sqrt(1 + mu * mu);
+            return -worst_root(p, [&](std::complex<double> z) { return (std::fabs(z.imag()) + mu * z.real()) / norm; });
+          }
+          case B::schur_stable: return -worst_root(p, [](std::complex<double> z) { return std::abs(z) - 1; });
+          case B::real_simple_roots: return simple_real_margin(p);
+          case B::interlaced: return interlaced_margin(p, poly(n.args[1]));
+          // Region predicates have no floating view (Builtin::region): such claims are sampled.
+          case B::region_empty: case B::region_convex: case B::region_bounded:
+          case B::none: case B::rhp_roots: case B::axis_roots: case B::lhp_roots: case B::degree: case B::diff:
+          case B::coeff: case B::floor: case B::sum: case B::prod: case B::all: case B::any: case B::region_components:
+          case B::curve_self_intersections: case B::curve_cusps: case B::sup_k1: case B::inf_k1: case B::sup_k2:
+          case B::inf_k2: break;
         }
-        if (n.name == "sector_stable") {
-          const double mu = scalar(n.args[1]), norm = std::sqrt(1 + mu * mu);
-          return -worst_root(p, [&](std::complex<double> z) { return (std::fabs(z.imag()) + mu * z.real()) / norm; });
-        }
-        if (n.name == "schur_stable") return -worst_root(p, [](std::complex<double> z) { return std::abs(z) - 1; });
-        if (n.name == "real_simple_roots") return simple_real_margin(p);
-        if (n.name == "interlaced") return interlaced_margin(p, poly(n.args[1]));
         break;
       }
       default: break;

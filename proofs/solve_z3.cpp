@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "geom/error.hpp"
+#include "geom/gamma.hpp"
 #include "proofs/solve.hpp"
 
 namespace stabgeom::proofs::solve {
@@ -21,6 +22,7 @@ namespace {
 
 using F = formula::Node;
 using K = formula::Node::Kind;
+using B = formula::BuiltinId;
 using formula::Ref;
 using formula::Type;
 
@@ -130,7 +132,7 @@ class Encoder {
         return fixed(n.args[0]) / d;
       }
       case K::call:
-        if (n.name == "floor") {
+        if (n.builtin == formula::BuiltinId::floor) {
           const Q x = fixed(n.args[0]);
           mpz_class f;
           mpz_fdiv_q(f.get_mpz_t(), x.get_num_mpz_t(), x.get_den_mpz_t());
@@ -205,8 +207,34 @@ class Encoder {
       const Scalar x = scalar(n.args[0]);
       return {at(p.c, x.v), p.ok && x.ok};
     }
-    if (n.name == "sum" || n.name == "prod") {
-      const bool sum = n.name == "sum";
+    // The table says which built-ins have an encoding; the rest make the part unsupported.
+    if (!formula::builtin_of(n.builtin).z3) throw Unsupported{n.name + " (no encoding yet)"};
+    switch (n.builtin) {
+      case B::sum: case B::prod: break;
+      case B::coeff: {
+        const Poly p = polynomial(n.args[0]);
+        const long k = integer(n.args[1]);
+        if (k < 0) throw Unsupported{"coeff of a negative power"};
+        return {k < static_cast<long>(p.c.size()) ? p.c[static_cast<std::size_t>(k)] : zero(), p.ok};
+      }
+      case B::degree: {
+        const Poly p = polynomial(n.args[0]);
+        z3::expr d = ctx_.real_val(-1);
+        for (std::size_t k = 0; k < p.c.size(); ++k) d = z3::ite(p.c[k] != 0, ctx_.real_val(static_cast<int>(k)), d);
+        return {d, p.ok};
+      }
+      // No encoding (refused above by the table): the root counts and the region numbers.
+      case B::rhp_roots: case B::axis_roots: case B::lhp_roots: case B::region_components:
+      case B::curve_self_intersections: case B::curve_cusps: case B::sup_k1: case B::inf_k1: case B::sup_k2:
+      case B::inf_k2:
+      // Not scalars (unreachable after resolve).
+      case B::none: case B::stable: case B::schur_stable: case B::sector_stable: case B::shifted_stable:
+      case B::real_simple_roots: case B::interlaced: case B::diff: case B::floor: case B::all: case B::any:
+      case B::region_empty: case B::region_convex: case B::region_bounded:
+        throw Unsupported{n.name + " (no encoding yet)"};
+    }
+    {
+      const bool sum = n.builtin == B::sum;
       const long lo = integer(n.args[2]), hi = integer(n.args[3]);
       z3::expr v = ctx_.real_val(sum ? 0 : 1), ok = t();
       bound_.push_back(0);
@@ -219,19 +247,6 @@ class Encoder {
       bound_.pop_back();
       return {v, ok};
     }
-    if (n.name == "coeff") {
-      const Poly p = polynomial(n.args[0]);
-      const long k = integer(n.args[1]);
-      if (k < 0) throw Unsupported{"coeff of a negative power"};
-      return {k < static_cast<long>(p.c.size()) ? p.c[static_cast<std::size_t>(k)] : zero(), p.ok};
-    }
-    if (n.name == "degree") {
-      const Poly p = polynomial(n.args[0]);
-      z3::expr d = ctx_.real_val(-1);
-      for (std::size_t k = 0; k < p.c.size(); ++k) d = z3::ite(p.c[k] != 0, ctx_.real_val(static_cast<int>(k)), d);
-      return {d, p.ok};
-    }
-    throw Unsupported{n.name + " (no encoding yet)"};
   }
 
   // ---- Polynomials ----
@@ -298,15 +313,15 @@ class Encoder {
       }
       case K::call:
         if (n.ref == Ref::polynomial) return compose(definition(n.slot), polynomial(n.args[0]));
-        if (n.name == "diff") {
+        if (n.builtin == B::diff) {
           const Poly p = polynomial(n.args[0]);
           Poly d{{}, p.ok};
           for (std::size_t k = 1; k < p.c.size(); ++k) d.c.push_back(ctx_.real_val(static_cast<int>(k)) * p.c[k]);
           if (d.c.empty()) d.c.push_back(zero());
           return d;
         }
-        if (n.name == "sum" || n.name == "prod") {
-          const bool sum = n.name == "sum";
+        if (n.builtin == B::sum || n.builtin == B::prod) {
+          const bool sum = n.builtin == B::sum;
           const long lo = integer(n.args[2]), hi = integer(n.args[3]);
           Poly total{{ctx_.real_val(sum ? 0 : 1)}, t()};
           bound_.push_back(0);
@@ -466,9 +481,27 @@ class Encoder {
   static std::vector<z3::expr> identity(const std::vector<z3::expr>& a) { return a; }
 
   Truth3 call_truth(const F& n) {
-    const std::string& f = n.name;
-    if (f == "all" || f == "any") {
-      const bool all = f == "all";
+    if (!formula::builtin_of(n.builtin).z3) throw Unsupported{n.name + " (no encoding yet)"};
+    switch (n.builtin) {
+      case B::all: case B::any: break;
+      case B::stable: return stable(polynomial(n.args[0]), identity);
+      case B::shifted_stable: return shifted_stable(n);
+      case B::sector_stable: return sector_stable(n);
+      case B::schur_stable: return schur_stable(n);
+      case B::real_simple_roots: return real_simple_roots(polynomial(n.args[0]));
+      case B::interlaced: return interlaced(polynomial(n.args[0]), polynomial(n.args[1]));
+      case B::region_empty: return region_empty(n);
+      // No encoding (refused above by the table): the region's other predicates.
+      case B::region_convex: case B::region_bounded:
+      // Not predicates (unreachable after resolve).
+      case B::none: case B::rhp_roots: case B::axis_roots: case B::lhp_roots: case B::degree: case B::diff:
+      case B::coeff: case B::floor: case B::sum: case B::prod: case B::region_components:
+      case B::curve_self_intersections: case B::curve_cusps: case B::sup_k1: case B::inf_k1: case B::sup_k2:
+      case B::inf_k2:
+        throw Unsupported{n.name + " (no encoding yet)"};
+    }
+    {
+      const bool all = n.builtin == B::all;
       const long lo = integer(n.args[2]), hi = integer(n.args[3]);
       z3::expr_vector yes(ctx_), no(ctx_);
       bound_.push_back(0);
@@ -481,57 +514,55 @@ class Encoder {
       if (yes.empty()) return {ctx_.bool_val(all), ctx_.bool_val(!all)};
       return all ? Truth3{z3::mk_and(yes), z3::mk_or(no)} : Truth3{z3::mk_or(yes), z3::mk_and(no)};
     }
-    if (f == "stable") return stable(polynomial(n.args[0]), identity);
-    if (f == "shifted_stable") {
-      const Scalar sigma = scalar(n.args[1]);
-      Poly p = compose(polynomial(n.args[0]), Poly{{-sigma.v, ctx_.real_val(1)}, t()});
-      p.ok = p.ok && sigma.ok;
-      // P(s - sigma) keeps P's degree, so its degree cases are P's own.
-      return stable(p, identity);
-    }
-    if (f == "sector_stable") {
-      const Scalar mu = scalar(n.args[1]);
-      Poly p = polynomial(n.args[0]);
-      p.ok = p.ok && mu.ok && mu.v > 0;
-      // |P(w (mu - j))|^2 = A^2 + B^2 with A + jB = sum a_k (mu - j)^k w^k.
-      auto sector = [&](const std::vector<z3::expr>& a) {
-        std::vector<z3::expr> re, im;
-        z3::expr pr = ctx_.real_val(1), pi = zero();  // (mu - j)^k
-        for (const auto& c : a) {
-          re.push_back(c * pr), im.push_back(c * pi);
-          const z3::expr nr = pr * mu.v + pi, ni = pi * mu.v - pr;  // times (mu - j)
-          pr = nr.simplify(), pi = ni.simplify();
-        }
-        const Poly A{re, t()}, B{im, t()};
-        return add(multiply(A, A), multiply(B, B), 1).c;
-      };
-      return stable(p, sector);
-    }
-    if (f == "schur_stable") {
-      auto moebius = [&](const std::vector<z3::expr>& a) {
-        const std::size_t d = a.size() - 1;
-        Poly r{{zero()}, t()};
-        for (std::size_t k = 0; k < a.size(); ++k) {
-          Poly term{{a[k]}, t()};
-          for (std::size_t i = 0; i < k; ++i) term = multiply(term, Poly{{ctx_.real_val(1), ctx_.real_val(1)}, t()});
-          for (std::size_t i = k; i < d; ++i) term = multiply(term, Poly{{ctx_.real_val(-1), ctx_.real_val(1)}, t()});
-          r = add(r, term, 1);
-        }
-        while (r.c.size() < a.size()) r.c.push_back(zero());
-        return r.c;
-      };
-      // The image keeps degree d iff its leading coefficient P(1) = a_0 + ... + a_d is not 0.
-      auto kept = [&](const std::vector<z3::expr>& a) {
-        z3::expr s = zero();
-        for (const auto& c : a) s = s + c;
-        return s != 0;
-      };
-      return stable(polynomial(n.args[0]), moebius, kept);
-    }
-    if (f == "real_simple_roots") return real_simple_roots(polynomial(n.args[0]));
-    if (f == "interlaced") return interlaced(polynomial(n.args[0]), polynomial(n.args[1]));
-    if (f == "region_empty") return region_empty(n);
-    throw Unsupported{f + " (no encoding yet)"};
+  }
+
+  Truth3 shifted_stable(const F& n) {
+    const Scalar sigma = scalar(n.args[1]);
+    Poly p = compose(polynomial(n.args[0]), Poly{{-sigma.v, ctx_.real_val(1)}, t()});
+    p.ok = p.ok && sigma.ok;
+    // P(s - sigma) keeps P's degree, so its degree cases are P's own.
+    return stable(p, identity);
+  }
+
+  Truth3 sector_stable(const F& n) {
+    const Scalar mu = scalar(n.args[1]);
+    Poly p = polynomial(n.args[0]);
+    p.ok = p.ok && mu.ok && mu.v > 0;
+    // |P(w (mu - j))|^2 = A^2 + B^2 with A + jB = sum a_k (mu - j)^k w^k.
+    auto sector = [&](const std::vector<z3::expr>& a) {
+      std::vector<z3::expr> re, im;
+      z3::expr pr = ctx_.real_val(1), pi = zero();  // (mu - j)^k
+      for (const auto& c : a) {
+        re.push_back(c * pr), im.push_back(c * pi);
+        const z3::expr nr = pr * mu.v + pi, ni = pi * mu.v - pr;  // times (mu - j)
+        pr = nr.simplify(), pi = ni.simplify();
+      }
+      const Poly real{re, t()}, imaginary{im, t()};
+      return add(multiply(real, real), multiply(imaginary, imaginary), 1).c;
+    };
+    return stable(p, sector);
+  }
+
+  Truth3 schur_stable(const F& n) {
+    auto moebius = [&](const std::vector<z3::expr>& a) {
+      const std::size_t d = a.size() - 1;
+      Poly r{{zero()}, t()};
+      for (std::size_t k = 0; k < a.size(); ++k) {
+        Poly term{{a[k]}, t()};
+        for (std::size_t i = 0; i < k; ++i) term = multiply(term, Poly{{ctx_.real_val(1), ctx_.real_val(1)}, t()});
+        for (std::size_t i = k; i < d; ++i) term = multiply(term, Poly{{ctx_.real_val(-1), ctx_.real_val(1)}, t()});
+        r = add(r, term, 1);
+      }
+      while (r.c.size() < a.size()) r.c.push_back(zero());
+      return r.c;
+    };
+    // The image keeps degree d iff its leading coefficient P(1) = a_0 + ... + a_d is not 0.
+    auto kept = [&](const std::vector<z3::expr>& a) {
+      z3::expr s = zero();
+      for (const auto& c : a) s = s + c;
+      return s != 0;
+    };
+    return stable(polynomial(n.args[0]), moebius, kept);
   }
 
   // real_simple_roots and interlaced, both ways existential (fresh variables, quantified
@@ -678,7 +709,7 @@ class Encoder {
   // each only where its polarity puts it (Truth3 is monotone in both), so the negation can
   // be put in prenex form: Z3 takes the existential ones, QEPCAD B both.
   Truth3 region_empty(const F& call) {
-    if (const F* g = formula::gamma_argument(call); g && g->name != "hurwitz")
+    if (const F* g = formula::gamma_argument(call); g && geom::root_region_named(g->name) != geom::root_regions().front())
       throw Unsupported{"region_empty along " + g->name + "(...) (only the Hurwitz region has an encoding)"};
     const std::string id = std::to_string(regions_++);
     const z3::expr s1 = ctx_.real_const(("k1_some" + id).c_str()), s2 = ctx_.real_const(("k2_some" + id).c_str());

@@ -5,10 +5,12 @@
 #include <catch2/catch.hpp>
 
 #include <filesystem>
+#include <set>
 #include <stdexcept>
 
 #include "geom/error.hpp"
 #include "proofs/claim_file.hpp"
+#include "proofs/formula.hpp"
 #include "proofs/prove.hpp"
 #include "tests/support/run.hpp"
 #include "tests/support/scratch.hpp"
@@ -415,4 +417,32 @@ TEST_CASE("region_empty: non-empty is existential for both back-ends, empty univ
   const auto g = solve::prove_part(sector.instances.front().parts.front(), solve::Encoding::lienard_chipart, 5);
   CHECK(g.answer == solve::Answer::unsupported);
   CHECK(g.note.find("only the Hurwitz region") != std::string::npos);
+}
+
+TEST_CASE("the built-in table says which functions have an encoding, and the encoder agrees", "[proofs][prove]") {
+  namespace formula = stabgeom::proofs::formula;
+  // Every id once, every name found again.
+  std::set<formula::BuiltinId> ids;
+  for (const auto& b : formula::builtins()) {
+    INFO(b.name);
+    CHECK(ids.insert(b.id).second);
+    REQUIRE(formula::builtin_named(b.name));
+    CHECK(formula::builtin_named(b.name)->id == b.id);
+    CHECK(&formula::builtin_of(b.id) == formula::builtin_named(b.name));
+  }
+  CHECK_FALSE(formula::builtin_named("no_such_function"));
+  // A function the table marks without an encoding leaves its part unsupported, saying so;
+  // one it marks with an encoding is decided.
+  const std::string cubic = "a0 = [\"1/8\", 8]\na1 = [\"1/8\", 8]\n";
+  const std::string p = "P = \"s^3 + s^2 + a1*s + a0\"\n";
+  for (const auto& [conclusion, encoded] :
+       std::vector<std::pair<std::string, bool>>{{"rhp_roots(P) == 0 implies stable(P)", false},
+                                                 {"degree(P) == 3", true},
+                                                 {"stable(P) implies coeff(P, 0) > 0", true}}) {
+    INFO(conclusion);
+    const auto f = text(cubic, p, "conclusion = \"" + conclusion + "\"\n");
+    const auto a = solve::prove_part(f.instances.front().parts.front(), solve::Encoding::lienard_chipart, 20);
+    CHECK((a.answer != solve::Answer::unsupported) == encoded);
+    if (!encoded) CHECK(a.note.find("rhp_roots (no encoding yet)") != std::string::npos);
+  }
 }
