@@ -282,6 +282,15 @@ struct Condition {
 
 }  // namespace
 
+// Long on purpose (about 140 lines): one algorithm whose steps share the symmetric
+// quotients, the conditions and CGAL's solutions: (1) the curve's two equations in
+// s = t1 + t2, p = t1 t2, and the conditions that make (s, p) a real double point in the
+// range; (2) infinitely many double points where a common factor meets the conditions,
+// and the degenerate cases (a constant coordinate, both equations free of p); (3) the
+// common solutions, each p-coordinate a root of res_s isolated once for all; (4) t1, t2
+// and the point of each solution that meets the conditions, exact where the enclosures
+// meet in simple rationals. Split into functions, each would take most of the others'
+// state as arguments.
 SelfIntersections find_self_intersections(const ParametricCurve& c) {
   SelfIntersections out;
   const P2 ex = symmetric_quotient(c.nx, c.d);

@@ -55,6 +55,145 @@ std::optional<NonConvexity> check_segment(const StabilityProbe& s, const PointQ&
   return std::nullopt;
 }
 
+// The window a grid x grid partition of which samples the region: cell centres, each
+// decided exactly (the interval filter, then exact: the same answers as locating each
+// point in the arrangement, tests/geom/region_test.cpp, at a fraction of the cost).
+class Framing {
+ public:
+  Framing(RegionSummary& r, const StabilityProbe& probe, const SummaryOptions& o) : r_(r), probe_(probe), o_(o) {}
+
+  // Frames r.view: around the exact box of a bounded region, or around the stable grid
+  // points of one the grid finds, widened while it touches the border; holding the points
+  // to show where they lie near. Fills the grid for the final view.
+  void frame() {
+    if (!holds_shown(r_.view)) r_.view = around(with_shown(r_.view), 1.1);
+    const RegionTopology& t = r_.topology;
+    if (!t.empty && !t.unbounded && r_.exact_box) {
+      // The exact extremes frame it best (thin spikes and cusps escape any grid), and they
+      // are known before any grid: one fill, not the search below that they would overrule.
+      const ExactBox& e = *r_.exact_box;
+      const Box box{e.k1_inf.lo, e.k1_sup.hi, e.k2_inf.lo, e.k2_sup.hi};
+      r_.view = around(with_shown(box), holds_shown(box) ? 1.15 : 1.25);
+      fill();
+      return;
+    }
+    fill();
+    if (t.empty || t.unbounded) return;
+    // Fit the view to the bounded region: zoom in on the witnesses when the grid missed
+    // the region, widen while the region touches the border, then frame it.
+    if (!stable_bbox()) {
+      r_.view = around(near_witnesses(), 1);
+      fill();
+    }
+    for (int round = 0; round < 40 && touches_border(); ++round) {
+      r_.view = around(r_.view, 2);
+      fill();
+    }
+    if (auto b = stable_bbox()) {
+      r_.view = around(*b, 1.3);
+      fill();
+    }
+  }
+
+  std::optional<Box> stable_bbox() const {
+    std::optional<Box> b;
+    for (std::size_t k = 0; k < r_.grid_points.size(); ++k) {
+      if (!r_.grid_stable[k]) continue;
+      const auto& p = r_.grid_points[k];
+      if (!b) b = Box{p.first, p.first, p.second, p.second};
+      b->k1_lo = std::min(b->k1_lo, p.first), b->k1_hi = std::max(b->k1_hi, p.first);
+      b->k2_lo = std::min(b->k2_lo, p.second), b->k2_hi = std::max(b->k2_hi, p.second);
+    }
+    return b;
+  }
+
+ private:
+  void fill() {
+    r_.grid = o_.grid;
+    r_.grid_points.clear();
+    const Q dx = (r_.view.k1_hi - r_.view.k1_lo) / o_.grid, dy = (r_.view.k2_hi - r_.view.k2_lo) / o_.grid;
+    for (int j = 0; j < o_.grid; ++j)
+      for (int i = 0; i < o_.grid; ++i)
+        r_.grid_points.push_back({r_.view.k1_lo + dx * (2 * i + 1) / 2, r_.view.k2_lo + dy * (2 * j + 1) / 2});
+    r_.grid_stable.clear();
+    for (const auto& p : r_.grid_points) r_.grid_stable.push_back(probe_.is_stable_at(p.first, p.second));
+  }
+
+  bool touches_border() const {
+    for (int j = 0; j < o_.grid; ++j)
+      for (int i = 0; i < o_.grid; ++i)
+        if ((i == 0 || j == 0 || i == o_.grid - 1 || j == o_.grid - 1) && r_.grid_stable[static_cast<std::size_t>(j * o_.grid + i)])
+          return true;
+    return false;
+  }
+
+  // A box of 1/16 of the witnesses' magnitude around them, to be widened.
+  Box near_witnesses() const {
+    const auto& w = r_.topology.component_witnesses;
+    Box b{w[0].first, w[0].first, w[0].second, w[0].second};
+    for (const auto& p : w)
+      b = {std::min(b.k1_lo, p.first), std::max(b.k1_hi, p.first), std::min(b.k2_lo, p.second), std::max(b.k2_hi, p.second)};
+    double m = 1;
+    for (const auto& p : w) m = std::max({m, std::fabs(to_double(p.first)), std::fabs(to_double(p.second))});
+    const Q half = round_to(m / 32, std::max(0, 20 - static_cast<int>(std::ceil(std::log2(m)))));
+    return Box{b.k1_lo - half, b.k1_hi + half, b.k2_lo - half, b.k2_hi + half};
+  }
+
+  // The box scaled by `factor` about its centre (at least 0.3 of its larger side each way),
+  // its corners rounded to short dyadic rationals.
+  static Box around(const Box& b, double factor) {
+    const double x0 = to_double(b.k1_lo), x1 = to_double(b.k1_hi), y0 = to_double(b.k2_lo), y1 = to_double(b.k2_hi);
+    const double s = std::max({x1 - x0, y1 - y0, 1e-9});
+    const double w = std::max(x1 - x0, 0.3 * s) * factor, h = std::max(y1 - y0, 0.3 * s) * factor;
+    const double cx = (x0 + x1) / 2, cy = (y0 + y1) / 2;
+    const int bits = std::max(0, 20 - static_cast<int>(std::ceil(std::log2(std::max(w, h)))));
+    return Box{round_to(cx - w / 2, bits), round_to(cx + w / 2, bits), round_to(cy - h / 2, bits), round_to(cy + h / 2, bits)};
+  }
+
+  // The box grown to hold the points to show that lie outside it but near (within three
+  // times its size); unchanged when there are none.
+  Box with_shown(Box b) const {
+    const double x0 = to_double(b.k1_lo), x1 = to_double(b.k1_hi), y0 = to_double(b.k2_lo), y1 = to_double(b.k2_hi);
+    const double reach = 3 * std::max({x1 - x0, y1 - y0, 1e-9});
+    for (const auto& p : o_.show) {
+      const double u = to_double(p.first), v = to_double(p.second);
+      if (!(u >= x0 - reach && u <= x1 + reach && v >= y0 - reach && v <= y1 + reach)) continue;
+      b = {std::min(b.k1_lo, p.first), std::max(b.k1_hi, p.first), std::min(b.k2_lo, p.second), std::max(b.k2_hi, p.second)};
+    }
+    return b;
+  }
+
+  bool holds_shown(const Box& b) const {
+    const Box g = with_shown(b);
+    return g.k1_lo == b.k1_lo && g.k1_hi == b.k1_hi && g.k2_lo == b.k2_lo && g.k2_hi == b.k2_hi;
+  }
+
+  RegionSummary& r_;
+  const StabilityProbe& probe_;
+  const SummaryOptions& o_;
+};
+
+// The sampled non-convexity search: segments between components first (one of their
+// points must be unstable), then seeded random pairs of stable points.
+void search_nonconvexity(RegionSummary& r, const StabilityProbe& probe, const SummaryOptions& o) {
+  std::vector<PointQ> stable = r.topology.component_witnesses;
+  for (std::size_t k = 0; k < r.grid_points.size(); ++k)
+    if (r.grid_stable[k]) stable.push_back(r.grid_points[k]);
+  const auto& w = r.topology.component_witnesses;
+  for (std::size_t i = 0; i + 1 < w.size() && !r.nonconvexity; ++i) {
+    ++r.segments_checked;
+    r.nonconvexity = check_segment(probe, w[i], w[i + 1], 256);
+  }
+  std::mt19937_64 rng(o.seed);
+  for (int k = 0; k < o.segments && !r.nonconvexity && stable.size() >= 2; ++k) {
+    std::uniform_int_distribution<std::size_t> pick(0, stable.size() - 1);
+    const std::size_t a = pick(rng), b = pick(rng);
+    if (a == b) continue;
+    ++r.segments_checked;
+    r.nonconvexity = check_segment(probe, stable[a], stable[b], 8);
+  }
+}
+
 }  // namespace
 
 RegionSummary summarise_region(const Section& section, const SummaryOptions& o) {
@@ -70,116 +209,10 @@ RegionSummary summarise_region(const Section& section, const SummaryOptions& o) 
   if (r.topology.never_stable) return r;
   r.polygons = polygonal_region(dd, r.boundary, o.polygon);
   const StabilityProbe probe(section);
-
-  // The grid: cell centres of a grid x grid partition of the view; membership exact.
-  r.grid = o.grid;
-  auto fill_grid = [&] {
-    r.grid_points.clear();
-    const Q dx = (r.view.k1_hi - r.view.k1_lo) / o.grid, dy = (r.view.k2_hi - r.view.k2_lo) / o.grid;
-    for (int j = 0; j < o.grid; ++j)
-      for (int i = 0; i < o.grid; ++i)
-        r.grid_points.push_back({r.view.k1_lo + dx * (2 * i + 1) / 2, r.view.k2_lo + dy * (2 * j + 1) / 2});
-    // The point test (interval filter, then exact): the same answers as locating each
-    // point in the arrangement (tests/geom/region_test.cpp compares them), at a fraction
-    // of the cost.
-    r.grid_stable.clear();
-    for (const auto& p : r.grid_points) r.grid_stable.push_back(probe.is_stable_at(p.first, p.second));
-  };
-  auto stable_bbox = [&]() -> std::optional<Box> {
-    std::optional<Box> b;
-    for (std::size_t k = 0; k < r.grid_points.size(); ++k) {
-      if (!r.grid_stable[k]) continue;
-      const auto& p = r.grid_points[k];
-      if (!b) b = Box{p.first, p.first, p.second, p.second};
-      b->k1_lo = std::min(b->k1_lo, p.first), b->k1_hi = std::max(b->k1_hi, p.first);
-      b->k2_lo = std::min(b->k2_lo, p.second), b->k2_hi = std::max(b->k2_hi, p.second);
-    }
-    return b;
-  };
-  auto touches_border = [&] {
-    for (int j = 0; j < o.grid; ++j)
-      for (int i = 0; i < o.grid; ++i)
-        if ((i == 0 || j == 0 || i == o.grid - 1 || j == o.grid - 1) &&
-            r.grid_stable[static_cast<std::size_t>(j * o.grid + i)])
-          return true;
-    return false;
-  };
-  auto around = [&](const Box& b, double factor) {
-    const double x0 = to_double(b.k1_lo), x1 = to_double(b.k1_hi), y0 = to_double(b.k2_lo), y1 = to_double(b.k2_hi);
-    const double s = std::max({x1 - x0, y1 - y0, 1e-9});
-    const double w = std::max(x1 - x0, 0.3 * s) * factor, h = std::max(y1 - y0, 0.3 * s) * factor;
-    const double cx = (x0 + x1) / 2, cy = (y0 + y1) / 2;
-    const int bits = std::max(0, 20 - static_cast<int>(std::ceil(std::log2(std::max(w, h)))));
-    return Box{round_to(cx - w / 2, bits), round_to(cx + w / 2, bits), round_to(cy - h / 2, bits), round_to(cy + h / 2, bits)};
-  };
-  // The box grown to hold the points to show that lie outside it but near (within three
-  // times its size); unchanged when there are none.
-  auto with_shown = [&](Box b) {
-    const double x0 = to_double(b.k1_lo), x1 = to_double(b.k1_hi), y0 = to_double(b.k2_lo), y1 = to_double(b.k2_hi);
-    const double reach = 3 * std::max({x1 - x0, y1 - y0, 1e-9});
-    for (const auto& p : o.show) {
-      const double u = to_double(p.first), v = to_double(p.second);
-      if (!(u >= x0 - reach && u <= x1 + reach && v >= y0 - reach && v <= y1 + reach)) continue;
-      b = {std::min(b.k1_lo, p.first), std::max(b.k1_hi, p.first), std::min(b.k2_lo, p.second), std::max(b.k2_hi, p.second)};
-    }
-    return b;
-  };
-  auto holds_shown = [&](const Box& b) {
-    const Box g = with_shown(b);
-    return g.k1_lo == b.k1_lo && g.k1_hi == b.k1_hi && g.k2_lo == b.k2_lo && g.k2_hi == b.k2_hi;
-  };
-  if (!holds_shown(r.view)) r.view = around(with_shown(r.view), 1.1);
-  if (!r.topology.empty && !r.topology.unbounded && r.exact_box) {
-    // The exact extremes frame it best (thin spikes and cusps escape any grid), and they
-    // are known before any grid: one fill, not the search below that they would overrule.
-    const ExactBox& e = *r.exact_box;
-    const Box box{e.k1_inf.lo, e.k1_sup.hi, e.k2_inf.lo, e.k2_sup.hi};
-    r.view = around(with_shown(box), holds_shown(box) ? 1.15 : 1.25);
-    fill_grid();
-  } else if (fill_grid(); !r.topology.empty && !r.topology.unbounded) {
-    // Fit the view to the bounded region: zoom in on the witnesses when the grid missed
-    // the region, widen while the region touches the border, then frame it.
-    if (!stable_bbox()) {
-      const auto& w = r.topology.component_witnesses;
-      Box b{w[0].first, w[0].first, w[0].second, w[0].second};
-      for (const auto& p : w)
-        b = {std::min(b.k1_lo, p.first), std::max(b.k1_hi, p.first), std::min(b.k2_lo, p.second), std::max(b.k2_hi, p.second)};
-      // A box of 1/16 of the witnesses' magnitude around them, to be widened.
-      double m = 1;
-      for (const auto& p : w) m = std::max({m, std::fabs(to_double(p.first)), std::fabs(to_double(p.second))});
-      const Q half = round_to(m / 32, std::max(0, 20 - static_cast<int>(std::ceil(std::log2(m)))));
-      r.view = around(Box{b.k1_lo - half, b.k1_hi + half, b.k2_lo - half, b.k2_hi + half}, 1);
-      fill_grid();
-    }
-    for (int round = 0; round < 40 && touches_border(); ++round) {
-      r.view = around(r.view, 2);
-      fill_grid();
-    }
-    if (auto b = stable_bbox()) {
-      r.view = around(*b, 1.3);
-      fill_grid();
-    }
-  }
-  r.bbox = stable_bbox();
-  std::vector<PointQ> stable = r.topology.component_witnesses;
-  for (std::size_t k = 0; k < r.grid_points.size(); ++k)
-    if (r.grid_stable[k]) stable.push_back(r.grid_points[k]);
-
-  // Non-convexity: segments between components first (one of their points must be
-  // unstable), then seeded random pairs of stable points.
-  const auto& w = r.topology.component_witnesses;
-  for (std::size_t i = 0; i + 1 < w.size() && !r.nonconvexity; ++i) {
-    ++r.segments_checked;
-    r.nonconvexity = check_segment(probe, w[i], w[i + 1], 256);
-  }
-  std::mt19937_64 rng(o.seed);
-  for (int k = 0; k < o.segments && !r.nonconvexity && stable.size() >= 2; ++k) {
-    std::uniform_int_distribution<std::size_t> pick(0, stable.size() - 1);
-    const std::size_t a = pick(rng), b = pick(rng);
-    if (a == b) continue;
-    ++r.segments_checked;
-    r.nonconvexity = check_segment(probe, stable[a], stable[b], 8);
-  }
+  Framing framing(r, probe, o);
+  framing.frame();
+  r.bbox = framing.stable_bbox();
+  search_nonconvexity(r, probe, o);
   if (r.nonconvexity && certainly(r.convexity.convex))
     throw InternalError("summarise_region: a non-convexity certificate for a region decided convex");
   if (r.convexity.certificate) r.nonconvexity = r.convexity.certificate;

@@ -422,140 +422,198 @@ Verdict judge_file_parts(const FileClaim& f, const std::function<Verdict(const F
   return combined;
 }
 
-FileClaim load_claim_text(const std::string& text, const std::string& path, bool builtin) {
-  if (text.size() > kMaxFileBytes)
-    bad({path, 1, 1}, std::to_string(text.size()) + " bytes", "the file is too large", "at most 1 MB");
-  toml::table doc;
-  try {
-    doc = toml::parse(text, path);
-  } catch (const toml::parse_error& e) {
-    const Place where{path, e.source().begin.line, e.source().begin.column};
-    // toml++ reports a string left open as whatever it met next (a newline, the end of the
-    // file): name it for what it is when the line holds an unmatched quote.
-    std::string line;
-    {
-      std::istringstream lines(text);
-      for (std::size_t k = 0; k < where.line && std::getline(lines, line); ++k) {
-      }
-    }
-    std::size_t quotes = 0;
-    for (std::size_t i = 0; i < line.size(); ++i)
-      if (line[i] == '"' && (i == 0 || line[i - 1] != '\\')) ++quotes;
-    if (std::string(e.description()).find("string") != std::string::npos && quotes % 2 == 1)
-      bad(where, line, "an unterminated string: its closing quote is missing on this line", "\"...\" on one line");
-    bad(where, "", std::string("not valid TOML: ") + std::string(e.description()), "a TOML claim file (see examples/)");
-  }
-  const toml::node& root = doc;
-  auto model = std::make_shared<Model>();
-  F::Scope& scope = model->scope;
-  FileClaim fc;
-  fc.path = path;
-  Claim base;
-  base.file = path;
-  only_keys(doc, path,
-            {"id", "statement", "source", "reading", "expect", "normalisation", "proof", "corrected_by", "fails_where",
-             "parameters", "polynomial", "polynomials", "let", "plane", "section", "plot", "claim", "checks"},
-            "id, statement, source, reading, expect, normalisation, proof, corrected_by, fails_where, [parameters], "
-            "[polynomials] or [polynomial], [let], [plane] or [section], [plot], [claim], [[checks]]");
-  base.id = string_at(need(doc, "id", path, root, "id = \"my.claim\""), path, "a string id");
-  if (base.id.empty() || base.id.size() > 100 || base.id.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789._-") != std::string::npos)
-    bad(at(path, *doc.get("id")), base.id, "not a valid id", "1 to 100 characters of a-z, 0-9, '.', '_' and '-'");
-  if (!builtin && find_claim(base.id)) bad(at(path, *doc.get("id")), base.id, "the id of a built-in claim", "an id of your own");
-  if (builtin) base.file.clear();
-  base.statement = string_at(need(doc, "statement", path, root, "statement = \"...\""), path, "a string");
-  base.source = doc.get("source") ? string_at(*doc.get("source"), path, "a string") : path;
-  base.normalisation = doc.get("normalisation") ? string_at(*doc.get("normalisation"), path, "a string") : "none (a claim file)";
-  if (const toml::node* n = doc.get("proof")) base.proof = string_at(*n, path, "the argument, in words");
-  if (const toml::node* n = doc.get("corrected_by")) base.corrected_by = string_at(*n, path, "a claim id");
-  if (const toml::node* n = doc.get("fails_where")) base.fails_where = string_at(*n, path, "a string");
-  if (const toml::node* n = doc.get("checks")) {
-    const toml::array* a = n->as_array();
-    if (!a) bad(at(path, *n), text_of(*n), "wrong type: not an array of tables", "[[checks]] entries");
-    for (const auto& e : *a) {
-      const toml::table* t = e.as_table();
-      if (!t) bad(at(path, e), text_of(e), "wrong type: not a table", "[[checks]] with params, hypothesis, conclusion, derivation");
-      only_keys(*t, path, {"params", "hypothesis", "conclusion", "derivation"}, "params, hypothesis, conclusion, derivation");
-      auto truth_at = [&](const char* key) {
-        const std::string v = string_at(need(*t, key, path, e, std::string(key) + " = \"true\""), path, "\"true\", \"false\" or \"unknown\"");
-        const std::optional<Truth> truth = truth_named(v);
-        if (!truth) bad(at(path, *t->get(key)), v, "not a truth value", "\"true\", \"false\" or \"unknown\"");
-        return *truth;
-      };
-      fc.checks.push_back({string_at(need(*t, "params", path, e, "params = \"name=value,...\""), path, "a string"),
-                           truth_at("hypothesis"), truth_at("conclusion"),
-                           string_at(need(*t, "derivation", path, e, "derivation = \"how the answer follows, by hand\""), path,
-                                     "a string")});
-    }
-  }
-  if (const toml::node* e = doc.get("expect")) {
-    const std::string expect = string_at(*e, path, "\"confirmed\" or \"refuted\"");
-    fc.expect = outcome_named(expect);
-    if (fc.expect == Outcome::inconclusive) fc.expect.reset();
-    if (!fc.expect) bad(at(path, *e), expect, "not a verdict to expect", "\"confirmed\" or \"refuted\"");
+namespace {
+
+// Reads one claim file, in steps (after QEPCAD B's numbered steps): each member reads one
+// part of the file, and the state they share is the reader's.
+//
+//   Input:  a TOML text of at most 1 MB, and the path that names it in errors.
+//   Output: a FileClaim whose every formula is parsed, resolved and typed, with one
+//           instance per combination of the degrees' values and one part per instance and
+//           direction of an iff; or Error (bad-claim-file) naming path:line:column, what
+//           was read and what was expected, for the first thing that is wrong. Nothing is
+//           judged while reading, except what decides the instances (the indices' bounds).
+class ClaimFileReader {
+ public:
+  ClaimFileReader(const std::string& text, const std::string& path, bool builtin)
+      : text_(text), path_(path), builtin_(builtin), model_(std::make_shared<Model>()), scope_(model_->scope) {}
+
+  FileClaim read() {
+    parse_toml();         // Step 1: the TOML.
+    read_header();        // Step 2: id, statement and the other strings; [[checks]]; expect.
+    read_parameters();    // Step 3: [parameters].
+    read_definitions();   // Step 4: [let], [polynomial] and [polynomials], in file order.
+    read_geometry();      // Step 5: [plane], [plot] or [section].
+    read_claim();         // Step 6: [claim]: hypotheses and conclusion.
+    find_degrees();       // Step 7: which integer parameters are degrees (fixed per instance).
+    resolve_all();        // Step 8: names resolved and types checked, definitions in order.
+    build_instances();    // Step 9: an instance per degree combination, a part per direction.
+    fc_.claim = fc_.instances.front().whole;
+    return std::move(fc_);
   }
 
-  // ---- Parameters, in the table's (alphabetical) order ----
-  std::vector<Declared> declared;
-  std::set<std::string> names;
-  auto claim_name = [&](const std::string& name, const toml::node& n, const std::string& what) {
+ private:
+  Place at(const toml::node& n) const { return proofs::at(path_, n); }
+  const toml::node& need(const toml::table& t, const std::string& key, const toml::node& owner, const std::string& expected) const {
+    return proofs::need(t, key, path_, owner, expected);
+  }
+  std::string string_at(const toml::node& n, const std::string& expected) const { return proofs::string_at(n, path_, expected); }
+
+  void parse_toml() {
+    if (text_.size() > kMaxFileBytes)
+      bad({path_, 1, 1}, std::to_string(text_.size()) + " bytes", "the file is too large", "at most 1 MB");
+    try {
+      doc_ = toml::parse(text_, path_);
+    } catch (const toml::parse_error& e) {
+      const Place where{path_, e.source().begin.line, e.source().begin.column};
+      // toml++ reports a string left open as whatever it met next (a newline, the end of
+      // the file): name it for what it is when the line holds an unmatched quote.
+      std::string line;
+      {
+        std::istringstream lines(text_);
+        for (std::size_t k = 0; k < where.line && std::getline(lines, line); ++k) {
+        }
+      }
+      std::size_t quotes = 0;
+      for (std::size_t i = 0; i < line.size(); ++i)
+        if (line[i] == '"' && (i == 0 || line[i - 1] != '\\')) ++quotes;
+      if (std::string(e.description()).find("string") != std::string::npos && quotes % 2 == 1)
+        bad(where, line, "an unterminated string: its closing quote is missing on this line", "\"...\" on one line");
+      bad(where, "", std::string("not valid TOML: ") + std::string(e.description()), "a TOML claim file (see examples/)");
+    }
+  }
+
+  void read_header() {
+    fc_.path = path_;
+    base_.file = path_;
+    only_keys(doc_, path_,
+              {"id", "statement", "source", "reading", "expect", "normalisation", "proof", "corrected_by", "fails_where",
+               "parameters", "polynomial", "polynomials", "let", "plane", "section", "plot", "claim", "checks"},
+              "id, statement, source, reading, expect, normalisation, proof, corrected_by, fails_where, [parameters], "
+              "[polynomials] or [polynomial], [let], [plane] or [section], [plot], [claim], [[checks]]");
+    base_.id = string_at(need(doc_, "id", doc_, "id = \"my.claim\""), "a string id");
+    if (base_.id.empty() || base_.id.size() > 100 ||
+        base_.id.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789._-") != std::string::npos)
+      bad(at(*doc_.get("id")), base_.id, "not a valid id", "1 to 100 characters of a-z, 0-9, '.', '_' and '-'");
+    if (!builtin_ && find_claim(base_.id)) bad(at(*doc_.get("id")), base_.id, "the id of a built-in claim", "an id of your own");
+    if (builtin_) base_.file.clear();
+    base_.statement = string_at(need(doc_, "statement", doc_, "statement = \"...\""), "a string");
+    base_.source = doc_.get("source") ? string_at(*doc_.get("source"), "a string") : path_;
+    base_.normalisation = doc_.get("normalisation") ? string_at(*doc_.get("normalisation"), "a string") : "none (a claim file)";
+    if (const toml::node* n = doc_.get("proof")) base_.proof = string_at(*n, "the argument, in words");
+    if (const toml::node* n = doc_.get("corrected_by")) base_.corrected_by = string_at(*n, "a claim id");
+    if (const toml::node* n = doc_.get("fails_where")) base_.fails_where = string_at(*n, "a string");
+    if (const toml::node* n = doc_.get("checks")) read_checks(*n);
+    if (const toml::node* e = doc_.get("expect")) {
+      const std::string expect = string_at(*e, "\"confirmed\" or \"refuted\"");
+      fc_.expect = outcome_named(expect);
+      if (fc_.expect == Outcome::inconclusive) fc_.expect.reset();
+      if (!fc_.expect) bad(at(*e), expect, "not a verdict to expect", "\"confirmed\" or \"refuted\"");
+    }
+  }
+
+  // [[checks]]: hand-derived instances, each a point with the truths expected there.
+  void read_checks(const toml::node& n) {
+    const toml::array* a = n.as_array();
+    if (!a) bad(at(n), text_of(n), "wrong type: not an array of tables", "[[checks]] entries");
+    for (const auto& e : *a) {
+      const toml::table* t = e.as_table();
+      if (!t) bad(at(e), text_of(e), "wrong type: not a table", "[[checks]] with params, hypothesis, conclusion, derivation");
+      only_keys(*t, path_, {"params", "hypothesis", "conclusion", "derivation"}, "params, hypothesis, conclusion, derivation");
+      auto truth_at = [&](const char* key) {
+        const std::string v = string_at(need(*t, key, e, std::string(key) + " = \"true\""), "\"true\", \"false\" or \"unknown\"");
+        const std::optional<Truth> truth = truth_named(v);
+        if (!truth) bad(at(*t->get(key)), v, "not a truth value", "\"true\", \"false\" or \"unknown\"");
+        return *truth;
+      };
+      fc_.checks.push_back({string_at(need(*t, "params", e, "params = \"name=value,...\""), "a string"), truth_at("hypothesis"),
+                            truth_at("conclusion"),
+                            string_at(need(*t, "derivation", e, "derivation = \"how the answer follows, by hand\""), "a string")});
+    }
+  }
+
+  // A name a file declares (a parameter, a polynomial, a [let] entry): usable, and once.
+  void claim_name(const std::string& name, const toml::node& n, const std::string& what) {
     if (name.empty() || !std::isalpha(static_cast<unsigned char>(name[0])) ||
         name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_") != std::string::npos ||
         F::is_builtin(name) || name == "s" || name == "and" || name == "or" || name == "not" || name == "implies" ||
         name == "iff" || name == "true" || name == "false")
-      bad(at(path, n), name, "not a usable " + what + " name",
+      bad(at(n), name, "not a usable " + what + " name",
           "a letter, then letters, digits or '_' (not s, a keyword or a function such as stable)");
-    if (!names.insert(name).second) bad(at(path, n), name, "the name is declared twice", "distinct names for parameters, polynomials and [let] entries");
-  };
-  if (const toml::node* params_node = doc.get("parameters")) {
-    const toml::table* params = params_node->as_table();
-    if (!params) bad(at(path, *params_node), text_of(*params_node), "wrong type: not a table", "[parameters]");
-    if (params->size() > kMaxParameters)
-      bad(at(path, *params_node), std::to_string(params->size()), "too many parameters", "at most 32");
-    for (const auto& [key, node] : *params) {
-      Declared d;
-      Parameter& p = d.parameter;
-      p.name = std::string(key.str());
-      claim_name(p.name, node, "parameter");
-      const toml::node* range = &node;
-      if (const toml::table* t = node.as_table()) {
-        only_keys(*t, path, {"range", "linear", "integer", "indices", "special"}, "range, linear, integer, indices, special");
-        if (const toml::node* sp = t->get("special")) {
-          const toml::array* a = sp->as_array();
-          if (!a) bad(at(path, *sp), text_of(*sp), "wrong type: not a list", "special = [exact rationals]: boundary cases drawn in a quarter of the draws");
-          for (const auto& v : *a) p.special.push_back(rational_at(v, path));
-        }
-        range = &need(*t, "range", path, node, "range = [lo, hi]");
-        p.linear = flag_at(t->get("linear"), path);
-        p.integer = flag_at(t->get("integer"), path);
-        if (const toml::node* ix = t->get("indices")) {
-          const toml::array* a = ix->as_array();
-          if (!a || a->size() != 2)
-            bad(at(path, *ix), text_of(*ix), "not the indices' bounds", "indices = [lo, hi]: integers or expressions in a degree, such as [0, \"n - 1\"]");
-          d.indexed = true;
-          d.lo = parse_text(a->get(0)->is_integer() ? text_of(*a->get(0)) : string_at(*a->get(0), path, "an integer expression"), at(path, *a->get(0)));
-          d.hi = parse_text(a->get(1)->is_integer() ? text_of(*a->get(1)) : string_at(*a->get(1), path, "an integer expression"), at(path, *a->get(1)));
-        }
-      }
-      const toml::array* r = range->as_array();
-      if (!r || r->size() != 2) bad(at(path, *range), text_of(*range), "not a range", "[lo, hi] with lo <= hi, exact rationals");
-      p.lo = rational_at(*r->get(0), path);
-      p.hi = rational_at(*r->get(1), path);
-      if (p.lo > p.hi) bad(at(path, *range), text_of(*range), "an inverted range (lo > hi)", "[lo, hi] with lo <= hi");
-      if (p.integer && (p.lo.get_den() != 1 || p.hi.get_den() != 1))
-        bad(at(path, *range), text_of(*range), "an integer parameter with a fractional bound", "integer bounds");
-      if (p.integer && d.indexed) bad(at(path, node), p.name, "an indexed integer parameter", "integer = true or indices, not both");
-      declared.push_back(std::move(d));
-    }
+    if (!names_.insert(name).second)
+      bad(at(n), name, "the name is declared twice", "distinct names for parameters, polynomials and [let] entries");
   }
 
-  // ---- Definitions: [let] and [polynomials], each in file order ----
-  std::vector<Text> lets, polys;
-  std::vector<std::string> let_names, poly_names;
-  auto definitions = [&](const char* table, std::vector<Text>& out, std::vector<std::string>& out_names, bool lists) {
-    const toml::node* n = doc.get(table);
+  // Parameters, in the table's (alphabetical) order.
+  void read_parameters() {
+    const toml::node* params_node = doc_.get("parameters");
+    if (!params_node) return;
+    const toml::table* params = params_node->as_table();
+    if (!params) bad(at(*params_node), text_of(*params_node), "wrong type: not a table", "[parameters]");
+    if (params->size() > kMaxParameters) bad(at(*params_node), std::to_string(params->size()), "too many parameters", "at most 32");
+    for (const auto& [key, node] : *params) declared_.push_back(read_parameter(std::string(key.str()), node));
+  }
+
+  Declared read_parameter(const std::string& name, const toml::node& node) {
+    Declared d;
+    Parameter& p = d.parameter;
+    p.name = name;
+    claim_name(p.name, node, "parameter");
+    const toml::node* range = &node;
+    if (const toml::table* t = node.as_table()) {
+      only_keys(*t, path_, {"range", "linear", "integer", "indices", "special"}, "range, linear, integer, indices, special");
+      if (const toml::node* sp = t->get("special")) {
+        const toml::array* a = sp->as_array();
+        if (!a) bad(at(*sp), text_of(*sp), "wrong type: not a list", "special = [exact rationals]: boundary cases drawn in a quarter of the draws");
+        for (const auto& v : *a) p.special.push_back(rational_at(v, path_));
+      }
+      range = &need(*t, "range", node, "range = [lo, hi]");
+      p.linear = flag_at(t->get("linear"), path_);
+      p.integer = flag_at(t->get("integer"), path_);
+      if (const toml::node* ix = t->get("indices")) {
+        const toml::array* a = ix->as_array();
+        if (!a || a->size() != 2)
+          bad(at(*ix), text_of(*ix), "not the indices' bounds", "indices = [lo, hi]: integers or expressions in a degree, such as [0, \"n - 1\"]");
+        d.indexed = true;
+        auto bound = [&](const toml::node& b) {
+          return parse_text(b.is_integer() ? text_of(b) : string_at(b, "an integer expression"), at(b));
+        };
+        d.lo = bound(*a->get(0));
+        d.hi = bound(*a->get(1));
+      }
+    }
+    const toml::array* r = range->as_array();
+    if (!r || r->size() != 2) bad(at(*range), text_of(*range), "not a range", "[lo, hi] with lo <= hi, exact rationals");
+    p.lo = rational_at(*r->get(0), path_);
+    p.hi = rational_at(*r->get(1), path_);
+    if (p.lo > p.hi) bad(at(*range), text_of(*range), "an inverted range (lo > hi)", "[lo, hi] with lo <= hi");
+    if (p.integer && (p.lo.get_den() != 1 || p.hi.get_den() != 1))
+      bad(at(*range), text_of(*range), "an integer parameter with a fractional bound", "integer bounds");
+    if (p.integer && d.indexed) bad(at(node), p.name, "an indexed integer parameter", "integer = true or indices, not both");
+    return d;
+  }
+
+  void read_definitions() {
+    read_table("let", lets_, let_names_, false);
+    if (const toml::node* legacy = doc_.get("polynomial")) {
+      if (doc_.get("polynomials")) bad(at(*legacy), "", "both [polynomial] and [polynomials]", "one of them ([polynomial] names P)");
+      const toml::table* t = legacy->as_table();
+      if (!t) bad(at(*legacy), text_of(*legacy), "wrong type: not a table", "[polynomial]");
+      only_keys(*t, path_, {"coefficients"}, "coefficients");
+      const toml::node& coeffs = need(*t, "coefficients", *legacy, "coefficients = [\"a0\", \"a1\", ..., \"1\"] (ascending)");
+      claim_name("P", coeffs, "polynomial");
+      polys_.push_back(coefficient_list(coeffs, path_));
+      poly_names_.push_back("P");
+    }
+    read_table("polynomials", polys_, poly_names_, true);
+  }
+
+  // One table of definitions, in file order (toml++ sorts keys).
+  void read_table(const char* table, std::vector<Text>& out, std::vector<std::string>& out_names, bool lists) {
+    const toml::node* n = doc_.get(table);
     if (!n) return;
     const toml::table* t = n->as_table();
-    if (!t) bad(at(path, *n), text_of(*n), "wrong type: not a table", std::string("[") + table + "]");
+    if (!t) bad(at(*n), text_of(*n), "wrong type: not a table", std::string("[") + table + "]");
     std::vector<std::pair<std::string, const toml::node*>> entries;
     for (const auto& [k, v] : *t) entries.emplace_back(std::string(k.str()), &v);
     std::sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) {
@@ -564,293 +622,336 @@ FileClaim load_claim_text(const std::string& text, const std::string& path, bool
     });
     for (const auto& [name, v] : entries) {
       claim_name(name, *v, lists ? "polynomial" : "[let]");
-      if (lists && v->is_array()) out.push_back(coefficient_list(*v, path));
-      else out.push_back(parse_text(string_at(*v, path, lists ? "a polynomial in s, or a coefficient list" : "an expression or a formula"), at(path, *v)));
+      if (lists && v->is_array()) out.push_back(coefficient_list(*v, path_));
+      else out.push_back(parse_text(string_at(*v, lists ? "a polynomial in s, or a coefficient list" : "an expression or a formula"), at(*v)));
       out_names.push_back(name);
     }
-  };
-  definitions("let", lets, let_names, false);
-  if (const toml::node* legacy = doc.get("polynomial")) {
-    if (doc.get("polynomials")) bad(at(path, *legacy), "", "both [polynomial] and [polynomials]", "one of them ([polynomial] names P)");
-    const toml::table* t = legacy->as_table();
-    if (!t) bad(at(path, *legacy), text_of(*legacy), "wrong type: not a table", "[polynomial]");
-    only_keys(*t, path, {"coefficients"}, "coefficients");
-    const toml::node& coeffs = need(*t, "coefficients", path, *legacy, "coefficients = [\"a0\", \"a1\", ..., \"1\"] (ascending)");
-    claim_name("P", coeffs, "polynomial");
-    polys.push_back(coefficient_list(coeffs, path));
-    poly_names.push_back("P");
   }
-  definitions("polynomials", polys, poly_names, true);
 
-  // ---- The plane or section ----
-  std::optional<std::pair<int, int>> axes;
-  std::string plane_polynomial;
-  std::array<Text, 3> section;
-  bool has_section = false;
-  const toml::node* plane_node = doc.get("plane");
-  if (plane_node) {
-    const toml::table* t = plane_node->as_table();
-    if (!t) bad(at(path, *plane_node), text_of(*plane_node), "wrong type: not a table", "[plane] with axes = [i, j]");
-    only_keys(*t, path, {"axes", "polynomial"}, "axes, polynomial");
-    const toml::node& ax_node = need(*t, "axes", path, *plane_node, "axes = [i, j]");
+  // axes = [i, j] of a [plane] or [plot] table: 0 <= i < j <= the largest degree.
+  std::pair<int, int> read_axes(const toml::table& t, const toml::node& owner) {
+    const toml::node& ax_node = need(t, "axes", owner, "axes = [i, j]");
     const toml::array* ax = ax_node.as_array();
     if (!ax || ax->size() != 2 || !ax->get(0)->is_integer() || !ax->get(1)->is_integer())
-      bad(at(path, ax_node), text_of(ax_node), "not two coefficient indices", "axes = [i, j] with 0 <= i < j");
+      bad(at(ax_node), text_of(ax_node), "not two coefficient indices", "axes = [i, j] with 0 <= i < j");
     const auto i = *ax->get(0)->value<std::int64_t>(), j = *ax->get(1)->value<std::int64_t>();
     if (!(0 <= i && i < j && j <= static_cast<std::int64_t>(kMaxDegree)))
-      bad(at(path, ax_node), text_of(ax_node), "not a plane of a polynomial's coefficients", "axes = [i, j] with 0 <= i < j <= degree");
-    axes = {static_cast<int>(i), static_cast<int>(j)};
-    if (const toml::node* pn = t->get("polynomial")) {
-      plane_polynomial = string_at(*pn, path, "the name of a polynomial");
-      if (std::find(poly_names.begin(), poly_names.end(), plane_polynomial) == poly_names.end())
-        bad(at(path, *pn), plane_polynomial, "no such polynomial", "a name from [polynomials]");
-    }
-  }
-  if (const toml::node* pl = doc.get("plot")) {
-    const toml::table* t = pl->as_table();
-    if (!t) bad(at(path, *pl), text_of(*pl), "wrong type: not a table", "[plot] with axes = [i, j]");
-    only_keys(*t, path, {"axes", "polynomial"}, "axes, polynomial");
-    const toml::node& ax_node = need(*t, "axes", path, *pl, "axes = [i, j]");
-    const toml::array* ax = ax_node.as_array();
-    if (!ax || ax->size() != 2 || !ax->get(0)->is_integer() || !ax->get(1)->is_integer() ||
-        !(0 <= *ax->get(0)->value<std::int64_t>() && *ax->get(0)->value<std::int64_t>() < *ax->get(1)->value<std::int64_t>() &&
-          *ax->get(1)->value<std::int64_t>() <= static_cast<std::int64_t>(kMaxDegree)))
-      bad(at(path, ax_node), text_of(ax_node), "not two coefficient indices", "axes = [i, j] with 0 <= i < j");
-    model->plot_axes = {static_cast<int>(*ax->get(0)->value<std::int64_t>()), static_cast<int>(*ax->get(1)->value<std::int64_t>())};
-    const std::string name = t->get("polynomial") ? string_at(*t->get("polynomial"), path, "the name of a polynomial")
-                                                  : poly_names.size() == 1 ? poly_names[0] : "P";
-    const auto it = std::find(poly_names.begin(), poly_names.end(), name);
-    if (it == poly_names.end()) bad(at(path, *pl), name, "no such polynomial to plot", "polynomial = \"NAME\" from [polynomials]");
-    model->plot_polynomial = static_cast<std::size_t>(it - poly_names.begin());
-  }
-  if (const toml::node* sc = doc.get("section")) {
-    if (plane_node) bad(at(path, *sc), "", "both [plane] and [section]", "one of them");
-    const toml::table* t = sc->as_table();
-    if (!t) bad(at(path, *sc), text_of(*sc), "wrong type: not a table", "[section] with p0, p1, p2");
-    only_keys(*t, path, {"p0", "p1", "p2"}, "p0, p1, p2");
-    for (std::size_t k = 0; k < 3; ++k) {
-      const std::string key = "p" + std::to_string(k);
-      const toml::node& n = need(*t, key, path, *sc, key + " = [coefficients, ascending] or a polynomial in s");
-      section[k] = n.is_array() ? coefficient_list(n, path, 1)
-                                : parse_text(string_at(n, path, "a coefficient list or a polynomial in s"), at(path, n));
-    }
-    has_section = true;
+      bad(at(ax_node), text_of(ax_node), &owner == plane_node_ ? "not a plane of a polynomial's coefficients" : "not two coefficient indices",
+          &owner == plane_node_ ? "axes = [i, j] with 0 <= i < j <= degree" : "axes = [i, j] with 0 <= i < j");
+    return {static_cast<int>(i), static_cast<int>(j)};
   }
 
-  // ---- The claim ----
-  const toml::node& claim_node = need(doc, "claim", path, root, "a [claim] table with hypotheses and conclusion");
-  const toml::table* claim = claim_node.as_table();
-  if (!claim) bad(at(path, claim_node), text_of(claim_node), "wrong type: not a table", "[claim]");
-  only_keys(*claim, path, {"hypotheses", "conclusion"}, "hypotheses, conclusion");
-  auto formulas = [&](const toml::node& n) {
+  void read_geometry() {
+    plane_node_ = doc_.get("plane");
+    if (plane_node_) {
+      const toml::table* t = plane_node_->as_table();
+      if (!t) bad(at(*plane_node_), text_of(*plane_node_), "wrong type: not a table", "[plane] with axes = [i, j]");
+      only_keys(*t, path_, {"axes", "polynomial"}, "axes, polynomial");
+      axes_ = read_axes(*t, *plane_node_);
+      if (const toml::node* pn = t->get("polynomial")) {
+        plane_polynomial_ = string_at(*pn, "the name of a polynomial");
+        if (std::find(poly_names_.begin(), poly_names_.end(), plane_polynomial_) == poly_names_.end())
+          bad(at(*pn), plane_polynomial_, "no such polynomial", "a name from [polynomials]");
+      }
+    }
+    if (const toml::node* pl = doc_.get("plot")) {
+      const toml::table* t = pl->as_table();
+      if (!t) bad(at(*pl), text_of(*pl), "wrong type: not a table", "[plot] with axes = [i, j]");
+      only_keys(*t, path_, {"axes", "polynomial"}, "axes, polynomial");
+      model_->plot_axes = read_axes(*t, *pl);
+      const std::string name = t->get("polynomial") ? string_at(*t->get("polynomial"), "the name of a polynomial")
+                               : poly_names_.size() == 1 ? poly_names_[0]
+                                                         : "P";
+      const auto it = std::find(poly_names_.begin(), poly_names_.end(), name);
+      if (it == poly_names_.end()) bad(at(*pl), name, "no such polynomial to plot", "polynomial = \"NAME\" from [polynomials]");
+      model_->plot_polynomial = static_cast<std::size_t>(it - poly_names_.begin());
+    }
+    if (const toml::node* sc = doc_.get("section")) {
+      if (plane_node_) bad(at(*sc), "", "both [plane] and [section]", "one of them");
+      const toml::table* t = sc->as_table();
+      if (!t) bad(at(*sc), text_of(*sc), "wrong type: not a table", "[section] with p0, p1, p2");
+      only_keys(*t, path_, {"p0", "p1", "p2"}, "p0, p1, p2");
+      for (std::size_t k = 0; k < 3; ++k) {
+        const std::string key = "p" + std::to_string(k);
+        const toml::node& n = need(*t, key, *sc, key + " = [coefficients, ascending] or a polynomial in s");
+        section_[k] = n.is_array() ? coefficient_list(n, path_, 1)
+                                   : parse_text(string_at(n, "a coefficient list or a polynomial in s"), at(n));
+      }
+      has_section_ = true;
+    }
+  }
+
+  // A formula, or a list of them (all must hold).
+  std::vector<Text> formulas(const toml::node& n) {
     const std::string expected = "a formula or a list of formulas, such as \"stable(P)\" or \"a2*a3 > a1\"";
     std::vector<Text> out;
     if (n.is_string()) {
-      out.push_back(parse_text(*n.value<std::string>(), at(path, n)));
+      out.push_back(parse_text(*n.value<std::string>(), at(n)));
       return out;
     }
     const toml::array* a = n.as_array();
-    if (!a) bad(at(path, n), text_of(n), "wrong type: neither a string nor a list of strings", expected);
-    if (a->size() > kMaxTerms) bad(at(path, n), std::to_string(a->size()), "too many terms", "at most 32");
-    for (const auto& e : *a) out.push_back(parse_text(string_at(e, path, expected), at(path, e)));
+    if (!a) bad(at(n), text_of(n), "wrong type: neither a string nor a list of strings", expected);
+    if (a->size() > kMaxTerms) bad(at(n), std::to_string(a->size()), "too many terms", "at most 32");
+    for (const auto& e : *a) out.push_back(parse_text(string_at(e, expected), at(e)));
     return out;
-  };
-  if (const toml::node* h = claim->get("hypotheses")) model->hypotheses = formulas(*h);
-  const toml::node& conclusion_node = need(*claim, "conclusion", path, claim_node, "conclusion = \"...\"");
-  std::vector<Text> conclusions = formulas(conclusion_node);
-  if (conclusions.empty()) bad(at(path, claim_node), "", "an empty conclusion", "at least one term");
+  }
 
-  // ---- Which integer parameters are degrees (fixed per instance) ----
-  std::vector<std::string> in_integer_context;
-  auto collect = [&](const Text& t) { F::integer_context_names(t.tree, in_integer_context); };
-  for (const auto* group : {&lets, &polys, &model->hypotheses, &conclusions})
-    for (const auto& t : *group) collect(t);
-  for (const auto& t : section) collect(t);
-  for (const auto& d : declared)
-    if (d.indexed) {
-      for (const Text* b : {&d.lo, &d.hi}) F::names_in(b->tree, in_integer_context);
+  void read_claim() {
+    claim_node_ = &need(doc_, "claim", doc_, "a [claim] table with hypotheses and conclusion");
+    const toml::table* claim = claim_node_->as_table();
+    if (!claim) bad(at(*claim_node_), text_of(*claim_node_), "wrong type: not a table", "[claim]");
+    only_keys(*claim, path_, {"hypotheses", "conclusion"}, "hypotheses, conclusion");
+    if (const toml::node* h = claim->get("hypotheses")) model_->hypotheses = formulas(*h);
+    conclusions_ = formulas(need(*claim, "conclusion", *claim_node_, "conclusion = \"...\""));
+    if (conclusions_.empty()) bad(at(*claim_node_), "", "an empty conclusion", "at least one term");
+  }
+
+  // An integer parameter used where an integer is needed (an exponent, an index, a sum's
+  // bounds, the indices of a parameter) is a degree: fixed per instance.
+  void find_degrees() {
+    std::vector<std::string> in_integer_context;
+    auto collect = [&](const Text& t) { F::integer_context_names(t.tree, in_integer_context); };
+    for (const auto* group : {&lets_, &polys_, &model_->hypotheses, &conclusions_})
+      for (const auto& t : *group) collect(t);
+    for (const auto& t : section_) collect(t);
+    for (const auto& d : declared_)
+      if (d.indexed)
+        for (const Text* b : {&d.lo, &d.hi}) F::names_in(b->tree, in_integer_context);
+    // A [let] used as an integer makes its own names integer too.
+    for (std::size_t i = 0; i < in_integer_context.size(); ++i)
+      for (std::size_t k = 0; k < let_names_.size(); ++k)
+        if (let_names_[k] == in_integer_context[i]) {
+          std::vector<std::string> used;
+          F::names_in(lets_[k].tree, used);
+          for (const auto& name : used)
+            if (std::find(in_integer_context.begin(), in_integer_context.end(), name) == in_integer_context.end())
+              in_integer_context.push_back(name);
+        }
+    for (const auto& d : declared_) {
+      const bool family = d.parameter.integer && std::find(in_integer_context.begin(), in_integer_context.end(),
+                                                           d.parameter.name) != in_integer_context.end();
+      (family ? families_ : d.indexed ? indexed_ : scalars_).push_back(&d);
     }
-  // A [let] used as an integer makes its own names integer too.
-  for (std::size_t i = 0; i < in_integer_context.size(); ++i)
-    for (std::size_t k = 0; k < let_names.size(); ++k)
-      if (let_names[k] == in_integer_context[i]) {
-        std::vector<std::string> used;
-        F::names_in(lets[k].tree, used);
-        for (const auto& name : used)
-          if (std::find(in_integer_context.begin(), in_integer_context.end(), name) == in_integer_context.end())
-            in_integer_context.push_back(name);
+    for (const Declared* d : families_) scope_.families.push_back(d->parameter.name);
+    for (const Declared* d : scalars_) scope_.parameters.push_back(d->parameter.name);
+    for (const Declared* d : indexed_) scope_.indexed.push_back({d->parameter.name, d->lo.tree, d->hi.tree});
+  }
+
+  void resolve_all() {
+    resolve_indices();
+    resolve_definitions();
+    resolve_geometry();
+    resolve_formulas();
+  }
+
+  void resolve_indices() {
+    for (std::size_t k = 0; k < scope_.indexed.size(); ++k) {
+      Text lo = indexed_[k]->lo, hi = indexed_[k]->hi;
+      for (Text* b : {&lo, &hi}) {
+        resolve_text(*b, scope_);
+        if (b->tree.type != F::Type::integer)
+          bad(inside(*b, 0), b->text, "an index bound that is not an integer expression",
+              "integers, and integer parameters that are degrees (integer = true)");
       }
-  std::vector<const Declared*> families, scalars, indexed;
-  for (const auto& d : declared) {
-    const bool family = d.parameter.integer && std::find(in_integer_context.begin(), in_integer_context.end(),
-                                                         d.parameter.name) != in_integer_context.end();
-    (family ? families : d.indexed ? indexed : scalars).push_back(&d);
-  }
-  for (const Declared* d : families) scope.families.push_back(d->parameter.name);
-  for (const Declared* d : scalars) scope.parameters.push_back(d->parameter.name);
-  for (const Declared* d : indexed) scope.indexed.push_back({d->parameter.name, d->lo.tree, d->hi.tree});
-
-  // ---- Resolve and type everything, definitions in order ----
-  for (std::size_t k = 0; k < scope.indexed.size(); ++k) {
-    Text lo = indexed[k]->lo, hi = indexed[k]->hi;
-    for (Text* b : {&lo, &hi}) {
-      resolve_text(*b, scope);
-      if (b->tree.type != F::Type::integer)
-        bad(inside(*b, 0), b->text, "an index bound that is not an integer expression",
-            "integers, and integer parameters that are degrees (integer = true)");
+      scope_.indexed[k].lo = lo.tree, scope_.indexed[k].hi = hi.tree;
     }
-    scope.indexed[k].lo = lo.tree, scope.indexed[k].hi = hi.tree;
   }
-  for (std::size_t k = 0; k < lets.size(); ++k) scope.lets.push_back({let_names[k], {}, F::Type::scalar});
-  for (std::size_t k = 0; k < polys.size(); ++k) scope.polynomials.push_back({poly_names[k], {}, F::Type::polynomial});
+
   // In file order across both tables: each definition sees the ones above it.
-  auto before = [](const Text& x, const Text& y) {
-    return std::make_pair(x.where.line, x.where.column) < std::make_pair(y.where.line, y.where.column);
-  };
-  for (std::size_t i = 0, j = 0; i < lets.size() || j < polys.size();) {
-    scope.visible_lets = i, scope.visible_polynomials = j;
-    if (j == polys.size() || (i < lets.size() && before(lets[i], polys[j]))) {
-      resolve_text(lets[i], scope);
-      scope.lets[i].tree = lets[i].tree, scope.lets[i].type = lets[i].tree.type;
-      ++i;
-      continue;
-    }
-    resolve_text(polys[j], scope);
-    if (polys[j].tree.type == F::Type::boolean)
-      bad(inside(polys[j], 0), polys[j].text, "not a polynomial in s: a formula", "a polynomial in s, such as s^2 + a1*s + a0");
-    scope.polynomials[j].tree = polys[j].tree;
-    ++j;
-  }
-  scope.visible_lets = lets.size();
-  scope.visible_polynomials = polys.size();
-  const auto p_at = std::find(poly_names.begin(), poly_names.end(), "P");
-  scope.default_polynomial = p_at != poly_names.end() ? p_at - poly_names.begin() : poly_names.size() == 1 ? 0 : -1;
-  scope.region_polynomial = plane_polynomial.empty() ? scope.default_polynomial
-                                                     : std::find(poly_names.begin(), poly_names.end(), plane_polynomial) - poly_names.begin();
-  scope.has_section = has_section;
-  if (has_section) {
-    std::array<F::Node, 3> s;
-    for (std::size_t k = 0; k < 3; ++k) {
-      resolve_text(section[k], scope);
-      if (section[k].tree.type == F::Type::boolean)
-        bad(inside(section[k], 0), section[k].text, "not a polynomial in s: a formula", "a polynomial in s");
-      s[k] = section[k].tree;
-    }
-    model->plane.section = s;
-  }
-  model->plane.axes = axes;
-  auto formula_of = [&](Text& t) {
-    resolve_text(t, scope);
-    if (t.tree.type != F::Type::boolean)
-      bad(inside(t, 0), t.text, "not a formula: " + std::string(F::to_string(t.tree.type)),
-          "a comparison (a0 > 0, 0 < a0 < 2*a1), a predicate (stable(P)), or and/or/not/implies/iff of them");
-    check_regions(t, t.tree, axes.has_value() || has_section);
-    model->needs_region = model->needs_region || F::uses_region(t.tree, scope);
-  };
-  for (auto& h : model->hypotheses) formula_of(h);
-  for (auto& c : conclusions) formula_of(c);
-  for (auto& t : lets)
-    if (t.tree.type == F::Type::boolean) check_regions(t, t.tree, axes.has_value() || has_section);
-  if (model->needs_region && !axes && !has_section)
-    bad(at(path, claim_node), "", "region and curve predicates need a plane or a section", "a [plane] or [section] table");
-  // A list of conclusions is their conjunction.
-  model->conclusion = conclusions.front();
-  if (conclusions.size() > 1) {
-    F::Node all;
-    all.kind = F::Node::Kind::logic_and;
-    all.type = F::Type::boolean;
-    for (auto& c : conclusions) all.args.push_back(c.tree);
-    model->conclusion.tree = std::move(all);
-  }
-  base.formula = canonical(*model);
-  base.reading = doc.get("reading") ? string_at(*doc.get("reading"), path, "a string")
-                                    : "as stated in " + path + ": " + canonical(*model);
-  const bool iff = model->conclusion.tree.kind == F::Node::Kind::iff && model->conclusion.tree.args.size() == 2;
-
-  // ---- Instances: every combination of the degrees' values ----
-  std::vector<std::vector<long>> combos = {{}};
-  for (const Declared* d : families) {
-    std::vector<std::vector<long>> next;
-    for (const auto& c : combos)
-      for (Q v = d->parameter.lo; v <= d->parameter.hi; v += 1) {
-        if (next.size() >= kMaxInstances)
-          bad(at(path, *doc.get("parameters")), d->parameter.name, "more than 64 instances of the degree family",
-              "smaller ranges of the integer parameters that are degrees");
-        auto e = c;
-        e.push_back(v.get_num().get_si());
-        next.push_back(e);
+  void resolve_definitions() {
+    for (std::size_t k = 0; k < lets_.size(); ++k) scope_.lets.push_back({let_names_[k], {}, F::Type::scalar});
+    for (std::size_t k = 0; k < polys_.size(); ++k) scope_.polynomials.push_back({poly_names_[k], {}, F::Type::polynomial});
+    auto before = [](const Text& x, const Text& y) {
+      return std::make_pair(x.where.line, x.where.column) < std::make_pair(y.where.line, y.where.column);
+    };
+    for (std::size_t i = 0, j = 0; i < lets_.size() || j < polys_.size();) {
+      scope_.visible_lets = i, scope_.visible_polynomials = j;
+      if (j == polys_.size() || (i < lets_.size() && before(lets_[i], polys_[j]))) {
+        resolve_text(lets_[i], scope_);
+        scope_.lets[i].tree = lets_[i].tree, scope_.lets[i].type = lets_[i].tree.type;
+        ++i;
+        continue;
       }
-    combos = std::move(next);
+      resolve_text(polys_[j], scope_);
+      if (polys_[j].tree.type == F::Type::boolean)
+        bad(inside(polys_[j], 0), polys_[j].text, "not a polynomial in s: a formula", "a polynomial in s, such as s^2 + a1*s + a0");
+      scope_.polynomials[j].tree = polys_[j].tree;
+      ++j;
+    }
+    scope_.visible_lets = lets_.size();
+    scope_.visible_polynomials = polys_.size();
+    const auto p_at = std::find(poly_names_.begin(), poly_names_.end(), "P");
+    scope_.default_polynomial = p_at != poly_names_.end() ? p_at - poly_names_.begin() : poly_names_.size() == 1 ? 0 : -1;
+    scope_.region_polynomial = plane_polynomial_.empty()
+                                   ? scope_.default_polynomial
+                                   : std::find(poly_names_.begin(), poly_names_.end(), plane_polynomial_) - poly_names_.begin();
   }
-  for (const auto& values : combos) {
+
+  void resolve_geometry() {
+    scope_.has_section = has_section_;
+    if (has_section_) {
+      std::array<F::Node, 3> s;
+      for (std::size_t k = 0; k < 3; ++k) {
+        resolve_text(section_[k], scope_);
+        if (section_[k].tree.type == F::Type::boolean)
+          bad(inside(section_[k], 0), section_[k].text, "not a polynomial in s: a formula", "a polynomial in s");
+        s[k] = section_[k].tree;
+      }
+      model_->plane.section = s;
+    }
+    model_->plane.axes = axes_;
+  }
+
+  void resolve_formulas() {
+    const bool geometry = axes_.has_value() || has_section_;
+    auto formula_of = [&](Text& t) {
+      resolve_text(t, scope_);
+      if (t.tree.type != F::Type::boolean)
+        bad(inside(t, 0), t.text, "not a formula: " + std::string(F::to_string(t.tree.type)),
+            "a comparison (a0 > 0, 0 < a0 < 2*a1), a predicate (stable(P)), or and/or/not/implies/iff of them");
+      check_regions(t, t.tree, geometry);
+      model_->needs_region = model_->needs_region || F::uses_region(t.tree, scope_);
+    };
+    for (auto& h : model_->hypotheses) formula_of(h);
+    for (auto& c : conclusions_) formula_of(c);
+    for (auto& t : lets_)
+      if (t.tree.type == F::Type::boolean) check_regions(t, t.tree, geometry);
+    if (model_->needs_region && !geometry)
+      bad(at(*claim_node_), "", "region and curve predicates need a plane or a section", "a [plane] or [section] table");
+    // A list of conclusions is their conjunction.
+    model_->conclusion = conclusions_.front();
+    if (conclusions_.size() > 1) {
+      F::Node all;
+      all.kind = F::Node::Kind::logic_and;
+      all.type = F::Type::boolean;
+      for (auto& c : conclusions_) all.args.push_back(c.tree);
+      model_->conclusion.tree = std::move(all);
+    }
+    base_.formula = canonical(*model_);
+    base_.reading = doc_.get("reading") ? string_at(*doc_.get("reading"), "a string") : "as stated in " + path_ + ": " + canonical(*model_);
+  }
+
+  // Every combination of the degrees' values, at most 64.
+  std::vector<std::vector<long>> degree_combinations() const {
+    std::vector<std::vector<long>> combos = {{}};
+    for (const Declared* d : families_) {
+      std::vector<std::vector<long>> next;
+      for (const auto& c : combos)
+        for (Q v = d->parameter.lo; v <= d->parameter.hi; v += 1) {
+          if (next.size() >= kMaxInstances)
+            bad(at(*doc_.get("parameters")), d->parameter.name, "more than 64 instances of the degree family",
+                "smaller ranges of the integer parameters that are degrees");
+          auto e = c;
+          e.push_back(v.get_num().get_si());
+          next.push_back(e);
+        }
+      combos = std::move(next);
+    }
+    return combos;
+  }
+
+  void build_instances() {
+    for (const auto& values : degree_combinations()) fc_.instances.push_back(instance(values));
+  }
+
+  // One instance: its parameters (the degrees fixed, the indexed ones spelled out), the whole
+  // claim, and its parts.
+  FileClaim::Instance instance(const std::vector<long>& values) {
     FileClaim::Instance inst;
     auto shared = std::make_shared<F::Instance>();
     F::Instance& fi = *shared;
     fi.families = values;
-    Claim c = base;
-    for (std::size_t k = 0; k < families.size(); ++k) {
-      Parameter p = families[k]->parameter;
+    Claim c = base_;
+    for (std::size_t k = 0; k < families_.size(); ++k) {
+      Parameter p = families_[k]->parameter;
       p.lo = p.hi = Q(values[k]);
       c.parameters.push_back(p);
       inst.families.emplace_back(p.name, values[k]);
       inst.label += (inst.label.empty() ? "" : ", ") + p.name + " = " + std::to_string(values[k]);
     }
     fi.label = inst.label;
-    for (const Declared* d : scalars) {
+    for (const Declared* d : scalars_) {
       fi.scalars.push_back(c.parameters.size());
       c.parameters.push_back(d->parameter);
     }
-    for (std::size_t k = 0; k < indexed.size(); ++k) {
+    for (std::size_t k = 0; k < indexed_.size(); ++k) {
       const std::vector<Q> none;
-      F::Exact bounds(scope, model->plane, fi, none);
+      F::Exact bounds(scope_, model_->plane, fi, none);
       F::Instance::Span span;
       span.first = c.parameters.size();
-      span.lo = bounds.integer_value(scope.indexed[k].lo);
-      span.hi = bounds.integer_value(scope.indexed[k].hi);
+      span.lo = bounds.integer_value(scope_.indexed[k].lo);
+      span.hi = bounds.integer_value(scope_.indexed[k].hi);
       fi.indexed.push_back(span);
       for (long i = span.lo; i <= span.hi; ++i) {
         if (c.parameters.size() >= kMaxInstanceParameters)
-          bad(at(path, *doc.get("parameters")), indexed[k]->parameter.name, "more than 64 parameters in one instance",
+          bad(at(*doc_.get("parameters")), indexed_[k]->parameter.name, "more than 64 parameters in one instance",
               "fewer indices (at " + inst.label + ")");
-        Parameter p = indexed[k]->parameter;
+        Parameter p = indexed_[k]->parameter;
         p.name += "[" + std::to_string(i) + "]";
         c.parameters.push_back(p);
       }
     }
-    probe_indices(*model, polys, fi, c, at(path, doc.get("parameters") ? *doc.get("parameters") : root));
+    probe_indices(*model_, polys_, fi, c, at(doc_.get("parameters") ? *doc_.get("parameters") : static_cast<const toml::node&>(doc_)));
     inst.whole = c;
-    auto add_part = [&](const std::string& direction) {
-      Claim part = c;
-      const Goal g = goal_of(*model, direction);
-      part.evaluate = [model, shared, g](const Point& p) { return evaluate(*model, *shared, g, p); };
-      if (!model->needs_region)  // every term has a floating view
-        part.margin = [model, shared, g](const std::vector<double>& v) { return margin(*model, *shared, g, v); };
-      std::string label = inst.label;
-      if (!direction.empty()) label += (label.empty() ? "" : ", ") + direction;
-      if (direction.empty()) inst.whole = part;
-      Statement st;
-      st.scope = &model->scope;
-      st.instance = shared.get();
-      st.hypotheses = g.hypotheses;
-      st.conclusion = g.conclusion;
-      st.plane = &model->plane;
-      st.keep = std::make_shared<std::pair<std::shared_ptr<Model>, std::shared_ptr<F::Instance>>>(model, shared);
-      inst.parts.push_back({label, direction, std::move(part), std::move(st)});
-    };
+    const bool iff = model_->conclusion.tree.kind == F::Node::Kind::iff && model_->conclusion.tree.args.size() == 2;
+    for (const std::string& direction : iff ? std::vector<std::string>{"=>", "<="} : std::vector<std::string>{""})
+      inst.parts.push_back(part(inst, c, shared, direction));
     if (iff) {
-      add_part("=>");
-      add_part("<=");
-      Claim whole = c;
-      const Goal g = goal_of(*model, "");
-      whole.evaluate = [model, shared, g](const Point& p) { return evaluate(*model, *shared, g, p); };
-      inst.whole = whole;
+      const Goal g = goal_of(*model_, "");
+      inst.whole.evaluate = [model = model_, shared, g](const Point& p) { return evaluate(*model, *shared, g, p); };
     } else {
-      add_part("");
+      inst.whole = inst.parts.front().claim;
     }
-    fc.instances.push_back(std::move(inst));
+    return inst;
   }
-  fc.claim = fc.instances.front().whole;
-  return fc;
+
+  // One part: the instance's claim with the direction's goal, and its statement for the provers.
+  FileClaim::Part part(const FileClaim::Instance& inst, const Claim& c, const std::shared_ptr<F::Instance>& shared,
+                       const std::string& direction) {
+    Claim part = c;
+    const Goal g = goal_of(*model_, direction);
+    const std::shared_ptr<Model> model = model_;
+    part.evaluate = [model, shared, g](const Point& p) { return evaluate(*model, *shared, g, p); };
+    if (!model->needs_region)  // every term has a floating view
+      part.margin = [model, shared, g](const std::vector<double>& v) { return margin(*model, *shared, g, v); };
+    std::string label = inst.label;
+    if (!direction.empty()) label += (label.empty() ? "" : ", ") + direction;
+    Statement st;
+    st.scope = &model->scope;
+    st.instance = shared.get();
+    st.hypotheses = g.hypotheses;
+    st.conclusion = g.conclusion;
+    st.plane = &model->plane;
+    st.keep = std::make_shared<std::pair<std::shared_ptr<Model>, std::shared_ptr<F::Instance>>>(model, shared);
+    return {label, direction, std::move(part), std::move(st)};
+  }
+
+  const std::string& text_;
+  const std::string& path_;
+  const bool builtin_;
+  toml::table doc_;
+  std::shared_ptr<Model> model_;
+  F::Scope& scope_;
+  FileClaim fc_;
+  Claim base_;
+  std::vector<Declared> declared_;
+  std::set<std::string> names_;
+  std::vector<Text> lets_, polys_;
+  std::vector<std::string> let_names_, poly_names_;
+  const toml::node* plane_node_ = nullptr;
+  std::optional<std::pair<int, int>> axes_;
+  std::string plane_polynomial_;
+  std::array<Text, 3> section_;
+  bool has_section_ = false;
+  const toml::node* claim_node_ = nullptr;
+  std::vector<Text> conclusions_;
+  std::vector<const Declared*> families_, scalars_, indexed_;
+};
+
+}  // namespace
+
+FileClaim load_claim_text(const std::string& text, const std::string& path, bool builtin) {
+  return ClaimFileReader(text, path, builtin).read();
 }
 
 std::vector<FileClaim> load_claim_files(const std::vector<std::string>& paths) {

@@ -219,67 +219,70 @@ Exact::Enclosure Exact::scalar(const Node& n) {
       for (long i = 0; i < std::labs(k); ++i) r = bounded(r * base);
       return exact(r);
     }
-    case K::call: {
-      if (n.ref == Ref::polynomial) {  // P(x) at a scalar x
-        const Enclosure x = scalar(n.args[0]);
-        if (!x.exact()) throw Undecided{};
-        return exact(value_at(polynomial_of_slot(n.slot), x.lo));
-      }
-      switch (n.builtin) {
-        case B::sum: case B::prod: break;
-        case B::coeff: {
-          const std::vector<Q> p = polynomial(n.args[0]);
-          const long k = integer(n.args[1]);
-          if (k < 0) fail("bad-claim-file", "claim file", std::to_string(k), "coeff of a negative power", "k >= 0");
-          return exact(k < static_cast<long>(p.size()) ? p[static_cast<std::size_t>(k)] : Q(0));
-        }
-        case B::floor: {
-          const Enclosure x = scalar(n.args[0]);
-          if (!x.exact()) throw Undecided{};
-          mpz_class f;
-          mpz_fdiv_q(f.get_mpz_t(), x.lo.get_num_mpz_t(), x.lo.get_den_mpz_t());
-          return exact(Q(f));
-        }
-        case B::degree: return exact(Q(static_cast<long>(polynomial(n.args[0]).size()) - 1));
-        case B::rhp_roots: case B::axis_roots: case B::lhp_roots: {
-          const std::vector<Q> p = polynomial(n.args[0]);
-          if (p.empty()) degenerate(print(n.args[0]));
-          const geom::RootCounts c = geom::count_roots_certified(geom::Polynomial(p)).counts;
-          witness(polynomial_witness(print(n.args[0]) + " at the point", p));
-          return exact(Q(n.builtin == B::rhp_roots ? c.rhp : n.builtin == B::axis_roots ? c.axis : c.lhp));
-        }
-        case B::region_components: case B::curve_self_intersections: case B::curve_cusps:
-        case B::sup_k1: case B::inf_k1: case B::sup_k2: case B::inf_k2:
-          if (const auto v = region_number(n)) return *v;
-          throw Undecided{};
-        case B::none: case B::stable: case B::schur_stable: case B::sector_stable: case B::shifted_stable:
-        case B::real_simple_roots: case B::interlaced: case B::diff: case B::all: case B::any:
-        case B::region_empty: case B::region_convex: case B::region_bounded:
-          fail("bad-claim-file", "claim file", print(n), "not a scalar", "");  // unreachable after resolve
-      }
-      {
-        const bool sum = n.builtin == B::sum;
-        const long lo = integer(n.args[2]), hi = integer(n.args[3]);
-        if (hi - lo >= kMaxSumTerms) fail("number-too-large", "claim file", print(n), "a sum or product of more than 256 terms", "");
-        Enclosure total = exact(Q(sum ? 0 : 1));
-        bound_.push_back(0);
-        for (long k = lo; k <= hi; ++k) {
-          bound_.back() = k;
-          const Enclosure t = scalar(n.args[0]);
-          if (sum) {
-            total = {total.lo + t.lo, total.hi + t.hi};
-            continue;
-          }
-          if (!t.exact() || !total.exact()) throw Undecided{};
-          total = exact(bounded(total.lo * t.lo));
-        }
-        bound_.pop_back();
-        return total;
-      }
-    }
+    case K::call: return call_scalar(n);
     default: break;
   }
   fail("bad-claim-file", "claim file", print(n), "not a scalar", "");  // unreachable after resolve
+}
+
+Exact::Enclosure Exact::call_scalar(const Node& n) {
+  auto exact = [](Q q) { return Enclosure{q, q}; };
+  if (n.ref == Ref::polynomial) {  // P(x) at a scalar x
+    const Enclosure x = scalar(n.args[0]);
+    if (!x.exact()) throw Undecided{};
+    return exact(value_at(polynomial_of_slot(n.slot), x.lo));
+  }
+  switch (n.builtin) {
+    case B::sum: case B::prod: break;
+    case B::coeff: {
+      const std::vector<Q> p = polynomial(n.args[0]);
+      const long k = integer(n.args[1]);
+      if (k < 0) fail("bad-claim-file", "claim file", std::to_string(k), "coeff of a negative power", "k >= 0");
+      return exact(k < static_cast<long>(p.size()) ? p[static_cast<std::size_t>(k)] : Q(0));
+    }
+    case B::floor: {
+      const Enclosure x = scalar(n.args[0]);
+      if (!x.exact()) throw Undecided{};
+      mpz_class f;
+      mpz_fdiv_q(f.get_mpz_t(), x.lo.get_num_mpz_t(), x.lo.get_den_mpz_t());
+      return exact(Q(f));
+    }
+    case B::degree: return exact(Q(static_cast<long>(polynomial(n.args[0]).size()) - 1));
+    case B::rhp_roots: case B::axis_roots: case B::lhp_roots: {
+      const std::vector<Q> p = polynomial(n.args[0]);
+      if (p.empty()) degenerate(print(n.args[0]));
+      const geom::RootCounts c = geom::count_roots_certified(geom::Polynomial(p)).counts;
+      witness(polynomial_witness(print(n.args[0]) + " at the point", p));
+      return exact(Q(n.builtin == B::rhp_roots ? c.rhp : n.builtin == B::axis_roots ? c.axis : c.lhp));
+    }
+    case B::region_components: case B::curve_self_intersections: case B::curve_cusps:
+    case B::sup_k1: case B::inf_k1: case B::sup_k2: case B::inf_k2:
+      if (const auto v = region_number(n)) return *v;
+      throw Undecided{};
+    case B::none: case B::stable: case B::schur_stable: case B::sector_stable: case B::shifted_stable:
+    case B::real_simple_roots: case B::interlaced: case B::diff: case B::all: case B::any:
+    case B::region_empty: case B::region_convex: case B::region_bounded:
+      fail("bad-claim-file", "claim file", print(n), "not a scalar", "");  // unreachable after resolve
+  }
+  {
+    const bool sum = n.builtin == B::sum;
+    const long lo = integer(n.args[2]), hi = integer(n.args[3]);
+    if (hi - lo >= kMaxSumTerms) fail("number-too-large", "claim file", print(n), "a sum or product of more than 256 terms", "");
+    Enclosure total = exact(Q(sum ? 0 : 1));
+    bound_.push_back(0);
+    for (long k = lo; k <= hi; ++k) {
+      bound_.back() = k;
+      const Enclosure t = scalar(n.args[0]);
+      if (sum) {
+        total = {total.lo + t.lo, total.hi + t.hi};
+        continue;
+      }
+      if (!t.exact() || !total.exact()) throw Undecided{};
+      total = exact(bounded(total.lo * t.lo));
+    }
+    bound_.pop_back();
+    return total;
+  }
 }
 
 std::vector<Q> Exact::polynomial_of_slot(std::size_t slot) {

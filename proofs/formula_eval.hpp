@@ -85,6 +85,7 @@ class Exact {
   std::optional<geom::Section> plotted_;
 
   Enclosure scalar(const Node& n);
+  Enclosure call_scalar(const Node& n);  // a call of a built-in, or P(x)
   std::vector<Q> polynomial_of_slot(std::size_t slot);
   long integer(const Node& n);
   Truth chain(const Node& n);

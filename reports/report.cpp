@@ -71,14 +71,14 @@ Shown shown(const proofs::Claim& c, const proofs::Verdict& v, std::uint64_t seed
     for (const auto& m : e.marks) o.show.push_back(m.at);
     const geom::RegionSummary summary = geom::summarise_region(*e.plot, o);
     std::vector<SvgMark> marks;
-    for (const auto& m : e.marks) marks.push_back({"point", m.what, to_double(m.at.first), to_double(m.at.second)});
+    for (const auto& m : e.marks) marks.push_back({SvgMark::Kind::point, m.what, to_double(m.at.first), to_double(m.at.second)});
     int cusps = 0, doubles = 0;
     try {
       const geom::ParametricCurve curve = geom::as_parametric(summary.decomposition);
       for (const auto& p : geom::analyse_curve(curve).singular)
-        marks.push_back({"cusp", "cusp (singular point) at x = " + fmt::format("{:.6g}", p.t.approx()), p.x, p.y}), ++cusps;
+        marks.push_back({SvgMark::Kind::cusp, "cusp (singular point) at x = " + fmt::format("{:.6g}", p.t.approx()), p.x, p.y}), ++cusps;
       for (const auto& p : geom::find_self_intersections(curve).points)
-        marks.push_back({"double-point", fmt::format("double point, x1 = {:.6g}, x2 = {:.6g}", p.t1, p.t2), p.x, p.y}),
+        marks.push_back({SvgMark::Kind::double_point, fmt::format("double point, x1 = {:.6g}, x2 = {:.6g}", p.t1, p.t2), p.x, p.y}),
             ++doubles;
     } catch (const Error&) {
       // A degenerate D-curve (a line, a constant): nothing to mark on it.

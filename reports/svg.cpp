@@ -258,157 +258,204 @@ std::optional<SvgOutline> hurwitz_outline(const geom::Section& section) {
   return SvgOutline{hurwitz, geom::decompose(hurwitz)};
 }
 
-std::string region_svg(const geom::Section& section, const geom::RegionSummary& s, const std::vector<SvgMark>& marks,
-                       const std::string& id, const std::vector<SvgCurve>& curves, const SvgOutline* outline) {
-  const Frame f{to_double(s.view.k1_lo), to_double(s.view.k1_hi), to_double(s.view.k2_lo), to_double(s.view.k2_hi)};
-  const bool gamma = !section.gamma.is_hurwitz();
-  const bool with_outline = outline != nullptr;
-  const char* fill_colour = gamma ? "#fdae6b" : "#9ecae1";
-  std::vector<LegendItem> items;
+namespace {
+
+// Paints one region plot, layer by layer, bottom up (the stable sets, the axes, the
+// boundary, the witnesses, the marks), collecting the legend's items as it goes; the
+// header comes last, when the legend's height is known.
+class RegionPainter {
+ public:
+  RegionPainter(const geom::Section& section, const geom::RegionSummary& s, const std::string& id, const SvgOutline* outline)
+      : section_(section),
+        s_(s),
+        f_{to_double(s.view.k1_lo), to_double(s.view.k1_hi), to_double(s.view.k2_lo), to_double(s.view.k2_hi)},
+        gamma_(!section.gamma.is_hurwitz()),
+        outline_(outline),
+        clip_("clip-path=\"url(#" + id + ")\""),
+        branches_(frame_samples(s.decomposition, f_)),
+        outline_branches_(outline ? frame_samples(outline->decomposition, f_) : std::vector<geom::CurveBranch>{}) {
+    o_ += fmt::format("<rect x=\"0\" y=\"0\" width=\"{}\" height=\"{}\" fill=\"white\"/>\n", kWidth, kPlotHeight);
+    o_ += fmt::format(
+        "<clipPath id=\"{}\"><rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\"/></clipPath>\n", id,
+        kLeft, kTop, kWidth - kLeft - kRight, kPlotHeight - kTop - kBottom);
+  }
+
+  std::string paint(const std::vector<SvgCurve>& curves, const std::vector<SvgMark>& marks) {
+    stable_sets();
+    axes();
+    boundary(curves);
+    witnesses();
+    points(marks);
+    double legend_height = 0;
+    const std::string key = legend(items_, kPlotHeight + 4, legend_height);
+    const double height = kPlotHeight + 4 + legend_height + 6;
+    return fmt::format("<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0}\" height=\"{1:.0f}\" viewBox=\"0 0 {0} {1:.0f}\" "
+                       "font-family=\"sans-serif\" font-size=\"12\">\n"
+                       "<rect x=\"0\" y=\"0\" width=\"{0}\" height=\"{1:.0f}\" fill=\"white\"/>\n",
+                       kWidth, std::ceil(height)) +
+           o_ + key + "</svg>\n";
+  }
+
+ private:
   using Sw = LegendItem::Swatch;
 
-  std::string o;  // the plot; the header comes last, when the legend's height is known
-  o += fmt::format("<rect x=\"0\" y=\"0\" width=\"{}\" height=\"{}\" fill=\"white\"/>\n", kWidth, kPlotHeight);
-  o += fmt::format(
-      "<clipPath id=\"{}\"><rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\"/></clipPath>\n", id,
-      kLeft, kTop, kWidth - kLeft - kRight, kPlotHeight - kTop - kBottom);
-  const std::string clip = "clip-path=\"url(#" + id + ")\"";
-
-  const geom::DDecomposition& dd = s.decomposition;
-  const auto branches = frame_samples(dd, f);
-  const auto outline_branches = with_outline ? frame_samples(outline->decomposition, f) : std::vector<geom::CurveBranch>{};
-  if (with_outline)
-    draw_stable_set(o, outline->section, nullptr, outline_branches, outline->decomposition, f, clip, "#e3e3e3",
-                    "hurwitz-region");
-  draw_stable_set(o, section, &s, branches, dd, f, clip, fill_colour, gamma ? "region gamma-region" : "region");
-  const std::string fill = has_polygons(s) ? std::string("exact polygons")
-                                           : "strips cut at the boundary, each piece's middle decided exactly";
-  items.push_back({Sw::fill, fill_colour,
-                   gamma ? "stable set: every root in " + section.gamma.region_text() + " (" + section.gamma.spec() + "), shaded: " + fill
-                         : "stable set (Hurwitz), shaded: " + fill});
-  if (with_outline)
-    items.push_back({Sw::fill, "#e3e3e3",
-                     "Hurwitz stable set (Re s < 0) of the same plane, for comparison, outlined by its D-curve (grey)"});
-
-  // Axes frame, ticks, labels.
-  o += fmt::format("<rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\" fill=\"none\" stroke=\"black\"/>\n",
-                   kLeft, kTop, kWidth - kLeft - kRight, kPlotHeight - kTop - kBottom);
-  const double sx = tick_step(f.x0, f.x1, 6), sy = tick_step(f.y0, f.y1, 6);
-  for (double t = std::ceil(f.x0 / sx) * sx; t <= f.x1; t += sx)
-    o += fmt::format("<line x1=\"{0:.2f}\" y1=\"{1:.2f}\" x2=\"{0:.2f}\" y2=\"{2:.2f}\" stroke=\"black\"/>"
-                     "<text x=\"{0:.2f}\" y=\"{3:.2f}\" text-anchor=\"middle\">{4}</text>\n",
-                     f.px(t), kPlotHeight - kBottom, kPlotHeight - kBottom + 5, kPlotHeight - kBottom + 18, number(t));
-  for (double t = std::ceil(f.y0 / sy) * sy; t <= f.y1; t += sy)
-    o += fmt::format("<line x1=\"{0:.2f}\" y1=\"{1:.2f}\" x2=\"{2:.2f}\" y2=\"{1:.2f}\" stroke=\"black\"/>"
-                     "<text x=\"{3:.2f}\" y=\"{4:.2f}\" text-anchor=\"end\">{5}</text>\n",
-                     kLeft - 5, f.py(t), kLeft, kLeft - 8, f.py(t) + 4, number(t));
-  o += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\" text-anchor=\"middle\" class=\"xlabel\">{}</text>\n",
-                   (kLeft + kWidth - kRight) / 2, kPlotHeight - 12, escape(section.k1_name));
-  o += fmt::format("<text x=\"14\" y=\"{:.2f}\" text-anchor=\"middle\" transform=\"rotate(-90 14 {:.2f})\" "
-                   "class=\"ylabel\">{}</text>\n",
-                   (kTop + kPlotHeight - kBottom) / 2, (kTop + kPlotHeight - kBottom) / 2, escape(section.k2_name));
-
-  // The boundary: D-curve branches and lines.
-  o += "<g " + clip + " fill=\"none\" stroke-width=\"1.5\">\n";
-  if (with_outline) draw_curve(o, outline_branches, f, "#888888", "hurwitz-dcurve", 1);
-  draw_curve(o, branches, f, "#d62728", "dcurve", 1.5);
-  if (!branches.empty())
-    items.push_back({Sw::line, "#d62728",
-                     gamma ? "D-curve along Γ: a root on the edge of " + section.gamma.region_text() +
-                                 " (exact samples, chord error under half a pixel)"
-                           : "D-curve: a root on the imaginary axis (exact samples, chord error under half a pixel)"});
-  for (const auto& c : curves) {
-    o += "<polyline class=\"extra-curve\" stroke=\"#ff7f0e\" stroke-dasharray=\"4 2\" points=\"";
-    for (const auto& [x, y] : c.points) {
-      if (!(std::isfinite(x) && std::isfinite(y))) continue;
-      o += fmt::format("{:.2f},{:.2f} ", std::clamp(f.px(x), -kWidth, 2 * kWidth), std::clamp(f.py(y), -kPlotHeight, 2 * kPlotHeight));
-    }
-    o += "\"><title>" + escape(c.what) + "</title></polyline>\n";
-    items.push_back({Sw::orange_dashed, "#ff7f0e", c.what + " (floating, for the eye)"});
+  void stable_sets() {
+    const char* fill_colour = gamma_ ? "#fdae6b" : "#9ecae1";
+    if (outline_)
+      draw_stable_set(o_, outline_->section, nullptr, outline_branches_, outline_->decomposition, f_, clip_, "#e3e3e3",
+                      "hurwitz-region");
+    draw_stable_set(o_, section_, &s_, branches_, s_.decomposition, f_, clip_, fill_colour, gamma_ ? "region gamma-region" : "region");
+    const std::string fill = has_polygons(s_) ? std::string("exact polygons")
+                                              : "strips cut at the boundary, each piece's middle decided exactly";
+    items_.push_back({Sw::fill, fill_colour,
+                      gamma_ ? "stable set: every root in " + section_.gamma.region_text() + " (" + section_.gamma.spec() +
+                                   "), shaded: " + fill
+                             : "stable set (Hurwitz), shaded: " + fill});
+    if (outline_)
+      items_.push_back({Sw::fill, "#e3e3e3",
+                        "Hurwitz stable set (Re s < 0) of the same plane, for comparison, outlined by its D-curve (grey)"});
   }
-  auto draw_line = [&](const geom::Line& l, const char* cls, const char* colour) {
+
+  // The axes' frame, ticks and labels.
+  void axes() {
+    const Frame& f = f_;
+    o_ += fmt::format("<rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\" fill=\"none\" stroke=\"black\"/>\n",
+                      kLeft, kTop, kWidth - kLeft - kRight, kPlotHeight - kTop - kBottom);
+    const double sx = tick_step(f.x0, f.x1, 6), sy = tick_step(f.y0, f.y1, 6);
+    for (double t = std::ceil(f.x0 / sx) * sx; t <= f.x1; t += sx)
+      o_ += fmt::format("<line x1=\"{0:.2f}\" y1=\"{1:.2f}\" x2=\"{0:.2f}\" y2=\"{2:.2f}\" stroke=\"black\"/>"
+                        "<text x=\"{0:.2f}\" y=\"{3:.2f}\" text-anchor=\"middle\">{4}</text>\n",
+                        f.px(t), kPlotHeight - kBottom, kPlotHeight - kBottom + 5, kPlotHeight - kBottom + 18, number(t));
+    for (double t = std::ceil(f.y0 / sy) * sy; t <= f.y1; t += sy)
+      o_ += fmt::format("<line x1=\"{0:.2f}\" y1=\"{1:.2f}\" x2=\"{2:.2f}\" y2=\"{1:.2f}\" stroke=\"black\"/>"
+                        "<text x=\"{3:.2f}\" y=\"{4:.2f}\" text-anchor=\"end\">{5}</text>\n",
+                        kLeft - 5, f.py(t), kLeft, kLeft - 8, f.py(t) + 4, number(t));
+    o_ += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\" text-anchor=\"middle\" class=\"xlabel\">{}</text>\n",
+                      (kLeft + kWidth - kRight) / 2, kPlotHeight - 12, escape(section_.k1_name));
+    o_ += fmt::format("<text x=\"14\" y=\"{:.2f}\" text-anchor=\"middle\" transform=\"rotate(-90 14 {:.2f})\" "
+                      "class=\"ylabel\">{}</text>\n",
+                      (kTop + kPlotHeight - kBottom) / 2, (kTop + kPlotHeight - kBottom) / 2, escape(section_.k2_name));
+  }
+
+  bool dashed_line(const geom::Line& l, const char* cls, const char* colour) {
     double seg[4];
-    if (!clip_line(to_double(l.a), to_double(l.b), to_double(l.c), f, seg)) return false;
-    o += fmt::format("<line class=\"{}\" x1=\"{:.2f}\" y1=\"{:.2f}\" x2=\"{:.2f}\" y2=\"{:.2f}\" stroke=\"{}\" "
-                     "stroke-dasharray=\"6 3\"/>\n",
-                     cls, f.px(seg[0]), f.py(seg[1]), f.px(seg[2]), f.py(seg[3]), colour);
+    if (!clip_line(to_double(l.a), to_double(l.b), to_double(l.c), f_, seg)) return false;
+    o_ += fmt::format("<line class=\"{}\" x1=\"{:.2f}\" y1=\"{:.2f}\" x2=\"{:.2f}\" y2=\"{:.2f}\" stroke=\"{}\" "
+                      "stroke-dasharray=\"6 3\"/>\n",
+                      cls, f_.px(seg[0]), f_.py(seg[1]), f_.px(seg[2]), f_.py(seg[3]), colour);
     return true;
-  };
-  const LineNames names = line_names(section.gamma);
-  if (dd.zero_root && draw_line(*dd.zero_root, "zero-root", "#2ca02c")) items.push_back({Sw::dashed, "#2ca02c", names.zero_root});
-  if (dd.infinite_root && draw_line(*dd.infinite_root, "infinite-root", "#9467bd"))
-    items.push_back({Sw::dashed, "#9467bd", names.infinite_root});
-  if (dd.degree_drop && draw_line(*dd.degree_drop, "degree-drop", "#8c564b"))
-    items.push_back({Sw::dashed, "#8c564b", "the degree drops (a root leaves through infinity, outside the disc)"});
-  bool singular = false;
-  for (const geom::Line& l : singular_lines(dd)) singular = draw_line(l, "singular", "#ff7f0e") || singular;
-  if (singular) items.push_back({Sw::dashed, "#ff7f0e", "singular lines: a whole line with the same root on the boundary"});
-  o += "</g>\n";
-
-  // Witnesses and the non-convexity certificate.
-  for (const auto& [a, c] : s.topology.component_witnesses)
-    o += fmt::format("<circle class=\"witness\" cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"3.5\" fill=\"#1f77b4\" stroke=\"black\"/>\n",
-                     f.px(to_double(a)), f.py(to_double(c)));
-  if (!s.topology.component_witnesses.empty())
-    items.push_back({Sw::dot, "#1f77b4", "a stable witness of each component (exact)"});
-  if (s.nonconvexity) {
-    const auto& n = *s.nonconvexity;
-    o += fmt::format("<line class=\"certificate\" {} x1=\"{:.2f}\" y1=\"{:.2f}\" x2=\"{:.2f}\" y2=\"{:.2f}\" stroke=\"black\"/>\n",
-                     clip, f.px(to_double(n.p.first)), f.py(to_double(n.p.second)), f.px(to_double(n.q.first)),
-                     f.py(to_double(n.q.second)));
-    o += fmt::format("<circle class=\"certificate-unstable\" cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"4\" fill=\"red\"/>\n",
-                     f.px(to_double(n.between.first)), f.py(to_double(n.between.second)));
-    items.push_back({Sw::dot, "red", "non-convexity certificate: an unstable point on the segment between two stable points"});
   }
-  // The marks.
-  bool cusp = false, double_point = false;
-  // With more than one point mark, each is numbered beside its cross and in the legend.
-  const auto point_marks = std::count_if(marks.begin(), marks.end(), [](const SvgMark& m) {
-    return m.kind != "cusp" && m.kind != "double-point";
-  });
-  int point_number = 0;
-  for (const auto& m : marks) {
-    const double x = f.px(m.x), y = f.py(m.y);
-    if (!(std::isfinite(x) && std::isfinite(y))) continue;
-    const std::string title = "<title>" + escape(m.what) + "</title>";
-    if (m.kind == "cusp") {
-      o += fmt::format("<path class=\"mark cusp\" d=\"M{:.2f},{:.2f} l5,9 l-10,0 Z\" fill=\"#2ca02c\" stroke=\"black\">{}</path>\n", x,
-                       y - 6, title);
-      cusp = true;
-    } else if (m.kind == "double-point") {
-      o += fmt::format("<rect class=\"mark double-point\" x=\"{:.2f}\" y=\"{:.2f}\" width=\"8\" height=\"8\" fill=\"#9467bd\" "
-                       "stroke=\"black\">{}</rect>\n",
-                       x - 4, y - 4, title);
-      double_point = true;
-    } else {
-      o += fmt::format("<path class=\"mark point\" d=\"M{0:.2f},{1:.2f} l10,10 M{2:.2f},{1:.2f} l-10,10\" stroke=\"black\" "
-                       "stroke-width=\"2\">{3}</path>\n",
-                       x - 5, y - 5, x + 5, title);
-      const bool inside = m.x >= f.x0 && m.x <= f.x1 && m.y >= f.y0 && m.y <= f.y1;
+
+  // The boundary: D-curve branches, the extra curves, and the lines.
+  void boundary(const std::vector<SvgCurve>& curves) {
+    const geom::DDecomposition& dd = s_.decomposition;
+    o_ += "<g " + clip_ + " fill=\"none\" stroke-width=\"1.5\">\n";
+    if (outline_) draw_curve(o_, outline_branches_, f_, "#888888", "hurwitz-dcurve", 1);
+    draw_curve(o_, branches_, f_, "#d62728", "dcurve", 1.5);
+    if (!branches_.empty())
+      items_.push_back({Sw::line, "#d62728",
+                        gamma_ ? "D-curve along Γ: a root on the edge of " + section_.gamma.region_text() +
+                                     " (exact samples, chord error under half a pixel)"
+                               : "D-curve: a root on the imaginary axis (exact samples, chord error under half a pixel)"});
+    for (const auto& c : curves) {
+      o_ += "<polyline class=\"extra-curve\" stroke=\"#ff7f0e\" stroke-dasharray=\"4 2\" points=\"";
+      for (const auto& [x, y] : c.points) {
+        if (!(std::isfinite(x) && std::isfinite(y))) continue;
+        o_ += fmt::format("{:.2f},{:.2f} ", std::clamp(f_.px(x), -kWidth, 2 * kWidth), std::clamp(f_.py(y), -kPlotHeight, 2 * kPlotHeight));
+      }
+      o_ += "\"><title>" + escape(c.what) + "</title></polyline>\n";
+      items_.push_back({Sw::orange_dashed, "#ff7f0e", c.what + " (floating, for the eye)"});
+    }
+    const LineNames names = line_names(section_.gamma);
+    if (dd.zero_root && dashed_line(*dd.zero_root, "zero-root", "#2ca02c")) items_.push_back({Sw::dashed, "#2ca02c", names.zero_root});
+    if (dd.infinite_root && dashed_line(*dd.infinite_root, "infinite-root", "#9467bd"))
+      items_.push_back({Sw::dashed, "#9467bd", names.infinite_root});
+    if (dd.degree_drop && dashed_line(*dd.degree_drop, "degree-drop", "#8c564b"))
+      items_.push_back({Sw::dashed, "#8c564b", "the degree drops (a root leaves through infinity, outside the disc)"});
+    bool singular = false;
+    for (const geom::Line& l : singular_lines(dd)) singular = dashed_line(l, "singular", "#ff7f0e") || singular;
+    if (singular) items_.push_back({Sw::dashed, "#ff7f0e", "singular lines: a whole line with the same root on the boundary"});
+    o_ += "</g>\n";
+  }
+
+  // The witnesses and the non-convexity certificate.
+  void witnesses() {
+    for (const auto& [a, c] : s_.topology.component_witnesses)
+      o_ += fmt::format("<circle class=\"witness\" cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"3.5\" fill=\"#1f77b4\" stroke=\"black\"/>\n",
+                        f_.px(to_double(a)), f_.py(to_double(c)));
+    if (!s_.topology.component_witnesses.empty())
+      items_.push_back({Sw::dot, "#1f77b4", "a stable witness of each component (exact)"});
+    if (!s_.nonconvexity) return;
+    const auto& n = *s_.nonconvexity;
+    o_ += fmt::format("<line class=\"certificate\" {} x1=\"{:.2f}\" y1=\"{:.2f}\" x2=\"{:.2f}\" y2=\"{:.2f}\" stroke=\"black\"/>\n",
+                      clip_, f_.px(to_double(n.p.first)), f_.py(to_double(n.p.second)), f_.px(to_double(n.q.first)),
+                      f_.py(to_double(n.q.second)));
+    o_ += fmt::format("<circle class=\"certificate-unstable\" cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"4\" fill=\"red\"/>\n",
+                      f_.px(to_double(n.between.first)), f_.py(to_double(n.between.second)));
+    items_.push_back({Sw::dot, "red", "non-convexity certificate: an unstable point on the segment between two stable points"});
+  }
+
+  // The marks: with more than one point mark, each is numbered beside its cross and in
+  // the legend.
+  void points(const std::vector<SvgMark>& marks) {
+    using Kind = SvgMark::Kind;
+    bool cusp = false, double_point = false;
+    const auto point_marks = std::count_if(marks.begin(), marks.end(), [](const SvgMark& m) { return m.kind == Kind::point; });
+    int point_number = 0;
+    for (const auto& m : marks) {
+      const double x = f_.px(m.x), y = f_.py(m.y);
+      if (!(std::isfinite(x) && std::isfinite(y))) continue;
+      const std::string title = "<title>" + escape(m.what) + "</title>";
+      switch (m.kind) {
+        case Kind::cusp:
+          o_ += fmt::format("<path class=\"mark cusp\" d=\"M{:.2f},{:.2f} l5,9 l-10,0 Z\" fill=\"#2ca02c\" stroke=\"black\">{}</path>\n",
+                            x, y - 6, title);
+          cusp = true;
+          continue;
+        case Kind::double_point:
+          o_ += fmt::format("<rect class=\"mark double-point\" x=\"{:.2f}\" y=\"{:.2f}\" width=\"8\" height=\"8\" fill=\"#9467bd\" "
+                            "stroke=\"black\">{}</rect>\n",
+                            x - 4, y - 4, title);
+          double_point = true;
+          continue;
+        case Kind::point: break;
+      }
+      o_ += fmt::format("<path class=\"mark point\" d=\"M{0:.2f},{1:.2f} l10,10 M{2:.2f},{1:.2f} l-10,10\" stroke=\"black\" "
+                        "stroke-width=\"2\">{3}</path>\n",
+                        x - 5, y - 5, x + 5, title);
+      const bool inside = m.x >= f_.x0 && m.x <= f_.x1 && m.y >= f_.y0 && m.y <= f_.y1;
       std::string label;
       if (point_marks > 1) {
         label = std::to_string(++point_number);
         if (inside)
-          o += fmt::format("<text class=\"mark-label\" x=\"{:.2f}\" y=\"{:.2f}\" font-weight=\"bold\">{}</text>\n", x + 8, y - 6,
-                           label);
+          o_ += fmt::format("<text class=\"mark-label\" x=\"{:.2f}\" y=\"{:.2f}\" font-weight=\"bold\">{}</text>\n", x + 8, y - 6,
+                            label);
         label += ": ";
       }
-      items.push_back({Sw::cross, "black",
-                       label + (inside ? m.what
-                                       : m.what + fmt::format(" (outside the plotted window, at ({}, {}))", number(m.x), number(m.y)))});
+      items_.push_back({Sw::cross, "black",
+                        label + (inside ? m.what
+                                        : m.what + fmt::format(" (outside the plotted window, at ({}, {}))", number(m.x), number(m.y)))});
     }
+    if (cusp) items_.push_back({Sw::triangle, "#2ca02c", "cusps of the D-curve (singular points)"});
+    if (double_point) items_.push_back({Sw::square, "#9467bd", "double points of the D-curve (self-intersections)"});
   }
-  if (cusp) items.push_back({Sw::triangle, "#2ca02c", "cusps of the D-curve (singular points)"});
-  if (double_point) items.push_back({Sw::square, "#9467bd", "double points of the D-curve (self-intersections)"});
 
-  double legend_height = 0;
-  const std::string key = legend(items, kPlotHeight + 4, legend_height);
-  const double height = kPlotHeight + 4 + legend_height + 6;
-  return fmt::format("<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0}\" height=\"{1:.0f}\" viewBox=\"0 0 {0} {1:.0f}\" "
-                     "font-family=\"sans-serif\" font-size=\"12\">\n"
-                     "<rect x=\"0\" y=\"0\" width=\"{0}\" height=\"{1:.0f}\" fill=\"white\"/>\n",
-                     kWidth, std::ceil(height)) +
-         o + key + "</svg>\n";
+  const geom::Section& section_;
+  const geom::RegionSummary& s_;
+  const Frame f_;
+  const bool gamma_;
+  const SvgOutline* outline_;
+  const std::string clip_;
+  const std::vector<geom::CurveBranch> branches_, outline_branches_;
+  std::vector<LegendItem> items_;
+  std::string o_;  // the plot; the header comes last
+};
+
+}  // namespace
+
+std::string region_svg(const geom::Section& section, const geom::RegionSummary& s, const std::vector<SvgMark>& marks,
+                       const std::string& id, const std::vector<SvgCurve>& curves, const SvgOutline* outline) {
+  return RegionPainter(section, s, id, outline).paint(curves, marks);
 }
 
 }  // namespace stabgeom::reports

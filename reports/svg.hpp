@@ -11,10 +11,12 @@
 
 namespace stabgeom::reports {
 
-// A point marked on the plot: "cusp" (green triangle), "double-point" (purple square) or
-// anything else (a black cross), with its description as the tooltip.
+// A point marked on the plot, with its description as the tooltip: an instance's point (a
+// black cross), a cusp (a green triangle) or a double point (a purple square).
 struct SvgMark {
-  std::string kind, what;
+  enum class Kind { point, cusp, double_point };
+  Kind kind = Kind::point;
+  std::string what;
   double x = 0, y = 0;
 };
 

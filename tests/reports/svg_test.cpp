@@ -71,7 +71,7 @@ TEST_CASE("the legend wraps long entries and never cuts them", "[reports][svg]")
   for (int k = 0; k < 40; ++k) what += "word" + std::to_string(k) + " ";
   what += "end";
   const std::string few = reports::region_svg(s, summary);
-  const std::string more = reports::region_svg(s, summary, {{"point", what, 1, 1}, {"point", "a second mark", 2, 2}});
+  const std::string more = reports::region_svg(s, summary, {{reports::SvgMark::Kind::point, what, 1, 1}, {reports::SvgMark::Kind::point, "a second mark", 2, 2}});
   const auto lines = legend_lines(more);
   std::string all;
   for (const auto& l : lines) {
@@ -82,7 +82,7 @@ TEST_CASE("the legend wraps long entries and never cuts them", "[reports][svg]")
   CHECK(all.find("2: a second mark") != std::string::npos);
   CHECK(more.find("class=\"mark-label\"") != std::string::npos);
   // A mark outside the window is listed with where it is.
-  const auto far = legend_lines(reports::region_svg(s, summary, {{"point", "far away", 1e6, -2}}));
+  const auto far = legend_lines(reports::region_svg(s, summary, {{reports::SvgMark::Kind::point, "far away", 1e6, -2}}));
   std::string far_text;
   for (const auto& l : far) far_text += l + " ";
   CHECK(far_text.find("far away (outside the plotted window, at (1e+06, -2))") != std::string::npos);
