@@ -1,14 +1,14 @@
 #!/usr/bin/env bash
 # Regenerates the built-in catalogue's report with the default seed and budget and compares
-# it with the committed one (reports/catalogue): every verdict, certificate and line of
+# it with the committed one (reports/generated/catalogue): every verdict, certificate and line of
 # content must be equal. Only the run record (run.json), the JUnit file (times) and the
 # HTML lines marked data-volatile (times, build) are left out of the comparison.
 #   tools/check-report.sh path/to/stabgeom [committed-dir]
-# Regenerate the committed report with: bash tools/run.sh verify --all --out reports/catalogue
+# Regenerate the committed report with: bash tools/run.sh verify --all --out reports/generated/catalogue
 set -euo pipefail
 exe=$1
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-committed=${2:-$root/reports/catalogue}
+committed=${2:-$root/reports/generated/catalogue}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 "$exe" verify --all --out "$tmp/report" >/dev/null
@@ -31,6 +31,6 @@ if ((status == 0)); then
   echo "the committed report is reproduced exactly ($(cd "$committed" && find . -type f | wc -l) files)"
 else
   echo "FAIL: the committed report differs from a fresh run; regenerate it with"
-  echo "  bash tools/run.sh verify --all --out reports/catalogue"
+  echo "  bash tools/run.sh verify --all --out reports/generated/catalogue"
 fi
 exit $status

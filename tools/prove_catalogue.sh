@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The proofs report, reports/proofs: every built-in claim stated in the claim language
+# The proofs report, reports/generated/proofs: every built-in claim stated in the claim language
 # (proofs/catalogue/*.toml) given to the decision procedures, each part (each n) with the
 # portfolio (z3 on both encodings, QEPCAD B) and the timeout below. Unlike the committed
 # report of verify --all, its verdicts depend on the machine where a timeout decides them,
@@ -19,4 +19,4 @@ if [[ -n "${RANKS:-}" ]]; then
   launch=(mpirun -n "$RANKS")
   [[ $(id -u) == 0 ]] && launch+=(--allow-run-as-root)
 fi
-"${launch[@]}" "$root/build/cli/stabgeom" prove "${ids[@]}" --timeout "${TIMEOUT:-60}" --budget 200 --out "$root/reports/proofs"
+"${launch[@]}" "$root/build/cli/stabgeom" prove "${ids[@]}" --timeout "${TIMEOUT:-60}" --budget 200 --out "$root/reports/generated/proofs"

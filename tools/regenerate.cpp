@@ -4,7 +4,7 @@
 //    REPORT_DIR/report.json;
 //  - every refuted claim's certificate ("<id> <params>", as its re-check command prints
 //    it) that CERTIFICATES does not hold yet is appended (the file is append-only).
-// Run by tools/regenerate.sh after `stabgeom verify --all --out reports/catalogue`.
+// Run by tools/regenerate.sh after `stabgeom verify --all --out reports/generated/catalogue`.
 #include <nlohmann/json.hpp>
 
 #include <fstream>

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Regenerates everything that follows from the built-in claims, so that adding or changing
 # a claim is editing one file (proofs/catalogue/*.toml, or *.cpp) and running this:
-#  - the committed report, reports/catalogue (verify --all --out);
+#  - the committed report, reports/generated/catalogue (verify --all --out);
 #  - the README's verdict table, from that report;
 #  - tests/regression/certificates.txt: the report's new certificates appended.
 # The tests then check the rest against the files (the claims' [[checks]], the table, the
@@ -10,5 +10,5 @@
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 bash "$root/tools/build.sh" "$root/build"
-"$root/build/cli/stabgeom" verify --all --out "$root/reports/catalogue" >/dev/null
-"$root/build/tools/stabgeom_regenerate" "$root/reports/catalogue" "$root/README.md" "$root/tests/regression/certificates.txt"
+"$root/build/cli/stabgeom" verify --all --out "$root/reports/generated/catalogue" >/dev/null
+"$root/build/tools/stabgeom_regenerate" "$root/reports/generated/catalogue" "$root/README.md" "$root/tests/regression/certificates.txt"

@@ -656,7 +656,7 @@ TEST_CASE("stabgeom verify --out writes the report, the same bytes on every run"
 }
 
 TEST_CASE("the README's report excerpts are copied from the committed report", "[cli][readme][report]") {
-  // A fenced block whose first line is "# <claim id>" quotes reports/catalogue/claims/<id>.md:
+  // A fenced block whose first line is "# <claim id>" quotes reports/generated/catalogue/claims/<id>.md:
   // each of its non-empty lines must be a line of that page.
   std::ifstream in(STABGEOM_README);
   REQUIRE(in);
@@ -891,7 +891,7 @@ TEST_CASE("stabgeom prove: the JSON contract, the solver inputs in --out, bad us
 
 namespace {
 // Calls back with (solver input stem, part) for every part of the committed proofs report
-// (reports/proofs, tools/prove_catalogue.sh) that a back-end whose name starts with
+// (reports/generated/proofs, tools/prove_catalogue.sh) that a back-end whose name starts with
 // `backend` proved; returns how many there were.
 template <class Part>
 int for_each_proved_part(const std::string& backend, Part each) {
@@ -936,7 +936,7 @@ TEST_CASE("every proof of the committed proofs report reruns in plain z3", "[cli
 }
 
 TEST_CASE("every proof that QEPCAD B gave alone reruns in plain qepcad", "[cli][prove][qepcad]") {
-  // The parts of reports/proofs that no Z3 encoding could take (a universally quantified
+  // The parts of reports/generated/proofs that no Z3 encoding could take (a universally quantified
   // region predicate): their .qepcad.sh beside them answers FALSE, the proof.
   const std::string dir = STABGEOM_PROOFS;
   const int proofs = for_each_proved_part("qepcad ", [&](const std::string& stem, const nlohmann::json&) {

@@ -14,7 +14,7 @@ if(NOT STABGEOM_SANITIZE)
   add_executable(witness_test witness_test.cpp)
   target_link_libraries(witness_test PRIVATE stabgeom_test_main nlohmann_json::nlohmann_json stabgeom_warnings)
   target_compile_definitions(witness_test PRIVATE STABGEOM_EXE="$<TARGET_FILE:stabgeom>"
-                             STABGEOM_REPORTS="${PROJECT_SOURCE_DIR}/reports/catalogue")
+                             STABGEOM_REPORTS="${PROJECT_SOURCE_DIR}/reports/generated/catalogue")
   add_dependencies(witness_test stabgeom)
   catch_discover_tests(witness_test EXTRA_ARGS --warn NoAssertions PROPERTIES LABELS report TIMEOUT 1200)
 endif()

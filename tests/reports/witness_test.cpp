@@ -1,4 +1,4 @@
-// Every re-check command of the committed report (reports/catalogue/report.json) runs:
+// Every re-check command of the committed report (reports/generated/catalogue/report.json) runs:
 // each certificate's (and each first-found point's) reproduces a violation, decided exactly,
 // and each witness's command runs as printed. Labelled "report": once per CI run.
 #include <catch2/catch.hpp>
