@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -29,6 +30,18 @@ void check_bad_input(const std::vector<std::string>& args, const std::string& me
   CHECK(r.out.empty());
   CHECK(r.err == "stabgeom: " + message + "\n");
 }
+
+// The README and every page of docs/, in name order.
+std::vector<std::string> doc_pages() {
+  std::vector<std::string> pages{STABGEOM_README};
+  std::vector<std::string> docs;
+  for (const auto& e : std::filesystem::directory_iterator(std::string(STABGEOM_SOURCE_DIR) + "/docs"))
+    if (e.path().extension() == ".md") docs.push_back(e.path().string());
+  std::sort(docs.begin(), docs.end());
+  pages.insert(pages.end(), docs.begin(), docs.end());
+  return pages;
+}
+
 }  // namespace
 
 TEST_CASE("stabgeom hurwitz --json reports the root counts", "[cli][hurwitz]") {
@@ -116,14 +129,17 @@ TEST_CASE("stabgeom --help and --version exit 0", "[cli]") {
   CHECK(version.out.rfind("stabgeom ", 0) == 0);
 }
 
-TEST_CASE("the README's stabgeom examples print what the README says", "[cli][readme]") {
-  // Every fenced block line "$ stabgeom ARGS  # comment" is run; the lines after it, up to
-  // the next "$ " line or the end of the block, are its expected stdout + stderr.
-  std::ifstream in(STABGEOM_README);
+TEST_CASE("the docs' stabgeom examples print what the docs say", "[cli][readme]") {
+  // In the README and every page of docs/, every fenced block line "$ stabgeom ARGS  #
+  // comment" is run; the lines after it, up to the next "$ " line or the end of the
+  // block, are its expected stdout + stderr.
+  int examples = 0;
+  for (const std::string& page : doc_pages()) {
+  INFO(page);
+  std::ifstream in(page);
   REQUIRE(in);
   std::string line;
   bool in_block = false;
-  int examples = 0;
   std::vector<std::string> args;
   std::string expected;
   auto finish = [&] {
@@ -171,7 +187,8 @@ TEST_CASE("the README's stabgeom examples print what the README says", "[cli][re
       expected += line + "\n";
     }
   }
-  CHECK(examples >= 2);
+  }
+  CHECK(examples >= 9);  // the number the pages hold: none lost in a move
 }
 
 TEST_CASE("a section whose middle coefficient vanishes everywhere is empty, not degenerate", "[cli][region]") {
@@ -655,14 +672,15 @@ TEST_CASE("stabgeom verify --out writes the report, the same bytes on every run"
   std::filesystem::remove_all(b);
 }
 
-TEST_CASE("the README's report excerpts are copied from the committed report", "[cli][readme][report]") {
+TEST_CASE("the docs' report excerpts are copied from the committed report", "[cli][readme][report]") {
   // A fenced block whose first line is "# <claim id>" quotes reports/generated/catalogue/claims/<id>.md:
   // each of its non-empty lines must be a line of that page.
-  std::ifstream in(STABGEOM_README);
+  int quoted = 0;
+  for (const std::string& doc : doc_pages()) {
+  std::ifstream in(doc);
   REQUIRE(in);
   std::string line, id;
   bool in_block = false, first = false;
-  int quoted = 0;
   while (std::getline(in, line)) {
     if (line.rfind("```", 0) == 0) {
       in_block = !in_block, first = in_block, id.clear();
@@ -671,7 +689,8 @@ TEST_CASE("the README's report excerpts are copied from the committed report", "
     if (!in_block) continue;
     if (first) {
       first = false;
-      if (line.rfind("# nik", 0) == 0) id = line.substr(2);
+      if (line.rfind("# ", 0) == 0 && stabgeom_cli({"list"}).out.find("\n" + line.substr(2) + "  ") != std::string::npos)
+        id = line.substr(2);
     }
     if (id.empty() || line.empty()) continue;
     std::ifstream page(std::string(STABGEOM_REPORTS) + "/claims/" + id + ".md");
@@ -679,36 +698,50 @@ TEST_CASE("the README's report excerpts are copied from the committed report", "
     std::string l;
     bool found = false;
     while (!found && std::getline(page, l)) found = l == line;
-    INFO(id << ": " << line);
+    INFO(doc << ": " << id << ": " << line);
     CHECK(found);
     ++quoted;
+  }
   }
   CHECK(quoted >= 8);
 }
 
-TEST_CASE("the README's verdict table is the committed report's", "[cli][readme][report]") {
-  std::ifstream report_file(std::string(STABGEOM_REPORTS) + "/report.json");
-  REQUIRE(report_file);
-  const auto report = nlohmann::json::parse(report_file);
-  std::map<std::string, std::string> expected;
-  for (const auto& c : report["claims"])
-    expected[c["id"].get<std::string>()] =
-        c["verdict"].get<std::string>() + (c.contains("strength") ? " (" + c["strength"].get<std::string>() + ")" : "");
-  std::ifstream in(STABGEOM_README);
+// The rows of the markdown table under `header` in the file: first column -> second.
+std::map<std::string, std::string> table_in(const std::string& path, const std::string& header) {
+  std::ifstream in(path);
   std::map<std::string, std::string> table;
-  bool in_table = false;  // the rows after "| claim | verdict |", up to the first other line
+  bool in_table = false;  // the rows after the header, up to the first other line
   for (std::string line; std::getline(in, line);) {
-    if (line == "| claim | verdict |") {
+    if (line == header) {
       in_table = true;
       continue;
     }
     if (line == "|---|---|") continue;
-    if (in_table && line.rfind("| `", 0) != 0) in_table = false;
+    if (in_table && line.rfind("| ", 0) != 0) in_table = false;
     if (!in_table) continue;
-    const auto a = line.find('`') + 1, b = line.find('`', a);
-    table[line.substr(a, b - a)] = line.substr(line.find("| ", b) + 2, line.rfind(" |") - line.find("| ", b) - 2);
+    const auto mid = line.find(" | ", 2);
+    std::string key = line.substr(2, mid - 2);
+    if (key.size() > 2 && key.front() == '`') key = key.substr(1, key.size() - 2);
+    table[key] = line.substr(mid + 3, line.rfind(" |") - mid - 3);
   }
-  CHECK(table == expected);
+  return table;
+}
+
+TEST_CASE("the verdict tables are the committed report's", "[cli][readme][report]") {
+  // A drift guard on generated text (tools/regenerate.sh writes both tables): it catches a
+  // forgotten regeneration, never a wrong verdict.
+  std::ifstream report_file(std::string(STABGEOM_REPORTS) + "/report.json");
+  REQUIRE(report_file);
+  const auto report = nlohmann::json::parse(report_file);
+  std::map<std::string, std::string> expected, counts;
+  for (const auto& c : report["claims"]) {
+    const std::string label =
+        c["verdict"].get<std::string>() + (c.contains("strength") ? " (" + c["strength"].get<std::string>() + ")" : "");
+    expected[c["id"].get<std::string>()] = label;
+    counts[label] = std::to_string(std::stoi(counts.count(label) ? counts[label] : "0") + 1);
+  }
+  CHECK(table_in(std::string(STABGEOM_SOURCE_DIR) + "/docs/verdicts.md", "| claim | verdict |") == expected);
+  CHECK(table_in(STABGEOM_README, "| verdict | claims |") == counts);
 }
 
 TEST_CASE("stabgeom check FILE judges claim files and exits by their expectations", "[cli][claim-files][exit-codes]") {

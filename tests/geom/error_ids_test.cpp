@@ -1,5 +1,5 @@
 // The error ids: every id the sources throw is in the one table (geom/error_ids.hpp), every
-// id of the table is thrown somewhere, and the README's table is a copy of it.
+// id of the table is thrown somewhere, and the table of docs/errors.md is a copy of it.
 #include <catch2/catch.hpp>
 
 #include <filesystem>
@@ -21,7 +21,7 @@ std::string slurp(const std::filesystem::path& p) {
 
 }  // namespace
 
-TEST_CASE("every error id thrown is in the one table and in the README", "[error]") {
+TEST_CASE("every error id thrown is in the one table and in docs/errors.md", "[error]") {
   std::set<std::string> table;
   for (const auto& e : stabgeom::kErrorIds) {
     CHECK_FALSE(e.meaning.empty());
@@ -46,8 +46,8 @@ TEST_CASE("every error id thrown is in the one table and in the README", "[error
     INFO(id);
     CHECK(thrown.count(id) == 1);  // no id in the table that nothing throws
   }
-  // The README's table: the same rows, in the same order.
-  const std::string readme = slurp(root / "README.md");
+  // The table of docs/errors.md: the same rows, in the same order.
+  const std::string readme = slurp(root / "docs" / "errors.md");
   std::string rows;
   for (const auto& e : stabgeom::kErrorIds) rows += "| `" + std::string(e.id) + "` | " + std::string(e.meaning) + " |\n";
   CHECK(readme.find("| id | meaning |\n|---|---|\n" + rows) != std::string::npos);

@@ -20,7 +20,7 @@ using stabgeom::Q;
 
 namespace {
 
-// Every id of ../shared/claims/CATALOGUE.md.
+// Every id of the catalogue of the two source texts (the project's CATALOGUE.md, outside the checkout).
 const std::set<std::string> kCatalogueIds = {
     "nik22.sup-point", "nik22.bounded", "nik22.n3.region", "nik22.n4.parabola", "nik22.n4.lemma1", "nik22.n5.mu2",
     "nik22.n5.lemma2", "nik22.n5.a2a1.frequencies", "nik22.n5.a2a1.existence", "nik22.n5.a2a1.curvature",
