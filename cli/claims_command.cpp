@@ -275,7 +275,7 @@ int run_prove(const ProveCommandOptions& o, std::ostream& out) {
     run::check_budget(o.budget);
     proofs::check_timeout(o.timeout, "--timeout", run::seconds_text(o.timeout));
     const std::optional<proofs::Backend> backend = proofs::backend_named(o.backend);
-    if (!backend) fail("bad-usage", "--backend", o.backend, "no such back-end", "z3, qepcad or all");
+    if (!backend) fail("bad-usage", "--backend", o.backend, "no such back-end", proofs::backend_usage());
     job.options.prover.backend = *backend;
     if (o.out_given && cluster::rank() == 0) reports::check_report_dir(o.out, "--out");  // before any claim is judged
     std::vector<std::string> file_paths;
@@ -362,7 +362,7 @@ void add_claims_commands(CLI::App& app, Action& action) {
     sub->add_option("claims", o->targets, "Claim ids or claim files (TOML)");
     sub->add_flag("--all", o->all, "Every built-in claim (those in C++ keep their sampling verdict)");
     sub->add_option("--timeout", o->timeout, "Seconds per encoding and part")->capture_default_str();
-    sub->add_option("--backend", o->backend, "z3, qepcad (QEPCAD B) or all (each proof re-checked by the others)")
+    sub->add_option("--backend", o->backend, proofs::backend_usage() + " (all: each proof re-checked by the others)")
         ->capture_default_str();
     sub->add_option("--seed", o->seed, "Seed of the sampling verdict where the procedure gives up")->check(seed_validator())->capture_default_str();
     sub->add_option("--budget", o->budget, "Budget of that sampling verdict")->capture_default_str();

@@ -55,6 +55,13 @@ class QepcadProver final : public Prover {
 std::string_view to_string(Backend b) { return name_in(kBackendNames, b); }
 std::optional<Backend> backend_named(std::string_view name) { return value_in(kBackendNames, name); }
 
+std::string backend_usage() {
+  std::string out;
+  for (std::size_t k = 0; k < kBackendNames.size(); ++k)
+    out += (k == 0 ? "" : k + 1 == kBackendNames.size() ? " or " : ", ") + std::string(kBackendNames[k].second);
+  return out;
+}
+
 std::shared_ptr<const Prover> z3_prover(solve::Encoding e) { return std::make_shared<Z3Prover>(e); }
 std::shared_ptr<const Prover> qepcad_prover() { return std::make_shared<QepcadProver>(); }
 

@@ -77,6 +77,8 @@ enum class Backend { z3, qepcad, all };
 // "z3", "qepcad", "all": the names of --backend.
 std::string_view to_string(Backend b);
 std::optional<Backend> backend_named(std::string_view name);
+// "z3, qepcad or all": what --backend takes, from the same table.
+std::string backend_usage();
 
 struct ProveOptions {
   double timeout = 20;   // seconds per encoding and part

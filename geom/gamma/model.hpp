@@ -38,10 +38,4 @@ void split_on_axis(const Polynomial& p, Polynomial& re, Polynomial& im);
 // sum_k p_k basis[k], of degree <= n: an image linear in P's coefficients.
 Polynomial combine(const Polynomial& p, const std::vector<Polynomial>& basis, int n);
 
-// The registry's models (registry.cpp lists them).
-const RootRegion& hurwitz();
-const RootRegion& shift();
-const RootRegion& sector();
-const RootRegion& disc();
-
 }  // namespace stabgeom::geom::gamma

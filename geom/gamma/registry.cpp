@@ -4,14 +4,15 @@
 #include "geom/gamma/model.hpp"
 
 namespace stabgeom::geom {
+namespace gamma {
+const RootRegion& hurwitz();  // gamma/hurwitz.cpp
+const RootRegion& shift();    // gamma/shift.cpp
+const RootRegion& sector();   // gamma/sector.cpp
+const RootRegion& disc();     // gamma/disc.cpp
+}  // namespace gamma
 
 const std::vector<const RootRegion*>& root_regions() {
-  static const std::vector<const RootRegion*> all = {
-      &gamma::hurwitz(),
-      &gamma::shift(),
-      &gamma::sector(),
-      &gamma::disc(),
-  };
+  static const std::vector<const RootRegion*> all = {&gamma::hurwitz(), &gamma::shift(), &gamma::sector(), &gamma::disc()};
   return all;
 }
 
