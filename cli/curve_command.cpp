@@ -7,6 +7,7 @@
 #include <ostream>
 
 #include "cli/commands.hpp"
+#include "cli/hard_limit.hpp"
 #include "cli/section_options.hpp"
 #include "geom/curve.hpp"
 #include "geom/error.hpp"
@@ -39,6 +40,8 @@ nlohmann::ordered_json points_json(const std::vector<geom::SpecialPoint>& ps, co
 }
 
 int run_curve(const CurveOptions& o, std::ostream& out) {
+  const auto limit = time_limit(o);  // the exact work below, bounded by --seconds
+  const HardLimit hard(o.seconds);    // also where the work polls nothing (inside CGAL)
   const bool parametric = !o.parametric.empty();
   if (parametric && (!o.plane.empty() || !o.section.empty()))
     fail("bad-usage", "curve", "", "--parametric takes no --plane or --section", "one of --plane, --section, --parametric");

@@ -31,6 +31,7 @@ int run_hurwitz(const HurwitzOptions& o, std::ostream& out) {
          "the degree is beyond the limit", "degree <= " + std::to_string(kMaxInputDegree));
 
   const geom::Gamma gamma = geom::parse_gamma(o.gamma, "--gamma");
+  geom::check_gamma_size(gamma, p.degree(), "--gamma");
   const auto result = geom::count_roots_certified(p);
   const auto& c = result.counts;
   const int given_degree = static_cast<int>(o.coefficients.size()) - 1;

@@ -5,6 +5,7 @@
 #include "cli/commands.hpp"
 #include "geom/error.hpp"
 #include "geom/gamma.hpp"
+#include "run/options.hpp"
 
 namespace stabgeom::cli {
 namespace {
@@ -35,6 +36,7 @@ geom::Section section_of(const SectionOptions& o, const std::string& command);
 geom::Section section_from(const SectionOptions& o, const std::string& command) {
   const geom::Gamma gamma = geom::parse_gamma(o.gamma, "--gamma");
   geom::Section s = section_of(o, command);
+  geom::check_gamma_size(gamma, s.degree(), "--gamma");
   s.gamma = gamma;
   return s;
 }
@@ -118,6 +120,17 @@ void add_section_options(CLI::App& sub, SectionOptions& o) {
   sub.add_option("--section", o.section, "\"p0;p1;p2\": P = p0 + k1 p1 + k2 p2, each c0,c1,... ascending");
   sub.add_option("--gamma", o.gamma, "The root region: " + geom::gamma_help())
       ->capture_default_str();
+  sub.add_option("--seconds", o.seconds,
+                 "A time limit for the exact work (0: none); past it the command ends undecided: exit 3, [time-limit]")
+      ->capture_default_str();
+}
+
+std::optional<StopDeadline> time_limit(const SectionOptions& o) {
+  run::check_seconds(o.seconds);
+  if (o.seconds <= 0) return std::nullopt;
+  return std::optional<StopDeadline>(std::in_place, std::chrono::steady_clock::now() +
+                                                        std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                            std::chrono::duration<double>(o.seconds)));
 }
 
 }  // namespace stabgeom::cli

@@ -4,6 +4,7 @@
 file(GLOB STABGEOM_GAMMA_MODELS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gamma/*.cpp)
 add_library(stabgeom_geom
   error.cpp
+  stop.cpp
   rational.cpp
   polynomial.cpp
   homogeneous_sign.cpp

@@ -12,6 +12,7 @@
 #include "geom/curve.hpp"
 #include "geom/detail/cgal_bridge.hpp"
 #include "geom/error.hpp"
+#include "geom/stop.hpp"
 
 namespace stabgeom::geom {
 namespace {
@@ -111,6 +112,7 @@ CGAL::Sign sign_at(const AK2& ak, const P2& f, const AK2::Algebraic_real_2& r) {
   const auto approx_y = ak.approximate_absolute_y_2_object();
   CGAL::internal::Interval_evaluate_2<P2, Bound> evaluate;
   for (long prec = 4;; prec *= 2) {
+    poll_stop();
     const auto x = approx_x(r, prec);
     const auto y = approx_y(r, prec);
     const auto iv = evaluate(f, CGAL::make_array(x.first, x.second, y.first, y.second));
@@ -158,6 +160,7 @@ std::pair<Q, Q> grid_cell(const Approximate& approximate, const IsAt& is_at, lon
     return k;
   };
   for (long p = prec + 2;; p *= 2) {
+    poll_stop();
     const auto [a, b] = approximate(p);
     const Z ka = cell_of(from_bound(a)), kb = cell_of(from_bound(b));
     if (ka == kb) {
@@ -183,6 +186,7 @@ void enclose_parameters(const AK2& ak, const AK2::Algebraic_real_2& r, SelfInter
     return zero_at(P2(P1(Integer(Z(-c.get_num()).get_mpz_t())), P1(Integer(c.get_den_mpz_t()))), r);
   };
   for (long prec = 64;; prec *= 2) {
+    poll_stop();
     const auto [s_lo, s_hi] = grid_cell([&](long p) { return approx_x(r, static_cast<int>(p)); }, x_is, prec);
     const auto [p_lo, p_hi] = grid_cell([&](long p) { return approx_y(r, static_cast<int>(p)); }, y_is, prec);
     // s^2 over [s_lo, s_hi], then the discriminant's bounds.
@@ -245,10 +249,12 @@ bool has_valid_point(const P2& f, const std::vector<P2>& bounds, const Valid& va
     add_roots(ak, f[f.degree()], critical);
     add_roots(ak, CGAL::resultant(f, CGAL::differentiate(f)), critical);
     for (const P2& c : bounds) {
+      poll_stop();
       const P1 r = CGAL::resultant(f, c);
       if (!r.is_zero()) add_roots(ak, r, critical);
     }
     for (const Q& s : between(ak, critical)) {
+      poll_stop();
       std::vector<Real> roots;
       add_roots(ak, fix_s(f, s), roots);
       for (const Real& p : roots)

@@ -33,10 +33,12 @@ inline constexpr ErrorId kErrorIds[] = {
     {"bad-params", "--params that do not name the claim's parameters or lie outside their ranges"},
     {"bad-checkpoint", "a checkpoint that is not one, was written with other options, or was edited"},
     {"bad-claim-file", "a claim file that cannot be read or is malformed (file:line:column named)"},
+    {"bad-store", "a --store directory that holds no proof store (a stale or broken entry is reported, not an error)"},
     {"division-by-zero", "an exact expression that divides by zero"},
     {"degenerate-polynomial", "a polynomial whose leading coefficient vanishes where a degree is needed"},
     {"bad-altitude", "an altitude outside the aerodynamic model's range"},
     {"rank-failed", "under mpirun, a rank other than 0 could not set up the run (it prints why)"},
+    {"time-limit", "the time limit (--seconds) was reached before an answer: undecided, exit code 3"},
 };
 
 inline bool is_error_id(std::string_view id) {

@@ -2,6 +2,8 @@
 // regions themselves are the models in geom/gamma/.
 #include "geom/gamma.hpp"
 
+#include <algorithm>
+
 #include "geom/error.hpp"
 
 namespace stabgeom::geom {
@@ -120,5 +122,20 @@ Polynomial hurwitz_image(const Polynomial& p, const Gamma& gamma, int n) {
 }
 
 bool is_gamma_stable(const Polynomial& p, const Gamma& gamma) { return gamma.region().is_stable(p, gamma.params()); }
+
+void check_gamma_size(const Gamma& gamma, int degree, std::string_view place) {
+  std::size_t bits = 0;
+  for (const Q& q : gamma.params())
+    bits = std::max(bits, mpz_sizeinbase(q.get_num_mpz_t(), 2) + mpz_sizeinbase(q.get_den_mpz_t(), 2));
+  const std::size_t n = static_cast<std::size_t>(std::max(degree, 1));
+  if (bits * n <= kMaxGammaBits) return;
+  std::string shown = gamma.spec();
+  if (shown.size() > 40) shown = shown.substr(0, 37) + "...";
+  fail("number-too-large", place, shown,
+       "Γ's parameters have " + std::to_string(bits) + " bits: at degree " + std::to_string(degree) +
+           " its exact images would hold numbers of about " + std::to_string(bits * n) + " bits",
+       "at most " + std::to_string(kMaxGammaBits / n) + " bits in Γ's parameters at degree " + std::to_string(degree) +
+           " (bits x degree <= " + std::to_string(kMaxGammaBits) + ")");
+}
 
 }  // namespace stabgeom::geom

@@ -120,6 +120,12 @@ Gamma parse_gamma(std::string_view text, std::string_view place);
 // decomposes through one.
 Polynomial hurwitz_image(const Polynomial& p, const Gamma& gamma, int n);
 
+// Refuses (number-too-large, naming `place`) a Γ whose parameters are so long that at
+// `degree` its exact images (P(s - SIGMA), the sector's square) would hold numbers of more
+// than kMaxGammaBits bits: bits of the longest parameter x degree.
+inline constexpr std::size_t kMaxGammaBits = 1 << 17;
+void check_gamma_size(const Gamma& gamma, int degree, std::string_view place);
+
 // All roots of P inside Γ's region, P of its true degree (non-zero constants count as
 // stable, as for is_hurwitz). Exact (certified test).
 bool is_gamma_stable(const Polynomial& p, const Gamma& gamma);

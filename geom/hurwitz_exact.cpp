@@ -12,6 +12,7 @@
 
 #include "geom/error.hpp"
 #include "geom/hurwitz.hpp"
+#include "geom/stop.hpp"
 
 namespace stabgeom::geom {
 namespace {
@@ -60,6 +61,7 @@ struct IntegerRing {
     const int sign_lb = sgn(lb);
     Z t;
     while (degree(a) >= db) {
+      poll_stop();
       // a <- |lb| a - sgn(lb) la s^k b: the leading term cancels.
       const std::size_t shift = static_cast<std::size_t>(degree(a) - db);
       const Z la = sign_lb > 0 ? Z(a.back()) : Z(-a.back());
@@ -91,6 +93,7 @@ struct RationalField {
     const int db = degree(b);
     Q f;
     while (degree(a) >= db) {
+      poll_stop();
       const std::size_t shift = static_cast<std::size_t>(degree(a) - db);
       f = a.back() / b.back();
       for (std::size_t i = 0; i < b.size(); ++i) a[shift + i] -= f * b[i];
@@ -123,6 +126,7 @@ ChainResult<typename Ring::T> sturm_chain(Poly<typename Ring::T> f0, Poly<typena
   int v_minus = 0, v_plus = 0;
   int prev_minus = sign_at_minus_infinity(f0), prev_plus = sign_at_plus_infinity(f0);
   while (!f1.empty()) {
+    poll_stop();
     const int s_minus = sign_at_minus_infinity(f1), s_plus = sign_at_plus_infinity(f1);
     v_minus += s_minus != prev_minus;
     v_plus += s_plus != prev_plus;
@@ -205,6 +209,7 @@ bool routh_fraction_free_regular(const Poly<Z>& a, RootCounts& out) {
   delta_last = 1;
   int changes = 0, rho_sign = 1;  // ρ0 = a_n > 0
   for (int m = 1;; ++m) {
+    poll_stop();  // rows of a degree-200 scheme hold numbers of many thousand digits
     // lower is row m: its first entry is Δm; ρm = Δm / Δ(m-1).
     const int d = sgn(lower[0]);
     if (d == 0) return false;

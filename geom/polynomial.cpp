@@ -5,6 +5,7 @@
 
 #include "geom/detail/homogeneous_sign.hpp"
 #include "geom/error.hpp"
+#include "geom/stop.hpp"
 
 namespace stabgeom::geom {
 namespace {
@@ -118,8 +119,10 @@ Polynomial operator-(const Polynomial& a, const Polynomial& b) { return a + Q(-1
 Polynomial operator*(const Polynomial& a, const Polynomial& b) {
   if (a.is_zero() || b.is_zero()) return {};
   std::vector<Q> r(a.c_.size() + b.c_.size() - 1);
-  for (std::size_t i = 0; i < a.c_.size(); ++i)
+  for (std::size_t i = 0; i < a.c_.size(); ++i) {
+    if (b.c_.size() > 16) poll_stop();  // products of high degree: (s + a0)^200
     for (std::size_t j = 0; j < b.c_.size(); ++j) r[i + j] += a.c_[i] * b.c_[j];
+  }
   return Polynomial(std::move(r));
 }
 
@@ -148,6 +151,7 @@ void divide(const Polynomial& a, const Polynomial& b, Polynomial& quotient, Poly
 Polynomial gcd(const Polynomial& a, const Polynomial& b) {
   Polynomial x = a, y = b, q, r;
   while (!y.is_zero()) {
+    poll_stop();
     divide(x, y, q, r);
     x = std::move(y);
     y = std::move(r);

@@ -16,6 +16,7 @@
 #include "geom/detail/arrangement.hpp"
 #include "geom/error.hpp"
 #include "geom/region.hpp"
+#include "geom/stop.hpp"
 
 namespace stabgeom::geom {
 namespace {
@@ -288,6 +289,7 @@ Classified classify(Arrangement& arr, const std::vector<P2>& polys, const std::v
   c.samples = static_cast<int>(samples.size());
   std::size_t classified = 0;
   for (std::size_t i = 0; i < samples.size(); ++i) {
+    poll_stop();
     const std::optional<Face> face = face_at(located[i]);
     if (!face) throw InternalError("ExactRegion: a sample fell on a curve");
     const PointQ& k = samples[i];
@@ -391,6 +393,7 @@ std::pair<ExtremeValue, ExtremeValue> x_extremes(const Arrangement& arr, bool sw
   const Arrangement::Vertex* lo = nullptr;
   const Arrangement::Vertex* hi = nullptr;
   for (auto f = arr.faces_begin(); f != arr.faces_end(); ++f) {
+    poll_stop();
     if (!f->data().stable || f->is_unbounded()) continue;
     auto he = f->outer_ccb(), first = he;
     do {
@@ -551,6 +554,7 @@ std::vector<Location> locate_sorted(const Arrangement& arr, const std::vector<Po
   std::vector<Location> out;
   out.reserve(pts.size());
   for (std::size_t i = 0; i < located.size(); ++i) {
+    poll_stop();
     if (located[i].first.x() != Real(to_bound(pts[i].first)))
       throw InternalError("ExactRegion: the sweep reordered the points");
     out.push_back(std::move(located[i].second));
@@ -570,6 +574,7 @@ std::pair<double, double> stable_doubles(const Arrangement::Point_2& p) {
   double y = 0;
   if (!xy.is_y_zero())
     for (int step = 0;; ++step) {
+      poll_stop();
       y = nearest_double(xy.lower_bound_y());
       if (y == nearest_double(xy.upper_bound_y()) || step == 256) break;
       xy.refine_y();

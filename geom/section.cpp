@@ -5,6 +5,7 @@
 #include "geom/error.hpp"
 #include "geom/hurwitz.hpp"
 #include "geom/roots.hpp"
+#include "geom/stop.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -58,6 +59,7 @@ Polynomial Section::at(const Q& k1, const Q& k2) const {
 }
 
 bool Section::is_stable_at(const Q& k1, const Q& k2) const {
+  poll_stop();
   const Polynomial p = at(k1, k2);
   if (p.degree() != degree()) return false;
   return is_gamma_stable(p, gamma);

@@ -6,10 +6,12 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <thread>
 #include <unistd.h>
 
 #include "geom/error.hpp"
+#include "geom/stop.hpp"
 #include "proofs/certify.hpp"
 
 namespace stabgeom::proofs {
@@ -266,6 +268,74 @@ std::optional<SearchRunResult> search_run(const Claim& claim, const SearchOption
   return SearchRunResult{run.candidates, run.candidate_at, run.best, run.best_u, run.best_at, run.evaluations};
 }
 
+namespace {
+
+// The exact part of a search after its runs: the worst case evaluated, then every
+// candidate certified in run order, on this thread (the exact code is not thread-safe),
+// until one refutes the claim or `cut` says the run is stopped.
+void certify(const Claim& claim, const Space& space, const std::vector<Run>& runs, bool refuted_by_baseline,
+             const std::function<bool()>& cut, Verdict& v) {
+  // The worst case: the largest margin of all runs (the first run on ties), evaluated exactly.
+  // (A run's best_u is set as soon as it evaluates anything: margins are clamped finite.)
+  const Run* worst = nullptr;
+  for (const Run& r : runs)
+    if (!r.best_u.empty() && (!worst || r.best > worst->best)) worst = &r;
+  if (worst) {
+    const Point p = rationalise(claim, space.values(worst->best_u), 24);
+    try {
+      v.worst_case = Certificate{p, claim.evaluate(p), check_command(claim, p)};
+      v.worst_margin = worst->best;
+    } catch (const Error&) {
+      // Outside the claim's domain after rounding: no worst case to show.
+    }
+  }
+
+  if (refuted_by_baseline) return;  // the baseline's certificate stands
+
+  // Certification, in run order, on this thread (the exact code is not thread-safe).
+  long before = 0;  // margin evaluations of the runs before this one
+  for (const Run& r : runs) {
+    std::vector<std::vector<double>> cands = r.candidates;
+    std::vector<long> at = r.candidate_at;
+    if (!r.best_u.empty()) cands.push_back(r.best_u), at.push_back(r.best_at);
+    for (std::size_t ci = 0; ci < cands.size(); ++ci) {
+      if (cut()) {
+        v.interrupted = true;
+        return;
+      }
+      const auto& u = cands[ci];
+      // Coarse rationals first (short certificates), finer ones for narrow violations.
+      // The point itself at several precisions, then its projections onto the boundary
+      // manifolds, where the violations of non-strict claims live.
+      std::vector<Point> tries;
+      for (int bits : {12, 24, 40, 53}) tries.push_back(rationalise(claim, space.values(u), bits));
+      for (const Boundary& b : claim.boundaries)
+        for (int bits : {12, 53})
+          if (auto q = b.project(rationalise(claim, space.values(u), bits))) tries.push_back(*q);
+      for (const Point& p : tries) {
+        Evaluation e;
+        try {
+          e = claim.evaluate(p);
+        } catch (const Error&) {
+          continue;
+        }
+        if (!e.violated()) continue;
+        v.verdict = Outcome::refuted;
+        v.strength = Strength::none;
+        v.evaluations_to_certificate = before + at[ci];
+        v.found = Certificate{p, e, check_command(claim, p)};
+        v.certificate = certificate_at(claim, shrink(claim, p));
+        v.reason = v.certificate->evaluation.detail;
+        refute_degree(claim, v);
+        return;
+      }
+    }
+    before += r.evaluations;
+  }
+}
+
+}  // namespace
+
 Verdict search_after(const Claim& claim, const SearchOptions& o, Verdict v, const std::vector<SearchRunResult>* given) {
   if (v.interrupted) return v;
   if (!o.baseline) {
@@ -301,64 +371,27 @@ Verdict search_after(const Claim& claim, const SearchOptions& o, Verdict v, cons
     run_threads(runs, space, shared, o, claim, total, begin);
   }
   v.evaluations = evaluations.load();
-  v.interrupted = (o.interrupt && o.interrupt->load()) || (o.seconds > 0 && Clock::now() > shared.deadline);
-
-  // The worst case: the largest margin of all runs (the first run on ties), evaluated exactly.
-  // (A run's best_u is set as soon as it evaluates anything: margins are clamped finite.)
+  // The rest is exact work, bounded too: a stop or the --seconds deadline cuts it between
+  // candidates, and inside one long evaluation (poll_stop in the exact loops).
+  auto cut = [&] { return (o.interrupt && o.interrupt->load()) || (o.seconds > 0 && Clock::now() > shared.deadline); };
+  v.interrupted = cut();
+  std::optional<StopDeadline> bounded;
+  if (o.seconds > 0) bounded.emplace(shared.deadline);
+  try {
+    certify(claim, space, runs, refuted_by_baseline, cut, v);
+  } catch (const Stopped&) {
+    v.interrupted = true;
+  }
+  if (refuted_by_baseline || v.verdict == Outcome::refuted) return v;
   const Run* worst = nullptr;
   for (const Run& r : runs)
     if (!r.best_u.empty() && (!worst || r.best > worst->best)) worst = &r;
-  if (worst) {
-    const Point p = rationalise(claim, space.values(worst->best_u), 24);
-    try {
-      v.worst_case = Certificate{p, claim.evaluate(p), check_command(claim, p)};
-      v.worst_margin = worst->best;
-    } catch (const Error&) {
-      // Outside the claim's domain after rounding: no worst case to show.
-    }
-  }
 
-  if (refuted_by_baseline) return v;  // the baseline's certificate stands
-
-  // Certification, in run order, on this thread (the exact code is not thread-safe).
-  long before = 0;  // margin evaluations of the runs before this one
-  for (const Run& r : runs) {
-    std::vector<std::vector<double>> cands = r.candidates;
-    std::vector<long> at = r.candidate_at;
-    if (!r.best_u.empty()) cands.push_back(r.best_u), at.push_back(r.best_at);
-    for (std::size_t ci = 0; ci < cands.size(); ++ci) {
-      const auto& u = cands[ci];
-      // Coarse rationals first (short certificates), finer ones for narrow violations.
-      // The point itself at several precisions, then its projections onto the boundary
-      // manifolds, where the violations of non-strict claims live.
-      std::vector<Point> tries;
-      for (int bits : {12, 24, 40, 53}) tries.push_back(rationalise(claim, space.values(u), bits));
-      for (const Boundary& b : claim.boundaries)
-        for (int bits : {12, 53})
-          if (auto q = b.project(rationalise(claim, space.values(u), bits))) tries.push_back(*q);
-      for (const Point& p : tries) {
-        Evaluation e;
-        try {
-          e = claim.evaluate(p);
-        } catch (const Error&) {
-          continue;
-        }
-        if (!e.violated()) continue;
-        v.verdict = Outcome::refuted;
-        v.strength = Strength::none;
-        v.evaluations_to_certificate = before + at[ci];
-        v.found = Certificate{p, e, check_command(claim, p)};
-        v.certificate = certificate_at(claim, shrink(claim, p));
-        v.reason = v.certificate->evaluation.detail;
-        return v;
-      }
-    }
-    before += r.evaluations;
-  }
   const double best = worst ? worst->best : -HUGE_VAL;
   if (v.interrupted && v.verdict != Outcome::refuted) {
     v.verdict = Outcome::inconclusive;
     v.strength = Strength::none;
+    v.degrees.clear();
     v.reason = "interrupted after " + std::to_string(v.evaluations) + " margin evaluations; no certificate yet";
     return v;
   }

@@ -14,11 +14,15 @@
 #include <sstream>
 #include <thread>
 
+#include "geom/stop.hpp"
+
 extern char** environ;
 
 namespace stabgeom::proofs {
 
-bool ProgramRun::exited_cleanly() const { return started && !timed_out && WIFEXITED(status) && WEXITSTATUS(status) == 0; }
+bool ProgramRun::exited_cleanly() const {
+  return started && !timed_out && !stopped && WIFEXITED(status) && WEXITSTATUS(status) == 0;
+}
 
 ProgramRun run_program(const std::vector<std::string>& argv, const std::string& input, double timeout, bool merge_stderr) {
   ProgramRun r;
@@ -41,10 +45,9 @@ ProgramRun run_program(const std::vector<std::string>& argv, const std::string& 
     else posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
     posix_spawnattr_t attr;
     posix_spawnattr_init(&attr);
-    if (timeout > 0) {
-      posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP);  // its own group: a timeout kills all of it
-      posix_spawnattr_setpgroup(&attr, 0);
-    }
+    // Its own group: a timeout or a stop (SIGINT, SIGTERM to stabgeom) kills all of it.
+    posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP);
+    posix_spawnattr_setpgroup(&attr, 0);
     std::vector<std::string> args = argv;
     std::vector<char*> cargs;
     for (auto& a : args) cargs.push_back(a.data());
@@ -55,22 +58,20 @@ ProgramRun run_program(const std::vector<std::string>& argv, const std::string& 
     posix_spawnattr_destroy(&attr);
     if (r.spawn_error == 0) {
       r.started = true;
-      if (timeout > 0) {
-        const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout);
-        for (;;) {
-          const pid_t w = ::waitpid(pid, &r.status, WNOHANG);
-          if (w == pid || (w < 0 && errno != EINTR)) break;
-          if (std::chrono::steady_clock::now() > deadline) {
-            r.timed_out = true;
-            ::kill(-pid, SIGKILL);
-            ::waitpid(pid, &r.status, 0);
-            break;
+      const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout > 0 ? timeout : 0);
+      for (;;) {
+        const pid_t w = ::waitpid(pid, &r.status, WNOHANG);
+        if (w == pid || (w < 0 && errno != EINTR)) break;
+        const bool late = timeout > 0 && std::chrono::steady_clock::now() > deadline;
+        if (late || stop_requested()) {
+          r.timed_out = late;
+          r.stopped = !late;
+          ::kill(-pid, SIGKILL);
+          while (::waitpid(pid, &r.status, 0) < 0 && errno == EINTR) {
           }
-          std::this_thread::sleep_for(std::chrono::milliseconds(5));
+          break;
         }
-      } else {
-        while (::waitpid(pid, &r.status, 0) < 0 && errno == EINTR) {
-        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
       }
       std::ifstream f(out, std::ios::binary);
       std::ostringstream s;

@@ -21,6 +21,8 @@
 namespace stabgeom::reports {
 
 inline constexpr const char* kReportMarker = ".stabgeom-report";
+// Inside a temporary report directory: the file whose lock says its writer is alive.
+inline constexpr const char* kLockName = ".stabgeom-lock";
 
 // Checks that a report can be written to `dir` (the rules above), before any work is done.
 // Returns the normalised path (trailing slashes dropped). Throws Error naming `option`:
@@ -34,13 +36,20 @@ template <typename Fill>
 void write_report_dir(const std::string& dir, const std::string& option, Fill fill);
 
 // Writes `content` to a unique temporary file beside `path`, flushes it to disk and renames
-// it over `path`: all or nothing. Refuses a directory at `path`. Throws Error (cannot-write).
+// it over `path`: all or nothing. A symbolic link is written through (its target replaced,
+// the link kept); a directory, a device, a FIFO or a socket at `path` is refused, as is a
+// missing or read-only directory. Throws Error (cannot-write) naming `option`.
 void write_file_atomically(const std::string& path, const std::string& content, const std::string& option);
+// The path write_file_atomically would replace (the symbolic link resolved), or the same
+// error: for checking an option (--checkpoint, --svg) before any work is done.
+std::string file_target(const std::string& path, const std::string& option);
 
 // Renders `svg` to PNG with rsvg-convert (Debian's librsvg2-bin) and writes it as
 // write_file_atomically does. Throws Error (cannot-write) naming `option` when rsvg-convert
 // is missing or fails.
 void write_png(const std::string& path, const std::string& svg, const std::string& option);
+// The same as PDF (rsvg-convert --format=pdf).
+void write_pdf(const std::string& path, const std::string& svg, const std::string& option);
 
 // The whole file into `content`; false when it cannot be read.
 bool read_file(const std::string& path, std::string& content);

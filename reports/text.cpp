@@ -1,5 +1,7 @@
 #include "reports/text.hpp"
 
+#include "reports/escape.hpp"
+
 namespace stabgeom::reports {
 
 std::string parts_text(const proofs::Verdict& v) {
@@ -15,9 +17,11 @@ std::string parts_text(const proofs::Verdict& v) {
 std::string verdict_text(const proofs::Claim& c, const proofs::Verdict& v) {
   std::string t = c.id + ": " + proofs::verdict_label(v.verdict, v.strength) + "\n  " + v.reason + '\n';
   if (v.certificate) t += "  re-check: " + v.certificate->recheck + '\n';
-  if (v.verdict == proofs::Outcome::refuted && c.fails_where) t += "  fails: " + *c.fails_where + '\n';
-  if (v.verdict == proofs::Outcome::refuted && c.corrected_by) t += "  corrected form: " + *c.corrected_by + '\n';
+  // A claim file's strings on one line each (escape.hpp): none prints a line of its own.
+  if (v.verdict == proofs::Outcome::refuted && c.fails_where) t += "  fails: " + one_line(*c.fails_where) + '\n';
+  if (v.verdict == proofs::Outcome::refuted && c.corrected_by) t += "  corrected form: " + one_line(*c.corrected_by) + '\n';
   if (const std::string d = proofs::degree_summary(v); !d.empty()) t += "  by degree: " + d + '\n';
+  if (!v.resumed_from.empty()) t += "  resumed from the checkpoint " + one_line(v.resumed_from) + " (not judged again by this run)\n";
   return t + parts_text(v);
 }
 

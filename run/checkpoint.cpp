@@ -1,7 +1,5 @@
 #include "run/checkpoint.hpp"
 
-#include <boost/uuid/detail/sha1.hpp>
-
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -9,6 +7,7 @@
 #include <sys/stat.h>
 
 #include "geom/error.hpp"
+#include "proofs/digest.hpp"
 #include "reports/output.hpp"
 #include "reports/text.hpp"
 
@@ -17,26 +16,34 @@ namespace {
 
 Json options_json(const RunOptions& o) {
   Json j{{"seed", o.seed}, {"budget", o.budget}, {"method", std::string(proofs::to_string(o.method))}};
-  if (o.prove) j["prove"] = true, j["timeout"] = o.prover.timeout;  // (absent otherwise: old checkpoints stay valid)
+  // (each absent where it does not apply, so that a checkpoint names what it was made with)
+  if (o.proving == RunOptions::Proving::full) j["prove"] = true, j["timeout"] = o.prover.timeout;
+  if (o.proving != RunOptions::Proving::none) j["prove_effort"] = o.prover.rlimit;
   return j;
 }
 
-// SHA-1 (Boost's) of what an entry binds: the claim's definition, the options and the
-// stored result. A hand edit that is not a recomputation of this digest is caught.
+}  // namespace
+
+// SHA-256 of what an entry binds: the claim's definition (a claim file's whole text, its
+// [polynomials] and [let] too), the options and the stored result. It catches damage and
+// edits that do not recompute it; it is no signature (docs/reliability.md, "Checkpoints").
 std::string entry_digest(const proofs::Claim& c, const Json& options, const Json& json, const std::string& text) {
-  boost::uuids::detail::sha1 h;
-  const std::string bound = proofs::claim_json(c).dump() + '\n' + options.dump() + '\n' + json.dump() + '\n' + text;
-  h.process_bytes(bound.data(), bound.size());
-  boost::uuids::detail::sha1::digest_type d;
-  h.get_digest(d);
-  std::string hex;
-  char b[3];
-  for (const auto x : d)
-    for (std::size_t k = sizeof x; k-- > 0;) {
-      std::snprintf(b, sizeof b, "%02x", static_cast<unsigned>((x >> (8 * k)) & 0xff));
-      hex += b;
-    }
-  return hex;
+  return proofs::sha256_digest(proofs::claim_json(c).dump() + '\n' + c.definition + '\n' + options.dump() + '\n' +
+                               json.dump() + '\n' + text);
+}
+
+namespace {
+
+// Whether a verdict says "proved" anywhere (itself, a part, a degree): a checkpoint never
+// carries a proof, so such a claim is judged again (its proofs redone, or read from the
+// store by their solver inputs' digests).
+bool says_proved(const proofs::Verdict& v) {
+  if (v.strength == proofs::Strength::proved) return true;
+  for (const auto& p : v.parts)
+    if (p.strength == proofs::Strength::proved) return true;
+  for (const auto& d : v.degrees)
+    if (d.strength == proofs::Strength::proved) return true;
+  return false;
 }
 
 }  // namespace
@@ -92,6 +99,8 @@ std::map<std::string, Rebuilt> Checkpoint::resume(const std::vector<Item>& items
         refuse("the certificate of " + id + " does not refute the claim when re-checked exactly");
       if (proofs::to_json(*r.claim, r.verdict) != e["json"] || reports::verdict_text(*r.claim, r.verdict) != e["text"])
         refuse("the entry of " + id + " does not rebuild into the verdict it stores");
+      if (says_proved(r.verdict)) continue;  // judged again: a proof is redone, not read back
+      r.verdict.resumed_from = path_;
       out.emplace(id, std::move(r));
     } catch (const proofs::MalformedJson& x) {
       refuse("the entry of " + id + " is malformed (" + x.what() + ")");

@@ -7,7 +7,9 @@
 // the result) must match, the verdict is rebuilt from the stored fields with every stored
 // point re-evaluated exactly (a refutation's certificate must still be violated), and the
 // rebuilt verdict must print as the stored JSON and text, byte for byte. Anything else is
-// bad-checkpoint, naming the claim.
+// bad-checkpoint, naming the claim. A checkpoint never carries a proof: an entry that says
+// "proved" anywhere is judged again. Every verdict taken from it is marked as resumed
+// (Verdict::resumed_from). The trust model is docs/reliability.md's, "Checkpoints".
 #pragma once
 
 #include <map>
@@ -18,6 +20,11 @@
 #include "run/plan.hpp"
 
 namespace stabgeom::run {
+
+// The digest of an entry: SHA-256 of the claim's definition (claim_json and a claim file's
+// whole text), the checkpoint's options, the stored JSON and the stored text followed by
+// the report data's JSON. Public so that a test can forge an entry as an adversary would.
+std::string entry_digest(const proofs::Claim& c, const Json& options, const Json& json, const std::string& text);
 
 class Checkpoint {
  public:

@@ -12,6 +12,7 @@
 #include "run/cluster.hpp"
 
 #include "geom/error.hpp"
+#include "geom/stop.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -51,6 +52,9 @@ ordered_json compute_unit(const Units& u, std::size_t i, const std::vector<order
   } catch (const Error& e) {
     return ordered_json{{"error",
                          {{"id", e.id()}, {"place", e.place()}, {"read", e.read()}, {"reason", e.reason()}, {"expected", e.expected()}}}};
+  } catch (const Stopped& s) {
+    // A stop (SIGINT, SIGTERM, a deadline) inside the unit: raise() throws it again.
+    return ordered_json{{"stopped", s.signal}};
   } catch (const std::exception& e) {
     return ordered_json{{"internal", e.what()}};
   } catch (...) {
@@ -343,6 +347,7 @@ const ordered_json& raise(const ordered_json& result) {
     throw Error(e.at("id").get<std::string>(), e.at("place").get<std::string>(), e.at("read").get<std::string>(),
                 e.at("reason").get<std::string>(), e.at("expected").get<std::string>());
   }
+  if (result.contains("stopped")) throw Stopped{result["stopped"].get<int>()};
   if (result.contains("internal")) throw InternalError(result["internal"].get<std::string>());
   STABGEOM_CHECK(result.contains("ok"), "a unit's result is neither ok nor an error");
   return result["ok"];

@@ -188,7 +188,8 @@ TEST_CASE("a checkpoint that was edited is refused, naming the claim", "[faults]
   fs::create_directories(s / "cp.json");
   const auto dir = cli(s, args);
   CHECK(dir.exit_code == 2);
-  CHECK(dir.err.find("[bad-checkpoint]") != std::string::npos);
+  CHECK(dir.err.find("it is a directory") != std::string::npos);
+  CHECK(dir.err.find("[cannot-write]") != std::string::npos);
   CHECK(fs::is_directory(s / "cp.json"));
 }
 
