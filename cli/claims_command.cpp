@@ -1,23 +1,31 @@
 // stabgeom list [--json]
 // stabgeom check CLAIM --params name=value,... [--expect holds|violated] [--json]
-// stabgeom check FILE... [--seed S] [--budget N] [--json]          (claim files)
-// stabgeom verify CLAIM... | --all [--seed S] [--budget N] [--out DIR] [--json]
-// stabgeom prove CLAIM|FILE... | --all [--timeout S] [--backend z3|qepcad|all] [--json] [--out DIR]
+// stabgeom check FILE... [--expect confirmed|refuted|inconclusive] [--seed S] [--budget N] [--no-prove]
+//                [--prove-effort N] [--json]   (claim files)
+// stabgeom verify CLAIM... | --all [--seed S] [--budget N] [--prove | --no-prove] [--out DIR] [--json]
+// stabgeom prove CLAIM|FILE... | --all [--timeout S] [--prove-effort N] [--backend z3|qepcad|all] [--json] [--out DIR]
 //
 // The face of the claim commands: options, what is judged, and printing. The run itself
 // (units, sampling, provers, checkpoint, MPI) is run::execute's.
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <atomic>
 #include <csignal>
+#include <filesystem>
+#include <iostream>
 #include <optional>
 #include <ostream>
 
+#include <sys/stat.h>
+
 #include "cli/commands.hpp"
 #include "geom/error.hpp"
+#include "geom/stop.hpp"
 #include "proofs/claim.hpp"
 #include "proofs/claim_file.hpp"
 #include "proofs/verdict_json.hpp"
+#include "reports/escape.hpp"
 #include "reports/output.hpp"
 #include "reports/report.hpp"
 #include "reports/text.hpp"
@@ -44,8 +52,12 @@ struct CheckOptions {
   std::uint64_t seed = 1;
   long budget = 200;
   int threads = 0;
+  double seconds = 0;  // --seconds: per claim, for the search (as verify's)
   std::string expect;  // "", "holds" or "violated" as typed; parsed by expectation()
   bool json = false;
+  bool no_prove = false;   // --no-prove: the sampling verdicts alone
+  long effort = run::kDefaultEffort;
+  double timeout = run::kDefaultCap;
 };
 
 struct VerifyOptions {
@@ -59,15 +71,53 @@ struct VerifyOptions {
   std::string checkpoint;
   std::string out;         // report directory
   bool out_given = false;  // --out was given (an empty one is refused, not ignored)
+  bool checkpoint_given = false;  // the same for --checkpoint
   std::vector<std::string> claim_files;  // --claims
-  bool prove = false;      // --prove: claims in the claim language go to the decision procedure
-  double timeout = 20;
+  bool prove = false;      // --prove: the whole portfolio, live (else z3 under --prove-effort)
+  bool no_prove = false;   // --no-prove: the sampling verdicts alone
+  long effort = run::kDefaultEffort;
+  bool effort_given = false;
+  double timeout = run::kDefaultCap;
+  bool timeout_given = false;
+  std::string store;       // --store DIR: the proof store whose proofs count; empty: the built-in one
+  bool no_store = false;   // --no-store
 };
+
+// The proof store verify reads by default: for an installed stabgeom, the proofs report
+// installed beside it (PREFIX/share/stabgeom/proofs, found from the binary's own path);
+// for a build tree, the committed proofs report of the checkout it was built from, named
+// in commands as the checkout names it.
+struct BuiltinStore {
+  std::string path, shown;
+};
+
+BuiltinStore builtin_store() {
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::canonical("/proc/self/exe", ec);
+  if (!ec) {
+    const std::filesystem::path installed = exe.parent_path().parent_path() / "share" / "stabgeom" / "proofs";
+    if (std::filesystem::is_regular_file(installed / "store.json", ec)) return {installed.string(), installed.string()};
+  }
+  return {STABGEOM_PROOF_STORE, "reports/generated/proofs"};
+}
+
+std::shared_ptr<const proofs::ProofStore> store_for(const VerifyOptions& o) {
+  if (o.no_store) {
+    if (!o.store.empty()) fail("bad-usage", "--no-store", o.store, "--store and --no-store together", "one of them");
+    return nullptr;
+  }
+  if (!o.store.empty()) return std::make_shared<proofs::ProofStore>(proofs::ProofStore::load(o.store, o.store, "--store"));
+  const BuiltinStore builtin = builtin_store();
+  struct stat st;
+  if (::stat((builtin.path + "/store.json").c_str(), &st) != 0) return nullptr;  // not beside this build
+  return std::make_shared<proofs::ProofStore>(proofs::ProofStore::load(builtin.path, builtin.shown, "the built-in store"));
+}
 
 struct ProveCommandOptions {
   std::vector<std::string> targets;  // claim ids or claim files
   bool all = false;                  // every built-in claim
   double timeout = 20;
+  long effort = 0;                   // --prove-effort: z3's rlimit; 0: the timeout alone
   std::string backend = "all";
   std::uint64_t seed = 1;
   long budget = 200;
@@ -77,9 +127,59 @@ struct ProveCommandOptions {
   bool out_given = false;
 };
 
-// SIGINT / SIGTERM stop a verify run cleanly: the verdicts keep what was found.
+// What check FILE... and verify ask the decision procedures (run::RunOptions::Proving),
+// checked: --no-prove and --prove do not go together.
+void set_proving(run::RunOptions& ro, bool full, bool none, long effort, double timeout) {
+  if (full && none) fail("bad-usage", "--no-prove", "--prove", "--prove and --no-prove together", "one of them");
+  run::check_effort(effort);
+  if (!none) proofs::check_timeout(timeout, "--timeout", run::seconds_text(timeout));
+  ro.proving = none ? run::RunOptions::Proving::none : full ? run::RunOptions::Proving::full : run::RunOptions::Proving::effort;
+  ro.prover.rlimit = effort, ro.prover.timeout = timeout;
+  if (ro.proving == run::RunOptions::Proving::effort) ro.prover.backend = proofs::Backend::z3;  // deterministic: no QEPCAD B
+}
+
+// SIGINT / SIGTERM stop a run cleanly: the verdicts keep what was found, long exact work
+// stops where it polls (geom/stop.hpp), and the exit code is 128 + the signal.
 std::atomic<bool> g_interrupt{false};
-extern "C" void on_interrupt(int) { g_interrupt = true; }
+extern "C" void on_interrupt(int sig) {
+  if (g_interrupt) {  // a second signal: at once
+    std::signal(sig, SIG_DFL);
+    std::raise(sig);
+    return;
+  }
+  g_interrupt = true;
+  request_stop(sig);
+}
+
+// After a run a signal stopped: the output says so on stderr, and the exit code.
+int stopped_exit(const std::string& out_dir, bool resumable = true) {
+  const int sig = stop_signal();
+  std::cerr << "stabgeom: stopped by " << (sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : "a signal")
+            << (out_dir.empty() ? std::string() : "; the report in " + reports::one_line(out_dir) + " was not replaced")
+            << (resumable ? " (a --checkpoint resumes the run)" : "") << "\n";
+  return 128 + (sig > 0 ? sig : SIGTERM);
+}
+
+// Catches SIGINT and SIGTERM for the duration of a run. Under mpirun the handlers stay
+// after it: a rank whose work is done waits for the others, and a scheduler's SIGTERM
+// must not kill it there.
+class Interruptible {
+ public:
+  Interruptible() {
+    g_interrupt = stop_requested();
+    previous_int_ = std::signal(SIGINT, on_interrupt);
+    previous_term_ = std::signal(SIGTERM, on_interrupt);
+  }
+  ~Interruptible() {
+    if (cluster::size() == 1) std::signal(SIGINT, previous_int_), std::signal(SIGTERM, previous_term_);
+  }
+  Interruptible(const Interruptible&) = delete;
+  Interruptible& operator=(const Interruptible&) = delete;
+
+ private:
+  void (*previous_int_)(int) = SIG_DFL;
+  void (*previous_term_)(int) = SIG_DFL;
+};
 
 std::optional<Expect> expectation(const std::string& typed) {
   if (typed.empty()) return std::nullopt;
@@ -106,7 +206,7 @@ void write_outputs(const run::Result& r, const std::string& out_dir, Json& resul
     const run::Rebuilt& v = r.verdicts[k];
     results.push_back(proofs::to_json(*v.claim, v.verdict));
     text += reports::verdict_text(*v.claim, v.verdict);
-    if (!out_dir.empty()) entries.push_back({v.claim, v.verdict, v.seconds, r.files[k]});
+    if (!out_dir.empty()) entries.push_back({v.claim, v.verdict, v.seconds, r.files[k], r.stored[k]});
   }
   if (!out_dir.empty()) reports::write_report(out_dir, entries, r.record, "--out");
 }
@@ -118,13 +218,29 @@ int run_check_files(const CheckOptions& o, std::ostream& out) {
   std::vector<proofs::FileClaim> files;
   run::Job job;
   job.kind = run::Kind::check_files;
+  // --expect VERDICT: every file's verdict is expected to be that one, whatever the files
+  // say (a user's CI: `stabgeom check lemma.toml --expect confirmed`).
+  std::optional<proofs::Outcome> expect_all;
   cluster::agree_setup([&] {
+    if (!o.expect.empty()) {
+      expect_all = proofs::outcome_named(o.expect);
+      if (!expect_all)
+        fail("bad-usage", "--expect", o.expect, "no such verdict for claim files",
+             "confirmed, refuted or inconclusive (holds and violated are for --params)");
+    }
     run::check_budget(o.budget);
+    run::check_seconds(o.seconds);
+    set_proving(job.options, false, o.no_prove, o.effort, o.timeout);
     files = proofs::load_claim_files(o.targets);  // all or nothing: bad input runs nothing
   });
   for (const auto& f : files) job.items.push_back({&f.claim, &f});
   job.options.seed = o.seed, job.options.budget = o.budget, job.options.threads = o.threads;
-  const run::Result r = run::execute(job, nullptr, nullptr);
+  job.options.seconds = o.seconds;
+  run::Result r;
+  {
+    Interruptible stop;
+    r = run::execute(job, nullptr, &g_interrupt);
+  }
   if (!r.coordinator) return 0;
   int code = 0;
   auto results = Json::array();
@@ -135,11 +251,12 @@ int run_check_files(const CheckOptions& o, std::ostream& out) {
     Json j = proofs::to_json(*r.verdicts[k].claim, v);
     j["file"] = f.path;
     std::string status = "no expectation";
-    if (f.expect) {
-      const std::string expected(proofs::to_string(*f.expect));
+    const std::optional<proofs::Outcome> expected_verdict = expect_all ? expect_all : f.expect;
+    if (expected_verdict) {
+      const std::string expected(proofs::to_string(*expected_verdict));
       j["expected"] = expected;
-      j["matched"] = v.verdict == *f.expect;
-      if (v.verdict == *f.expect) status = "as expected";
+      j["matched"] = v.verdict == *expected_verdict;
+      if (v.verdict == *expected_verdict) status = "as expected";
       else if (v.verdict == proofs::Outcome::inconclusive) status = "INCONCLUSIVE, expected " + expected, code = 3;
       else status = "NOT as expected (" + expected + ")", code = code == 3 ? 3 : 1;
     }
@@ -148,7 +265,7 @@ int run_check_files(const CheckOptions& o, std::ostream& out) {
   }
   if (o.json) out << Json{{"seed", o.seed}, {"budget", o.budget}, {"claims", results}}.dump(2) << '\n';
   else out << text;
-  return code;
+  return stop_requested() ? stopped_exit("", false) : code;
 }
 
 // check CLAIM --params: one exact evaluation. Exit codes with --expect (for users' CI):
@@ -161,8 +278,6 @@ int run_check(const CheckOptions& o, std::ostream& out) {
     if (builtin)
       fail("bad-usage", "check", o.targets[0], "a built-in claim is evaluated at a point",
            "check " + o.targets[0] + " --params name=value,... (see stabgeom list --json for its parameters)");
-    if (!o.expect.empty())
-      fail("bad-usage", "--expect", o.expect, "claim files declare their expectation", "--expect with --params");
     return run_check_files(o, out);
   }
   if (cluster::rank() != 0) return 0;  // one point: rank 0 evaluates it alone
@@ -200,20 +315,22 @@ int run_check(const CheckOptions& o, std::ostream& out) {
   return code;
 }
 
-// Catches SIGINT and SIGTERM for the duration of a run. Under mpirun the handlers stay
-// after it: a rank whose work is done waits for the others, and a scheduler's SIGTERM
-// must not kill it there.
-class Interruptible {
- public:
-  Interruptible() {
-    g_interrupt = false;
-    std::signal(SIGINT, on_interrupt);
-    std::signal(SIGTERM, on_interrupt);
-  }
-  ~Interruptible() {
-    if (cluster::size() == 1) std::signal(SIGINT, SIG_DFL), std::signal(SIGTERM, SIG_DFL);
-  }
-};
+
+// --checkpoint FILE: a path that can be written (file_target: its directory exists and is
+// writable, it is no directory, device or FIFO; a link is written through), and not inside
+// the --out directory, whose swap would delete it.
+void check_checkpoint_path(const VerifyOptions& o) {
+  const std::string target = reports::file_target(o.checkpoint, "--checkpoint");
+  if (!o.out_given) return;
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path out = fs::weakly_canonical(fs::absolute(reports::check_report_dir(o.out, "--out")), ec);
+  const fs::path file = fs::weakly_canonical(fs::absolute(target), ec);
+  const auto [a, b] = std::mismatch(out.begin(), out.end(), file.begin(), file.end());
+  if (a == out.end())
+    fail("bad-usage", "--checkpoint", o.checkpoint, "it is inside the --out directory " + o.out + ", which the report replaces",
+         "a checkpoint path outside the report directory");
+}
 
 int run_verify(const VerifyOptions& o, std::ostream& out) {
   std::optional<std::vector<proofs::FileClaim>> files;
@@ -230,9 +347,13 @@ int run_verify(const VerifyOptions& o, std::ostream& out) {
       fail("bad-usage", "--method", o.method, "no such method", "search (the default) or random");
     run::check_threads(o.threads);
     run::check_seconds(o.seconds);
-    if (o.prove) proofs::check_timeout(o.timeout, "--timeout", run::seconds_text(o.timeout));
-    // --out is checked before any claim is judged: a refusal costs nothing.
+    // --prove: the whole portfolio, bounded by the timeout (prove's 20 s unless given), and
+    // by an effort only where one is given.
+    set_proving(ro, o.prove, o.no_prove, o.effort, o.prove && !o.timeout_given ? 20 : o.timeout);
+    if (o.prove && !o.effort_given) ro.prover.rlimit = 0;
+    // --out and --checkpoint are checked before any claim is judged: a refusal costs nothing.
     if (o.out_given && cluster::rank() == 0) reports::check_report_dir(o.out, "--out");
+    if (o.checkpoint_given && cluster::rank() == 0) check_checkpoint_path(o);
     // What is judged: built-in claims, then claim files (each judged in its parts).
     if (o.all)
       for (const auto& c : proofs::catalogue()) job.items.push_back({&c, c.parts.get()});
@@ -243,23 +364,26 @@ int run_verify(const VerifyOptions& o, std::ostream& out) {
     files = proofs::load_claim_files(o.claim_files);  // bad files: nothing runs
     for (const auto& f : *files) job.items.push_back({&f.claim, &f});
     ro.seed = o.seed, ro.budget = o.budget, ro.method = *method, ro.threads = o.threads, ro.seconds = o.seconds;
-    ro.progress = !o.json, ro.prove = o.prove, ro.prover.timeout = o.timeout;
+    ro.progress = !o.json;
+    ro.store = store_for(o);
   });
   std::optional<run::Checkpoint> checkpoint;
-  if (!o.checkpoint.empty()) checkpoint.emplace(o.checkpoint, ro);
+  if (o.checkpoint_given) checkpoint.emplace(o.checkpoint, ro);
   run::Result r;
   {
     Interruptible stop;
     r = run::execute(job, checkpoint ? &*checkpoint : nullptr, &g_interrupt);
   }
-  if (!r.coordinator) return 0;
+  if (!r.coordinator) return stop_requested() ? 128 + std::max(stop_signal(), 0) : 0;
   auto results = Json::array();
   std::string text;
-  write_outputs(r, o.out, results, text);
+  // A stopped run keeps the previous complete report: --out is written by whole runs only.
+  const bool stopped = stop_requested();
+  write_outputs(r, stopped ? std::string() : o.out, results, text);
   if (o.json)
     out << Json{{"seed", o.seed}, {"budget", o.budget}, {"method", o.method}, {"claims", results}}.dump(2) << '\n';
   else out << text;
-  return 0;
+  return stopped ? stopped_exit(o.out_given ? o.out : std::string()) : 0;
 }
 
 // prove: every part of each claim stated in the claim language goes to the decision
@@ -274,6 +398,7 @@ int run_prove(const ProveCommandOptions& o, std::ostream& out) {
            "prove CLAIM|FILE... or prove --all");
     run::check_budget(o.budget);
     proofs::check_timeout(o.timeout, "--timeout", run::seconds_text(o.timeout));
+    if (o.effort != 0) run::check_effort(o.effort);
     const std::optional<proofs::Backend> backend = proofs::backend_named(o.backend);
     if (!backend) fail("bad-usage", "--backend", o.backend, "no such back-end", proofs::backend_usage());
     job.options.prover.backend = *backend;
@@ -292,16 +417,22 @@ int run_prove(const ProveCommandOptions& o, std::ostream& out) {
   });
   job.options.seed = o.seed, job.options.budget = o.budget, job.options.threads = o.threads;
   job.options.prover.timeout = o.timeout;
-  const run::Result r = run::execute(job, nullptr, nullptr);
+  job.options.prover.rlimit = o.effort;
+  run::Result r;
+  {
+    Interruptible stop;  // a stop also ends a solver: z3 interrupted, QEPCAD B's group killed
+    r = run::execute(job, nullptr, &g_interrupt);
+  }
   if (!r.coordinator) return 0;
   auto results = Json::array();
   std::string text;
-  write_outputs(r, o.out, results, text);
+  const bool stopped = stop_requested();
+  write_outputs(r, stopped ? std::string() : o.out, results, text);
   if (o.json)
     out << Json{{"timeout", o.timeout}, {"backend", o.backend}, {"seed", o.seed}, {"budget", o.budget}, {"claims", results}}.dump(2)
         << '\n';
   else out << text;
-  return 0;
+  return stopped ? stopped_exit(o.out_given ? o.out : std::string(), false) : 0;
 }
 
 }  // namespace
@@ -322,8 +453,16 @@ void add_claims_commands(CLI::App& app, Action& action) {
     sub->add_option("--budget", o->budget, "Claim files: exact points (and 20x as many margin evaluations)")
         ->capture_default_str();
     sub->add_option("--threads", o->threads, "Claim files: search threads (0: all cores)")->capture_default_str();
+    sub->add_option("--seconds", o->seconds, "Claim files: wall-clock limit per claim for the search (0: none)")
+        ->capture_default_str();
     sub->add_option("--expect", o->expect,
-                    "holds or violated: exit 0 when the evaluation matches, 1 when not, 3 when undecided");
+                    "With --params: holds or violated; with claim files: confirmed, refuted or inconclusive (instead of "
+                    "the files' expect). Exit 0 when it matches, 1 when not, 3 when undecided");
+    sub->add_flag("--no-prove", o->no_prove, "Claim files: no decision procedure, the sampling verdicts alone");
+    sub->add_option("--prove-effort", o->effort, "Claim files: z3's deterministic resource limit (rlimit) per encoding and part")
+        ->capture_default_str();
+    sub->add_option("--timeout", o->timeout, "Claim files: a time cap per encoding and part: seconds of the solver's CPU time, and 4x (at least +30 s) of wall-clock time (the output says where it cut)")
+        ->capture_default_str();
     sub->add_flag("--json", o->json, "Print JSON: hypothesis, conclusion, violated, detail, witnesses, formulas");
     sub->callback([o, &action] {
       cluster::set_distributed();  // claim files are shared out; --params runs on rank 0
@@ -341,17 +480,28 @@ void add_claims_commands(CLI::App& app, Action& action) {
     sub->add_option("--method", o->method, "search (random baseline, then NLopt) or random")->capture_default_str();
     sub->add_option("--threads", o->threads, "Search threads (0: all cores)")->capture_default_str();
     sub->add_option("--seconds", o->seconds, "Wall-clock limit per claim for the search (0: none)")->capture_default_str();
-    sub->add_option("--checkpoint", o->checkpoint,
-                    "Record each judged claim in FILE; a rerun with the same options resumes from it");
+    CLI::Option* checkpoint_option = sub->add_option(
+        "--checkpoint", o->checkpoint, "Record each judged claim in FILE; a rerun with the same options resumes from it");
     sub->add_option("--claims", o->claim_files, "Claim files (TOML) to judge beside the built-in claims");
-    sub->add_flag("--prove", o->prove, "Claims stated in the claim language go to the decision procedure (see prove)");
-    sub->add_option("--timeout", o->timeout, "With --prove: seconds per encoding and part")->capture_default_str();
+    sub->add_flag("--prove", o->prove, "The whole portfolio (z3, QEPCAD B), live, bounded by --timeout (see prove)");
+    sub->add_flag("--no-prove", o->no_prove, "No decision procedure: the sampling verdicts (and stored proofs) alone");
+    CLI::Option* effort_option =
+        sub->add_option("--prove-effort", o->effort, "z3's deterministic resource limit (rlimit) per encoding and part")
+            ->capture_default_str();
+    CLI::Option* timeout_option =
+        sub->add_option("--timeout", o->timeout, "A time cap per encoding and part: seconds of the solver's CPU time, and 4x (at least +30 s) of wall-clock time (the output says where it cut; --prove: 20)")
+            ->capture_default_str();
+    sub->add_option("--store", o->store, "The proof store whose proofs count (a prove --out directory); default: the built-in one");
+    sub->add_flag("--no-store", o->no_store, "Count no stored proof: the sampling verdicts alone");
     CLI::Option* out_option = sub->add_option(
         "--out", o->out,
         "Write the report to DIR (new, empty, or a stabgeom report): index.html, report.json, claims/ID.md, junit.xml, run.json");
     sub->add_flag("--json", o->json, "Print JSON: seed, budget, and per claim id, verdict, strength, certificate, ...");
-    sub->callback([o, out_option, &action] {
+    sub->callback([o, out_option, effort_option, timeout_option, checkpoint_option, &action] {
       o->out_given = out_option->count() > 0;
+      o->checkpoint_given = checkpoint_option->count() > 0;
+      o->effort_given = effort_option->count() > 0;
+      o->timeout_given = timeout_option->count() > 0;
       cluster::set_distributed();
       action = [o](std::ostream& out) { return run_verify(*o, out); };
     });
@@ -362,6 +512,8 @@ void add_claims_commands(CLI::App& app, Action& action) {
     sub->add_option("claims", o->targets, "Claim ids or claim files (TOML)");
     sub->add_flag("--all", o->all, "Every built-in claim (those in C++ keep their sampling verdict)");
     sub->add_option("--timeout", o->timeout, "Seconds per encoding and part")->capture_default_str();
+    sub->add_option("--prove-effort", o->effort, "Also z3's deterministic resource limit (rlimit) per encoding and part (0: none)")
+        ->capture_default_str();
     sub->add_option("--backend", o->backend, proofs::backend_usage() + " (all: each proof re-checked by the others)")
         ->capture_default_str();
     sub->add_option("--seed", o->seed, "Seed of the sampling verdict where the procedure gives up")->check(seed_validator())->capture_default_str();

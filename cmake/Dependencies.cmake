@@ -9,6 +9,7 @@ find_package(Boost 1.74 REQUIRED)     # libboost-dev: Boost.Odeint (header-only)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(OpenSSL 3 REQUIRED)           # libssl-dev: SHA-256 digests of the proof store's solver inputs
 find_package(CLI11 2 REQUIRED)
 find_package(tomlplusplus 3 REQUIRED)     # libtomlplusplus-dev: claim files
 find_package(PkgConfig REQUIRED)          # GiNaC (libginac-dev) ships only a pkg-config file

@@ -3,9 +3,13 @@ add_library(stabgeom_proofs
   certify.cpp
   claim.cpp
   claim_file.cpp
+  digest.cpp
+  forms.cpp
   formula.cpp
   formula_eval.cpp
+  samplers.cpp
   predicates.cpp
+  proof_store.cpp
   prove.cpp
   recheck.cpp
   search.cpp
@@ -19,7 +23,7 @@ add_library(stabgeom_proofs
 target_include_directories(stabgeom_proofs PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Threads REQUIRED)
 target_link_libraries(stabgeom_proofs PUBLIC stabgeom_geom nlohmann_json::nlohmann_json PRIVATE NLopt::nlopt_cxx Threads::Threads
-                      tomlplusplus::tomlplusplus PkgConfig::Z3 stabgeom_warnings)
+                      tomlplusplus::tomlplusplus PkgConfig::Z3 OpenSSL::Crypto stabgeom_warnings)
 set_source_files_properties(claim_file.cpp PROPERTIES COMPILE_OPTIONS "${STABGEOM_SANITIZE_O0}")
 
 # The built-in catalogue: one file per claim, each registering itself at start-up. An

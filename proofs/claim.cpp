@@ -29,6 +29,14 @@ const std::vector<Claim>& loaded() {
   static std::once_flag once;
   std::call_once(once, [] {
     for (void (*load)() : loaders()) load();
+    // A claim's fixed-degree form, by the catalogue's naming: X.fixed-degree states X.
+    auto& r = registry();
+    for (Claim& c : r) {
+      const std::string form = c.id + ".fixed-degree";
+      const bool exists = std::any_of(r.begin(), r.end(), [&](const Claim& x) { return x.id == form && x.parts; });
+      const bool named = std::any_of(c.forms.begin(), c.forms.end(), [&](const Form& f) { return f.id == form; });
+      if (exists && !named) c.forms.push_back({form});
+    }
   });
   return registry();
 }

@@ -114,6 +114,23 @@ struct Boundary {
   std::function<std::optional<Point>(const Point&)> project;
 };
 
+// A generator of points that uniform draws almost never meet (where a hypothesis holds):
+// from a point drawn uniformly and a random word, a point of the space, or nullopt.
+struct Sampler {
+  std::string name;
+  std::function<std::optional<Point>(const Point&, std::uint64_t)> draw;
+};
+
+// A data claim of the catalogue that states a claim at fixed degrees (its *.fixed-degree
+// form, in the claim language, so that the decision procedures can take it): what it proves
+// at a degree counts as the claim's proof at that degree (proofs/forms.hpp).
+struct Form {
+  std::string id;
+  // The degrees at which it states the claim; empty: every degree it has that the claim's
+  // own degree parameter covers.
+  std::vector<long> degrees = {};
+};
+
 struct Claim {
   std::string id;         // as in claims/CATALOGUE.md
   std::string source;     // text file, section, equation
@@ -124,8 +141,12 @@ struct Claim {
   std::string normalisation;  // how the scale invariance was used to fix parameters
   std::function<Evaluation(const Point&)> evaluate;
   std::function<double(const std::vector<double>&)> margin;  // optional
-  // Drawn in a quarter of the random points, and tried on every search candidate.
+  // Drawn in a quarter of the random points (an eighth where there are samplers), and tried
+  // on every search candidate.
   std::vector<Boundary> boundaries;
+  // Three quarters of the random points come from one of these, when there are any
+  // (samplers.hpp).
+  std::vector<Sampler> samplers;
   // Set when the claim is proved for the whole parameter space, symbolically or by an
   // exact decision procedure: the argument, in words (sampling then only cross-checks).
   std::optional<std::string> proof;
@@ -138,9 +159,14 @@ struct Claim {
   // beside the verdict; the verdict itself comes only from exact evaluation).
   std::optional<std::string> corrected_by;
   std::optional<std::string> fails_where;
+  // Its fixed-degree forms (Form), by id. The catalogue adds X.fixed-degree to X's.
+  std::vector<Form> forms;
   // The claim file it came from (claim_file.hpp); empty for built-in claims. Commands that
   // re-check it name the file instead of the id.
   std::string file;
+  // What defines it beyond the fields above, for digests that must change with it (a
+  // checkpoint's): a claim-language claim's whole file text ([polynomials], [let], ...).
+  std::string definition;
   // For a claim stated in the claim language (a claim file, or a built-in data file,
   // proofs/catalogue/*.toml): its instances and parts, which are judged one by one; this
   // claim is then its first instance.

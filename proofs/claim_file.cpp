@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -23,6 +24,7 @@
 #include "geom/error.hpp"
 #include "proofs/formula.hpp"
 #include "proofs/formula_eval.hpp"
+#include "proofs/samplers.hpp"
 
 namespace stabgeom::proofs {
 namespace {
@@ -312,7 +314,11 @@ double margin(const Model& m, const F::Instance& instance, const Goal& g, const 
   auto finite = [](double t) { return std::isnan(t) ? 0.0 : t; };
   double h = HUGE_VAL;
   for (const F::Node* n : g.hypotheses) h = std::min(h, finite(F::floating_truth(*n, m.scope, instance, v)));
-  return std::min(h, -finite(F::floating_truth(*g.conclusion, m.scope, instance, v)));
+  // The hypothesis' violation first: every point where it fails scores below every point
+  // where it holds (in (-2, -1) against (-1, 1)), so the search moves into its region first.
+  auto squash = [](double x) { return x / (1 + std::fabs(x)); };
+  if (h < 0) return -1 + squash(h);
+  return squash(std::min(h, -finite(F::floating_truth(*g.conclusion, m.scope, instance, v))));
 }
 
 // The canonical text of the claim, for reports: "hypotheses ⇒ conclusion".
@@ -399,7 +405,8 @@ Verdict judge_file_parts(const FileClaim& f, const std::function<Verdict(const F
     for (const auto& part : inst.parts) {
       Verdict v = judge(part);
       PartVerdict pv{part.label, part.direction, inst.families, v.verdict, v.strength, v.reason,
-                     v.certificate ? v.certificate->recheck : "", v.instances, v.backend, v.encoding, v.seconds, v.agreed};
+                     v.certificate ? v.certificate->recheck : "", v.decided, v.backend, v.encoding, v.seconds, v.effort,
+                     v.agreed, v.stored};
       parts.push_back(pv);
       if (!worst || rank(v) < rank(combined)) combined = std::move(v), worst = &part.claim;
       if (combined.interrupted) break;
@@ -487,23 +494,37 @@ class ClaimFileReader {
     fc_.path = path_;
     base_.file = path_;
     only_keys(doc_, path_,
-              {"id", "statement", "source", "reading", "expect", "normalisation", "proof", "corrected_by", "fails_where",
+              {"id", "statement", "source", "reading", "expect", "degree", "normalisation", "proof", "corrected_by", "fails_where",
                "parameters", "polynomial", "polynomials", "let", "plane", "section", "plot", "claim", "checks"},
-              "id, statement, source, reading, expect, normalisation, proof, corrected_by, fails_where, [parameters], "
+              "id, statement, source, reading, expect, degree, normalisation, proof, corrected_by, fails_where, [parameters], "
               "[polynomials] or [polynomial], [let], [plane] or [section], [plot], [claim], [[checks]]");
     base_.id = string_at(need(doc_, "id", doc_, "id = \"my.claim\""), "a string id");
-    if (base_.id.empty() || base_.id.size() > 100 ||
-        base_.id.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789._-") != std::string::npos)
-      bad(at(*doc_.get("id")), base_.id, "not a valid id", "1 to 100 characters of a-z, 0-9, '.', '_' and '-'");
+    // Ids name pages (claims/ID.md), anchors and commands: a-z, 0-9, '.', '_', '-', starting
+    // with a letter or digit (no ".", "..", hidden pages).
+    auto valid_id = [](const std::string& id) {
+      return !id.empty() && id.size() <= 100 && std::isalnum(static_cast<unsigned char>(id.front())) &&
+             id.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789._-") == std::string::npos;
+    };
+    const char* kIdRule = "1 to 100 characters of a-z, 0-9, '.', '_' and '-', the first a letter or digit";
+    if (!valid_id(base_.id)) bad(at(*doc_.get("id")), base_.id, "not a valid id", kIdRule);
     if (!builtin_ && find_claim(base_.id)) bad(at(*doc_.get("id")), base_.id, "the id of a built-in claim", "an id of your own");
     if (builtin_) base_.file.clear();
+    base_.definition = text_;
     base_.statement = string_at(need(doc_, "statement", doc_, "statement = \"...\""), "a string");
     base_.source = doc_.get("source") ? string_at(*doc_.get("source"), "a string") : path_;
     base_.normalisation = doc_.get("normalisation") ? string_at(*doc_.get("normalisation"), "a string") : "none (a claim file)";
     if (const toml::node* n = doc_.get("proof")) base_.proof = string_at(*n, "the argument, in words");
-    if (const toml::node* n = doc_.get("corrected_by")) base_.corrected_by = string_at(*n, "a claim id");
+    if (const toml::node* n = doc_.get("corrected_by")) {
+      base_.corrected_by = string_at(*n, "a claim id");
+      if (!valid_id(*base_.corrected_by)) bad(at(*n), *base_.corrected_by, "not a valid claim id", kIdRule);
+    }
     if (const toml::node* n = doc_.get("fails_where")) base_.fails_where = string_at(*n, "a string");
     if (const toml::node* n = doc_.get("checks")) read_checks(*n);
+    if (const toml::node* d = doc_.get("degree")) {
+      if (!d->is_integer() || *d->value<std::int64_t>() < 1 || *d->value<std::int64_t>() > static_cast<std::int64_t>(kMaxDegree))
+        bad(at(*d), text_of(*d), "not a degree", "degree = n, an integer from 1 to 64");
+      fc_.degree = *d->value<std::int64_t>();
+    }
     if (const toml::node* e = doc_.get("expect")) {
       const std::string expect = string_at(*e, "\"confirmed\" or \"refuted\"");
       fc_.expect = outcome_named(expect);
@@ -914,6 +935,11 @@ class ClaimFileReader {
     part.evaluate = [model, shared, g](const Point& p) { return evaluate(*model, *shared, g, p); };
     if (!model->needs_region)  // every term has a floating view
       part.margin = [model, shared, g](const std::vector<double>& v) { return margin(*model, *shared, g, v); };
+    // Where the hypotheses' stability holds, and where the atoms change truth (samplers.hpp).
+    F::SamplingGoal sg{&model->scope, &model->plane, shared.get(), g.hypotheses, g.conclusion, part.parameters,
+                       std::make_shared<std::pair<std::shared_ptr<Model>, std::shared_ptr<F::Instance>>>(model, shared)};
+    part.samplers = F::hypothesis_samplers(sg);
+    part.boundaries = F::atom_boundaries(sg);
     std::string label = inst.label;
     if (!direction.empty()) label += (label.empty() ? "" : ", ") + direction;
     Statement st;
@@ -957,6 +983,12 @@ FileClaim load_claim_text(const std::string& text, const std::string& path, bool
 std::vector<FileClaim> load_claim_files(const std::vector<std::string>& paths) {
   std::vector<FileClaim> out;
   for (const auto& path : paths) {
+    // The path goes into every printed command (quoted) and page: no control character,
+    // which no quoting keeps from the terminal.
+    for (const char c : path)
+      if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+        fail("bad-claim-file", "claim file", "", "its path holds a control character, which no printed command could carry",
+             "a path of printable characters");
     out.push_back(load_claim_text(read_claim_file(path), path));
     for (std::size_t i = 0; i + 1 < out.size(); ++i)
       if (out[i].claim.id == out.back().claim.id)

@@ -66,6 +66,9 @@ struct FileClaim {
   std::vector<Instance> instances;
   std::string path;
   std::optional<Outcome> expect;  // confirmed or refuted (never inconclusive)
+  // The one degree n the claim is stated at, for a claim without a degree family (`degree =`;
+  // what a claim that names it as a form takes its proof for).
+  std::optional<long> degree;
   // Hand-derived instances ([[checks]]): a point, the expected truths, and how they were
   // derived by hand, independently of the claim language's evaluation (tested).
   struct Check {

@@ -1,6 +1,7 @@
 #include "proofs/prove.hpp"
 
 #include <algorithm>
+#include <functional>
 #include <cstdio>
 #include <cstdlib>
 #include <optional>
@@ -10,6 +11,7 @@
 #include <unistd.h>
 
 #include "geom/error.hpp"
+#include "geom/stop.hpp"
 #include "proofs/certify.hpp"
 #include "proofs/enum_names.hpp"
 #include "proofs/search.hpp"
@@ -31,8 +33,8 @@ class Z3Prover final : public Prover {
   std::string backend() const override { return solve::z3_version(); }
   std::string_view kind() const override { return "z3"; }
   solve::Encoding encoding() const override { return encoding_; }
-  solve::Attempt answer(const FileClaim::Part& part, double timeout) const override {
-    return solve::prove_part(part, encoding_, timeout);
+  solve::Attempt answer(const FileClaim::Part& part, const Budget& budget) const override {
+    return solve::prove_part(part, encoding_, budget.seconds, budget.rlimit);
   }
 
  private:
@@ -47,7 +49,9 @@ class QepcadProver final : public Prover {
   }
   std::string_view kind() const override { return "qepcad"; }
   solve::Encoding encoding() const override { return solve::Encoding::lienard_chipart; }
-  solve::Attempt answer(const FileClaim::Part& part, double timeout) const override { return solve::qepcad_part(part, timeout); }
+  solve::Attempt answer(const FileClaim::Part& part, const Budget& budget) const override {
+    return solve::qepcad_part(part, budget.seconds);
+  }
 };
 
 }  // namespace
@@ -95,30 +99,32 @@ Strategy Strategy::try_for(Strategy inner, double seconds) {
 // and time limit it inherits from the combinators around it.
 struct StepBuilder {
   std::vector<Step> out;
-  void add(const Strategy& s, double timeout, const std::vector<std::size_t>& guard) {
+  void add(const Strategy& s, const Budget& budget, const std::vector<std::size_t>& guard) {
     switch (s.kind_) {
-      case Strategy::Kind::ask: out.push_back({s.prover_, timeout, guard}); return;
+      case Strategy::Kind::ask: out.push_back({s.prover_, budget, guard}); return;
       case Strategy::Kind::race:
-        for (const Strategy& m : s.members_) add(m, timeout, guard);
+        for (const Strategy& m : s.members_) add(m, budget, guard);
         return;
       case Strategy::Kind::unless_sat: {
         const std::size_t first = out.size();
-        add(s.members_[0], timeout, guard);
+        add(s.members_[0], budget, guard);
         std::vector<std::size_t> then_guard = guard;
         for (std::size_t k = first; k < out.size(); ++k) then_guard.push_back(k);
-        add(s.members_[1], timeout, then_guard);
+        add(s.members_[1], budget, then_guard);
         return;
       }
-      case Strategy::Kind::try_for: add(s.members_[0], std::min(timeout, s.seconds_), guard); return;
+      case Strategy::Kind::try_for: add(s.members_[0], {std::min(budget.seconds, s.seconds_), budget.rlimit}, guard); return;
     }
   }
 };
 
-std::vector<Step> steps(const Strategy& s, double timeout) {
+std::vector<Step> steps(const Strategy& s, const Budget& budget) {
   StepBuilder b;
-  b.add(s, timeout, {});
+  b.add(s, budget, {});
   return std::move(b.out);
 }
+
+Budget budget_of(const ProveOptions& o) { return {o.timeout, o.rlimit}; }
 
 void check_timeout(double seconds, const std::string& option, const std::string& read) {
   if (!(seconds > 0) || seconds > 3600)
@@ -137,7 +143,9 @@ Strategy portfolio(Backend backend) {
 Strategy strategy_of(const ProveOptions& o) { return o.strategy ? *o.strategy : portfolio(o.backend); }
 
 Answered ask(const FileClaim::Part& part, const Step& step) {
-  return {step.prover->backend(), step.prover->answer(part, step.timeout)};
+  Answered a{step.prover->backend(), step.prover->answer(part, step.budget)};
+  poll_stop();  // a stop interrupts the solver: its "unknown" is no answer to keep
+  return a;
 }
 
 bool asked(const Step& step, const std::vector<std::optional<Answered>>& by_step) {
@@ -161,7 +169,7 @@ std::string save_disagreement(const Disagreement& d) {
 }
 
 Verdict prove_part(const FileClaim::Part& part, const ProveOptions& o, std::vector<SolverInput>* inputs) {
-  const std::vector<Step> plan = steps(strategy_of(o), o.timeout);
+  const std::vector<Step> plan = steps(strategy_of(o), budget_of(o));
   std::vector<std::optional<Answered>> said(plan.size());
   for (std::size_t k = 0; k < plan.size(); ++k)
     if (asked(plan[k], said)) said[k] = ask(part, plan[k]);
@@ -176,14 +184,28 @@ Verdict prove_part(const FileClaim::Part& part, const ProveOptions& o, std::vect
 }
 
 Verdict conclude(const FileClaim::Part& part, const ProveOptions& o, const std::vector<Answered>& answers,
-                 std::vector<SolverInput>* inputs) {
+                 std::vector<SolverInput>* inputs, const Verdict* sampled) {
+  // Under a resource limit the work is named, not the seconds: the same bytes everywhere
+  // (unless the wall-clock cap cut an attempt first, which is then said).
+  const bool effort = o.rlimit > 0;
+  auto cost = [effort, rlimit = o.rlimit](const solve::Attempt& a) {
+    if (!effort || a.qepcad_cells > 0) return secs(a.seconds);
+    // z3 does not count every step of nlsat's algebra against its limit, so the cap can end
+    // an attempt first, and on a loaded machine a little sooner than on an idle one. An
+    // attempt without an answer says the same words whichever ended it, so that the output
+    // does not depend on the machine's load; an answer names the work it took.
+    if (a.answer == solve::Answer::unknown || a.cut)
+      return "its effort (rlimit " + std::to_string(rlimit) + ") or its cap (--timeout), whichever came first";
+    return "rlimit " + std::to_string(a.effort);
+  };
   // Every proof is re-checked by the other answers; a refutation by a ground formula too.
   struct Tried {
     std::string backend;
     solve::Attempt a;
+    std::function<std::string(const solve::Attempt&)> cost;
     std::string who() const { return backend + " (" + std::string(solve::to_string(a.encoding)) + ")"; }
     std::string said() const {
-      return who() + ": " + std::string(solve::to_string(a.answer)) + " after " + secs(a.seconds) +
+      return who() + ": " + std::string(solve::to_string(a.answer)) + " after " + cost(a) +
              (a.note.empty() ? "" : " (" + a.note + ")");
     }
     bool proves() const { return a.answer == solve::Answer::unsat; }
@@ -191,7 +213,7 @@ Verdict conclude(const FileClaim::Part& part, const ProveOptions& o, const std::
   };
   std::vector<Tried> tried;
   for (const Answered& x : answers) {
-    tried.push_back({x.backend, x.attempt});
+    tried.push_back({x.backend, x.attempt, cost});
     if (!inputs) continue;
     if (!x.attempt.smt2.empty())
       inputs->push_back({part.label, std::string(solve::to_string(x.attempt.encoding)), "smt2", x.attempt.smt2});
@@ -226,7 +248,7 @@ Verdict conclude(const FileClaim::Part& part, const ProveOptions& o, const std::
     for (const Tried& t : tried) {
       if (&t == winner) continue;
       if ((t.*agrees)()) agreed.push_back(t.who());
-      text += (text.empty() ? "" : "; ") + ((t.*agrees)() ? "agreed: " + t.who() + " in " + secs(t.a.seconds) : "not re-checked: " + t.said());
+      text += (text.empty() ? "" : "; ") + ((t.*agrees)() ? "agreed: " + t.who() + " in " + cost(t.a) : "not re-checked: " + t.said());
     }
     return std::make_pair(agreed, text);
   };
@@ -236,13 +258,18 @@ Verdict conclude(const FileClaim::Part& part, const ProveOptions& o, const std::
     v.verdict = Outcome::confirmed;
     v.strength = Strength::proved;
     v.method = Method::prove;
+    if (sampled && sampled->verdict == Outcome::refuted)
+      throw InternalError(proof->said() + " proved " + part.claim.id + (part.label.empty() ? "" : " (" + part.label + ")") +
+                          ", which a certified counterexample refutes (" + sampled->certificate->recheck + ")");
     v.backend = proof->backend;
     v.encoding = std::string(solve::to_string(proof->a.encoding));
-    v.seconds = proof->a.seconds;
+    v.seconds = effort ? 0 : proof->a.seconds;
+    v.effort = proof->a.effort;
     std::tie(v.agreed, v.confirmation) = others(proof, &Tried::proves);
     v.reason = proof->backend + " proved it: the negation (some point of the box satisfies the hypotheses and "
-               "violates the conclusion) is unsatisfiable in the " + v.encoding + " encoding (" + secs(v.seconds) + "); " +
-               (v.confirmation.empty() ? "no other back-end was asked" : v.confirmation);
+               "violates the conclusion) is unsatisfiable in the " + v.encoding + " encoding (" + cost(proof->a) + "); " +
+               (v.confirmation.empty() ? "no other back-end was asked" : v.confirmation) +
+               (sampled ? "; the sampling cross-checked it: " + sampled->reason : std::string());
     v.seed = o.seed, v.budget = o.budget;
     return v;
   }
@@ -252,7 +279,8 @@ Verdict conclude(const FileClaim::Part& part, const ProveOptions& o, const std::
     v.method = Method::prove;
     v.backend = model->backend;
     v.encoding = std::string(solve::to_string(model->a.encoding));
-    v.seconds = model->a.seconds;
+    v.seconds = effort ? 0 : model->a.seconds;
+    v.effort = model->a.effort;
     v.found = certificate_at(part.claim, *model->a.model);
     v.certificate = certificate_at(part.claim, shrink(part.claim, *model->a.model));
     // No refutation rests only on the code that found it: the other encoding, as a ground
@@ -267,14 +295,14 @@ Verdict conclude(const FileClaim::Part& part, const ProveOptions& o, const std::
       v.agreed.push_back(exists->who());
       v.confirmation += "; " + exists->who() + " agrees that a counterexample exists";
     }
-    v.reason = v.certificate->evaluation.detail + "; a model of " + v.backend + " (" + v.encoding + ", " + secs(v.seconds) +
+    v.reason = v.certificate->evaluation.detail + "; a model of " + v.backend + " (" + v.encoding + ", " + cost(model->a) +
                "), rationalised and re-checked exactly; " + v.confirmation;
     v.seed = o.seed, v.budget = o.budget;
     return v;
   }
   // No proof and no model: the sampling verdict stands, with the procedures' reasons. A
   // QEPCAD B "a counterexample exists" without one found is no confirmation.
-  v = verify_search(part.claim, {o.seed, o.budget, o.threads, 0, nullptr, false});
+  v = sampled ? *sampled : verify_search(part.claim, {o.seed, o.budget, o.threads, 0, nullptr, false});
   v.backend = tried.empty() ? "" : tried.front().backend;
   std::string said;
   for (const Tried& t : tried) said += (said.empty() ? "" : "; ") + t.said();

@@ -23,6 +23,13 @@
 
 namespace stabgeom::proofs {
 
+// What one prover may spend on one part: wall-clock seconds (a cap), and where `rlimit` > 0
+// z3's deterministic resource limit, which makes the answer the same on every machine.
+struct Budget {
+  double seconds = 20;
+  long rlimit = 0;
+};
+
 // A decision procedure with one configuration: what `answer` says of one part.
 class Prover {
  public:
@@ -32,8 +39,8 @@ class Prover {
   // Its short name, for --backend and the run record: "z3", "qepcad".
   virtual std::string_view kind() const = 0;
   virtual solve::Encoding encoding() const = 0;
-  // The answer within `timeout` seconds.
-  virtual solve::Attempt answer(const FileClaim::Part& part, double timeout) const = 0;
+  // The answer within the budget (QEPCAD B takes no resource limit: its seconds alone).
+  virtual solve::Attempt answer(const FileClaim::Part& part, const Budget& budget) const = 0;
 };
 // Z3's nlsat on one encoding of stability; QEPCAD B on the Lienard-Chipart one.
 std::shared_ptr<const Prover> z3_prover(solve::Encoding e);
@@ -66,12 +73,12 @@ class Strategy {
 // A strategy flattened: the provers it asks, in the order their answers are combined.
 struct Step {
   std::shared_ptr<const Prover> prover;
-  double timeout = 0;  // seconds: the run's, or a try_for's where smaller
+  Budget budget;  // the run's, with a try_for's seconds where smaller
   // The steps whose answers this one waits for; it is asked only where none of them is a
   // certified model (unless_sat). Indices smaller than its own.
   std::vector<std::size_t> unless_sat_of;
 };
-std::vector<Step> steps(const Strategy& s, double timeout);
+std::vector<Step> steps(const Strategy& s, const Budget& budget);
 
 enum class Backend { z3, qepcad, all };
 // "z3", "qepcad", "all": the names of --backend.
@@ -82,6 +89,10 @@ std::string backend_usage();
 
 struct ProveOptions {
   double timeout = 20;   // seconds per encoding and part
+  // z3's deterministic resource limit per encoding and part (--prove-effort); 0: none, the
+  // timeout alone bounds it. With a limit, verdicts name the work spent, not the seconds,
+  // so that the same input gives the same bytes on any machine.
+  long rlimit = 0;
   Backend backend = Backend::all;
   std::uint64_t seed = 1;
   long budget = 200;     // the sampling verdict's, where the procedures give up
@@ -97,6 +108,8 @@ void check_timeout(double seconds, const std::string& option, const std::string&
 // The default portfolio of `backend`: race(Z3 on Lienard-Chipart, Z3 on Routh), then
 // unless_sat QEPCAD B on Lienard-Chipart (those that `backend` allows).
 Strategy portfolio(Backend backend);
+// The budget of each step under `o`.
+Budget budget_of(const ProveOptions& o);
 // o.strategy, or portfolio(o.backend).
 Strategy strategy_of(const ProveOptions& o);
 
@@ -131,10 +144,13 @@ std::string save_disagreement(const Disagreement& d);
 // The part's verdict from the answers of the steps asked (in step order): a proof
 // (confirmed, strength proved) re-checked by the other answers, a certified refutation
 // re-checked as a ground formula, or, where no answer decides, the sampling verdict with
-// every prover's reason. The solver inputs go to `inputs`, in the answers' order. Throws
-// Disagreement when one answer proves what another refutes.
+// every prover's reason. `sampled`: the part's sampling verdict where it was made (it then
+// cross-checks a proof: a certified counterexample against one is an InternalError);
+// null: the sampling runs here, where no answer decides. The solver inputs go to
+// `inputs`, in the answers' order. Throws Disagreement when one answer proves what another
+// refutes.
 Verdict conclude(const FileClaim::Part& part, const ProveOptions& o, const std::vector<Answered>& answers,
-                 std::vector<SolverInput>* inputs = nullptr);
+                 std::vector<SolverInput>* inputs = nullptr, const Verdict* sampled = nullptr);
 
 // Decides one part in this process: ask() each step of the strategy in turn (where
 // asked()), then conclude() from the answers given. A Disagreement is rethrown as an

@@ -68,15 +68,17 @@ std::string check(std::string_view target, std::string_view params) {
 std::string rerun(std::string_view id, std::string_view file, const Rerun& how) {
   const std::string target = shell_word(file.empty() ? id : file);
   const std::string sampling = " --seed " + std::to_string(how.seed) + " --budget " + std::to_string(how.budget);
+  const std::string effort = how.effort > 0 ? " --prove-effort " + std::to_string(how.effort) : "";
   switch (how.method) {
     case Method::prove:
       return "stabgeom prove " + target + " --timeout " + seconds_text(how.timeout) + sampling +
-             (how.backend == "all" ? "" : " --backend " + shell_word(how.backend));
+             (how.backend == "all" ? "" : " --backend " + shell_word(how.backend)) + effort;
     case Method::random:
     case Method::search:
       return "stabgeom verify " + (file.empty() ? target : "--claims " + target) + sampling +
              (how.method == Method::search ? "" : " --method " + std::string(to_string(how.method))) +
-             (how.prove ? " --prove --timeout " + seconds_text(how.timeout) : "");
+             (how.prove ? " --prove --timeout " + seconds_text(how.timeout) : how.no_prove ? " --no-prove" : "") +
+             (how.no_prove ? "" : effort);
   }
   return {};
 }

@@ -43,10 +43,13 @@ struct Rerun {
   bool prove = false;                 // verify --prove
   double timeout = 20;                // prove, verify --prove: seconds per encoding and part
   std::string_view backend = "all";   // prove: z3, qepcad or all
+  bool no_prove = false;              // verify --no-prove
+  long effort = 0;                    // --prove-effort N; 0: the default (none for prove)
 };
 // random and search: "stabgeom verify ID --seed S --budget N [--method random] [--prove
-// --timeout T]", or "--claims FILE" for a claim file; prove: "stabgeom prove ID|FILE
-// --timeout T --seed S --budget N [--backend B]" (a prove run's verdict is prove's).
+// --timeout T | --no-prove] [--prove-effort E]", or "--claims FILE" for a claim file;
+// prove: "stabgeom prove ID|FILE --timeout T --seed S --budget N [--backend B]
+// [--prove-effort E]" (a prove run's verdict is prove's).
 std::string rerun(std::string_view id, std::string_view file, const Rerun& how);
 
 }  // namespace stabgeom::proofs::recheck

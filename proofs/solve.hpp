@@ -73,13 +73,28 @@ struct Attempt {
   std::string smt2;                 // the solver's input (SMT-LIB 2), for a reader to rerun: what was decided
   std::string qepcad;               // or QEPCAD B's input
   long qepcad_cells = 0;            // and the memory (+N cells) QEPCAD B was last run with
+  // z3 under a resource limit (its rlimit, deterministic): what the answer cost, in the
+  // same units. 0 where no limit was set.
+  long effort = 0;
+  bool cut = false;                 // the wall-clock cap (--timeout) ended it, not the effort
 };
 
 // "z3 4.8.12"
 std::string z3_version();
 
-// Decides one part with one encoding, within `timeout` seconds.
-Attempt prove_part(const FileClaim::Part& part, Encoding encoding, double timeout);
+// The SMT-LIB input that prove_part decides for this part and encoding, exactly as it writes
+// it (what `z3 FILE` reruns, and what the proof store's digests are of); empty, with `why`
+// set, where the part has no encoding.
+std::string smt2_input(const FileClaim::Part& part, Encoding encoding, std::string& why);
+
+// Decides one part with one encoding, within `timeout` seconds and, where `rlimit` > 0,
+// within z3's deterministic resource limit: the file then starts with
+// (set-option :rlimit N), so that `z3 FILE` reruns it with the same bound.
+Attempt prove_part(const FileClaim::Part& part, Encoding encoding, double timeout, long rlimit = 0);
+
+// The solver input of a file: its text without the option lines that a run put first (the
+// resource limit), which is what the proof store's digests are of.
+std::string without_options(const std::string& smt2);
 
 // Whether the point, substituted, satisfies the encoding's negation (Z3 on a ground
 // formula): the independent check of a refutation found by other means.

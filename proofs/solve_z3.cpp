@@ -2,7 +2,11 @@
 // arithmetic, decided by nlsat. z3++.h stays in this one translation unit.
 #include <z3++.h>
 
+#include <pthread.h>
+#include <time.h>
+
 #include <algorithm>
+#include <cstdlib>
 #include <cctype>
 #include <chrono>
 #include <condition_variable>
@@ -14,6 +18,7 @@
 #include <thread>
 
 #include "geom/error.hpp"
+#include "geom/stop.hpp"
 #include "geom/gamma.hpp"
 #include "proofs/solve.hpp"
 
@@ -1020,14 +1025,17 @@ std::string one_line(std::string text) {
   return text.empty() ? "nothing" : text;
 }
 
-// Interrupts z3 at a deadline, and again every 20 ms until the solver returns. Z3 4.8.12's
-// own `timeout` parameter is not used: its timer can fire while a tactic is still being set
-// up, before the procedure that runs next is listening, and that procedure then runs on
-// unbounded (a CI run hung on it under load). Z3_interrupt is the API's way in from another
-// thread; repeating it reaches whatever procedure is running by then.
+// Interrupts z3 once the thread that created it has spent `seconds` of CPU time (so that a
+// loaded machine, where the solver gets less of a core, gives it the same work; a wall-clock
+// deadline of four times that, and at least 30 s more, catches a thread that waits), and
+// again every 20 ms until the solver returns. Z3 4.8.12's own `timeout` parameter is not
+// used: its timer can fire while a tactic is still being set up, before the procedure that
+// runs next is listening, and that procedure then runs on unbounded (a CI run hung on it
+// under load). Z3_interrupt is the API's way in from another thread; repeating it reaches
+// whatever procedure is running by then.
 class Watchdog {
  public:
-  Watchdog(z3::context& ctx, double seconds) : ctx_(ctx), thread_([this, seconds] { run(seconds); }) {}
+  Watchdog(z3::context& ctx, double seconds) : ctx_(ctx), clock_(own_clock()), thread_([this, seconds] { run(seconds); }) {}
   Watchdog(const Watchdog&) = delete;
   Watchdog& operator=(const Watchdog&) = delete;
   ~Watchdog() { stop(); }
@@ -1046,11 +1054,25 @@ class Watchdog {
   }
 
  private:
+  static clockid_t own_clock() {
+    clockid_t c;
+    return pthread_getcpuclockid(pthread_self(), &c) == 0 ? c : CLOCK_MONOTONIC;
+  }
+  double cpu() const {
+    timespec t{};
+    clock_gettime(clock_, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+  }
+
   void run(double seconds) {
     std::unique_lock<std::mutex> lock(mutex_);
+    const double budget = cpu() + seconds;
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                                                std::chrono::duration<double>(seconds));
-    if (wake_.wait_until(lock, deadline, [this] { return done_; })) return;
+                                                                std::chrono::duration<double>(std::max(4 * seconds, seconds + 30)));
+    for (;;) {
+      if (wake_.wait_for(lock, std::chrono::milliseconds(10), [this] { return done_; })) return;
+      if (cpu() >= budget || std::chrono::steady_clock::now() >= deadline || stop_requested()) break;
+    }
     fired_ = true;
     while (!done_) {
       ctx_.interrupt();
@@ -1059,6 +1081,7 @@ class Watchdog {
   }
 
   z3::context& ctx_;
+  const clockid_t clock_;  // the CPU clock of the thread that runs the solver
   std::mutex mutex_;
   std::condition_variable wake_;
   bool done_ = false;
@@ -1075,7 +1098,56 @@ std::string z3_version() {
   return "z3 " + std::to_string(major) + "." + std::to_string(minor) + "." + std::to_string(build);
 }
 
-Attempt prove_part(const FileClaim::Part& part, Encoding encoding, double timeout) {
+namespace {
+
+// The solver holding the box and the negation of one part, and its SMT-LIB text: what
+// `z3 FILE` reruns. Throws Unsupported where the part has no encoding.
+std::string smt2_of(const Encoder& enc, z3::solver& s) {
+  std::string text = s.to_smt2();
+  // A reader's plain `z3 FILE` should run the procedure that decided it, not z3's default
+  // strategy (which can take minutes where nlsat takes milliseconds).
+  if (!enc.has_integers())
+    if (const auto at = text.rfind("(check-sat)"); at != std::string::npos) text.replace(at, 11, "(check-sat-using qfnra-nlsat)");
+  return text;
+}
+
+z3::solver negation_solver(z3::context& ctx, Encoder& enc) {
+  const z3::expr box = enc.box(nullptr);
+  const z3::expr negation = enc.negation();
+  require_existential(negation, enc.every_points());
+  z3::solver s = enc.has_integers() ? z3::solver(ctx) : z3::tactic(ctx, "qfnra-nlsat").mk_solver();
+  s.add(box);
+  s.add(negation);
+  return s;
+}
+
+}  // namespace
+
+std::string smt2_input(const FileClaim::Part& part, Encoding encoding, std::string& why) {
+  z3::context ctx;
+  try {
+    Encoder enc(ctx, part.statement, part.claim, encoding);
+    z3::solver s = negation_solver(ctx, enc);
+    return smt2_of(enc, s);
+  } catch (const Unsupported& u) {
+    why = u.what;
+  } catch (const z3::exception& e) {
+    why = std::string("z3: ") + e.msg();
+  }
+  return {};
+}
+
+std::string without_options(const std::string& smt2) {
+  std::size_t at = 0;
+  while (smt2.compare(at, 12, "(set-option ") == 0) {
+    const auto end = smt2.find('\n', at);
+    if (end == std::string::npos) break;
+    at = end + 1;
+  }
+  return smt2.substr(at);
+}
+
+Attempt prove_part(const FileClaim::Part& part, Encoding encoding, double timeout, long rlimit) {
   Attempt a;
   a.encoding = encoding;
   const auto start = std::chrono::steady_clock::now();
@@ -1083,18 +1155,8 @@ Attempt prove_part(const FileClaim::Part& part, Encoding encoding, double timeou
   z3::context ctx;
   try {
     Encoder enc(ctx, part.statement, part.claim, encoding);
-    const z3::expr box = enc.box(nullptr);
-    const z3::expr negation = enc.negation();
-    require_existential(negation, enc.every_points());
-    z3::solver s = enc.has_integers() ? z3::solver(ctx) : z3::tactic(ctx, "qfnra-nlsat").mk_solver();
-    s.add(box);
-    s.add(negation);
-    a.smt2 = s.to_smt2();
-    // A reader's plain `z3 FILE` should run the procedure that decided it, not z3's default
-    // strategy (which can take minutes where nlsat takes milliseconds).
-    if (!enc.has_integers())
-      if (const auto at = a.smt2.rfind("(check-sat)"); at != std::string::npos)
-        a.smt2.replace(at, 11, "(check-sat-using qfnra-nlsat)");
+    z3::solver s = negation_solver(ctx, enc);
+    a.smt2 = (rlimit > 0 ? "(set-option :rlimit " + std::to_string(rlimit) + ")\n" : std::string()) + smt2_of(enc, s);
     // What decides is the written file, run as the z3 binary runs it (its commands, in a
     // context of its own), not the encoder's terms: nlsat's course depends on how its input
     // came to be. A proof of the terms in 0.2 s once had a file that z3 could not rerun in
@@ -1102,20 +1164,36 @@ Attempt prove_part(const FileClaim::Part& part, Encoding encoding, double timeou
     // the binary does not decide in 20 s.
     z3::context run;
     Watchdog watchdog(run, std::max(0.0, timeout - seconds()));
-    const std::string said = Z3_eval_smtlib2_string(run, a.smt2.c_str());
+    // With a resource limit, the work it cost is read back after the answer.
+    const std::string evaluated = rlimit > 0 ? a.smt2 + "(get-info :rlimit)\n" : a.smt2;
+    const std::string output = Z3_eval_smtlib2_string(run, evaluated.c_str());
     watchdog.stop();
     a.seconds = seconds();
+    const auto line_end = output.find('\n');
+    const std::string said = line_end == std::string::npos ? output : output.substr(0, line_end + 1);
+    if (rlimit > 0)
+      if (const auto at = output.find("(:rlimit "); at != std::string::npos) a.effort = std::atol(output.c_str() + at + 9);
+    a.cut = watchdog.fired();
     if (said == "unsat\n") {
       a.answer = Answer::unsat;
       return a;
     }
     if (said != "sat\n") {
       a.answer = Answer::unknown;
-      a.note = watchdog.fired() ? "timeout" : "z3 answered " + one_line(said);
+      // Under an effort, the limit that ended it is not said (the verdict names both, since
+      // which came first can depend on the machine's load); without one, a timeout is.
+      a.note = a.cut ? (rlimit > 0 ? "" : "timeout")
+               : rlimit > 0 && a.effort >= rlimit ? ""
+                                                  : "z3 answered " + one_line(said);
       return a;
     }
     // A counterexample exists. The model comes from the encoder's terms (the file's run
     // gives only text); whichever run found it, it is trusted only after the exact check.
+    if (rlimit > 0) {  // the model's search under the same bound as the file's run
+      z3::params limit(ctx);
+      limit.set("rlimit", static_cast<unsigned>(std::min<long>(rlimit, 4000000000L)));
+      s.set(limit);
+    }
     Watchdog model_watchdog(ctx, std::max(0.0, timeout - seconds()));
     const z3::check_result r = s.check();
     model_watchdog.stop();

@@ -42,6 +42,16 @@ ordered_json evaluation_json(const Claim& c, const Point& p, const Evaluation& e
   return j;
 }
 
+namespace {
+
+ordered_json to_json(const StoredRef& r) { return {{"file", r.file}, {"digest", r.digest}, {"rerun", r.rerun}}; }
+
+StoredRef stored_ref_of(const ordered_json& j) {
+  return {j.at("file").get<std::string>(), j.at("digest").get<std::string>(), j.at("rerun").get<std::string>()};
+}
+
+}  // namespace
+
 ordered_json to_json(const Claim& c, const Verdict& v) {
   ordered_json j{{"id", v.id}, {"source", c.source}, {"statement", c.statement}, {"verdict", to_string(v.verdict)}};
   if (v.strength != Strength::none) j["strength"] = to_string(v.strength);
@@ -63,9 +73,11 @@ ordered_json to_json(const Claim& c, const Verdict& v) {
     j["worst_case"]["margin"] = v.worst_margin;
   }
   if (v.interrupted) j["interrupted"] = true;
+  if (!v.resumed_from.empty()) j["resumed_from"] = v.resumed_from;
   if (!v.backend.empty()) j["backend"] = v.backend;
   if (!v.encoding.empty()) j["encoding"] = v.encoding;
   if (!v.backend.empty()) j["seconds"] = v.seconds;
+  if (v.effort > 0) j["rlimit"] = v.effort;
   if (!v.confirmation.empty()) j["confirmation"] = v.confirmation;
   if (!v.backend.empty()) j["agreed_by"] = v.agreed;
   if (v.found && v.certificate && v.found->point.values != v.certificate->point.values) {
@@ -76,9 +88,9 @@ ordered_json to_json(const Claim& c, const Verdict& v) {
   j["budget"] = v.budget;
   if (c.corrected_by) j["corrected_by"] = *c.corrected_by;
   if (c.fails_where && v.verdict == Outcome::refuted) j["fails_where"] = *c.fails_where;
+  if (v.stored) j["stored_proof"] = to_json(*v.stored);
   if (!v.parts.empty()) {
-    // Every part (a degree family's instance, an iff's direction); and per degree, the worst
-    // of its parts, for a family of one integer parameter.
+    // Every part (a degree family's instance, an iff's direction).
     auto parts = ordered_json::array();
     for (const auto& p : v.parts) {
       ordered_json x{{"label", p.label}};
@@ -88,20 +100,28 @@ ordered_json to_json(const Claim& c, const Verdict& v) {
       if (p.strength != Strength::none) x["strength"] = to_string(p.strength);
       x["reason"] = p.reason;
       if (!p.recheck.empty()) x["recheck"] = p.recheck;
+      if (p.strength == Strength::exact_instances) x["instances"] = p.instances;
       if (!p.backend.empty()) x["backend"] = p.backend, x["seconds"] = p.seconds, x["agreed_by"] = p.agreed;
       if (!p.encoding.empty()) x["encoding"] = p.encoding;
+      if (p.effort > 0) x["rlimit"] = p.effort;
+      if (p.stored) x["stored_proof"] = to_json(*p.stored);
       parts.push_back(x);
     }
-    auto degrees = ordered_json::array();
-    for (const auto& d : degrees_of(v)) {
-      ordered_json x{{"n", d.n}, {"verdict", to_string(d.verdict)}};
-      if (d.strength != Strength::none) x["strength"] = to_string(d.strength);
-      if (!d.backend.empty()) x["backend"] = d.backend, x["seconds"] = d.seconds;
-      degrees.push_back(x);
-    }
     j["parts"] = parts;
-    if (!degrees.empty()) j["degrees"] = degrees, j["degree_summary"] = degree_summary(v);
   }
+  // Per degree, the strongest evidence there is (a family's parts, a degree parameter's
+  // sampled counts, the proofs of fixed-degree forms).
+  auto degrees = ordered_json::array();
+  for (const auto& d : degrees_of(v)) {
+    ordered_json x{{"n", d.n}, {"verdict", to_string(d.verdict)}};
+    if (d.strength != Strength::none) x["strength"] = to_string(d.strength);
+    if (!d.backend.empty()) x["backend"] = d.backend, x["seconds"] = d.seconds;
+    if (!d.via.empty()) x["via"] = d.via;
+    if (d.instances > 0) x["instances"] = d.instances;
+    if (!d.recheck.empty()) x["recheck"] = d.recheck;
+    degrees.push_back(x);
+  }
+  if (!degrees.empty()) j["degrees"] = degrees, j["degree_summary"] = degree_summary(v);
   return j;
 }
 
@@ -151,13 +171,30 @@ Verdict verdict_from_json(const Claim& c, const ordered_json& j, const FileClaim
     v.worst_margin = j["worst_case"].at("margin").get<double>();
   }
   v.interrupted = j.value("interrupted", false);
+  v.resumed_from = j.value("resumed_from", std::string());
   v.backend = j.value("backend", std::string());
   v.encoding = j.value("encoding", std::string());
   v.seconds = j.value("seconds", 0.0);
+  v.effort = j.value("rlimit", 0L);
   v.confirmation = j.value("confirmation", std::string());
   if (j.contains("agreed_by")) v.agreed = j["agreed_by"].get<std::vector<std::string>>();
   v.seed = j.at("seed").get<std::uint64_t>();
   v.budget = j.at("budget").get<long>();
+  if (j.contains("stored_proof")) v.stored = stored_ref_of(j["stored_proof"]);
+  if (j.contains("degrees"))
+    for (const auto& x : j["degrees"]) {
+      DegreeVerdict d;
+      d.n = x.at("n").get<long>();
+      const std::string dv = x.at("verdict").get<std::string>(), ds = x.value("strength", std::string());
+      d.verdict = named(outcome_named(dv), "verdict", dv);
+      d.strength = named(strength_named(ds), "strength", ds);
+      d.backend = x.value("backend", std::string());
+      d.seconds = x.value("seconds", 0.0);
+      d.via = x.value("via", std::string());
+      d.instances = x.value("instances", 0L);
+      d.recheck = x.value("recheck", std::string());
+      v.degrees.push_back(d);
+    }
   if (j.contains("parts"))
     for (const auto& x : j["parts"]) {
       PartVerdict p;
@@ -175,7 +212,10 @@ Verdict verdict_from_json(const Claim& c, const ordered_json& j, const FileClaim
       p.backend = x.value("backend", std::string());
       p.encoding = x.value("encoding", std::string());
       p.seconds = x.value("seconds", 0.0);
+      p.effort = x.value("rlimit", 0L);
       if (x.contains("agreed_by")) p.agreed = x["agreed_by"].get<std::vector<std::string>>();
+      if (x.contains("stored_proof")) p.stored = stored_ref_of(x["stored_proof"]);
+      p.instances = x.value("instances", 0L);
       v.parts.push_back(p);
     }
   return v;
@@ -203,7 +243,9 @@ ordered_json to_json(const Answered& x) {
                  {"note", a.note},
                  {"smt2", a.smt2},
                  {"qepcad", a.qepcad},
-                 {"qepcad_cells", a.qepcad_cells}};
+                 {"qepcad_cells", a.qepcad_cells},
+                 {"effort", a.effort},
+                 {"cut", a.cut}};
   if (a.model) j["model"] = point_json(*a.model);
   return j;
 }
@@ -220,6 +262,8 @@ Answered answered_from_json(const ordered_json& j, const Claim& c) {
   a.smt2 = j.at("smt2").get<std::string>();
   a.qepcad = j.at("qepcad").get<std::string>();
   a.qepcad_cells = j.at("qepcad_cells").get<long>();
+  a.effort = j.at("effort").get<long>();
+  a.cut = j.at("cut").get<bool>();
   if (j.contains("model")) a.model = point_from_json(j["model"], c, "a prover's model");
   return x;
 }

@@ -4,25 +4,14 @@
 #include <cmath>
 
 #include "geom/error.hpp"
+#include "geom/stop.hpp"
 #include "proofs/certify.hpp"
 #include "proofs/enum_names.hpp"
 #include "proofs/recheck.hpp"
+#include "proofs/splitmix.hpp"
 
 namespace stabgeom::proofs {
 namespace {
-
-// splitmix64: small, fast, and the same on every platform (unlike the distributions of
-// <random>, whose algorithms the standard leaves open).
-struct SplitMix {
-  std::uint64_t state;
-  std::uint64_t next() {
-    std::uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    return z ^ (z >> 31);
-  }
-  double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }  // [0, 1)
-};
 
 std::uint64_t fnv1a(std::string_view s) {
   std::uint64_t h = 0xcbf29ce484222325ULL;
@@ -54,18 +43,26 @@ Point draw(const Claim& c, SplitMix& rng) {
     // A short rational: the simplest within 2^-12, so that certificates stay short.
     p.values.push_back(rational_near(par, parameter_at(par, u)));
   }
-  // A claim with boundary manifolds: a quarter of the draws moved onto one of them.
+  // A claim with samplers: three quarters of the draws made by one of them, from this
+  // point (their hypotheses are what uniform draws almost never meet).
+  if (!c.samplers.empty()) {
+    const std::uint64_t r = rng.next(), word = rng.next();  // two numbers, always
+    if (r % 4 != 0)
+      if (auto q = c.samplers[(r / 4) % c.samplers.size()].draw(p, word)) p = *q;
+  }
+  // A claim with boundary manifolds: a quarter of the draws moved onto one of them (an
+  // eighth with samplers, whose points are scarcer).
   if (!c.boundaries.empty()) {
-    const std::uint64_t r = rng.next();
-    if (r % 4 == 0)
-      if (auto q = c.boundaries[(r / 4) % c.boundaries.size()].project(p)) return *q;
+    const std::uint64_t r = rng.next(), share = c.samplers.empty() ? 4 : 8;
+    if (r % share == 0)
+      if (auto q = c.boundaries[(r / share) % c.boundaries.size()].project(p)) return *q;
   }
   return p;
 }
 
 // How many numbers draw() takes from the generator: the same for every point of a claim.
 std::uint64_t draws_per_point(const Claim& c) {
-  std::uint64_t n = c.boundaries.empty() ? 0 : 1;
+  std::uint64_t n = (c.boundaries.empty() ? 0 : 1) + (c.samplers.empty() ? 0 : 2);
   for (const Parameter& par : c.parameters)
     if (par.lo != par.hi) n += par.integer || par.special.empty() ? 1 : 2;
   return n;
@@ -97,9 +94,6 @@ std::string verdict_label(Outcome o, Strength s) {
   return r;
 }
 
-namespace {
-
-// Lower is worse: refuted, inconclusive, then confirmed from the weakest strength up.
 int badness(Outcome o, Strength s) {
   if (o == Outcome::refuted) return 0;
   if (o == Outcome::inconclusive) return 1;
@@ -113,21 +107,29 @@ int badness(Outcome o, Strength s) {
   return 2;
 }
 
-}  // namespace
-
 std::vector<DegreeVerdict> degrees_of(const Verdict& v) {
+  if (!v.degrees.empty()) return v.degrees;
   std::vector<DegreeVerdict> out;
   for (const auto& p : v.parts) {
     if (p.families.size() != 1) return {};
     const long n = p.families[0].second;
+    DegreeVerdict d{n, p.verdict, p.strength, p.backend, p.seconds, "", p.strength == Strength::exact_instances ? p.instances : 0,
+                    p.recheck};
     if (out.empty() || out.back().n != n) {
-      out.push_back({n, p.verdict, p.strength, p.backend, p.seconds});
+      out.push_back(d);
     } else if (badness(p.verdict, p.strength) < badness(out.back().verdict, out.back().strength)) {
-      out.back().verdict = p.verdict, out.back().strength = p.strength;
-      out.back().backend = p.backend, out.back().seconds = p.seconds;
+      out.back() = d;
     }
   }
   return out;
+}
+
+std::optional<std::size_t> degree_parameter(const Claim& claim) {
+  for (std::size_t k = 0; k < claim.parameters.size(); ++k) {
+    const Parameter& p = claim.parameters[k];
+    if (p.name == "n" && p.integer && p.lo < p.hi) return k;
+  }
+  return std::nullopt;
 }
 
 std::string degree_summary(const Verdict& v) {
@@ -137,14 +139,17 @@ std::string degree_summary(const Verdict& v) {
     std::size_t j = i;
     auto same = [&](const DegreeVerdict& a, const DegreeVerdict& b) {
       const bool proof = a.strength == Strength::proved;
-      return a.verdict == b.verdict && a.strength == b.strength && (!proof || a.backend == b.backend) && b.n == a.n + 1;
+      return a.verdict == b.verdict && a.strength == b.strength && (!proof || (a.backend == b.backend && a.via == b.via)) &&
+             b.n == a.n + 1;
     };
     while (j + 1 < d.size() && same(d[j], d[j + 1])) ++j;
     const std::string what = d[i].verdict == Outcome::confirmed ? std::string(to_string(d[i].strength))
                                                                  : std::string(to_string(d[i].verdict));
     const std::string ns = "n = " + std::to_string(d[i].n) + (j > i ? " … " + std::to_string(d[j].n) : "");
     const bool named = d[i].strength == Strength::proved && !d[i].backend.empty();
-    out += (out.empty() ? "" : "; ") + what + " for " + ns + (named ? " (" + d[i].backend + ")" : "");
+    const std::string via = d[i].via.empty() ? "" : (named ? " via " : "via ") + d[i].via;
+    out += (out.empty() ? "" : "; ") + what + " for " + ns +
+           (named || !via.empty() ? " (" + (named ? d[i].backend : "") + via + ")" : "");
     i = j + 1;
   }
   return out;
@@ -160,19 +165,20 @@ Certificate certificate_at(const Claim& claim, const Point& p) {
 
 long baseline_points(const Claim& claim, long budget) { return is_one_point(claim.parameters) ? 1 : budget; }
 
-BaselinePiece baseline_piece(const Claim& claim, const VerifyOptions& o, long begin, long end) {
-  BaselinePiece piece;
-  piece.begin = begin;
-  SplitMix rng{o.seed ^ fnv1a(claim.id)};
-  // Past the points before this piece: splitmix64 adds a constant per number drawn.
-  rng.state += static_cast<std::uint64_t>(begin) * draws_per_point(claim) * 0x9e3779b97f4a7c15ULL;
+namespace {
+
+// The points of a piece, drawn and evaluated (baseline_piece).
+template <class Count>
+void draw_piece(const Claim& claim, const VerifyOptions& o, long begin, long end, SplitMix& rng, Count& count,
+                BaselinePiece& piece) {
   for (long k = begin; k < end; ++k) {
     if (o.interrupt && o.interrupt->load()) {
       piece.interrupted = true;
-      return piece;
+      return;
     }
     const Point p = draw(claim, rng);
     ++piece.instances;
+    BaselinePiece::DegreeCount* at_degree = count(p);
     if (!piece.first_drawn) piece.first_drawn = p;
     Evaluation e;
     try {
@@ -190,19 +196,47 @@ BaselinePiece baseline_piece(const Claim& claim, const VerifyOptions& o, long be
       continue;
     }
     ++piece.hypothesis_held;
+    if (at_degree) ++at_degree->held;
     if (e.conclusion == Truth::unknown) {
       if (piece.undecided_reason.empty()) piece.undecided_reason = e.detail;
       continue;
     }
     ++piece.decided;
+    if (at_degree) ++at_degree->decided;
     if (!piece.first_decided) piece.first_decided = p;
     if (e.conclusion == Truth::no) {
       piece.violated = p;
-      return piece;
+      return;
     }
+  }
+}
+}  // namespace
+
+BaselinePiece baseline_piece(const Claim& claim, const VerifyOptions& o, long begin, long end) {
+  BaselinePiece piece;
+  piece.begin = begin;
+  SplitMix rng{o.seed ^ fnv1a(claim.id)};
+  // Past the points before this piece: splitmix64 adds a constant per number drawn.
+  rng.state += static_cast<std::uint64_t>(begin) * draws_per_point(claim) * 0x9e3779b97f4a7c15ULL;
+  const std::optional<std::size_t> degree = degree_parameter(claim);
+  auto count = [&](const Point& p) -> BaselinePiece::DegreeCount* {
+    if (!degree) return nullptr;
+    const long n = p[*degree].get_num().get_si();
+    auto& v = piece.by_degree;
+    auto it = std::lower_bound(v.begin(), v.end(), n, [](const BaselinePiece::DegreeCount& d, long m) { return d.n < m; });
+    if (it == v.end() || it->n != n) it = v.insert(it, {n, 0, 0});
+    return &*it;
+  };
+  // A stop (SIGINT, SIGTERM) inside one long exact evaluation ends the piece as interrupted.
+  try {
+    draw_piece(claim, o, begin, end, rng, count, piece);
+  } catch (const Stopped&) {
+    piece.interrupted = true;
   }
   return piece;
 }
+
+
 
 Verdict verify_random(const Claim& claim, const VerifyOptions& o) {
   return baseline_verdict(claim, o, {baseline_piece(claim, o, 0, baseline_points(claim, o.budget))});
@@ -214,6 +248,48 @@ std::optional<bool> baseline_refutes(const std::vector<BaselinePiece>& pieces) {
     if (piece.violated) return true;
   }
   return false;
+}
+
+namespace {
+
+// The sampled evidence per degree, from the pieces' counts: exact instances where every
+// point with the hypothesis was decided, no counterexample where some were not, nothing
+// where none held; a claim's argument covers every degree.
+std::vector<DegreeVerdict> sampled_degrees(const Claim& claim, const std::vector<BaselinePiece>& pieces) {
+  std::vector<BaselinePiece::DegreeCount> counts;
+  for (const BaselinePiece& piece : pieces)
+    for (const auto& c : piece.by_degree) {
+      auto it = std::lower_bound(counts.begin(), counts.end(), c.n, [](const auto& d, long m) { return d.n < m; });
+      if (it == counts.end() || it->n != c.n) it = counts.insert(it, {c.n, 0, 0});
+      it->held += c.held, it->decided += c.decided;
+    }
+  std::vector<DegreeVerdict> out;
+  for (const auto& c : counts) {
+    DegreeVerdict d;
+    d.n = c.n;
+    d.instances = c.decided;
+    if (c.held == 0) {
+      d.verdict = Outcome::inconclusive;
+    } else {
+      d.verdict = Outcome::confirmed;
+      d.strength = claim.proof ? (claim.proof_computed ? Strength::proved : Strength::argued)
+                   : c.decided < c.held ? Strength::no_counterexample
+                                        : Strength::exact_instances;
+    }
+    out.push_back(d);
+  }
+  return out;
+}
+
+}  // namespace
+
+void refute_degree(const Claim& claim, Verdict& v) {
+  const std::optional<std::size_t> degree = degree_parameter(claim);
+  if (!degree || !v.certificate) return;
+  const long n = v.certificate->point[*degree].get_num().get_si();
+  auto it = std::lower_bound(v.degrees.begin(), v.degrees.end(), n, [](const DegreeVerdict& d, long m) { return d.n < m; });
+  if (it == v.degrees.end() || it->n != n) it = v.degrees.insert(it, DegreeVerdict{});
+  *it = DegreeVerdict{n, Outcome::refuted, Strength::none, "", 0, "", 0, v.certificate->recheck};
 }
 
 Verdict baseline_verdict(const Claim& claim, const VerifyOptions& o, const std::vector<BaselinePiece>& pieces) {
@@ -246,9 +322,11 @@ Verdict baseline_verdict(const Claim& claim, const VerifyOptions& o, const std::
       v.found = certificate_at(claim, p);  // evaluated again: a piece sends its point only
       v.certificate = certificate_at(claim, shrink(claim, p));
       v.reason = v.certificate->evaluation.detail;
+      if (degree_parameter(claim)) v.degrees = sampled_degrees(claim, pieces), refute_degree(claim, v);
       return v;
     }
   }
+  if (degree_parameter(claim)) v.degrees = sampled_degrees(claim, pieces);
   if (claim.proof) {
     v.verdict = Outcome::confirmed;
     // Only a proof a program checked is "proved"; an argument in words is "argued" (the

@@ -43,6 +43,16 @@ std::optional<Outcome> outcome_named(std::string_view name);
 std::optional<Strength> strength_named(std::string_view name);
 // Both names with the strength in parentheses: "confirmed (proved)", "refuted".
 std::string verdict_label(Outcome o, Strength s);
+// Lower is worse: refuted, inconclusive, then confirmed from the weakest strength up
+// (no-counterexample, exact-instances, argued, proved).
+int badness(Outcome o, Strength s);
+
+// A proof taken from the proof store (proof_store.hpp): where its solver input is, the
+// input's digest, and the command that reruns the proof without stabgeom.
+struct StoredRef {
+  std::string file, digest, rerun;
+  friend bool operator==(const StoredRef&, const StoredRef&) = default;
+};
 
 // One part of a claim judged in parts (a claim file's degree-family instance, or one
 // direction of an "iff"; claim_file.hpp).
@@ -54,11 +64,27 @@ struct PartVerdict {
   Strength strength = Strength::none;
   std::string reason;
   std::string recheck;    // the certificate's re-check command, for a refuted part
-  long instances = 0;
+  long instances = 0;     // points where the hypothesis held and the conclusion was decided
   std::string backend;    // for a part decided by a decision procedure: "z3 4.8.12"
   std::string encoding;   // and its encoding: "lienard-chipart" or "routh"
   double seconds = 0;     // the decision procedure's time on it
+  long effort = 0;        // or, under a resource limit, its work (z3's rlimit count)
   std::vector<std::string> agreed;  // its independent re-checks that agreed (Verdict::agreed)
+  std::optional<StoredRef> stored;  // a proof from the proof store
+};
+
+// Per degree n, the strongest evidence there is (Verdict::degrees): a proof (which back-end,
+// and through which fixed-degree form), exact instances (how many points decided), an
+// argument in words, a refutation, or nothing.
+struct DegreeVerdict {
+  long n = 0;
+  Outcome verdict = Outcome::inconclusive;
+  Strength strength = Strength::none;
+  std::string backend;
+  double seconds = 0;
+  std::string via;      // the data claim that states this one at n (Claim::forms), or "" (itself)
+  long instances = 0;   // points where the hypothesis held and the conclusion was decided
+  std::string recheck;  // a refutation's re-check command (a form's, where `via` is set)
 };
 
 struct Verdict {
@@ -92,34 +118,38 @@ struct Verdict {
   // run order, up to the one that proposed it (-1: none). Independent of the thread count.
   long evaluations_to_certificate = -1;
   bool interrupted = false;
+  // Set when the verdict was read from a checkpoint (--checkpoint FILE) and not judged by
+  // this run: the file's name (shown in the text, JSON, HTML and Markdown).
+  std::string resumed_from;
   std::vector<PartVerdict> parts;  // for a claim judged in parts; empty otherwise
   // For a verdict of a decision procedure (prove.hpp): which one, its encoding, its time,
   // and what the independent re-check (the other encoding) said.
   std::string backend, encoding, confirmation;
   double seconds = 0;
+  long effort = 0;  // under a resource limit (--prove-effort): the work, z3's rlimit count; seconds is then 0
   // The independent re-checks that agreed, each "back-end (encoding)": "z3 4.8.12 (routh)",
   // "qepcad B 1.74 (lienard-chipart)". Empty where none did.
   std::vector<std::string> agreed;
+  std::optional<StoredRef> stored;  // a proof from the proof store
+  // Per degree, for a claim that has degrees (a degree family's parts, an integer parameter
+  // n, or fixed-degree forms): set where the evidence is more than the parts', else empty
+  // (degrees_of computes it from the parts).
+  std::vector<DegreeVerdict> degrees;
 };
 
 // The method as the JSON's "method" field names it: "search", "prove", "random", or
 // "random (no margin)".
 std::string method_label(const Verdict& v);
 
-// Per degree, for a claim judged in parts with one family parameter (a degree family):
-// the worst verdict of that degree's parts (refuted, then inconclusive, then confirmed by
-// its weakest strength), and the back-end of a proof. Empty for any other claim.
-struct DegreeVerdict {
-  long n = 0;
-  Outcome verdict = Outcome::inconclusive;
-  Strength strength = Strength::none;
-  std::string backend;
-  double seconds = 0;
-};
+// Per degree: v.degrees where set; else, for a claim judged in parts with one family
+// parameter (a degree family), the worst verdict of each degree's parts (refuted, then
+// inconclusive, then confirmed by its weakest strength), with the back-end of a proof.
+// Empty for any other claim.
 std::vector<DegreeVerdict> degrees_of(const Verdict& v);
 
 // The degrees in runs of one verdict: "proved for n = 3 … 7 (z3 4.8.12); exact-instances
-// for n = 8 … 14; refuted for n = 15". Empty where degrees_of is.
+// for n = 8 … 14; refuted for n = 15", a proof through a form naming it ("(z3 4.8.12 via
+// nik23.thm3_1.fixed-degree)"). Empty where degrees_of is.
 std::string degree_summary(const Verdict& v);
 
 // Certificate for p: the evaluation and the re-check command.
@@ -145,7 +175,16 @@ struct BaselinePiece {
   std::string undecided_reason;  // the first
   std::optional<Point> violated;  // the first point that refutes: the piece stops there
   bool interrupted = false;
+  // For a claim with a degree parameter (degree_parameter): per degree drawn, the points
+  // where the hypothesis held and those of them decided, in increasing n.
+  struct DegreeCount {
+    long n = 0, held = 0, decided = 0;
+  };
+  std::vector<DegreeCount> by_degree;
 };
+// The index of a claim's degree parameter: an integer parameter named n with lo < hi; or
+// nullopt. (A claim file's degrees are its families, each judged as its own part.)
+std::optional<std::size_t> degree_parameter(const Claim& claim);
 // How many points the pieces of a baseline of `budget` points take each (the last fewer).
 inline constexpr long kBaselinePiece = 250;
 // The number of points verify_random evaluates: 1 for a space of one point, else budget.
@@ -155,6 +194,10 @@ Verdict baseline_verdict(const Claim& claim, const VerifyOptions& options, const
 // What baseline_verdict will say of the pieces, without its certificate: nullopt when it
 // says "interrupted" (a piece cut short before any refuted), else whether it refutes.
 std::optional<bool> baseline_refutes(const std::vector<BaselinePiece>& pieces);
+
+// A refutation at a degree: the certificate's degree entry of v.degrees becomes refuted
+// (with its re-check), for a claim with a degree parameter.
+void refute_degree(const Claim& claim, Verdict& v);
 
 // The command that evaluates a claim at a point: "stabgeom check ID --params ...".
 std::string check_command(const Claim& claim, const Point& p);

@@ -135,7 +135,7 @@ std::string parts_text(const proofs::Verdict& v) {
 std::string html_section(const ReportEntry& en, const Shown& s, const RunRecord& run) {
   const auto& c = *en.claim;
   const auto& v = en.verdict;
-  std::string o = "<section id=\"" + anchor(c.id) + "\">\n<h2>" + html(c.id) + "</h2>\n";
+  std::string o = "<section id=\"" + html(anchor(c.id)) + "\">\n<h2>" + html(c.id) + "</h2>\n";
   o += "<p><span class=\"" + std::string(proofs::to_string(v.verdict)) + "\">" + html(verdict_text(v)) + "</span></p>\n";
   o += "<table>\n";
   o += "<tr><th>statement (as printed)</th><td>" + html(c.statement) + "</td></tr>\n";
@@ -149,13 +149,16 @@ std::string html_section(const ReportEntry& en, const Shown& s, const RunRecord&
   o += "<tr><th>reason</th><td>" + html(v.reason) + "</td></tr>\n";
   if (v.verdict == proofs::Outcome::refuted && c.fails_where) o += "<tr><th>fails where</th><td>" + html(*c.fails_where) + "</td></tr>\n";
   if (c.corrected_by)
-    o += "<tr><th>corrected form</th><td><a href=\"#" + anchor(*c.corrected_by) + "\">" + html(*c.corrected_by) +
+    o += "<tr><th>corrected form</th><td><a href=\"#" + html(anchor(*c.corrected_by)) + "\">" + html(*c.corrected_by) +
          "</a></td></tr>\n";
   if (v.worst_case)
     o += "<tr><th>worst case found by the search</th><td><code>" + html(proofs::format_point(c, v.worst_case->point)) +
          "</code>: hypothesis " + std::string(proofs::to_string(v.worst_case->evaluation.hypothesis)) + ", conclusion " +
          std::string(proofs::to_string(v.worst_case->evaluation.conclusion)) + " (exact); " +
          html(v.worst_case->evaluation.detail) + "; re-check: <code>" + html(v.worst_case->recheck) + "</code></td></tr>\n";
+  if (!v.resumed_from.empty())
+    o += "<tr><th>resumed</th><td>from the checkpoint <code>" + html(v.resumed_from) +
+         "</code>: not judged again by this run</td></tr>\n";
   o += "<tr><th>rerun the search</th><td><code>" + html(rerun_command(c, run)) + "</code></td></tr>\n";
   o += "</table>\n";
   if (s.point) {
@@ -215,7 +218,7 @@ std::string html_page(const std::vector<ReportEntry>& entries, const std::vector
   o += "<table>\n<tr><th>id</th><th>source</th><th>statement</th><th>verdict</th><th>strength</th><th>time</th></tr>\n";
   for (const auto& e : entries) {
     const auto& c = *e.claim;
-    o += "<tr><td><a href=\"#" + anchor(c.id) + "\">" + html(c.id) + "</a></td><td>" + html(c.source) + "</td><td>" +
+    o += "<tr><td><a href=\"#" + html(anchor(c.id)) + "\">" + html(c.id) + "</a></td><td>" + html(c.source) + "</td><td>" +
          html(c.statement) + "</td><td class=\"" + std::string(proofs::to_string(e.verdict.verdict)) + "\">" +
          html(std::string(proofs::to_string(e.verdict.verdict))) + "</td><td>" +
          html(std::string(proofs::to_string(e.verdict.strength))) + "</td>\n";
@@ -232,38 +235,43 @@ std::string html_page(const std::vector<ReportEntry>& entries, const std::vector
 std::string markdown_page(const ReportEntry& en, const Shown& s, const RunRecord& run) {
   const auto& c = *en.claim;
   const auto& v = en.verdict;
-  std::string o = "# " + c.id + "\n\n**" + verdict_text(v) + "**\n\n";
-  o += "- statement (as printed): " + c.statement + "\n- source: " + c.source + "\n- reading: " + c.reading +
-       "\n- parameter space: " + parameter_space(c) + "\n- normalisation: " + c.normalisation + "\n- reason: " +
-       v.reason + "\n";
-  if (!c.formula.empty()) o += "- formula: `" + c.formula + "`\n";
-  if (const std::string d = proofs::degree_summary(v); !d.empty()) o += "- by degree: " + d + "\n";
-  if (!v.parts.empty()) o += "- parts: " + parts_text(v) + "\n";
-  if (v.verdict == proofs::Outcome::refuted && c.fails_where) o += "- fails where: " + *c.fails_where + "\n";
-  if (c.corrected_by) o += "- corrected form: [" + *c.corrected_by + "](" + *c.corrected_by + ".md)\n";
+  // Every string of the claim escaped (escape.hpp): none can start a line of its own, such
+  // as a forged verdict line, nor carry HTML.
+  const auto md = [](const std::string& t) { return escape_markdown(t); };
+  const auto code = [](const std::string& t) { return markdown_code(t); };
+  std::string o = "# " + md(c.id) + "\n\n**" + verdict_text(v) + "**\n\n";
+  o += "- statement (as printed): " + md(c.statement) + "\n- source: " + md(c.source) + "\n- reading: " + md(c.reading) +
+       "\n- parameter space: " + md(parameter_space(c)) + "\n- normalisation: " + md(c.normalisation) + "\n- reason: " +
+       md(v.reason) + "\n";
+  if (!c.formula.empty()) o += "- formula: " + code(c.formula) + "\n";
+  if (const std::string d = proofs::degree_summary(v); !d.empty()) o += "- by degree: " + md(d) + "\n";
+  if (!v.parts.empty()) o += "- parts: " + md(parts_text(v)) + "\n";
+  if (v.verdict == proofs::Outcome::refuted && c.fails_where) o += "- fails where: " + md(*c.fails_where) + "\n";
+  if (c.corrected_by) o += "- corrected form: [" + md(*c.corrected_by) + "](" + *c.corrected_by + ".md)\n";
   if (v.worst_case)
-    o += "- worst case found by the search: `" + proofs::format_point(c, v.worst_case->point) + "`: hypothesis " +
+    o += "- worst case found by the search: " + code(proofs::format_point(c, v.worst_case->point)) + ": hypothesis " +
          std::string(proofs::to_string(v.worst_case->evaluation.hypothesis)) + ", conclusion " +
-         std::string(proofs::to_string(v.worst_case->evaluation.conclusion)) + " (exact); re-check: `" +
-         v.worst_case->recheck + "`\n";
-  o += "- rerun the search: `" + rerun_command(c, run) + "`\n";
+         std::string(proofs::to_string(v.worst_case->evaluation.conclusion)) + " (exact); re-check: " +
+         code(v.worst_case->recheck) + "\n";
+  if (!v.resumed_from.empty()) o += "- resumed from the checkpoint " + code(v.resumed_from) + " (not judged again by this run)\n";
+  o += "- rerun the search: " + code(rerun_command(c, run)) + "\n";
   if (s.point) {
-    o += "\n## " + s.point_role + "\n\n```\n" + params_text(c, *s.point) + "\n```\n\nRe-check without searching: `" +
-         proofs::check_command(c, *s.point) + "`\n\n";
+    o += "\n## " + md(s.point_role) + "\n\n```\n" + visible(params_text(c, *s.point)) + "\n```\n\nRe-check without searching: " +
+         code(proofs::check_command(c, *s.point)) + "\n\n";
     const auto& e = s.evaluation;
     o += "hypothesis: " + std::string(proofs::to_string(e.hypothesis)) + ", conclusion: " +
          std::string(proofs::to_string(e.conclusion)) + (e.violated() ? " (violated, exact)" : "") + "\n\n```\n" +
-         e.detail + "\n```\n";
+         visible(e.detail) + "\n```\n";
     for (const auto& f : e.formulas)
-      o += "\n- " + f.name + ": printed `" + f.printed + "`, computed `" + f.computed + "`" + (f.equal ? " (equal)" : " (different)");
+      o += "\n- " + md(f.name) + ": printed " + code(f.printed) + ", computed " + code(f.computed) + (f.equal ? " (equal)" : " (different)");
     if (!e.formulas.empty()) o += "\n";
     for (const auto& w : e.witnesses)
-      o += "\n- " + w.what + (w.value.empty() ? "" : ": `" + w.value + "`") + (w.recheck.empty() ? "" : "; re-check: `" + w.recheck + "`");
+      o += "\n- " + md(w.what) + (w.value.empty() ? "" : ": " + code(w.value)) + (w.recheck.empty() ? "" : "; re-check: " + code(w.recheck));
     if (!e.witnesses.empty()) o += "\n";
   }
   if (v.found && v.certificate && v.found->point.values != v.certificate->point.values)
-    o += "\nAs first found, before shrinking: `" + params_text(c, v.found->point) + "`\n";
-  if (c.proof) o += "\n## proof\n\n" + *c.proof + "\n";
+    o += "\nAs first found, before shrinking: " + code(params_text(c, v.found->point)) + "\n";
+  if (c.proof) o += "\n## proof\n\n" + escape_markdown_block(*c.proof) + "\n";
   o += "\n" + (s.svg.empty() ? std::string() : "![plot](" + c.id + ".svg)\n\n") + s.plot_note + "\n";
   return o;
 }
@@ -359,7 +367,8 @@ void put(const fs::path& path, const std::string& content) {
 
 std::string rerun_command(const proofs::Claim& c, const RunRecord& run) {
   return proofs::recheck::rerun(c.id, c.file,
-                                {run.method, run.seed, run.budget, run.prove, run.timeout, proofs::to_string(run.backend)});
+                                {run.method, run.seed, run.budget, run.prove, run.timeout, proofs::to_string(run.backend),
+                                 run.no_prove, run.effort});
 }
 
 void write_report(const std::string& dir, const std::vector<ReportEntry>& entries, const RunRecord& run,
@@ -376,6 +385,11 @@ void write_report(const std::string& dir, const std::vector<ReportEntry>& entrie
       put(tmp / "report.json", report_json(entries, shown_entries, run));
       put(tmp / "junit.xml", junit(entries, run));
       put(tmp / "run.json", run_json(entries, run));
+      if (run.method == proofs::Method::prove || run.prove) {
+        std::vector<proofs::StoredProof> proofs;
+        for (const auto& e : entries) proofs.insert(proofs.end(), e.proofs.begin(), e.proofs.end());
+        put(tmp / "store.json", proofs::store_index(proofs));
+      }
       for (std::size_t i = 0; i < entries.size(); ++i) {
         const std::string& id = entries[i].claim->id;
         put(tmp / "claims" / (id + ".md"), markdown_page(entries[i], shown_entries[i], run));

@@ -7,6 +7,8 @@
 //   DIR/claims/ID.md    a Markdown page per claim, with its plot as DIR/claims/ID.svg
 //   DIR/junit.xml       JUnit XML: confirmed passes, refuted fails, inconclusive is skipped
 //   DIR/run.json        the run record: times, build (version, git hash, libraries)
+//   DIR/store.json      for prove and verify --prove: the proof store, every proved part's
+//                       entry keyed by the digest of its solver input (proof_store.hpp)
 //
 // Everything but run.json, junit.xml and the HTML lines marked data-volatile (the times
 // and the build) depends only on the claims, the seed, the budget and the method, byte for
@@ -20,6 +22,7 @@
 #include <vector>
 
 #include "proofs/claim.hpp"
+#include "proofs/proof_store.hpp"
 #include "proofs/prove.hpp"
 #include "proofs/verify.hpp"
 
@@ -32,6 +35,8 @@ struct ReportEntry {
   // Further files of the claim, written as DIR/claims/<name> (the solver inputs of
   // `prove`: ID.smt2, with the command that reruns them in its first lines).
   std::vector<std::pair<std::string, std::string>> files;
+  // Its proofs, for the proof store (DIR/store.json; proofs/proof_store.hpp).
+  std::vector<proofs::StoredProof> proofs;
 };
 
 struct RunRecord {
@@ -39,6 +44,8 @@ struct RunRecord {
   long budget = 200;
   proofs::Method method = proofs::Method::search;
   bool prove = false;            // verify --prove
+  bool no_prove = false;         // verify --no-prove
+  long effort = 0;               // --prove-effort, where not the default
   double timeout = 20;           // prove, verify --prove
   proofs::Backend backend = proofs::Backend::all;  // prove
   int threads = 0;

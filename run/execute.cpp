@@ -5,6 +5,7 @@
 
 #include "geom/error.hpp"
 #include "reports/output.hpp"
+#include "proofs/forms.hpp"
 #include "run/cluster.hpp"
 #include "run/prove_units.hpp"
 #include "run/sampling.hpp"
@@ -45,12 +46,31 @@ class Graph {
     long index = 0;  // the piece, the run or the step
   };
 
-  Graph(const Plan& plan, const Job& job, bool split_runs) : plan_(plan) {
+  // `found`: by plan unit, the proof store's entry of its part (where a store is read).
+  Graph(const Plan& plan, const Job& job, bool split_runs, const std::vector<proofs::ProofStore::Found>& found) : plan_(plan) {
     const std::vector<double> costs = plan.costs();
-    if (proves_some(job)) steps_ = proofs::steps(proofs::strategy_of(job.options.prover), job.options.prover.timeout);
+    if (proves_some(job)) steps_ = proofs::steps(proofs::strategy_of(job.options.prover), proofs::budget_of(job.options.prover));
     for (std::size_t p = 0; p < plan.units().size(); ++p) {
-      proved_.push_back(proves(job, plan.units()[p]));
+      // Every unit is sampled (the exact cross-check of any proof); a part in the claim
+      // language is also asked of the provers, unless the store decided it already.
+      const proofs::ProofStore::Found::Status stored = found.empty() ? proofs::ProofStore::Found::Status::none : found[p].status;
+      const bool decided = stored == proofs::ProofStore::Found::Status::proved ||
+                           (stored == proofs::ProofStore::Found::Status::undecided &&
+                            job.options.proving == RunOptions::Proving::effort &&
+                            (found[p].effort >= job.options.prover.rlimit || found[p].seconds >= job.options.prover.timeout));
+      proved_.push_back(proves(job, plan.units()[p]) && !decided);
       std::vector<std::size_t> mine;
+      const proofs::Claim& c = plan.claim_of(plan.units()[p]);
+      const long points = proofs::baseline_points(c, job.options.budget);
+      for (long k = 0; k < sampling::pieces(c, job.options.budget); ++k) {
+        // A piece is expected to cost its share of the claim's points.
+        const long size = std::min(proofs::kBaselinePiece, points - k * proofs::kBaselinePiece);
+        mine.push_back(add({Slot::piece, p, k}, costs[p] * static_cast<double>(size) / static_cast<double>(points), {}));
+      }
+      if (split_runs) {
+        const std::vector<std::size_t> pieces = mine;
+        for (int r = 0; r < proofs::kSearchRuns; ++r) mine.push_back(add({Slot::search_run, p, r}, costs[p] / proofs::kSearchRuns, pieces));
+      }
       if (proved_.back()) {
         std::vector<std::size_t> of_step;
         for (std::size_t k = 0; k < steps_.size(); ++k) {
@@ -58,19 +78,7 @@ class Graph {
           for (const auto i : steps_[k].unless_sat_of) waits.push_back(of_step[i]);
           of_step.push_back(add({Slot::prover, p, static_cast<long>(k)}, 2 * costs[p], std::move(waits)));
         }
-        mine = of_step;
-      } else {
-        const proofs::Claim& c = plan.claim_of(plan.units()[p]);
-        const long points = proofs::baseline_points(c, job.options.budget);
-        for (long k = 0; k < sampling::pieces(c, job.options.budget); ++k) {
-          // A piece is expected to cost its share of the claim's points.
-          const long size = std::min(proofs::kBaselinePiece, points - k * proofs::kBaselinePiece);
-          mine.push_back(add({Slot::piece, p, k}, costs[p] * static_cast<double>(size) / static_cast<double>(points), {}));
-        }
-        if (split_runs) {
-          const std::vector<std::size_t> pieces = mine;
-          for (int r = 0; r < proofs::kSearchRuns; ++r) mine.push_back(add({Slot::search_run, p, r}, costs[p] / proofs::kSearchRuns, pieces));
-        }
+        mine.insert(mine.end(), of_step.begin(), of_step.end());
       }
       verdict_.push_back(add({Slot::verdict, p}, costs[p], std::move(mine)));
     }
@@ -123,7 +131,7 @@ class Graph {
   cluster::Units units;
 
  private:
-  static bool proves_some(const Job& job) { return job.kind == Kind::prove || (job.kind == Kind::verify && job.options.prove); }
+  static bool proves_some(const Job& job) { return job.kind == Kind::prove || job.options.proving != RunOptions::Proving::none; }
   static bool proves(const Job& job, const Plan::Unit& u) { return proves_some(job) && u.part != nullptr; }
 
   std::size_t add(Unit u, double cost, std::vector<std::size_t> after) {
@@ -162,12 +170,20 @@ Result execute(const Job& job, Checkpoint* checkpoint, std::atomic<bool>* interr
   // Under mpirun the NLopt runs are units too, unless --seconds limits the search as a whole.
   const bool split_runs = cluster::size() > 1 && o.method != proofs::Method::random && (!verify || o.seconds == 0);
   const bool search = o.method != proofs::Method::random;
+  // prove and verify --prove write the solver inputs and the proof store's entries (--out).
+  const bool writes_proofs = job.kind == Kind::prove || o.proving == RunOptions::Proving::full;
   const proofs::SearchOptions so{o.seed, o.budget, threads, verify ? o.seconds : 0, stop, verify && o.progress};
   proofs::ProveOptions po = o.prover;
   po.seed = o.seed, po.budget = o.budget, po.threads = threads;
 
-  Plan plan(job.items, pending);
-  Graph graph(plan, job, split_runs);
+  // verify and check read the proof store: each part's own stored entry, and the forms'
+  // (in the plan); verify --prove and prove prove live.
+  const proofs::ProofStore* store = job.kind != Kind::prove && o.proving != RunOptions::Proving::full && o.store ? o.store.get() : nullptr;
+  Plan plan(job.items, pending, store);
+  std::vector<proofs::ProofStore::Found> found;
+  if (store)
+    for (const auto& u : plan.units()) found.push_back(u.part ? store->lookup(*u.part) : proofs::ProofStore::Found{});
+  Graph graph(plan, job, split_runs, found);
   cluster::Units& units = graph.units;
   units.interrupt = verify ? interrupt : nullptr;
   units.work = [&](std::size_t u, const std::vector<Json>& inputs) -> Json {
@@ -185,6 +201,7 @@ Result execute(const Job& job, Checkpoint* checkpoint, std::atomic<bool>* interr
     const Graph::Inputs in = graph.split(u, inputs);
     proofs::Verdict v;
     std::vector<std::pair<std::string, std::string>> files;
+    std::vector<proofs::StoredProof> stored;
     auto nothing_judged = [&] {
       if (in.pieces.empty()) return true;
       const proofs::BaselinePiece first = sampling::pieces_of(c, {in.pieces.front()}).front();
@@ -197,17 +214,24 @@ Result execute(const Job& job, Checkpoint* checkpoint, std::atomic<bool>* interr
       v.interrupted = true;
       v.seed = o.seed;
       v.budget = o.budget;
-    } else if (graph.proved(g.of)) {
-      v = prove_units::verdict(*unit.part, po, in.answers, job.kind == Kind::prove ? &files : nullptr);
     } else {
       v = sampling::verdict(c, so, search, in.pieces, in.runs);
-      if (job.kind == Kind::prove) v.reason += "; not tried by a decision procedure: a C++ claim, not stated in the claim language";
+      if (graph.proved(g.of)) {
+        v = prove_units::verdict(*unit.part, po, in.answers, writes_proofs ? &files : nullptr, writes_proofs ? &stored : nullptr, &v);
+      } else {
+        if (job.kind == Kind::prove && !unit.part)
+          v.reason += "; not tried by a decision procedure: a C++ claim, not stated in the claim language";
+        if (store && unit.part) v = proofs::with_stored(*unit.part, std::move(v), *store, found[g.of]);
+      }
     }
     Json r = unit_result(plan.target_of(unit), c, v, waited_seconds(inputs) + since(start));
-    if (job.kind == Kind::prove) {
+    if (writes_proofs) {
       auto f = Json::array();
       for (auto& [name, content] : files) f.push_back({name, content});
       r["files"] = std::move(f);
+      auto p = Json::array();
+      for (const auto& x : stored) p.push_back(proofs::to_json(x));
+      r["stored"] = std::move(p);
     }
     return r;
   };
@@ -234,10 +258,16 @@ Result execute(const Job& job, Checkpoint* checkpoint, std::atomic<bool>* interr
     const auto it = resumed.find(job.items[k].claim->id);  // rebuilt and re-checked
     result.verdicts.push_back(it != resumed.end() ? it->second : plan.combined(k));
     result.files.push_back(it != resumed.end() ? std::vector<std::pair<std::string, std::string>>{} : plan.files(k));
+    result.stored.push_back(it != resumed.end() ? std::vector<proofs::StoredProof>{} : plan.stored(k));
   }
   run.seed = o.seed, run.budget = o.budget, run.threads = o.threads;
   run.method = job.kind == Kind::prove ? proofs::Method::prove : o.method;
-  run.prove = verify && o.prove;
+  run.prove = verify && o.proving == RunOptions::Proving::full;
+  run.no_prove = verify && o.proving == RunOptions::Proving::none;
+  const bool default_effort = job.kind != Kind::prove && o.prover.rlimit == kDefaultEffort;
+  // prove always proves: its effort is in its rerun whatever `proving` says (verify's switch).
+  const bool proving = job.kind == Kind::prove || o.proving != RunOptions::Proving::none;
+  run.effort = !proving || default_effort ? 0 : o.prover.rlimit;
   run.timeout = o.prover.timeout, run.backend = o.prover.backend;
   run.seconds = since(run_start);
   run.started = utc_now();

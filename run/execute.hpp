@@ -33,6 +33,7 @@ struct Result {
   bool coordinator = true;  // false on ranks other than 0, which hold nothing
   std::vector<Rebuilt> verdicts;  // by item
   std::vector<std::vector<std::pair<std::string, std::string>>> files;  // by item: solver inputs (prove)
+  std::vector<std::vector<proofs::StoredProof>> stored;                 // by item: proof-store entries (prove)
   reports::RunRecord record;  // for --out
 };
 

@@ -21,6 +21,11 @@ void check_seconds(double seconds) {
     fail("bad-usage", "--seconds", seconds_text(seconds), "out of range", "0 (no limit) <= S <= 1e6");
 }
 
+void check_effort(long rlimit) {
+  if (rlimit < 1 || rlimit > 4000000000L)
+    fail("bad-usage", "--prove-effort", std::to_string(rlimit), "out of range", "1 <= N <= 4000000000 (z3's rlimit)");
+}
+
 std::string seconds_text(double s) {
   char b[40];
   std::snprintf(b, sizeof b, "%.15g", s);

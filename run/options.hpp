@@ -6,7 +6,10 @@
 #include <cstdint>
 #include <string>
 
+#include <memory>
+
 #include "proofs/method.hpp"
+#include "proofs/proof_store.hpp"
 #include "proofs/prove.hpp"
 
 namespace stabgeom::run {
@@ -21,12 +24,28 @@ struct RunOptions {
   int threads = 0;                                  // search threads; 0: all cores (one per rank under MPI)
   double seconds = 0;                               // wall-clock limit per claim for the search (0: none)
   bool progress = false;                            // a live line on stderr
-  bool prove = false;                               // verify --prove: parts in the claim language go to the provers
-  proofs::ProveOptions prover;                      // timeout, back-end, portfolio (prove, verify --prove)
+  // Which parts in the claim language go to the decision procedures (verify, check FILE...;
+  // prove asks them always, with its portfolio): none; z3 under the resource limit
+  // prover.rlimit (the default of check and verify: deterministic); or the whole portfolio
+  // of prover.backend (verify --prove).
+  enum class Proving { none, effort, full };
+  Proving proving = Proving::none;
+  proofs::ProveOptions prover;                      // timeout, effort, back-end, portfolio
+  // verify: the proof store whose proofs count (the parts' own, and the fixed-degree forms');
+  // null: none.
+  std::shared_ptr<const proofs::ProofStore> store;
 };
+
+// The default --prove-effort of check and verify: z3's rlimit per encoding and part (about
+// a second of z3's work on this machine; the same answer on every machine).
+inline constexpr long kDefaultEffort = 1000000;
+// The default wall-clock cap of check and verify per encoding and part, in seconds: z3 does
+// not count every step of nlsat's algebra against its limit, and an attempt it cuts says so.
+inline constexpr double kDefaultCap = 2;
 
 // The ranges every command checks before any work: Error (bad-usage) naming the option.
 void check_budget(long budget);
+void check_effort(long rlimit);
 void check_threads(int threads);
 void check_seconds(double seconds);
 

@@ -3,6 +3,7 @@
 #include <numeric>
 
 #include "geom/error.hpp"
+#include "proofs/forms.hpp"
 #include "reports/text.hpp"
 #include "run/cluster.hpp"
 
@@ -72,7 +73,8 @@ Rebuilt received(const Item& item, const Json& unit) {
 
 Plan::Plan(const std::vector<Item>& items) : Plan(items, every(items.size())) {}
 
-Plan::Plan(const std::vector<Item>& items, const std::vector<std::uint64_t>& which) : items_(items) {
+Plan::Plan(const std::vector<Item>& items, const std::vector<std::uint64_t>& which, const proofs::ProofStore* store)
+    : items_(items), store_(store) {
   for (const auto k : which) {
     const Item& item = items[k];
     auto& mine = of_item_[k];
@@ -120,6 +122,7 @@ const Rebuilt& Plan::combined(std::size_t k) {
     r.verdict = proofs::judge_file_parts(
         *item.file, [&](const proofs::FileClaim::Part& p) { return parts.at(&p).verdict; }, r.claim);
   }
+  if (store_) r.verdict = proofs::with_forms(*item.claim, std::move(r.verdict), *store_);
   return combined_.emplace(k, std::move(r)).first->second;
 }
 
@@ -134,6 +137,14 @@ std::vector<std::pair<std::string, std::string>> Plan::files(std::size_t k) cons
     if (results_[u].contains("ok") && results_[u]["ok"].contains("files"))
       for (const auto& x : results_[u]["ok"]["files"]) f.push_back({x[0].get<std::string>(), x[1].get<std::string>()});
   return f;
+}
+
+std::vector<proofs::StoredProof> Plan::stored(std::size_t k) const {
+  std::vector<proofs::StoredProof> out;
+  for (const auto u : of_item_.at(k))
+    if (results_[u].contains("ok") && results_[u]["ok"].contains("stored"))
+      for (const auto& x : results_[u]["ok"]["stored"]) out.push_back(proofs::stored_proof_from_json(x));
+  return out;
 }
 
 std::vector<reports::RunRecord::Unit> Plan::unit_times() const {

@@ -14,6 +14,7 @@
 
 #include "proofs/claim.hpp"
 #include "proofs/claim_file.hpp"
+#include "proofs/proof_store.hpp"
 #include "proofs/verdict_json.hpp"
 #include "proofs/verify.hpp"
 #include "reports/report.hpp"
@@ -58,8 +59,10 @@ class Plan {
   };
 
   // The units of the claims which[0], which[1], ... of `items` (all of them without `which`).
+  // With `store`, each claim's combined verdict takes its fixed-degree forms' stored proofs
+  // (proofs::with_forms).
   explicit Plan(const std::vector<Item>& items);
-  Plan(const std::vector<Item>& items, const std::vector<std::uint64_t>& which);
+  Plan(const std::vector<Item>& items, const std::vector<std::uint64_t>& which, const proofs::ProofStore* store = nullptr);
 
   const std::vector<Unit>& units() const { return units_; }
   const std::vector<Item>& items() const { return items_; }
@@ -82,6 +85,8 @@ class Plan {
   Json entry(std::size_t k);
   // The files its units sent (the solver inputs of prove --out), in part order.
   std::vector<std::pair<std::string, std::string>> files(std::size_t k) const;
+  // The proof-store entries its units sent (prove), in part order.
+  std::vector<proofs::StoredProof> stored(std::size_t k) const;
   // The wall time of every unit that ran, for run.json.
   std::vector<reports::RunRecord::Unit> unit_times() const;
   // Rank 0, after the run: every unit's result, where finished() has not stored it.
@@ -89,6 +94,7 @@ class Plan {
 
  private:
   const std::vector<Item>& items_;
+  const proofs::ProofStore* store_ = nullptr;
   std::vector<Unit> units_;
   std::map<std::size_t, std::vector<std::size_t>> of_item_;
   std::vector<Json> results_;

@@ -1,8 +1,10 @@
 #include "run/prove_units.hpp"
 
 #include <cctype>
+#include <map>
 
 #include "geom/error.hpp"
+#include "proofs/digest.hpp"
 #include "run/cluster.hpp"
 
 namespace stabgeom::run::prove_units {
@@ -21,7 +23,8 @@ Json answer(const proofs::FileClaim::Part& part, const std::vector<proofs::Step>
 }
 
 proofs::Verdict verdict(const proofs::FileClaim::Part& part, const proofs::ProveOptions& po, const std::vector<Json>& answers,
-                        std::vector<std::pair<std::string, std::string>>* files) {
+                        std::vector<std::pair<std::string, std::string>>* files, std::vector<proofs::StoredProof>* stored,
+                        const proofs::Verdict* sampled) {
   std::vector<proofs::Answered> said;
   for (const auto& a : answers) {
     const Json& ok = cluster::raise(a);
@@ -30,15 +33,34 @@ proofs::Verdict verdict(const proofs::FileClaim::Part& part, const proofs::Prove
   std::vector<proofs::SolverInput> inputs;
   proofs::Verdict v;
   try {
-    v = proofs::conclude(part, po, said, &inputs);
+    v = proofs::conclude(part, po, said, &inputs, sampled);
   } catch (const proofs::Disagreement& d) {
     throw InternalError(std::string(d.what()) + "; both inputs are in " + proofs::save_disagreement(d));
   }
   if (!files) return v;
   const std::string& id = part.claim.id;
   const std::string what = id + (part.label.empty() ? "" : " (" + part.label + ")");
+  const bool proved = v.strength == proofs::Strength::proved && v.method == proofs::Method::prove;
+  const std::string winner = v.backend.rfind("qepcad", 0) == 0 ? "qepcad" : "smt2";
+  // z3's attempts that spent their whole resource limit, keyed like proofs: verify need not
+  // spend that effort on them again.
+  std::map<std::string, std::pair<long, double>> spent;  // by encoding: the rlimit spent, or the cap that cut it
+  for (const auto& a : said) {
+    if (a.attempt.answer != proofs::solve::Answer::unknown || !a.attempt.qepcad.empty()) continue;
+    const std::string e(proofs::solve::to_string(a.attempt.encoding));
+    if (a.attempt.cut) spent[e] = {0, po.timeout};
+    else if (po.rlimit > 0 && a.attempt.effort >= po.rlimit) spent[e] = {po.rlimit, 0};
+  }
   for (const auto& in : inputs) {
     const std::string stem = solver_input_stem(id, in.label) + "." + in.encoding;
+    const std::string file = "claims/" + stem + (in.format == "qepcad" ? ".qepcad" : ".smt2");
+    const std::string digest = proofs::sha256_digest(in.format == "smt2" ? proofs::solve::without_options(in.text) : in.text);
+    if (stored && proved && in.format == winner && in.encoding == v.encoding)
+      stored->push_back({id, part.label, "unsat", 0, 0, in.format, in.encoding, v.backend, digest, file, in.qepcad_cells, v.seconds,
+                         v.agreed});
+    else if (stored && !proved && in.format == "smt2" && spent.count(in.encoding))
+      stored->push_back({id, part.label, "unknown", spent[in.encoding].first, spent[in.encoding].second, in.format, in.encoding,
+                         proofs::solve::z3_version(), digest, file, 0, 0, {}});
     if (in.format == "qepcad") {
       // QEPCAD B reads no comments: its informal description (the first line) says what it is.
       const std::string name = stem + ".qepcad";

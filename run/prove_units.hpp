@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "proofs/proof_store.hpp"
 #include "proofs/prove.hpp"
 #include "proofs/verdict_json.hpp"
 
@@ -24,10 +25,14 @@ Json answer(const proofs::FileClaim::Part& part, const std::vector<proofs::Step>
 // The part's verdict from its steps' results (in step order), and, with `files`, the
 // solver inputs as report files (name, content): ID[.part].ENCODING.smt2 with the plain
 // z3 command in its first lines, ID[.part].lienard-chipart.qepcad with a .qepcad.sh
-// beside it. A disagreement of the back-ends is an InternalError naming the directory
-// where both inputs were saved.
+// beside it; then, for a proof, its proof-store entry (`stored`, keyed by the digest of
+// the input that decided it). A disagreement of the back-ends is an InternalError naming
+// the directory where both inputs were saved.
+// `sampled`: the part's sampling verdict, which cross-checks a proof and stands where no
+// answer decides.
 proofs::Verdict verdict(const proofs::FileClaim::Part& part, const proofs::ProveOptions& po, const std::vector<Json>& answers,
-                        std::vector<std::pair<std::string, std::string>>* files);
+                        std::vector<std::pair<std::string, std::string>>* files, std::vector<proofs::StoredProof>* stored,
+                        const proofs::Verdict* sampled);
 
 // The file stem of a part's solver inputs in a report's claims/ (what "z3 FILE" names):
 // "ID" or "ID.LABEL" with the label made a file-name piece, distinct per part:

@@ -47,6 +47,8 @@ Json piece(const proofs::Claim& c, long k, const proofs::VerifyOptions& o) {
   const long begin = k * proofs::kBaselinePiece, end = std::min(points, begin + proofs::kBaselinePiece);
   const proofs::BaselinePiece b = proofs::baseline_piece(c, o, begin, end);
   auto point = [](const std::optional<proofs::Point>& p) { return p ? proofs::point_json(*p) : Json(); };
+  auto degrees = Json::array();
+  for (const auto& d : b.by_degree) degrees.push_back({d.n, d.held, d.decided});
   return Json{{"begin", b.begin},
               {"instances", b.instances},
               {"hypothesis_held", b.hypothesis_held},
@@ -56,7 +58,8 @@ Json piece(const proofs::Claim& c, long k, const proofs::VerifyOptions& o) {
               {"first_decided", point(b.first_decided)},
               {"undecided_reason", b.undecided_reason},
               {"violated", point(b.violated)},
-              {"interrupted", b.interrupted}};
+              {"interrupted", b.interrupted},
+              {"by_degree", degrees}};
 }
 
 std::vector<proofs::BaselinePiece> pieces_of(const proofs::Claim& c, const std::vector<Json>& results) {
@@ -75,6 +78,7 @@ std::vector<proofs::BaselinePiece> pieces_of(const proofs::Claim& c, const std::
     b.undecided_reason = j.at("undecided_reason").get<std::string>();
     b.violated = point(j.at("violated"));
     b.interrupted = j.at("interrupted").get<bool>();
+    for (const auto& d : j.at("by_degree")) b.by_degree.push_back({d.at(0).get<long>(), d.at(1).get<long>(), d.at(2).get<long>()});
     v.push_back(std::move(b));
   }
   return v;

@@ -79,8 +79,11 @@ Claim make(const std::string& id, const std::string& source, const std::string& 
 }
 
 const bool registered =
-    register_claim(make("nik22.lemma3", kSourceA + ", §6, Lemma 3",
-                        "For n <= 6 the (a0, a1) stability region is a convex set.", 6)) &&
+    register_claim([] {
+      Claim c = make("nik22.lemma3", kSourceA + ", §6, Lemma 3", "For n <= 6 the (a0, a1) stability region is a convex set.", 6);
+      c.forms = {{"nik23.thm3_1.fixed-degree"}};  // at n = 3 ... 6, the degrees it covers
+      return c;
+    }()) &&
     register_claim(make("nik23.thm3_1", kSourceB1 + ", §3, Theorem 3.1, Conclusions",
                         "For every n the (a0, a1) stability region is a convex set.", 10));
 

@@ -514,7 +514,16 @@ TEST_CASE("stabgeom verify refutes with a certificate that check reproduces", "[
   CHECK(refuted["corrected_by"] == "nik22.n5.lemma2.corrected");
   const auto& confirmed = j["claims"][1];
   CHECK(confirmed["verdict"] == "confirmed");
-  CHECK(confirmed["strength"] == "argued");  // mu2: an argument in words, no program checked it
+  // mu2 (a data claim): proved by z3, the proof read from the committed store (whose input
+  // has the digest of the part's input now), or proved live within the default effort.
+  CHECK(confirmed["strength"] == "proved");
+  CHECK(confirmed["backend"].get<std::string>().rfind("z3 ", 0) == 0);
+  if (confirmed.contains("stored_proof")) {
+    CHECK(confirmed["stored_proof"]["rerun"].get<std::string>().rfind("z3 reports/generated/proofs/claims/", 0) == 0);
+    CHECK(confirmed["stored_proof"]["digest"].get<std::string>().rfind("sha256:", 0) == 0);
+  } else {
+    CHECK(confirmed["rlimit"].get<long>() > 0);
+  }
   // The re-check command, run as printed, reports the violation.
   const std::string cmd = refuted["certificate"]["recheck"];
   std::vector<std::string> args;
@@ -571,7 +580,7 @@ TEST_CASE("stabgeom verify --checkpoint resumes without changing the result", "[
   // Other options: refused, the checkpoint untouched.
   check_bad_input({"verify", "nik23.stodola", "--budget", "21", "--checkpoint", path},
                   "--checkpoint: the checkpoint was written with other options ({\"seed\":1,\"budget\":20,\"method\":"
-                  "\"search\"}) (read \"" + path + "\"; expected the same --seed, --budget and --method, or a new path) "
+                  "\"search\",\"prove_effort\":1000000}) (read \"" + path + "\"; expected the same --seed, --budget and --method, or a new path) "
                   "[bad-checkpoint]");
   {
     std::ofstream bad(path);
@@ -746,9 +755,13 @@ TEST_CASE("the verdict tables are the committed report's", "[cli][readme][report
 
 TEST_CASE("stabgeom check FILE judges claim files and exits by their expectations", "[cli][claim-files][exit-codes]") {
   const std::string dir = STABGEOM_EXAMPLES;
-  const auto ok = stabgeom_cli({"check", dir + "/n3_wedge.toml", dir + "/stodola_cubic.toml", "--budget", "20"});
+  const auto ok = stabgeom_cli({"check", dir + "/n3_wedge.toml", dir + "/stodola_cubic.toml", "--budget", "20", "--no-prove"});
   CHECK(ok.exit_code == 0);
   CHECK(ok.out.find("example.n3.wedge: confirmed (exact-instances) — as expected") != std::string::npos);
+  // By default the decision procedure is asked too, within its deterministic effort.
+  const auto proved = stabgeom_cli({"check", dir + "/n3_wedge.toml", "--budget", "20"});
+  CHECK(proved.exit_code == 0);
+  CHECK(proved.out.find("example.n3.wedge: confirmed (proved) — as expected") != std::string::npos);
   CHECK(ok.out.find("example.stodola.cubic: refuted — as expected") != std::string::npos);
   CHECK(ok.out.find("re-check: stabgeom check " + dir + "/stodola_cubic.toml --params ") != std::string::npos);
   auto write = [](const std::string& path, const std::string& text) {
@@ -761,8 +774,17 @@ TEST_CASE("stabgeom check FILE judges claim files and exits by their expectation
         "id = \"t.never\"\nexpect = \"confirmed\"\n" + body + "[claim]\nhypotheses = \"a > 2\"\nconclusion = \"stable\"\n");
   write("cli_bad.toml", "id = \"t.bad\"\n" + body + "[claim]\nconclusion = \"stabel\"\n");
   CHECK(stabgeom_cli({"check", "cli_expect_wrong.toml", "--budget", "10"}).exit_code == 1);   // refuted, expected confirmed
-  CHECK(stabgeom_cli({"check", "cli_expect_never.toml", "--budget", "10"}).exit_code == 3);   // inconclusive
-  CHECK(stabgeom_cli({"check", "cli_expect_never.toml", "cli_expect_wrong.toml", "--budget", "10"}).exit_code == 3);
+  // The hypothesis never holds: sampling cannot say more than inconclusive; z3 proves it (vacuously).
+  CHECK(stabgeom_cli({"check", "cli_expect_never.toml", "--budget", "10", "--no-prove"}).exit_code == 3);
+  CHECK(stabgeom_cli({"check", "cli_expect_never.toml", "cli_expect_wrong.toml", "--budget", "10", "--no-prove"}).exit_code == 3);
+  CHECK(stabgeom_cli({"check", "cli_expect_never.toml", "--budget", "10"}).exit_code == 0);
+  // --expect VERDICT overrides the files' expectation (docs/ci.md: a user's CI job).
+  CHECK(stabgeom_cli({"check", "cli_expect_wrong.toml", "--budget", "10", "--expect", "refuted"}).exit_code == 0);
+  CHECK(stabgeom_cli({"check", dir + "/n3_wedge.toml", "--budget", "10", "--expect", "confirmed"}).exit_code == 0);
+  CHECK(stabgeom_cli({"check", dir + "/n3_wedge.toml", "--budget", "10", "--expect", "refuted"}).exit_code == 1);
+  check_bad_input({"check", dir + "/n3_wedge.toml", "--expect", "holds"},
+                  "--expect: no such verdict for claim files (read \"holds\"; expected confirmed, refuted or inconclusive "
+                  "(holds and violated are for --params)) [bad-usage]");
   const auto bad = stabgeom_cli({"check", dir + "/n3_wedge.toml", "cli_bad.toml"});
   CHECK(bad.exit_code == 2);
   CHECK(bad.out.empty());  // nothing is run when one file is bad

@@ -69,6 +69,16 @@ std::string without_times(std::string s) {
   return std::regex_replace(s, std::regex(R"([0-9]+\.[0-9]+ s\b)"), "T s");
 }
 
+// A resumed run's output without the lines that mark a verdict as read from the checkpoint
+// (the one thing a resume adds to the bytes of an uninterrupted run).
+std::string without_resumed(const std::string& s) {
+  std::string out;
+  std::istringstream in(s);
+  for (std::string line; std::getline(in, line);)
+    if (line.find("resumed from the checkpoint") == std::string::npos) out += line + "\n";
+  return out;
+}
+
 // Built-in claims (data claims in parts, C++ claims, a refuted one) and two claim files:
 // eight units of a few hundred milliseconds at this budget.
 const std::string kVerify = std::string("verify nik23.stodola nik22.n5.mu2 nik22.lemma3 nik23.stodola.corrected ") +
@@ -151,11 +161,11 @@ TEST_CASE("a rank killed mid-run loses only its unit: the resumed run prints the
   if (done.empty()) WARN("rank 2 died before any claim was finished");
   const RunResult resumed = sh(s, with_ranks(3, kVerify + " --checkpoint cp.json"));
   CHECK(resumed.exit_code == 0);
-  CHECK(resumed.out == plain.out);
+  CHECK(without_resumed(resumed.out) == plain.out);
   CHECK(nlohmann::json::parse(slurp(s / "cp.json"))["done"].size() == 8);
   // The checkpoint of a cluster run is an ordinary one: a plain process resumes from it.
   const RunResult alone = sh(s, with_ranks(0, kVerify + " --checkpoint cp.json"));
-  CHECK(alone.out == plain.out);
+  CHECK(without_resumed(alone.out) == plain.out);
 }
 
 TEST_CASE("SIGTERM to every rank, as a scheduler sends it, stops cleanly with whole output and a usable checkpoint", "[mpi]") {
@@ -165,7 +175,7 @@ TEST_CASE("SIGTERM to every rank, as a scheduler sends it, stops cleanly with wh
   const std::string args = "verify nik22.lemma3 gk23.radial.time-constant --budget 100000 --checkpoint cp.json";
   const RunResult r = sh(s, with_ranks(2, args) + " & pid=$!; i=0; while [ ! -s cp.json ] && [ $i -lt 600 ]; do sleep 0.1; i=$((i+1)); done; " +
                                 "pkill -TERM -P $pid; wait $pid");
-  CHECK(r.exit_code == 0);
+  CHECK(r.exit_code == 143);  // stopped by SIGTERM (docs/errors.md), the verdicts so far printed
   CHECK(r.out.find("gk23.radial.time-constant: ") != std::string::npos);
   CHECK(r.out.find("nik22.lemma3: ") != std::string::npos);
   CHECK(r.out.find("interrupted") != std::string::npos);

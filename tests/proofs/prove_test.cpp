@@ -67,7 +67,7 @@ class Liar final : public proofs::Prover {
   std::string backend() const override { return std::string(kind_) + " (lying)"; }
   std::string_view kind() const override { return kind_; }
   solve::Encoding encoding() const override { return solve::Encoding::lienard_chipart; }
-  solve::Attempt answer(const proofs::FileClaim::Part&, double) const override {
+  solve::Attempt answer(const proofs::FileClaim::Part&, const proofs::Budget&) const override {
     solve::Attempt a;
     a.answer = answer_;
     (kind_ == "qepcad" ? a.qepcad : a.smt2) = "(the liar's input)";
@@ -181,7 +181,7 @@ TEST_CASE("a disagreement between the encodings is an internal error", "[proofs]
   o.strategy = proofs::Strategy::race(
       {ask(std::make_shared<Liar>(solve::Answer::unsat, "z3")), ask(proofs::z3_prover(solve::Encoding::routh))});
   // The decision says so with both inputs, and writes nothing.
-  const auto steps = proofs::steps(*o.strategy, o.timeout);
+  const auto steps = proofs::steps(*o.strategy, proofs::budget_of(o));
   std::vector<proofs::Answered> answers;
   for (const auto& step : steps) answers.push_back(proofs::ask(part, step));
   try {
@@ -215,10 +215,10 @@ TEST_CASE("a strategy is flattened into steps with their guards and time limits"
   const auto routh = ask(proofs::z3_prover(solve::Encoding::routh));
   const auto qe = ask(proofs::qepcad_prover());
   const auto steps = proofs::steps(
-      proofs::Strategy::unless_sat(proofs::Strategy::race({lc, proofs::Strategy::try_for(routh, 5)}), qe), 20);
+      proofs::Strategy::unless_sat(proofs::Strategy::race({lc, proofs::Strategy::try_for(routh, 5)}), qe), {20});
   REQUIRE(steps.size() == 3);
-  CHECK(steps[0].timeout == 20);
-  CHECK(steps[1].timeout == 5);
+  CHECK(steps[0].budget.seconds == 20);
+  CHECK(steps[1].budget.seconds == 5);
   CHECK(steps[1].prover->encoding() == solve::Encoding::routh);
   CHECK(steps[0].unless_sat_of.empty());
   CHECK(steps[2].unless_sat_of == std::vector<std::size_t>{0, 1});
@@ -232,9 +232,9 @@ TEST_CASE("a strategy is flattened into steps with their guards and time limits"
   said[1]->attempt.answer = solve::Answer::sat;
   CHECK_FALSE(proofs::asked(steps[2], said));
   // The default portfolio is that shape, and --backend picks from it.
-  CHECK(proofs::steps(proofs::portfolio(proofs::Backend::all), 20).size() == 3);
-  CHECK(proofs::steps(proofs::portfolio(proofs::Backend::z3), 20).size() == 2);
-  CHECK(proofs::steps(proofs::portfolio(proofs::Backend::qepcad), 20).front().prover->kind() == "qepcad");
+  CHECK(proofs::steps(proofs::portfolio(proofs::Backend::all), {20}).size() == 3);
+  CHECK(proofs::steps(proofs::portfolio(proofs::Backend::z3), {20}).size() == 2);
+  CHECK(proofs::steps(proofs::portfolio(proofs::Backend::qepcad), {20}).front().prover->kind() == "qepcad");
 }
 
 TEST_CASE("QEPCAD B re-checks Z3's proofs and decides alone", "[proofs][prove][qepcad]") {

@@ -14,7 +14,9 @@ if(NOT STABGEOM_SANITIZE)
   add_executable(witness_test witness_test.cpp)
   target_link_libraries(witness_test PRIVATE stabgeom_test_main nlohmann_json::nlohmann_json stabgeom_warnings)
   target_compile_definitions(witness_test PRIVATE STABGEOM_EXE="$<TARGET_FILE:stabgeom>"
-                             STABGEOM_REPORTS="${PROJECT_SOURCE_DIR}/reports/generated/catalogue")
+                             STABGEOM_REPORTS="${PROJECT_SOURCE_DIR}/reports/generated/catalogue"
+                             STABGEOM_PROOFS="${PROJECT_SOURCE_DIR}/reports/generated/proofs"
+                             STABGEOM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(witness_test stabgeom)
   catch_discover_tests(witness_test EXTRA_ARGS --warn NoAssertions PROPERTIES LABELS report TIMEOUT 1200)
 endif()
@@ -22,3 +24,7 @@ endif()
 add_executable(svg_test svg_test.cpp)
 target_link_libraries(svg_test PRIVATE stabgeom_test_main stabgeom_reports stabgeom_warnings)
 catch_discover_tests(svg_test EXTRA_ARGS --warn NoAssertions)
+# The claim language's region predicates against region --json (cheap: small grids).
+add_executable(region_predicates_test region_predicates_test.cpp)
+target_link_libraries(region_predicates_test PRIVATE stabgeom_test_main stabgeom_reports stabgeom_warnings)
+catch_discover_tests(region_predicates_test EXTRA_ARGS --warn NoAssertions)

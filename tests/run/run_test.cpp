@@ -8,6 +8,9 @@
 
 #include "geom/error.hpp"
 #include "proofs/claim_file.hpp"
+#include "proofs/digest.hpp"
+#include "proofs/forms.hpp"
+#include "proofs/proof_store.hpp"
 #include "proofs/search.hpp"
 #include "proofs/verdict_json.hpp"
 #include "reports/text.hpp"
@@ -99,10 +102,16 @@ TEST_CASE("a checkpoint resumes a run with the same verdicts and judges nothing 
   run::Checkpoint second(s / "cp.json", job.options);
   const run::Result b = run::execute(job, &second, nullptr);
   CHECK(b.record.units.empty());
-  CHECK(jsons(a) == jsons(b));
+  // Each is marked as resumed, with the file; without the mark, the same verdict.
+  run::Result unmarked = b;
+  for (auto& v : unmarked.verdicts) {
+    CHECK(v.verdict.resumed_from == s / "cp.json");
+    v.verdict.resumed_from.clear();
+  }
+  CHECK(jsons(a) == jsons(unmarked));
   for (std::size_t k = 0; k < 3; ++k)
     CHECK(stabgeom::reports::verdict_text(*a.verdicts[k].claim, a.verdicts[k].verdict) ==
-          stabgeom::reports::verdict_text(*b.verdicts[k].claim, b.verdicts[k].verdict));
+          stabgeom::reports::verdict_text(*unmarked.verdicts[k].claim, unmarked.verdicts[k].verdict));
   // Other options: refused, not mixed in.
   run::Job other = job;
   other.options.budget = 21;
@@ -158,4 +167,85 @@ TEST_CASE("units merged in any order give a plain run's verdict", "[run][merge]"
   run::Job job = small_job(items);
   const run::Result r = run::execute(job, nullptr, nullptr);
   CHECK(jsons(r).front() == proofs::to_json(*worst, plain));
+}
+
+TEST_CASE("every entry of the committed proof store has the digest of its part's input now", "[run][store]") {
+  // reports/generated/proofs is the catalogue's store: regenerated with the code
+  // (tools/prove_catalogue.sh), every entry must match, or verify would not use it.
+  const auto store = proofs::ProofStore::load(STABGEOM_PROOFS, "reports/generated/proofs", "test");
+  CHECK(store.problems().empty());
+  for (const auto& problem : store.problems()) INFO(problem);
+  int matched = 0;
+  for (const auto& p : store.proofs()) {
+    INFO(p.claim << " (" << p.part << "): " << p.file);
+    const proofs::Claim* c = proofs::find_claim(p.claim);
+    REQUIRE(c);
+    REQUIRE(c->parts);
+    const proofs::FileClaim::Part* part = nullptr;
+    for (const auto& inst : c->parts->instances)
+      for (const auto& x : inst.parts)
+        if (x.label == p.part) part = &x;
+    REQUIRE(part);
+    const auto found = store.lookup(*part);
+    using Status = proofs::ProofStore::Found::Status;
+    // A proof is found as one; an entry z3 left undecided is never taken for a proof, and
+    // is current (neither stale nor broken).
+    if (p.answer == "unsat") CHECK(found.status == Status::proved);
+    else CHECK((found.status == Status::undecided || found.status == Status::none || found.status == Status::proved));
+    // The file is that input, after the comment lines that say how to rerun it.
+    std::string why;
+    const std::string input = proofs::solver_input(*part, p.format, p.encoding, why);
+    const std::string file = slurp(std::string(STABGEOM_PROOFS) + "/" + p.file);
+    REQUIRE(file.size() >= input.size());
+    CHECK(file.compare(file.size() - input.size(), input.size(), input) == 0);
+    matched += found.status == proofs::ProofStore::Found::Status::proved;
+  }
+  CHECK(matched >= 50);
+}
+
+TEST_CASE("a store entry that is stale, malformed or missing its file is never a proof", "[run][store]") {
+  Scratch s("run_store");
+  const proofs::Claim* stodola = proofs::find_claim("nik23.stodola.corrected");
+  REQUIRE(stodola);
+  const auto& part = stodola->parts->instances.front().parts.front();  // n = 1
+  std::string why;
+  const std::string input = proofs::solver_input(part, "smt2", "routh", why);
+  REQUIRE_FALSE(input.empty());
+  std::filesystem::create_directories(s / "claims");
+  spit(s / "claims/n1.smt2", input);
+  auto entry = [&](const std::string& digest, const std::string& file) {
+    proofs::StoredProof p;
+    p.claim = "nik23.stodola.corrected", p.part = part.label, p.format = "smt2", p.encoding = "routh", p.backend = "z3 4.8.12";
+    p.digest = digest, p.file = file, p.seconds = 0.1;
+    return proofs::to_json(p);
+  };
+  auto with = [&](std::vector<Json> entries) {
+    spit(s / "store.json", Json{{"schema", "stabgeom-proof-store/1"}, {"proofs", entries}}.dump());
+    return proofs::ProofStore::load(s.dir.string(), "store", "--store");
+  };
+  using Status = proofs::ProofStore::Found::Status;
+  CHECK(with({entry(proofs::sha256_digest(input), "claims/n1.smt2")}).lookup(part).status == Status::proved);
+  CHECK(with({entry(proofs::sha256_digest(input + " "), "claims/n1.smt2")}).lookup(part).status == Status::stale);
+  const auto missing = with({entry(proofs::sha256_digest(input), "claims/gone.smt2")});
+  CHECK(missing.lookup(part).status == Status::broken);
+  CHECK(missing.problems().front().find("is missing") != std::string::npos);
+  auto bad = entry(proofs::sha256_digest(input), "claims/n1.smt2");
+  bad["format"] = "cvc5";
+  const auto malformed = with({bad});
+  CHECK(malformed.lookup(part).status == Status::broken);
+  CHECK(malformed.proofs().empty());
+  // A verdict takes only a proof that matches; a stale one is said, not used.
+  proofs::Verdict sampled;
+  sampled.id = part.claim.id, sampled.verdict = proofs::Outcome::confirmed, sampled.strength = proofs::Strength::exact_instances;
+  sampled.reason = "sampled";
+  const auto proved = proofs::with_stored_proof(part, sampled, with({entry(proofs::sha256_digest(input), "claims/n1.smt2")}));
+  CHECK(proved.strength == proofs::Strength::proved);
+  REQUIRE(proved.stored);
+  CHECK(proved.stored->rerun == "z3 store/claims/n1.smt2");
+  const auto stale = proofs::with_stored_proof(part, sampled, with({entry(proofs::sha256_digest("x"), "claims/n1.smt2")}));
+  CHECK(stale.strength == proofs::Strength::exact_instances);
+  CHECK(stale.reason.find("stale") != std::string::npos);
+  // A directory that holds no store is bad input.
+  std::filesystem::remove(s / "store.json");
+  CHECK_THROWS_WITH(proofs::ProofStore::load(s.dir.string(), "store", "--store"), Catch::Contains("[bad-store]"));
 }

@@ -1,0 +1,144 @@
+#include "proofs/forms.hpp"
+
+#include <algorithm>
+
+#include "geom/error.hpp"
+#include "proofs/claim_file.hpp"
+
+namespace stabgeom::proofs {
+namespace {
+
+std::string joined(const std::vector<std::string>& v) {
+  std::string out;
+  for (const auto& x : v) out += (out.empty() ? "" : ", ") + x;
+  return out;
+}
+
+// A form's proof of its claim at one degree: every part of the form at that degree proved
+// by the store.
+struct FormProof {
+  long n = 0;
+  std::string via, backend;
+  double seconds = 0;
+};
+
+// The degree of a form's instance: its one family's value, or the degree a form without
+// families is stated at (FileClaim::degree).
+std::optional<long> degree_of(const FileClaim& form, const FileClaim::Instance& inst) {
+  if (inst.families.size() == 1) return inst.families.front().second;
+  if (inst.families.empty()) return form.degree;
+  return std::nullopt;
+}
+
+std::vector<FormProof> form_proofs(const Claim& claim, const ProofStore& store, std::vector<long>& degrees) {
+  std::vector<FormProof> out;
+  const std::optional<std::size_t> own = degree_parameter(claim);
+  for (const Form& form : claim.forms) {
+    const Claim* f = find_claim(form.id);
+    STABGEOM_CHECK(f && f->parts, claim.id + " names a form " + form.id + " that is no data claim of the catalogue");
+    for (const auto& inst : f->parts->instances) {
+      const std::optional<long> n = degree_of(*f->parts, inst);
+      STABGEOM_CHECK(n.has_value(), claim.id + "'s form " + form.id + " has no one degree per instance");
+      if (!form.degrees.empty() && std::find(form.degrees.begin(), form.degrees.end(), *n) == form.degrees.end()) continue;
+      if (own && (Q(*n) < claim.parameters[*own].lo || Q(*n) > claim.parameters[*own].hi)) continue;
+      degrees.push_back(*n);
+      FormProof p{*n, form.id, "", 0};
+      bool proved = !inst.parts.empty();
+      for (const auto& part : inst.parts) {
+        const ProofStore::Found found = store.lookup(part);
+        proved = proved && found.status == ProofStore::Found::Status::proved;
+        if (!proved) break;
+        if (p.backend.empty()) p.backend = found.proof->backend;
+        p.seconds += found.proof->seconds;
+      }
+      if (proved) out.push_back(p);
+    }
+  }
+  std::sort(degrees.begin(), degrees.end());
+  degrees.erase(std::unique(degrees.begin(), degrees.end()), degrees.end());
+  return out;
+}
+
+}  // namespace
+
+Verdict with_forms(const Claim& claim, Verdict own, const ProofStore& store) {
+  if (claim.forms.empty() || own.interrupted) return own;
+  std::vector<long> form_degrees;
+  const std::vector<FormProof> proofs = form_proofs(claim, store, form_degrees);
+  if (proofs.empty()) return own;
+  std::vector<DegreeVerdict> degrees = degrees_of(own);
+  if (degrees.empty())  // a claim of fixed degree: its whole verdict is its verdict at each of the forms' degrees
+    for (const long n : form_degrees)
+      degrees.push_back({n, own.verdict, own.strength, own.backend, own.seconds, "",
+                         own.strength == Strength::exact_instances ? own.decided : 0,
+                         own.certificate ? own.certificate->recheck : ""});
+  bool changed = false;
+  for (const FormProof& p : proofs) {
+    const auto d = std::find_if(degrees.begin(), degrees.end(), [&](const DegreeVerdict& x) { return x.n == p.n; });
+    // A refutation stands (a form holds in its own box; a counterexample may lie outside),
+    // and so does a proof of the claim's own.
+    if (d == degrees.end() || d->verdict == Outcome::refuted || (d->strength == Strength::proved && d->via.empty())) continue;
+    *d = DegreeVerdict{p.n, Outcome::confirmed, Strength::proved, p.backend, p.seconds, p.via, 0, ""};
+    changed = true;
+  }
+  if (!changed) return own;
+  own.degrees = degrees;
+  const std::string summary = degree_summary(own);
+  if (own.verdict == Outcome::refuted) {
+    own.reason += "; by degree: " + summary;
+    return own;
+  }
+  const auto worst = *std::min_element(degrees.begin(), degrees.end(), [](const DegreeVerdict& a, const DegreeVerdict& b) {
+    return badness(a.verdict, a.strength) < badness(b.verdict, b.strength);
+  });
+  own.verdict = worst.verdict;
+  own.strength = worst.strength;
+  if (own.strength == Strength::proved) {
+    own.backend = worst.backend;
+    own.seconds = worst.seconds;
+  }
+  own.reason = summary + "; each form's proof holds in the form's own parameter box (its reading says which); " +
+               "the claim's own evidence: " + own.reason;
+  return own;
+}
+
+Verdict with_stored_proof(const FileClaim::Part& part, Verdict v, const ProofStore& store) {
+  return with_stored(part, std::move(v), store, store.lookup(part));
+}
+
+Verdict with_stored(const FileClaim::Part& part, Verdict v, const ProofStore& store, const ProofStore::Found& found) {
+  if (v.interrupted) return v;
+  switch (found.status) {
+    case ProofStore::Found::Status::none: return v;
+    case ProofStore::Found::Status::stale:
+    case ProofStore::Found::Status::broken: v.reason += "; " + found.note + " (not used)"; return v;
+    case ProofStore::Found::Status::undecided:
+      v.reason += "; z3 did not decide it in either encoding within " +
+                  (found.effort > 0 ? "rlimit " + std::to_string(found.effort)
+                                    : std::to_string(static_cast<long>(found.seconds)) + " s") +
+                  " (the proof store, on the part's input now): not asked again at that effort or less";
+      return v;
+    case ProofStore::Found::Status::proved: break;
+  }
+  const StoredProof& p = *found.proof;
+  const std::string what = part.claim.id + (part.label.empty() ? "" : " (" + part.label + ")");
+  if (v.verdict == Outcome::refuted)
+    throw InternalError("the stored proof " + store.path_of(p) + " of " + what + " is contradicted by a certified counterexample (" +
+                        v.certificate->recheck + ")");
+  const std::string sampled = v.reason;
+  v.verdict = Outcome::confirmed;
+  v.strength = Strength::proved;
+  v.backend = p.backend;
+  v.encoding = p.encoding;
+  v.seconds = p.seconds;
+  v.agreed = p.agreed;
+  v.confirmation = p.agreed.empty() ? "" : "re-checked by " + joined(p.agreed);
+  v.stored = StoredRef{store.path_of(p), p.digest, store.rerun(p)};
+  v.reason = p.backend + " proved it: the negation (some point of the box satisfies the hypotheses and violates the "
+             "conclusion) is unsatisfiable in the " + p.encoding + " encoding; a stored proof, whose input " + store.path_of(p) +
+             " has the digest of the part's input now (rerun without stabgeom: " + v.stored->rerun + ")" +
+             (v.confirmation.empty() ? "" : "; " + v.confirmation) + "; the sampling cross-checked it: " + sampled;
+  return v;
+}
+
+}  // namespace stabgeom::proofs
