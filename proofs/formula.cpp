@@ -503,6 +503,7 @@ void resolve_name(Node& n, Scope& scope) {
 }
 
 void resolve_call_plain(Node& n, Scope& scope);
+std::optional<Q> constant_value(const Node& n);
 
 void resolve_call(Node& n, Scope& scope) {
   const Builtin* b = builtin(n.name);
@@ -524,6 +525,18 @@ void resolve_call(Node& n, Scope& scope) {
     need(a, Type::scalar, "the argument of " + gamma.name);
   }
   gamma.type = Type::scalar;
+  // A Γ of constants is checked now, at load (sector(-1), disc(0, 0)); one that depends on
+  // parameters is checked where it is evaluated.
+  std::vector<Q> values;
+  for (const Node& a : gamma.args)
+    if (const auto v = constant_value(a)) values.push_back(*v);
+  if (values.size() == gamma.args.size())
+    if (const std::string why = geom::root_region_named(gamma.name)->invalid(values); !why.empty()) {
+      std::string usage = gamma.name + "(";
+      for (std::size_t k = 0; k < params.size(); ++k) usage += (k ? ", " : "") + std::string(params[k]);
+      problem(gamma.pos, "an invalid root region: " + why,
+              usage + ") with " + std::string(geom::root_region_named(gamma.name)->condition()));
+    }
   resolve_call_plain(n, scope);
   n.args.push_back(std::move(gamma));
 }

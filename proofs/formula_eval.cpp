@@ -11,6 +11,7 @@
 #include "geom/hurwitz.hpp"
 #include "geom/region.hpp"
 #include "geom/roots.hpp"
+#include "geom/stop.hpp"
 
 namespace stabgeom::proofs::formula {
 namespace {
@@ -52,11 +53,13 @@ std::vector<T> multiply(const std::vector<T>& a, const std::vector<T>& b) {
     else return {std::numeric_limits<double>::quiet_NaN()};
   }
   std::vector<T> c(a.size() + b.size() - 1, T(0));
-  for (std::size_t i = 0; i < a.size(); ++i)
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if constexpr (std::is_same_v<T, Q>) poll_stop();
     for (std::size_t j = 0; j < b.size(); ++j) {
       c[i + j] += a[i] * b[j];
       if constexpr (std::is_same_v<T, Q>) bounded(c[i + j]);
     }
+  }
   trim(c);
   return c;
 }
@@ -293,6 +296,15 @@ std::vector<Q> Exact::polynomial_of_slot(std::size_t slot) {
   return p;
 }
 
+std::optional<Q> Exact::exact_scalar(const Node& n) {
+  try {
+    const Enclosure e = scalar(n);
+    if (e.exact()) return e.lo;
+  } catch (const Undecided&) {
+  }
+  return std::nullopt;
+}
+
 std::vector<Q> Exact::polynomial(const Node& n) {
   if (n.type != Type::polynomial) {
     const Enclosure e = scalar(n);
@@ -526,7 +538,8 @@ Truth Exact::call_truth(const Node& n) {
       }
       const PlaneRegion& r = *found;
       if (n.builtin == B::region_empty) return proofs::truth(r.topology.empty);
-      if (n.builtin == B::region_bounded) return proofs::truth(!r.topology.empty && !r.topology.unbounded);
+      // The empty set is bounded and convex, as `stabgeom region --json` says (docs/claim-language.md).
+      if (n.builtin == B::region_bounded) return proofs::truth(!r.topology.unbounded);
       return r.topology.empty ? Truth::yes : r.convexity.convex;  // region_convex
     }
     case B::none: case B::rhp_roots: case B::axis_roots: case B::lhp_roots: case B::degree: case B::diff: case B::coeff:

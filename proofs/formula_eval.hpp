@@ -58,6 +58,8 @@ class Exact {
   Truth truth(const Node& n);
   long integer_value(const Node& n) { return integer(n); }
   std::vector<Q> polynomial(const Node& n);  // ascending, trimmed
+  // A scalar's exact value; nullopt where only an enclosure knows it (a region's extreme).
+  std::optional<Q> exact_scalar(const Node& n);
   const std::vector<Witness>& witnesses() const { return witnesses_; }
   // The section of the region predicates that were evaluated (for the plot), if any.
   const std::optional<geom::Section>& plotted() const { return plotted_; }

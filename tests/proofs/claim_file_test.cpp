@@ -42,9 +42,9 @@ std::string error_of(const std::string& text) {
   return "no error";
 }
 
-std::vector<std::string> example_files() {
+std::vector<std::string> example_files(const std::string& dir = STABGEOM_EXAMPLES) {
   std::vector<std::string> files;
-  for (const auto& e : std::filesystem::directory_iterator(STABGEOM_EXAMPLES))
+  for (const auto& e : std::filesystem::directory_iterator(dir))
     if (e.path().extension() == ".toml") files.push_back(e.path().string());
   std::sort(files.begin(), files.end());
   return files;
@@ -89,6 +89,27 @@ TEST_CASE("every example claim file gets the verdict it expects", "[proofs][clai
     }
   }
   CHECK(refuted >= 5);  // true and false ones
+}
+
+TEST_CASE("the near-miss claim files get their verdicts by sampling alone", "[proofs][claim-files][samplers]") {
+  // examples/near-misses: true theorems and their near-misses (a condition dropped, a strict
+  // inequality made non-strict), their truths derived by hand in each file. Without any
+  // prover: the false ones are refuted by the boundary draws, at the default budget.
+  const auto files = proofs::load_claim_files(example_files(std::string(STABGEOM_EXAMPLES) + "/near-misses"));
+  REQUIRE(files.size() >= 20);
+  int refuted = 0, confirmed = 0;
+  for (const auto& f : files) {
+    INFO(f.path);
+    REQUIRE(f.expect);
+    const long budget = *f.expect == proofs::Outcome::confirmed ? stabgeom::test::scaled(200, 40) : 200;
+    const proofs::Claim* worst = nullptr;
+    const auto v = judged(f, budget, worst);
+    CHECK(v.verdict == *f.expect);
+    if (v.certificate) CHECK(worst->evaluate(v.certificate->point).violated());
+    (*f.expect == proofs::Outcome::refuted ? refuted : confirmed) += 1;
+  }
+  CHECK(refuted >= 10);
+  CHECK(confirmed >= 10);
 }
 
 TEST_CASE("claim files that restate catalogue claims get the built-in verdicts", "[proofs][claim-files]") {
@@ -302,6 +323,12 @@ conclusion = "CONCLUSION"
   CHECK(error_of(file(quadratic, "region_empty(P, sector())")) ==
         "t.toml:10:31: sector with 0 arguments (read \"region_empty(P, sector())\"; expected sector(MU)) [bad-claim-file]");
   CHECK(error_of(file(quadratic, "stable(sector(c))")).find("no function \"sector\"") != std::string::npos);
+  // A Γ of constants is checked when the file loads, with the place.
+  CHECK(error_of(file(quadratic, "region_empty(P, sector(-1))")) ==
+        "t.toml:10:31: an invalid root region: the sector's slope MU must be positive (read \"region_empty(P, "
+        "sector(-1))\"; expected sector(MU) with MU > 0) [bad-claim-file]");
+  CHECK(error_of(file(quadratic, "region_convex(P, disc(0, 1 - 1))")).find("10:32: an invalid root region: the disc's radius") !=
+        std::string::npos);
   try {
     truth(quadratic, "region_empty(P, sector(c - 1))", "c=1/2");
     FAIL("a negative slope was accepted");
