@@ -15,6 +15,7 @@ option(STABGEOM_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(STABGEOM_BUILD_FUZZ "Build the libFuzzer targets (clang only; see fuzz/)" OFF)
 option(STABGEOM_UNITY_BUILD "Compile the built-in catalogue and each test program as one unit (CPU: about a third)" ON)
 option(STABGEOM_ASSERTIONS "Keep assertions (CGAL's, Boost's, assert()) in Release builds; tools/test.sh's tree has them" OFF)
+option(STABGEOM_BUILD_PYTHON "Build the Python module (pybind11; python/), where pybind11 and Python's headers are found" ON)
 set(STABGEOM_SANITIZE "" CACHE STRING
     "Comma-separated sanitizers for every target, e.g. address,undefined")
 
@@ -57,6 +58,16 @@ if(STABGEOM_SANITIZE MATCHES "address")
   set(STABGEOM_LSAN_STARTUP ${PROJECT_SOURCE_DIR}/tools/lsan_startup.cpp)
 endif()
 
+# The Python module links the libraries into a shared object: they are compiled
+# position-independent (as Debian's default PIE executables nearly are). Not under the
+# sanitizers, which would need the interpreter preloaded with them.
+if(STABGEOM_SANITIZE)
+  set(STABGEOM_BUILD_PYTHON OFF)
+endif()
+if(STABGEOM_BUILD_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
+
 include(cmake/Dependencies.cmake)
 include(cmake/Version.cmake)
 
@@ -75,6 +86,10 @@ add_subdirectory(reports)
 add_subdirectory(run)
 add_subdirectory(cli)
 add_subdirectory(tools)
+if(STABGEOM_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
+include(cmake/Install.cmake)
 
 if(STABGEOM_BUILD_TESTS)
   enable_testing()

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "geom/error.hpp"
+#include "geom/stop.hpp"
 
 namespace stabgeom::geom {
 namespace {
@@ -18,16 +19,61 @@ Q round_to(double v, int bits) {
   return q;
 }
 
-// A window around the witnesses and the curve's special points.
+// 2^(j/4) for j = 0 ... 3, rounded to rationals (a sampling grid, not a value that decides).
+const Q kQuarterPowers[4] = {fraction(1, 1), fraction(1189207, 1000000), fraction(1414214, 1000000), fraction(1681793, 1000000)};
+
+// A window around the region's finite features: the witnesses of its components, the
+// curve's special points (axis crossings, tangencies) and its start, and where the curve
+// bends nearest the origin. The special points include the ends of isolating intervals
+// around poles, where the curve runs off to its asymptotes, and an unbounded component's
+// witness may lie far out: a feature farther out than kFar times the bend's size (or,
+// without a curve, the median feature's) is left out, so that an unbounded region is
+// framed where it bends, not at its asymptotes (issue 41).
 Box view_of(const RegionTopology& t, const DDecomposition& dd) {
-  std::vector<PointQ> pts = t.component_witnesses;
+  const auto size = [](const PointQ& p) { return std::max(std::fabs(to_double(p.first)), std::fabs(to_double(p.second))); };
+  std::vector<PointQ> features = t.component_witnesses;
   if (dd.has_curve())
     for (const auto& c : critical_frequencies(dd, fraction(1, 1 << 10))) {
       for (const Q& x : {c.first, c.second})
         if (sgn(x) > 0)
-          if (auto p = dd.curve_point(x)) pts.push_back(*p);
+          if (auto p = dd.curve_point(x)) features.push_back(*p);
     }
-  if (auto p = dd.curve_point(fraction(1, 1 << 20))) pts.push_back(*p);
+  if (auto p = dd.curve_point(fraction(1, 1 << 20))) features.push_back(*p);
+  // The bend: of the curve at x = 2^(k/4), |k| <= 40, the point nearest the origin and its
+  // two neighbours (a hyperbola's vertex, which is no special point).
+  std::vector<PointQ> pts;
+  if (dd.has_curve()) {
+    std::vector<std::optional<PointQ>> along;
+    for (int k = -40; k <= 40; ++k) {
+      const int j = k >= 0 ? k : -k;
+      Q x = Q(Z(1) << (j / 4)) * kQuarterPowers[j % 4];
+      if (k < 0) x = 1 / x;
+      along.push_back(dd.curve_point(x));
+    }
+    std::optional<std::size_t> nearest;
+    for (std::size_t i = 0; i < along.size(); ++i)
+      if (along[i] && std::isfinite(size(*along[i])) && (!nearest || size(*along[i]) < size(*along[*nearest]))) nearest = i;
+    if (nearest)
+      for (std::size_t i = *nearest ? *nearest - 1 : 0; i <= std::min(*nearest + 1, along.size() - 1); ++i)
+        if (along[i]) pts.push_back(*along[i]);
+  }
+  std::vector<double> sizes;
+  for (const auto& p : features)
+    if (std::isfinite(size(p))) sizes.push_back(size(p));
+  if (!sizes.empty() || !pts.empty()) {
+    constexpr double kFar = 100;
+    double reference = 0;
+    if (!pts.empty()) {
+      reference = size(pts.front());
+      for (const auto& p : pts) reference = std::min(reference, size(p));
+    } else {
+      std::nth_element(sizes.begin(), sizes.begin() + static_cast<std::ptrdiff_t>(sizes.size() / 2), sizes.end());
+      reference = sizes[sizes.size() / 2];
+    }
+    for (const auto& p : features)
+      if (size(p) <= kFar * std::max(reference, 1.0)) pts.push_back(p);
+  }
+  if (pts.empty()) pts = features;
   if (pts.empty()) return {Q(-1), Q(1), Q(-1), Q(1)};
   double x0 = HUGE_VAL, x1 = -HUGE_VAL, y0 = HUGE_VAL, y1 = -HUGE_VAL;
   for (const auto& [a, b] : pts) {
@@ -37,13 +83,18 @@ Box view_of(const RegionTopology& t, const DDecomposition& dd) {
   }
   if (!(x0 <= x1)) return {Q(-1), Q(1), Q(-1), Q(1)};
   double w = x1 - x0, h = y1 - y0;
-  const double s = std::max({w, h, 1e-9 * std::max(std::fabs(x0), std::fabs(y0)), 1e-12});
-  w = std::max(w, 0.2 * s);
-  h = std::max(h, 0.2 * s);
   const double cx = (x0 + x1) / 2, cy = (y0 + y1) / 2;
+  // An unbounded region is shown with room around its features (at least their distance
+  // from the origin's order, so that features at one point do not make a pinhole), and a
+  // wider margin: its boundary runs on past the window.
+  const double floor = t.unbounded ? 0.5 * std::max({std::fabs(cx), std::fabs(cy), 1.0}) : 0;
+  const double s = std::max({w, h, floor, 1e-9 * std::max(std::fabs(x0), std::fabs(y0)), 1e-12});
+  w = std::max({w, 0.2 * s, floor});
+  h = std::max({h, 0.2 * s, floor});
+  const double margin = t.unbounded ? 1.0 : 0.65;
   const int bits = std::max(0, 20 - static_cast<int>(std::ceil(std::log2(std::max(w, h)))));
-  return {round_to(cx - 0.65 * w, bits), round_to(cx + 0.65 * w, bits), round_to(cy - 0.65 * h, bits),
-          round_to(cy + 0.65 * h, bits)};
+  return {round_to(cx - margin * w, bits), round_to(cx + margin * w, bits), round_to(cy - margin * h, bits),
+          round_to(cy + margin * h, bits)};
 }
 
 std::optional<NonConvexity> check_segment(const StabilityProbe& s, const PointQ& p, const PointQ& q, int steps) {
@@ -66,6 +117,11 @@ class Framing {
   // points of one the grid finds, widened while it touches the border; holding the points
   // to show where they lie near. Fills the grid for the final view.
   void frame() {
+    if (o_.window) {
+      r_.view = *o_.window;
+      fill();
+      return;
+    }
     if (!holds_shown(r_.view)) r_.view = around(with_shown(r_.view), 1.1);
     const RegionTopology& t = r_.topology;
     if (!t.empty && !t.unbounded && r_.exact_box) {
@@ -116,7 +172,10 @@ class Framing {
       for (int i = 0; i < o_.grid; ++i)
         r_.grid_points.push_back({r_.view.k1_lo + dx * (2 * i + 1) / 2, r_.view.k2_lo + dy * (2 * j + 1) / 2});
     r_.grid_stable.clear();
-    for (const auto& p : r_.grid_points) r_.grid_stable.push_back(probe_.is_stable_at(p.first, p.second));
+    for (const auto& p : r_.grid_points) {
+      poll_stop();
+      r_.grid_stable.push_back(probe_.is_stable_at(p.first, p.second));
+    }
   }
 
   bool touches_border() const {

@@ -52,6 +52,10 @@ struct SummaryOptions {
   // Points the plotted window should also hold (a claim's instance marks), where they lie
   // near the region: within three times the framed box's size of it.
   std::vector<PointQ> show;
+  // A window chosen by the user (region --window): the plot and the sampled grid use it
+  // as given; nothing is framed. Decisions (emptiness, convexity, the exact box) do not
+  // depend on it.
+  std::optional<Box> window;
 };
 
 RegionSummary summarise_region(const Section& section, const SummaryOptions& options);

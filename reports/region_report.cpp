@@ -102,7 +102,7 @@ std::string stability_recheck(const geom::Section& s, const geom::PointQ& p) {
   return proofs::recheck::hurwitz(q.coefficients(), s.gamma.spec());
 }
 
-ordered_json region_json(const geom::Section& s, const geom::RegionSummary& r, std::uint64_t seed) {
+ordered_json region_json(const geom::Section& s, const geom::RegionSummary& r, std::uint64_t seed, bool boundary_points) {
   const auto& t = r.topology;
   ordered_json j;
   j["section"] = {{"p0", coefficients_json(s.p0)}, {"p1", coefficients_json(s.p1)}, {"p2", coefficients_json(s.p2)},
@@ -112,6 +112,7 @@ ordered_json region_json(const geom::Section& s, const geom::RegionSummary& r, s
   j["empty"] = t.empty;
   j["components"] = t.components;
   j["unbounded"] = t.unbounded;
+  j["bounded"] = !t.unbounded;  // the empty set too: region_bounded of the claim language
   if (const auto convex = decided(r.convexity.convex)) j["convex"] = *convex;
   else if (r.nonconvexity) j["convex"] = false;
   else j["convex"] = nullptr;
@@ -131,6 +132,17 @@ ordered_json region_json(const geom::Section& s, const geom::RegionSummary& r, s
                      {"area", p->area ? ordered_json(to_string(*p->area)) : ordered_json(nullptr)},
                      {"area_approx", p->area_approx},
                      {"vertices_on_boundary", p->on_boundary}});
+    if (boundary_points) {
+      // The loops' vertices as doubles, for plotting (the exact ones are rationals with
+      // long denominators; their exactness is in vertices_on_boundary).
+      auto loops = ordered_json::array();
+      for (const auto& loop : p->loops) {
+        auto points = ordered_json::array();
+        for (const auto& [x, y] : loop) points.push_back({to_double(x), to_double(y)});
+        loops.push_back(points);
+      }
+      polys.back()["boundary_approx"] = loops;
+    }
   }
   j["polygons"] = polys;
   if (const auto area = area_of(r)) j["area"] = *area;

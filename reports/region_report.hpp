@@ -16,7 +16,10 @@ namespace stabgeom::reports {
 std::string stability_recheck(const geom::Section& s, const geom::PointQ& p);
 
 // `seed`: the convexity search's, as the summary was made with it.
-nlohmann::ordered_json region_json(const geom::Section& s, const geom::RegionSummary& r, std::uint64_t seed);
+// boundary_points: each polygon also carries "boundary_approx", its loops' vertices as
+// doubles (region --boundary-points; the Python module's Region.boundary).
+nlohmann::ordered_json region_json(const geom::Section& s, const geom::RegionSummary& r, std::uint64_t seed,
+                                   bool boundary_points = false);
 std::string region_text(const geom::Section& s, const geom::RegionSummary& r);
 
 }  // namespace stabgeom::reports
