@@ -1,5 +1,6 @@
 ; nik22.n5.lemma2.sufficient.fixed-degree, the lienard-chipart encoding of the negation: unsat is a proof.
 ; rerun without stabgeom: z3 nik22.n5.lemma2.sufficient.fixed-degree.lienard-chipart.smt2
+(set-option :rlimit 15000000)
 ; 
 (set-info :status unknown)
 (declare-fun y () Real)

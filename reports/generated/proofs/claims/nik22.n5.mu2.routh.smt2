@@ -1,5 +1,6 @@
 ; nik22.n5.mu2, the routh encoding of the negation: unsat is a proof.
 ; rerun without stabgeom: z3 nik22.n5.mu2.routh.smt2
+(set-option :rlimit 15000000)
 ; 
 (set-info :status unknown)
 (declare-fun |c[2]| () Real)

@@ -1,2 +1,2 @@
 # nik22.n6.lemma2.sufficient.fixed-degree: QEPCAD B on the negation; FALSE is a proof.
-qepcad +N200000000 < nik22.n6.lemma2.sufficient.fixed-degree.lienard-chipart.qepcad
+qepcad +N20000000 < nik22.n6.lemma2.sufficient.fixed-degree.lienard-chipart.qepcad

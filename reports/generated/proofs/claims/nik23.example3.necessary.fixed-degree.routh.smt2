@@ -1,5 +1,6 @@
 ; nik23.example3.necessary.fixed-degree, the routh encoding of the negation: unsat is a proof.
 ; rerun without stabgeom: z3 nik23.example3.necessary.fixed-degree.routh.smt2
+(set-option :rlimit 15000000)
 ; 
 (set-info :status unknown)
 (declare-fun |a[5]| () Real)

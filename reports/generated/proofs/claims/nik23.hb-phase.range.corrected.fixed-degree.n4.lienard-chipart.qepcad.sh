@@ -1,2 +1,2 @@
 # nik23.hb-phase.range.corrected.fixed-degree (n = 4): QEPCAD B on the negation; FALSE is a proof.
-qepcad +N200000000 < nik23.hb-phase.range.corrected.fixed-degree.n4.lienard-chipart.qepcad
+qepcad +N20000000 < nik23.hb-phase.range.corrected.fixed-degree.n4.lienard-chipart.qepcad

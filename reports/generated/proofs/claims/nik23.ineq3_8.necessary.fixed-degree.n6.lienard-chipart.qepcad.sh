@@ -1,2 +1,2 @@
 # nik23.ineq3_8.necessary.fixed-degree (n = 6): QEPCAD B on the negation; FALSE is a proof.
-qepcad +N200000000 < nik23.ineq3_8.necessary.fixed-degree.n6.lienard-chipart.qepcad
+qepcad +N20000000 < nik23.ineq3_8.necessary.fixed-degree.n6.lienard-chipart.qepcad

@@ -1,5 +1,6 @@
 ; nik23.ineq3_8.necessary.fixed-degree (n = 6), the routh encoding of the negation: unsat is a proof.
 ; rerun without stabgeom: z3 nik23.ineq3_8.necessary.fixed-degree.n6.routh.smt2
+(set-option :rlimit 15000000)
 ; 
 (set-info :status unknown)
 (declare-fun |a[5]| () Real)

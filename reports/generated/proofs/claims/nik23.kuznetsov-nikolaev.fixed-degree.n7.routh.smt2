@@ -1,5 +1,6 @@
 ; nik23.kuznetsov-nikolaev.fixed-degree (n = 7), the routh encoding of the negation: unsat is a proof.
 ; rerun without stabgeom: z3 nik23.kuznetsov-nikolaev.fixed-degree.n7.routh.smt2
+(set-option :rlimit 15000000)
 ; 
 (set-info :status unknown)
 (declare-fun |a[6]| () Real)

@@ -1,5 +1,6 @@
 ; nik23.kuznetsov-nikolaev (n = 9), the routh encoding of the negation: unsat is a proof.
 ; rerun without stabgeom: z3 nik23.kuznetsov-nikolaev.n9.routh.smt2
+(set-option :rlimit 15000000)
 ; 
 (set-info :status unknown)
 (declare-fun |c[4]| () Real)

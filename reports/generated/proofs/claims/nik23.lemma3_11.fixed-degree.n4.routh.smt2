@@ -1,5 +1,6 @@
 ; nik23.lemma3_11.fixed-degree (n = 4), the routh encoding of the negation: unsat is a proof.
 ; rerun without stabgeom: z3 nik23.lemma3_11.fixed-degree.n4.routh.smt2
+(set-option :rlimit 15000000)
 ; 
 (set-info :status unknown)
 (declare-fun |a[3]| () Real)

@@ -1,5 +1,6 @@
 ; nik23.stodola.corrected (n = 4), the lienard-chipart encoding of the negation: unsat is a proof.
 ; rerun without stabgeom: z3 nik23.stodola.corrected.n4.lienard-chipart.smt2
+(set-option :rlimit 15000000)
 ; 
 (set-info :status unknown)
 (declare-fun |c[2]| () Real)

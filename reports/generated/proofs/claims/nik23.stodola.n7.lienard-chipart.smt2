@@ -1,5 +1,6 @@
 ; nik23.stodola (n = 7), the lienard-chipart encoding of the negation: unsat is a proof.
 ; rerun without stabgeom: z3 nik23.stodola.n7.lienard-chipart.smt2
+(set-option :rlimit 15000000)
 ; 
 (set-info :status unknown)
 (declare-fun |a[6]| () Real)

@@ -1,5 +1,6 @@
 ; nik23.thm3_3.hb.necessary.fixed-degree (n = 2), the routh encoding of the negation: unsat is a proof.
 ; rerun without stabgeom: z3 nik23.thm3_3.hb.necessary.fixed-degree.n2.routh.smt2
+(set-option :rlimit 15000000)
 ; 
 (set-info :status unknown)
 (declare-fun |a[1]| () Real)

@@ -1,5 +1,6 @@
 ; nik23.thm3_3.hb.necessary.fixed-degree (n = 3), the lienard-chipart encoding of the negation: unsat is a proof.
 ; rerun without stabgeom: z3 nik23.thm3_3.hb.necessary.fixed-degree.n3.lienard-chipart.smt2
+(set-option :rlimit 15000000)
 ; 
 (set-info :status unknown)
 (declare-fun |a[2]| () Real)

@@ -1,2 +1,2 @@
 # nik23.thm3_3.phase.fixed-degree (n = 5): QEPCAD B on the negation; FALSE is a proof.
-qepcad +N200000000 < nik23.thm3_3.phase.fixed-degree.n5.lienard-chipart.qepcad
+qepcad +N20000000 < nik23.thm3_3.phase.fixed-degree.n5.lienard-chipart.qepcad

@@ -1,5 +1,6 @@
 ; nik23.thm3_3.phase.fixed-degree (n = 6), the lienard-chipart encoding of the negation: unsat is a proof.
 ; rerun without stabgeom: z3 nik23.thm3_3.phase.fixed-degree.n6.lienard-chipart.smt2
+(set-option :rlimit 15000000)
 ; 
 (set-info :status unknown)
 (declare-fun |a[5]| () Real)
