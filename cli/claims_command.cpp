@@ -17,6 +17,7 @@
 #include <optional>
 #include <ostream>
 
+#include <dlfcn.h>
 #include <sys/stat.h>
 
 #include "cli/commands.hpp"
@@ -84,19 +85,26 @@ struct VerifyOptions {
 };
 
 // The proof store verify reads by default: for an installed stabgeom, the proofs report
-// installed beside it (PREFIX/share/stabgeom/proofs, found from the binary's own path);
-// for a build tree, the committed proofs report of the checkout it was built from, named
-// in commands as the checkout names it.
+// installed with it (PREFIX/share/stabgeom/proofs), found from the file this code was
+// loaded from: PREFIX/bin/stabgeom, or the Python module's
+// PREFIX/lib/python3/dist-packages/stabgeom/_core*.so, up to four directories above it; for
+// a build tree, the committed proofs report of the checkout it was built from, named in
+// commands as the checkout names it.
 struct BuiltinStore {
   std::string path, shown;
 };
 
 BuiltinStore builtin_store() {
+  Dl_info info;
   std::error_code ec;
-  const std::filesystem::path exe = std::filesystem::canonical("/proc/self/exe", ec);
-  if (!ec) {
-    const std::filesystem::path installed = exe.parent_path().parent_path() / "share" / "stabgeom" / "proofs";
-    if (std::filesystem::is_regular_file(installed / "store.json", ec)) return {installed.string(), installed.string()};
+  if (::dladdr(reinterpret_cast<const void*>(&builtin_store), &info) != 0 && info.dli_fname) {
+    std::filesystem::path dir = std::filesystem::canonical(info.dli_fname, ec).parent_path();
+    for (int up = 1; !ec && up <= 4 && dir != dir.root_path(); ++up) {
+      dir = dir.parent_path();
+      const std::filesystem::path installed = dir / "share" / "stabgeom" / "proofs";
+      std::error_code missing;  // a missing file here is the usual case, not an error
+      if (std::filesystem::is_regular_file(installed / "store.json", missing)) return {installed.string(), installed.string()};
+    }
   }
   return {STABGEOM_PROOF_STORE, "reports/generated/proofs"};
 }

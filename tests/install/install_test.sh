@@ -54,5 +54,9 @@ py="$dest/usr/lib/python3/dist-packages"
 if [[ -d $py/stabgeom ]]; then
   out=$(cd "$dest/work" && PYTHONPATH="$py" /usr/bin/python3 -c 'import stabgeom; print(stabgeom.hurwitz([1, 2, 3, 1])["stable"])')
   [[ $out == True ]] || fail "the installed Python module: $out"
+  # It finds the installed proof store from its own place, as the binary does.
+  out=$(cd "$dest/work" && PYTHONPATH="$py" /usr/bin/python3 -c \
+        'import stabgeom; print(stabgeom.verify(["nik22.n5.mu2"], budget=20)["claims"][0]["stored_proof"]["file"])')
+  [[ $out == "$share/stabgeom/proofs/"* ]] || fail "the installed Python module does not read the installed store: $out"
 fi
 echo "install_test: the installed stabgeom works ($(du -sk "$dest/usr" | cut -f1) KiB installed)"
