@@ -71,9 +71,10 @@ TEST_CASE("every example claim file gets the verdict it expects", "[proofs][clai
     INFO(f.path);
     REQUIRE(f.expect);
     // A refutation needs the full budget to be found. A confirmation at fewer points (the
-    // sanitizer pass's scale; 40 is the least at which every example's hypothesis holds
-    // often enough to confirm) still checks that nothing true is refuted.
-    const long budget = *f.expect == proofs::Outcome::confirmed ? stabgeom::test::scaled(200, 40) : 200;
+    // sanitizer pass's scale; 100 is the least at which every example's hypothesis holds
+    // often enough to confirm: shifted_cubic needs 80 since a quarter of the draws go to
+    // the boundaries) still checks that nothing true is refuted.
+    const long budget = *f.expect == proofs::Outcome::confirmed ? stabgeom::test::scaled(200, 100) : 200;
     const proofs::Claim* worst = nullptr;
     const auto v = judged(f, budget, worst);
     CHECK(v.verdict == *f.expect);
@@ -101,7 +102,9 @@ TEST_CASE("the near-miss claim files get their verdicts by sampling alone", "[pr
   for (const auto& f : files) {
     INFO(f.path);
     REQUIRE(f.expect);
-    const long budget = *f.expect == proofs::Outcome::confirmed ? stabgeom::test::scaled(200, 40) : 200;
+    // The full budget in every pass: jury_cubic's hypothesis holds at 1 point of 200 (its
+    // sampler does not reach it), so fewer points would leave it inconclusive.
+    const long budget = 200;
     const proofs::Claim* worst = nullptr;
     const auto v = judged(f, budget, worst);
     CHECK(v.verdict == *f.expect);
