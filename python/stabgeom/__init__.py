@@ -217,9 +217,9 @@ def _section_args(plane=None, coeffs=None, section=None, gamma="hurwitz", window
         if plane is not None or coeffs is not None:
             raise InputError("stabgeom: section: give plane= and coeffs=, or section=, not both [bad-usage]",
                              id="bad-usage", place="section")
-        parts = [";".join(",".join(_coeffs(p, "section[%d]" % k)) for k, p in enumerate(section))] \
-            if not isinstance(section, str) else [section]
-        args += ["--section", parts[0]]
+        spec = section if isinstance(section, str) else \
+            ";".join(",".join(_coeffs(p, "section[%d]" % k)) for k, p in enumerate(section))
+        args += ["--section", spec]
     else:
         if plane is None or coeffs is None:
             raise InputError("stabgeom: region: plane= and coeffs= are needed [bad-usage]", id="bad-usage",
