@@ -12,6 +12,7 @@ add_library(stabgeom_proofs
   proof_store.cpp
   prove.cpp
   recheck.cpp
+  scaling.cpp
   search.cpp
   solve_names.cpp
   solve_qepcad.cpp

@@ -25,6 +25,7 @@
 #include "proofs/formula.hpp"
 #include "proofs/formula_eval.hpp"
 #include "proofs/samplers.hpp"
+#include "proofs/scaling.hpp"
 
 namespace stabgeom::proofs {
 namespace {
@@ -406,7 +407,7 @@ Verdict judge_file_parts(const FileClaim& f, const std::function<Verdict(const F
       Verdict v = judge(part);
       PartVerdict pv{part.label, part.direction, inst.families, v.verdict, v.strength, v.reason,
                      v.certificate ? v.certificate->recheck : "", v.decided, v.backend, v.encoding, v.seconds, v.effort,
-                     v.agreed, v.stored};
+                     v.agreed, v.stored, v.normalised};
       parts.push_back(pv);
       if (!worst || rank(v) < rank(combined)) combined = std::move(v), worst = &part.claim;
       if (combined.interrupted) break;
@@ -454,7 +455,9 @@ class ClaimFileReader {
     read_claim();         // Step 6: [claim]: hypotheses and conclusion.
     find_degrees();       // Step 7: which integer parameters are degrees (fixed per instance).
     resolve_all();        // Step 8: names resolved and types checked, definitions in order.
-    build_instances();    // Step 9: an instance per degree combination, a part per direction.
+    read_scaling();       // Step 9: [scaling], its weights resolved (checked per instance).
+    build_instances();    // Step 10: an instance per degree combination, a part per direction,
+                          //          the scaling's invariance checked exactly at each.
     fc_.claim = fc_.instances.front().whole;
     return std::move(fc_);
   }
@@ -495,9 +498,9 @@ class ClaimFileReader {
     base_.file = path_;
     only_keys(doc_, path_,
               {"id", "statement", "source", "reading", "expect", "degree", "normalisation", "proof", "corrected_by", "fails_where",
-               "parameters", "polynomial", "polynomials", "let", "plane", "section", "plot", "claim", "checks"},
+               "parameters", "polynomial", "polynomials", "let", "plane", "section", "plot", "claim", "scaling", "checks"},
               "id, statement, source, reading, expect, degree, normalisation, proof, corrected_by, fails_where, [parameters], "
-              "[polynomials] or [polynomial], [let], [plane] or [section], [plot], [claim], [[checks]]");
+              "[polynomials] or [polynomial], [let], [plane] or [section], [plot], [claim], [scaling], [[checks]]");
     base_.id = string_at(need(doc_, "id", doc_, "id = \"my.claim\""), "a string id");
     // Ids name pages (claims/ID.md), anchors and commands: a-z, 0-9, '.', '_', '-', starting
     // with a letter or digit (no ".", "..", hidden pages).
@@ -852,6 +855,125 @@ class ClaimFileReader {
     base_.reading = doc_.get("reading") ? string_at(*doc_.get("reading"), "a string") : "as stated in " + path_ + ": " + canonical(*model_);
   }
 
+  // [scaling] (proofs/scaling.hpp): weights = { name = W, "a[k]" = "n - k" }, fix = "a[n - 1]".
+  // Each weight is an integer expression in the degrees (and, for an indexed parameter, the
+  // index named in the brackets); unlisted parameters have weight 0.
+  void read_scaling() {
+    const toml::node* n = doc_.get("scaling");
+    if (!n) return;
+    scaling_node_ = n;
+    const toml::table* t = n->as_table();
+    const char* kShape = "[scaling] with weights = { name = W, \"a[k]\" = \"n - k\" } and fix = \"name\"";
+    if (!t) bad(at(*n), text_of(*n), "wrong type: not a table", kShape);
+    only_keys(*t, path_, {"weights", "fix"}, "weights, fix");
+    const toml::node& w = need(*t, "weights", *n, "weights = { name = W, ... }");
+    const toml::table* wt = w.as_table();
+    if (!wt || wt->empty()) bad(at(w), text_of(w), "not a table of weights", kShape);
+    for (const auto& [key, value] : *wt) {
+      const std::string k(key.str());
+      Weight entry;
+      std::string index;
+      if (const auto open = k.find('['); open != std::string::npos && k.back() == ']') {
+        entry.name = k.substr(0, open);
+        index = k.substr(open + 1, k.size() - open - 2);
+      } else {
+        entry.name = k;
+      }
+      const auto is = [&](const std::vector<const Declared*>& group) {
+        return std::find_if(group.begin(), group.end(), [&](const Declared* d) { return d->parameter.name == entry.name; }) !=
+               group.end();
+      };
+      const bool indexed = is(indexed_);
+      if (!is(scalars_) && !indexed)
+        bad(at(value), k, "not a real parameter of the file", "a scalar parameter, or \"a[k]\" for an indexed one (degrees are not scaled)");
+      if (indexed != !index.empty() || (indexed && (index.empty() || !std::isalpha(static_cast<unsigned char>(index[0])) ||
+                                            index.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_") !=
+                                                std::string::npos)))
+        bad(at(value), k, indexed ? "an indexed parameter without its index variable" : "an index on a scalar parameter",
+            indexed ? "\"" + entry.name + "[k]\" = \"n - k\"" : entry.name + " = W");
+      for (const Declared* d : scalars_)
+        if (d->parameter.name == entry.name && d->parameter.integer)
+          bad(at(value), k, "an integer parameter cannot scale", "weights of real parameters");
+      entry.index = index;
+      entry.text = parse_text(value.is_integer() ? text_of(value) : string_at(value, "an integer or an integer expression"), at(value));
+      F::Scope in_scope = scope_;
+      if (!index.empty()) in_scope.bound.push_back(index);
+      resolve_text(entry.text, in_scope);
+      if (entry.text.tree.type != F::Type::integer)
+        bad(inside(entry.text, 0), entry.text.text, "a weight that is not an integer expression",
+            "an integer, or an expression in the degrees and the index, such as \"n - k\"");
+      weights_.push_back(std::move(entry));
+    }
+    fix_ = parse_text(string_at(need(*t, "fix", *n, "fix = \"a[n - 1]\""), "the parameter set to 1"), at(*t->get("fix")));
+    resolve_text(fix_, scope_);
+    const F::Node& f = fix_.tree;
+    const bool named = (f.kind == F::Node::Kind::name && f.ref == F::Ref::parameter) || f.kind == F::Node::Kind::index;
+    if (!named) bad(inside(fix_, 0), fix_.text, "not a parameter", "a real parameter of positive range, such as \"a[n - 1]\"");
+  }
+
+  // The instance's scaling: every parameter's weight, the one fixed to 1, and the exact check
+  // that every atom is invariant. Errors name the [scaling] table and the instance.
+  std::shared_ptr<const Scaling> scaling_at(const F::Instance& fi, const Claim& c, const Goal& g) const {
+    if (!scaling_node_) return nullptr;
+    auto s = std::make_shared<Scaling>();
+    s->weights.assign(c.parameters.size(), Q(0));
+    const std::string where = fi.label.empty() ? "" : " (at " + fi.label + ")";
+    const std::vector<Q> none;
+    for (const Weight& w : weights_) {
+      auto value = [&](long index) {
+        F::Exact ex(scope_, model_->plane, fi, none);
+        // The index variable is the weight's only bound name: evaluated as a one-term sum.
+        F::Node one;
+        one.kind = F::Node::Kind::call, one.builtin = F::BuiltinId::sum, one.type = F::Type::integer;
+        F::Node at_index;
+        at_index.kind = F::Node::Kind::number, at_index.type = F::Type::integer, at_index.value = Q(index);
+        one.args = {w.text.tree, at_index, at_index, at_index};
+        return Q(ex.integer_value(w.index.empty() ? w.text.tree : one));
+      };
+      for (std::size_t k = 0; k < scalars_.size(); ++k)
+        if (scalars_[k]->parameter.name == w.name) s->weights[fi.scalars[k]] = value(0);
+      for (std::size_t k = 0; k < indexed_.size(); ++k)
+        if (indexed_[k]->parameter.name == w.name)
+          for (long i = fi.indexed[k].lo; i <= fi.indexed[k].hi; ++i)
+            s->weights[fi.indexed[k].first + static_cast<std::size_t>(i - fi.indexed[k].lo)] = value(i);
+    }
+    // The parameter fixed to 1.
+    const F::Node& f = fix_.tree;
+    if (f.kind == F::Node::Kind::index) {
+      F::Exact ex(scope_, model_->plane, fi, none);
+      const long i = ex.integer_value(f.args[0]);
+      const F::Instance::Span& span = fi.indexed[f.slot];
+      if (i < span.lo || i > span.hi)
+        bad(inside(fix_, 0), fix_.text, "an index outside the parameter's indices" + where,
+            std::to_string(span.lo) + " ... " + std::to_string(span.hi));
+      s->fixed = span.first + static_cast<std::size_t>(i - span.lo);
+    } else {
+      s->fixed = fi.scalars[f.slot];
+    }
+    const Parameter& fixed = c.parameters[s->fixed];
+    if (s->weights[s->fixed] == 0)
+      bad(inside(fix_, 0), fixed.name, "a parameter of weight 0" + where + ": no scale takes it to 1", "a parameter of nonzero weight");
+    if (fixed.lo <= 0)
+      bad(inside(fix_, 0), fixed.name, "a range that is not positive" + where + ": the scale that takes a point's value to 1 needs it > 0",
+          "a parameter whose range has lo > 0");
+    try {
+      check_invariance(model_->scope, fi, g.hypotheses, *g.conclusion, s->weights);
+    } catch (const NotInvariant& e) {
+      bad(at(*scaling_node_), e.term, "the claim is not invariant under the declared scaling" + where + ": " + e.reason,
+          "weights under which every hypothesis and the conclusion keep their truth (docs/claim-language.md, [scaling])");
+    }
+    std::string declared;
+    for (const Weight& w : weights_) {
+      // Printed from the trees (canonical, one line): the text goes into solver files' comments.
+      const std::string p = w.index.empty() ? w.name : w.name + "[" + w.index + "]";
+      const bool atom = w.text.tree.kind == F::Node::Kind::number || w.text.tree.kind == F::Node::Kind::name;
+      const std::string e = F::print(w.text.tree);
+      declared += (declared.empty() ? "" : ", ") + p + " -> lambda^" + (atom ? e : "(" + e + ")") + " " + p;
+    }
+    s->declared = "s -> lambda s: " + declared + "; " + F::print(fix_.tree) + " = 1";
+    return s;
+  }
+
   // Every combination of the degrees' values, at most 64.
   std::vector<std::vector<long>> degree_combinations() const {
     std::vector<std::vector<long>> combos = {{}};
@@ -948,6 +1070,7 @@ class ClaimFileReader {
     st.hypotheses = g.hypotheses;
     st.conclusion = g.conclusion;
     st.plane = &model->plane;
+    st.scaling = scaling_at(*shared, c, g);
     st.keep = std::make_shared<std::pair<std::shared_ptr<Model>, std::shared_ptr<F::Instance>>>(model, shared);
     return {label, direction, std::move(part), std::move(st)};
   }
@@ -972,9 +1095,43 @@ class ClaimFileReader {
   const toml::node* claim_node_ = nullptr;
   std::vector<Text> conclusions_;
   std::vector<const Declared*> families_, scalars_, indexed_;
+  // [scaling]: each weight as declared (name, index variable, expression), and `fix`.
+  struct Weight {
+    std::string name, index;
+    Text text;
+  };
+  const toml::node* scaling_node_ = nullptr;
+  std::vector<Weight> weights_;
+  Text fix_;
 };
 
 }  // namespace
+
+namespace {
+
+// The normalised form's domain in words ("every a[0] > 0, ... with a[4] = 1").
+std::string domain_of(const FileClaim::Part& part, const Scaling& s) {
+  std::vector<std::string> names;
+  std::vector<Q> lo, hi;
+  for (const Parameter& p : part.claim.parameters) names.push_back(p.name), lo.push_back(p.lo), hi.push_back(p.hi);
+  return normalised_domain(s, names, lo, hi);
+}
+
+}  // namespace
+
+std::string normalised_form(const FileClaim::Part& part) {
+  const Scaling* s = part.statement.scaling.get();
+  return s ? s->declared + "; " + domain_of(part, *s) : "";
+}
+
+std::string negation_proved(const FileClaim::Part& part) {
+  const Scaling* s = part.statement.scaling.get();
+  if (!s) return "the negation (some point of the box satisfies the hypotheses and violates the conclusion) is unsatisfiable";
+  return "no point of the scale-normalised form (" + s->declared + ", its invariance checked exactly when loaded), " +
+         domain_of(part, *s) +
+         ", satisfies the hypotheses and violates the conclusion, so none on those points' orbits does (the box among them): "
+         "the negation is unsatisfiable";
+}
 
 FileClaim load_claim_text(const std::string& text, const std::string& path, bool builtin) {
   return ClaimFileReader(text, path, builtin).read();

@@ -25,12 +25,14 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "proofs/claim.hpp"
 #include "proofs/formula_eval.hpp"
+#include "proofs/scaling.hpp"
 #include "proofs/verify.hpp"
 
 namespace stabgeom::proofs {
@@ -46,6 +48,9 @@ struct Statement {
   std::vector<const formula::Node*> hypotheses;  // all must hold
   const formula::Node* conclusion = nullptr;
   const formula::Plane* plane = nullptr;  // what region predicates look at ([plane] or [section])
+  // A declared [scaling], checked invariant at this instance: the provers decide the
+  // normalised form (proofs/scaling.hpp), which holds beyond the box. Null: none declared.
+  std::shared_ptr<const Scaling> scaling;
   std::shared_ptr<const void> keep;
 };
 
@@ -90,6 +95,12 @@ Verdict judge_file_claim(const FileClaim& f, const std::function<Verdict(const C
 // The same with a judge that sees the whole part (its statement, for the provers).
 Verdict judge_file_parts(const FileClaim& f, const std::function<Verdict(const FileClaim::Part&)>& judge,
                          const Claim*& worst);
+
+// What a proof of the part shows, for its verdict: "the negation (some point of the box ...)
+// is unsatisfiable", or for a scale-normalised part the form, its domain, and why that
+// covers the box. And the form with its domain alone (Verdict::normalised; "" for none).
+std::string negation_proved(const FileClaim::Part& part);
+std::string normalised_form(const FileClaim::Part& part);
 
 // Loads claim files, all or nothing: the first malformed file throws Error
 // (bad-claim-file) naming "path:line:column", the reason and what was expected.

@@ -97,7 +97,8 @@ Verdict with_forms(const Claim& claim, Verdict own, const ProofStore& store) {
     own.backend = worst.backend;
     own.seconds = worst.seconds;
   }
-  own.reason = summary + "; each form's proof holds in the form's own parameter box (its reading says which); " +
+  own.reason = summary + "; each form's proof holds in the form's own parameter box (its reading says which), or beyond it where "
+               "the form is scale-normalised (its part's reason says so); " +
                "the claim's own evidence: " + own.reason;
   return own;
 }
@@ -134,8 +135,8 @@ Verdict with_stored(const FileClaim::Part& part, Verdict v, const ProofStore& st
   v.agreed = p.agreed;
   v.confirmation = p.agreed.empty() ? "" : "re-checked by " + joined(p.agreed);
   v.stored = StoredRef{store.path_of(p), p.digest, store.rerun(p)};
-  v.reason = p.backend + " proved it: the negation (some point of the box satisfies the hypotheses and violates the "
-             "conclusion) is unsatisfiable in the " + p.encoding + " encoding; a stored proof, whose input " + store.path_of(p) +
+  v.normalised = normalised_form(part);
+  v.reason = p.backend + " proved it: " + negation_proved(part) + " in the " + p.encoding + " encoding; a stored proof, whose input " + store.path_of(p) +
              " has the digest of the part's input now (rerun without stabgeom: " + v.stored->rerun + ")" +
              (v.confirmation.empty() ? "" : "; " + v.confirmation) + "; the sampling cross-checked it: " + sampled;
   return v;

@@ -227,7 +227,8 @@ Verdict conclude(const FileClaim::Part& part, const ProveOptions& o, const std::
   for (const Tried& t : tried) {
     if (t.proves() && !proof) proof = &t;
     if (t.a.answer == solve::Answer::sat && !model) model = &t;
-    if (t.a.answer == solve::Answer::exists && !exists) exists = &t;
+    // QEPCAD B's "one exists" of a scale-normalised form may lie off the box: it says nothing there.
+    if (t.a.answer == solve::Answer::exists && !exists && !part.statement.scaling) exists = &t;
   }
   // A proof beside a counterexample: one back-end or encoding is wrong.
   if (proof && (model || exists)) {
@@ -266,8 +267,8 @@ Verdict conclude(const FileClaim::Part& part, const ProveOptions& o, const std::
     v.seconds = effort ? 0 : proof->a.seconds;
     v.effort = proof->a.effort;
     std::tie(v.agreed, v.confirmation) = others(proof, &Tried::proves);
-    v.reason = proof->backend + " proved it: the negation (some point of the box satisfies the hypotheses and "
-               "violates the conclusion) is unsatisfiable in the " + v.encoding + " encoding (" + cost(proof->a) + "); " +
+    v.normalised = normalised_form(part);
+    v.reason = proof->backend + " proved it: " + negation_proved(part) + " in the " + v.encoding + " encoding (" + cost(proof->a) + "); " +
                (v.confirmation.empty() ? "no other back-end was asked" : v.confirmation) +
                (sampled ? "; the sampling cross-checked it: " + sampled->reason : std::string());
     v.seed = o.seed, v.budget = o.budget;

@@ -60,17 +60,31 @@ class Encoder {
       : ctx_(ctx), st_(st), claim_(claim), encoding_(encoding) {}
 
   // The parameters' variables and their box; `point`, when given, fixes them (ground).
+  // Under a declared scaling (not at a point) the normalised form's domain instead: the
+  // fixed parameter is 1, every other weighted one ranges over its orbit (scaling.hpp).
   z3::expr box(const Point* point) {
     z3::expr_vector conds(ctx_);
+    const Scaling* scaling = point ? nullptr : st_.scaling.get();
     for (std::size_t i = 0; i < claim_.parameters.size(); ++i) {
       const Parameter& p = claim_.parameters[i];
-      if (point || p.lo == p.hi) {
+      if (scaling && i == scaling->fixed) {
+        vars_.push_back(num(Q(1)));
+        continue;
+      }
+      const bool scaled = scaling && scaling->weights[i] != 0;
+      if (point || (p.lo == p.hi && !scaled)) {
         vars_.push_back(num(point ? (*point)[i] : p.lo));
         continue;
       }
       z3::expr x = p.integer ? z3::to_real(ctx_.int_const(p.name.c_str())) : ctx_.real_const(p.name.c_str());
       vars_.push_back(x);
       free_.push_back({i, x});
+      if (scaled) {
+        const OrbitRange r = orbit_of(p.lo, p.hi);
+        if (r.has_lo) conds.push_back(r.lo_open ? x > zero() : x >= zero());
+        if (r.has_hi) conds.push_back(r.hi_open ? x < zero() : x <= zero());
+        continue;
+      }
       conds.push_back(x >= num(p.lo));
       conds.push_back(x <= num(p.hi));
     }
@@ -1208,7 +1222,10 @@ Attempt prove_part(const FileClaim::Part& part, Encoding encoding, double timeou
     const z3::model m = s.get_model();
     Point point;
     for (const Parameter& par : part.claim.parameters) point.values.push_back(par.lo);
+    const Scaling* scaling = part.statement.scaling.get();
+    if (scaling) point.values[scaling->fixed] = 1;
     std::string shown;
+    bool outside = false;  // a model of the normalised form off the box: no point of the claim
     for (const auto& [i, x] : enc.free()) {
       const auto q = rational_of(m.eval(x, true));
       const Parameter& par = part.claim.parameters[i];
@@ -1217,8 +1234,18 @@ Attempt prove_part(const FileClaim::Part& part, Encoding encoding, double timeou
         a.note = "the model's value of " + par.name + " could not be read exactly";
         return a;
       }
-      point.values[i] = std::clamp(*q, par.lo, par.hi);
+      point.values[i] = scaling ? *q : std::clamp(*q, par.lo, par.hi);
       shown += (shown.empty() ? "" : ",") + par.name + "=" + stabgeom::to_string(point.values[i]);
+    }
+    if (scaling)
+      for (std::size_t i = 0; i < point.values.size(); ++i)
+        outside = outside || point.values[i] < part.claim.parameters[i].lo || point.values[i] > part.claim.parameters[i].hi;
+    if (outside) {
+      // The normalised form is false somewhere off the box; the box itself is not decided.
+      a.answer = Answer::unknown;
+      a.note = "the scale-normalised form has a counterexample off the box (" + shown + ", " +
+               part.claim.parameters[scaling->fixed].name + "=1), which decides nothing in the box";
+      return a;
     }
     bool violated = false;
     try {

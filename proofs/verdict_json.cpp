@@ -74,6 +74,7 @@ ordered_json to_json(const Claim& c, const Verdict& v) {
   }
   if (v.interrupted) j["interrupted"] = true;
   if (!v.resumed_from.empty()) j["resumed_from"] = v.resumed_from;
+  if (!v.normalised.empty()) j["normalised"] = v.normalised;
   if (!v.backend.empty()) j["backend"] = v.backend;
   if (!v.encoding.empty()) j["encoding"] = v.encoding;
   if (!v.backend.empty()) j["seconds"] = v.seconds;
@@ -105,6 +106,7 @@ ordered_json to_json(const Claim& c, const Verdict& v) {
       if (!p.encoding.empty()) x["encoding"] = p.encoding;
       if (p.effort > 0) x["rlimit"] = p.effort;
       if (p.stored) x["stored_proof"] = to_json(*p.stored);
+      if (!p.normalised.empty()) x["normalised"] = p.normalised;
       parts.push_back(x);
     }
     j["parts"] = parts;
@@ -172,6 +174,7 @@ Verdict verdict_from_json(const Claim& c, const ordered_json& j, const FileClaim
   }
   v.interrupted = j.value("interrupted", false);
   v.resumed_from = j.value("resumed_from", std::string());
+  v.normalised = j.value("normalised", std::string());
   v.backend = j.value("backend", std::string());
   v.encoding = j.value("encoding", std::string());
   v.seconds = j.value("seconds", 0.0);
@@ -216,6 +219,7 @@ Verdict verdict_from_json(const Claim& c, const ordered_json& j, const FileClaim
       if (x.contains("agreed_by")) p.agreed = x["agreed_by"].get<std::vector<std::string>>();
       if (x.contains("stored_proof")) p.stored = stored_ref_of(x["stored_proof"]);
       p.instances = x.value("instances", 0L);
+      p.normalised = x.value("normalised", std::string());
       v.parts.push_back(p);
     }
   return v;

@@ -71,6 +71,7 @@ struct PartVerdict {
   long effort = 0;        // or, under a resource limit, its work (z3's rlimit count)
   std::vector<std::string> agreed;  // its independent re-checks that agreed (Verdict::agreed)
   std::optional<StoredRef> stored;  // a proof from the proof store
+  std::string normalised;           // Verdict::normalised
 };
 
 // Per degree n, the strongest evidence there is (Verdict::degrees): a proof (which back-end,
@@ -121,6 +122,9 @@ struct Verdict {
   // Set when the verdict was read from a checkpoint (--checkpoint FILE) and not judged by
   // this run: the file's name (shown in the text, JSON, HTML and Markdown).
   std::string resumed_from;
+  // For a proof of a scale-normalised form ([scaling], scaling.hpp): the form and the domain
+  // the proof covers ("s -> lambda s: ...; a[n - 1] = 1; every a[0] > 0, ... with a[4] = 1").
+  std::string normalised;
   std::vector<PartVerdict> parts;  // for a claim judged in parts; empty otherwise
   // For a verdict of a decision procedure (prove.hpp): which one, its encoding, its time,
   // and what the independent re-check (the other encoding) said.

@@ -39,7 +39,8 @@ proofs::Verdict verdict(const proofs::FileClaim::Part& part, const proofs::Prove
   }
   if (!files) return v;
   const std::string& id = part.claim.id;
-  const std::string what = id + (part.label.empty() ? "" : " (" + part.label + ")");
+  const std::string what = id + (part.label.empty() ? "" : " (" + part.label + ")") +
+                           (part.statement.scaling ? ", scale-normalised: " + part.statement.scaling->declared : "");
   const bool proved = v.strength == proofs::Strength::proved && v.method == proofs::Method::prove;
   const std::string winner = v.backend.rfind("qepcad", 0) == 0 ? "qepcad" : "smt2";
   // z3's attempts that spent their whole resource limit, keyed like proofs: verify need not

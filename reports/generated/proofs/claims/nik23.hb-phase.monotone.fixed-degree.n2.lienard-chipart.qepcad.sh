@@ -1,2 +1,2 @@
-# nik23.hb-phase.monotone.fixed-degree (n = 2): QEPCAD B on the negation; FALSE is a proof.
+# nik23.hb-phase.monotone.fixed-degree (n = 2), scale-normalised: s -> lambda s: a[k] -> lambda^(n - k) a[k], x -> lambda^2 x; a[n - 1] = 1: QEPCAD B on the negation; FALSE is a proof.
 qepcad +N20000000 < nik23.hb-phase.monotone.fixed-degree.n2.lienard-chipart.qepcad

@@ -1,2 +1,2 @@
-# nik23.lemma3_2.necessary.fixed-degree (n = 6): QEPCAD B on the negation; FALSE is a proof.
+# nik23.lemma3_2.necessary.fixed-degree (n = 6), scale-normalised: s -> lambda s: a[k] -> lambda^(n - k) a[k]; a[n - 1] = 1: QEPCAD B on the negation; FALSE is a proof.
 qepcad +N20000000 < nik23.lemma3_2.necessary.fixed-degree.n6.lienard-chipart.qepcad

@@ -1,2 +1,2 @@
-# nik23.thm3_3.phase.fixed-degree (n = 6): QEPCAD B on the negation; FALSE is a proof.
+# nik23.thm3_3.phase.fixed-degree (n = 6), scale-normalised: s -> lambda s: a[k] -> lambda^(n - k) a[k], x -> lambda^2 x; a[n - 1] = 1: QEPCAD B on the negation; FALSE is a proof.
 qepcad +N20000000 < nik23.thm3_3.phase.fixed-degree.n6.lienard-chipart.qepcad
