@@ -67,12 +67,26 @@ if [[ -n "$asan_pid" ]]; then
     mkdir -p "$root/build-asan/Testing/Temporary"
     cp "$root/build-test/Testing/Temporary/CTestCostData.txt" "$root/build-asan/Testing/Temporary/"
   fi
-  STABGEOM_TEST_SCALE=0.1 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
+  # Once is enough for the report, mpirun and chromium, and for the two tests that only rerun
+  # the committed proofs' solver inputs in plain z3 and qepcad (none of stabgeom's code runs
+  # there); and for the tests of the process protocol: kills, signals, concurrent runs, the
+  # report swap and the refused paths, whose work is a few verify runs (the same code as the
+  # other tests run under the sanitizers) around sleeps, signals and file checks, and whose
+  # timing the sanitizers only stretch (F14 once failed that way). Tests that feed hostile
+  # input (edited and forged checkpoints, claim strings, paths) stay in this pass.
+  once="reruns in plain (z3|qepcad)\$|^a kill at any point of the swap|^concurrent runs with one --out DIR"
+  once+="|^a resumed run writes the same report|^stabgeom verify --checkpoint resumes|never touches a user's DIR.tmp"
+  once+="|^F1: |^F2: |^F10, F17: |^F14: |^F16: |^F19: "
+  # ASan's defaults fill every new block (up to 4 KiB) with 0xbe and hold 256 MB of freed
+  # blocks in quarantine: with GMP's many small rationals, a third of the pass went to that
+  # memset and to page faults. Uninitialised reads are MSan's to find, not ASan's; 32 MB of
+  # quarantine still catches a use after a recent free. The stacks stay full (malloc_context_size
+  # as default), so the leak suppressions' frames are still seen.
+  STABGEOM_TEST_SCALE=0.1 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:max_malloc_fill_size=0:quarantine_size_mb=32 \
+    UBSAN_OPTIONS=print_stacktrace=1 \
     LSAN_OPTIONS=suppressions="$root/tools/lsan.supp":print_suppressions=0 \
     ctest --test-dir "$root/build-asan" -j"$jobs" --timeout "$timeout" --output-on-failure -LE "report|mpi|browser" \
-          -E "reruns in plain (z3|qepcad)$" || status=$?
-  # Once is enough for the report, mpirun and chromium, and for the two tests that only rerun
-  # the committed proofs' solver inputs in plain z3 and qepcad (none of stabgeom's code runs there).
+          -E "$once" || status=$?
   phase_done "the sanitizer tests"
 fi
 exit "$status"

@@ -843,7 +843,9 @@ TEST_CASE("every re-check command line the layers print runs as the CLI parses i
     lines.push_back(cl::rerun("nik23.stodola", "", {m, 1, 5}));
     lines.push_back(cl::rerun("", std::string(STABGEOM_EXAMPLES) + "/midpoint_n2.toml", {m, 1, 5, false, 5}));
   }
-  lines.push_back(cl::rerun("nik23.stodola.corrected", "", {Method::search, 1, 5, true, 5}));
+  // The form with --prove --timeout (a claim whose parts z3 decides at once: with
+  // nik23.stodola.corrected's ten parts at 5 s each this line alone took 46 s).
+  lines.push_back(cl::rerun("nik23.stodola", "", {Method::search, 1, 5, true, 5}));
   for (const auto& line : lines) {
     INFO(line);
     auto words = shell_words(line);
