@@ -928,7 +928,12 @@ class ClaimFileReader {
         F::Node at_index;
         at_index.kind = F::Node::Kind::number, at_index.type = F::Type::integer, at_index.value = Q(index);
         one.args = {w.text.tree, at_index, at_index, at_index};
-        return Q(ex.integer_value(w.index.empty() ? w.text.tree : one));
+        try {
+          return Q(ex.integer_value(w.index.empty() ? w.text.tree : one));
+        } catch (const Error& e) {  // a weight such as "k/2": not an integer at this index
+          bad(inside(w.text, 0), w.text.text, "a weight that is no integer" + where + (w.index.empty() ? "" : " and " + w.index + " = " + std::to_string(index)),
+              "an integer weight at every instance and index");
+        }
       };
       for (std::size_t k = 0; k < scalars_.size(); ++k)
         if (scalars_[k]->parameter.name == w.name) s->weights[fi.scalars[k]] = value(0);
@@ -941,7 +946,12 @@ class ClaimFileReader {
     const F::Node& f = fix_.tree;
     if (f.kind == F::Node::Kind::index) {
       F::Exact ex(scope_, model_->plane, fi, none);
-      const long i = ex.integer_value(f.args[0]);
+      long i = 0;
+      try {
+        i = ex.integer_value(f.args[0]);
+      } catch (const Error&) {
+        bad(inside(fix_, 0), fix_.text, "an index that is no integer" + where, "an integer index at every instance");
+      }
       const F::Instance::Span& span = fi.indexed[f.slot];
       if (i < span.lo || i > span.hi)
         bad(inside(fix_, 0), fix_.text, "an index outside the parameter's indices" + where,

@@ -115,24 +115,28 @@ class Checker {
     PolyDeg c(std::max(a.size(), b.size()));
     for (std::size_t k = 0; k < c.size(); ++k) {
       const Deg x = k < a.size() ? a[k] : std::nullopt, y = k < b.size() ? b[k] : std::nullopt;
-      if (x && y && *x != *y)
-        throw NotInvariant{formula::print(l) + " and " + formula::print(r),
-                           "their coefficients of s^" + std::to_string(k) + " have degrees " + shown(x) + " and " + shown(y) +
+      if (x && y && *x != *y) {
+        const bool one = &l == &r;  // the terms of one sum (a composition, a sum over k)
+        throw NotInvariant{one ? formula::print(l) : formula::print(l) + " and " + formula::print(r),
+                           (one ? "the coefficients of s^" + std::to_string(k) + " it adds"
+                                : "their coefficients of s^" + std::to_string(k)) +
+                               " have degrees " + shown(x) + " and " + shown(y) +
                                " under the declared weights: the sum or comparison changes with the scale"};
+      }
       c[k] = x ? x : y;
     }
     return c;
   }
-  PolyDeg multiply(const PolyDeg& a, const PolyDeg& b, const Node& l, const Node& r) {
+  // `where`: the product (or power, composition) that the error names.
+  PolyDeg multiply(const PolyDeg& a, const PolyDeg& b, const Node& where) {
     if (a.empty() || b.empty()) return {};
     PolyDeg c(a.size() + b.size() - 1);
     for (std::size_t i = 0; i < a.size(); ++i)
       for (std::size_t j = 0; j < b.size(); ++j) {
         const Deg t = sum_of(a[i], b[j]);
         if (c[i + j] && t && *c[i + j] != *t)
-          throw NotInvariant{formula::print(l) + " * " + formula::print(r),
-                             "its coefficient of s^" + std::to_string(i + j) + " adds terms of degrees " + shown(c[i + j]) +
-                                 " and " + shown(t) + " under the declared weights"};
+          not_invariant(where, "its coefficient of s^" + std::to_string(i + j) + " adds terms of degrees " + shown(c[i + j]) +
+                                   " and " + shown(t) + " under the declared weights");
         if (t) c[i + j] = t;
       }
     return c;
@@ -249,8 +253,8 @@ class Checker {
   PolyDeg compose(const PolyDeg& p, const PolyDeg& q, const Node& n) {
     PolyDeg total, power = {Deg(Q(0))};
     for (std::size_t k = 0; k < p.size(); ++k) {
-      if (k > 0) power = multiply(power, q, n, n);
-      if (p[k]) total = add(total, multiply(PolyDeg{p[k]}, power, n, n), n, n);
+      if (k > 0) power = multiply(power, q, n);
+      if (p[k]) total = add(total, multiply(PolyDeg{p[k]}, power, n), n, n);
     }
     return total;
   }
@@ -271,7 +275,7 @@ class Checker {
         break;
       case K::neg: return polynomial(n.args[0]);
       case K::add: case K::sub: return add(polynomial(n.args[0]), polynomial(n.args[1]), n.args[0], n.args[1]);
-      case K::mul: return multiply(polynomial(n.args[0]), polynomial(n.args[1]), n.args[0], n.args[1]);
+      case K::mul: return multiply(polynomial(n.args[0]), polynomial(n.args[1]), n);
       case K::div: {
         PolyDeg p = polynomial(n.args[0]);
         const Deg d = scalar(n.args[1]);
@@ -285,7 +289,7 @@ class Checker {
         if (k < 0) not_invariant(n, "a negative power of a polynomial");
         const PolyDeg base = polynomial(n.args[0]);
         PolyDeg r = {Deg(Q(0))};
-        for (long i = 0; i < k; ++i) r = multiply(r, base, n, n);
+        for (long i = 0; i < k; ++i) r = multiply(r, base, n);
         return r;
       }
       case K::call:
@@ -301,7 +305,7 @@ class Checker {
           bound_.push_back(0);
           for (long k = lo; k <= hi; ++k) {
             bound_.back() = k;
-            total = sum ? add(total, polynomial(n.args[0]), n, n.args[0]) : multiply(total, polynomial(n.args[0]), n, n.args[0]);
+            total = sum ? add(total, polynomial(n.args[0]), n, n.args[0]) : multiply(total, polynomial(n.args[0]), n);
           }
           bound_.pop_back();
           return total;

@@ -209,6 +209,13 @@ TEST_CASE("a scaling the claim does not have is refused, naming the place and th
   CHECK(refusal_of(with_text(kScaled, "\"n - k\"", "\"a[0]\"")).find("a weight that is not an integer expression") !=
         std::string::npos);
   CHECK(refusal_of(with_text(kScaled, "fix = ", "lambda = 2\nfix = ")).find("unknown key") != std::string::npos);
+  // Weights and indices that are no integers at some instance: named, with the place.
+  CHECK(refusal_of(with_text(kScaled, "\"n - k\"", "\"k/2\"")) ==
+        "t.toml:11:23: a weight that is no integer (at n = 3) and k = 1 (read \"k/2\"; expected an integer weight at every "
+        "instance and index) [bad-claim-file]");
+  CHECK(refusal_of(with_text(kScaled, "fix = \"a[n - 1]\"", "fix = \"a[n/2]\"")) ==
+        "t.toml:12:8: an index that is no integer (at n = 3) (read \"a[n/2]\"; expected an integer index at every instance) "
+        "[bad-claim-file]");
   // Region predicates are not checked, so they cannot be scaled.
   const std::string region = with_text(with_text(kScaled, "[scaling]", "[plane]\naxes = [0, 1]\n[scaling]"), "\"stable(P)\"",
                                       "\"not region_empty(P)\"");
