@@ -34,7 +34,11 @@ if(STABGEOM_SANITIZE)
   # ever set (Curve_analysis_2_rep's Degeneracy_strategy enum, the bool flags of
   # Status_line_CA_1 and Status_line_CPA_1), which UBSan's enum and bool checks report
   # inside CGAL's headers; and its DCEL iterators downcast base records to Vertex, which
-  # the vptr check reports. Only those checks, only in the three files that include them.
+  # the vptr check reports. Its curve cache hashes a polynomial by casting the double of
+  # its trailing coefficients' sum to size_t (Poly_hasher, LRU_hashed_map.h:390), negative
+  # ones too, which clang's float-cast-overflow check (part of clang's "undefined", not of
+  # GCC's) reports in the fuzz build. Only those checks, only in the three files that
+  # include them.
   set_source_files_properties(region_exact.cpp region_boundary.cpp curve_exact.cpp PROPERTIES COMPILE_OPTIONS
-                              "-fno-sanitize=enum,bool,vptr;${STABGEOM_SANITIZE_O0}")
+                              "-fno-sanitize=enum,bool,vptr,float-cast-overflow;${STABGEOM_SANITIZE_O0}")
 endif()

@@ -387,7 +387,9 @@ SelfIntersections find_self_intersections(const ParametricCurve& c) {
     std::vector<const Real*> candidates;
     for (const Real& root : *p_roots) candidates.push_back(&root);
     for (long prec = 16;; prec *= 2) {
-      const auto [lo, hi] = approx_y(r, static_cast<int>(prec));
+      // A pair, not a structured binding: clang 14 (the fuzz build's) captures no bindings.
+      const auto y = approx_y(r, static_cast<int>(prec));
+      const auto &lo = y.first, &hi = y.second;
       candidates.erase(std::remove_if(candidates.begin(), candidates.end(),
                                       [&](const Real* root) { return root->high() < lo || hi < root->low(); }),
                        candidates.end());
