@@ -921,19 +921,13 @@ class ClaimFileReader {
     const std::vector<Q> none;
     for (const Weight& w : weights_) {
       auto value = [&](long index) {
-        F::Exact ex(scope_, model_->plane, fi, none);
-        // The index variable is the weight's only bound name: evaluated as a one-term sum.
-        F::Node one;
-        one.kind = F::Node::Kind::call, one.builtin = F::BuiltinId::sum, one.type = F::Type::integer;
-        F::Node at_index;
-        at_index.kind = F::Node::Kind::number, at_index.type = F::Type::integer, at_index.value = Q(index);
-        one.args = {w.text.tree, at_index, at_index, at_index};
-        try {
-          return Q(ex.integer_value(w.index.empty() ? w.text.tree : one));
-        } catch (const Error& e) {  // a weight such as "k/2": not an integer at this index
+        // The weight's index variable, where it has one, is its only bound name (slot 0).
+        const std::optional<Q> v =
+            fixed_value(scope_, fi, w.text.tree, w.index.empty() ? std::vector<long>{} : std::vector<long>{index});
+        if (!v || v->get_den() != 1)  // a weight such as "k/2": not an integer at this index
           bad(inside(w.text, 0), w.text.text, "a weight that is no integer" + where + (w.index.empty() ? "" : " and " + w.index + " = " + std::to_string(index)),
               "an integer weight at every instance and index");
-        }
+        return *v;
       };
       for (std::size_t k = 0; k < scalars_.size(); ++k)
         if (scalars_[k]->parameter.name == w.name) s->weights[fi.scalars[k]] = value(0);
@@ -1117,28 +1111,16 @@ class ClaimFileReader {
 
 }  // namespace
 
-namespace {
-
-// The normalised form's domain in words ("every a[0] > 0, ... with a[4] = 1").
-std::string domain_of(const FileClaim::Part& part, const Scaling& s) {
-  std::vector<std::string> names;
-  std::vector<Q> lo, hi;
-  for (const Parameter& p : part.claim.parameters) names.push_back(p.name), lo.push_back(p.lo), hi.push_back(p.hi);
-  return normalised_domain(s, names, lo, hi);
-}
-
-}  // namespace
-
 std::string normalised_form(const FileClaim::Part& part) {
   const Scaling* s = part.statement.scaling.get();
-  return s ? s->declared + "; " + domain_of(part, *s) : "";
+  return s ? s->declared + "; " + normalised_domain(*s, part.claim.parameters) : "";
 }
 
 std::string negation_proved(const FileClaim::Part& part) {
   const Scaling* s = part.statement.scaling.get();
   if (!s) return "the negation (some point of the box satisfies the hypotheses and violates the conclusion) is unsatisfiable";
   return "no point of the scale-normalised form (" + s->declared + ", its invariance checked exactly when loaded), " +
-         domain_of(part, *s) +
+         normalised_domain(*s, part.claim.parameters) +
          ", satisfies the hypotheses and violates the conclusion, so none on those points' orbits does (the box among them): "
          "the negation is unsatisfiable";
 }

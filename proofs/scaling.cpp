@@ -25,8 +25,9 @@ std::string shown(const Deg& d) { return d ? stabgeom::to_string(*d) : "any (it 
 
 class Checker {
  public:
-  Checker(const formula::Scope& scope, const formula::Instance& instance, const std::vector<Q>& weights)
-      : scope_(scope), instance_(instance), weights_(weights) {}
+  Checker(const formula::Scope& scope, const formula::Instance& instance, const std::vector<Q>& weights,
+          std::vector<long> bound = {})
+      : scope_(scope), instance_(instance), weights_(weights), bound_(std::move(bound)) {}
 
   void truth(const Node& n) {
     switch (n.kind) {
@@ -62,6 +63,7 @@ class Checker {
   std::vector<long> bound_;
   std::map<std::size_t, PolyDeg> polynomials_;
 
+ public:
   // ---- Integers: fixed per instance ----
   Q integer(const Node& n) {
     switch (n.kind) {
@@ -95,6 +97,8 @@ class Checker {
     }
     not_invariant(n, "an integer that is not fixed per instance");
   }
+
+ private:
   long whole(const Node& n) {
     const Q q = integer(n);
     if (q.get_den() != 1 || !q.get_num().fits_slong_p() || abs(q) > 256) not_invariant(n, "an index or exponent that is no integer of at most 256");
@@ -404,16 +408,25 @@ OrbitRange orbit_of(const Q& lo, const Q& hi) {
   return r;
 }
 
-std::string normalised_domain(const Scaling& s, const std::vector<std::string>& names, const std::vector<Q>& lo,
-                              const std::vector<Q>& hi) {
-  std::string out;
-  for (std::size_t i = 0; i < names.size(); ++i) {
-    if (i == s.fixed || i >= s.weights.size() || s.weights[i] == 0) continue;
-    const OrbitRange r = orbit_of(lo[i], hi[i]);
-    std::string range = r.has_lo && r.has_hi ? " = 0" : r.has_lo ? (r.lo_open ? " > 0" : " >= 0") : r.has_hi ? (r.hi_open ? " < 0" : " <= 0") : " real";
-    out += (out.empty() ? "" : ", ") + names[i] + range;
+std::optional<Q> fixed_value(const formula::Scope& scope, const formula::Instance& instance, const formula::Node& n,
+                             std::vector<long> bound) {
+  const std::vector<Q> none;
+  try {
+    return Checker(scope, instance, none, std::move(bound)).integer(n);
+  } catch (const NotInvariant&) {
+    return std::nullopt;
   }
-  return "every " + (out.empty() ? std::string("point") : out) + " with " + names[s.fixed] + " = 1";
+}
+
+std::string normalised_domain(const Scaling& s, const std::vector<Parameter>& parameters) {
+  std::string out;
+  for (std::size_t i = 0; i < parameters.size(); ++i) {
+    if (i == s.fixed || i >= s.weights.size() || s.weights[i] == 0) continue;
+    const OrbitRange r = orbit_of(parameters[i].lo, parameters[i].hi);
+    std::string range = r.has_lo && r.has_hi ? " = 0" : r.has_lo ? (r.lo_open ? " > 0" : " >= 0") : r.has_hi ? (r.hi_open ? " < 0" : " <= 0") : " real";
+    out += (out.empty() ? "" : ", ") + parameters[i].name + range;
+  }
+  return "every " + (out.empty() ? std::string("point") : out) + " with " + parameters[s.fixed].name + " = 1";
 }
 
 }  // namespace stabgeom::proofs

@@ -28,6 +28,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -63,8 +64,14 @@ struct OrbitRange {
 };
 OrbitRange orbit_of(const Q& lo, const Q& hi);
 
-// "every a[0] ... > 0, x >= 0 with a[4] = 1": the normalised form's domain in words.
-std::string normalised_domain(const Scaling& s, const std::vector<std::string>& names, const std::vector<Q>& lo,
-                              const std::vector<Q>& hi);
+// "every a[0] ... > 0, x >= 0 with a[4] = 1": the normalised form's domain in words, for
+// the instance's parameters (the claim's, in its order).
+std::string normalised_domain(const Scaling& s, const std::vector<Parameter>& parameters);
+
+// The value of an integer expression fixed per instance (literals, degrees, and + - * /
+// floor of them), with `bound` the values of the sum indices in scope (a weight's index);
+// nullopt where it has none (a division by zero, a name that is not fixed).
+std::optional<Q> fixed_value(const formula::Scope& scope, const formula::Instance& instance, const formula::Node& n,
+                             std::vector<long> bound);
 
 }  // namespace stabgeom::proofs
