@@ -20,6 +20,7 @@
 #include "geom/error.hpp"
 #include "geom/stop.hpp"
 #include "geom/gamma.hpp"
+#include "proofs/multivariate.hpp"
 #include "proofs/solve.hpp"
 
 namespace stabgeom::proofs::solve {
@@ -855,8 +856,8 @@ void require_existential(const z3::expr& negation, const std::vector<z3::expr>& 
 // Where D vanishes the encoder's definedness guards are false anyway, as in Z3's semantics.
 class QepcadWriter {
  public:
-  using Monomial = std::vector<unsigned>;
-  using Polynomial = std::map<Monomial, Q>;
+  using Monomial = multivariate::Monomial;
+  using Polynomial = multivariate::Polynomial;
   struct Quotient {
     Polynomial num, den;
   };
@@ -934,31 +935,9 @@ class QepcadWriter {
   std::chrono::steady_clock::time_point deadline_;
 
   Polynomial one() const { return {{Monomial(names_.size(), 0), Q(1)}}; }
-  static bool is_one(const Polynomial& p) {
-    return p.size() == 1 && p.begin()->second == 1 &&
-           std::all_of(p.begin()->first.begin(), p.begin()->first.end(), [](unsigned x) { return x == 0; });
-  }
-  static Polynomial plus(const Polynomial& a, const Polynomial& b, int sign) {
-    Polynomial r = a;
-    for (const auto& [m, c] : b) {
-      Q& x = r[m];
-      x += sign > 0 ? c : -c;
-      if (x == 0) r.erase(m);
-    }
-    return r;
-  }
-  static Polynomial times(const Polynomial& a, const Polynomial& b) {
-    Polynomial r;
-    for (const auto& [ma, ca] : a)
-      for (const auto& [mb, cb] : b) {
-        Monomial m(ma.size());
-        for (std::size_t i = 0; i < m.size(); ++i) m[i] = ma[i] + mb[i];
-        Q& x = r[m];
-        x += ca * cb;
-        if (x == 0) r.erase(m);
-      }
-    return r;
-  }
+  static bool is_one(const Polynomial& p) { return multivariate::is_one(p); }
+  static Polynomial plus(const Polynomial& a, const Polynomial& b, int sign) { return multivariate::plus(a, b, sign); }
+  static Polynomial times(const Polynomial& a, const Polynomial& b) { return multivariate::times(a, b); }
   Quotient add(const Quotient& a, const Quotient& b, int sign) const {
     if (a.den == b.den) return {plus(a.num, b.num, sign), a.den};
     return {plus(times(a.num, b.den), times(b.num, a.den), sign), times(a.den, b.den)};
