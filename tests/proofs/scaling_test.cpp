@@ -10,10 +10,13 @@
 #include "proofs/prove.hpp"
 #include "proofs/solve.hpp"
 #include "proofs/verdict_json.hpp"
+#include "tests/support/claim_text.hpp"
 
 namespace proofs = stabgeom::proofs;
 namespace solve = stabgeom::proofs::solve;
 using stabgeom::Q;
+using stabgeom::test::edited;
+using stabgeom::test::refusal_of;
 
 namespace {
 
@@ -34,23 +37,6 @@ fix = "a[n - 1]"
 hypotheses = ["stable(P)", "x >= 0"]
 conclusion = ["all(coeff(P, k)*coeff(P, k + 3) < coeff(P, k + 1)*coeff(P, k + 2), k, 0, n - 3)", "U(0) > 0", "real_simple_roots(U)", "U(x) != 0 or x > 0"]
 )toml";
-
-std::string with_text(std::string s, const std::string& from, const std::string& to) {
-  const auto p = s.find(from);
-  REQUIRE(p != std::string::npos);
-  return s.replace(p, from.size(), to);
-}
-
-std::string refusal_of(const std::string& text) {
-  try {
-    proofs::load_claim_text(text, "t.toml");
-  } catch (const stabgeom::Error& e) {
-    CHECK(e.id() == "bad-claim-file");
-    return e.what();
-  }
-  FAIL("the file was accepted");
-  return "";
-}
 
 proofs::ProveOptions z3_only() {
   proofs::ProveOptions o;
@@ -182,42 +168,42 @@ conclusion = "a0 < 64*a1^2"
 
 TEST_CASE("a scaling the claim does not have is refused, naming the place and the reason", "[proofs][scaling]") {
   // Weights under which P's coefficients are no longer D - k u.
-  CHECK(refusal_of(with_text(kScaled, "\"n - k\"", "\"n - k + 1\"")) ==
+  CHECK(refusal_of(edited(kScaled, "\"n - k\"", "\"n - k + 1\"")) ==
         "t.toml:10:1: the claim is not invariant under the declared scaling (at n = 3): its coefficients' degrees are not D - "
         "k u for one u (that of s^3 is 0): its roots do not all scale alike (read \"P\"; expected weights under which every "
         "hypothesis and the conclusion keep their truth (docs/claim-language.md, [scaling])) [bad-claim-file]");
   // x scaled as the roots are not: U(x) mixes degrees.
-  CHECK(refusal_of(with_text(kScaled, "x = 2", "x = 1")).find("the argument does not scale as the polynomial's roots do") !=
+  CHECK(refusal_of(edited(kScaled, "x = 2", "x = 1")).find("the argument does not scale as the polynomial's roots do") !=
         std::string::npos);
   // A comparison with a constant changes with the scale.
-  CHECK(refusal_of(with_text(kScaled, "\"x >= 0\"", "\"x >= 1\"")).find("x has degree 2 and 1 degree 0") != std::string::npos);
+  CHECK(refusal_of(edited(kScaled, "\"x >= 0\"", "\"x >= 1\"")).find("x has degree 2 and 1 degree 0") != std::string::npos);
   // The fixed parameter: nonzero weight, positive range, a parameter at all.
-  CHECK(refusal_of(with_text(kScaled, "fix = \"a[n - 1]\"", "fix = \"x\"")) ==
+  CHECK(refusal_of(edited(kScaled, "fix = \"a[n - 1]\"", "fix = \"x\"")) ==
         "t.toml:12:8: a range that is not positive (at n = 3): the scale that takes a point's value to 1 needs it > 0 (read "
         "\"x\"; expected a parameter whose range has lo > 0) [bad-claim-file]");
-  CHECK(refusal_of(with_text(kScaled, "fix = \"a[n - 1]\"", "fix = \"n\"")).find("not a parameter") != std::string::npos);
-  CHECK(refusal_of(with_text(kScaled, "fix = \"a[n - 1]\"", "fix = \"a[n]\"")).find("an index outside the parameter's indices") !=
+  CHECK(refusal_of(edited(kScaled, "fix = \"a[n - 1]\"", "fix = \"n\"")).find("not a parameter") != std::string::npos);
+  CHECK(refusal_of(edited(kScaled, "fix = \"a[n - 1]\"", "fix = \"a[n]\"")).find("an index outside the parameter's indices") !=
         std::string::npos);
-  CHECK(refusal_of(with_text(kScaled, "weights = { \"a[k]\" = \"n - k\", x = 2 }", "weights = { x = 2 }"))
+  CHECK(refusal_of(edited(kScaled, "weights = { \"a[k]\" = \"n - k\", x = 2 }", "weights = { x = 2 }"))
             .find("a parameter of weight 0 (at n = 3): no scale takes it to 1") != std::string::npos);
   // Malformed declarations.
-  CHECK(refusal_of(with_text(kScaled, "\"a[k]\" = ", "a = ")).find("an indexed parameter without its index variable") !=
+  CHECK(refusal_of(edited(kScaled, "\"a[k]\" = ", "a = ")).find("an indexed parameter without its index variable") !=
         std::string::npos);
-  CHECK(refusal_of(with_text(kScaled, "x = 2", "\"x[k]\" = 2")).find("an index on a scalar parameter") != std::string::npos);
-  CHECK(refusal_of(with_text(kScaled, "x = 2", "y = 2")).find("not a real parameter of the file") != std::string::npos);
-  CHECK(refusal_of(with_text(kScaled, "x = 2", "n = 2")).find("not a real parameter of the file") != std::string::npos);
-  CHECK(refusal_of(with_text(kScaled, "\"n - k\"", "\"a[0]\"")).find("a weight that is not an integer expression") !=
+  CHECK(refusal_of(edited(kScaled, "x = 2", "\"x[k]\" = 2")).find("an index on a scalar parameter") != std::string::npos);
+  CHECK(refusal_of(edited(kScaled, "x = 2", "y = 2")).find("not a real parameter of the file") != std::string::npos);
+  CHECK(refusal_of(edited(kScaled, "x = 2", "n = 2")).find("not a real parameter of the file") != std::string::npos);
+  CHECK(refusal_of(edited(kScaled, "\"n - k\"", "\"a[0]\"")).find("a weight that is not an integer expression") !=
         std::string::npos);
-  CHECK(refusal_of(with_text(kScaled, "fix = ", "lambda = 2\nfix = ")).find("unknown key") != std::string::npos);
+  CHECK(refusal_of(edited(kScaled, "fix = ", "lambda = 2\nfix = ")).find("unknown key") != std::string::npos);
   // Weights and indices that are no integers at some instance: named, with the place.
-  CHECK(refusal_of(with_text(kScaled, "\"n - k\"", "\"k/2\"")) ==
+  CHECK(refusal_of(edited(kScaled, "\"n - k\"", "\"k/2\"")) ==
         "t.toml:11:23: a weight that is no integer (at n = 3) and k = 1 (read \"k/2\"; expected an integer weight at every "
         "instance and index) [bad-claim-file]");
-  CHECK(refusal_of(with_text(kScaled, "fix = \"a[n - 1]\"", "fix = \"a[n/2]\"")) ==
+  CHECK(refusal_of(edited(kScaled, "fix = \"a[n - 1]\"", "fix = \"a[n/2]\"")) ==
         "t.toml:12:8: an index that is no integer (at n = 3) (read \"a[n/2]\"; expected an integer index at every instance) "
         "[bad-claim-file]");
   // Region predicates are not checked, so they cannot be scaled.
-  const std::string region = with_text(with_text(kScaled, "[scaling]", "[plane]\naxes = [0, 1]\n[scaling]"), "\"stable(P)\"",
+  const std::string region = edited(edited(kScaled, "[scaling]", "[plane]\naxes = [0, 1]\n[scaling]"), "\"stable(P)\"",
                                       "\"not region_empty(P)\"");
   CHECK(refusal_of(region).find("region and curve predicates are not checked for invariance") != std::string::npos);
 }
