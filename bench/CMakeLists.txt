@@ -11,7 +11,8 @@ target_include_directories(search_bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(search_bench PRIVATE stabgeom_catalogue stabgeom_proofs benchmark::benchmark stabgeom_warnings)
 add_executable(prove_bench prove_bench.cpp)
 target_include_directories(prove_bench PRIVATE ${PROJECT_SOURCE_DIR})
-target_compile_definitions(prove_bench PRIVATE STABGEOM_EXAMPLES="${PROJECT_SOURCE_DIR}/examples")
+target_compile_definitions(prove_bench PRIVATE STABGEOM_EXAMPLES="${PROJECT_SOURCE_DIR}/examples"
+                           STABGEOM_CATALOGUE="${PROJECT_SOURCE_DIR}/proofs/catalogue")
 target_link_libraries(prove_bench PRIVATE stabgeom_catalogue stabgeom_proofs benchmark::benchmark stabgeom_warnings)
 # stabgeom under mpirun (bench/cluster_bench.cpp): only where MPI was found.
 if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)

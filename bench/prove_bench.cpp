@@ -5,9 +5,15 @@
 // 5 unsupported) and `seconds` (the back-end's own time, QEPCAD B's with its input).
 //   build/bench/prove_bench                      (all; a few minutes: timeouts cost 20 s)
 //   build/bench/prove_bench --benchmark_filter=routh_hurwitz
+// And the loader's cost of a declared [symmetry] (its exact check at every instance): the
+// catalogue's Kuznetsov-Nikolaev form (n = 3 ... 8) loaded with its [symmetry] table and,
+// the baseline in the same run, without it:
+//   build/bench/prove_bench --benchmark_filter=Load
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <memory>
 #include <string>
 #include <vector>
@@ -39,6 +45,22 @@ void qepcad(benchmark::State& state, const proofs::FileClaim::Part* part) {
 
 std::vector<std::shared_ptr<proofs::FileClaim>> g_files;  // the benchmarks point into these
 
+void load(benchmark::State& state, const std::string& text) {
+  for (auto _ : state) benchmark::DoNotOptimize(proofs::load_claim_text(text, "kn.toml", true));
+}
+
+void register_loads() {
+  std::ifstream in(STABGEOM_CATALOGUE "/nik23_kuznetsov_nikolaev_fixed_degree.toml");
+  const std::string with((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto at = with.find("[symmetry]");
+  if (at == std::string::npos) return;
+  const std::string without = with.substr(0, at) + with.substr(with.find('\n', with.find("map =", at)) + 1);
+  benchmark::RegisterBenchmark("Load/kuznetsov-nikolaev.fixed-degree/without-symmetry", [without](benchmark::State& s) { load(s, without); })
+      ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("Load/kuznetsov-nikolaev.fixed-degree/with-symmetry", [with](benchmark::State& s) { load(s, with); })
+      ->Unit(benchmark::kMillisecond);
+}
+
 void register_claim(const proofs::FileClaim& f) {
   for (const auto& inst : f.instances)
     for (const auto& part : inst.parts) {
@@ -67,6 +89,7 @@ int main(int argc, char** argv) {
     if (e.path().extension() == ".toml") paths.push_back(e.path().string());
   std::sort(paths.begin(), paths.end());
   for (auto& f : proofs::load_claim_files(paths)) g_files.push_back(std::make_shared<proofs::FileClaim>(std::move(f)));
+  register_loads();
   for (const auto& f : g_files) register_claim(*f);
   for (const auto& c : proofs::catalogue())
     if (c.parts) register_claim(*c.parts);

@@ -13,6 +13,7 @@ add_library(stabgeom_proofs
   prove.cpp
   recheck.cpp
   scaling.cpp
+  symmetry.cpp
   search.cpp
   solve_names.cpp
   solve_qepcad.cpp

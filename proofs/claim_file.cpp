@@ -11,11 +11,13 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <deque>
 #include <fstream>
 #include <map>
 #include <memory>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -26,6 +28,7 @@
 #include "proofs/formula_eval.hpp"
 #include "proofs/samplers.hpp"
 #include "proofs/scaling.hpp"
+#include "proofs/symmetry.hpp"
 
 namespace stabgeom::proofs {
 namespace {
@@ -385,6 +388,51 @@ const Claim& FileClaim::instance_for(std::string_view params) const {
        "one of " + instances.front().label + " ... " + instances.back().label);
 }
 
+namespace {
+
+// Under a declared symmetry: a conjunct the provers left open is proved where the chain of
+// conjuncts its symmetry links it to (k, image[k], image[image[k]], ...) reaches a proved one
+// (symmetry.hpp: conjunct j at x is conjunct image[j] at sigma(x), and sigma keeps the
+// domain and the hypotheses). A certified counterexample to a conjunct so proved is a bug.
+void by_symmetry(const FileClaim::Instance& inst, std::vector<Verdict>& vs) {
+  if (inst.parts.empty() || !inst.parts.front().statement.symmetry) return;
+  const Symmetry& s = *inst.parts.front().statement.symmetry;
+  std::vector<bool> proved;
+  for (const Verdict& v : vs) proved.push_back(v.verdict == Outcome::confirmed && v.strength == Strength::proved);
+  std::vector<Verdict> out = vs;
+  for (std::size_t j = 0; j < vs.size(); ++j) {
+    if (proved[j]) continue;
+    const std::optional<std::size_t> source = proof_source(s, j, proved);
+    if (!source) continue;
+    const std::size_t k = *source;
+    if (vs[j].verdict == Outcome::refuted)
+      throw InternalError("the certified counterexample to " + inst.parts[j].label + " contradicts the proof of " +
+                          inst.parts[k].label + " through the symmetry " + s.declared + " (checked when loaded): a bug");
+    std::string chain;
+    for (std::size_t i = j; i != k; i = s.image[i])
+      chain += (chain.empty() ? "" : ", then ") + inst.parts[i].label + " at x is " + inst.parts[s.image[i]].label +
+               " at sigma(x) times " + s.factor[i] + " > 0";
+    Verdict& v = out[j];
+    v.verdict = Outcome::confirmed;
+    v.strength = Strength::proved;
+    v.by_symmetry = inst.parts[k].label;
+    v.backend = vs[k].backend;
+    v.encoding = vs[k].encoding;
+    v.normalised = vs[k].normalised;
+    v.seconds = 0, v.effort = 0;
+    v.agreed.clear();
+    v.stored.reset();
+    v.confirmation.clear();
+    v.certificate.reset();
+    v.reason = "proved through the symmetry " + s.declared + " (checked exactly when loaded: it keeps the domain and the "
+               "hypotheses) from the proof of " + inst.parts[k].label + ": " + chain + "; " + inst.parts[k].label + ": " +
+               vs[k].reason;
+  }
+  vs = std::move(out);
+}
+
+}  // namespace
+
 Verdict judge_file_claim(const FileClaim& f, const std::function<Verdict(const Claim&)>& judge, const Claim*& worst) {
   return judge_file_parts(f, [&](const FileClaim::Part& p) { return judge(p.claim); }, worst);
 }
@@ -402,16 +450,25 @@ Verdict judge_file_parts(const FileClaim& f, const std::function<Verdict(const F
   Verdict combined;
   worst = nullptr;
   std::vector<PartVerdict> parts;
-  for (const auto& inst : f.instances)
+  for (const auto& inst : f.instances) {
+    std::vector<Verdict> vs;
     for (const auto& part : inst.parts) {
-      Verdict v = judge(part);
+      vs.push_back(judge(part));
+      if (vs.back().interrupted) break;
+    }
+    if (vs.size() == inst.parts.size()) by_symmetry(inst, vs);
+    for (std::size_t i = 0; i < vs.size(); ++i) {
+      Verdict& v = vs[i];
+      const FileClaim::Part& part = inst.parts[i];
       PartVerdict pv{part.label, part.direction, inst.families, v.verdict, v.strength, v.reason,
                      v.certificate ? v.certificate->recheck : "", v.decided, v.backend, v.encoding, v.seconds, v.effort,
-                     v.agreed, v.stored, v.normalised};
+                     v.agreed, v.stored, v.normalised, v.by_symmetry};
       parts.push_back(pv);
       if (!worst || rank(v) < rank(combined)) combined = std::move(v), worst = &part.claim;
       if (combined.interrupted) break;
     }
+    if (combined.interrupted || (!vs.empty() && vs.back().interrupted)) break;
+  }
   if (parts.size() > 1) {
     const PartVerdict& w = *std::find_if(parts.begin(), parts.end(), [&](const PartVerdict& p) {
       return p.verdict == combined.verdict && p.strength == combined.strength;
@@ -456,8 +513,10 @@ class ClaimFileReader {
     find_degrees();       // Step 7: which integer parameters are degrees (fixed per instance).
     resolve_all();        // Step 8: names resolved and types checked, definitions in order.
     read_scaling();       // Step 9: [scaling], its weights resolved (checked per instance).
-    build_instances();    // Step 10: an instance per degree combination, a part per direction,
-                          //          the scaling's invariance checked exactly at each.
+    read_symmetry();      //          [symmetry], its map resolved (checked per instance).
+    build_instances();    // Step 10: an instance per degree combination, a part per direction
+                          //          (or per conjunct, under a symmetry), the scaling's
+                          //          invariance and the symmetry checked exactly at each.
     fc_.claim = fc_.instances.front().whole;
     return std::move(fc_);
   }
@@ -498,9 +557,9 @@ class ClaimFileReader {
     base_.file = path_;
     only_keys(doc_, path_,
               {"id", "statement", "source", "reading", "expect", "degree", "normalisation", "proof", "corrected_by", "fails_where",
-               "parameters", "polynomial", "polynomials", "let", "plane", "section", "plot", "claim", "scaling", "checks"},
+               "parameters", "polynomial", "polynomials", "let", "plane", "section", "plot", "claim", "scaling", "symmetry", "checks"},
               "id, statement, source, reading, expect, degree, normalisation, proof, corrected_by, fails_where, [parameters], "
-              "[polynomials] or [polynomial], [let], [plane] or [section], [plot], [claim], [scaling], [[checks]]");
+              "[polynomials] or [polynomial], [let], [plane] or [section], [plot], [claim], [scaling], [symmetry], [[checks]]");
     base_.id = string_at(need(doc_, "id", doc_, "id = \"my.claim\""), "a string id");
     // Ids name pages (claims/ID.md), anchors and commands: a-z, 0-9, '.', '_', '-', starting
     // with a letter or digit (no ".", "..", hidden pages).
@@ -855,6 +914,73 @@ class ClaimFileReader {
     base_.reading = doc_.get("reading") ? string_at(*doc_.get("reading"), "a string") : "as stated in " + path_ + ": " + canonical(*model_);
   }
 
+  // A key of [scaling] weights or a [symmetry] map: "x" for a scalar parameter, "a[k]" for an
+  // indexed one (k its index variable, returned); `name` receives the parameter's name.
+  std::string keyed_parameter(const std::string& k, const toml::node& value, std::string& name, const std::string& verb,
+                              const std::string& example_indexed, const std::string& example_scalar) const {
+    std::string index;
+    if (const auto open = k.find('['); open != std::string::npos && k.back() == ']') {
+      name = k.substr(0, open);
+      index = k.substr(open + 1, k.size() - open - 2);
+    } else {
+      name = k;
+    }
+    const auto is = [&](const std::vector<const Declared*>& group) {
+      return std::find_if(group.begin(), group.end(), [&](const Declared* d) { return d->parameter.name == name; }) != group.end();
+    };
+    const bool indexed = is(indexed_);
+    if (!is(scalars_) && !indexed)
+      bad(at(value), k, "not a real parameter of the file",
+          "a scalar parameter, or \"a[k]\" for an indexed one (degrees do not " + verb + ")");
+    if (indexed != !index.empty() || (indexed && (index.empty() || !std::isalpha(static_cast<unsigned char>(index[0])) ||
+                                          index.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_") !=
+                                              std::string::npos)))
+      bad(at(value), k, indexed ? "an indexed parameter without its index variable" : "an index on a scalar parameter",
+          indexed ? "\"" + name + "[k]\" = " + example_indexed : name + " = " + example_scalar);
+    for (const Declared* d : scalars_)
+      if (d->parameter.name == name && d->parameter.integer)
+        bad(at(value), k, "an integer parameter cannot " + verb, "real parameters");
+    return index;
+  }
+
+  // [symmetry] (proofs/symmetry.hpp): map = { "a[k]" = "coeff(P, n - k) / coeff(P, 0)" }. Each
+  // image is a scalar expression (with the index named in the brackets); unlisted parameters
+  // stay. The conclusion is then judged conjunct by conjunct.
+  void read_symmetry() {
+    const toml::node* n = doc_.get("symmetry");
+    if (!n) return;
+    symmetry_node_ = n;
+    const toml::table* t = n->as_table();
+    const char* kShape = "[symmetry] with map = { name = \"image\", \"a[k]\" = \"coeff(P, n - k) / coeff(P, 0)\" }";
+    if (!t) bad(at(*n), text_of(*n), "wrong type: not a table", kShape);
+    only_keys(*t, path_, {"map"}, "map");
+    const toml::node& m = need(*t, "map", *n, "map = { name = \"image\", ... }");
+    const toml::table* mt = m.as_table();
+    if (!mt || mt->empty()) bad(at(m), text_of(m), "not a table of images", kShape);
+    for (const auto& [key, value] : *mt) {
+      Weight entry;
+      entry.index = keyed_parameter(std::string(key.str()), value, entry.name, "move", "\"coeff(P, n - k)\"", "\"y\"");
+      entry.text = parse_text(string_at(value, "the parameter's image, a scalar expression"), at(value));
+      F::Scope in_scope = scope_;
+      if (!entry.index.empty()) in_scope.bound.push_back(entry.index);
+      resolve_text(entry.text, in_scope);
+      if (entry.text.tree.type != F::Type::scalar && entry.text.tree.type != F::Type::integer)
+        bad(inside(entry.text, 0), entry.text.text, "an image that is not a scalar expression",
+            "an expression in the parameters, such as \"coeff(P, n - k) / coeff(P, 0)\"");
+      if (F::uses_region(entry.text.tree, scope_))
+        bad(inside(entry.text, 0), entry.text.text, "an image that uses a region predicate", "an expression in the parameters");
+      images_.push_back(std::move(entry));
+    }
+    const F::Node& c = model_->conclusion.tree;
+    const bool conjunction = c.kind == F::Node::Kind::logic_and || (c.kind == F::Node::Kind::call && c.builtin == F::BuiltinId::all);
+    if (!conjunction)
+      bad(at(*n), F::print(c), "a symmetry permutes the conjuncts of the conclusion, and this conclusion is none",
+          "a conclusion all(..., k, lo, hi), or A and B and ...");
+    if (model_->needs_region)
+      bad(at(*n), "", "a claim with region or curve predicates cannot declare a symmetry (they are not checked)",
+          "a claim over comparisons and stable(...)");
+  }
+
   // [scaling] (proofs/scaling.hpp): weights = { name = W, "a[k]" = "n - k" }, fix = "a[n - 1]".
   // Each weight is an integer expression in the degrees (and, for an indexed parameter, the
   // index named in the brackets); unlisted parameters have weight 0.
@@ -870,30 +996,8 @@ class ClaimFileReader {
     const toml::table* wt = w.as_table();
     if (!wt || wt->empty()) bad(at(w), text_of(w), "not a table of weights", kShape);
     for (const auto& [key, value] : *wt) {
-      const std::string k(key.str());
       Weight entry;
-      std::string index;
-      if (const auto open = k.find('['); open != std::string::npos && k.back() == ']') {
-        entry.name = k.substr(0, open);
-        index = k.substr(open + 1, k.size() - open - 2);
-      } else {
-        entry.name = k;
-      }
-      const auto is = [&](const std::vector<const Declared*>& group) {
-        return std::find_if(group.begin(), group.end(), [&](const Declared* d) { return d->parameter.name == entry.name; }) !=
-               group.end();
-      };
-      const bool indexed = is(indexed_);
-      if (!is(scalars_) && !indexed)
-        bad(at(value), k, "not a real parameter of the file", "a scalar parameter, or \"a[k]\" for an indexed one (degrees are not scaled)");
-      if (indexed != !index.empty() || (indexed && (index.empty() || !std::isalpha(static_cast<unsigned char>(index[0])) ||
-                                            index.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_") !=
-                                                std::string::npos)))
-        bad(at(value), k, indexed ? "an indexed parameter without its index variable" : "an index on a scalar parameter",
-            indexed ? "\"" + entry.name + "[k]\" = \"n - k\"" : entry.name + " = W");
-      for (const Declared* d : scalars_)
-        if (d->parameter.name == entry.name && d->parameter.integer)
-          bad(at(value), k, "an integer parameter cannot scale", "weights of real parameters");
+      const std::string index = keyed_parameter(std::string(key.str()), value, entry.name, "scale", "\"n - k\"", "W");
       entry.index = index;
       entry.text = parse_text(value.is_integer() ? text_of(value) : string_at(value, "an integer or an integer expression"), at(value));
       F::Scope in_scope = scope_;
@@ -1041,9 +1145,14 @@ class ClaimFileReader {
     probe_indices(*model_, polys_, fi, c, at(doc_.get("parameters") ? *doc_.get("parameters") : static_cast<const toml::node&>(doc_)));
     inst.whole = c;
     const bool iff = model_->conclusion.tree.kind == F::Node::Kind::iff && model_->conclusion.tree.args.size() == 2;
-    for (const std::string& direction : iff ? std::vector<std::string>{"=>", "<="} : std::vector<std::string>{""})
-      inst.parts.push_back(part(inst, c, shared, direction));
-    if (iff) {
+    if (symmetry_node_) {
+      if (iff) bad(at(*symmetry_node_), "", "a symmetry of a conclusion that is an iff", "a conjunction");
+      conjunct_parts(inst, c, shared);
+    } else {
+      for (const std::string& direction : iff ? std::vector<std::string>{"=>", "<="} : std::vector<std::string>{""})
+        inst.parts.push_back(part(inst, c, shared, direction));
+    }
+    if (iff || symmetry_node_) {
       const Goal g = goal_of(*model_, "");
       inst.whole.evaluate = [model = model_, shared, g](const Point& p) { return evaluate(*model, *shared, g, p); };
     } else {
@@ -1052,22 +1161,101 @@ class ClaimFileReader {
     return inst;
   }
 
-  // One part: the instance's claim with the direction's goal, and its statement for the provers.
+  // Under a [symmetry]: one part per conjunct of the conclusion (an all(body, k, lo, hi) gives
+  // all(body, k, j, j) for each j, an and its operands), and the symmetry checked at the
+  // instance, which each part's statement carries.
+  void conjunct_parts(FileClaim::Instance& inst, const Claim& c, const std::shared_ptr<F::Instance>& shared) {
+    auto nodes = std::make_shared<std::deque<F::Node>>();
+    std::vector<std::string> labels;
+    std::vector<Conjunct> conjuncts;
+    const F::Node& conclusion = model_->conclusion.tree;
+    const std::string where = inst.label.empty() ? "" : " (at " + inst.label + ")";
+    if (conclusion.kind == F::Node::Kind::call) {  // all(body, k, lo, hi)
+      const std::optional<Q> lo = fixed_value(scope_, *shared, conclusion.args[2], {});
+      const std::optional<Q> hi = fixed_value(scope_, *shared, conclusion.args[3], {});
+      if (!lo || !hi || lo->get_den() != 1 || hi->get_den() != 1 || *hi - *lo > 64 || *hi < *lo)
+        bad(at(*symmetry_node_), F::print(conclusion), "the conclusion's conjuncts are not 1 to 65 integers" + where,
+            "an all(...) whose bounds are integers, lo <= hi <= lo + 64");
+      for (long j = lo->get_num().get_si(); j <= hi->get_num().get_si(); ++j) {
+        F::Node one = conclusion;
+        for (std::size_t b : {std::size_t{2}, std::size_t{3}}) {
+          F::Node v;
+          v.kind = F::Node::Kind::number, v.value = Q(j), v.type = F::Type::integer, v.pos = conclusion.args[b].pos;
+          one.args[b] = v;
+        }
+        nodes->push_back(std::move(one));
+        labels.push_back(conclusion.args[1].name + " = " + std::to_string(j));
+        conjuncts.push_back({&conclusion.args[0], {j}});
+      }
+    } else {  // A and B and ...
+      std::vector<const F::Node*> stack{&conclusion}, flat;
+      while (!stack.empty()) {
+        const F::Node* x = stack.back();
+        stack.pop_back();
+        if (x->kind == F::Node::Kind::logic_and)
+          for (auto it = x->args.rbegin(); it != x->args.rend(); ++it) stack.push_back(&*it);
+        else
+          flat.push_back(x);
+      }
+      for (std::size_t j = 0; j < flat.size(); ++j) {
+        nodes->push_back(*flat[j]);
+        labels.push_back("conjunct " + std::to_string(j + 1));
+        conjuncts.push_back({flat[j], {}});
+      }
+    }
+    // The images, per parameter of the instance.
+    std::vector<Image> images(c.parameters.size());
+    for (const Weight& w : images_) {
+      for (std::size_t k = 0; k < scalars_.size(); ++k)
+        if (scalars_[k]->parameter.name == w.name) images[shared->scalars[k]] = {&w.text.tree, 0};
+      for (std::size_t k = 0; k < indexed_.size(); ++k)
+        if (indexed_[k]->parameter.name == w.name)
+          for (long i = shared->indexed[k].lo; i <= shared->indexed[k].hi; ++i)
+            images[shared->indexed[k].first + static_cast<std::size_t>(i - shared->indexed[k].lo)] = {&w.text.tree, i};
+    }
+    const Goal whole = goal_of(*model_, "");
+    const std::shared_ptr<const Scaling> scaling = scaling_at(*shared, c, whole);
+    auto symmetry = std::make_shared<Symmetry>();
+    try {
+      *symmetry = check_symmetry(scope_, *shared, c.parameters, scaling.get(), images, whole.hypotheses, conjuncts);
+    } catch (const NotSymmetric& e) {
+      bad(at(*symmetry_node_), e.term, "the claim is not symmetric under the declared map" + where + ": " + e.reason,
+          "a map under which the hypotheses keep their truth and the conjuncts are permuted (docs/claim-language.md, [symmetry])");
+    }
+    std::string declared;
+    for (const Weight& w : images_)
+      declared += (declared.empty() ? "" : ", ") + (w.index.empty() ? w.name : w.name + "[" + w.index + "]") + " -> " +
+                  F::print(w.text.tree);
+    symmetry->declared = declared;
+    for (std::size_t j = 0; j < nodes->size(); ++j) {
+      FileClaim::Part p = part(inst, c, shared, "", &(*nodes)[j], labels[j], nodes);
+      p.statement.symmetry = symmetry;
+      p.statement.conjunct = j;
+      inst.parts.push_back(std::move(p));
+    }
+  }
+
+  // One part: the instance's claim with the direction's goal (or one conjunct as its
+  // conclusion, labelled `suffix`, its node kept by `keep`), and its statement for the provers.
   FileClaim::Part part(const FileClaim::Instance& inst, const Claim& c, const std::shared_ptr<F::Instance>& shared,
-                       const std::string& direction) {
+                       const std::string& direction, const F::Node* conjunct = nullptr, const std::string& suffix = "",
+                       std::shared_ptr<const void> keep = nullptr) {
     Claim part = c;
-    const Goal g = goal_of(*model_, direction);
+    Goal g = goal_of(*model_, direction);
+    if (conjunct) g.conclusion = conjunct;
     const std::shared_ptr<Model> model = model_;
-    part.evaluate = [model, shared, g](const Point& p) { return evaluate(*model, *shared, g, p); };
+    part.evaluate = [model, shared, g, keep](const Point& p) { return evaluate(*model, *shared, g, p); };
     if (!model->needs_region)  // every term has a floating view
-      part.margin = [model, shared, g](const std::vector<double>& v) { return margin(*model, *shared, g, v); };
+      part.margin = [model, shared, g, keep](const std::vector<double>& v) { return margin(*model, *shared, g, v); };
     // Where the hypotheses' stability holds, and where the atoms change truth (samplers.hpp).
     F::SamplingGoal sg{&model->scope, &model->plane, shared.get(), g.hypotheses, g.conclusion, part.parameters,
-                       std::make_shared<std::pair<std::shared_ptr<Model>, std::shared_ptr<F::Instance>>>(model, shared)};
+                       std::make_shared<std::tuple<std::shared_ptr<Model>, std::shared_ptr<F::Instance>, std::shared_ptr<const void>>>(
+                           model, shared, keep)};
     part.samplers = F::hypothesis_samplers(sg);
     part.boundaries = F::atom_boundaries(sg);
     std::string label = inst.label;
     if (!direction.empty()) label += (label.empty() ? "" : ", ") + direction;
+    if (!suffix.empty()) label += (label.empty() ? "" : ", ") + suffix;
     Statement st;
     st.scope = &model->scope;
     st.instance = shared.get();
@@ -1075,7 +1263,8 @@ class ClaimFileReader {
     st.conclusion = g.conclusion;
     st.plane = &model->plane;
     st.scaling = scaling_at(*shared, c, g);
-    st.keep = std::make_shared<std::pair<std::shared_ptr<Model>, std::shared_ptr<F::Instance>>>(model, shared);
+    st.keep = std::make_shared<std::tuple<std::shared_ptr<Model>, std::shared_ptr<F::Instance>, std::shared_ptr<const void>>>(
+        model, shared, keep);
     return {label, direction, std::move(part), std::move(st)};
   }
 
@@ -1107,6 +1296,9 @@ class ClaimFileReader {
   const toml::node* scaling_node_ = nullptr;
   std::vector<Weight> weights_;
   Text fix_;
+  // [symmetry]: each image as declared (name, index variable, expression).
+  const toml::node* symmetry_node_ = nullptr;
+  std::vector<Weight> images_;
 };
 
 }  // namespace

@@ -33,6 +33,7 @@
 #include "proofs/claim.hpp"
 #include "proofs/formula_eval.hpp"
 #include "proofs/scaling.hpp"
+#include "proofs/symmetry.hpp"
 #include "proofs/verify.hpp"
 
 namespace stabgeom::proofs {
@@ -51,6 +52,11 @@ struct Statement {
   // A declared [scaling], checked invariant at this instance: the provers decide the
   // normalised form (proofs/scaling.hpp), which holds beyond the box. Null: none declared.
   std::shared_ptr<const Scaling> scaling;
+  // A declared [symmetry], checked at this instance (proofs/symmetry.hpp): the part is
+  // conjunct `conjunct` of the conclusion, and judge_file_parts proves it from another
+  // conjunct's proof where the symmetry links them. Null: none declared.
+  std::shared_ptr<const Symmetry> symmetry;
+  std::size_t conjunct = 0;
   std::shared_ptr<const void> keep;
 };
 

@@ -43,15 +43,21 @@ std::vector<FormProof> form_proofs(const Claim& claim, const ProofStore& store, 
       if (own && (Q(*n) < claim.parameters[*own].lo || Q(*n) > claim.parameters[*own].hi)) continue;
       degrees.push_back(*n);
       FormProof p{*n, form.id, "", 0};
-      bool proved = !inst.parts.empty();
+      // Every part proved by the store, or (under a [symmetry]) by a stored proof of its image.
+      std::vector<bool> proved;
       for (const auto& part : inst.parts) {
         const ProofStore::Found found = store.lookup(part);
-        proved = proved && found.status == ProofStore::Found::Status::proved;
-        if (!proved) break;
+        proved.push_back(found.status == ProofStore::Found::Status::proved);
+        if (!proved.back()) continue;
         if (p.backend.empty()) p.backend = found.proof->backend;
         p.seconds += found.proof->seconds;
       }
-      if (proved) out.push_back(p);
+      bool all = !inst.parts.empty();
+      for (std::size_t j = 0; j < proved.size(); ++j) {
+        const Symmetry* s = inst.parts[j].statement.symmetry.get();
+        all = all && (proved[j] || (s && proof_source(*s, j, proved)));
+      }
+      if (all) out.push_back(p);
     }
   }
   std::sort(degrees.begin(), degrees.end());

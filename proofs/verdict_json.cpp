@@ -75,6 +75,7 @@ ordered_json to_json(const Claim& c, const Verdict& v) {
   if (v.interrupted) j["interrupted"] = true;
   if (!v.resumed_from.empty()) j["resumed_from"] = v.resumed_from;
   if (!v.normalised.empty()) j["normalised"] = v.normalised;
+  if (!v.by_symmetry.empty()) j["by_symmetry"] = v.by_symmetry;
   if (!v.backend.empty()) j["backend"] = v.backend;
   if (!v.encoding.empty()) j["encoding"] = v.encoding;
   if (!v.backend.empty()) j["seconds"] = v.seconds;
@@ -107,6 +108,7 @@ ordered_json to_json(const Claim& c, const Verdict& v) {
       if (p.effort > 0) x["rlimit"] = p.effort;
       if (p.stored) x["stored_proof"] = to_json(*p.stored);
       if (!p.normalised.empty()) x["normalised"] = p.normalised;
+      if (!p.by_symmetry.empty()) x["by_symmetry"] = p.by_symmetry;
       parts.push_back(x);
     }
     j["parts"] = parts;
@@ -175,6 +177,7 @@ Verdict verdict_from_json(const Claim& c, const ordered_json& j, const FileClaim
   v.interrupted = j.value("interrupted", false);
   v.resumed_from = j.value("resumed_from", std::string());
   v.normalised = j.value("normalised", std::string());
+  v.by_symmetry = j.value("by_symmetry", std::string());
   v.backend = j.value("backend", std::string());
   v.encoding = j.value("encoding", std::string());
   v.seconds = j.value("seconds", 0.0);
@@ -220,6 +223,7 @@ Verdict verdict_from_json(const Claim& c, const ordered_json& j, const FileClaim
       if (x.contains("stored_proof")) p.stored = stored_ref_of(x["stored_proof"]);
       p.instances = x.value("instances", 0L);
       p.normalised = x.value("normalised", std::string());
+      p.by_symmetry = x.value("by_symmetry", std::string());
       v.parts.push_back(p);
     }
   return v;

@@ -72,6 +72,7 @@ struct PartVerdict {
   std::vector<std::string> agreed;  // its independent re-checks that agreed (Verdict::agreed)
   std::optional<StoredRef> stored;  // a proof from the proof store
   std::string normalised;           // Verdict::normalised
+  std::string by_symmetry;          // Verdict::by_symmetry
 };
 
 // Per degree n, the strongest evidence there is (Verdict::degrees): a proof (which back-end,
@@ -125,6 +126,9 @@ struct Verdict {
   // For a proof of a scale-normalised form ([scaling], scaling.hpp): the form and the domain
   // the proof covers ("s -> lambda s: ...; a[n - 1] = 1; every a[0] > 0, ... with a[4] = 1").
   std::string normalised;
+  // For a conjunct proved through a declared [symmetry] (symmetry.hpp) from another one's
+  // proof: the label of the part whose proof it is ("n = 7, k = 4").
+  std::string by_symmetry;
   std::vector<PartVerdict> parts;  // for a claim judged in parts; empty otherwise
   // For a verdict of a decision procedure (prove.hpp): which one, its encoding, its time,
   // and what the independent re-check (the other encoding) said.

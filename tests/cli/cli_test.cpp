@@ -949,7 +949,9 @@ TEST_CASE("stabgeom prove: the JSON contract, the solver inputs in --out, bad us
 namespace {
 // Calls back with (solver input stem, part) for every part of the committed proofs report
 // (reports/generated/proofs, tools/prove_catalogue.sh) that a back-end whose name starts with
-// `backend` proved; returns how many there were.
+// `backend` proved; returns how many there were. A part proved through a [symmetry] from
+// another part's proof (by_symmetry) is called back with that part, which must be a part of
+// the same claim proved itself.
 template <class Part>
 int for_each_proved_part(const std::string& backend, Part each) {
   std::ifstream report_file(std::string(STABGEOM_PROOFS) + "/report.json");
@@ -961,7 +963,18 @@ int for_each_proved_part(const std::string& backend, Part each) {
     const auto parts = claim.contains("parts") ? claim["parts"] : nlohmann::json::array({claim});
     for (const auto& part : parts) {
       if (part.value("strength", "") != "proved" || part.value("backend", "").rfind(backend, 0) != 0) continue;
-      each(stabgeom::run::prove_units::solver_input_stem(id, part.value("label", "")), part);
+      const nlohmann::json* proof = &part;
+      if (part.contains("by_symmetry")) {
+        INFO(id << " (" << part.value("label", "") << ") by the symmetry from " << part["by_symmetry"]);
+        const auto source = std::find_if(parts.begin(), parts.end(), [&](const nlohmann::json& p) {
+          return p.value("label", "") == part["by_symmetry"].get<std::string>();
+        });
+        REQUIRE(source != parts.end());
+        CHECK(source->value("strength", "") == "proved");
+        CHECK_FALSE(source->contains("by_symmetry"));
+        proof = &*source;
+      }
+      each(stabgeom::run::prove_units::solver_input_stem(id, proof->value("label", "")), *proof);
       ++proofs;
     }
   }
