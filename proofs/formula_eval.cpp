@@ -635,6 +635,9 @@ std::optional<Exact::Enclosure> Exact::region_number(const Node& n) {
     case B::region_empty: case B::region_convex: case B::region_bounded:
       throw InternalError("region_number of " + print(n));
   }
+  // A plane whose two coordinates meet P(jw) in a singular system (both of even powers, say)
+  // has no D-curve at this point, only lines or nothing: its cusps and crossings are undefined.
+  if (!r.dd.has_curve()) throw Undecided{};
   const geom::ParametricCurve curve = geom::as_parametric(r.dd);
   if (n.builtin == B::curve_cusps) {
     if (!cusps_.count(key)) cusps_[key] = static_cast<int>(geom::analyse_curve(curve).singular.size());
