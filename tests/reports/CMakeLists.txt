@@ -28,3 +28,12 @@ catch_discover_tests(svg_test EXTRA_ARGS --warn NoAssertions)
 add_executable(region_predicates_test region_predicates_test.cpp)
 target_link_libraries(region_predicates_test PRIVATE stabgeom_test_main stabgeom_reports stabgeom_warnings)
 catch_discover_tests(region_predicates_test EXTRA_ARGS --warn NoAssertions)
+# docs/prove.md's table of the catalogue's proofs is the one tools/proofs_table.py makes from
+# the committed proofs report (cheap: one JSON file read).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND AND NOT STABGEOM_SANITIZE)
+  add_test(NAME docs_proofs_table_matches_the_report
+           COMMAND bash -c "set -o pipefail; diff <(\"$0\" \"$1/tools/proofs_table.py\" \"$1/reports/generated/proofs/report.json\") \
+<(awk '/^[|] claim [|] proved for/,/^$/' \"$1/docs/prove.md\" | sed '/^$/d')"
+                   ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR})
+endif()

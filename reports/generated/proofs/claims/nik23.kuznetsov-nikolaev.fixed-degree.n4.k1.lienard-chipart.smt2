@@ -1,0 +1,31 @@
+; nik23.kuznetsov-nikolaev.fixed-degree (n = 4, k = 1), scale-normalised: s -> lambda s: a[k] -> lambda^(n - k) a[k]; a[n - 1] = 1, the lienard-chipart encoding of the negation: unsat is a proof.
+; rerun without stabgeom: z3 nik23.kuznetsov-nikolaev.fixed-degree.n4.k1.lienard-chipart.smt2
+(set-option :rlimit 15000000)
+; 
+(set-info :status unknown)
+(declare-fun |a[2]| () Real)
+(declare-fun |a[1]| () Real)
+(declare-fun |a[0]| () Real)
+(assert
+ (and (> |a[0]| 0.0) (> |a[1]| 0.0) (> |a[2]| 0.0)))
+(assert
+ (let ((?x59 (+ 0.0 (+ 0.0 1.0))))
+ (let ((?x58 (+ 0.0 (+ (+ 0.0 |a[2]|) 0.0))))
+ (let (($x97 (< (* (+ 0.0 (+ (+ (+ 0.0 |a[1]|) 0.0) 0.0)) 1.0) (* ?x58 ?x59))))
+ (let (($x17 (and true true)))
+ (let (($x18 (and true $x17)))
+ (let (($x28 (and $x18 $x18)))
+ (let (($x42 (and $x28 (and true (and $x17 true)))))
+ (let (($x55 (and (and (and (and $x17 true) true) true) (and $x42 (and true (and (and $x17 true) true))))))
+ (let (($x95 (and $x55 $x55)))
+ (let (($x83 (< 1.0 0.0)))
+ (let ((?x73 (* (- 1.0) |a[0]|)))
+ (let ((?x71 (* |a[1]| |a[2]|)))
+ (let ((?x82 (+ ?x71 ?x73 (* (- 1.0) (* |a[1]| |a[1]|)))))
+ (let ((?x56 (+ 0.0 (+ (+ (+ (+ 0.0 |a[0]|) 0.0) 0.0) 0.0))))
+ (let (($x89 (and (< ?x56 0.0) (< (+ 0.0 (+ (+ (+ 0.0 |a[1]|) 0.0) 0.0)) 0.0) (< ?x58 0.0) (< ?x59 0.0) $x83 (< ?x82 0.0) $x83)))
+ (let (($x62 (> 1.0 0.0)))
+ (let (($x78 (and (> ?x56 0.0) (> (+ 0.0 (+ (+ (+ 0.0 |a[1]|) 0.0) 0.0)) 0.0) (> ?x58 0.0) (> ?x59 0.0) $x62 (> ?x82 0.0) $x62)))
+ (let (($x94 (and (and (and true (and (distinct 1.0 0.0) true)) true) (or (and $x62 $x78) (and $x83 $x89)))))
+ (and (and (and $x55 (or (and (distinct 1.0 0.0) true))) (or $x94)) (or (or (and (and $x95 $x95) (not $x97))))))))))))))))))))))))
+(check-sat-using qfnra-nlsat)
