@@ -128,7 +128,8 @@ section{border-top:2px solid #ddd;margin-top:2em}.plot{margin:1em 0}.note{color:
 std::string parts_text(const proofs::Verdict& v) {
   std::string o;
   for (const auto& p : v.parts)
-    o += (o.empty() ? "" : "; ") + p.label + ": " + proofs::verdict_label(p.verdict, p.strength);
+    o += (o.empty() ? "" : "; ") + p.label + ": " + proofs::verdict_label(p.verdict, p.strength) +
+         (p.by_symmetry.empty() ? "" : " (from " + p.by_symmetry + "'s proof, by the declared symmetry)");
   return o;
 }
 

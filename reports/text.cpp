@@ -8,6 +8,7 @@ std::string parts_text(const proofs::Verdict& v) {
   std::string t;
   for (const auto& p : v.parts) {
     t += "  " + p.label + ": " + proofs::verdict_label(p.verdict, p.strength);
+    if (!p.by_symmetry.empty()) t += " — from " + p.by_symmetry + "'s proof, by the declared symmetry";
     if (!p.recheck.empty()) t += " — re-check: " + p.recheck;
     t += "\n";
   }

@@ -9,6 +9,7 @@
 #include "geom/error.hpp"
 #include "proofs/claim_file.hpp"
 #include "proofs/verdict_json.hpp"
+#include "reports/text.hpp"
 #include "tests/support/claim_text.hpp"
 
 namespace proofs = stabgeom::proofs;
@@ -136,6 +137,10 @@ TEST_CASE("a conjunct left open is proved from its image's proof, and a countere
   CHECK(p.reason.find("n = 5, k = 0 at x is n = 5, k = 2 at sigma(x) times 1/a[0]^2 > 0") != std::string::npos);
   CHECK(p.reason.find("proved n = 5, k = 2") != std::string::npos);
   CHECK(v.parts[5].by_symmetry.empty());  // n = 5, k = 2: proved itself
+  // The terminal's part lines say where the proof came from.
+  CHECK_THAT(stabgeom::reports::parts_text(v),
+             Catch::Contains("  n = 5, k = 0: confirmed (proved) — from n = 5, k = 2's proof, by the declared symmetry\n") &&
+                 Catch::Contains("  n = 5, k = 2: confirmed (proved)\n"));
   // The field survives the JSON codec.
   const proofs::Verdict back = proofs::verdict_from_json(*worst, proofs::to_json(*worst, v), &f);
   REQUIRE(back.parts.size() == v.parts.size());
