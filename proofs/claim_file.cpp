@@ -399,7 +399,7 @@ void by_symmetry(const FileClaim::Instance& inst, std::vector<Verdict>& vs) {
   const Symmetry& s = *inst.parts.front().statement.symmetry;
   std::vector<bool> proved;
   for (const Verdict& v : vs) proved.push_back(v.verdict == Outcome::confirmed && v.strength == Strength::proved);
-  std::vector<Verdict> out = vs;
+  // Only parts not proved are changed, and a source is always a proved one: in place.
   for (std::size_t j = 0; j < vs.size(); ++j) {
     if (proved[j]) continue;
     const std::optional<std::size_t> source = proof_source(s, j, proved);
@@ -412,7 +412,7 @@ void by_symmetry(const FileClaim::Instance& inst, std::vector<Verdict>& vs) {
     for (std::size_t i = j; i != k; i = s.image[i])
       chain += (chain.empty() ? "" : ", then ") + inst.parts[i].label + " at x is " + inst.parts[s.image[i]].label +
                " at sigma(x) times " + s.factor[i] + " > 0";
-    Verdict& v = out[j];
+    Verdict& v = vs[j];
     v.verdict = Outcome::confirmed;
     v.strength = Strength::proved;
     v.by_symmetry = inst.parts[k].label;
@@ -428,7 +428,6 @@ void by_symmetry(const FileClaim::Instance& inst, std::vector<Verdict>& vs) {
                "hypotheses) from the proof of " + inst.parts[k].label + ": " + chain + "; " + inst.parts[k].label + ": " +
                vs[k].reason;
   }
-  vs = std::move(out);
 }
 
 }  // namespace
@@ -969,6 +968,9 @@ class ClaimFileReader {
             "an expression in the parameters, such as \"coeff(P, n - k) / coeff(P, 0)\"");
       if (F::uses_region(entry.text.tree, scope_))
         bad(inside(entry.text, 0), entry.text.text, "an image that uses a region predicate", "an expression in the parameters");
+      symmetry_declared_ += (symmetry_declared_.empty() ? "" : ", ") +
+                            (entry.index.empty() ? entry.name : entry.name + "[" + entry.index + "]") + " -> " +
+                            F::print(entry.text.tree);
       images_.push_back(std::move(entry));
     }
     const F::Node& c = model_->conclusion.tree;
@@ -1213,25 +1215,23 @@ class ClaimFileReader {
           for (long i = shared->indexed[k].lo; i <= shared->indexed[k].hi; ++i)
             images[shared->indexed[k].first + static_cast<std::size_t>(i - shared->indexed[k].lo)] = {&w.text.tree, i};
     }
-    const Goal whole = goal_of(*model_, "");
-    const std::shared_ptr<const Scaling> scaling = scaling_at(*shared, c, whole);
+    // The parts first: each checks the scaling's invariance on its own conjunct, and the
+    // weights, the same for every conjunct, are what the symmetry check needs of it.
+    std::vector<FileClaim::Part> parts;
+    for (std::size_t j = 0; j < nodes->size(); ++j) parts.push_back(part(inst, c, shared, "", &(*nodes)[j], labels[j], nodes));
     auto symmetry = std::make_shared<Symmetry>();
     try {
-      *symmetry = check_symmetry(scope_, *shared, c.parameters, scaling.get(), images, whole.hypotheses, conjuncts);
+      *symmetry = check_symmetry(scope_, *shared, c.parameters, parts.front().statement.scaling.get(), images,
+                                 goal_of(*model_, "").hypotheses, conjuncts);
     } catch (const NotSymmetric& e) {
       bad(at(*symmetry_node_), e.term, "the claim is not symmetric under the declared map" + where + ": " + e.reason,
           "a map under which the hypotheses keep their truth and the conjuncts are permuted (docs/claim-language.md, [symmetry])");
     }
-    std::string declared;
-    for (const Weight& w : images_)
-      declared += (declared.empty() ? "" : ", ") + (w.index.empty() ? w.name : w.name + "[" + w.index + "]") + " -> " +
-                  F::print(w.text.tree);
-    symmetry->declared = declared;
-    for (std::size_t j = 0; j < nodes->size(); ++j) {
-      FileClaim::Part p = part(inst, c, shared, "", &(*nodes)[j], labels[j], nodes);
-      p.statement.symmetry = symmetry;
-      p.statement.conjunct = j;
-      inst.parts.push_back(std::move(p));
+    symmetry->declared = symmetry_declared_;
+    for (std::size_t j = 0; j < parts.size(); ++j) {
+      parts[j].statement.symmetry = symmetry;
+      parts[j].statement.conjunct = j;
+      inst.parts.push_back(std::move(parts[j]));
     }
   }
 
@@ -1296,9 +1296,11 @@ class ClaimFileReader {
   const toml::node* scaling_node_ = nullptr;
   std::vector<Weight> weights_;
   Text fix_;
-  // [symmetry]: each image as declared (name, index variable, expression).
+  // [symmetry]: each image as declared (name, index variable, expression), and the map as
+  // verdicts print it ("a[k] -> coeff(P, n - k)/coeff(P, 0)").
   const toml::node* symmetry_node_ = nullptr;
   std::vector<Weight> images_;
+  std::string symmetry_declared_;
 };
 
 }  // namespace

@@ -31,7 +31,7 @@ constexpr std::size_t kMaxTerms = 5000;
 }
 
 Q constant_of(const Poly& p) { return p.empty() ? Q(0) : p.begin()->second; }
-Poly plus(const Poly& a, const Poly& b, const Q& sign) { return multivariate::plus(a, b, sign > 0 ? 1 : -1); }
+using multivariate::plus;
 // The product, refused past kMaxTerms terms (the expansion is exponential in the degree).
 Poly times(const Poly& a, const Poly& b, const Node& where) {
   Poly r = multivariate::times(a, b);
@@ -112,7 +112,7 @@ class Expander {
     return v->get_num().get_si();
   }
 
-  Quot add(const Quot& a, const Quot& b, const Q& sign, const Node& where) {
+  Quot add(const Quot& a, const Quot& b, int sign, const Node& where) {
     if (a.den == b.den) return tidy({plus(a.num, b.num, sign), a.den});
     return tidy({plus(times(a.num, b.den, where), times(b.num, a.den, where), sign), times(a.den, b.den, where)});
   }
@@ -148,9 +148,9 @@ class Expander {
         if (k < span.lo || k > span.hi) not_symmetric(n, "an index outside the parameter's indices");
         return parameter(span.first + static_cast<std::size_t>(k - span.lo), n);
       }
-      case K::neg: return add(number(Q(0)), scalar(n.args[0]), Q(-1), n);
-      case K::add: return add(scalar(n.args[0]), scalar(n.args[1]), Q(1), n);
-      case K::sub: return add(scalar(n.args[0]), scalar(n.args[1]), Q(-1), n);
+      case K::neg: return add(number(Q(0)), scalar(n.args[0]), -1, n);
+      case K::add: return add(scalar(n.args[0]), scalar(n.args[1]), 1, n);
+      case K::sub: return add(scalar(n.args[0]), scalar(n.args[1]), -1, n);
       case K::mul: return mul(scalar(n.args[0]), scalar(n.args[1]), n);
       case K::div: return div(scalar(n.args[0]), scalar(n.args[1]), n);
       case K::pow: {
@@ -174,7 +174,7 @@ class Expander {
             bound_.push_back(0);
             for (long k = lo; k <= hi; ++k) {
               bound_.back() = k;
-              total = sum ? add(total, scalar(n.args[0]), Q(1), n) : mul(total, scalar(n.args[0]), n);
+              total = sum ? add(total, scalar(n.args[0]), 1, n) : mul(total, scalar(n.args[0]), n);
             }
             bound_.pop_back();
             return total;
@@ -204,9 +204,9 @@ class Expander {
           return polynomial(scope_.lets[n.slot].tree);
         }
         break;
-      case K::neg: return combine(PolyS{}, polynomial(n.args[0]), Q(-1), n);
-      case K::add: return combine(polynomial(n.args[0]), polynomial(n.args[1]), Q(1), n);
-      case K::sub: return combine(polynomial(n.args[0]), polynomial(n.args[1]), Q(-1), n);
+      case K::neg: return combine(PolyS{}, polynomial(n.args[0]), -1, n);
+      case K::add: return combine(polynomial(n.args[0]), polynomial(n.args[1]), 1, n);
+      case K::sub: return combine(polynomial(n.args[0]), polynomial(n.args[1]), -1, n);
       case K::mul: return multiply(polynomial(n.args[0]), polynomial(n.args[1]), n);
       case K::div: {
         PolyS p = polynomial(n.args[0]);
@@ -236,7 +236,7 @@ class Expander {
           bound_.push_back(0);
           for (long k = lo; k <= hi; ++k) {
             bound_.back() = k;
-            total = sum ? combine(total, polynomial(n.args[0]), Q(1), n) : multiply(total, polynomial(n.args[0]), n);
+            total = sum ? combine(total, polynomial(n.args[0]), 1, n) : multiply(total, polynomial(n.args[0]), n);
           }
           bound_.pop_back();
           return total;
@@ -266,7 +266,7 @@ class Expander {
     while (!p.empty() && p.back().num.empty()) p.pop_back();
     return p;
   }
-  PolyS combine(const PolyS& a, const PolyS& b, const Q& sign, const Node& n) {
+  PolyS combine(const PolyS& a, const PolyS& b, int sign, const Node& n) {
     PolyS r(std::max(a.size(), b.size()), number(Q(0)));
     for (std::size_t k = 0; k < r.size(); ++k)
       r[k] = add(k < a.size() ? a[k] : number(Q(0)), k < b.size() ? b[k] : number(Q(0)), sign, n);
@@ -276,7 +276,7 @@ class Expander {
     if (a.empty() || b.empty()) return {};
     PolyS r(a.size() + b.size() - 1, number(Q(0)));
     for (std::size_t i = 0; i < a.size(); ++i)
-      for (std::size_t j = 0; j < b.size(); ++j) r[i + j] = add(r[i + j], mul(a[i], b[j], n), Q(1), n);
+      for (std::size_t j = 0; j < b.size(); ++j) r[i + j] = add(r[i + j], mul(a[i], b[j], n), 1, n);
     return trim(std::move(r));
   }
 };
@@ -438,7 +438,7 @@ class Checker {
     not_symmetric(n, "a conjunct that is not one comparison of two scalars (L < R, L <= R, ...)");
   }
   static Quot gap(const Node& chain, Expander& e) {
-    return e.add(e.scalar(chain.args[1]), e.scalar(chain.args[0]), Q(-1), chain);
+    return e.add(e.scalar(chain.args[1]), e.scalar(chain.args[0]), -1, chain);
   }
 
   void hypothesis(const Node& n, Expander& x, Expander& sx) {
@@ -458,7 +458,7 @@ class Checker {
           const Node &l = n.args[i], &r = n.args[i + 1];
           if (l.type == Type::polynomial || r.type == Type::polynomial)
             not_symmetric(n, "a comparison of polynomials (the symmetry check knows comparisons of scalars)");
-          const Quot a = sx.add(sx.scalar(r), sx.scalar(l), Q(-1), n), b = x.add(x.scalar(r), x.scalar(l), Q(-1), n);
+          const Quot a = sx.add(sx.scalar(r), sx.scalar(l), -1, n), b = x.add(x.scalar(r), x.scalar(l), -1, n);
           const std::optional<Monomial> m = ratio(a, b, n);
           if (!m || !positive(*m)) not_symmetric(n, "this hypothesis at sigma(x) is not a positive monomial times itself at x");
         }
