@@ -14,6 +14,7 @@ add_library(stabgeom_proofs
   recheck.cpp
   scaling.cpp
   symmetry.cpp
+  expansion.cpp
   search.cpp
   solve_names.cpp
   solve_qepcad.cpp

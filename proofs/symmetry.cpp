@@ -2,6 +2,7 @@
 
 #include <map>
 
+#include "proofs/expansion.hpp"
 #include "proofs/multivariate.hpp"
 
 namespace stabgeom::proofs {
@@ -18,53 +19,16 @@ using multivariate::constant;
 using multivariate::is_constant;
 using Mono = multivariate::Monomial;
 using Poly = multivariate::Polynomial;
-struct Quot {
-  Poly num, den;
-};
-// A polynomial in s whose coefficients are quotients, ascending.
-using PolyS = std::vector<Quot>;
-
-constexpr std::size_t kMaxTerms = 5000;
+using expansion::Expander;
+using expansion::PolyS;
+using expansion::Quot;
 
 [[noreturn]] void not_symmetric(const Node& where, const std::string& reason) {
   throw NotSymmetric{formula::print(where), reason};
 }
 
 Q constant_of(const Poly& p) { return p.empty() ? Q(0) : p.begin()->second; }
-using multivariate::plus;
-// The product, refused past kMaxTerms terms (the expansion is exponential in the degree).
-Poly times(const Poly& a, const Poly& b, const Node& where) {
-  Poly r = multivariate::times(a, b);
-  if (r.size() > kMaxTerms) not_symmetric(where, "its expansion has more than 5000 terms");
-  return r;
-}
-
-// The quotient with constant denominators folded into the numerator and the common monomial
-// factor of numerator and denominator cancelled (no polynomial gcd: identities are checked
-// by cross-multiplying).
-Quot tidy(Quot q) {
-  if (q.num.empty()) return {{}, constant(q.den.begin()->first.size(), Q(1))};
-  Mono common = q.num.begin()->first;
-  for (const Poly* p : {&q.num, &q.den})
-    for (const auto& [m, c] : *p)
-      for (std::size_t i = 0; i < m.size(); ++i) common[i] = std::min(common[i], m[i]);
-  if (std::any_of(common.begin(), common.end(), [](unsigned e) { return e > 0; }))
-    for (Poly* p : {&q.num, &q.den}) {
-      Poly r;
-      for (const auto& [m, c] : *p) {
-        Mono d = m;
-        for (std::size_t i = 0; i < d.size(); ++i) d[i] -= common[i];
-        r[d] = c;
-      }
-      *p = std::move(r);
-    }
-  if (is_constant(q.den) && constant_of(q.den) != 1) {
-    const Q d = constant_of(q.den);
-    for (auto& [m, c] : q.num) c /= d;
-    q.den = constant(q.den.begin()->first.size(), Q(1));
-  }
-  return q;
-}
+Poly times(const Poly& a, const Poly& b, const Node& where) { return expansion::times(a, b, where); }
 
 // The monomial c x^e, e in Z^n, with a(x) = m(x) b(x) as quotients; nullopt where there is none.
 struct Monomial {
@@ -96,189 +60,6 @@ std::optional<Monomial> ratio(const Quot& a, const Quot& b, const Node& where) {
 struct Sign {
   bool positive = false, negative = false;
   bool nonzero() const { return positive || negative; }
-};
-
-class Expander {
- public:
-  Expander(const formula::Scope& scope, const formula::Instance& instance, std::vector<Quot> env, bool strict)
-      : scope_(scope), instance_(instance), env_(std::move(env)), strict_(strict), vars_(env_.size()) {}
-
-  Quot one() const { return {constant(vars_, Q(1)), constant(vars_, Q(1))}; }
-  Quot number(const Q& v) const { return {constant(vars_, v), constant(vars_, Q(1))}; }
-
-  long whole(const Node& n) {
-    const std::optional<Q> v = fixed_value(scope_, instance_, n, bound_);
-    if (!v || v->get_den() != 1 || abs(*v) > 256) not_symmetric(n, "an index or exponent that is no integer of at most 256");
-    return v->get_num().get_si();
-  }
-
-  Quot add(const Quot& a, const Quot& b, int sign, const Node& where) {
-    if (a.den == b.den) return tidy({plus(a.num, b.num, sign), a.den});
-    return tidy({plus(times(a.num, b.den, where), times(b.num, a.den, where), sign), times(a.den, b.den, where)});
-  }
-  Quot mul(const Quot& a, const Quot& b, const Node& where) {
-    return tidy({times(a.num, b.num, where), times(a.den, b.den, where)});
-  }
-  Quot div(const Quot& a, const Quot& b, const Node& where) {
-    if (b.num.empty()) not_symmetric(where, "a division by zero");
-    if (strict_ && !(is_constant(b.num) && is_constant(b.den)))
-      not_symmetric(where, "a division by a term that is not constant: the symmetry check needs hypotheses and conjuncts "
-                           "that divide by constants only");
-    return tidy({times(a.num, b.den, where), times(a.den, b.num, where)});
-  }
-
-  Quot scalar(const Node& n) {
-    if (n.type == Type::integer) {
-      const std::optional<Q> v = fixed_value(scope_, instance_, n, bound_);
-      if (!v) not_symmetric(n, "an integer that is not fixed per instance");
-      return number(*v);
-    }
-    switch (n.kind) {
-      case K::number: return number(n.value);
-      case K::name:
-        if (n.ref == Ref::parameter) return parameter(instance_.scalars[n.slot], n);
-        if (n.ref == Ref::let) {
-          TopLevel top(bound_);
-          return scalar(scope_.lets[n.slot].tree);
-        }
-        break;
-      case K::index: {
-        const long k = whole(n.args[0]);
-        const formula::Instance::Span& span = instance_.indexed[n.slot];
-        if (k < span.lo || k > span.hi) not_symmetric(n, "an index outside the parameter's indices");
-        return parameter(span.first + static_cast<std::size_t>(k - span.lo), n);
-      }
-      case K::neg: return add(number(Q(0)), scalar(n.args[0]), -1, n);
-      case K::add: return add(scalar(n.args[0]), scalar(n.args[1]), 1, n);
-      case K::sub: return add(scalar(n.args[0]), scalar(n.args[1]), -1, n);
-      case K::mul: return mul(scalar(n.args[0]), scalar(n.args[1]), n);
-      case K::div: return div(scalar(n.args[0]), scalar(n.args[1]), n);
-      case K::pow: {
-        const Quot base = scalar(n.args[0]);
-        const long k = whole(n.args[1]);
-        Quot r = one();
-        for (long i = 0; i < std::labs(k); ++i) r = mul(r, base, n);
-        return k < 0 ? div(one(), r, n) : r;
-      }
-      case K::call:
-        switch (n.builtin) {
-          case B::coeff: {
-            const PolyS p = polynomial(n.args[0]);
-            const long k = whole(n.args[1]);
-            return k >= 0 && k < static_cast<long>(p.size()) ? p[static_cast<std::size_t>(k)] : number(Q(0));
-          }
-          case B::sum: case B::prod: {
-            const bool sum = n.builtin == B::sum;
-            const long lo = whole(n.args[2]), hi = whole(n.args[3]);
-            Quot total = sum ? number(Q(0)) : one();
-            bound_.push_back(0);
-            for (long k = lo; k <= hi; ++k) {
-              bound_.back() = k;
-              total = sum ? add(total, scalar(n.args[0]), 1, n) : mul(total, scalar(n.args[0]), n);
-            }
-            bound_.pop_back();
-            return total;
-          }
-          default: break;
-        }
-        break;
-      default: break;
-    }
-    not_symmetric(n, "not a term the symmetry check knows (parameters, numbers, + - * / ^, coeff, sum, prod)");
-  }
-
-  PolyS polynomial(const Node& n) {
-    if (n.type != Type::polynomial) return trim({scalar(n)});
-    switch (n.kind) {
-      case K::name:
-        if (n.ref == Ref::s) return {number(Q(0)), one()};
-        if (n.ref == Ref::polynomial) {
-          if (const auto it = polynomials_.find(n.slot); it != polynomials_.end()) return it->second;
-          TopLevel top(bound_);
-          PolyS p = polynomial(scope_.polynomials[n.slot].tree);
-          polynomials_[n.slot] = p;
-          return p;
-        }
-        if (n.ref == Ref::let) {
-          TopLevel top(bound_);
-          return polynomial(scope_.lets[n.slot].tree);
-        }
-        break;
-      case K::neg: return combine(PolyS{}, polynomial(n.args[0]), -1, n);
-      case K::add: return combine(polynomial(n.args[0]), polynomial(n.args[1]), 1, n);
-      case K::sub: return combine(polynomial(n.args[0]), polynomial(n.args[1]), -1, n);
-      case K::mul: return multiply(polynomial(n.args[0]), polynomial(n.args[1]), n);
-      case K::div: {
-        PolyS p = polynomial(n.args[0]);
-        const Quot d = scalar(n.args[1]);
-        for (Quot& c : p) c = div(c, d, n);
-        return trim(std::move(p));
-      }
-      case K::pow: {
-        const long k = whole(n.args[1]);
-        if (k < 0) not_symmetric(n, "a negative power of a polynomial");
-        const PolyS base = polynomial(n.args[0]);
-        PolyS r = {one()};
-        for (long i = 0; i < k; ++i) r = multiply(r, base, n);
-        return r;
-      }
-      case K::call:
-        if (n.builtin == B::diff) {
-          const PolyS p = polynomial(n.args[0]);
-          PolyS d;
-          for (std::size_t k = 1; k < p.size(); ++k) d.push_back(mul(p[k], number(Q(static_cast<long>(k))), n));
-          return trim(std::move(d));
-        }
-        if (n.builtin == B::sum || n.builtin == B::prod) {
-          const bool sum = n.builtin == B::sum;
-          const long lo = whole(n.args[2]), hi = whole(n.args[3]);
-          PolyS total = sum ? PolyS{} : PolyS{one()};
-          bound_.push_back(0);
-          for (long k = lo; k <= hi; ++k) {
-            bound_.back() = k;
-            total = sum ? combine(total, polynomial(n.args[0]), 1, n) : multiply(total, polynomial(n.args[0]), n);
-          }
-          bound_.pop_back();
-          return total;
-        }
-        break;
-      default: break;
-    }
-    not_symmetric(n, "not a polynomial the symmetry check knows (s, named polynomials, + - * ^, diff, sum, prod)");
-  }
-
-  std::vector<long>& bound() { return bound_; }
-
- private:
-  const formula::Scope& scope_;
-  const formula::Instance& instance_;
-  std::vector<Quot> env_;
-  bool strict_;
-  std::size_t vars_;
-  std::vector<long> bound_;
-  std::map<std::size_t, PolyS> polynomials_;
-
-  Quot parameter(std::size_t index, const Node& n) {
-    if (index >= env_.size()) not_symmetric(n, "a parameter outside the instance");
-    return env_[index];
-  }
-  static PolyS trim(PolyS p) {
-    while (!p.empty() && p.back().num.empty()) p.pop_back();
-    return p;
-  }
-  PolyS combine(const PolyS& a, const PolyS& b, int sign, const Node& n) {
-    PolyS r(std::max(a.size(), b.size()), number(Q(0)));
-    for (std::size_t k = 0; k < r.size(); ++k)
-      r[k] = add(k < a.size() ? a[k] : number(Q(0)), k < b.size() ? b[k] : number(Q(0)), sign, n);
-    return trim(std::move(r));
-  }
-  PolyS multiply(const PolyS& a, const PolyS& b, const Node& n) {
-    if (a.empty() || b.empty()) return {};
-    PolyS r(a.size() + b.size() - 1, number(Q(0)));
-    for (std::size_t i = 0; i < a.size(); ++i)
-      for (std::size_t j = 0; j < b.size(); ++j) r[i + j] = add(r[i + j], mul(a[i], b[j], n), 1, n);
-    return trim(std::move(r));
-  }
 };
 
 class Checker {
@@ -316,7 +97,7 @@ class Checker {
 
   Symmetry check(const std::vector<const Node*>& hypotheses, const std::vector<Conjunct>& conjuncts) {
     // sigma's images, in terms of x, and D kept.
-    Expander plain(scope_, instance_, at_x_, false);
+    Expander plain(scope_, instance_, at_x_, false, "the symmetry check");
     std::vector<Quot> at_sigma = at_x_;
     for (std::size_t i = 0; i < images_.size() && i < at_sigma.size(); ++i) {
       if (!images_[i].tree) continue;
@@ -325,7 +106,7 @@ class Checker {
       plain.bound().clear();
       keeps_domain(i, at_sigma[i], *images_[i].tree);
     }
-    Expander x(scope_, instance_, at_x_, true), sx(scope_, instance_, at_sigma, true);
+    Expander x(scope_, instance_, at_x_, true, "the symmetry check"), sx(scope_, instance_, at_sigma, true, "the symmetry check");
     for (const Node* h : hypotheses) hypothesis(*h, x, sx);
     Symmetry out;
     std::vector<std::pair<Quot, Quot>> gaps;  // per conjunct: R - L at x and at sigma(x)
@@ -506,7 +287,11 @@ Symmetry check_symmetry(const formula::Scope& scope, const formula::Instance& in
                         const std::vector<Parameter>& parameters, const Scaling* scaling,
                         const std::vector<Image>& images, const std::vector<const formula::Node*>& hypotheses,
                         const std::vector<Conjunct>& conjuncts) {
-  return Checker(scope, instance, parameters, scaling, images).check(hypotheses, conjuncts);
+  try {
+    return Checker(scope, instance, parameters, scaling, images).check(hypotheses, conjuncts);
+  } catch (const expansion::Unexpandable& u) {
+    throw NotSymmetric{u.term, u.reason};
+  }
 }
 
 std::optional<std::size_t> proof_source(const Symmetry& s, std::size_t j, const std::vector<bool>& proved) {

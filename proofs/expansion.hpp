@@ -1,0 +1,88 @@
+// Exact expansion of claim-language terms at one instance: every scalar term becomes a
+// quotient of polynomials over Q in the instance's parameters (proofs/multivariate.hpp), and
+// every polynomial in s a list of such quotients, one per power of s. What the symmetry check
+// (symmetry.hpp) compares at x and at sigma(x), and what the positivity certificate
+// (positivity.hpp) reads the signs of.
+//
+// The expansion is structural: sums, products and quotients are multiplied out, constant
+// denominators folded into the numerator and a common monomial factor cancelled, but there
+// is no polynomial gcd. Products past 5000 terms, and terms it does not know (root
+// predicates, degree(), region functions ...), throw Unexpandable naming the term.
+#pragma once
+
+#include <cstddef>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "geom/rational.hpp"
+#include "proofs/formula.hpp"
+#include "proofs/formula_eval.hpp"
+#include "proofs/multivariate.hpp"
+#include "proofs/scaling.hpp"
+
+namespace stabgeom::proofs::expansion {
+
+using Poly = multivariate::Polynomial;
+struct Quot {
+  Poly num, den;
+};
+// A polynomial in s whose coefficients are quotients, ascending; no trailing zero.
+using PolyS = std::vector<Quot>;
+
+// What could not be expanded: the printed term and why.
+struct Unexpandable {
+  std::string term;
+  std::string reason;
+};
+
+// The product, refused (Unexpandable at `where`) past 5000 terms.
+Poly times(const Poly& a, const Poly& b, const formula::Node& where);
+// The quotient with constant denominators folded into the numerator and the common
+// monomial factor of numerator and denominator cancelled.
+Quot tidy(Quot q);
+
+class Expander {
+ public:
+  // `env`: each parameter's value (the instance's point order), a quotient in the variables.
+  // `strict`: divisions by constants only. `who` names the caller in the reasons ("the
+  // symmetry check").
+  Expander(const formula::Scope& scope, const formula::Instance& instance, std::vector<Quot> env, bool strict,
+           std::string who);
+
+  Quot one() const;
+  Quot number(const Q& v) const;
+  // An index or exponent: an integer fixed per instance, of at most 256.
+  long whole(const formula::Node& n);
+
+  Quot add(const Quot& a, const Quot& b, int sign, const formula::Node& where);
+  Quot mul(const Quot& a, const Quot& b, const formula::Node& where);
+  Quot div(const Quot& a, const Quot& b, const formula::Node& where);
+
+  Quot scalar(const formula::Node& n);
+  PolyS polynomial(const formula::Node& n);
+
+  // The values of the sum indices around the term being expanded (innermost last).
+  std::vector<long>& bound() { return bound_; }
+
+  [[noreturn]] void refuse(const formula::Node& where, const std::string& reason) const;
+
+ private:
+  const formula::Scope& scope_;
+  const formula::Instance& instance_;
+  std::vector<Quot> env_;
+  bool strict_;
+  std::string who_;
+  std::size_t vars_;
+  std::vector<long> bound_;
+  std::map<std::size_t, PolyS> polynomials_;
+
+  Quot parameter(std::size_t index, const formula::Node& n);
+  const PolyS& named(std::size_t slot);  // a named polynomial, expanded once
+  Quot value_at(const PolyS& p, const Quot& t, const formula::Node& n);
+  static PolyS trim(PolyS p);
+  PolyS combine(const PolyS& a, const PolyS& b, int sign, const formula::Node& n);
+  PolyS multiply(const PolyS& a, const PolyS& b, const formula::Node& n);
+};
+
+}  // namespace stabgeom::proofs::expansion
