@@ -9,6 +9,10 @@
 // catalogue's Kuznetsov-Nikolaev form (n = 3 ... 8) loaded with its [symmetry] table and,
 // the baseline in the same run, without it:
 //   build/bench/prove_bench --benchmark_filter=Load
+// And the positivity certificate (positivity.hpp) of Kuznetsov-Nikolaev's inequalities over the
+// factor parameters at n = 5 and 10, against z3 on the same part within the effort that
+// verify gives each encoding (rlimit 1 000 000, the baseline in the same run):
+//   build/bench/prove_bench --benchmark_filter=Certify
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
@@ -20,6 +24,7 @@
 
 #include "proofs/claim.hpp"
 #include "proofs/claim_file.hpp"
+#include "proofs/positivity.hpp"
 #include "proofs/solve.hpp"
 
 namespace proofs = stabgeom::proofs;
@@ -61,6 +66,27 @@ void register_loads() {
       ->Unit(benchmark::kMillisecond);
 }
 
+void register_certificates() {
+  std::ifstream in(STABGEOM_CATALOGUE "/nik23_kuznetsov_nikolaev.toml");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (text.empty()) return;
+  static const proofs::FileClaim factored = proofs::load_claim_text(text, "kn.toml", true);
+  for (const auto& inst : factored.instances) {
+    const long n = inst.families.front().second;
+    if (n != 5 && n != 10) continue;
+    const proofs::FileClaim::Part* part = &inst.parts.front();
+    const std::string name = "Certify/kuznetsov-nikolaev/n=" + std::to_string(n);
+    benchmark::RegisterBenchmark((name + "/positivity").c_str(), [part](benchmark::State& s) {
+      for (auto _ : s) benchmark::DoNotOptimize(proofs::positivity_certificate(*part));
+    })->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark((name + "/z3-rlimit-1000000").c_str(), [part](benchmark::State& s) {
+      solve::Attempt a;
+      for (auto _ : s) a = solve::prove_part(*part, solve::Encoding::lienard_chipart, kTimeout, 1000000);
+      s.counters["answer"] = static_cast<double>(a.answer);
+    })->Iterations(1)->UseRealTime()->Unit(benchmark::kMillisecond);
+  }
+}
+
 void register_claim(const proofs::FileClaim& f) {
   for (const auto& inst : f.instances)
     for (const auto& part : inst.parts) {
@@ -90,6 +116,7 @@ int main(int argc, char** argv) {
   std::sort(paths.begin(), paths.end());
   for (auto& f : proofs::load_claim_files(paths)) g_files.push_back(std::make_shared<proofs::FileClaim>(std::move(f)));
   register_loads();
+  register_certificates();
   for (const auto& f : g_files) register_claim(*f);
   for (const auto& c : proofs::catalogue())
     if (c.parts) register_claim(*c.parts);

@@ -1,7 +1,8 @@
 // libFuzzer target for the claim-file loader: any input must either load or be refused
 // with a stabgeom::Error (bad-claim-file). Anything else (another exception, a crash, a
 // sanitizer report) is a bug. Loaded claims are also evaluated once, at the lower ends of
-// their ranges, which exercises the compiled expressions and the predicates.
+// their ranges, which exercises the compiled expressions and the predicates, and their
+// positivity certificate is sought (the exact expansion of the conclusion).
 //   see fuzz/README.md for the build and the runs so far
 #include <cstddef>
 #include <cstdint>
@@ -10,6 +11,7 @@
 
 #include "geom/error.hpp"
 #include "proofs/claim_file.hpp"
+#include "proofs/positivity.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
@@ -35,6 +37,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       } catch (const stabgeom::Error&) {
       }
       (void)part.claim.margin(v);
+      // The positivity certificate's exact expansion: found or not, never an exception.
+      (void)stabgeom::proofs::positivity_certificate(part);
     }
   }
   return 0;

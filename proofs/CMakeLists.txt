@@ -15,6 +15,7 @@ add_library(stabgeom_proofs
   scaling.cpp
   symmetry.cpp
   expansion.cpp
+  positivity.cpp
   search.cpp
   solve_names.cpp
   solve_qepcad.cpp

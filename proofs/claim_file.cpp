@@ -28,6 +28,7 @@
 #include "proofs/formula_eval.hpp"
 #include "proofs/samplers.hpp"
 #include "proofs/scaling.hpp"
+#include "proofs/positivity.hpp"
 #include "proofs/symmetry.hpp"
 
 namespace stabgeom::proofs {
@@ -430,6 +431,35 @@ void by_symmetry(const FileClaim::Instance& inst, std::vector<Verdict>& vs) {
   }
 }
 
+// A part whose conclusion has a positivity certificate (positivity.hpp) is proved by it, in
+// every run (it asks no solver); what the provers and the sampling said becomes its re-check.
+void by_positivity(const FileClaim::Part& part, Verdict& v) {
+  const std::optional<PositivityCertificate> c = positivity_certificate(part);
+  if (!c) return;
+  const std::string what = part.claim.id + (part.label.empty() ? "" : " (" + part.label + ")");
+  if (v.verdict == Outcome::refuted)
+    throw InternalError("the certified counterexample to " + what + " contradicts its positivity certificate (" + c->text +
+                        "): a bug");
+  v.positivity = c->text;
+  if (v.verdict == Outcome::confirmed && v.strength == Strength::proved) {
+    v.agreed.push_back(kPositivityCertificate);
+    v.reason += "; agreed: the " + std::string(kPositivityCertificate) + " (" + c->text + ")";
+    return;
+  }
+  v.reason = "proved by the " + std::string(kPositivityCertificate) + ", which needs no solver: " + c->text +
+             "; besides, the sampling and the provers: " + v.reason;
+  v.verdict = Outcome::confirmed;
+  v.strength = Strength::proved;
+  v.backend = kPositivityCertificate;
+  v.encoding = "expansion";
+  v.seconds = 0, v.effort = 0;
+  v.agreed.clear();
+  v.confirmation.clear();
+  v.normalised.clear();  // the certificate is of the box itself
+  v.stored.reset();
+  v.certificate.reset();
+}
+
 }  // namespace
 
 Verdict judge_file_claim(const FileClaim& f, const std::function<Verdict(const Claim&)>& judge, const Claim*& worst) {
@@ -454,6 +484,7 @@ Verdict judge_file_parts(const FileClaim& f, const std::function<Verdict(const F
     for (const auto& part : inst.parts) {
       vs.push_back(judge(part));
       if (vs.back().interrupted) break;
+      by_positivity(part, vs.back());
     }
     if (vs.size() == inst.parts.size()) by_symmetry(inst, vs);
     for (std::size_t i = 0; i < vs.size(); ++i) {
@@ -461,7 +492,7 @@ Verdict judge_file_parts(const FileClaim& f, const std::function<Verdict(const F
       const FileClaim::Part& part = inst.parts[i];
       PartVerdict pv{part.label, part.direction, inst.families, v.verdict, v.strength, v.reason,
                      v.certificate ? v.certificate->recheck : "", v.decided, v.backend, v.encoding, v.seconds, v.effort,
-                     v.agreed, v.stored, v.normalised, v.by_symmetry};
+                     v.agreed, v.stored, v.normalised, v.by_symmetry, v.positivity};
       parts.push_back(pv);
       if (!worst || rank(v) < rank(combined)) combined = std::move(v), worst = &part.claim;
       if (combined.interrupted) break;

@@ -76,6 +76,7 @@ ordered_json to_json(const Claim& c, const Verdict& v) {
   if (!v.resumed_from.empty()) j["resumed_from"] = v.resumed_from;
   if (!v.normalised.empty()) j["normalised"] = v.normalised;
   if (!v.by_symmetry.empty()) j["by_symmetry"] = v.by_symmetry;
+  if (!v.positivity.empty()) j["positivity"] = v.positivity;
   if (!v.backend.empty()) j["backend"] = v.backend;
   if (!v.encoding.empty()) j["encoding"] = v.encoding;
   if (!v.backend.empty()) j["seconds"] = v.seconds;
@@ -109,6 +110,7 @@ ordered_json to_json(const Claim& c, const Verdict& v) {
       if (p.stored) x["stored_proof"] = to_json(*p.stored);
       if (!p.normalised.empty()) x["normalised"] = p.normalised;
       if (!p.by_symmetry.empty()) x["by_symmetry"] = p.by_symmetry;
+      if (!p.positivity.empty()) x["positivity"] = p.positivity;
       parts.push_back(x);
     }
     j["parts"] = parts;
@@ -178,6 +180,7 @@ Verdict verdict_from_json(const Claim& c, const ordered_json& j, const FileClaim
   v.resumed_from = j.value("resumed_from", std::string());
   v.normalised = j.value("normalised", std::string());
   v.by_symmetry = j.value("by_symmetry", std::string());
+  v.positivity = j.value("positivity", std::string());
   v.backend = j.value("backend", std::string());
   v.encoding = j.value("encoding", std::string());
   v.seconds = j.value("seconds", 0.0);
@@ -224,6 +227,7 @@ Verdict verdict_from_json(const Claim& c, const ordered_json& j, const FileClaim
       p.instances = x.value("instances", 0L);
       p.normalised = x.value("normalised", std::string());
       p.by_symmetry = x.value("by_symmetry", std::string());
+      p.positivity = x.value("positivity", std::string());
       v.parts.push_back(p);
     }
   return v;

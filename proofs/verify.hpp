@@ -73,6 +73,7 @@ struct PartVerdict {
   std::optional<StoredRef> stored;  // a proof from the proof store
   std::string normalised;           // Verdict::normalised
   std::string by_symmetry;          // Verdict::by_symmetry
+  std::string positivity;           // Verdict::positivity
 };
 
 // Per degree n, the strongest evidence there is (Verdict::degrees): a proof (which back-end,
@@ -129,6 +130,9 @@ struct Verdict {
   // For a conjunct proved through a declared [symmetry] (symmetry.hpp) from another one's
   // proof: the label of the part whose proof it is ("n = 7, k = 4").
   std::string by_symmetry;
+  // For a part whose conclusion has a positivity certificate (positivity.hpp), which proves
+  // it without a solver: what the certificate shows. Empty: none.
+  std::string positivity;
   std::vector<PartVerdict> parts;  // for a claim judged in parts; empty otherwise
   // For a verdict of a decision procedure (prove.hpp): which one, its encoding, its time,
   // and what the independent re-check (the other encoding) said.

@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """The table of docs/prove.md ("The catalogue's proofs"), made from the proofs report's JSON:
-per claim, the degrees proved (with the back-end where QEPCAD B gave the proof alone), which
+per claim, the degrees proved (with the back-end where QEPCAD B or the positivity certificate
+gave the proof alone), which
 independent back-ends re-checked them, and what stayed undecided or was refuted.
 
   python3 tools/proofs_table.py reports/generated/proofs/report.json
@@ -39,6 +40,8 @@ def runs(labels):
 
 
 def checker(agreed):
+    if agreed.startswith('positivity'):
+        return 'positivity certificate'
     if agreed.startswith('qepcad'):
         return 'QEPCAD B'
     return 'Routh' if '(routh)' in agreed else 'Liénard–Chipart'
@@ -53,7 +56,7 @@ def row(claim):
         key = 'n = %d' % p['n'] if 'n' in p else p['label']
         groups.setdefault(key, []).append(p)
     proved, refuted, undecided, symmetric = [], [], [], []
-    checks, qepcad = {}, []
+    checks, qepcad, certified = {}, [], []
     for key, ps in groups.items():
         if any(p.get('verdict') == 'refuted' for p in ps):
             refuted.append(key)
@@ -67,6 +70,8 @@ def row(claim):
             symmetric.append(key)
         if all(s.get('backend', '').startswith('qepcad') for s in sources):
             qepcad.append(key)
+        if all(s.get('backend', '') == 'positivity certificate' for s in sources):
+            certified.append(key)
         common = None
         for s in sources:
             mine = {checker(a) for a in s.get('agreed_by', [])}
@@ -81,12 +86,16 @@ def row(claim):
     text = runs(proved)
     if qepcad:
         text += ' (%s by QEPCAD B)' % runs(qepcad)
+    if certified:
+        text += ' (%s by the positivity certificate)' % runs(certified)
     if symmetric:
         text += ' (%s through the symmetry)' % runs(symmetric)
     last = runs(undecided)
     if refuted:
         last = (last + '; ' if last else '') + 'refuted for %s' % runs(refuted)
-    text = text.replace('the claim (the claim by QEPCAD B)', 'by QEPCAD B').replace('the claim', 'yes')
+    text = text.replace('the claim (the claim by QEPCAD B)', 'by QEPCAD B')
+    text = text.replace('the claim (the claim by the positivity certificate)', 'by the positivity certificate')
+    text = text.replace('the claim', 'yes')
     rechecked = rechecked.replace('the claim by none', 'none')
     return '| `%s`%s | %s | %s | %s |' % (claim['id'], ' (scale-normalised)' if normalised else '', text or '—',
                                          rechecked or '—', last)
@@ -94,7 +103,7 @@ def row(claim):
 
 def main():
     report = json.load(open(sys.argv[1]))
-    print('| claim | proved for (z3 4.8.12; QEPCAD B 1.74 where named) | re-checked by | not decided, or refuted |')
+    print('| claim | proved for (z3 4.8.12; QEPCAD B 1.74 or the positivity certificate where named) | re-checked by | not decided, or refuted |')
     print('|---|---|---|---|')
     for claim in report['claims']:
         print(row(claim))

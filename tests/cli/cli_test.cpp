@@ -1005,6 +1005,40 @@ TEST_CASE("every proof of the committed proofs report reruns in plain z3", "[cli
   CHECK(proofs >= 20);
 }
 
+TEST_CASE("every part of the committed proofs report proved by a positivity certificate is proved by it again", "[cli][prove]") {
+  // The certificate asks no solver, so `verify ID --no-prove` (which runs none) redoes it:
+  // the same parts read proved, by the same back-end, with the same certificate.
+  std::ifstream report_file(std::string(STABGEOM_PROOFS) + "/report.json");
+  REQUIRE(report_file);
+  const auto report = nlohmann::json::parse(report_file);
+  int certified = 0;
+  for (const auto& claim : report["claims"]) {
+    const auto parts = claim.contains("parts") ? claim["parts"] : nlohmann::json::array({claim});
+    std::map<std::string, std::string> expected;  // label -> certificate
+    for (const auto& part : parts)
+      if (part.value("backend", "") == "positivity certificate") expected[part.value("label", "")] = part.value("positivity", "");
+    if (expected.empty()) continue;
+    const std::string id = claim["id"];
+    INFO(id);
+    const auto r = stabgeom_cli({"verify", id, "--no-prove", "--budget", "20", "--json"});
+    REQUIRE(r.exit_code == 0);
+    const auto again = nlohmann::json::parse(r.out)["claims"][0];
+    const auto now = again.contains("parts") ? again["parts"] : nlohmann::json::array({again});
+    for (const auto& part : now) {
+      const auto it = expected.find(part.value("label", ""));
+      if (it == expected.end()) continue;
+      CHECK(part.value("strength", "") == "proved");
+      CHECK(part.value("backend", "") == "positivity certificate");
+      CHECK(part.value("positivity", "") == it->second);
+      CHECK_FALSE(it->second.empty());
+      ++certified;
+      expected.erase(it);
+    }
+    CHECK(expected.empty());
+  }
+  CHECK(certified >= 6);  // nik23.kuznetsov-nikolaev at n = 5 ... 10 (n = 3, 4: z3 first)
+}
+
 TEST_CASE("every proof that QEPCAD B gave alone reruns in plain qepcad", "[cli][prove][qepcad]") {
   // The parts of reports/generated/proofs that no Z3 encoding could take (a universally quantified
   // region predicate): their .qepcad.sh beside them answers FALSE, the proof.

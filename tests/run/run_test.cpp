@@ -90,7 +90,7 @@ TEST_CASE("the verdict codec reads back every verdict of the committed report", 
 
 TEST_CASE("a checkpoint resumes a run with the same verdicts and judges nothing again", "[run][checkpoint]") {
   Scratch s("run_checkpoint");
-  const run::Job job = small_job({item("nik23.stodola"), item("nik22.n5.mu2"), item("gk23.integral")});
+  const run::Job job = small_job({item("nik23.stodola"), item("nik22.n5.lemma2.necessary"), item("gk23.integral")});
   run::Checkpoint first(s / "cp.json", job.options);
   const run::Result a = run::execute(job, &first, nullptr);
   REQUIRE(a.verdicts.size() == 3);
