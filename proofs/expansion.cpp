@@ -16,6 +16,9 @@ using multivariate::is_constant;
 using Mono = multivariate::Monomial;
 
 constexpr std::size_t kMaxTerms = 5000;
+// Term products one expander may compute: a bound on its time (about half a second here) that
+// does not depend on the machine. Kuznetsov-Nikolaev's factored conclusion at n = 10 takes 13 843.
+constexpr std::size_t kMaxWork = 1000000;
 
 Q constant_of(const Poly& p) { return p.empty() ? Q(0) : p.begin()->second; }
 
@@ -68,19 +71,25 @@ long Expander::whole(const Node& n) {
   return v->get_num().get_si();
 }
 
+Poly Expander::product(const Poly& a, const Poly& b, const Node& where) {
+  work_ += a.size() * b.size();
+  if (work_ > kMaxWork) refuse(where, "the expansion takes more than 1000000 products of terms");
+  return times(a, b, where);
+}
+
 Quot Expander::add(const Quot& a, const Quot& b, int sign, const Node& where) {
   if (a.den == b.den) return tidy({multivariate::plus(a.num, b.num, sign), a.den});
-  return tidy({multivariate::plus(times(a.num, b.den, where), times(b.num, a.den, where), sign), times(a.den, b.den, where)});
+  return tidy({multivariate::plus(product(a.num, b.den, where), product(b.num, a.den, where), sign), product(a.den, b.den, where)});
 }
 Quot Expander::mul(const Quot& a, const Quot& b, const Node& where) {
-  return tidy({times(a.num, b.num, where), times(a.den, b.den, where)});
+  return tidy({product(a.num, b.num, where), product(a.den, b.den, where)});
 }
 Quot Expander::div(const Quot& a, const Quot& b, const Node& where) {
   if (b.num.empty()) refuse(where, "a division by zero");
   if (strict_ && !(is_constant(b.num) && is_constant(b.den)))
     refuse(where, "a division by a term that is not constant: " + who_ + " needs hypotheses and conjuncts "
                   "that divide by constants only");
-  return tidy({times(a.num, b.den, where), times(a.den, b.num, where)});
+  return tidy({product(a.num, b.den, where), product(a.den, b.num, where)});
 }
 
 Quot Expander::scalar(const Node& n) {

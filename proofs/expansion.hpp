@@ -6,8 +6,9 @@
 //
 // The expansion is structural: sums, products and quotients are multiplied out, constant
 // denominators folded into the numerator and a common monomial factor cancelled, but there
-// is no polynomial gcd. Products past 5000 terms, and terms it does not know (root
-// predicates, degree(), region functions ...), throw Unexpandable naming the term.
+// is no polynomial gcd. Products past 5000 terms, an expansion past a million products of
+// terms (a bound on its time), and terms it does not know (root predicates, degree(), region
+// functions ...) throw Unexpandable naming the term.
 #pragma once
 
 #include <cstddef>
@@ -74,9 +75,11 @@ class Expander {
   bool strict_;
   std::string who_;
   std::size_t vars_;
+  std::size_t work_ = 0;  // term products so far (bounded)
   std::vector<long> bound_;
   std::map<std::size_t, PolyS> polynomials_;
 
+  Poly product(const Poly& a, const Poly& b, const formula::Node& where);  // counted against the bound
   Quot parameter(std::size_t index, const formula::Node& n);
   const PolyS& named(std::size_t slot);  // a named polynomial, expanded once
   Quot value_at(const PolyS& p, const Quot& t, const formula::Node& n);

@@ -37,9 +37,11 @@ class Certifier {
     conclusion(*statement_.conclusion);
     if (out_.gaps == 0) throw NoCertificate{"the conclusion has no comparison to certify"};
     out_.text = "R - L of " + (out_.gaps == 1 ? std::string("its comparison") : "each of its " + std::to_string(out_.gaps) + " comparisons") +
-                " L < R (or L <= R), expanded exactly over Q in the parameters, is a quotient of polynomials whose every term is "
-                "positive on the box (at most " + std::to_string(out_.terms) +
-                " terms), so the conclusion holds at every point of the box, whatever the hypotheses";
+                " L < R (or L <= R), expanded exactly over Q in the parameters, is a quotient N/D of polynomials (at most " +
+                std::to_string(out_.terms) +
+                " terms) none of whose terms is negative on the box (after one change of sign of both), with a term positive "
+                "there in D and, for a strict comparison, in N, so the conclusion holds at every point of the box, whatever the "
+                "hypotheses";
     return out_;
   }
 

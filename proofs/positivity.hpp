@@ -31,8 +31,9 @@ struct PositivityCertificate {
   std::size_t gaps = 0;   // comparisons certified
   std::size_t terms = 0;  // the most terms of one gap's numerator
   // "R - L of each of its 8 comparisons L < R (or L <= R), expanded exactly over Q in the
-  // parameters, is a quotient of polynomials whose every term is positive on the box (at most
-  // 690 terms), so the conclusion holds at every point of the box, whatever the hypotheses"
+  // parameters, is a quotient N/D of polynomials (at most 690 terms) none of whose terms is
+  // negative on the box (...), with a term positive there in D and, for a strict comparison,
+  // in N, so the conclusion holds at every point of the box, whatever the hypotheses"
   std::string text;
 };
 

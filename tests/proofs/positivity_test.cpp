@@ -123,6 +123,10 @@ conclusion = "all(coeff(P, k)*coeff(P, k + 3) < coeff(P, k + 1)*coeff(P, k + 2),
   CHECK(certificate_of(edited(named, "CONCLUSION", "Q(x) > 0 and Q(-x) > 0 and coeff(R, 0) > 1 and coeff(R, 1) > 2")));
   CHECK_FALSE(certificate_of(edited(named, "CONCLUSION", "Q(-x) > y")));         // 0 > 0
   CHECK_FALSE(certificate_of(edited(named, "CONCLUSION", "coeff(R, 1) > 3")));  // false at x = 1/4
+  // The expansion is bounded (a million products of terms): positive, but not expanded.
+  CHECK(certificate_of(over_xy("[\"1/2\", 1]", "[\"1/2\", 1]", "sum((x + y + 1)^30, k, 1, 10) > 0")));
+  CHECK_FALSE(certificate_of(over_xy("[\"1/2\", 1]", "[\"1/2\", 1]", "sum((x + y + 1)^30, k, 1, 100) > 0"), &why));
+  CHECK_THAT(why, Catch::Contains("the expansion takes more than 1000000 products of terms"));
   // A predicate the expansion does not know.
   CHECK_FALSE(certificate_of(edited(coefficients, "conclusion = \"all(", "conclusion = \"stable(P) and all("), &why));
   CHECK_THAT(why, Catch::Contains("stable(P)"));
