@@ -8,6 +8,7 @@
 #include "geom/error.hpp"
 #include "proofs/claim_file.hpp"
 #include "proofs/positivity.hpp"
+#include "proofs/prove.hpp"
 #include "proofs/verdict_json.hpp"
 #include "tests/support/claim_text.hpp"
 
@@ -51,6 +52,20 @@ Q draw(std::mt19937_64& rng, const Q& lo, const Q& hi) {
   const int k = u(rng);
   return lo + (hi - lo) * Q(k, 64);
 }
+
+// A QEPCAD B that says "a counterexample exists" of whatever it is asked: a broken back-end.
+class ExistsLiar final : public proofs::Prover {
+ public:
+  std::string backend() const override { return "qepcad (lying)"; }
+  std::string_view kind() const override { return "qepcad"; }
+  proofs::solve::Encoding encoding() const override { return proofs::solve::Encoding::lienard_chipart; }
+  proofs::solve::Attempt answer(const proofs::FileClaim::Part&, const proofs::Budget&) const override {
+    proofs::solve::Attempt a;
+    a.answer = proofs::solve::Answer::exists;
+    a.qepcad = "(the liar's input)";
+    return a;
+  }
+};
 
 }  // namespace
 
@@ -208,4 +223,20 @@ TEST_CASE("a part with a certificate is proved by it, in every run, and a counte
     return r;
   };
   CHECK_THROWS_AS(proofs::judge_file_parts(f, contradict, worst), stabgeom::InternalError);
+
+  // QEPCAD B's "a counterexample exists" beside a certificate: a disagreement, with its input.
+  const proofs::FileClaim::Part& part = f.instances[2].parts.front();  // n = 5
+  proofs::ProveOptions o;
+  o.budget = 20;
+  o.strategy = proofs::Strategy::ask(std::make_shared<ExistsLiar>());
+  const std::vector<proofs::Step> plan = proofs::steps(*o.strategy, proofs::budget_of(o));
+  const std::vector<proofs::Answered> answers{proofs::ask(part, plan.front())};
+  try {
+    proofs::conclude(part, o, answers);
+    FAIL("a counterexample that exists beside a certificate is no verdict");
+  } catch (const proofs::Disagreement& d) {
+    CHECK_THAT(std::string(d.what()), Catch::Contains("but its conclusion has a positivity certificate"));
+    REQUIRE(d.inputs.size() == 1);
+    CHECK(d.inputs[0].text == "(the liar's input)");
+  }
 }
