@@ -24,6 +24,14 @@ Q constant_of(const Poly& p) { return p.empty() ? Q(0) : p.begin()->second; }
 
 }  // namespace
 
+Quot number(const Q& v, std::size_t vars) { return {constant(vars, v), constant(vars, Q(1))}; }
+
+Quot variable(std::size_t i, std::size_t vars) {
+  Mono m(vars, 0);
+  m[i] = 1;
+  return {{{m, Q(1)}}, constant(vars, Q(1))};
+}
+
 Poly times(const Poly& a, const Poly& b, const Node& where) {
   Poly r = multivariate::times(a, b);
   if (r.size() > kMaxTerms) throw Unexpandable{formula::print(where), "its expansion has more than 5000 terms"};
@@ -62,8 +70,8 @@ void Expander::refuse(const Node& where, const std::string& reason) const {
   throw Unexpandable{formula::print(where), reason};
 }
 
-Quot Expander::one() const { return {constant(vars_, Q(1)), constant(vars_, Q(1))}; }
-Quot Expander::number(const Q& v) const { return {constant(vars_, v), constant(vars_, Q(1))}; }
+Quot Expander::one() const { return expansion::number(Q(1), vars_); }
+Quot Expander::number(const Q& v) const { return expansion::number(v, vars_); }
 
 long Expander::whole(const Node& n) {
   const std::optional<Q> v = fixed_value(scope_, instance_, n, bound_);

@@ -37,6 +37,10 @@ struct Unexpandable {
   std::string reason;
 };
 
+// The number v, and the variable x_i, as quotients in `vars` variables.
+Quot number(const Q& v, std::size_t vars);
+Quot variable(std::size_t i, std::size_t vars);
+
 // The product, refused (Unexpandable at `where`) past 5000 terms.
 Poly times(const Poly& a, const Poly& b, const formula::Node& where);
 // The quotient with constant denominators folded into the numerator and the common

@@ -15,7 +15,6 @@ using TopLevel = formula::OutsideSums;
 using expansion::Expander;
 using expansion::Poly;
 using expansion::Quot;
-using multivariate::constant;
 
 constexpr long kMaxConjuncts = 256;
 
@@ -55,17 +54,8 @@ class Certifier {
   static std::vector<Quot> env(const std::vector<Parameter>& parameters) {
     const std::size_t vars = parameters.size();
     std::vector<Quot> out;
-    for (std::size_t i = 0; i < vars; ++i) {
-      Quot x{constant(vars, Q(1)), constant(vars, Q(1))};
-      if (parameters[i].lo == parameters[i].hi) {
-        x.num = constant(vars, parameters[i].lo);
-      } else {
-        multivariate::Monomial m(vars, 0);
-        m[i] = 1;
-        x.num = {{m, Q(1)}};
-      }
-      out.push_back(std::move(x));
-    }
+    for (std::size_t i = 0; i < vars; ++i)
+      out.push_back(parameters[i].lo == parameters[i].hi ? expansion::number(parameters[i].lo, vars) : expansion::variable(i, vars));
     return out;
   }
 

@@ -246,14 +246,15 @@ Verdict conclude(const FileClaim::Part& part, const ProveOptions& o, const std::
   }
   // QEPCAD B's "a counterexample exists" where the conclusion has a positivity certificate
   // (which judge_file_parts applies): one of them is wrong.
-  if (exists && !proof && !model && positivity_certificate(part)) {
-    const bool q = !exists->a.qepcad.empty();
-    throw Disagreement("the decision procedures disagree on " + part.claim.id +
-                           (part.label.empty() ? "" : " (" + part.label + ")") + ": " + exists->said() +
-                           "; but its conclusion has a positivity certificate (" + positivity_certificate(part)->text + ")",
-                       {{part.label, std::string(solve::to_string(exists->a.encoding)), q ? "qepcad" : "smt2",
-                         q ? exists->a.qepcad : exists->a.smt2, exists->a.qepcad_cells}});
-  }
+  if (exists && !proof && !model)
+    if (const std::optional<PositivityCertificate> c = positivity_certificate(part)) {
+      const bool q = !exists->a.qepcad.empty();
+      throw Disagreement("the decision procedures disagree on " + part.claim.id +
+                             (part.label.empty() ? "" : " (" + part.label + ")") + ": " + exists->said() +
+                             "; but its conclusion has a positivity certificate (" + c->text + ")",
+                         {{part.label, std::string(solve::to_string(exists->a.encoding)), q ? "qepcad" : "smt2",
+                           q ? exists->a.qepcad : exists->a.smt2, exists->a.qepcad_cells}});
+    }
   auto others = [&](const Tried* winner, bool (Tried::*agrees)() const) {
     std::vector<std::string> agreed;
     std::string text;

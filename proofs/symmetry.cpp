@@ -15,20 +15,17 @@ using formula::Ref;
 using formula::Type;
 using TopLevel = formula::OutsideSums;
 
-using multivariate::constant;
 using multivariate::is_constant;
 using Mono = multivariate::Monomial;
 using Poly = multivariate::Polynomial;
 using expansion::Expander;
 using expansion::PolyS;
 using expansion::Quot;
+using expansion::times;
 
 [[noreturn]] void not_symmetric(const Node& where, const std::string& reason) {
   throw NotSymmetric{formula::print(where), reason};
 }
-
-Q constant_of(const Poly& p) { return p.empty() ? Q(0) : p.begin()->second; }
-Poly times(const Poly& a, const Poly& b, const Node& where) { return expansion::times(a, b, where); }
 
 // The monomial c x^e, e in Z^n, with a(x) = m(x) b(x) as quotients; nullopt where there is none.
 struct Monomial {
@@ -83,15 +80,7 @@ class Checker {
       signs_.push_back(s);
       scaled_.push_back(scaled);
       fixed_.push_back(!scaled && p.lo == p.hi);
-      Quot x{constant(vars, Q(1)), constant(vars, Q(1))};
-      if (fixed_.back()) {
-        x.num = constant(vars, p.lo);
-      } else {
-        Mono m(vars, 0);
-        m[i] = 1;
-        x.num = {{m, Q(1)}};
-      }
-      at_x_.push_back(x);
+      at_x_.push_back(fixed_.back() ? expansion::number(p.lo, vars) : expansion::variable(i, vars));
     }
   }
 
@@ -168,7 +157,7 @@ class Checker {
     const std::size_t vars = at_x_.size();
     if (image.den == at_x_[i].den && image.num == at_x_[i].num) return;  // itself
     // Another parameter of the same range (a permutation of like parameters).
-    if (is_constant(image.den) && constant_of(image.den) == 1 && image.num.size() == 1 && image.num.begin()->second == 1) {
+    if (multivariate::is_one(image.den) && image.num.size() == 1 && image.num.begin()->second == 1) {
       const Mono& m = image.num.begin()->first;
       std::size_t degree = 0, j = 0;
       for (std::size_t v = 0; v < vars; ++v)
