@@ -36,4 +36,20 @@ if(Python3_Interpreter_FOUND AND NOT STABGEOM_SANITIZE)
            COMMAND bash -c "set -o pipefail; diff <(\"$0\" \"$1/tools/proofs_table.py\" \"$1/reports/generated/proofs/report.json\") \
 <(awk '/^[|] claim [|] proved for/,/^$/' \"$1/docs/prove.md\" | sed '/^$/d')"
                    ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR})
+  # tools/probe_portfolio.py (issue 40's measure of a wider portfolio) reruns a committed
+  # proof as written and changed, z3 shuffled and QEPCAD B in the reverse order, and refuses
+  # a file that no prove wrote (cheap: one small input, well under a second).
+  find_program(STABGEOM_Z3_PROGRAM z3)
+  find_program(STABGEOM_QEPCAD_PROGRAM qepcad)
+  if(STABGEOM_Z3_PROGRAM AND STABGEOM_QEPCAD_PROGRAM)
+    add_test(NAME probe_portfolio_reruns_a_committed_proof
+             COMMAND bash -c "set -o pipefail; in=\"$1/reports/generated/proofs/claims/nik22.n4.lemma1.fixed-degree.lienard-chipart\"; \
+z=$(SEEDS=0,1 CAP=60 JOBS=1 \"$0\" \"$1/tools/probe_portfolio.py\" z3 \"$in.smt2\") && \
+grep -q '| as written | proof | [0-9]' <<<\"$z\" && grep -q '| shuffle_vars, seed 1 | proof | [0-9]' <<<\"$z\" && \
+grep -qx 'decided by a changed run: 1 of 1 inputs' <<<\"$z\" && \
+q=$(CAP=60 \"$0\" \"$1/tools/probe_portfolio.py\" qepcad \"$in.qepcad\") && \
+grep -q '| as written | proof |' <<<\"$q\" && grep -q '| reversed order | proof |' <<<\"$q\" && \
+{ \"$0\" \"$1/tools/probe_portfolio.py\" qepcad \"$in.smt2\" 2>/dev/null; test $? = 2; }"
+                     ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR})
+  endif()
 endif()
