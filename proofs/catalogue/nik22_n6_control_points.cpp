@@ -35,6 +35,8 @@ Claim point(bool a1_point) {
             "at a2 = a2(A)(1 - eps), a3 = a3(A).";
   c.parameters = space();
   c.normalisation = "a5 = a6 = 1 (a(k) -> c lambda^k a(k)); eps in [1/256, 1/8] the offset around the point";
+  // A1's claim is its formulas, which its form states (ids are lower case, so it is named).
+  if (a1_point) c.forms = {{"nik22.n6.control-points.a1.fixed-degree"}};
   c.evaluate = [a1_point](const Point& p) {
     const Q &a4 = p[0], &a5 = p[1], &a6 = p[2], &eps = p[3];
     const Q a3 = a1_point ? Q(a4 * a5 / (2 * a6)) : Q(2 * a4 * a5 / (3 * a6));
