@@ -1084,10 +1084,11 @@ class ClaimFileReader {
         bad(inside(fix_, 0), fix_.text, "an index that is no integer" + where, "an integer index at every instance");
       }
       const F::Instance::Span& span = fi.indexed[f.slot];
-      if (i < span.lo || i > span.hi)
+      const std::optional<std::size_t> at = span.at(i);
+      if (!at)
         bad(inside(fix_, 0), fix_.text, "an index outside the parameter's indices" + where,
             std::to_string(span.lo) + " ... " + std::to_string(span.hi));
-      s->fixed = span.first + static_cast<std::size_t>(i - span.lo);
+      s->fixed = *at;
     } else {
       s->fixed = fi.scalars[f.slot];
     }

@@ -117,9 +117,9 @@ Quot Expander::scalar(const Node& n) {
       break;
     case K::index: {
       const long k = whole(n.args[0]);
-      const formula::Instance::Span& span = instance_.indexed[n.slot];
-      if (k < span.lo || k > span.hi) refuse(n, "an index outside the parameter's indices");
-      return parameter(span.first + static_cast<std::size_t>(k - span.lo), n);
+      const std::optional<std::size_t> at = instance_.indexed[n.slot].at(k);
+      if (!at) refuse(n, "an index outside the parameter's indices");
+      return parameter(*at, n);
     }
     case K::neg: return add(number(Q(0)), scalar(n.args[0]), -1, n);
     case K::add: return add(scalar(n.args[0]), scalar(n.args[1]), 1, n);

@@ -183,10 +183,11 @@ Exact::Enclosure Exact::scalar(const Node& n) {
     case K::index: {
       const long k = integer(n.args[0]);
       const Instance::Span& span = instance_.indexed[n.slot];
-      if (k < span.lo || k > span.hi)
+      const std::optional<std::size_t> at = span.at(k);
+      if (!at)
         fail("bad-claim-file", "claim file", n.name + "[" + std::to_string(k) + "]", "an index outside the parameter's indices",
              std::to_string(span.lo) + " <= k <= " + std::to_string(span.hi) + (instance_.label.empty() ? "" : " at " + instance_.label));
-      return exact(point_[span.first + static_cast<std::size_t>(k - span.lo)]);
+      return exact(point_[*at]);
     }
     case K::neg: {
       const Enclosure a = scalar(n.args[0]);
@@ -685,9 +686,8 @@ struct Floating {
         break;
       case K::index: {
         const long k = integer(n.args[0]);
-        const Instance::Span& span = instance.indexed[n.slot];
-        if (k < span.lo || k > span.hi) return std::numeric_limits<double>::quiet_NaN();
-        return point[span.first + static_cast<std::size_t>(k - span.lo)];
+        const std::optional<std::size_t> at = instance.indexed[n.slot].at(k);
+        return at ? point[*at] : std::numeric_limits<double>::quiet_NaN();
       }
       case K::neg: return -scalar(n.args[0]);
       case K::add: return scalar(n.args[0]) + scalar(n.args[1]);

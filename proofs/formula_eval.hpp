@@ -40,6 +40,11 @@ struct Instance {
   struct Span {
     std::size_t first = 0;  // a[lo] is point[first]
     long lo = 0, hi = -1;
+    // Where a[k] stands in a point; none where k is outside lo ... hi.
+    std::optional<std::size_t> at(long k) const {
+      if (k < lo || k > hi) return std::nullopt;
+      return first + static_cast<std::size_t>(k - lo);
+    }
   };
   std::vector<Span> indexed;          // Scope::indexed[i]
   std::string label;                  // "n = 5", or "" for a claim without families

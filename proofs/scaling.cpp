@@ -167,9 +167,9 @@ class Checker {
         break;
       case K::index: {
         const long k = whole(n.args[0]);
-        const formula::Instance::Span& span = instance_.indexed[n.slot];
-        if (k < span.lo || k > span.hi) not_invariant(n, "an index outside the parameter's indices");
-        return parameter(span.first + static_cast<std::size_t>(k - span.lo), n);
+        const std::optional<std::size_t> at = instance_.indexed[n.slot].at(k);
+        if (!at) not_invariant(n, "an index outside the parameter's indices");
+        return parameter(*at, n);
       }
       case K::neg: return scalar(n.args[0]);
       case K::add: case K::sub: return join(scalar(n.args[0]), scalar(n.args[1]), n.args[0], n.args[1]);

@@ -190,9 +190,9 @@ class Encoder {
         break;
       case K::index: {
         const long k = integer(n.args[0]);
-        const formula::Instance::Span& span = st_.instance->indexed[n.slot];
-        if (k < span.lo || k > span.hi) throw Unsupported{"an index outside its parameter's indices"};
-        return {vars_[span.first + static_cast<std::size_t>(k - span.lo)], t()};
+        const std::optional<std::size_t> at = st_.instance->indexed[n.slot].at(k);
+        if (!at) throw Unsupported{"an index outside its parameter's indices"};
+        return {vars_[*at], t()};
       }
       case K::neg: {
         const Scalar a = scalar(n.args[0]);
