@@ -528,6 +528,11 @@ namespace {
 //           direction of an iff; or Error (bad-claim-file) naming path:line:column, what
 //           was read and what was expected, for the first thing that is wrong. Nothing is
 //           judged while reading, except what decides the instances (the indices' bounds).
+// A conclusion that splits into conjuncts (conjunct_parts): all(body, k, lo, hi), or A and B.
+bool is_conjunction(const F::Node& c) {
+  return c.kind == F::Node::Kind::logic_and || (c.kind == F::Node::Kind::call && c.builtin == F::BuiltinId::all);
+}
+
 class ClaimFileReader {
  public:
   ClaimFileReader(const std::string& text, const std::string& path, bool builtin)
@@ -544,8 +549,9 @@ class ClaimFileReader {
     resolve_all();        // Step 8: names resolved and types checked, definitions in order.
     read_scaling();       // Step 9: [scaling], its weights resolved (checked per instance).
     read_symmetry();      //          [symmetry], its map resolved (checked per instance).
+    check_split();        //          split = true: the conclusion must be a conjunction.
     build_instances();    // Step 10: an instance per degree combination, a part per direction
-                          //          (or per conjunct, under a symmetry), the scaling's
+                          //          (or per conjunct, under a symmetry or a split), the scaling's
                           //          invariance and the symmetry checked exactly at each.
     fc_.claim = fc_.instances.front().whole;
     return std::move(fc_);
@@ -813,10 +819,28 @@ class ClaimFileReader {
     claim_node_ = &need(doc_, "claim", doc_, "a [claim] table with hypotheses and conclusion");
     const toml::table* claim = claim_node_->as_table();
     if (!claim) bad(at(*claim_node_), text_of(*claim_node_), "wrong type: not a table", "[claim]");
-    only_keys(*claim, path_, {"hypotheses", "conclusion"}, "hypotheses, conclusion");
+    only_keys(*claim, path_, {"hypotheses", "conclusion", "split"}, "hypotheses, conclusion, split");
     if (const toml::node* h = claim->get("hypotheses")) model_->hypotheses = formulas(*h);
     conclusions_ = formulas(need(*claim, "conclusion", *claim_node_, "conclusion = \"...\""));
     if (conclusions_.empty()) bad(at(*claim_node_), "", "an empty conclusion", "at least one term");
+    if (const toml::node* s = claim->get("split")) {
+      const std::optional<bool> value = s->value<bool>();
+      if (!s->is_boolean() || !value) bad(at(*s), text_of(*s), "wrong type: not a boolean", "split = true");
+      if (*value) split_node_ = s;
+    }
+  }
+
+  // split = true in [claim]: the conclusion, a conjunction, is judged conjunct by conjunct,
+  // one query per conjunct (as under a [symmetry], without the map).
+  void check_split() const {
+    if (!split_node_) return;
+    const F::Node& c = model_->conclusion.tree;
+    if (c.kind == F::Node::Kind::iff)
+      bad(at(*split_node_), F::print(c), "split = true with an iff, which is judged in its two directions already",
+          "a conclusion that is a conjunction");
+    if (!is_conjunction(c))
+      bad(at(*split_node_), F::print(c), "split judges the conclusion conjunct by conjunct, and this conclusion is no conjunction",
+          "a conclusion all(..., k, lo, hi), or A and B and ... (a list of conclusions is one)");
   }
 
   // An integer parameter used where an integer is needed (an exponent, an index, a sum's
@@ -1005,8 +1029,7 @@ class ClaimFileReader {
       images_.push_back(std::move(entry));
     }
     const F::Node& c = model_->conclusion.tree;
-    const bool conjunction = c.kind == F::Node::Kind::logic_and || (c.kind == F::Node::Kind::call && c.builtin == F::BuiltinId::all);
-    if (!conjunction)
+    if (!is_conjunction(c))
       bad(at(*n), F::print(c), "a symmetry permutes the conjuncts of the conclusion, and this conclusion is none",
           "a conclusion all(..., k, lo, hi), or A and B and ...");
     if (model_->needs_region)
@@ -1179,14 +1202,14 @@ class ClaimFileReader {
     probe_indices(*model_, polys_, fi, c, at(doc_.get("parameters") ? *doc_.get("parameters") : static_cast<const toml::node&>(doc_)));
     inst.whole = c;
     const bool iff = model_->conclusion.tree.kind == F::Node::Kind::iff && model_->conclusion.tree.args.size() == 2;
-    if (symmetry_node_) {
+    if (symmetry_node_ || split_node_) {
       if (iff) bad(at(*symmetry_node_), "", "a symmetry of a conclusion that is an iff", "a conjunction");
       conjunct_parts(inst, c, shared);
     } else {
       for (const std::string& direction : iff ? std::vector<std::string>{"=>", "<="} : std::vector<std::string>{""})
         inst.parts.push_back(part(inst, c, shared, direction));
     }
-    if (iff || symmetry_node_) {
+    if (iff || symmetry_node_ || split_node_) {
       const Goal g = goal_of(*model_, "");
       inst.whole.evaluate = [model = model_, shared, g](const Point& p) { return evaluate(*model, *shared, g, p); };
     } else {
@@ -1195,9 +1218,9 @@ class ClaimFileReader {
     return inst;
   }
 
-  // Under a [symmetry]: one part per conjunct of the conclusion (an all(body, k, lo, hi) gives
-  // all(body, k, j, j) for each j, an and its operands), and the symmetry checked at the
-  // instance, which each part's statement carries.
+  // Under a [symmetry] or split = true: one part per conjunct of the conclusion (an all(body,
+  // k, lo, hi) gives all(body, k, j, j) for each j, an and its operands), and under a symmetry
+  // the symmetry checked at the instance, which each part's statement carries.
   void conjunct_parts(FileClaim::Instance& inst, const Claim& c, const std::shared_ptr<F::Instance>& shared) {
     auto nodes = std::make_shared<std::deque<F::Node>>();
     std::vector<std::string> labels;
@@ -1208,7 +1231,7 @@ class ClaimFileReader {
       const std::optional<Q> lo = fixed_value(scope_, *shared, conclusion.args[2], {});
       const std::optional<Q> hi = fixed_value(scope_, *shared, conclusion.args[3], {});
       if (!lo || !hi || lo->get_den() != 1 || hi->get_den() != 1 || *hi - *lo > 64 || *hi < *lo)
-        bad(at(*symmetry_node_), F::print(conclusion), "the conclusion's conjuncts are not 1 to 65 integers" + where,
+        bad(at(*(symmetry_node_ ? symmetry_node_ : split_node_)), F::print(conclusion), "the conclusion's conjuncts are not 1 to 65 integers" + where,
             "an all(...) whose bounds are integers, lo <= hi <= lo + 64");
       for (long j = lo->get_num().get_si(); j <= hi->get_num().get_si(); ++j) {
         F::Node one = conclusion;
@@ -1251,6 +1274,10 @@ class ClaimFileReader {
     // weights, the same for every conjunct, are what the symmetry check needs of it.
     std::vector<FileClaim::Part> parts;
     for (std::size_t j = 0; j < nodes->size(); ++j) parts.push_back(part(inst, c, shared, "", &(*nodes)[j], labels[j], nodes));
+    if (!symmetry_node_) {
+      for (auto& p : parts) inst.parts.push_back(std::move(p));
+      return;
+    }
     auto symmetry = std::make_shared<Symmetry>();
     try {
       *symmetry = check_symmetry(scope_, *shared, c.parameters, parts.front().statement.scaling.get(), images,
@@ -1331,6 +1358,7 @@ class ClaimFileReader {
   // [symmetry]: each image as declared (name, index variable, expression), and the map as
   // verdicts print it ("a[k] -> coeff(P, n - k)/coeff(P, 0)").
   const toml::node* symmetry_node_ = nullptr;
+  const toml::node* split_node_ = nullptr;  // split = true in [claim]
   std::vector<Weight> images_;
   std::string symmetry_declared_;
 };

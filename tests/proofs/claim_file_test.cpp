@@ -171,7 +171,7 @@ TEST_CASE("malformed claim files are errors with file:line:column, reason and ex
   CHECK(error_of(replaced(kBase, "id = \"t.x\"", "id = \"nik23.stodola\"")).find("the id of a built-in claim") !=
         std::string::npos);
   CHECK(error_of(kBase + "extra = 1\n") ==
-        "t.toml:9:9: unknown key (read \"extra\"; expected hypotheses, conclusion) [bad-claim-file]");
+        "t.toml:9:9: unknown key (read \"extra\"; expected hypotheses, conclusion, split) [bad-claim-file]");
   std::string big = "[";
   for (int i = 0; i < 70; ++i) big += "\"a\", ";
   big += "1]";
@@ -338,4 +338,53 @@ conclusion = "CONCLUSION"
   } catch (const stabgeom::Error& e) {
     CHECK(e.id() == "bad-gamma");
   }
+}
+
+TEST_CASE("split = true judges the conclusion conjunct by conjunct, one part each", "[proofs][claim-files]") {
+  const std::string text = R"toml(id = "t.split"
+statement = "s"
+[parameters]
+x = ["1", "2"]
+[claim]
+conclusion = ["x > 0", "x < 3", "x*x > 3"]
+split = true
+)toml";
+  const proofs::FileClaim f = proofs::load_claim_text(text, "t.toml");
+  REQUIRE(f.instances.size() == 1);
+  const auto& parts = f.instances.front().parts;
+  REQUIRE(parts.size() == 3);
+  for (std::size_t j = 0; j < parts.size(); ++j) {
+    CHECK(parts[j].label == "conjunct " + std::to_string(j + 1));
+    CHECK_FALSE(parts[j].statement.symmetry);
+  }
+  // Each part's conclusion is its own conjunct: at x = 3/2 the third fails (9/4 < 3), the
+  // others hold; the whole claim fails with it.
+  const auto at = [](const proofs::Claim& c) { return c.evaluate(proofs::parse_point(c, "x=3/2", "t")); };
+  CHECK(at(parts[0].claim).conclusion == stabgeom::Truth::yes);
+  CHECK(at(parts[1].claim).conclusion == stabgeom::Truth::yes);
+  CHECK(at(parts[2].claim).violated());
+  CHECK(at(f.instances.front().whole).violated());
+  CHECK(at(proofs::load_claim_text(replaced(text, "split = true", "split = false"), "t.toml").instances.front().whole).violated());
+  CHECK(proofs::load_claim_text(replaced(text, "split = true", "split = false"), "t.toml").instances.front().parts.size() == 1);
+  // The worst part's verdict is the claim's.
+  auto judge = [](const proofs::FileClaim::Part& p) {
+    proofs::Verdict v;
+    v.verdict = proofs::Outcome::confirmed;
+    v.strength = p.label == "conjunct 2" ? proofs::Strength::exact_instances : proofs::Strength::proved;
+    v.reason = p.label;
+    return v;
+  };
+  const proofs::Claim* worst = nullptr;
+  const proofs::Verdict v = proofs::judge_file_parts(f, judge, worst);
+  CHECK(v.strength == proofs::Strength::exact_instances);
+  REQUIRE(v.parts.size() == 3);
+  CHECK(v.parts[1].label == "conjunct 2");
+
+  // Refused: a value that is no boolean, a conclusion that is no conjunction, an iff.
+  CHECK_THAT(error_of(replaced(text, "split = true", "split = \"yes\"")),
+             Catch::Contains("t.toml:7:9: wrong type: not a boolean"));
+  CHECK_THAT(error_of(replaced(text, "conclusion = [\"x > 0\", \"x < 3\", \"x*x > 3\"]", "conclusion = \"x > 0 or x < 3\"")),
+             Catch::Contains("t.toml:7:9: split judges the conclusion conjunct by conjunct, and this conclusion is no conjunction"));
+  CHECK_THAT(error_of(replaced(text, "conclusion = [\"x > 0\", \"x < 3\", \"x*x > 3\"]", "conclusion = \"x > 0 iff x < 3\"")),
+             Catch::Contains("t.toml:7:9: split = true with an iff, which is judged in its two directions already"));
 }
