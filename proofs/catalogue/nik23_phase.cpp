@@ -251,6 +251,10 @@ Claim thm3_3(int part) {
   c.reading = "Roots counted as distinct, simple and positive; interlacing exactly by root isolation. Condition 4 as "
               "printed does not ask for V(0) > 0; instances with the odd coefficients negated (flip = 1: U kept, V "
               "negated) test exactly that.";
+  if (part == 3)
+    c.reading += " The monotone phase at every degree, by the factors of a stable P, is nik23.thm3_3.phase.every-n (its "
+                 "lemmas proved; the induction, the limits 0 and n pi/2 and the axis crossings argued), so the verdict "
+                 "here is the whole statement's at each sampled degree.";
   c.parameters = stable_space(2, 9, part == 1 || part == 2);
   c.normalisation = "an = 1; stable polynomials drawn through their factors, optionally with the odd coefficients negated";
   c.evaluate = [part](const Point& p) {
