@@ -7,9 +7,13 @@ if(STABGEOM_MAN_PAGE)
 endif()
 # The .deb (cpack) and the CI recipe of docs/ci.md run from its unpacked files (not under
 # the sanitizers: a package of an instrumented binary says nothing more, and costs 35 s).
+# Alone: cpack first builds the tree (its preinstall step), which relinks build/cli/stabgeom
+# where the tree is out of date (a commit or an edit since the build changes its git hash), and
+# a test running that binary beside it then fails to start it (seen: the pytest below).
 if(STABGEOM_MAN_PAGE)
   add_test(NAME "cpack builds a .deb whose files alone run the CI recipe of docs/ci.md"
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/deb_test.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/deb)
+  set_tests_properties("cpack builds a .deb whose files alone run the CI recipe of docs/ci.md" PROPERTIES RUN_SERIAL TRUE)
 endif()
 # The Python module: pytest on python/tests, with the build tree's package; the example
 # script (the notebook's twin) runs to its end.
