@@ -823,11 +823,7 @@ class ClaimFileReader {
     if (const toml::node* h = claim->get("hypotheses")) model_->hypotheses = formulas(*h);
     conclusions_ = formulas(need(*claim, "conclusion", *claim_node_, "conclusion = \"...\""));
     if (conclusions_.empty()) bad(at(*claim_node_), "", "an empty conclusion", "at least one term");
-    if (const toml::node* s = claim->get("split")) {
-      const std::optional<bool> value = s->value<bool>();
-      if (!s->is_boolean() || !value) bad(at(*s), text_of(*s), "wrong type: not a boolean", "split = true");
-      if (*value) split_node_ = s;
-    }
+    if (flag_at(claim->get("split"), path_)) split_node_ = claim->get("split");
   }
 
   // split = true in [claim]: the conclusion, a conjunction, is judged conjunct by conjunct,
@@ -1202,8 +1198,7 @@ class ClaimFileReader {
     probe_indices(*model_, polys_, fi, c, at(doc_.get("parameters") ? *doc_.get("parameters") : static_cast<const toml::node&>(doc_)));
     inst.whole = c;
     const bool iff = model_->conclusion.tree.kind == F::Node::Kind::iff && model_->conclusion.tree.args.size() == 2;
-    if (symmetry_node_ || split_node_) {
-      if (iff) bad(at(*symmetry_node_), "", "a symmetry of a conclusion that is an iff", "a conjunction");
+    if (symmetry_node_ || split_node_) {  // read_symmetry and check_split refused an iff
       conjunct_parts(inst, c, shared);
     } else {
       for (const std::string& direction : iff ? std::vector<std::string>{"=>", "<="} : std::vector<std::string>{""})
