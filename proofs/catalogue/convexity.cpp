@@ -38,7 +38,10 @@ Claim make(const std::string& id, const std::string& source, const std::string& 
   c.reading =
       "For every P (an > 0) whose (a0, a1) region is not empty, that region is convex; decided exactly per instance "
       "(curvature sign of every boundary arc and turn at every corner). Instances are drawn from stable polynomials, "
-      "whose (a0, a1) point lies in the region, so the region is never empty.";
+      "whose (a0, a1) point lies in the region, so the region is never empty. Convexity at every degree, by the phase "
+      "rate of a stable polynomial's factors (the vertex lemma for a difference alpha s + beta), is "
+      "nik23.thm3_1.every-n: its lemmas proved, the factorisation, the induction and the continuity of the roots "
+      "argued; so the verdict here stays the one of this claim's own degrees.";
   c.parameters = stable_space(3, max_n);
   c.normalisation = "an = 1; a2..a(n-1) from a stable polynomial's factors (s + r), (s^2 + b s + c)";
   c.evaluate = convexity_at;
