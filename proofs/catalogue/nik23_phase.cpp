@@ -201,6 +201,11 @@ Claim hb_phase(int part) {
       "starting in the open first quadrant, each positive root of U or V is one axis crossing; past the last root, at a "
       "rational x beyond every root, the point (U, V) lies inside the quadrant after k crossings, where the argument "
       "exceeds k pi/2.";
+  if (part == 0)
+    c.reading += " The monotone argument at every degree n >= 2, by the phase rate of a stable P's factors and the chain "
+                 "rule at x = omega^2, is nik23.hb-phase.monotone.every-n (its lemmas proved; the factorisation, the "
+                 "induction and the product and chain rules argued), so the verdict here stays the one of this claim's own "
+                 "degrees.";
   c.parameters = stable_space(2, 10, false);
   c.normalisation = "an = 1; stable polynomials drawn through their factors";
   c.evaluate = [part](const Point& p) {
