@@ -84,6 +84,8 @@ def row(claim):
     if unchecked:
         rechecked += ('; ' if rechecked else '') + '%s by none' % runs(unchecked)
     text = runs(proved)
+    if proved and not undecided and not refuted and len(proved) > 1 and not any(k.startswith('n = ') for k in proved):
+        text = 'yes (%d parts)' % len(proved)  # a split claim's conjuncts, every one proved
     if qepcad:
         text += ' (%s by QEPCAD B)' % runs(qepcad)
     if certified:
