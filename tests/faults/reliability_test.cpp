@@ -345,12 +345,17 @@ TEST_CASE("F16: SIGINT on prove leaves no QEPCAD B process and no scratch direct
     FAIL("qepcad is not installed (tools/install-deps.sh installs it)");
   }
   fs::create_directories(s / "tmp");
-  const auto r = sh(s, "TMPDIR=\"$PWD/tmp\" " + kExe + " prove nik22.n5.mu2 --backend qepcad --timeout 600 > out.txt 2> err.txt & "
+  // The run's processes carry a mark in their environment, which its children inherit, so
+  // that the check below sees this run's QEPCAD B and not that of other provers on the machine.
+  const std::string mark = "STABGEOM_F16_MARK=" + std::to_string(::getpid());
+  const auto r = sh(s, mark + " TMPDIR=\"$PWD/tmp\" " + kExe + " prove nik22.n5.mu2 --backend qepcad --timeout 600 > out.txt 2> err.txt & "
                        "pid=$!; sleep 4; kill -INT $pid; wait $pid; echo $?; sleep 1; "
                        "ls tmp | grep -c stabgeom-run || true");
   CHECK(r.out.rfind("130\n", 0) == 0);
   CHECK(r.out.find("\n0\n") != std::string::npos);  // no stabgeom-run-* left
-  CHECK(sh(s, "pgrep -f 'qepcad \\+N' >/dev/null").exit_code != 0);
+  const auto left = sh(s, "for p in $(pgrep -f 'qepcad \\+N'); do tr '\\0' '\\n' < /proc/$p/environ 2>/dev/null | "
+                          "grep -qx '" + mark + "' && echo $p; done; true");
+  CHECK(left.out.empty());
 }
 
 TEST_CASE("F19: region and curve stop at --seconds, undecided, exit 3", "[faults][reliability]") {
