@@ -129,6 +129,10 @@ struct Form {
   // The degrees at which it states the claim; empty: every degree it has that the claim's
   // own degree parameter covers.
   std::vector<long> degrees = {};
+  // Set for an every-n claim (its finite lemmas, joined by an argument in words for every
+  // degree from this one on): when all its parts are proved, each of the claim's degrees
+  // that has no proof of its own is argued through it.
+  std::optional<long> every_n_from = std::nullopt;
 };
 
 struct Claim {

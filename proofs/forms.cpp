@@ -20,7 +20,46 @@ struct FormProof {
   long n = 0;
   std::string via, backend;
   double seconds = 0;
+  Strength strength = Strength::proved;  // argued: through an every-n form (Form::every_n_from)
 };
+
+// Whether the store proves every part of `form` (under a [symmetry], some of them by a stored
+// proof of their image), with the first proof's back-end and the seconds of all.
+bool all_proved(const FileClaim::Instance& inst, const ProofStore& store, FormProof& p) {
+  std::vector<bool> proved;
+  for (const auto& part : inst.parts) {
+    const ProofStore::Found found = store.lookup(part);
+    proved.push_back(found.status == ProofStore::Found::Status::proved);
+    if (!proved.back()) continue;
+    if (p.backend.empty()) p.backend = found.proof->backend;
+    p.seconds += found.proof->seconds;
+  }
+  bool all = !inst.parts.empty();
+  for (std::size_t j = 0; j < proved.size(); ++j) {
+    const Symmetry* s = inst.parts[j].statement.symmetry.get();
+    all = all && (proved[j] || (s && proof_source(*s, j, proved)));
+  }
+  return all;
+}
+
+// An every-n form: every degree of the claim's own parameter from form.every_n_from on, argued
+// when all of the form's parts are proved.
+void every_n_proofs(const Claim& claim, const Form& form, const FileClaim& f, const ProofStore& store,
+                    std::vector<FormProof>& out, std::vector<long>& degrees) {
+  const std::optional<std::size_t> own = degree_parameter(claim);
+  STABGEOM_CHECK(own.has_value(), claim.id + " names an every-n form " + form.id + " but has no degree parameter");
+  const Parameter& n = claim.parameters[*own];
+  STABGEOM_CHECK(n.lo >= Q(*form.every_n_from), claim.id + "'s degrees start below where its every-n form " + form.id + " holds");
+  FormProof p{0, form.id, "", 0, Strength::argued};
+  bool all = !f.instances.empty();
+  for (const auto& inst : f.instances) all = all_proved(inst, store, p) && all;
+  for (long k = n.lo.get_num().get_si(); Q(k) <= n.hi; ++k) {  // an integer parameter: lo is an integer
+    degrees.push_back(k);
+    if (!all) continue;
+    p.n = k;
+    out.push_back(p);
+  }
+}
 
 // The degree of a form's instance: its one family's value, or the degree a form without
 // families is stated at (FileClaim::degree).
@@ -36,6 +75,10 @@ std::vector<FormProof> form_proofs(const Claim& claim, const ProofStore& store, 
   for (const Form& form : claim.forms) {
     const Claim* f = find_claim(form.id);
     STABGEOM_CHECK(f && f->parts, claim.id + " names a form " + form.id + " that is no data claim of the catalogue");
+    if (form.every_n_from) {
+      every_n_proofs(claim, form, *f->parts, store, out, degrees);
+      continue;
+    }
     for (const auto& inst : f->parts->instances) {
       const std::optional<long> n = degree_of(*f->parts, inst);
       STABGEOM_CHECK(n.has_value(), claim.id + "'s form " + form.id + " has no one degree per instance");
@@ -43,21 +86,7 @@ std::vector<FormProof> form_proofs(const Claim& claim, const ProofStore& store, 
       if (own && (Q(*n) < claim.parameters[*own].lo || Q(*n) > claim.parameters[*own].hi)) continue;
       degrees.push_back(*n);
       FormProof p{*n, form.id, "", 0};
-      // Every part proved by the store, or (under a [symmetry]) by a stored proof of its image.
-      std::vector<bool> proved;
-      for (const auto& part : inst.parts) {
-        const ProofStore::Found found = store.lookup(part);
-        proved.push_back(found.status == ProofStore::Found::Status::proved);
-        if (!proved.back()) continue;
-        if (p.backend.empty()) p.backend = found.proof->backend;
-        p.seconds += found.proof->seconds;
-      }
-      bool all = !inst.parts.empty();
-      for (std::size_t j = 0; j < proved.size(); ++j) {
-        const Symmetry* s = inst.parts[j].statement.symmetry.get();
-        all = all && (proved[j] || (s && proof_source(*s, j, proved)));
-      }
-      if (all) out.push_back(p);
+      if (all_proved(inst, store, p)) out.push_back(p);
     }
   }
   std::sort(degrees.begin(), degrees.end());
@@ -78,14 +107,17 @@ Verdict with_forms(const Claim& claim, Verdict own, const ProofStore& store) {
       degrees.push_back({n, own.verdict, own.strength, own.backend, own.seconds, "",
                          own.strength == Strength::exact_instances ? own.decided : 0,
                          own.certificate ? own.certificate->recheck : ""});
-  bool changed = false;
+  bool changed = false, argued = false;
   for (const FormProof& p : proofs) {
     const auto d = std::find_if(degrees.begin(), degrees.end(), [&](const DegreeVerdict& x) { return x.n == p.n; });
     // A refutation stands (a form holds in its own box; a counterexample may lie outside),
-    // and so does a proof of the claim's own.
-    if (d == degrees.end() || d->verdict == Outcome::refuted || (d->strength == Strength::proved && d->via.empty())) continue;
-    *d = DegreeVerdict{p.n, Outcome::confirmed, Strength::proved, p.backend, p.seconds, p.via, 0, ""};
+    // and so does stronger evidence, or as strong of the claim's own (a proof, an argument).
+    if (d == degrees.end() || d->verdict == Outcome::refuted) continue;
+    const int have = badness(d->verdict, d->strength), give = badness(Outcome::confirmed, p.strength);
+    if (have > give || (have == give && d->via.empty())) continue;
+    *d = DegreeVerdict{p.n, Outcome::confirmed, p.strength, p.strength == Strength::proved ? p.backend : "", p.seconds, p.via, 0, ""};
     changed = true;
+    argued = argued || p.strength == Strength::argued;
   }
   if (!changed) return own;
   own.degrees = degrees;
@@ -105,6 +137,9 @@ Verdict with_forms(const Claim& claim, Verdict own, const ProofStore& store) {
   }
   own.reason = summary + "; each form's proof holds in the form's own parameter box (its reading says which), or beyond it where "
                "the form is scale-normalised (its part's reason says so); " +
+               (argued ? "a degree argued via an every-n form has every lemma of that form proved and the argument that joins "
+                         "them for every degree in words (its reading); "
+                       : "") +
                "the claim's own evidence: " + own.reason;
   return own;
 }

@@ -41,7 +41,7 @@ Claim make(const std::string& id, const std::string& source, const std::string& 
       "whose (a0, a1) point lies in the region, so the region is never empty. Convexity at every degree, by the phase "
       "rate of a stable polynomial's factors (the vertex lemma for a difference alpha s + beta), is "
       "nik23.thm3_1.every-n: its lemmas proved, the factorisation, the induction and the continuity of the roots "
-      "argued; so the verdict here stays the one of this claim's own degrees.";
+      "argued; so a degree that no proof covers is argued through it.";
   c.parameters = stable_space(3, max_n);
   c.normalisation = "an = 1; a2..a(n-1) from a stable polynomial's factors (s + r), (s^2 + b s + c)";
   c.evaluate = convexity_at;
@@ -81,14 +81,21 @@ Claim make(const std::string& id, const std::string& source, const std::string& 
   return c;
 }
 
+// Convexity at every degree n >= 2 (the segment's difference alpha s + beta, the strict phase rate).
+Form every_n() { return Form{"nik23.thm3_1.every-n", {}, 2}; }
+
 const bool registered =
     register_claim([] {
       Claim c = make("nik22.lemma3", kSourceA + ", §6, Lemma 3", "For n <= 6 the (a0, a1) stability region is a convex set.", 6);
-      c.forms = {{"nik23.thm3_1.fixed-degree"}};  // at n = 3 ... 6, the degrees it covers
+      c.forms = {{"nik23.thm3_1.fixed-degree"}, every_n()};  // at n = 3 ... 6, the degrees it covers
       return c;
     }()) &&
-    register_claim(make("nik23.thm3_1", kSourceB1 + ", §3, Theorem 3.1, Conclusions",
-                        "For every n the (a0, a1) stability region is a convex set.", 10));
+    register_claim([] {
+      Claim c = make("nik23.thm3_1", kSourceB1 + ", §3, Theorem 3.1, Conclusions",
+                     "For every n the (a0, a1) stability region is a convex set.", 10);
+      c.forms = {every_n()};  // and nik23.thm3_1.fixed-degree, by the catalogue's naming
+      return c;
+    }());
 
 }  // namespace
 }  // namespace stabgeom::proofs::builtin::convexity

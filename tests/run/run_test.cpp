@@ -249,3 +249,52 @@ TEST_CASE("a store entry that is stale, malformed or missing its file is never a
   std::filesystem::remove(s / "store.json");
   CHECK_THROWS_WITH(proofs::ProofStore::load(s.dir.string(), "store", "--store"), Catch::Contains("[bad-store]"));
 }
+
+TEST_CASE("an every-n form argues the degrees that no proof covers, and only when all its lemmas are proved", "[run][store]") {
+  const proofs::Claim* thm = proofs::find_claim("nik23.thm3_1");
+  REQUIRE(thm);
+  proofs::Verdict own;
+  own.id = thm->id, own.verdict = proofs::Outcome::confirmed, own.strength = proofs::Strength::exact_instances;
+  own.reason = "sampled";
+  for (long n = 3; n <= 10; ++n)
+    own.degrees.push_back({n, proofs::Outcome::confirmed, proofs::Strength::exact_instances, "", 0, "", 5, ""});
+  own.degrees[4].verdict = proofs::Outcome::refuted;  // n = 7: a refutation stands
+  own.degrees[5].strength = proofs::Strength::argued;  // n = 8: the claim's own argument stands
+  const auto committed = proofs::ProofStore::load(STABGEOM_PROOFS, "reports/generated/proofs", "test");
+  const proofs::Verdict v = proofs::with_forms(*thm, own, committed);
+  REQUIRE(v.degrees.size() == 8);
+  for (const auto& d : v.degrees) {
+    INFO("n = " << d.n);
+    if (d.n <= 5) {  // the fixed-degree form's proofs beat the every-n form's argument
+      CHECK(d.strength == proofs::Strength::proved);
+      CHECK(d.via == "nik23.thm3_1.fixed-degree");
+    } else if (d.n == 7) {
+      CHECK(d.verdict == proofs::Outcome::refuted);
+    } else {
+      CHECK(d.strength == proofs::Strength::argued);
+      CHECK(d.via == (d.n == 8 ? "" : "nik23.thm3_1.every-n"));
+    }
+  }
+  CHECK(v.reason.find("argued for n = 6 (via nik23.thm3_1.every-n)") != std::string::npos);
+  CHECK(v.reason.find("every lemma of that form proved") != std::string::npos);
+
+  // The same store without the proof of one lemma (conjunct 5): no degree is argued through it.
+  Scratch s("run_every_n");
+  Json store = Json::parse(slurp(std::string(STABGEOM_PROOFS) + "/store.json"));
+  Json kept = Json::array();
+  int dropped = 0;
+  for (const auto& e : store["proofs"]) {
+    if (e["claim"] == "nik23.thm3_1.every-n" && e["part"] == "conjunct 5") ++dropped;
+    else kept.push_back(e);
+  }
+  CHECK(dropped > 0);
+  store["proofs"] = kept;
+  spit(s / "store.json", store.dump());
+  std::filesystem::create_directory_symlink(std::string(STABGEOM_PROOFS) + "/claims", s / "claims");
+  const proofs::Verdict without = proofs::with_forms(*thm, own, proofs::ProofStore::load(s.dir.string(), "store", "--store"));
+  for (const auto& d : without.degrees) {
+    INFO("n = " << d.n);
+    CHECK(d.via != "nik23.thm3_1.every-n");
+    if (d.n == 6 || d.n >= 9) CHECK(d.strength == proofs::Strength::exact_instances);
+  }
+}
