@@ -138,7 +138,7 @@ Verdict with_forms(const Claim& claim, Verdict own, const ProofStore& store) {
   own.reason = summary + "; each form's proof holds in the form's own parameter box (its reading says which), or beyond it where "
                "the form is scale-normalised (its part's reason says so); " +
                (argued ? "a degree argued via an every-n form has every lemma of that form proved and the argument that joins "
-                         "them for every degree in words (its reading); "
+                         "them for every degree in words (the form's reading, and the claim's where it applies the form); "
                        : "") +
                "the claim's own evidence: " + own.reason;
   return own;

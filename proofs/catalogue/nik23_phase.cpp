@@ -66,6 +66,16 @@ Claim ineq(bool necessary) {
   c.reading = "Û = a2 - 2 a4 x + 3 a6 x^2 - ..., V̂ = a3 - 2 a5 x + 3 a7 x^2 - ... (3.9); (3.8) is read as holding "
               "for every x = Omega >= 0, decided exactly (Sturm sequences). Items 2 and 3 of Lemma 3.5; items 1 and 2 "
               "are nik23.lemma3_2.";
+  if (necessary) {
+    // Û and V̂ are P̂'s own Hermite-Biehler pair: P̂(s) = E'(s^2) + s O'(s^2), so P̂(j w) = Û(w^2) + j w V̂(w^2).
+    c.reading += " At every degree: P̂(s) = E'(s^2) + s O'(s^2) (E, O the even and odd parts of P, in s^2), so "
+                 "P̂(j omega) = Û(omega^2) + j omega V̂(omega^2) and V̂'Û - V̂Û' is P̂'s own V'U - VU'; P̂ has degree "
+                 "n - 2 >= 2, so nik23.hb-phase.monotone.every-n gives it > 0 at every x > 0, and at x = 0 it is "
+                 "h1 h2 - h0 h3 (h0, h1, ... the coefficients of P̂ from below), the second Hurwitz determinant of "
+                 "s^(n - 2) P̂(1/s), which is stable with P̂, so positive (h1 h2 > 0 where n - 2 = 2); "
+                 "so a degree that no proof covers is argued through that claim.";
+    c.forms = {{"nik23.hb-phase.monotone.every-n", {}, 4}};  // and .fixed-degree, by the naming
+  }
   c.parameters = perturbed_stable_space(4, kHatMaxDegree);
   c.normalisation = "an = 1; a2..a(n-1) from a stable polynomial's factors, each times d_k in [1/2, 2]";
   c.evaluate = [necessary](const Point& p) {
@@ -103,7 +113,11 @@ Claim lemma3_11() {
   c.reading =
       "On the (a0, a1) D-curve, f''(a1) = N / (da1/dx)^3 with N = a1' a0'' - a0' a1'' = V̂ Û' - Û V̂'. Since V̂(0) = a3 > 0 "
       "changes sign at each of its roots, the printed pattern holds iff N keeps the sign -1 on (0, inf) (zeros of even "
-      "multiplicity allowed); decided exactly.";
+      "multiplicity allowed); decided exactly. At every degree: N = -(V̂'Û - V̂Û'), which is P̂'s own V'U - VU' "
+      "(P̂(j omega) = Û(omega^2) + j omega V̂(omega^2), nik23.ineq3_8.necessary), so nik23.hb-phase.monotone.every-n "
+      "(P̂ of degree n - 2 >= 2) gives N < 0 at every x > 0, hence N != 0 and N <= 0 on [0, inf); so a degree that no "
+      "proof covers is argued through that claim.";
+  c.forms = {{"nik23.hb-phase.monotone.every-n", {}, 4}};  // and .fixed-degree, by the naming
   c.parameters = perturbed_stable_space(4, kHatMaxDegree);
   c.normalisation = "an = 1; a2..a(n-1) from a stable polynomial's factors, each times d_k in [1/2, 2]";
   c.evaluate = [](const Point& p) {
