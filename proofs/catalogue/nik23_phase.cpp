@@ -271,10 +271,21 @@ Claim thm3_3(int part) {
   c.reading = "Roots counted as distinct, simple and positive; interlacing exactly by root isolation. Condition 4 as "
               "printed does not ask for V(0) > 0; instances with the odd coefficients negated (flip = 1: U kept, V "
               "negated) test exactly that.";
-  if (part == 3)
-    c.reading += " The monotone phase at every degree, by the factors of a stable P, is nik23.thm3_3.phase.every-n (its "
-                 "lemmas proved; the induction, the limits 0 and n pi/2 and the axis crossings argued), so the verdict "
-                 "here is the whole statement's at each sampled degree.";
+  // At every degree: arg P(j omega) increases strictly (nik23.thm3_3.phase.every-n's lemmas), from 0 (a0 > 0) to
+  // n pi/2 (pi/2 per linear factor, pi per quadratic one), so it passes each k pi/2, 0 < k < n, exactly once.
+  if (part == 0 || part == 3) {
+    c.reading += " At every degree: the argument of P(j omega) increases strictly on omega > 0, by the factors of a stable "
+                 "P (nik23.thm3_3.phase.every-n, its lemmas proved), from 0 at omega = 0 (P(0) = a0 > 0) towards n pi/2 "
+                 "(pi/2 per linear factor, pi per quadratic one, their limits), so it passes each k pi/2, 0 < k < n, "
+                 "exactly once: n - 1 axis crossings";
+    c.reading += part == 3 ? "."
+                           : ", alternately roots of u = U(omega^2) (k odd, the first) and of v = omega V(omega^2) (k even), "
+                             "each simple (u v' - v u' > 0 there), so U's floor(n/2) and V's floor((n - 1)/2) roots are "
+                             "all real, simple, positive and interlaced from a root of U, and U(0) = a0 > 0.";
+    c.reading += " The induction, the limits and the crossings are the argument in words, so a degree that no proof "
+                 "covers is argued through that claim.";
+    c.forms = {{"nik23.thm3_3.phase.every-n", {}, 2}};  // and .fixed-degree, by the naming
+  }
   c.parameters = stable_space(2, 9, part == 1 || part == 2);
   c.normalisation = "an = 1; stable polynomials drawn through their factors, optionally with the odd coefficients negated";
   c.evaluate = [part](const Point& p) {
