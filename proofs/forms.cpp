@@ -23,7 +23,7 @@ struct FormProof {
   Strength strength = Strength::proved;  // argued: through an every-n form (Form::every_n_from)
 };
 
-// Whether the store proves every part of `form` (under a [symmetry], some of them by a stored
+// Whether the store proves every part of the instance (under a [symmetry], some of them by a stored
 // proof of their image), with the first proof's back-end and the seconds of all.
 bool all_proved(const FileClaim::Instance& inst, const ProofStore& store, FormProof& p) {
   std::vector<bool> proved;
