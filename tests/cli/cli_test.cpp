@@ -12,6 +12,7 @@
 #include "proofs/recheck.hpp"
 #include "run/prove_units.hpp"
 #include "tests/support/run.hpp"
+#include "tests/support/scratch.hpp"
 #include "tests/support/seed.hpp"
 
 using stabgeom::test::run;
@@ -1054,4 +1055,65 @@ TEST_CASE("every proof that QEPCAD B gave alone reruns in plain qepcad", "[cli][
     CHECK(r.out.find("TRUE", at) == std::string::npos);
   });
   CHECK(proofs >= 2);  // nik23.example2.sufficient.fixed-degree and the "<=" of nik22.n5.a2a1...
+}
+
+TEST_CASE("the every-n lemmas have teeth: each mutant is refuted at a point that check reproduces", "[cli][prove]") {
+  // Copies of the catalogue's phase-rate claims with one step weakened or wrong: z3 must
+  // refute exactly that conjunct, and the re-check command it prints must find it violated.
+  const std::string catalogue = std::string(STABGEOM_SOURCE_DIR) + "/proofs/catalogue/";
+  const stabgeom::test::Scratch s("cli_every_n_mutants");
+  struct Mutant {
+    std::string source, from, to, name, conjunct;
+  };
+  const std::vector<Mutant> mutants{
+      // the linear factor has equality, so the strict inequality fails
+      {"nik23_thm3_1_every_n.toml", "om*mL(om) >= uL(om)*vL(om)", "om*mL(om) > uL(om)*vL(om)", "linear", "conjunct 1"},
+      // the sine inequality needs Q's inequality strict
+      {"nik23_thm3_1_every_n.toml", "(X > qu*qv and X > -(qu*qv) and", "(X >= qu*qv and X >= -(qu*qv) and", "sine", "conjunct 5"},
+      // the segment step needs both inequalities strict
+      {"nik23_thm3_1_every_n.toml", "not (om*mc > cu*cv and om*mc > -(cu*cv) and om*me > eu*ev",
+       "not (om*mc >= cu*cv and om*mc >= -(cu*cv) and om*me >= eu*ev", "segment", "conjunct 6"},
+      // the chain rule without its factor 2
+      {"nik23_hb_phase_monotone_every_n.toml", "dhu = \"2*om*dU0\"", "dhu = \"om*dU0\"", "chain", "conjunct 6"},
+  };
+  std::vector<std::string> args{"prove"};
+  for (const auto& m : mutants) {
+    std::string text = stabgeom::test::slurp(catalogue + m.source);
+    const auto at = text.find(m.from);
+    REQUIRE(at != std::string::npos);
+    text.replace(at, m.from.size(), m.to);
+    const auto id = text.find("id = \"nik23.");
+    REQUIRE(id != std::string::npos);
+    text.replace(id, 12, "id = \"mutant." + m.name + ".");  // a user's file may not take a built-in id
+    stabgeom::test::spit(s / (m.name + ".toml"), text);
+    args.push_back(s / (m.name + ".toml"));
+  }
+  for (const std::string a : {"--backend", "z3", "--timeout", "10", "--json"}) args.push_back(a);
+  const auto r = stabgeom_cli(args);
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  REQUIRE(j["claims"].size() == mutants.size());
+  for (std::size_t i = 0; i < mutants.size(); ++i) {
+    const auto& claim = j["claims"][i];
+    INFO(mutants[i].name);
+    CHECK(claim["verdict"] == "refuted");
+    for (const auto& part : claim["parts"]) {
+      INFO(part["label"]);
+      if (part["label"] != mutants[i].conjunct) {
+        CHECK(part["strength"] == "proved");  // the other lemmas still hold
+        continue;
+      }
+      REQUIRE(part["verdict"] == "refuted");
+      std::vector<std::string> words = shell_words(part["recheck"].get<std::string>());
+      REQUIRE(words.size() > 2);
+      REQUIRE(words[0] == "stabgeom");
+      words.erase(words.begin());
+      words.push_back("--json");
+      const auto check = stabgeom_cli(words);
+      CHECK(check.exit_code == 0);
+      const auto at = nlohmann::json::parse(check.out);
+      CHECK(at["hypothesis"] == "true");
+      CHECK(at["violated"] == true);
+    }
+  }
 }
