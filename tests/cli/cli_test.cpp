@@ -25,6 +25,15 @@ stabgeom::test::RunResult stabgeom_cli(const std::vector<std::string>& args) {
 // A command line as a POSIX shell splits it (defined below).
 std::vector<std::string> shell_words(const std::string& line);
 
+// The arguments that a printed "stabgeom ..." command line gives the CLI.
+std::vector<std::string> stabgeom_args(const std::string& line) {
+  auto words = shell_words(line);
+  REQUIRE(words.size() >= 2);
+  REQUIRE(words[0] == "stabgeom");
+  words.erase(words.begin());
+  return words;
+}
+
 void check_bad_input(const std::vector<std::string>& args, const std::string& message) {
   const auto r = stabgeom_cli(args);
   CHECK(r.exit_code == 2);
@@ -322,8 +331,7 @@ TEST_CASE("stabgeom region --gamma: the Γ-region's JSON, its witnesses' re-chec
     const std::string line = cert[key];
     INFO(line);
     CHECK(line.find("--gamma sector:1 ") != std::string::npos);
-    auto words = shell_words(line);
-    words.erase(words.begin());
+    auto words = stabgeom_args(line);
     words.insert(words.begin() + 1, "--json");
     const auto check = stabgeom_cli(words);
     REQUIRE(check.exit_code == 0);
@@ -849,11 +857,7 @@ TEST_CASE("every re-check command line the layers print runs as the CLI parses i
   lines.push_back(cl::rerun("nik23.stodola", "", {Method::search, 1, 5, true, 5}));
   for (const auto& line : lines) {
     INFO(line);
-    auto words = shell_words(line);
-    REQUIRE(words.size() >= 2);
-    CHECK(words[0] == "stabgeom");
-    words.erase(words.begin());
-    const auto r = stabgeom_cli(words);
+    const auto r = stabgeom_cli(stabgeom_args(line));
     INFO(r.err);
     CHECK(r.exit_code == 0);
     CHECK_FALSE(r.out.empty());
@@ -1104,10 +1108,8 @@ TEST_CASE("the every-n lemmas have teeth: each mutant is refuted at a point that
         continue;
       }
       REQUIRE(part["verdict"] == "refuted");
-      std::vector<std::string> words = shell_words(part["recheck"].get<std::string>());
-      REQUIRE(words.size() > 2);
-      REQUIRE(words[0] == "stabgeom");
-      words.erase(words.begin());
+      std::vector<std::string> words = stabgeom_args(part["recheck"].get<std::string>());
+      REQUIRE(words.size() > 1);
       words.push_back("--json");
       const auto check = stabgeom_cli(words);
       CHECK(check.exit_code == 0);
