@@ -37,7 +37,7 @@ namespace {
 namespace F = formula;
 
 constexpr std::size_t kMaxParameters = 32, kMaxInstanceParameters = 64, kMaxInstances = 64, kMaxDegree = 64,
-                      kMaxTerms = 32, kMaxDigits = 300, kMaxFileBytes = 1 << 20;
+                      kMaxTerms = 32, kMaxUses = 16, kMaxDigits = 300, kMaxFileBytes = 1 << 20;
 
 // ---- Places and errors ----
 
@@ -819,11 +819,34 @@ class ClaimFileReader {
     claim_node_ = &need(doc_, "claim", doc_, "a [claim] table with hypotheses and conclusion");
     const toml::table* claim = claim_node_->as_table();
     if (!claim) bad(at(*claim_node_), text_of(*claim_node_), "wrong type: not a table", "[claim]");
-    only_keys(*claim, path_, {"hypotheses", "conclusion", "split"}, "hypotheses, conclusion, split");
+    only_keys(*claim, path_, {"hypotheses", "conclusion", "split", "uses"}, "hypotheses, conclusion, split, uses");
     if (const toml::node* h = claim->get("hypotheses")) model_->hypotheses = formulas(*h);
     conclusions_ = formulas(need(*claim, "conclusion", *claim_node_, "conclusion = \"...\""));
     if (conclusions_.empty()) bad(at(*claim_node_), "", "an empty conclusion", "at least one term");
     if (flag_at(claim->get("split"), path_)) split_node_ = claim->get("split");
+    if (const toml::node* u = claim->get("uses")) read_uses(*u);
+  }
+
+  // uses = ["id", ...] in [claim]: the claims this one's argument rests on (its lemmas), each
+  // a built-in claim stated in the claim language. A user's file is checked against the
+  // catalogue here; the catalogue's own files, which load before it exists, when it is made
+  // (catalogue/data_claims.cpp).
+  void read_uses(const toml::node& n) {
+    const std::string expected = "a list of the ids of built-in claims stated in the claim language, such as [\"nik23.hb-phase.rate.every-n\"]";
+    const toml::array* a = n.as_array();
+    if (!a) bad(at(n), text_of(n), "wrong type: not a list of strings", expected);
+    if (a->empty() || a->size() > kMaxUses) bad(at(n), std::to_string(a->size()) + " ids", "not 1 to 16 ids", expected);
+    for (const auto& e : *a) {
+      const std::string id = string_at(e, expected);
+      if (id == base_.id) bad(at(e), id, "the claim's own id: a claim cannot rest on itself", expected);
+      if (std::find(fc_.uses.begin(), fc_.uses.end(), id) != fc_.uses.end()) bad(at(e), id, "named twice", "distinct ids");
+      if (!builtin_) {
+        const Claim* used = find_claim(id);
+        if (!used) bad(at(e), id, "no built-in claim has this id (stabgeom list shows them)", expected);
+        if (!used->parts) bad(at(e), id, "a built-in claim stated in C++, whose parts no proof store holds", expected);
+      }
+      fc_.uses.push_back(id);
+    }
   }
 
   // split = true in [claim]: the conclusion, a conjunction, is judged conjunct by conjunct,

@@ -88,6 +88,10 @@ struct FileClaim {
     std::string derivation;
   };
   std::vector<Check> checks;
+  // The built-in claims this one's argument rests on (uses = [...] in [claim]): its lemmas,
+  // cited. A run counts them where a proof store proves every part of each (forms.hpp: an
+  // every-n form argues a degree only then); the provers do not add them to its queries.
+  std::vector<std::string> uses;
 
   // The instance that a "name=value,..." point belongs to (by its family parameters).
   const Claim& instance_for(std::string_view params) const;

@@ -42,8 +42,29 @@ bool all_proved(const FileClaim::Instance& inst, const ProofStore& store, FormPr
   return all;
 }
 
+// Whether the store proves every part of every instance of `f`, and of every claim it uses.
+bool proves_all(const FileClaim& f, const ProofStore& store) {
+  bool all = !f.instances.empty();
+  FormProof ignored;
+  for (const auto& inst : f.instances) all = all && all_proved(inst, store, ignored);
+  return all && uses_proved(f, store);
+}
+
+}  // namespace
+
+bool uses_proved(const FileClaim& f, const ProofStore& store) {
+  for (const auto& id : f.uses) {  // the catalogue's uses have no cycle (catalogue/data_claims.cpp)
+    const Claim* used = find_claim(id);
+    STABGEOM_CHECK(used && used->parts, f.claim.id + " uses " + id + ", which is no data claim of the catalogue");
+    if (!proves_all(*used->parts, store)) return false;
+  }
+  return true;
+}
+
+namespace {
+
 // An every-n form: every degree of the claim's own parameter from form.every_n_from on, argued
-// when all of the form's parts are proved.
+// when all of the form's parts are proved, and every claim that the form uses.
 void every_n_proofs(const Claim& claim, const Form& form, const FileClaim& f, const ProofStore& store,
                     std::vector<FormProof>& out, std::vector<long>& degrees) {
   const std::optional<std::size_t> own = degree_parameter(claim);
@@ -53,6 +74,7 @@ void every_n_proofs(const Claim& claim, const Form& form, const FileClaim& f, co
   FormProof p{0, form.id, "", 0, Strength::argued};
   bool all = !f.instances.empty();
   for (const auto& inst : f.instances) all = all_proved(inst, store, p) && all;
+  all = all && uses_proved(f, store);
   for (long k = n.lo.get_num().get_si(); Q(k) <= n.hi; ++k) {  // an integer parameter: lo is an integer
     degrees.push_back(k);
     if (!all) continue;
@@ -137,11 +159,38 @@ Verdict with_forms(const Claim& claim, Verdict own, const ProofStore& store) {
   }
   own.reason = summary + "; each form's proof holds in the form's own parameter box (its reading says which), or beyond it where "
                "the form is scale-normalised (its part's reason says so); " +
-               (argued ? "a degree argued via an every-n form has every lemma of that form proved and the argument that joins "
+               (argued ? "a degree argued via an every-n form has every lemma of that form, and of the claims it uses, proved and the argument that joins "
                          "them for every degree in words (the form's reading, and the claim's where it applies the form); "
                        : "") +
                "the claim's own evidence: " + own.reason;
   return own;
+}
+
+Verdict with_uses(const FileClaim& f, Verdict v, const std::function<const Verdict*(const std::string&)>& judged,
+                  const ProofStore* store) {
+  if (f.uses.empty() || v.interrupted) return v;
+  v.uses.clear();
+  std::string said;
+  for (const auto& id : f.uses) {
+    Use u{id, false, ""};
+    if (const Verdict* w = judged(id)) {
+      u.proved = w->verdict == Outcome::confirmed && w->strength == Strength::proved;
+      u.by = "this run";
+    } else if (store) {
+      const Claim* used = find_claim(id);
+      STABGEOM_CHECK(used && used->parts, f.claim.id + " uses " + id + ", which is no data claim of the catalogue");
+      u.proved = proves_all(*used->parts, *store);
+      u.by = store->shown();
+    }
+    said += (said.empty() ? "" : ", ") + id + " (" +
+            (u.by.empty() ? std::string("not judged by this run, which reads no proof store")
+             : u.proved ? "every part proved: " + std::string(u.by == "this run" ? "by this run" : "by the proof store " + u.by)
+                        : "not every part proved " + std::string(u.by == "this run" ? "by this run" : "by the proof store " + u.by)) +
+            ")";
+    v.uses.push_back(std::move(u));
+  }
+  v.reason += "; it rests on " + said + ", which it cites (uses) and the provers did not assume";
+  return v;
 }
 
 Verdict with_stored_proof(const FileClaim::Part& part, Verdict v, const ProofStore& store) {

@@ -6,6 +6,9 @@
 // proved through which form.
 #pragma once
 
+#include <functional>
+#include <string>
+
 #include "proofs/claim.hpp"
 #include "proofs/proof_store.hpp"
 #include "proofs/verify.hpp"
@@ -15,6 +18,17 @@ namespace stabgeom::proofs {
 // The verdict of `claim` with its forms' stored proofs merged in, degree by degree.
 // Unchanged for a claim without forms.
 Verdict with_forms(const Claim& claim, Verdict own, const ProofStore& store);
+
+// Whether the store proves every part of every claim that `f` uses (FileClaim::uses), and of
+// every claim those use. True for a claim without uses.
+bool uses_proved(const FileClaim& f, const ProofStore& store);
+
+// The verdict of a claim with uses = [...], with Verdict::uses set and its reason extended:
+// each used claim's proof as this run's verdict of it gives it (`judged`: the verdict of an id
+// that this run judged, or null), else as `store` (may be null) gives it. The verdict itself
+// is unchanged: it is what the claim's own parts show; the used claims are its cited lemmas.
+Verdict with_uses(const FileClaim& f, Verdict v, const std::function<const Verdict*(const std::string&)>& judged,
+                  const ProofStore* store);
 
 // A part's sampled verdict with the store's proof of it, if the store holds one whose
 // digest matches: confirmed (proved), naming the stored input and the command that reruns

@@ -72,6 +72,8 @@ class ProofStore {
 
   // Where a stored proof's input is, as commands name it, and the command that reruns it.
   std::string path_of(const StoredProof& p) const { return shown_ + "/" + p.file; }
+  // How commands name the store's directory ("reports/generated/proofs").
+  const std::string& shown() const { return shown_; }
   std::string rerun(const StoredProof& p) const;
 
   const std::vector<StoredProof>& proofs() const { return proofs_; }

@@ -77,6 +77,11 @@ ordered_json to_json(const Claim& c, const Verdict& v) {
   if (!v.normalised.empty()) j["normalised"] = v.normalised;
   if (!v.by_symmetry.empty()) j["by_symmetry"] = v.by_symmetry;
   if (!v.positivity.empty()) j["positivity"] = v.positivity;
+  if (!v.uses.empty()) {
+    auto u = Json::array();
+    for (const Use& x : v.uses) u.push_back({{"claim", x.claim}, {"proved", x.proved}, {"by", x.by}});
+    j["uses"] = std::move(u);
+  }
   if (!v.backend.empty()) j["backend"] = v.backend;
   if (!v.encoding.empty()) j["encoding"] = v.encoding;
   if (!v.backend.empty()) j["seconds"] = v.seconds;
@@ -181,6 +186,8 @@ Verdict verdict_from_json(const Claim& c, const ordered_json& j, const FileClaim
   v.normalised = j.value("normalised", std::string());
   v.by_symmetry = j.value("by_symmetry", std::string());
   v.positivity = j.value("positivity", std::string());
+  if (j.contains("uses"))
+    for (const auto& x : j["uses"]) v.uses.push_back({x.at("claim").get<std::string>(), x.at("proved").get<bool>(), x.at("by").get<std::string>()});
   v.backend = j.value("backend", std::string());
   v.encoding = j.value("encoding", std::string());
   v.seconds = j.value("seconds", 0.0);

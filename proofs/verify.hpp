@@ -54,6 +54,15 @@ struct StoredRef {
   friend bool operator==(const StoredRef&, const StoredRef&) = default;
 };
 
+// A claim that this one's argument rests on (FileClaim::uses), and whether every part of it
+// is proved: by this run's verdict of it, or by the proof store the run reads.
+struct Use {
+  std::string claim;
+  bool proved = false;
+  std::string by;  // "this run", or the store as shown ("reports/generated/proofs"); "" where neither judged it
+  friend bool operator==(const Use&, const Use&) = default;
+};
+
 // One part of a claim judged in parts (a claim file's degree-family instance, or one
 // direction of an "iff"; claim_file.hpp).
 struct PartVerdict {
@@ -133,6 +142,9 @@ struct Verdict {
   // For a part whose conclusion has a positivity certificate (positivity.hpp), which proves
   // it without a solver: what the certificate shows. Empty: none.
   std::string positivity;
+  // For a claim with uses = [...]: each used claim and what this run knows of its proof
+  // (forms.hpp: with_uses). The claim's own verdict is its parts'; these are its lemmas.
+  std::vector<Use> uses;
   std::vector<PartVerdict> parts;  // for a claim judged in parts; empty otherwise
   // For a verdict of a decision procedure (prove.hpp): which one, its encoding, its time,
   // and what the independent re-check (the other encoding) said.

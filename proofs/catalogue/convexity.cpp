@@ -40,8 +40,9 @@ Claim make(const std::string& id, const std::string& source, const std::string& 
       "(curvature sign of every boundary arc and turn at every corner). Instances are drawn from stable polynomials, "
       "whose (a0, a1) point lies in the region, so the region is never empty. Convexity at every degree, by the phase "
       "rate of a stable polynomial's factors (the vertex lemma for a difference alpha s + beta), is "
-      "nik23.thm3_1.every-n: its lemmas proved, the factorisation, the induction and the continuity of the roots "
-      "argued; so a degree that no proof covers is argued through it.";
+      "nik23.thm3_1.every-n: its step along a segment proved, and the phase-rate lemmas it uses "
+      "(nik23.hb-phase.rate.every-n), the factorisation, the induction and the continuity of the roots argued; so a "
+      "degree that no proof covers is argued through it where the proof store proves both.";
   c.parameters = stable_space(3, max_n);
   c.normalisation = "an = 1; a2..a(n-1) from a stable polynomial's factors (s + r), (s^2 + b s + c)";
   c.evaluate = convexity_at;

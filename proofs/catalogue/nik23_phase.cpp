@@ -217,9 +217,9 @@ Claim hb_phase(int part) {
       "exceeds k pi/2.";
   if (part == 0)
     c.reading += " The monotone argument at every degree n >= 2, by the phase rate of a stable P's factors and the chain "
-                 "rule at x = omega^2, is nik23.hb-phase.monotone.every-n (its lemmas proved; the factorisation, the "
-                 "induction and the product and chain rules argued), so a degree that no proof covers is argued through "
-                 "it.";
+                 "rule at x = omega^2, is nik23.hb-phase.monotone.every-n (its chain-rule step and the phase-rate lemmas it "
+                 "uses, nik23.hb-phase.rate.every-n, proved; the factorisation, the induction and the product and chain "
+                 "rules argued), so a degree that no proof covers is argued through it.";
   if (part == 0) c.forms = {{"nik23.hb-phase.monotone.every-n", {}, 2}};  // and .fixed-degree, by the naming
   c.parameters = stable_space(2, 10, false);
   c.normalisation = "an = 1; stable polynomials drawn through their factors";

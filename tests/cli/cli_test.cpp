@@ -1063,22 +1063,24 @@ TEST_CASE("every proof that QEPCAD B gave alone reruns in plain qepcad", "[cli][
 
 TEST_CASE("the every-n lemmas have teeth: each mutant is refuted at a point that check reproduces", "[cli][prove]") {
   // Copies of the catalogue's phase-rate claims with one step weakened or wrong: z3 must
-  // refute exactly that conjunct, and the re-check command it prints must find it violated.
+  // refute exactly that conjunct (or the one conclusion), and the re-check command it prints
+  // must find it violated. The copies of the segment and chain-rule steps keep their
+  // uses = ["nik23.hb-phase.rate.every-n"], which a user's file may cite.
   const std::string catalogue = std::string(STABGEOM_SOURCE_DIR) + "/proofs/catalogue/";
   const stabgeom::test::Scratch s("cli_every_n_mutants");
   struct Mutant {
-    std::string source, from, to, name, conjunct;
+    std::string source, from, to, name, conjunct;  // conjunct "": a claim of one part
   };
   const std::vector<Mutant> mutants{
       // the linear factor has equality, so the strict inequality fails
-      {"nik23_thm3_1_every_n.toml", "om*mL(om) >= uL(om)*vL(om)", "om*mL(om) > uL(om)*vL(om)", "linear", "conjunct 1"},
+      {"nik23_hb_phase_rate_every_n.toml", "om*mL(om) >= uL(om)*vL(om)", "om*mL(om) > uL(om)*vL(om)", "linear", "conjunct 1"},
       // the sine inequality needs Q's inequality strict
-      {"nik23_thm3_1_every_n.toml", "(X > qu*qv and X > -(qu*qv) and", "(X >= qu*qv and X >= -(qu*qv) and", "sine", "conjunct 5"},
+      {"nik23_hb_phase_rate_every_n.toml", "(X > qu*qv and X > -(qu*qv) and", "(X >= qu*qv and X >= -(qu*qv) and", "sine", "conjunct 5"},
       // the segment step needs both inequalities strict
       {"nik23_thm3_1_every_n.toml", "not (om*mc > cu*cv and om*mc > -(cu*cv) and om*me > eu*ev",
-       "not (om*mc >= cu*cv and om*mc >= -(cu*cv) and om*me >= eu*ev", "segment", "conjunct 6"},
+       "not (om*mc >= cu*cv and om*mc >= -(cu*cv) and om*me >= eu*ev", "segment", ""},
       // the chain rule without its factor 2
-      {"nik23_hb_phase_monotone_every_n.toml", "dhu = \"2*om*dU0\"", "dhu = \"om*dU0\"", "chain", "conjunct 6"},
+      {"nik23_hb_phase_monotone_every_n.toml", "dhu = \"2*om*dU0\"", "dhu = \"om*dU0\"", "chain", ""},
   };
   std::vector<std::string> args{"prove"};
   for (const auto& m : mutants) {
@@ -1097,10 +1099,28 @@ TEST_CASE("the every-n lemmas have teeth: each mutant is refuted at a point that
   REQUIRE(r.exit_code == 0);
   const auto j = nlohmann::json::parse(r.out);
   REQUIRE(j["claims"].size() == mutants.size());
+  auto reproduces = [](const std::string& recheck) {
+    std::vector<std::string> words = stabgeom_args(recheck);
+    REQUIRE(words.size() > 1);
+    words.push_back("--json");
+    const auto check = stabgeom_cli(words);
+    CHECK(check.exit_code == 0);
+    const auto at = nlohmann::json::parse(check.out);
+    CHECK(at["hypothesis"] == "true");
+    CHECK(at["violated"] == true);
+  };
   for (std::size_t i = 0; i < mutants.size(); ++i) {
     const auto& claim = j["claims"][i];
     INFO(mutants[i].name);
     CHECK(claim["verdict"] == "refuted");
+    if (mutants[i].conjunct.empty()) {
+      REQUIRE(claim.contains("certificate"));
+      reproduces(claim["certificate"]["recheck"].get<std::string>());
+      REQUIRE(claim["uses"].size() == 1);  // cited, and not judged by this run
+      CHECK(claim["uses"][0]["claim"] == "nik23.hb-phase.rate.every-n");
+      CHECK(claim["uses"][0]["proved"] == false);
+      continue;
+    }
     for (const auto& part : claim["parts"]) {
       INFO(part["label"]);
       if (part["label"] != mutants[i].conjunct) {
@@ -1108,14 +1128,7 @@ TEST_CASE("the every-n lemmas have teeth: each mutant is refuted at a point that
         continue;
       }
       REQUIRE(part["verdict"] == "refuted");
-      std::vector<std::string> words = stabgeom_args(part["recheck"].get<std::string>());
-      REQUIRE(words.size() > 1);
-      words.push_back("--json");
-      const auto check = stabgeom_cli(words);
-      CHECK(check.exit_code == 0);
-      const auto at = nlohmann::json::parse(check.out);
-      CHECK(at["hypothesis"] == "true");
-      CHECK(at["violated"] == true);
+      reproduces(part["recheck"].get<std::string>());
     }
   }
 }

@@ -171,7 +171,7 @@ TEST_CASE("malformed claim files are errors with file:line:column, reason and ex
   CHECK(error_of(replaced(kBase, "id = \"t.x\"", "id = \"nik23.stodola\"")).find("the id of a built-in claim") !=
         std::string::npos);
   CHECK(error_of(kBase + "extra = 1\n") ==
-        "t.toml:9:9: unknown key (read \"extra\"; expected hypotheses, conclusion, split) [bad-claim-file]");
+        "t.toml:9:9: unknown key (read \"extra\"; expected hypotheses, conclusion, split, uses) [bad-claim-file]");
   std::string big = "[";
   for (int i = 0; i < 70; ++i) big += "\"a\", ";
   big += "1]";
@@ -387,4 +387,42 @@ split = true
              Catch::Contains("t.toml:7:9: split judges the conclusion conjunct by conjunct, and this conclusion is no conjunction"));
   CHECK_THAT(error_of(replaced(text, "conclusion = [\"x > 0\", \"x < 3\", \"x*x > 3\"]", "conclusion = \"x > 0 iff x < 3\"")),
              Catch::Contains("t.toml:7:9: split = true with an iff, which is judged in its two directions already"));
+}
+
+TEST_CASE("uses = [...] cites built-in claims stated in the claim language, and refuses anything else", "[proofs][claim-files]") {
+  const std::string text = R"toml(id = "t.uses"
+statement = "s"
+[parameters]
+x = ["1", "2"]
+[claim]
+conclusion = "x > 0"
+uses = ["nik23.hb-phase.rate.every-n"]
+)toml";
+  const proofs::FileClaim f = proofs::load_claim_text(text, "t.toml");
+  CHECK(f.uses == std::vector<std::string>{"nik23.hb-phase.rate.every-n"});
+  CHECK(f.instances.front().parts.size() == 1);  // a citation: no part of its own
+  const std::string uses = "uses = [\"nik23.hb-phase.rate.every-n\"]";
+  CHECK_THAT(error_of(replaced(text, uses, "uses = [\"nik23.nothing\"]")),
+             Catch::Contains("t.toml:7:9: no built-in claim has this id"));
+  CHECK_THAT(error_of(replaced(text, uses, "uses = [\"nik23.thm3_1\"]")),
+             Catch::Contains("t.toml:7:9: a built-in claim stated in C++, whose parts no proof store holds"));
+  CHECK_THAT(error_of(replaced(text, uses, "uses = [\"t.uses\"]")), Catch::Contains("t.toml:7:9: the claim's own id"));
+  CHECK_THAT(error_of(replaced(text, uses, "uses = \"nik23.hb-phase.rate.every-n\"")),
+             Catch::Contains("t.toml:7:8: wrong type: not a list of strings"));
+  CHECK_THAT(error_of(replaced(text, uses, "uses = []")), Catch::Contains("t.toml:7:8: not 1 to 16 ids"));
+  CHECK_THAT(error_of(replaced(text, uses, "uses = [\"nik23.hb-phase.rate.every-n\", \"nik23.hb-phase.rate.every-n\"]")),
+             Catch::Contains("t.toml:7:40: named twice"));
+  CHECK_THAT(error_of(replaced(text, uses, "uses = [1]")), Catch::Contains("t.toml:7:9: wrong type"));
+  // The catalogue's own citations resolve to data claims (catalogue/data_claims.cpp checks
+  // that at start-up, and that no chain of them returns to where it started).
+  int citing = 0;
+  for (const proofs::Claim& c : proofs::catalogue())
+    if (c.parts)
+      for (const auto& id : c.parts->uses) {
+        const proofs::Claim* used = proofs::find_claim(id);
+        REQUIRE(used);
+        CHECK(used->parts);
+        ++citing;
+      }
+  CHECK(citing >= 2);
 }

@@ -276,15 +276,16 @@ TEST_CASE("an every-n form argues the degrees that no proof covers, and only whe
     }
   }
   CHECK(v.reason.find("argued for n = 6 (via nik23.thm3_1.every-n)") != std::string::npos);
-  CHECK(v.reason.find("every lemma of that form proved") != std::string::npos);
+  CHECK(v.reason.find("every lemma of that form, and of the claims it uses, proved") != std::string::npos);
 
-  // The same store without the proof of one lemma (conjunct 5): no degree is argued through it.
+  // The same store without the proof of one lemma that the every-n form uses (conjunct 5 of
+  // nik23.hb-phase.rate.every-n): no degree is argued through it.
   Scratch s("run_every_n");
   Json store = Json::parse(slurp(std::string(STABGEOM_PROOFS) + "/store.json"));
   Json kept = Json::array();
   int dropped = 0;
   for (const auto& e : store["proofs"]) {
-    if (e["claim"] == "nik23.thm3_1.every-n" && e["part"] == "conjunct 5") ++dropped;
+    if (e["claim"] == "nik23.hb-phase.rate.every-n" && e["part"] == "conjunct 5") ++dropped;
     else kept.push_back(e);
   }
   CHECK(dropped > 0);
@@ -297,4 +298,28 @@ TEST_CASE("an every-n form argues the degrees that no proof covers, and only whe
     CHECK(d.via != "nik23.thm3_1.every-n");
     if (d.n == 6 || d.n >= 9) CHECK(d.strength == proofs::Strength::exact_instances);
   }
+
+  // The claim that cites the lemmas says whether they are proved, by the run or by the store,
+  // and keeps its own verdict.
+  const proofs::Claim* every_n = proofs::find_claim("nik23.thm3_1.every-n");
+  REQUIRE(every_n);
+  REQUIRE(every_n->parts);
+  REQUIRE(every_n->parts->uses == std::vector<std::string>{"nik23.hb-phase.rate.every-n"});
+  proofs::Verdict mine;
+  mine.id = every_n->id, mine.verdict = proofs::Outcome::confirmed, mine.strength = proofs::Strength::proved;
+  auto none = [](const std::string&) -> const proofs::Verdict* { return nullptr; };
+  const proofs::Verdict by_store = proofs::with_uses(*every_n->parts, mine, none, &committed);
+  REQUIRE(by_store.uses.size() == 1);
+  CHECK(by_store.uses[0] == proofs::Use{"nik23.hb-phase.rate.every-n", true, "reports/generated/proofs"});
+  CHECK(by_store.strength == proofs::Strength::proved);
+  const proofs::ProofStore less = proofs::ProofStore::load(s.dir.string(), "store", "--store");
+  CHECK(proofs::with_uses(*every_n->parts, mine, none, &less).uses[0] == proofs::Use{"nik23.hb-phase.rate.every-n", false, "store"});
+  proofs::Verdict refuted;
+  refuted.id = "nik23.hb-phase.rate.every-n", refuted.verdict = proofs::Outcome::refuted;
+  auto run_refutes = [&](const std::string& id) { return id == refuted.id ? &refuted : nullptr; };
+  const proofs::Verdict by_run = proofs::with_uses(*every_n->parts, mine, run_refutes, &committed);
+  CHECK(by_run.uses[0] == proofs::Use{"nik23.hb-phase.rate.every-n", false, "this run"});  // the run's verdict comes first
+  CHECK(by_run.verdict == proofs::Outcome::confirmed);
+  CHECK(by_run.reason.find("nik23.hb-phase.rate.every-n (not every part proved by this run)") != std::string::npos);
+  CHECK(proofs::with_uses(*every_n->parts, mine, none, nullptr).uses[0].by.empty());
 }

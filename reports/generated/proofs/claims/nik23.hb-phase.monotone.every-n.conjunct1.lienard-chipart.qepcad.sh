@@ -1,2 +1,0 @@
-# nik23.hb-phase.monotone.every-n (conjunct 1), scale-normalised: s -> lambda s: U0 -> lambda^4 U0, V0 -> lambda^3 V0, X -> lambda^2 X, Y -> lambda^2 Y, b -> lambda^1 b, c -> lambda^2 c, dU0 -> lambda^2 dU0, dV0 -> lambda^1 dV0, dqu -> lambda^1 dqu, dqv -> lambda^1 dqv, dru -> lambda^1 dru, drv -> lambda^1 drv, om -> lambda^1 om, qu -> lambda^1 qu, qv -> lambda^1 qv, r -> lambda^1 r, ru -> lambda^1 ru, rv -> lambda^1 rv; om = 1: QEPCAD B on the negation; FALSE is a proof.
-qepcad +N20000000 < nik23.hb-phase.monotone.every-n.conjunct1.lienard-chipart.qepcad

@@ -1,0 +1,2 @@
+# nik23.hb-phase.rate.every-n (conjunct 3), scale-normalised: s -> lambda s: X -> lambda^2 X, Y -> lambda^2 Y, b -> lambda^1 b, c -> lambda^2 c, dqu -> lambda^1 dqu, dqv -> lambda^1 dqv, dru -> lambda^1 dru, drv -> lambda^1 drv, om -> lambda^1 om, qu -> lambda^1 qu, qv -> lambda^1 qv, r -> lambda^1 r, ru -> lambda^1 ru, rv -> lambda^1 rv; om = 1: QEPCAD B on the negation; FALSE is a proof.
+qepcad +N20000000 < nik23.hb-phase.rate.every-n.conjunct3.lienard-chipart.qepcad
