@@ -182,11 +182,7 @@ Verdict with_uses(const FileClaim& f, Verdict v, const std::function<const Verdi
       u.proved = proves_all(*used->parts, *store);
       u.by = store->shown();
     }
-    said += (said.empty() ? "" : ", ") + id + " (" +
-            (u.by.empty() ? std::string("not judged by this run, which reads no proof store")
-             : u.proved ? "every part proved: " + std::string(u.by == "this run" ? "by this run" : "by the proof store " + u.by)
-                        : "not every part proved " + std::string(u.by == "this run" ? "by this run" : "by the proof store " + u.by)) +
-            ")";
+    said += (said.empty() ? "" : ", ") + id + " (" + use_status(u) + ")";
     v.uses.push_back(std::move(u));
   }
   v.reason += "; it rests on " + said + ", which it cites (uses) and the provers did not assume";

@@ -11,6 +11,13 @@
 #include "proofs/splitmix.hpp"
 
 namespace stabgeom::proofs {
+
+std::string use_status(const Use& u) {
+  const std::string by = u.by == "this run" ? "by this run" : "by the proof store " + u.by;
+  if (u.by.empty()) return "not judged by this run, which reads no proof store";
+  return u.proved ? "every part proved: " + by : "not every part proved " + by;
+}
+
 namespace {
 
 std::uint64_t fnv1a(std::string_view s) {

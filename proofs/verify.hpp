@@ -62,6 +62,9 @@ struct Use {
   std::string by;  // "this run", or the store as shown ("reports/generated/proofs"); "" where neither judged it
   friend bool operator==(const Use&, const Use&) = default;
 };
+// What a verdict says of it: "every part proved: by this run", "not every part proved by the
+// proof store DIR", or "not judged by this run, which reads no proof store".
+std::string use_status(const Use& u);
 
 // One part of a claim judged in parts (a claim file's degree-family instance, or one
 // direction of an "iff"; claim_file.hpp).

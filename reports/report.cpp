@@ -145,6 +145,9 @@ std::string html_section(const ReportEntry& en, const Shown& s, const RunRecord&
   if (!c.formula.empty()) o += "<tr><th>formula</th><td><code>" + html(c.formula) + "</code></td></tr>\n";
   if (const std::string d = proofs::degree_summary(v); !d.empty()) o += "<tr><th>by degree</th><td>" + html(d) + "</td></tr>\n";
   if (!v.parts.empty()) o += "<tr><th>parts</th><td>" + html(parts_text(v)) + "</td></tr>\n";
+  for (const proofs::Use& u : v.uses)
+    o += "<tr><th>uses</th><td><a href=\"#" + html(anchor(u.claim)) + "\">" + html(u.claim) + "</a> (" + html(proofs::use_status(u)) +
+         ")</td></tr>\n";
   o += "<tr><th>parameter space</th><td>" + html(parameter_space(c)) + "</td></tr>\n";
   o += "<tr><th>normalisation</th><td>" + html(c.normalisation) + "</td></tr>\n";
   o += "<tr><th>reason</th><td>" + html(v.reason) + "</td></tr>\n";
@@ -247,6 +250,7 @@ std::string markdown_page(const ReportEntry& en, const Shown& s, const RunRecord
   if (!c.formula.empty()) o += "- formula: " + code(c.formula) + "\n";
   if (const std::string d = proofs::degree_summary(v); !d.empty()) o += "- by degree: " + md(d) + "\n";
   if (!v.parts.empty()) o += "- parts: " + md(parts_text(v)) + "\n";
+  for (const proofs::Use& u : v.uses) o += "- uses: [" + md(u.claim) + "](" + u.claim + ".md) (" + md(proofs::use_status(u)) + ")\n";
   if (v.verdict == proofs::Outcome::refuted && c.fails_where) o += "- fails where: " + md(*c.fails_where) + "\n";
   if (c.corrected_by) o += "- corrected form: [" + md(*c.corrected_by) + "](" + *c.corrected_by + ".md)\n";
   if (v.worst_case)

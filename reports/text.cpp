@@ -22,6 +22,7 @@ std::string verdict_text(const proofs::Claim& c, const proofs::Verdict& v) {
   if (v.verdict == proofs::Outcome::refuted && c.fails_where) t += "  fails: " + one_line(*c.fails_where) + '\n';
   if (v.verdict == proofs::Outcome::refuted && c.corrected_by) t += "  corrected form: " + one_line(*c.corrected_by) + '\n';
   if (const std::string d = proofs::degree_summary(v); !d.empty()) t += "  by degree: " + d + '\n';
+  for (const proofs::Use& u : v.uses) t += "  uses: " + one_line(u.claim) + " (" + one_line(proofs::use_status(u)) + ")\n";
   if (!v.resumed_from.empty()) t += "  resumed from the checkpoint " + one_line(v.resumed_from) + " (not judged again by this run)\n";
   return t + parts_text(v);
 }

@@ -312,6 +312,14 @@ TEST_CASE("an every-n form argues the degrees that no proof covers, and only whe
   REQUIRE(by_store.uses.size() == 1);
   CHECK(by_store.uses[0] == proofs::Use{"nik23.hb-phase.rate.every-n", true, "reports/generated/proofs"});
   CHECK(by_store.strength == proofs::Strength::proved);
+  CHECK(stabgeom::reports::verdict_text(*every_n, by_store).find(
+            "\n  uses: nik23.hb-phase.rate.every-n (every part proved: by the proof store reports/generated/proofs)\n") !=
+        std::string::npos);
+  // The committed report's page links the used claim's page, which is there.
+  const std::string page = slurp(std::string(STABGEOM_REPORTS) + "/claims/nik23.thm3_1.every-n.md");
+  CHECK(page.find("\n- uses: [nik23.hb-phase.rate.every-n](nik23.hb-phase.rate.every-n.md) (every part proved: by this run)\n") !=
+        std::string::npos);
+  CHECK(std::filesystem::exists(std::string(STABGEOM_REPORTS) + "/claims/nik23.hb-phase.rate.every-n.md"));
   const proofs::ProofStore less = proofs::ProofStore::load(s.dir.string(), "store", "--store");
   CHECK(proofs::with_uses(*every_n->parts, mine, none, &less).uses[0] == proofs::Use{"nik23.hb-phase.rate.every-n", false, "store"});
   proofs::Verdict refuted;
