@@ -422,6 +422,10 @@ int run_prove(const ProveCommandOptions& o, std::ostream& out) {
       if (const proofs::Claim* c = proofs::find_claim(t)) job.items.push_back({c, c->parts.get()});
       else job.items.push_back({&files[next_file].claim, &files[next_file]}), ++next_file;
     }
+    // prove proves its parts live; a claim that cites others (uses) reads their proofs in the
+    // built-in store where this run does not judge them.
+    for (const auto& item : job.items)
+      if (item.file && !item.file->uses.empty()) job.options.store = store_for(VerifyOptions{});
   });
   job.options.seed = o.seed, job.options.budget = o.budget, job.options.threads = o.threads;
   job.options.prover.timeout = o.timeout;

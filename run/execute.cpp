@@ -261,14 +261,15 @@ Result execute(const Job& job, Checkpoint* checkpoint, std::atomic<bool>* interr
     result.stored.push_back(it != resumed.end() ? std::vector<proofs::StoredProof>{} : plan.stored(k));
   }
   // A claim that uses others (its cited lemmas): their proofs as this run's verdicts show them,
-  // else as the store does.
+  // else as the store does (the run's store, also where its parts are proved live: prove and
+  // verify --prove).
   auto verdict_of = [&](const std::string& id) -> const proofs::Verdict* {
     for (const Rebuilt& r : result.verdicts)
       if (r.verdict.id == id && !r.verdict.interrupted) return &r.verdict;
     return nullptr;
   };
   for (std::size_t k = 0; k < job.items.size(); ++k)
-    if (job.items[k].file) result.verdicts[k].verdict = proofs::with_uses(*job.items[k].file, result.verdicts[k].verdict, verdict_of, store);
+    if (job.items[k].file) result.verdicts[k].verdict = proofs::with_uses(*job.items[k].file, result.verdicts[k].verdict, verdict_of, o.store.get());
   run.seed = o.seed, run.budget = o.budget, run.threads = o.threads;
   run.method = job.kind == Kind::prove ? proofs::Method::prove : o.method;
   run.prove = verify && o.proving == RunOptions::Proving::full;

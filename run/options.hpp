@@ -32,7 +32,8 @@ struct RunOptions {
   Proving proving = Proving::none;
   proofs::ProveOptions prover;                      // timeout, effort, back-end, portfolio
   // verify: the proof store whose proofs count (the parts' own, and the fixed-degree forms');
-  // null: none.
+  // prove: the built-in one, for the claims that a claim cites (uses) and the run does not
+  // judge (prove proves the parts themselves live). Null: none.
   std::shared_ptr<const proofs::ProofStore> store;
 };
 

@@ -1116,9 +1116,8 @@ TEST_CASE("the every-n lemmas have teeth: each mutant is refuted at a point that
     if (mutants[i].conjunct.empty()) {
       REQUIRE(claim.contains("certificate"));
       reproduces(claim["certificate"]["recheck"].get<std::string>());
-      REQUIRE(claim["uses"].size() == 1);  // cited, and not judged by this run
-      CHECK(claim["uses"][0]["claim"] == "nik23.hb-phase.rate.every-n");
-      CHECK(claim["uses"][0]["proved"] == false);
+      REQUIRE(claim["uses"].size() == 1);  // cited; this run does not judge it, the built-in store proves it
+      CHECK(claim["uses"][0] == nlohmann::json{{"claim", "nik23.hb-phase.rate.every-n"}, {"proved", true}, {"by", "reports/generated/proofs"}});
       continue;
     }
     for (const auto& part : claim["parts"]) {
