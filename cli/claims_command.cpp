@@ -424,8 +424,8 @@ int run_prove(const ProveCommandOptions& o, std::ostream& out) {
     }
     // prove proves its parts live; a claim that cites others (uses) reads their proofs in the
     // built-in store where this run does not judge them.
-    for (const auto& item : job.items)
-      if (item.file && !item.file->uses.empty()) job.options.store = store_for(VerifyOptions{});
+    if (std::any_of(job.items.begin(), job.items.end(), [](const run::Item& i) { return i.file && !i.file->uses.empty(); }))
+      job.options.store = store_for(VerifyOptions{});
   });
   job.options.seed = o.seed, job.options.budget = o.budget, job.options.threads = o.threads;
   job.options.prover.timeout = o.timeout;

@@ -42,22 +42,28 @@ bool all_proved(const FileClaim::Instance& inst, const ProofStore& store, FormPr
   return all;
 }
 
-// Whether the store proves every part of every instance of `f`, and of every claim it uses.
-bool proves_all(const FileClaim& f, const ProofStore& store) {
+// Whether the store proves every part of every instance of `f`, and of every claim it uses,
+// with the first proof's back-end and the seconds of all of `f`'s own parts in `p`.
+bool proves_all(const FileClaim& f, const ProofStore& store, FormProof& p) {
   bool all = !f.instances.empty();
-  FormProof ignored;
-  for (const auto& inst : f.instances) all = all && all_proved(inst, store, ignored);
+  for (const auto& inst : f.instances) all = all && all_proved(inst, store, p);
   return all && uses_proved(f, store);
+}
+
+// The claim that `f` uses as `id`: a data claim of the catalogue (claim files are checked
+// when loaded, the catalogue's when it is made).
+const FileClaim& used_claim(const FileClaim& f, const std::string& id) {
+  const Claim* used = find_claim(id);
+  STABGEOM_CHECK(used && used->parts, f.claim.id + " uses " + id + ", which is no data claim of the catalogue");
+  return *used->parts;
 }
 
 }  // namespace
 
 bool uses_proved(const FileClaim& f, const ProofStore& store) {
-  for (const auto& id : f.uses) {  // the catalogue's uses have no cycle (catalogue/data_claims.cpp)
-    const Claim* used = find_claim(id);
-    STABGEOM_CHECK(used && used->parts, f.claim.id + " uses " + id + ", which is no data claim of the catalogue");
-    if (!proves_all(*used->parts, store)) return false;
-  }
+  FormProof ignored;
+  for (const auto& id : f.uses)  // the catalogue's uses have no cycle (catalogue/data_claims.cpp)
+    if (!proves_all(used_claim(f, id), store, ignored)) return false;
   return true;
 }
 
@@ -72,9 +78,7 @@ void every_n_proofs(const Claim& claim, const Form& form, const FileClaim& f, co
   const Parameter& n = claim.parameters[*own];
   STABGEOM_CHECK(n.lo >= Q(*form.every_n_from), claim.id + "'s degrees start below where its every-n form " + form.id + " holds");
   FormProof p{0, form.id, "", 0, Strength::argued};
-  bool all = !f.instances.empty();
-  for (const auto& inst : f.instances) all = all_proved(inst, store, p) && all;
-  all = all && uses_proved(f, store);
+  const bool all = proves_all(f, store, p);
   for (long k = n.lo.get_num().get_si(); Q(k) <= n.hi; ++k) {  // an integer parameter: lo is an integer
     degrees.push_back(k);
     if (!all) continue;
@@ -177,9 +181,8 @@ Verdict with_uses(const FileClaim& f, Verdict v, const std::function<const Verdi
       u.proved = w->verdict == Outcome::confirmed && w->strength == Strength::proved;
       u.by = "this run";
     } else if (store) {
-      const Claim* used = find_claim(id);
-      STABGEOM_CHECK(used && used->parts, f.claim.id + " uses " + id + ", which is no data claim of the catalogue");
-      u.proved = proves_all(*used->parts, *store);
+      FormProof ignored;
+      u.proved = proves_all(used_claim(f, id), *store, ignored);
       u.by = store->shown();
     }
     said += (said.empty() ? "" : ", ") + id + " (" + use_status(u) + ")";
