@@ -24,6 +24,7 @@
 
 #include "proofs/claim.hpp"
 #include "proofs/claim_file.hpp"
+#include "proofs/hermite.hpp"
 #include "proofs/positivity.hpp"
 #include "proofs/solve.hpp"
 
@@ -82,6 +83,26 @@ void register_certificates() {
     benchmark::RegisterBenchmark((name + "/z3-rlimit-1000000").c_str(), [part](benchmark::State& s) {
       solve::Attempt a;
       for (auto _ : s) a = solve::prove_part(*part, solve::Encoding::lienard_chipart, kTimeout, 1000000);
+      s.counters["answer"] = static_cast<double>(a.answer);
+    })->Iterations(1)->UseRealTime()->Unit(benchmark::kMillisecond);
+  }
+  // The Hermite certificate of the Hermite-Biehler curve's rate, against z3 on the same part
+  // (n = 6: z3 proves it; n = 8: z3 leaves it undecided at the catalogue's effort).
+  std::ifstream phase(STABGEOM_CATALOGUE "/nik23_hb_phase_monotone_fixed_degree.toml");
+  std::string rate((std::istreambuf_iterator<char>(phase)), std::istreambuf_iterator<char>());
+  if (rate.empty()) return;
+  static const proofs::FileClaim monotone = proofs::load_claim_text(rate, "monotone.toml", true);
+  for (const auto& inst : monotone.instances) {
+    const long n = inst.families.front().second;
+    if (n != 6 && n != 8) continue;
+    const proofs::FileClaim::Part* part = &inst.parts.front();
+    const std::string name = "Certify/hb-phase.monotone/n=" + std::to_string(n);
+    benchmark::RegisterBenchmark((name + "/hermite").c_str(), [part](benchmark::State& s) {
+      for (auto _ : s) benchmark::DoNotOptimize(proofs::hermite_certificate(*part));
+    })->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark((name + "/z3-rlimit-15000000").c_str(), [part](benchmark::State& s) {
+      solve::Attempt a;
+      for (auto _ : s) a = solve::prove_part(*part, solve::Encoding::lienard_chipart, kTimeout, 15000000);
       s.counters["answer"] = static_cast<double>(a.answer);
     })->Iterations(1)->UseRealTime()->Unit(benchmark::kMillisecond);
   }

@@ -11,6 +11,7 @@
 
 #include "geom/error.hpp"
 #include "proofs/claim_file.hpp"
+#include "proofs/hermite.hpp"
 #include "proofs/positivity.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -39,6 +40,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       (void)part.claim.margin(v);
       // The positivity certificate's exact expansion: found or not, never an exception.
       (void)stabgeom::proofs::positivity_certificate(part);
+      // The Hermite certificate's: its Bezout matrix, minors and identities, the same.
+      (void)stabgeom::proofs::hermite_certificate(part);
     }
   }
   return 0;

@@ -16,6 +16,7 @@ add_library(stabgeom_proofs
   symmetry.cpp
   expansion.cpp
   positivity.cpp
+  hermite.cpp
   search.cpp
   solve_names.cpp
   solve_qepcad.cpp

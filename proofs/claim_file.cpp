@@ -28,6 +28,7 @@
 #include "proofs/formula_eval.hpp"
 #include "proofs/samplers.hpp"
 #include "proofs/scaling.hpp"
+#include "proofs/hermite.hpp"
 #include "proofs/positivity.hpp"
 #include "proofs/symmetry.hpp"
 
@@ -431,31 +432,35 @@ void by_symmetry(const FileClaim::Instance& inst, std::vector<Verdict>& vs) {
   }
 }
 
-// A part whose conclusion has a positivity certificate (positivity.hpp) is proved by it, in
-// every run (it asks no solver); what the provers and the sampling said becomes its re-check.
-void by_positivity(const FileClaim::Part& part, Verdict& v) {
-  const std::optional<PositivityCertificate> c = positivity_certificate(part);
-  if (!c) return;
-  const std::string what = part.claim.id + (part.label.empty() ? "" : " (" + part.label + ")");
-  if (v.verdict == Outcome::refuted)
-    throw InternalError("the certified counterexample to " + what + " contradicts its positivity certificate (" + c->text +
-                        "): a bug");
-  v.positivity = c->text;
-  if (v.verdict == Outcome::confirmed && v.strength == Strength::proved) {
-    v.agreed.push_back(kPositivityCertificate);
-    v.reason += "; agreed: the " + std::string(kPositivityCertificate) + " (" + c->text + ")";
+// A part whose conclusion has a certificate, a positivity certificate (positivity.hpp) or
+// else a Hermite certificate (hermite.hpp), is proved by it, in every run (it asks no
+// solver); what the provers and the sampling said becomes its re-check.
+void by_certificate(const FileClaim::Part& part, Verdict& v) {
+  std::string text, backend, encoding;
+  if (const std::optional<PositivityCertificate> c = positivity_certificate(part)) {
+    v.positivity = text = c->text, backend = kPositivityCertificate, encoding = "expansion";
+  } else if (const std::optional<HermiteCertificate> h = hermite_certificate(part)) {
+    v.hermite = text = h->text, backend = kHermiteCertificate, encoding = "bezoutian";
+  } else {
     return;
   }
-  v.reason = "proved by the " + std::string(kPositivityCertificate) + ", which needs no solver: " + c->text +
-             "; besides, the sampling and the provers: " + v.reason;
+  const std::string what = part.claim.id + (part.label.empty() ? "" : " (" + part.label + ")");
+  if (v.verdict == Outcome::refuted)
+    throw InternalError("the certified counterexample to " + what + " contradicts its " + backend + " (" + text + "): a bug");
+  if (v.verdict == Outcome::confirmed && v.strength == Strength::proved) {
+    v.agreed.push_back(backend);
+    v.reason += "; agreed: the " + backend + " (" + text + ")";
+    return;
+  }
+  v.reason = "proved by the " + backend + ", which needs no solver: " + text + "; besides, the sampling and the provers: " + v.reason;
   v.verdict = Outcome::confirmed;
   v.strength = Strength::proved;
-  v.backend = kPositivityCertificate;
-  v.encoding = "expansion";
+  v.backend = backend;
+  v.encoding = encoding;
   v.seconds = 0, v.effort = 0;
   v.agreed.clear();
   v.confirmation.clear();
-  v.normalised.clear();  // the certificate is of the box itself
+  v.normalised.clear();  // the certificate is of the box itself (a Hermite one holds beyond it)
   v.stored.reset();
   v.certificate.reset();
 }
@@ -484,7 +489,7 @@ Verdict judge_file_parts(const FileClaim& f, const std::function<Verdict(const F
     for (const auto& part : inst.parts) {
       vs.push_back(judge(part));
       if (vs.back().interrupted) break;
-      by_positivity(part, vs.back());
+      by_certificate(part, vs.back());
     }
     if (vs.size() == inst.parts.size()) by_symmetry(inst, vs);
     for (std::size_t i = 0; i < vs.size(); ++i) {
@@ -492,7 +497,7 @@ Verdict judge_file_parts(const FileClaim& f, const std::function<Verdict(const F
       const FileClaim::Part& part = inst.parts[i];
       PartVerdict pv{part.label, part.direction, inst.families, v.verdict, v.strength, v.reason,
                      v.certificate ? v.certificate->recheck : "", v.decided, v.backend, v.encoding, v.seconds, v.effort,
-                     v.agreed, v.stored, v.normalised, v.by_symmetry, v.positivity};
+                     v.agreed, v.stored, v.normalised, v.by_symmetry, v.positivity, v.hermite};
       parts.push_back(pv);
       if (!worst || rank(v) < rank(combined)) combined = std::move(v), worst = &part.claim;
       if (combined.interrupted) break;

@@ -257,4 +257,61 @@ PolyS Expander::multiply(const PolyS& a, const PolyS& b, const Node& n) {
   return trim(std::move(r));
 }
 
+std::vector<Quot> box_environment(const std::vector<Parameter>& parameters) {
+  const std::size_t vars = parameters.size();
+  std::vector<Quot> out;
+  for (std::size_t i = 0; i < vars; ++i)
+    out.push_back(parameters[i].lo == parameters[i].hi ? number(parameters[i].lo, vars) : variable(i, vars));
+  return out;
+}
+
+void for_each_comparison(const formula::Node& n, const formula::Scope& scope, Expander& e, const Comparison& each) {
+  using K = formula::Node::Kind;
+  using formula::Rel;
+  constexpr long kMaxConjuncts = 256;
+  switch (n.kind) {
+    case K::boolean:
+      if (n.truth) return;
+      break;
+    case K::logic_and:
+      for (const formula::Node& a : n.args) for_each_comparison(a, scope, e, each);
+      return;
+    case K::name:
+      if (n.ref == formula::Ref::let) {
+        formula::OutsideSums top(e.bound());
+        return for_each_comparison(scope.lets[n.slot].tree, scope, e, each);
+      }
+      break;
+    case K::call:
+      if (n.builtin == formula::BuiltinId::all) {
+        const long lo = e.whole(n.args[2]), hi = e.whole(n.args[3]);
+        if (hi - lo >= kMaxConjuncts) throw NoCertificate{"more than 256 conjuncts in " + formula::print(n)};
+        e.bound().push_back(0);
+        for (long k = lo; k <= hi; ++k) {
+          e.bound().back() = k;
+          for_each_comparison(n.args[0], scope, e, each);
+        }
+        e.bound().pop_back();
+        return;
+      }
+      break;
+    case K::chain:
+      for (std::size_t i = 0; i + 1 < n.args.size(); ++i) {
+        const formula::Node &l = n.args[i], &r = n.args[i + 1];
+        if (l.type == formula::Type::polynomial || r.type == formula::Type::polynomial)
+          throw NoCertificate{"a comparison of polynomials: " + formula::print(n)};
+        switch (n.rels[i]) {
+          case Rel::lt: each(l, r, true, n); break;
+          case Rel::le: each(l, r, false, n); break;
+          case Rel::gt: each(r, l, true, n); break;
+          case Rel::ge: each(r, l, false, n); break;
+          case Rel::eq: case Rel::ne: throw NoCertificate{"an equation or inequation: " + formula::print(n)};
+        }
+      }
+      return;
+    default: break;
+  }
+  throw NoCertificate{"not a conjunction of comparisons of scalars: " + formula::print(n)};
+}
+
 }  // namespace stabgeom::proofs::expansion

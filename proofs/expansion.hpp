@@ -12,7 +12,9 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -91,5 +93,37 @@ class Expander {
   PolyS combine(const PolyS& a, const PolyS& b, int sign, const formula::Node& n);
   PolyS multiply(const PolyS& a, const PolyS& b, const formula::Node& n);
 };
+
+// Each parameter of the box a variable, or its value where its range is one point: the
+// environment in which the certificates (positivity.hpp, hermite.hpp) expand a part's terms.
+std::vector<Quot> box_environment(const std::vector<Parameter>& parameters);
+
+// Why a certificate was not found: what is not a conjunction of comparisons of scalars,
+// or what the certificate's own test refused.
+struct NoCertificate {
+  std::string why;
+};
+
+// make()'s certificate, or nullopt with `why` (where given): NoCertificate's reason, or the
+// term that does not expand.
+template <class Make>
+auto attempt(Make&& make, std::string* why) -> std::optional<decltype(make())> {
+  try {
+    return make();
+  } catch (const NoCertificate& e) {
+    if (why) *why = e.why;
+  } catch (const Unexpandable& e) {
+    if (why) *why = "\"" + e.term + "\" does not expand: " + e.reason;
+  }
+  return std::nullopt;
+}
+
+// Each comparison of a conclusion made of conjunctions (and, all(...) of at most 256
+// conjuncts, named subexpressions) of chains of <, <=, >, >= between scalar terms, as
+// each(low, high, strict, chain): low < high, or low <= high where not strict. Throws
+// NoCertificate at the first thing that is not one (an equation, a comparison of
+// polynomials, a predicate). `e` binds the indices of all(...).
+using Comparison = std::function<void(const formula::Node& low, const formula::Node& high, bool strict, const formula::Node& chain)>;
+void for_each_comparison(const formula::Node& conclusion, const formula::Scope& scope, Expander& e, const Comparison& each);
 
 }  // namespace stabgeom::proofs::expansion

@@ -77,6 +77,7 @@ ordered_json to_json(const Claim& c, const Verdict& v) {
   if (!v.normalised.empty()) j["normalised"] = v.normalised;
   if (!v.by_symmetry.empty()) j["by_symmetry"] = v.by_symmetry;
   if (!v.positivity.empty()) j["positivity"] = v.positivity;
+  if (!v.hermite.empty()) j["hermite"] = v.hermite;
   if (!v.uses.empty()) {
     auto u = Json::array();
     for (const Use& x : v.uses) u.push_back({{"claim", x.claim}, {"proved", x.proved}, {"by", x.by}});
@@ -116,6 +117,7 @@ ordered_json to_json(const Claim& c, const Verdict& v) {
       if (!p.normalised.empty()) x["normalised"] = p.normalised;
       if (!p.by_symmetry.empty()) x["by_symmetry"] = p.by_symmetry;
       if (!p.positivity.empty()) x["positivity"] = p.positivity;
+      if (!p.hermite.empty()) x["hermite"] = p.hermite;
       parts.push_back(x);
     }
     j["parts"] = parts;
@@ -186,6 +188,7 @@ Verdict verdict_from_json(const Claim& c, const ordered_json& j, const FileClaim
   v.normalised = j.value("normalised", std::string());
   v.by_symmetry = j.value("by_symmetry", std::string());
   v.positivity = j.value("positivity", std::string());
+  v.hermite = j.value("hermite", std::string());
   if (j.contains("uses"))
     for (const auto& x : j["uses"]) v.uses.push_back({x.at("claim").get<std::string>(), x.at("proved").get<bool>(), x.at("by").get<std::string>()});
   v.backend = j.value("backend", std::string());
@@ -235,6 +238,7 @@ Verdict verdict_from_json(const Claim& c, const ordered_json& j, const FileClaim
       p.normalised = x.value("normalised", std::string());
       p.by_symmetry = x.value("by_symmetry", std::string());
       p.positivity = x.value("positivity", std::string());
+      p.hermite = x.value("hermite", std::string());
       v.parts.push_back(p);
     }
   return v;

@@ -86,6 +86,7 @@ struct PartVerdict {
   std::string normalised;           // Verdict::normalised
   std::string by_symmetry;          // Verdict::by_symmetry
   std::string positivity;           // Verdict::positivity
+  std::string hermite;              // Verdict::hermite
 };
 
 // Per degree n, the strongest evidence there is (Verdict::degrees): a proof (which back-end,
@@ -145,6 +146,9 @@ struct Verdict {
   // For a part whose conclusion has a positivity certificate (positivity.hpp), which proves
   // it without a solver: what the certificate shows. Empty: none.
   std::string positivity;
+  // For a part whose conclusion has no positivity certificate but a Hermite certificate
+  // (hermite.hpp), which proves it without a solver: what the certificate shows. Empty: none.
+  std::string hermite;
   // For a claim with uses = [...]: each used claim and what this run knows of its proof
   // (forms.hpp: with_uses). The claim's own verdict is its parts'; these are its lemmas.
   std::vector<Use> uses;

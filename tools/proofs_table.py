@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The table of docs/prove.md ("The catalogue's proofs"), made from the proofs report's JSON:
-per claim, the degrees proved (with the back-end where QEPCAD B or the positivity certificate
-gave the proof alone), which
+per claim, the degrees proved (with the back-end where QEPCAD B, the positivity or the Hermite
+certificate gave the proof alone), which
 independent back-ends re-checked them, and what stayed undecided or was refuted.
 
   python3 tools/proofs_table.py reports/generated/proofs/report.json
@@ -42,6 +42,8 @@ def runs(labels):
 def checker(agreed):
     if agreed.startswith('positivity'):
         return 'positivity certificate'
+    if agreed.startswith('Hermite'):
+        return 'Hermite certificate'
     if agreed.startswith('qepcad'):
         return 'QEPCAD B'
     return 'Routh' if '(routh)' in agreed else 'Liénard–Chipart'
@@ -56,7 +58,7 @@ def row(claim):
         key = 'n = %d' % p['n'] if 'n' in p else p['label']
         groups.setdefault(key, []).append(p)
     proved, refuted, undecided, symmetric = [], [], [], []
-    checks, qepcad, certified = {}, [], []
+    checks, qepcad, certified, hermite = {}, [], [], []
     for key, ps in groups.items():
         if any(p.get('verdict') == 'refuted' for p in ps):
             refuted.append(key)
@@ -72,6 +74,8 @@ def row(claim):
             qepcad.append(key)
         if all(s.get('backend', '') == 'positivity certificate' for s in sources):
             certified.append(key)
+        if all(s.get('backend', '') == 'Hermite certificate' for s in sources):
+            hermite.append(key)
         common = None
         for s in sources:
             mine = {checker(a) for a in s.get('agreed_by', [])}
@@ -90,6 +94,8 @@ def row(claim):
         text += ' (%s by QEPCAD B)' % runs(qepcad)
     if certified:
         text += ' (%s by the positivity certificate)' % runs(certified)
+    if hermite:
+        text += ' (%s by the Hermite certificate)' % runs(hermite)
     if symmetric:
         text += ' (%s through the symmetry)' % runs(symmetric)
     last = runs(undecided)
@@ -105,7 +111,7 @@ def row(claim):
 
 def main():
     report = json.load(open(sys.argv[1]))
-    print('| claim | proved for (z3 4.8.12; QEPCAD B 1.74 or the positivity certificate where named) | re-checked by | not decided, or refuted |')
+    print('| claim | proved for (z3 4.8.12; QEPCAD B 1.74, the positivity or the Hermite certificate where named) | re-checked by | not decided, or refuted |')
     print('|---|---|---|---|')
     for claim in report['claims']:
         print(row(claim))

@@ -1010,18 +1010,20 @@ TEST_CASE("every proof of the committed proofs report reruns in plain z3", "[cli
   CHECK(proofs >= 20);
 }
 
-TEST_CASE("every part of the committed proofs report proved by a positivity certificate is proved by it again", "[cli][prove]") {
-  // The certificate asks no solver, so `verify ID --no-prove` (which runs none) redoes it:
-  // the same parts read proved, by the same back-end, with the same certificate.
+TEST_CASE("every part of the committed proofs report proved by a certificate is proved by it again", "[cli][prove]") {
+  // A certificate asks no solver, so `verify ID --no-prove` (which runs none) redoes it: the
+  // same parts read proved, by the same back-end, with the same certificate.
   std::ifstream report_file(std::string(STABGEOM_PROOFS) + "/report.json");
   REQUIRE(report_file);
   const auto report = nlohmann::json::parse(report_file);
-  int certified = 0;
+  std::map<std::string, int> certified;  // back-end -> parts
+  const std::map<std::string, std::string> field{{"positivity certificate", "positivity"}, {"Hermite certificate", "hermite"}};
   for (const auto& claim : report["claims"]) {
     const auto parts = claim.contains("parts") ? claim["parts"] : nlohmann::json::array({claim});
-    std::map<std::string, std::string> expected;  // label -> certificate
+    std::map<std::string, std::pair<std::string, std::string>> expected;  // label -> back-end, certificate
     for (const auto& part : parts)
-      if (part.value("backend", "") == "positivity certificate") expected[part.value("label", "")] = part.value("positivity", "");
+      if (const auto f = field.find(part.value("backend", "")); f != field.end())
+        expected[part.value("label", "")] = {f->first, part.value(f->second, "")};
     if (expected.empty()) continue;
     const std::string id = claim["id"];
     INFO(id);
@@ -1032,16 +1034,18 @@ TEST_CASE("every part of the committed proofs report proved by a positivity cert
     for (const auto& part : now) {
       const auto it = expected.find(part.value("label", ""));
       if (it == expected.end()) continue;
+      const auto& [backend, text] = it->second;
       CHECK(part.value("strength", "") == "proved");
-      CHECK(part.value("backend", "") == "positivity certificate");
-      CHECK(part.value("positivity", "") == it->second);
-      CHECK_FALSE(it->second.empty());
-      ++certified;
+      CHECK(part.value("backend", "") == backend);
+      CHECK(part.value(field.at(backend), "") == text);
+      CHECK_FALSE(text.empty());
+      ++certified[backend];
       expected.erase(it);
     }
     CHECK(expected.empty());
   }
-  CHECK(certified >= 6);  // nik23.kuznetsov-nikolaev at n = 5 ... 10 (n = 3, 4: z3 first)
+  CHECK(certified["positivity certificate"] >= 6);  // nik23.kuznetsov-nikolaev at n = 5 ... 10 (n = 3, 4: z3 first)
+  CHECK(certified["Hermite certificate"] >= 2);     // nik23.hb-phase.monotone.fixed-degree at n = 7, 8
 }
 
 TEST_CASE("every proof that QEPCAD B gave alone reruns in plain qepcad", "[cli][prove][qepcad]") {

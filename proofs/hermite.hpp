@@ -1,0 +1,83 @@
+// A Hermite certificate: a proof, needing no solver, of a conclusion that is Hermite's
+// quadratic form of a stable polynomial.
+//
+// For P(s) = a0 + a1 s + ... + ad s^d, P(j omega) = U(omega^2) + j omega V(omega^2) with
+// U(x) = a0 - a2 x + a4 x^2 - ... and V(x) = a1 - a3 x + a5 x^2 - .... The Bezout matrix B of
+// V and U,
+//     (V(x) U(y) - V(y) U(x)) / (x - y) = sum over i, k of B[i][k] x^i y^k,
+// is symmetric, and on the diagonal y = x it is V'(x) U(x) - V(x) U'(x) = v(x)^T B v(x),
+// v(x) = (1, x, ..., x^(m-1)): the rate of the Hermite-Biehler curve U + jV. If P is stable
+// and ad > 0, its Hurwitz determinants Delta(1) ... Delta(d) are positive (Hurwitz's
+// criterion); where a nested chain of B's principal minors (the trailing ones, or the
+// leading ones) is, identically in the parameters, positive multiples of Hurwitz
+// determinants, B is positive definite (Sylvester's criterion), so v(x)^T B v(x) > 0 at
+// every real x, since v(x) != 0.
+//
+// The certificate of a comparison L < R (or <=, >, >=) is that its gap R - L, expanded
+// exactly over Q (expansion.hpp), is identically c v(x)^T B v(x) for a rational c > 0, one
+// parameter x that P does not depend on, and B the Bezout matrix of a polynomial P that a
+// hypothesis says is stable (its leading coefficient a positive constant). It then holds at
+// every real x and for every stable P, not only in the box, whatever the other hypotheses
+// say. Every step is an identity of polynomials over Q that is checked exactly; the two
+// criteria are the classical theorems on which the Lienard-Chipart encoding of stable()
+// rests too. (tools/probe_bezoutian.py found the identities for the catalogue's phase rate.)
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "proofs/claim_file.hpp"
+#include "proofs/multivariate.hpp"
+
+namespace stabgeom::proofs {
+
+// The back-end name that verdicts proved by a Hermite certificate carry; their encoding is
+// "bezoutian".
+inline constexpr const char* kHermiteCertificate = "Hermite certificate";
+
+struct HermiteCertificate {
+  std::size_t gaps = 0;   // comparisons certified
+  std::size_t order = 0;  // the size of the largest Bezout matrix
+  // "the gap of its comparison W(x) > 0, expanded exactly over Q, is identically
+  // v(x)^T B v(x) in x, v(x) = (1, x, ..., x^3), B the 4 x 4 Bezout matrix ... so the
+  // conclusion holds at every real x for every stable P, not only in the box, ..."
+  std::string text;
+};
+
+// The certificate of the part's conclusion, or nullopt with `why` (where given) saying what
+// failed first: no stable() hypothesis to take B from, a gap that is not the form, a minor
+// that is no multiple of a Hurwitz determinant.
+std::optional<HermiteCertificate> hermite_certificate(const FileClaim::Part& part, std::string* why = nullptr);
+
+namespace hermite {
+
+using Poly = multivariate::Polynomial;
+using Matrix = std::vector<std::vector<Poly>>;
+
+// c p, and the c with p == c q identically (nonzero), or nullopt.
+Poly scaled(const Poly& p, const Q& c);
+std::optional<Q> multiple_of(const Poly& p, const Poly& q);
+
+// The Bezout matrix of f and g (ascending coefficients, polynomials in the parameters):
+// (f(x) g(y) - f(y) g(x)) / (x - y) = sum B[i][k] x^i y^k, of size max(deg f, deg g).
+Matrix bezout(const std::vector<Poly>& f, const std::vector<Poly>& g);
+
+// The leading principal minors det A[0..k)[0..k), k = 1 ... size, by Laplace expansion along
+// the last row with the minors of the rows above kept per set of columns (no division).
+// Throws std::length_error past 20000 terms in one minor, past 50 million products of terms
+// (a bound on its time), or for a matrix larger than 16.
+std::vector<Poly> leading_minors(const Matrix& a);
+
+// The Hurwitz determinants Delta(1) ... Delta(d) of a0 + a1 s + ... + ad s^d (ascending).
+std::vector<Poly> hurwitz_determinants(const std::vector<Poly>& a);
+
+// Whether the symmetric matrix b is positive definite wherever every Hurwitz determinant in
+// `hurwitz` (Delta(1) first) is positive: its trailing principal minors, or else its leading
+// ones, each identically c Delta(j) for a rational c > 0. The chain in words ("trailing
+// principal minors Delta(7), Delta(5), Delta(3), Delta(1)"), or nullopt with `why`.
+std::optional<std::string> definite_by_hurwitz(const Matrix& b, const std::vector<Poly>& hurwitz, std::string* why = nullptr);
+
+}  // namespace hermite
+}  // namespace stabgeom::proofs

@@ -1,0 +1,187 @@
+// The Hermite certificate (proofs/hermite.hpp): its exact pieces (the Bezout matrix, the
+// minors, the Hurwitz determinants, the definiteness test), which conclusions it proves,
+// that it proves nothing the exact evaluator finds false, and how judge_file_parts carries it.
+#include <catch2/catch.hpp>
+
+#include <string>
+
+#include "geom/error.hpp"
+#include "proofs/catalogue/data_files.hpp"
+#include "proofs/claim_file.hpp"
+#include "proofs/hermite.hpp"
+#include "proofs/positivity.hpp"
+#include "proofs/verdict_json.hpp"
+#include "tests/support/claim_text.hpp"
+
+namespace proofs = stabgeom::proofs;
+namespace hermite = stabgeom::proofs::hermite;
+using stabgeom::Q;
+using stabgeom::test::edited;
+
+namespace {
+
+// A constant, as a polynomial in no variable.
+hermite::Poly c(long v) { return stabgeom::proofs::multivariate::constant(0, Q(v)); }
+hermite::Matrix constants(const std::vector<std::vector<long>>& rows) {
+  hermite::Matrix m;
+  for (const auto& r : rows) {
+    m.emplace_back();
+    for (long v : r) m.back().push_back(c(v));
+  }
+  return m;
+}
+
+// The catalogue's phase-rate claim, under an id of its own (a file may not take a built-in id).
+std::string monotone_text() {
+  for (const auto& f : proofs::builtin::data_files())
+    if (f.name == "nik23_hb_phase_monotone_fixed_degree.toml")
+      return edited(std::string(f.text), "id = \"nik23.hb-phase.monotone.fixed-degree\"", "id = \"t.monotone\"");
+  FAIL("no catalogue file nik23_hb_phase_monotone_fixed_degree.toml");
+  return {};
+}
+
+// In the variables a0, a1, a2 of P = s^3 + a2 s^2 + a1 s + a0: a_i, a constant, sums, products.
+hermite::Poly a(unsigned i) {
+  stabgeom::proofs::multivariate::Monomial m(3, 0);
+  m[i] = 1;
+  return {{m, Q(1)}};
+}
+hermite::Poly k3(long v) { return stabgeom::proofs::multivariate::constant(3, Q(v)); }
+hermite::Poly operator*(const hermite::Poly& x, const hermite::Poly& y) { return stabgeom::proofs::multivariate::times(x, y); }
+hermite::Poly operator-(const hermite::Poly& x, const hermite::Poly& y) { return stabgeom::proofs::multivariate::plus(x, y, -1); }
+
+}  // namespace
+
+TEST_CASE("the certificate's pieces are exact: Bezout matrix, minors, Hurwitz determinants", "[proofs][hermite]") {
+  // (s + 1)^3: U = 1 - 3x, V = 3 - x; W = V'U - VU' = 8 = Bez(V, U); Delta = 3, 8, 8.
+  const std::vector<hermite::Poly> u{c(1), c(-3)}, v{c(3), c(-1)};
+  CHECK(hermite::bezout(v, u) == constants({{8}}));
+  CHECK(hermite::bezout(u, v) == constants({{-8}}));
+  CHECK(hermite::hurwitz_determinants({c(1), c(3), c(3), c(1)}) == std::vector<hermite::Poly>{c(3), c(8), c(8)});
+  // (s^2 + s + 1)^2 = s^4 + 2s^3 + 3s^2 + 2s + 1: Delta = 2, 2*3 - 2*1 = 4, 2*4 - 2*2*1 = 4, 1*4.
+  CHECK(hermite::hurwitz_determinants({c(1), c(2), c(3), c(2), c(1)}) == std::vector<hermite::Poly>{c(2), c(4), c(4), c(4)});
+  // Symbolic, degree 3: Delta1 = a2, Delta2 = a1 a2 - a0, Delta3 = a0 Delta2; Bez(V, U) = Delta2.
+  const hermite::Poly d2 = a(1) * a(2) - a(0);
+  CHECK(hermite::hurwitz_determinants({a(0), a(1), a(2), k3(1)}) == std::vector<hermite::Poly>{a(2), d2, a(0) * d2});
+  CHECK(hermite::bezout({a(1), k3(-1)}, {a(0), k3(0) - a(2)}) == hermite::Matrix{{d2}});
+  // Leading minors of a 3 x 3 matrix: 2, 2*5 - 3*1 = 7, 2(45 - 48) - 3(9 - 42) + 4(8 - 35) = -15.
+  CHECK(hermite::leading_minors(constants({{2, 3, 4}, {1, 5, 6}, {7, 8, 9}})) == std::vector<hermite::Poly>{c(2), c(7), c(-15)});
+  CHECK(hermite::leading_minors(constants({{0, 1}, {1, 0}})) == std::vector<hermite::Poly>{{}, c(-1)});
+  CHECK_THROWS_AS(hermite::leading_minors(hermite::Matrix(17, std::vector<hermite::Poly>(17))), std::length_error);
+}
+
+TEST_CASE("only a matrix whose nested minors are positive multiples of Hurwitz determinants is definite", "[proofs][hermite]") {
+  const hermite::Poly d2 = a(1) * a(2) - a(0);
+  const std::vector<hermite::Poly> delta{a(2), d2, a(0) * d2};
+  const hermite::Poly zero;
+  std::string why;
+  CHECK(hermite::definite_by_hurwitz({{d2}}, delta, &why) == "trailing principal minors Delta(2)");
+  CHECK(hermite::definite_by_hurwitz({{k3(2) * d2}}, delta, &why) == "trailing principal minors 2 Delta(2)");
+  // diag(a0, Delta2): trailing minors Delta2, a0 Delta2 = Delta3.
+  CHECK(hermite::definite_by_hurwitz({{a(0), zero}, {zero, d2}}, delta, &why) == "trailing principal minors Delta(2), Delta(3)");
+  // diag(a2, 1/2): no trailing chain (1/2 is no multiple), a leading one: a2, a2/2.
+  const hermite::Poly half = stabgeom::proofs::multivariate::constant(3, Q(1, 2));
+  CHECK(hermite::definite_by_hurwitz({{a(2), zero}, {zero, half}}, delta, &why) == "leading principal minors Delta(1), 1/2 Delta(1)");
+  // The Bezout matrix of U and V is minus that of V and U: never definite.
+  CHECK_FALSE(hermite::definite_by_hurwitz({{zero - d2}}, delta, &why));
+  CHECK(why == "its trailing principal minor of order 1 is no positive multiple of a Hurwitz determinant");
+  // Leading a2 = Delta1, then a0 a2 - 1: no multiple; trailing a0: none.
+  CHECK_FALSE(hermite::definite_by_hurwitz({{a(2), k3(1)}, {k3(1), a(0)}}, delta, &why));
+  CHECK_FALSE(hermite::definite_by_hurwitz({{a(2), k3(1)}, {k3(2), a(0)}}, delta, &why));
+  CHECK(why == "the matrix is not symmetric");
+  CHECK_FALSE(hermite::definite_by_hurwitz({}, delta, &why));
+  CHECK(why == "the Bezout matrix is empty");
+}
+
+TEST_CASE("the rate of the Hermite-Biehler curve has a Hermite certificate at every degree", "[proofs][hermite]") {
+  const std::string kMonotone = monotone_text();
+  const proofs::FileClaim f = proofs::load_claim_text(kMonotone, "nik23_hb_phase_monotone_fixed_degree.toml");
+  REQUIRE(f.instances.size() == 7);  // n = 2 ... 8
+  for (const auto& inst : f.instances) {
+    REQUIRE(inst.parts.size() == 1);
+    std::string why;
+    const auto h = proofs::hermite_certificate(inst.parts.front(), &why);
+    INFO(inst.label << ": " << why);
+    REQUIRE(h);
+    CHECK(h->gaps == 1);
+    const long n = inst.families.front().second;
+    CHECK(h->order == static_cast<std::size_t>(n / 2));
+    CHECK_THAT(h->text, Catch::Contains("Bezout matrix of V and U") && Catch::Contains("Hurwitz's criterion") &&
+                            Catch::Contains("not only in the box"));
+    if (n == 8) CHECK_THAT(h->text, Catch::Contains("trailing principal minors Delta(1), Delta(3), Delta(5), Delta(7) of P"));
+    if (n == 7) CHECK_THAT(h->text, Catch::Contains("trailing principal minors Delta(2), Delta(4), Delta(6) of P"));
+  }
+}
+
+TEST_CASE("the certificate proves only Hermite's form of a polynomial that a hypothesis says is stable", "[proofs][hermite]") {
+  // Without the frequency scale, which most of the mutants below do not keep.
+  const std::string kMonotone =
+      edited(monotone_text(), "[scaling]\nweights = { \"a[k]\" = \"n - k\", x = 2 }\nfix = \"a[n - 1]\"\n", "");
+  auto at7 = [](const std::string& text, std::string* why) {
+    const proofs::FileClaim f = proofs::load_claim_text(text, "t.toml");
+    for (const auto& inst : f.instances)
+      if (inst.families.front().second == 7) return proofs::hermite_certificate(inst.parts.front(), why);
+    FAIL("no n = 7");
+    return std::optional<proofs::HermiteCertificate>{};
+  };
+  std::string why;
+  // A positive multiple, written another way round: certified.
+  REQUIRE(at7(edited(kMonotone, "conclusion = \"W(x) > 0\"", "conclusion = \"0 < 3*W(x)/2\""), &why));
+  CHECK_THAT(at7(edited(kMonotone, "conclusion = \"W(x) > 0\"", "conclusion = \"0 < 3*W(x)/2\""), &why)->text, Catch::Contains("(c = 3/2, x the parameter x, v(x) = (1, x, ..., x^2)"));
+  // Not the form: a shifted gap, a negative multiple, another polynomial.
+  for (const char* conclusion : {"W(x) > 1", "W(x) < 0", "U(x)*V(x) > 0", "W(x) + x > 0"}) {
+    INFO(conclusion);
+    CHECK_FALSE(at7(edited(kMonotone, "conclusion = \"W(x) > 0\"", std::string("conclusion = \"") + conclusion + "\""), &why));
+    CHECK_THAT(why, Catch::Contains("is no positive multiple of Hermite's form"));
+  }
+  CHECK_FALSE(at7(edited(kMonotone, "conclusion = \"W(x) > 0\"", "conclusion = \"W(x) == W(x)\""), &why));
+  CHECK_THAT(why, Catch::StartsWith("an equation or inequation"));
+  // No stable hypothesis, or that of another polynomial: nothing to take B from.
+  CHECK_FALSE(at7(edited(kMonotone, "hypotheses = [\"stable(P)\", \"x > 0\"]", "hypotheses = [\"x > 0\"]"), &why));
+  CHECK_THAT(why, Catch::StartsWith("no hypothesis says stable(P)"));
+  CHECK_FALSE(at7(edited(kMonotone, "hypotheses = [\"stable(P)\", \"x > 0\"]", "hypotheses = [\"stable(P + s)\", \"x > 0\"]"), &why));
+  CHECK_THAT(why, Catch::Contains("is no positive multiple of Hermite's form"));
+  CHECK_FALSE(at7(edited(kMonotone, "hypotheses = [\"stable(P)\", \"x > 0\"]", "hypotheses = [\"stable(-P)\", \"x > 0\"]"), &why));
+  CHECK_THAT(why, Catch::StartsWith("no hypothesis says stable(P)"));
+}
+
+TEST_CASE("a part with a Hermite certificate is proved by it, and a counterexample to it is a bug", "[proofs][hermite]") {
+  const std::string kMonotone = monotone_text();
+  const proofs::FileClaim f = proofs::load_claim_text(kMonotone, "nik23_hb_phase_monotone_fixed_degree.toml");
+  auto sampled = [](const proofs::FileClaim::Part&) {
+    proofs::Verdict v;
+    v.verdict = proofs::Outcome::confirmed, v.strength = proofs::Strength::exact_instances, v.reason = "sampled";
+    v.normalised = "a form";
+    return v;
+  };
+  const proofs::Claim* worst = nullptr;
+  const proofs::Verdict v = proofs::judge_file_parts(f, sampled, worst);
+  CHECK(v.strength == proofs::Strength::proved);
+  REQUIRE(v.parts.size() == 7);
+  // n = 2: W = a1 > 0 is a positivity certificate's, which is tried first.
+  CHECK(v.parts[0].backend == proofs::kPositivityCertificate);
+  CHECK(v.parts[0].hermite.empty());
+  for (std::size_t i = 1; i < v.parts.size(); ++i) {
+    const auto& p = v.parts[i];
+    INFO(p.label);
+    CHECK(p.strength == proofs::Strength::proved);
+    CHECK(p.backend == proofs::kHermiteCertificate);
+    CHECK(p.encoding == "bezoutian");
+    CHECK(p.normalised.empty());
+    CHECK(p.positivity.empty());
+    CHECK_THAT(p.reason, Catch::StartsWith("proved by the Hermite certificate, which needs no solver: ") &&
+                             Catch::EndsWith("besides, the sampling and the provers: sampled"));
+    CHECK_THAT(p.hermite, Catch::Contains("Bezout matrix"));
+  }
+  const proofs::Verdict back = proofs::verdict_from_json(*worst, proofs::to_json(*worst, v), &f);
+  CHECK(back.hermite == v.hermite);
+  REQUIRE(back.parts.size() == v.parts.size());
+  CHECK(back.parts[6].hermite == v.parts[6].hermite);
+
+  auto contradict = [](const proofs::FileClaim::Part&) {
+    proofs::Verdict r;
+    r.verdict = proofs::Outcome::refuted;
+    return r;
+  };
+  CHECK_THROWS_AS(proofs::judge_file_parts(f, contradict, worst), stabgeom::InternalError);
+}
