@@ -265,7 +265,8 @@ std::vector<Quot> box_environment(const std::vector<Parameter>& parameters) {
   return out;
 }
 
-void for_each_comparison(const formula::Node& n, const formula::Scope& scope, Expander& e, const Comparison& each) {
+void for_each_comparison(const formula::Node& n, const formula::Scope& scope, Expander& e, const Comparison& each,
+                         const Inequation& inequation) {
   using K = formula::Node::Kind;
   using formula::Rel;
   constexpr long kMaxConjuncts = 256;
@@ -274,12 +275,12 @@ void for_each_comparison(const formula::Node& n, const formula::Scope& scope, Ex
       if (n.truth) return;
       break;
     case K::logic_and:
-      for (const formula::Node& a : n.args) for_each_comparison(a, scope, e, each);
+      for (const formula::Node& a : n.args) for_each_comparison(a, scope, e, each, inequation);
       return;
     case K::name:
       if (n.ref == formula::Ref::let) {
         formula::OutsideSums top(e.bound());
-        return for_each_comparison(scope.lets[n.slot].tree, scope, e, each);
+        return for_each_comparison(scope.lets[n.slot].tree, scope, e, each, inequation);
       }
       break;
     case K::call:
@@ -289,7 +290,7 @@ void for_each_comparison(const formula::Node& n, const formula::Scope& scope, Ex
         e.bound().push_back(0);
         for (long k = lo; k <= hi; ++k) {
           e.bound().back() = k;
-          for_each_comparison(n.args[0], scope, e, each);
+          for_each_comparison(n.args[0], scope, e, each, inequation);
         }
         e.bound().pop_back();
         return;
@@ -298,6 +299,10 @@ void for_each_comparison(const formula::Node& n, const formula::Scope& scope, Ex
     case K::chain:
       for (std::size_t i = 0; i + 1 < n.args.size(); ++i) {
         const formula::Node &l = n.args[i], &r = n.args[i + 1];
+        if (n.rels[i] == Rel::ne && inequation) {
+          inequation(l, r, n);
+          continue;
+        }
         if (l.type == formula::Type::polynomial || r.type == formula::Type::polynomial)
           throw NoCertificate{"a comparison of polynomials: " + formula::print(n)};
         switch (n.rels[i]) {

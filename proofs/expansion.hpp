@@ -120,10 +120,13 @@ auto attempt(Make&& make, std::string* why) -> std::optional<decltype(make())> {
 
 // Each comparison of a conclusion made of conjunctions (and, all(...) of at most 256
 // conjuncts, named subexpressions) of chains of <, <=, >, >= between scalar terms, as
-// each(low, high, strict, chain): low < high, or low <= high where not strict. Throws
-// NoCertificate at the first thing that is not one (an equation, a comparison of
-// polynomials, a predicate). `e` binds the indices of all(...).
+// each(low, high, strict, chain): low < high, or low <= high where not strict; and where
+// `inequation` is given, each L != R (of scalars or of polynomials) as inequation(L, R,
+// chain). Throws NoCertificate at the first thing that is not one (an equation, another
+// comparison of polynomials, a predicate). `e` binds the indices of all(...).
 using Comparison = std::function<void(const formula::Node& low, const formula::Node& high, bool strict, const formula::Node& chain)>;
-void for_each_comparison(const formula::Node& conclusion, const formula::Scope& scope, Expander& e, const Comparison& each);
+using Inequation = std::function<void(const formula::Node& l, const formula::Node& r, const formula::Node& chain)>;
+void for_each_comparison(const formula::Node& conclusion, const formula::Scope& scope, Expander& e, const Comparison& each,
+                         const Inequation& inequation = {});
 
 }  // namespace stabgeom::proofs::expansion

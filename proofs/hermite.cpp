@@ -1,6 +1,8 @@
 #include "proofs/hermite.hpp"
 
+#include <algorithm>
 #include <bit>
+#include <cctype>
 #include <stdexcept>
 
 #include "proofs/expansion.hpp"
@@ -152,6 +154,7 @@ using expansion::NoCertificate;
 // A polynomial that a hypothesis says is stable, and what its certificate needs.
 struct Stable {
   std::string name;          // the hypothesis as written: "stable(P)"
+  std::string p;             // its polynomial as written: "P", or "(P + s)"
   std::vector<Poly> a;       // its coefficients a0 ... ad in the parameters
   Matrix b;                  // the Bezout matrix of V and U
   std::vector<bool> free_of; // per parameter: whether no entry of b involves it
@@ -168,12 +171,16 @@ class Certifier {
     for (const Node* h : statement_.hypotheses) hypothesis(*h);
     if (stable_.empty()) throw NoCertificate{"no hypothesis says stable(P) of a polynomial P of degree 2 or more with a positive constant leading coefficient"};
     expansion::for_each_comparison(*statement_.conclusion, *statement_.scope, expander_,
-                                   [this](const Node& low, const Node& high, bool, const Node& chain) { gap(low, high, chain); });
+                                   [this](const Node& low, const Node& high, bool, const Node& chain) { gap(low, high, chain); },
+                                   [this](const Node& l, const Node& r, const Node& chain) { inequation(l, r, chain); });
     if (out_.gaps == 0) throw NoCertificate{"the conclusion has no comparison to certify"};
+    const std::string comparisons = out_.inequations == 0 ? " L < R (or L <= R)" : " L < R, L <= R or L != R (of polynomials in s: coefficient by coefficient)";
     out_.text = "the gap R - L of " + (out_.gaps == 1 ? std::string("its comparison") : "each of its " + std::to_string(out_.gaps) + " comparisons") +
-                " L < R (or L <= R), expanded exactly over Q, is identically c v(x)^T B v(x) for a rational c > 0 and one parameter x (" +
-                first_ + "), so B is positive definite (Sylvester's criterion) and the conclusion holds at every real value of that "
-                "parameter for every stable P, not only in the box, whatever the other hypotheses";
+                comparisons + ", expanded exactly over Q, is identically c v(x)^T B v(x) for a rational c " +
+                (out_.inequations == 0 ? "> 0" : "(> 0 unless L != R, there nonzero)") + " and one parameter x" +
+                (out_.inequations == 0 ? "" : " (or s)") + " (" + first_ +
+                "), so B is positive definite (Sylvester's criterion) and the conclusion holds at every real value of that "
+                "parameter for every stable " + stable_name_ + ", not only in the box, whatever the other hypotheses";
     return out_;
   }
 
@@ -183,7 +190,8 @@ class Certifier {
   Expander expander_;
   std::vector<Stable> stable_;
   HermiteCertificate out_;
-  std::string first_;  // the first comparison's certificate in words
+  std::string first_;        // the first comparison's certificate in words
+  std::string stable_name_;  // and its stable polynomial
 
   // The quotient as a polynomial, where its denominator is a nonzero constant.
   static std::optional<Poly> polynomial(const Quot& q) {
@@ -212,6 +220,9 @@ class Certifier {
   void add_stable(const Node& n, const expansion::PolyS& p) {
     Stable s;
     s.name = formula::print(n);
+    s.p = formula::print(n.args[0]);
+    if (!std::all_of(s.p.begin(), s.p.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }))
+      s.p = "(" + s.p + ")";
     for (const Quot& q : p) {
       const std::optional<Poly> c = polynomial(q);
       if (!c) return;
@@ -233,13 +244,15 @@ class Certifier {
     stable_.push_back(std::move(s));
   }
 
-  // v(x)^T b v(x) with x the parameter i.
-  static Poly form(const Matrix& b, std::size_t i) {
+  // v(x)^T b v(x) with x the variable i, in b's variables and `extra` more (s, for a
+  // comparison of polynomials in s).
+  static Poly form(const Matrix& b, std::size_t i, std::size_t extra) {
     Poly out;
     for (std::size_t r = 0; r < b.size(); ++r)
       for (std::size_t k = 0; k < b.size(); ++k)
         for (const auto& [m, c] : b[r][k]) {
           multivariate::Monomial shifted = m;
+          shifted.resize(m.size() + extra, 0);
           shifted[i] += static_cast<unsigned>(r + k);
           Q& x = out[shifted];
           x += c;
@@ -261,40 +274,78 @@ class Certifier {
     return *s.definite;
   }
 
+  // L < R or L <= R: R - L is a positive multiple of the form in a parameter.
   void gap(const Node& low, const Node& high, const Node& where) {
     const std::optional<Poly> g = polynomial(expander_.add(expander_.scalar(high), expander_.scalar(low), -1, where));
     if (!g) throw NoCertificate{"the gap of " + formula::print(where) + " has a denominator that is not constant"};
-    if (g->empty()) throw NoCertificate{"the gap of " + formula::print(where) + " is identically zero"};
+    match(*g, where, false, false);
+  }
+
+  // L != R: R - L a nonzero multiple of the form, in a parameter (scalars) or in s
+  // (polynomials, coefficient by coefficient): it is then nowhere zero, or not the zero
+  // polynomial.
+  void inequation(const Node& l, const Node& r, const Node& where) {
+    if (l.type != Type::polynomial && r.type != Type::polynomial) {
+      const std::optional<Poly> g = polynomial(expander_.add(expander_.scalar(r), expander_.scalar(l), -1, where));
+      if (!g) throw NoCertificate{"the gap of " + formula::print(where) + " has a denominator that is not constant"};
+      return match(*g, where, true, false);
+    }
+    // A scalar beside a polynomial is a constant polynomial.
+    auto in_s = [&](const Node& n) { return n.type == Type::polynomial ? expander_.polynomial(n) : expansion::PolyS{expander_.scalar(n)}; };
+    const expansion::PolyS a = in_s(l), b = in_s(r);
+    Poly g;  // in the parameters and s, the last variable
+    for (std::size_t k = 0; k < std::max(a.size(), b.size()); ++k) {
+      const Quot zero = expander_.number(Q(0));
+      const std::optional<Poly> c = polynomial(expander_.add(k < b.size() ? b[k] : zero, k < a.size() ? a[k] : zero, -1, where));
+      if (!c) throw NoCertificate{"a coefficient of " + formula::print(where) + " has a denominator that is not constant"};
+      for (const auto& [m, x] : *c) {
+        multivariate::Monomial with_s = m;
+        with_s.push_back(static_cast<unsigned>(k));
+        g.emplace(with_s, x);
+      }
+    }
+    match(g, where, true, true);
+  }
+
+  // Whether g (in the parameters, and s last where in_s) is c v(x)^T B v(x) for a stable
+  // hypothesis's B, x a parameter (or s) that B does not involve, c > 0 (c != 0 where
+  // any_sign), and B positive definite.
+  void match(const Poly& g, const Node& where, bool any_sign, bool in_s) {
+    if (g.empty()) throw NoCertificate{"the gap of " + formula::print(where) + " is identically zero"};
     std::string seen;
     for (Stable& s : stable_)
-      for (std::size_t i = 0; i < parameters_.size(); ++i) {
-        if (!s.free_of[i] || parameters_[i].lo == parameters_[i].hi) continue;
-        const Poly h = form(s.b, i);
-        if (h.empty() || g->size() != h.size() || g->rbegin()->first != h.rbegin()->first) continue;
-        const Q c = g->rbegin()->second / h.rbegin()->second;
-        if (c <= 0 || *g != hermite::scaled(h, c)) continue;
+      for (std::size_t i = in_s ? parameters_.size() : 0; i < parameters_.size() + (in_s ? 1 : 0); ++i) {
+        if (!in_s && (!s.free_of[i] || parameters_[i].lo == parameters_[i].hi)) continue;
+        const Poly h = form(s.b, i, in_s ? 1 : 0);
+        if (h.empty() || g.size() != h.size() || g.rbegin()->first != h.rbegin()->first) continue;
+        const Q c = g.rbegin()->second / h.rbegin()->second;
+        if ((c <= 0 && !any_sign) || g != hermite::scaled(h, c)) continue;
+        const std::string x = in_s ? std::string("s") : parameters_[i].name;
         const std::optional<std::string>& chain = definite(s);
         if (!chain) {
-          seen = "its gap is Hermite's form of " + s.name + " in " + parameters_[i].name + ", but the Bezout matrix's " +
-                 s.indefinite;
+          seen = "its gap is Hermite's form of " + s.name + " in " + x + ", but the Bezout matrix's " + s.indefinite;
           continue;
         }
         ++out_.gaps;
+        out_.inequations += any_sign ? 1 : 0;
         out_.order = std::max(out_.order, s.b.size());
         if (first_.empty()) {
-          const std::string x = parameters_[i].name, m = std::to_string(s.b.size());
+          const std::string m = std::to_string(s.b.size());
           const std::string v = s.b.size() == 1   ? "(1)"
                                 : s.b.size() == 2 ? "(1, " + x + ")"
                                                   : "(1, " + x + ", ..., " + x + "^" + std::to_string(s.b.size() - 1) + ")";
-          first_ = "c = " + to_string(c) + ", x the parameter " + x + ", v(x) = " + v + " and B the " + m + " x " + m +
-                   " Bezout matrix of V and U, where P(j omega) = U(omega^2) + j omega V(omega^2) for the hypothesis " + s.name +
-                   "; B's " + *chain + " of P are positive since P is stable (Hurwitz's criterion)";
+          first_ = "c = " + to_string(c) + ", x the " + (in_s ? std::string("variable s") : "parameter " + x) + ", v(x) = " + v +
+                   " and B the " + m + " x " + m +
+                   " Bezout matrix of V and U, where " + s.p + "(j omega) = U(omega^2) + j omega V(omega^2) for the hypothesis " +
+                   s.name + "; B's " + *chain + " of " + s.p + " are positive since " + s.p + " is stable (Hurwitz's criterion)";
+          stable_name_ = s.p;
         }
         return;
       }
-    throw NoCertificate{seen.empty() ? "the gap of " + formula::print(where) +
-                                           ", expanded, is no positive multiple of Hermite's form v(x)^T B v(x) of a stable "
-                                           "hypothesis's polynomial in one of the parameters"
+    throw NoCertificate{seen.empty() ? "the gap of " + formula::print(where) + ", expanded, is no " +
+                                           (any_sign ? "nonzero" : "positive") +
+                                           " multiple of Hermite's form v(x)^T B v(x) of a stable hypothesis's polynomial in " +
+                                           (in_s ? "s" : "one of the parameters")
                                      : "the gap of " + formula::print(where) + ": " + seen};
   }
 };

@@ -18,7 +18,9 @@
 // parameter x that P does not depend on, and B the Bezout matrix of a polynomial P that a
 // hypothesis says is stable (its leading coefficient a positive constant). It then holds at
 // every real x and for every stable P, not only in the box, whatever the other hypotheses
-// say. Every step is an identity of polynomials over Q that is checked exactly; the two
+// say. An inequation L != R is certified the same way with c != 0 of either sign (the gap is
+// then nowhere zero), and one of polynomials in s coefficient by coefficient, with x = s (the
+// polynomial R - L has no real root, so it is not the zero polynomial). Every step is an identity of polynomials over Q that is checked exactly; the two
 // criteria are the classical theorems on which the Lienard-Chipart encoding of stable()
 // rests too. (tools/probe_bezoutian.py found the identities for the catalogue's phase rate.)
 #pragma once
@@ -38,8 +40,9 @@ namespace stabgeom::proofs {
 inline constexpr const char* kHermiteCertificate = "Hermite certificate";
 
 struct HermiteCertificate {
-  std::size_t gaps = 0;   // comparisons certified
-  std::size_t order = 0;  // the size of the largest Bezout matrix
+  std::size_t gaps = 0;         // comparisons certified
+  std::size_t inequations = 0;  // of them, L != R (scalars, or polynomials in s)
+  std::size_t order = 0;        // the size of the largest Bezout matrix
   // "the gap of its comparison W(x) > 0, expanded exactly over Q, is identically
   // v(x)^T B v(x) in x, v(x) = (1, x, ..., x^3), B the 4 x 4 Bezout matrix ... so the
   // conclusion holds at every real x for every stable P, not only in the box, ..."

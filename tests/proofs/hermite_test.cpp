@@ -31,14 +31,14 @@ hermite::Matrix constants(const std::vector<std::vector<long>>& rows) {
   return m;
 }
 
-// The catalogue's phase-rate claim, under an id of its own (a file may not take a built-in id).
-std::string monotone_text() {
+// A catalogue claim, under an id of its own (a file may not take a built-in id).
+std::string catalogue_text(const std::string& file, const std::string& id) {
   for (const auto& f : proofs::builtin::data_files())
-    if (f.name == "nik23_hb_phase_monotone_fixed_degree.toml")
-      return edited(std::string(f.text), "id = \"nik23.hb-phase.monotone.fixed-degree\"", "id = \"t.monotone\"");
-  FAIL("no catalogue file nik23_hb_phase_monotone_fixed_degree.toml");
+    if (f.name == file) return edited(std::string(f.text), "id = \"" + id + "\"", "id = \"t.claim\"");
+  FAIL("no catalogue file " << file);
   return {};
 }
+std::string monotone_text() { return catalogue_text("nik23_hb_phase_monotone_fixed_degree.toml", "nik23.hb-phase.monotone.fixed-degree"); }
 
 // In the variables a0, a1, a2 of P = s^3 + a2 s^2 + a1 s + a0: a_i, a constant, sums, products.
 hermite::Poly a(unsigned i) {
@@ -184,4 +184,42 @@ TEST_CASE("a part with a Hermite certificate is proved by it, and a counterexamp
     return r;
   };
   CHECK_THROWS_AS(proofs::judge_file_parts(f, contradict, worst), stabgeom::InternalError);
+}
+
+TEST_CASE("an inequation is certified by a nonzero multiple of the form, of polynomials coefficient by coefficient", "[proofs][hermite]") {
+  // Lemma 3.11: N = V-hat U-hat' - U-hat V-hat' <= 0 and N != 0 (not the zero polynomial), N = -W of P-hat.
+  const std::string text = catalogue_text("nik23_lemma3_11_fixed_degree.toml", "nik23.lemma3_11.fixed-degree");
+  const proofs::FileClaim f = proofs::load_claim_text(text, "t.toml");
+  REQUIRE(f.instances.size() == 5);  // n = 4 ... 8
+  for (const auto& inst : f.instances) {
+    std::string why;
+    const auto h = proofs::hermite_certificate(inst.parts.front(), &why);
+    INFO(inst.label << ": " << why);
+    REQUIRE(h);
+    CHECK(h->gaps == 2);
+    CHECK(h->inequations == 1);
+    CHECK_THAT(h->text, Catch::Contains("L != R (of polynomials in s: coefficient by coefficient)") &&
+                            Catch::Contains("for the hypothesis stable(H); B's trailing principal minors") &&
+                            Catch::Contains("for every stable H,"));
+  }
+  auto at8 = [&](const std::string& conclusion, std::string* why) {
+    const proofs::FileClaim g =
+        proofs::load_claim_text(edited(text, "conclusion = [\"N(x) <= 0\", \"N != 0\"]", "conclusion = " + conclusion), "t.toml");
+    return proofs::hermite_certificate(g.instances.back().parts.front(), why);
+  };
+  std::string why;
+  // Either sign: -N is the form, N its negative; at a point x too.
+  for (const char* ok : {"\"N != 0\"", "\"0 != -N\"", "\"N(x) != 0\"", "\"-2*N(x) >= 0\""}) {
+    INFO(ok);
+    const auto h = at8(ok, &why);
+    INFO(why);
+    CHECK(h);
+  }
+  for (const char* bad : {"\"N + 1 != 0\"", "\"N*N != 0\"", "\"N(x) + x != 0\"", "\"N(x) >= 0\""}) {
+    INFO(bad);
+    CHECK_FALSE(at8(bad, &why));
+    CHECK_THAT(why, Catch::Contains("multiple of Hermite's form"));
+  }
+  CHECK_FALSE(at8("\"N == 0\"", &why));
+  CHECK_THAT(why, Catch::StartsWith("a comparison of polynomials") || Catch::StartsWith("an equation"));
 }
