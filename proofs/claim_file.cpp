@@ -26,10 +26,9 @@
 #include "geom/error.hpp"
 #include "proofs/formula.hpp"
 #include "proofs/formula_eval.hpp"
+#include "proofs/hermite.hpp"
 #include "proofs/samplers.hpp"
 #include "proofs/scaling.hpp"
-#include "proofs/hermite.hpp"
-#include "proofs/positivity.hpp"
 #include "proofs/symmetry.hpp"
 
 namespace stabgeom::proofs {
@@ -432,18 +431,15 @@ void by_symmetry(const FileClaim::Instance& inst, std::vector<Verdict>& vs) {
   }
 }
 
-// A part whose conclusion has a certificate, a positivity certificate (positivity.hpp) or
-// else a Hermite certificate (hermite.hpp), is proved by it, in every run (it asks no
+// A part whose conclusion has a certificate that needs no solver (hermite.hpp:
+// solver_free_certificate, a positivity or else a Hermite certificate) is proved by it, in every run (it asks no
 // solver); what the provers and the sampling said becomes its re-check.
 void by_certificate(const FileClaim::Part& part, Verdict& v) {
-  std::string text, backend, encoding;
-  if (const std::optional<PositivityCertificate> c = positivity_certificate(part)) {
-    v.positivity = text = c->text, backend = kPositivityCertificate, encoding = "expansion";
-  } else if (const std::optional<HermiteCertificate> h = hermite_certificate(part)) {
-    v.hermite = text = h->text, backend = kHermiteCertificate, encoding = "bezoutian";
-  } else {
-    return;
-  }
+  const std::optional<SolverFreeCertificate> c = solver_free_certificate(part);
+  if (!c) return;
+  const std::string& text = c->text;
+  const std::string& backend = c->backend;
+  (c->hermite ? v.hermite : v.positivity) = text;
   const std::string what = part.claim.id + (part.label.empty() ? "" : " (" + part.label + ")");
   if (v.verdict == Outcome::refuted)
     throw InternalError("the certified counterexample to " + what + " contradicts its " + backend + " (" + text + "): a bug");
@@ -456,7 +452,7 @@ void by_certificate(const FileClaim::Part& part, Verdict& v) {
   v.verdict = Outcome::confirmed;
   v.strength = Strength::proved;
   v.backend = backend;
-  v.encoding = encoding;
+  v.encoding = c->encoding;
   v.seconds = 0, v.effort = 0;
   v.agreed.clear();
   v.confirmation.clear();

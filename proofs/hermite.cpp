@@ -17,14 +17,6 @@ constexpr std::size_t kMaxWork = 50'000'000;  // products of terms in one matrix
 
 }  // namespace
 
-Poly scaled(const Poly& p, const Q& c) {
-  Poly r;
-  if (c == 0) return r;
-  for (const auto& [m, x] : p) r.emplace(m, x * c);
-  return r;
-}
-
-// c where p == c q identically (c != 0), or nullopt.
 std::optional<Q> multiple_of(const Poly& p, const Poly& q) {
   if (p.empty() || q.empty() || p.size() != q.size() || p.rbegin()->first != q.rbegin()->first) return std::nullopt;
   const Q c = p.rbegin()->second / q.rbegin()->second;
@@ -274,28 +266,27 @@ class Certifier {
     return *s.definite;
   }
 
-  // L < R or L <= R: R - L is a positive multiple of the form in a parameter.
-  void gap(const Node& low, const Node& high, const Node& where) {
+  // R - L of scalars, as a polynomial in the parameters.
+  Poly scalar_gap(const Node& low, const Node& high, const Node& where) {
     const std::optional<Poly> g = polynomial(expander_.add(expander_.scalar(high), expander_.scalar(low), -1, where));
     if (!g) throw NoCertificate{"the gap of " + formula::print(where) + " has a denominator that is not constant"};
-    match(*g, where, false, false);
+    return *g;
   }
+
+  // L < R or L <= R: R - L is a positive multiple of the form in a parameter.
+  void gap(const Node& low, const Node& high, const Node& where) { match(scalar_gap(low, high, where), where, false, false); }
 
   // L != R: R - L a nonzero multiple of the form, in a parameter (scalars) or in s
   // (polynomials, coefficient by coefficient): it is then nowhere zero, or not the zero
   // polynomial.
   void inequation(const Node& l, const Node& r, const Node& where) {
-    if (l.type != Type::polynomial && r.type != Type::polynomial) {
-      const std::optional<Poly> g = polynomial(expander_.add(expander_.scalar(r), expander_.scalar(l), -1, where));
-      if (!g) throw NoCertificate{"the gap of " + formula::print(where) + " has a denominator that is not constant"};
-      return match(*g, where, true, false);
-    }
+    if (l.type != Type::polynomial && r.type != Type::polynomial) return match(scalar_gap(l, r, where), where, true, false);
     // A scalar beside a polynomial is a constant polynomial.
     auto in_s = [&](const Node& n) { return n.type == Type::polynomial ? expander_.polynomial(n) : expansion::PolyS{expander_.scalar(n)}; };
     const expansion::PolyS a = in_s(l), b = in_s(r);
+    const Quot zero = expander_.number(Q(0));
     Poly g;  // in the parameters and s, the last variable
     for (std::size_t k = 0; k < std::max(a.size(), b.size()); ++k) {
-      const Quot zero = expander_.number(Q(0));
       const std::optional<Poly> c = polynomial(expander_.add(k < b.size() ? b[k] : zero, k < a.size() ? a[k] : zero, -1, where));
       if (!c) throw NoCertificate{"a coefficient of " + formula::print(where) + " has a denominator that is not constant"};
       for (const auto& [m, x] : *c) {
@@ -316,10 +307,9 @@ class Certifier {
     for (Stable& s : stable_)
       for (std::size_t i = in_s ? parameters_.size() : 0; i < parameters_.size() + (in_s ? 1 : 0); ++i) {
         if (!in_s && (!s.free_of[i] || parameters_[i].lo == parameters_[i].hi)) continue;
-        const Poly h = form(s.b, i, in_s ? 1 : 0);
-        if (h.empty() || g.size() != h.size() || g.rbegin()->first != h.rbegin()->first) continue;
-        const Q c = g.rbegin()->second / h.rbegin()->second;
-        if ((c <= 0 && !any_sign) || g != hermite::scaled(h, c)) continue;
+        const std::optional<Q> multiple = hermite::multiple_of(g, form(s.b, i, in_s ? 1 : 0));
+        if (!multiple || (*multiple < 0 && !any_sign)) continue;
+        const Q c = *multiple;
         const std::string x = in_s ? std::string("s") : parameters_[i].name;
         const std::optional<std::string>& chain = definite(s);
         if (!chain) {
@@ -359,6 +349,14 @@ std::optional<HermiteCertificate> hermite_certificate(const FileClaim::Part& par
     return std::nullopt;
   }
   return expansion::attempt([&] { return Certifier(s, part.claim.parameters).certify(); }, why);
+}
+
+std::optional<SolverFreeCertificate> solver_free_certificate(const FileClaim::Part& part) {
+  if (const std::optional<PositivityCertificate> c = positivity_certificate(part))
+    return SolverFreeCertificate{kPositivityCertificate, "expansion", c->text, false};
+  if (const std::optional<HermiteCertificate> h = hermite_certificate(part))
+    return SolverFreeCertificate{kHermiteCertificate, "bezoutian", h->text, true};
+  return std::nullopt;
 }
 
 }  // namespace stabgeom::proofs

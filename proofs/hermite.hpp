@@ -32,6 +32,7 @@
 
 #include "proofs/claim_file.hpp"
 #include "proofs/multivariate.hpp"
+#include "proofs/positivity.hpp"
 
 namespace stabgeom::proofs {
 
@@ -54,13 +55,23 @@ struct HermiteCertificate {
 // that is no multiple of a Hurwitz determinant.
 std::optional<HermiteCertificate> hermite_certificate(const FileClaim::Part& part, std::string* why = nullptr);
 
+// A part's certificate that needs no solver, of either kind: its positivity certificate where
+// it has one, else its Hermite certificate. What every run applies (judge_file_parts) and
+// what a QEPCAD B "a counterexample exists" is held against (prove.cpp).
+struct SolverFreeCertificate {
+  std::string backend;   // kPositivityCertificate or kHermiteCertificate
+  std::string encoding;  // "expansion" or "bezoutian"
+  std::string text;      // what it shows
+  bool hermite = false;
+};
+std::optional<SolverFreeCertificate> solver_free_certificate(const FileClaim::Part& part);
+
 namespace hermite {
 
 using Poly = multivariate::Polynomial;
 using Matrix = std::vector<std::vector<Poly>>;
 
-// c p, and the c with p == c q identically (nonzero), or nullopt.
-Poly scaled(const Poly& p, const Q& c);
+// The c with p == c q identically (nonzero), or nullopt.
 std::optional<Q> multiple_of(const Poly& p, const Poly& q);
 
 // The Bezout matrix of f and g (ascending coefficients, polynomials in the parameters):

@@ -15,7 +15,6 @@
 #include "proofs/certify.hpp"
 #include "proofs/enum_names.hpp"
 #include "proofs/hermite.hpp"
-#include "proofs/positivity.hpp"
 #include "proofs/search.hpp"
 
 namespace stabgeom::proofs {
@@ -247,21 +246,15 @@ Verdict conclude(const FileClaim::Part& part, const ProveOptions& o, const std::
   }
   // QEPCAD B's "a counterexample exists" where the conclusion has a positivity or a Hermite
   // certificate (which judge_file_parts applies): one of them is wrong.
-  if (exists && !proof && !model) {
-    std::string certificate;
-    if (const std::optional<PositivityCertificate> c = positivity_certificate(part))
-      certificate = "a positivity certificate (" + c->text + ")";
-    else if (const std::optional<HermiteCertificate> h = hermite_certificate(part))
-      certificate = "a Hermite certificate (" + h->text + ")";
-    if (!certificate.empty()) {
+  if (exists && !proof && !model)
+    if (const std::optional<SolverFreeCertificate> c = solver_free_certificate(part)) {
       const bool q = !exists->a.qepcad.empty();
       throw Disagreement("the decision procedures disagree on " + part.claim.id +
                              (part.label.empty() ? "" : " (" + part.label + ")") + ": " + exists->said() +
-                             "; but its conclusion has " + certificate,
+                             "; but its conclusion has a " + c->backend + " (" + c->text + ")",
                          {{part.label, std::string(solve::to_string(exists->a.encoding)), q ? "qepcad" : "smt2",
                            q ? exists->a.qepcad : exists->a.smt2, exists->a.qepcad_cells}});
     }
-  }
   auto others = [&](const Tried* winner, bool (Tried::*agrees)() const) {
     std::vector<std::string> agreed;
     std::string text;
