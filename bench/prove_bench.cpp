@@ -11,10 +11,12 @@
 //   build/bench/prove_bench --benchmark_filter=Load
 // And the positivity certificate (positivity.hpp) of Kuznetsov-Nikolaev's inequalities over the
 // factor parameters at n = 5 and 10, against z3 on the same part within the effort that
-// verify gives each encoding (rlimit 1 000 000, the baseline in the same run):
+// verify gives each encoding (rlimit 1 000 000, the baseline in the same run), and the
+// Hermite certificate (hermite.hpp) against z3 at the catalogue's effort (rlimit 15 000 000):
 //   build/bench/prove_bench --benchmark_filter=Certify
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -86,26 +88,33 @@ void register_certificates() {
       s.counters["answer"] = static_cast<double>(a.answer);
     })->Iterations(1)->UseRealTime()->Unit(benchmark::kMillisecond);
   }
-  // The Hermite certificate of the Hermite-Biehler curve's rate, against z3 on the same part
-  // (n = 6: z3 proves it; n = 8: z3 leaves it undecided at the catalogue's effort).
-  std::ifstream phase(STABGEOM_CATALOGUE "/nik23_hb_phase_monotone_fixed_degree.toml");
-  std::string rate((std::istreambuf_iterator<char>(phase)), std::istreambuf_iterator<char>());
-  if (rate.empty()) return;
-  static const proofs::FileClaim monotone = proofs::load_claim_text(rate, "monotone.toml", true);
-  for (const auto& inst : monotone.instances) {
-    const long n = inst.families.front().second;
-    if (n != 6 && n != 8) continue;
-    const proofs::FileClaim::Part* part = &inst.parts.front();
-    const std::string name = "Certify/hb-phase.monotone/n=" + std::to_string(n);
-    benchmark::RegisterBenchmark((name + "/hermite").c_str(), [part](benchmark::State& s) {
-      for (auto _ : s) benchmark::DoNotOptimize(proofs::hermite_certificate(*part));
-    })->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark((name + "/z3-rlimit-15000000").c_str(), [part](benchmark::State& s) {
-      solve::Attempt a;
-      for (auto _ : s) a = solve::prove_part(*part, solve::Encoding::lienard_chipart, kTimeout, 15000000);
-      s.counters["answer"] = static_cast<double>(a.answer);
-    })->Iterations(1)->UseRealTime()->Unit(benchmark::kMillisecond);
-  }
+  // The Hermite certificate, against z3 on the same part: of the Hermite-Biehler curve's rate
+  // (n = 6: z3 proves it; n = 8: z3 leaves it undecided at the catalogue's effort), and of
+  // Theorem 3.3's phase form, the roots of U and V among its conjuncts (n = 5: z3 proves its
+  // scale-normalised form; n = 8: undecided).
+  auto hermite_against_z3 = [](const char* file, const std::string& stem, std::vector<long> degrees) {
+    std::ifstream file_in(std::string(STABGEOM_CATALOGUE "/") + file);
+    const std::string claim((std::istreambuf_iterator<char>(file_in)), std::istreambuf_iterator<char>());
+    if (claim.empty()) return;
+    static std::vector<std::unique_ptr<proofs::FileClaim>> claims;  // the parts outlive the registration
+    claims.push_back(std::make_unique<proofs::FileClaim>(proofs::load_claim_text(claim, file, true)));
+    for (const auto& inst : claims.back()->instances) {
+      const long n = inst.families.front().second;
+      if (std::find(degrees.begin(), degrees.end(), n) == degrees.end()) continue;
+      const proofs::FileClaim::Part* part = &inst.parts.front();
+      const std::string name = "Certify/" + stem + "/n=" + std::to_string(n);
+      benchmark::RegisterBenchmark((name + "/hermite").c_str(), [part](benchmark::State& s) {
+        for (auto _ : s) benchmark::DoNotOptimize(proofs::hermite_certificate(*part));
+      })->Unit(benchmark::kMillisecond);
+      benchmark::RegisterBenchmark((name + "/z3-rlimit-15000000").c_str(), [part](benchmark::State& s) {
+        solve::Attempt a;
+        for (auto _ : s) a = solve::prove_part(*part, solve::Encoding::lienard_chipart, kTimeout, 15000000);
+        s.counters["answer"] = static_cast<double>(a.answer);
+      })->Iterations(1)->UseRealTime()->Unit(benchmark::kMillisecond);
+    }
+  };
+  hermite_against_z3("nik23_hb_phase_monotone_fixed_degree.toml", "hb-phase.monotone", {6, 8});
+  hermite_against_z3("nik23_thm3_3_phase_fixed_degree.toml", "thm3_3.phase", {5, 8});
 }
 
 void register_claim(const proofs::FileClaim& f) {

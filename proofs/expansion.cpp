@@ -266,7 +266,7 @@ std::vector<Quot> box_environment(const std::vector<Parameter>& parameters) {
 }
 
 void for_each_comparison(const formula::Node& n, const formula::Scope& scope, Expander& e, const Comparison& each,
-                         const Inequation& inequation) {
+                         const Inequation& inequation, const Predicate& predicate) {
   using K = formula::Node::Kind;
   using formula::Rel;
   constexpr long kMaxConjuncts = 256;
@@ -275,12 +275,12 @@ void for_each_comparison(const formula::Node& n, const formula::Scope& scope, Ex
       if (n.truth) return;
       break;
     case K::logic_and:
-      for (const formula::Node& a : n.args) for_each_comparison(a, scope, e, each, inequation);
+      for (const formula::Node& a : n.args) for_each_comparison(a, scope, e, each, inequation, predicate);
       return;
     case K::name:
       if (n.ref == formula::Ref::let) {
         formula::OutsideSums top(e.bound());
-        return for_each_comparison(scope.lets[n.slot].tree, scope, e, each, inequation);
+        return for_each_comparison(scope.lets[n.slot].tree, scope, e, each, inequation, predicate);
       }
       break;
     case K::call:
@@ -290,11 +290,12 @@ void for_each_comparison(const formula::Node& n, const formula::Scope& scope, Ex
         e.bound().push_back(0);
         for (long k = lo; k <= hi; ++k) {
           e.bound().back() = k;
-          for_each_comparison(n.args[0], scope, e, each, inequation);
+          for_each_comparison(n.args[0], scope, e, each, inequation, predicate);
         }
         e.bound().pop_back();
         return;
       }
+      if (predicate && n.type == formula::Type::boolean) return predicate(n);
       break;
     case K::chain:
       for (std::size_t i = 0; i + 1 < n.args.size(); ++i) {

@@ -122,11 +122,14 @@ auto attempt(Make&& make, std::string* why) -> std::optional<decltype(make())> {
 // conjuncts, named subexpressions) of chains of <, <=, >, >= between scalar terms, as
 // each(low, high, strict, chain): low < high, or low <= high where not strict; and where
 // `inequation` is given, each L != R (of scalars or of polynomials) as inequation(L, R,
-// chain). Throws NoCertificate at the first thing that is not one (an equation, another
-// comparison of polynomials, a predicate). `e` binds the indices of all(...).
+// chain); where `predicate` is given, each call of a predicate other than all(...)
+// (stable(Q), real_simple_roots(Q) ...) as predicate(call). Throws NoCertificate at the
+// first thing that is not one (an equation, another comparison of polynomials, a predicate
+// where none is taken). `e` binds the indices of all(...).
 using Comparison = std::function<void(const formula::Node& low, const formula::Node& high, bool strict, const formula::Node& chain)>;
 using Inequation = std::function<void(const formula::Node& l, const formula::Node& r, const formula::Node& chain)>;
+using Predicate = std::function<void(const formula::Node& call)>;
 void for_each_comparison(const formula::Node& conclusion, const formula::Scope& scope, Expander& e, const Comparison& each,
-                         const Inequation& inequation = {});
+                         const Inequation& inequation = {}, const Predicate& predicate = {});
 
 }  // namespace stabgeom::proofs::expansion

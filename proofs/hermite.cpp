@@ -143,16 +143,39 @@ using hermite::Poly;
 
 using expansion::NoCertificate;
 
+// A Bezout matrix of a stable hypothesis and what its certificate needs.
+struct Form {
+  Matrix b;
+  std::vector<bool> free_of;  // per parameter: whether no entry of b involves it
+  std::optional<std::optional<std::string>> definite;  // computed once
+  std::string indefinite;     // why not, where it is not
+};
+
 // A polynomial that a hypothesis says is stable, and what its certificate needs.
 struct Stable {
   std::string name;          // the hypothesis as written: "stable(P)"
   std::string p;             // its polynomial as written: "P", or "(P + s)"
   std::vector<Poly> a;       // its coefficients a0 ... ad in the parameters
-  Matrix b;                  // the Bezout matrix of V and U
-  std::vector<bool> free_of; // per parameter: whether no entry of b involves it
-  std::optional<std::optional<std::string>> definite;  // computed once
-  std::string indefinite;    // why not, where it is not
+  std::vector<Poly> u, v;    // U(x) = a0 - a2 x + ..., V(x) = a1 - a3 x + ... (ascending)
+  Form hermite;              // the Bezout matrix of V and U
+  Form rate;                 // the Bezout matrix of x V and U: the even part of the rate in omega
 };
+
+// c with f == c g coefficient by coefficient (lists of polynomials in s, ascending), c != 0.
+std::optional<Q> list_multiple(std::vector<Poly> f, std::vector<Poly> g) {
+  while (!f.empty() && f.back().empty()) f.pop_back();
+  while (!g.empty() && g.back().empty()) g.pop_back();
+  if (f.empty() || f.size() != g.size()) return std::nullopt;
+  std::optional<Q> c;
+  for (std::size_t k = 0; k < f.size(); ++k) {
+    if (f[k].empty() != g[k].empty()) return std::nullopt;
+    if (f[k].empty()) continue;
+    const std::optional<Q> here = hermite::multiple_of(f[k], g[k]);
+    if (!here || (c && *c != *here)) return std::nullopt;
+    c = here;
+  }
+  return c;
+}
 
 class Certifier {
  public:
@@ -162,17 +185,13 @@ class Certifier {
   HermiteCertificate certify() {
     for (const Node* h : statement_.hypotheses) hypothesis(*h);
     if (stable_.empty()) throw NoCertificate{"no hypothesis says stable(P) of a polynomial P of degree 2 or more with a positive constant leading coefficient"};
-    expansion::for_each_comparison(*statement_.conclusion, *statement_.scope, expander_,
-                                   [this](const Node& low, const Node& high, bool, const Node& chain) { gap(low, high, chain); },
-                                   [this](const Node& l, const Node& r, const Node& chain) { inequation(l, r, chain); });
-    if (out_.gaps == 0) throw NoCertificate{"the conclusion has no comparison to certify"};
-    const std::string comparisons = out_.inequations == 0 ? " L < R (or L <= R)" : " L < R, L <= R or L != R (of polynomials in s: coefficient by coefficient)";
-    out_.text = "the gap R - L of " + (out_.gaps == 1 ? std::string("its comparison") : "each of its " + std::to_string(out_.gaps) + " comparisons") +
-                comparisons + ", expanded exactly over Q, is identically c v(x)^T B v(x) for a rational c " +
-                (out_.inequations == 0 ? "> 0" : "(> 0 unless L != R, there nonzero)") + " and one parameter x" +
-                (out_.inequations == 0 ? "" : " (or s)") + " (" + first_ +
-                "), so B is positive definite (Sylvester's criterion) and the conclusion holds at every real value of that "
-                "parameter for every stable " + stable_name_ + ", not only in the box, whatever the other hypotheses";
+    expansion::for_each_comparison(
+        *statement_.conclusion, *statement_.scope, expander_,
+        [this](const Node& low, const Node& high, bool, const Node& chain) { gap(low, high, chain); },
+        [this](const Node& l, const Node& r, const Node& chain) { inequation(l, r, chain); },
+        [this](const Node& call) { predicate(call); });
+    if (out_.gaps == 0 && out_.predicates == 0) throw NoCertificate{"the conclusion has nothing to certify"};
+    out_.text = text();
     return out_;
   }
 
@@ -182,8 +201,13 @@ class Certifier {
   Expander expander_;
   std::vector<Stable> stable_;
   HermiteCertificate out_;
-  std::string first_;        // the first comparison's certificate in words
-  std::string stable_name_;  // and its stable polynomial
+  std::size_t forms_ = 0, rates_ = 0, coefficients_ = 0;  // comparisons certified, by kind
+  std::string first_;        // the first form's certificate in words
+  std::string first_rate_;   // the first rate's
+  std::string stable_name_;  // the first certificate's stable polynomial
+  std::string roots_;        // the root predicates certified, as written
+  std::string roots_of_;     // the first one's hypothesis and B's chain
+  bool positive_roots_ = false, interlaced_ = false, shifted_ = false;  // which steps the predicates take
 
   // The quotient as a polynomial, where its denominator is a nonzero constant.
   static std::optional<Poly> polynomial(const Quot& q) {
@@ -209,6 +233,18 @@ class Certifier {
     }
   }
 
+  Form form_of(Matrix b) const {
+    Form f;
+    f.b = std::move(b);
+    f.free_of.assign(parameters_.size(), true);
+    for (const auto& row : f.b)
+      for (const Poly& e : row)
+        for (const auto& [m, c] : e)
+          for (std::size_t i = 0; i < m.size(); ++i)
+            if (m[i] != 0) f.free_of[i] = false;
+    return f;
+  }
+
   void add_stable(const Node& n, const expansion::PolyS& p) {
     Stable s;
     s.name = formula::print(n);
@@ -221,31 +257,27 @@ class Certifier {
       s.a.push_back(*c);
     }
     if (s.a.size() < 3 || !multivariate::is_constant(s.a.back()) || s.a.back().empty() || s.a.back().begin()->second <= 0) return;
-    std::vector<Poly> u, v;  // U(x) = a0 - a2 x + ..., V(x) = a1 - a3 x + ...
     for (std::size_t k = 0; k < s.a.size(); ++k) {
       const Poly term = (k / 2) % 2 == 0 ? s.a[k] : multivariate::plus({}, s.a[k], -1);
-      (k % 2 == 0 ? u : v).push_back(term);
+      (k % 2 == 0 ? s.u : s.v).push_back(term);
     }
-    s.b = hermite::bezout(v, u);
-    s.free_of.assign(parameters_.size(), true);
-    for (const auto& row : s.b)
-      for (const Poly& e : row)
-        for (const auto& [m, c] : e)
-          for (std::size_t i = 0; i < m.size(); ++i)
-            if (m[i] != 0) s.free_of[i] = false;
+    std::vector<Poly> xv{Poly{}};
+    xv.insert(xv.end(), s.v.begin(), s.v.end());
+    s.hermite = form_of(hermite::bezout(s.v, s.u));
+    s.rate = form_of(hermite::bezout(xv, s.u));
     stable_.push_back(std::move(s));
   }
 
   // v(x)^T b v(x) with x the variable i, in b's variables and `extra` more (s, for a
-  // comparison of polynomials in s).
-  static Poly form(const Matrix& b, std::size_t i, std::size_t extra) {
+  // comparison of polynomials in s); `shift` more powers of x (x v(x)^T b v(x)).
+  static Poly form(const Matrix& b, std::size_t i, std::size_t extra, unsigned shift = 0) {
     Poly out;
     for (std::size_t r = 0; r < b.size(); ++r)
       for (std::size_t k = 0; k < b.size(); ++k)
         for (const auto& [m, c] : b[r][k]) {
           multivariate::Monomial shifted = m;
           shifted.resize(m.size() + extra, 0);
-          shifted[i] += static_cast<unsigned>(r + k);
+          shifted[i] += static_cast<unsigned>(r + k) + shift;
           Q& x = out[shifted];
           x += c;
           if (x == 0) out.erase(shifted);
@@ -253,17 +285,17 @@ class Certifier {
     return out;
   }
 
-  // Whether s's B is positive definite where P is stable, with the chain in words.
-  const std::optional<std::string>& definite(Stable& s) {
-    if (!s.definite) {
+  // Whether the form's B is positive definite where P is stable, with the chain in words.
+  const std::optional<std::string>& definite(Form& f, const Stable& s) {
+    if (!f.definite) {
       try {
-        s.definite = hermite::definite_by_hurwitz(s.b, hermite::hurwitz_determinants(s.a), &s.indefinite);
+        f.definite = hermite::definite_by_hurwitz(f.b, hermite::hurwitz_determinants(s.a), &f.indefinite);
       } catch (const std::length_error& e) {
-        s.definite = std::optional<std::string>{};
-        s.indefinite = e.what();
+        f.definite = std::optional<std::string>{};
+        f.indefinite = e.what();
       }
     }
-    return *s.definite;
+    return *f.definite;
   }
 
   // R - L of scalars, as a polynomial in the parameters.
@@ -298,45 +330,210 @@ class Certifier {
     match(g, where, true, true);
   }
 
+  void certified(bool inequation, std::size_t order) {
+    ++out_.gaps;
+    out_.inequations += inequation ? 1 : 0;
+    out_.order = std::max(out_.order, order);
+  }
+
+  static std::string powers(const std::string& x, std::size_t m) {
+    return m == 1 ? "(1)" : m == 2 ? "(1, " + x + ")" : "(1, " + x + ", ..., " + x + "^" + std::to_string(m - 1) + ")";
+  }
+
   // Whether g (in the parameters, and s last where in_s) is c v(x)^T B v(x) for a stable
   // hypothesis's B, x a parameter (or s) that B does not involve, c > 0 (c != 0 where
-  // any_sign), and B positive definite.
+  // any_sign), and B positive definite; else, of scalars, c times a coefficient of a stable
+  // polynomial, or c times the rate of P(j omega) at omega^2 = x >= 0.
   void match(const Poly& g, const Node& where, bool any_sign, bool in_s) {
     if (g.empty()) throw NoCertificate{"the gap of " + formula::print(where) + " is identically zero"};
     std::string seen;
+    auto sign_ok = [&](const std::optional<Q>& c) { return c && (*c > 0 || any_sign); };
     for (Stable& s : stable_)
       for (std::size_t i = in_s ? parameters_.size() : 0; i < parameters_.size() + (in_s ? 1 : 0); ++i) {
-        if (!in_s && (!s.free_of[i] || parameters_[i].lo == parameters_[i].hi)) continue;
-        const std::optional<Q> multiple = hermite::multiple_of(g, form(s.b, i, in_s ? 1 : 0));
-        if (!multiple || (*multiple < 0 && !any_sign)) continue;
+        if (!in_s && (!s.hermite.free_of[i] || parameters_[i].lo == parameters_[i].hi)) continue;
+        const std::optional<Q> multiple = hermite::multiple_of(g, form(s.hermite.b, i, in_s ? 1 : 0));
+        if (!sign_ok(multiple)) continue;
         const Q c = *multiple;
         const std::string x = in_s ? std::string("s") : parameters_[i].name;
-        const std::optional<std::string>& chain = definite(s);
+        const std::optional<std::string>& chain = definite(s.hermite, s);
         if (!chain) {
-          seen = "its gap is Hermite's form of " + s.name + " in " + x + ", but the Bezout matrix's " + s.indefinite;
+          seen = "its gap is Hermite's form of " + s.name + " in " + x + ", but the Bezout matrix's " + s.hermite.indefinite;
           continue;
         }
-        ++out_.gaps;
-        out_.inequations += any_sign ? 1 : 0;
-        out_.order = std::max(out_.order, s.b.size());
+        certified(any_sign, s.hermite.b.size());
+        ++forms_;
         if (first_.empty()) {
-          const std::string m = std::to_string(s.b.size());
-          const std::string v = s.b.size() == 1   ? "(1)"
-                                : s.b.size() == 2 ? "(1, " + x + ")"
-                                                  : "(1, " + x + ", ..., " + x + "^" + std::to_string(s.b.size() - 1) + ")";
-          first_ = "c = " + to_string(c) + ", x the " + (in_s ? std::string("variable s") : "parameter " + x) + ", v(x) = " + v +
-                   " and B the " + m + " x " + m +
+          const std::string m = std::to_string(s.hermite.b.size());
+          first_ = "c = " + to_string(c) + ", x the " + (in_s ? std::string("variable s") : "parameter " + x) +
+                   ", v(x) = " + powers(x, s.hermite.b.size()) + " and B the " + m + " x " + m +
                    " Bezout matrix of V and U, where " + s.p + "(j omega) = U(omega^2) + j omega V(omega^2) for the hypothesis " +
                    s.name + "; B's " + *chain + " of " + s.p + " are positive since " + s.p + " is stable (Hurwitz's criterion)";
-          stable_name_ = s.p;
+          if (stable_name_.empty()) stable_name_ = s.p;
         }
         return;
       }
+    if (!in_s) {
+      // A coefficient of a stable polynomial: positive (Stodola's condition).
+      for (const Stable& s : stable_)
+        for (const Poly& a : s.a)
+          if (sign_ok(hermite::multiple_of(g, a))) {
+            certified(any_sign, 0);
+            ++coefficients_;
+            if (stable_name_.empty()) stable_name_ = s.p;
+            return;
+          }
+      // The rate v'u - vu' of P(j omega) = u + j v at omega^2 = x: e(x)^T B0 e(x) + x e(x)^T B e(x).
+      for (Stable& s : stable_)
+        for (std::size_t i = 0; i < parameters_.size(); ++i) {
+          if (!s.hermite.free_of[i] || !s.rate.free_of[i] || parameters_[i].lo < 0 || parameters_[i].lo == parameters_[i].hi) continue;
+          const std::optional<Q> multiple =
+              hermite::multiple_of(g, multivariate::plus(form(s.rate.b, i, 0), form(s.hermite.b, i, 0, 1), 1));
+          if (!sign_ok(multiple)) continue;
+          const std::string& x = parameters_[i].name;
+          const std::optional<std::string>& chain0 = definite(s.rate, s);
+          const std::optional<std::string>& chain = definite(s.hermite, s);
+          if (!chain0 || !chain) {
+            seen = "its gap is the rate of " + s.p + "(j omega) at omega^2 = " + x + ", but a Bezout matrix's " +
+                   (chain0 ? s.hermite.indefinite : s.rate.indefinite);
+            continue;
+          }
+          certified(any_sign, s.rate.b.size());
+          ++rates_;
+          if (first_rate_.empty()) {
+            const std::string m0 = std::to_string(s.rate.b.size()), m = std::to_string(s.hermite.b.size());
+            first_rate_ = "c = " + to_string(*multiple) + ", x the parameter " + x + " (>= 0 on the box), e(x) = (1, " + x +
+                          ", ...), B0 the " + m0 + " x " + m0 + " Bezout matrix of x V and U and B the " + m + " x " + m +
+                          " one of V and U of " + s.p + " (the rate v'u - vu' of " + s.p +
+                          "(j omega) = u + j v at omega^2 = x); B0's " + *chain0 + " and B's " + *chain + " of " + s.p +
+                          " are positive since " + s.p + " is stable (Hurwitz's criterion)";
+            if (stable_name_.empty()) stable_name_ = s.p;
+          }
+          return;
+        }
+    }
     throw NoCertificate{seen.empty() ? "the gap of " + formula::print(where) + ", expanded, is no " +
                                            (any_sign ? "nonzero" : "positive") +
                                            " multiple of Hermite's form v(x)^T B v(x) of a stable hypothesis's polynomial in " +
                                            (in_s ? "s" : "one of the parameters")
                                      : "the gap of " + formula::print(where) + ": " + seen};
+  }
+
+  // A polynomial argument in s as coefficients in the parameters.
+  std::vector<Poly> in_s(const Node& n) {
+    std::vector<Poly> out;
+    for (const Quot& q : expander_.polynomial(n)) {
+      const std::optional<Poly> c = polynomial(q);
+      if (!c) throw NoCertificate{"a coefficient of " + formula::print(n) + " has a denominator that is not constant"};
+      out.push_back(*c);
+    }
+    return out;
+  }
+
+  // real_simple_roots(Q) and stable(Q) with Q a nonzero multiple of U or V (of U(-s) or
+  // V(-s)), interlaced(Q, R) with {Q, R} multiples of {U, V} or of {U, s V}, for a stable
+  // hypothesis whose B is positive definite.
+  void predicate(const Node& call) {
+    const std::string what = formula::print(call);
+    const bool known = call.kind == K::call &&
+                       ((call.builtin == B::real_simple_roots && call.args.size() == 1) ||
+                        (call.builtin == B::stable && call.args.size() == 1) || (call.builtin == B::interlaced && call.args.size() == 2));
+    if (!known) throw NoCertificate{"not a comparison or a root predicate of U and V: " + what};
+    for (const Node& a : call.args)
+      if (a.type != Type::polynomial) throw NoCertificate{"not a root predicate of polynomials: " + what};
+    std::vector<std::vector<Poly>> args;
+    for (const Node& a : call.args) args.push_back(in_s(a));
+    std::string seen;
+    for (Stable& s : stable_) {
+      auto is = [](const std::vector<Poly>& f, const std::vector<Poly>& g) { return list_multiple(f, g).has_value(); };
+      auto reflected = [](std::vector<Poly> f) {  // f(-s)
+        for (std::size_t k = 1; k < f.size(); k += 2) f[k] = multivariate::plus({}, f[k], -1);
+        return f;
+      };
+      std::vector<Poly> sv{Poly{}};
+      sv.insert(sv.end(), s.v.begin(), s.v.end());
+      bool ok = false, positive = false, interlaced = false, shifted = false;
+      if (call.builtin == B::real_simple_roots) {
+        ok = is(args[0], s.u) || is(args[0], s.v);
+      } else if (call.builtin == B::stable) {
+        ok = positive = is(args[0], reflected(s.u)) || is(args[0], reflected(s.v));
+      } else {
+        const auto& f = args[0];
+        const auto& g = args[1];
+        interlaced = true;
+        if ((is(f, s.u) && is(g, s.v)) || (is(f, s.v) && is(g, s.u))) ok = true;
+        else if ((is(f, s.u) && is(g, sv)) || (is(f, sv) && is(g, s.u))) ok = positive = shifted = true;
+      }
+      if (!ok) continue;
+      const std::optional<std::string>& chain = definite(s.hermite, s);
+      if (!chain) {
+        seen = what + " is of U and V of " + s.name + ", but the Bezout matrix's " + s.hermite.indefinite;
+        continue;
+      }
+      ++out_.predicates;
+      out_.order = std::max(out_.order, s.hermite.b.size());
+      positive_roots_ = positive_roots_ || positive;
+      interlaced_ = interlaced_ || interlaced;
+      shifted_ = shifted_ || shifted;
+      roots_ += (roots_.empty() ? "" : ", ") + what;
+      if (roots_of_.empty()) {
+        roots_of_ = s.p + " (" + s.p + "(j omega) = U(omega^2) + j omega V(omega^2)), whose Bezout matrix B of V and U has its " +
+                    *chain + " of " + s.p + " positive, since " + s.p + " is stable (Hurwitz's criterion)";
+        if (stable_name_.empty()) stable_name_ = s.p;
+      }
+      return;
+    }
+    throw NoCertificate{seen.empty() ? what +
+                                           " is no root predicate that the Hermite certificate shows: real_simple_roots or stable "
+                                           "of a multiple of U or V (of U(-s) or V(-s)), or interlaced of {U, V} or {U, s V}, "
+                                           "of a stable hypothesis"
+                                     : seen};
+  }
+
+  std::string text() const {
+    const std::size_t others = rates_ + coefficients_ + out_.predicates;
+    const std::string comparisons =
+        out_.inequations == 0 ? " L < R (or L <= R)" : " L < R, L <= R or L != R (of polynomials in s: coefficient by coefficient)";
+    const std::string form = comparisons + ", expanded exactly over Q, is identically c v(x)^T B v(x) for a rational c " +
+                             (out_.inequations == 0 ? "> 0" : "(> 0 unless L != R, there nonzero)") + " and one parameter x" +
+                             (out_.inequations == 0 ? "" : " (or s)") + " (" + first_ +
+                             "), so B is positive definite (Sylvester's criterion)";
+    if (others == 0)
+      return "the gap R - L of " + (out_.gaps == 1 ? std::string("its comparison") : "each of its " + std::to_string(out_.gaps) + " comparisons") +
+             form + " and the conclusion holds at every real value of that parameter for every stable " + stable_name_ +
+             ", not only in the box, whatever the other hypotheses";
+    auto count = [](std::size_t n, const std::string& what) {
+      return (n == 1 ? std::string("the gap R - L of one comparison") : "the gap R - L of each of " + std::to_string(n) + " comparisons") + what;
+    };
+    std::vector<std::string> clauses;
+    if (forms_ > 0)
+      clauses.push_back(count(forms_, form + ", and the gap is positive (nonzero, for L != R) at every real value of that parameter"));
+    if (coefficients_ > 0)
+      clauses.push_back(count(coefficients_, " is identically c a_k for a rational c > 0 and a coefficient a_k of a stable hypothesis's "
+                                             "polynomial, positive since the polynomial is stable with a positive leading "
+                                             "coefficient (Stodola's condition)"));
+    if (rates_ > 0)
+      clauses.push_back(count(rates_, " is identically c (e(x)^T B0 e(x) + x e(x)^T B e(x)) (" + first_rate_ +
+                                          "), so B0 and B are positive definite (Sylvester's criterion) and the gap is positive "
+                                          "at every x >= 0"));
+    if (out_.predicates > 0) {
+      std::string r = "the root predicates " + roots_ + " are of nonzero multiples of U and V (U(-s), V(-s)" +
+                      std::string(shifted_ ? ", s V" : "") + ") of " + roots_of_ +
+                      ": a nonreal root z of U or of V would make v(z)^H B v(z) = (V(conj z) U(z) - V(z) U(conj z)) / (conj z - z) "
+                      "zero, and a multiple root r would make v(r)^T B v(r) = V'(r) U(r) - V(r) U'(r) zero, against B positive "
+                      "definite (Sylvester's criterion), so every root of U and of V is real and simple (Hermite)";
+      if (positive_roots_)
+        r += "; U(-t) = a0 + a2 t + ... and V(-t) = a1 + a3 t + ... have only positive coefficients (Stodola's condition), so "
+             "those roots are positive";
+      if (interlaced_)
+        r += std::string("; V(r) U'(r) < 0 at each root r of U and V'(t) U(t) > 0 at each root t of V (the same form on the "
+                         "diagonal), so each changes sign between consecutive roots of the other") +
+             (shifted_ ? ", and at the first root t1 of V, V'(t1) < 0 < V(0) = a1, so U(t1) < 0 < U(0) = a0" : "");
+      clauses.push_back(r);
+    }
+    std::string out;
+    for (const std::string& c : clauses) out += (out.empty() ? "" : "; ") + c;
+    return out + "; so the conclusion holds for every stable " + stable_name_ +
+           ", not only in the box (at every value of the parameters that those steps allow), whatever the other hypotheses";
   }
 };
 

@@ -20,9 +20,29 @@
 // every real x and for every stable P, not only in the box, whatever the other hypotheses
 // say. An inequation L != R is certified the same way with c != 0 of either sign (the gap is
 // then nowhere zero), and one of polynomials in s coefficient by coefficient, with x = s (the
-// polynomial R - L has no real root, so it is not the zero polynomial). Every step is an identity of polynomials over Q that is checked exactly; the two
+// polynomial R - L has no real root, so it is not the zero polynomial).
+//
+// Three more kinds of conjunct rest on the same matrices. A gap that is identically c a_k
+// (c > 0, a_k a coefficient of P) is positive since a stable P with a_d > 0 has every
+// coefficient positive (Stodola's condition). A gap that is identically
+// c (e(x)^T B0 e(x) + x e(x)^T B e(x)), B0 the Bezout matrix of x V and U, is the rate
+// v'u - vu' of P(j omega) = u + j v at omega^2 = x (the Bezout form of v and u in omega,
+// split into its even and odd part): where x >= 0 on the box and B0 too is positive
+// definite by Hurwitz determinants, it is positive. And the root predicates of U and V:
+// a nonreal root z of U or V would make v(z)^H B v(z) = B(conj z, z) =
+// (V(conj z) U(z) - V(z) U(conj z)) / (conj z - z) zero, a multiple root r
+// v(r)^T B v(r) = V'(r) U(r) - V(r) U'(r) zero, against B positive definite, so
+// real_simple_roots(c U) and real_simple_roots(c V) hold (Hermite); with U(-t), V(-t) of
+// positive coefficients (Stodola) their roots are positive, so stable(c U(-s)) and
+// stable(c V(-s)); and V(r) U'(r) < 0 at U's roots, V'(t) U(t) > 0 at V's (the diagonal of
+// the form), so each changes sign between consecutive roots of the other: interlaced of
+// {c U, c' V}, and of {c U, c' s V} (at V's first root t1, V'(t1) < 0 < V(0), so
+// U(t1) < 0 < U(0)).
+//
+// Every step is an identity of polynomials over Q that is checked exactly; the two
 // criteria are the classical theorems on which the Lienard-Chipart encoding of stable()
-// rests too. (tools/probe_bezoutian.py found the identities for the catalogue's phase rate.)
+// rests too, and the root steps are the two-line arguments above, whose text the verdict
+// carries. (tools/probe_bezoutian.py found the identities for the catalogue's phase rate.)
 #pragma once
 
 #include <cstddef>
@@ -42,6 +62,7 @@ inline constexpr const char* kHermiteCertificate = "Hermite certificate";
 
 struct HermiteCertificate {
   std::size_t gaps = 0;         // comparisons certified
+  std::size_t predicates = 0;   // root predicates certified (real_simple_roots, stable, interlaced)
   std::size_t inequations = 0;  // of them, L != R (scalars, or polynomials in s)
   std::size_t order = 0;        // the size of the largest Bezout matrix
   // "the gap of its comparison W(x) > 0, expanded exactly over Q, is identically

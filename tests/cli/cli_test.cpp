@@ -1045,7 +1045,9 @@ TEST_CASE("every part of the committed proofs report proved by a certificate is 
     CHECK(expected.empty());
   }
   CHECK(certified["positivity certificate"] >= 6);  // nik23.kuznetsov-nikolaev at n = 5 ... 10 (n = 3, 4: z3 first)
-  CHECK(certified["Hermite certificate"] >= 2);     // nik23.hb-phase.monotone.fixed-degree at n = 7, 8
+  // nik23.hb-phase.monotone.fixed-degree at n = 7, 8; nik23.thm3_3.hb.necessary.fixed-degree at
+  // n = 6, 7; nik23.thm3_3.phase.fixed-degree and nik23.hb-phase.range.corrected.fixed-degree at n = 6 ... 8.
+  CHECK(certified["Hermite certificate"] >= 10);
 }
 
 TEST_CASE("every proof that QEPCAD B gave alone reruns in plain qepcad", "[cli][prove][qepcad]") {

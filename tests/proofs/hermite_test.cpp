@@ -223,3 +223,85 @@ TEST_CASE("an inequation is certified by a nonzero multiple of the form, of poly
   CHECK_FALSE(at8("\"N == 0\"", &why));
   CHECK_THAT(why, Catch::StartsWith("a comparison of polynomials") || Catch::StartsWith("an equation"));
 }
+
+TEST_CASE("Hermite-Biehler's necessity is certified: the roots of U and V, the coefficients, the rate in omega", "[proofs][hermite]") {
+  struct Form {
+    const char* file;
+    const char* id;
+    std::size_t degrees, gaps, predicates;
+  };
+  // n = 2 ... 7 or 8: every conjunct certified at every degree, U(0) > 0 (and V(0) > 0) by
+  // the coefficients, M(x) > 0 by the rate, the rest by the roots.
+  for (const Form& c : {Form{"nik23_thm3_3_hb_necessary_fixed_degree.toml", "nik23.thm3_3.hb.necessary.fixed-degree", 6, 1, 5},
+                        Form{"nik23_thm3_3_phase_fixed_degree.toml", "nik23.thm3_3.phase.fixed-degree", 7, 2, 4},
+                        Form{"nik23_hb_phase_range_corrected_fixed_degree.toml", "nik23.hb-phase.range.corrected.fixed-degree", 7, 3, 4}}) {
+    const proofs::FileClaim f = proofs::load_claim_text(catalogue_text(c.file, c.id), "t.toml");
+    REQUIRE(f.instances.size() == c.degrees);
+    for (const auto& inst : f.instances) {
+      std::string why;
+      const auto h = proofs::hermite_certificate(inst.parts.front(), &why);
+      INFO(c.id << " " << inst.label << ": " << why);
+      REQUIRE(h);
+      CHECK(h->gaps == c.gaps);
+      CHECK(h->predicates == c.predicates);
+      CHECK_THAT(h->text, Catch::Contains("so every root of U and of V is real and simple (Hermite)") &&
+                              Catch::Contains("Stodola's condition") && Catch::EndsWith("whatever the other hypotheses"));
+      if (c.predicates == 5) CHECK_THAT(h->text, Catch::Contains("U(t1) < 0 < U(0) = a0"));
+      if (c.gaps == 2) CHECK_THAT(h->text, Catch::Contains("B0 the ") && Catch::Contains("Bezout matrix of x V and U"));
+    }
+  }
+  // n = 8 of the phase form: B0 (of x V and U) has the even Hurwitz determinants, B the odd ones.
+  const std::string phase = catalogue_text("nik23_thm3_3_phase_fixed_degree.toml", "nik23.thm3_3.phase.fixed-degree");
+  {
+    const proofs::FileClaim f = proofs::load_claim_text(phase, "t.toml");
+    const auto h = proofs::hermite_certificate(f.instances.back().parts.front());
+    REQUIRE(h);
+    CHECK(h->order == 4);
+    CHECK_THAT(h->text, Catch::Contains("B0's trailing principal minors Delta(2), Delta(4), Delta(6), Delta(8) and B's trailing "
+                                        "principal minors Delta(1), Delta(3), Delta(5), Delta(7) of P"));
+  }
+  // Teeth, at n = 6: each mutant conjunct is refused with its reason (most of them are false).
+  // Without the [scaling] block, which mutants that change the weights would fail at load.
+  const std::string unscaled =
+      edited(edited(phase, "weights = { \"a[k]\" = \"n - k\", x = 2 }\nfix = \"a[n - 1]\"\n", ""), "[scaling]\n", "");
+  const std::string conclusion =
+      "conclusion = [\"U(0) > 0\", \"real_simple_roots(U)\", \"stable(U(-s))\", \"real_simple_roots(V)\", \"stable(V(-s))\", \"M(x) > 0\"]";
+  REQUIRE(phase.find(conclusion) != std::string::npos);
+  auto at6 = [&](const std::string& edit, const std::string& by, std::string* why) {
+    const proofs::FileClaim g = proofs::load_claim_text(edited(unscaled, edit, by), "t.toml");
+    for (const auto& inst : g.instances)
+      if (inst.families.front().second == 6) return proofs::hermite_certificate(inst.parts.front(), why);
+    FAIL("no n = 6");
+    return std::optional<proofs::HermiteCertificate>{};
+  };
+  std::string why;
+  // Nonzero multiples and both orders of interlaced are the same statements.
+  for (const char* ok : {"\"real_simple_roots(-2*U)\"", "\"stable(3*V(-s))\"", "\"interlaced(U, V)\"", "\"interlaced(s*V, U)\"",
+                         "\"interlaced(V, -U)\"", "\"2*M(x) > 0\"", "\"V(0) > 0\"", "\"M(x) != 0\""}) {
+    INFO(ok);
+    const auto h = at6(conclusion, std::string("conclusion = ") + ok, &why);
+    INFO(why);
+    CHECK(h);
+  }
+  for (const char* bad : {"\"real_simple_roots(U + 1)\"", "\"real_simple_roots(U*V)\"", "\"stable(U)\"", "\"stable(U(-s) + 1)\"",
+                          "\"interlaced(V, s*U)\"", "\"interlaced(U, s*s*V)\"", "\"rhp_roots(U) == 0\""}) {
+    INFO(bad);
+    CHECK_FALSE(at6(conclusion, std::string("conclusion = ") + bad, &why));
+    CHECK_THAT(why, Catch::Contains("root predicate") || Catch::Contains("an equation"));
+  }
+  for (const char* bad : {"\"U(0) > 1\"", "\"U(1) > 0\"", "\"M(x) - x > 0\""}) {
+    INFO(bad);
+    CHECK_FALSE(at6(conclusion, std::string("conclusion = ") + bad, &why));
+    CHECK_THAT(why, Catch::Contains("is no positive multiple of Hermite's form"));
+  }
+  // The rate with 1 for its 2: U V + x W is no multiple of it.
+  CHECK_FALSE(at6("M = \"U*V + 2*s*(diff(V)*U - V*diff(U))\"", "M = \"U*V + s*(diff(V)*U - V*diff(U))\"", &why));
+  CHECK_THAT(why, Catch::Contains("M(x) > 0") && Catch::Contains("is no positive multiple of Hermite's form"));
+  // The rate needs x >= 0: over a box that lets x be negative it is refused.
+  const proofs::FileClaim g =
+      proofs::load_claim_text(edited(edited(unscaled, "x = [0, 65536]", "x = [-1, 65536]"), "\"x > 0\"", "\"x > -1\""), "t.toml");
+  CHECK_FALSE(proofs::hermite_certificate(g.instances.back().parts.front(), &why));
+  CHECK_THAT(why, Catch::Contains("M(x) > 0"));
+  // Without stable(P), or with another polynomial stable, the roots are not U's.
+  CHECK_FALSE(at6("hypotheses = [\"stable(P)\", \"x > 0\"]", "hypotheses = [\"stable(P + 1)\", \"x > 0\"]", &why));
+}
