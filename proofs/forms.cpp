@@ -4,6 +4,7 @@
 
 #include "geom/error.hpp"
 #include "proofs/claim_file.hpp"
+#include "proofs/hermite.hpp"
 
 namespace stabgeom::proofs {
 namespace {
@@ -15,24 +16,31 @@ std::string joined(const std::vector<std::string>& v) {
 }
 
 // A form's proof of its claim at one degree: every part of the form at that degree proved
-// by the store.
+// by the store, or by a certificate that needs no solver (redone here, as every run does).
 struct FormProof {
   long n = 0;
   std::string via, backend;
   double seconds = 0;
   Strength strength = Strength::proved;  // argued: through an every-n form (Form::every_n_from)
+  std::size_t certified = 0;             // parts proved by a certificate, not by the store
 };
 
 // Whether the store proves every part of the instance (under a [symmetry], some of them by a stored
-// proof of their image), with the first proof's back-end and the seconds of all.
+// proof of their image), or a certificate does (hermite.hpp: solver_free_certificate), with the
+// first proof's back-end and the seconds of all.
 bool all_proved(const FileClaim::Instance& inst, const ProofStore& store, FormProof& p) {
   std::vector<bool> proved;
   for (const auto& part : inst.parts) {
     const ProofStore::Found found = store.lookup(part);
     proved.push_back(found.status == ProofStore::Found::Status::proved);
-    if (!proved.back()) continue;
-    if (p.backend.empty()) p.backend = found.proof->backend;
-    p.seconds += found.proof->seconds;
+    if (proved.back()) {
+      if (p.backend.empty()) p.backend = found.proof->backend;
+      p.seconds += found.proof->seconds;
+    } else if (const std::optional<SolverFreeCertificate> c = solver_free_certificate(part)) {
+      proved.back() = true;
+      ++p.certified;
+      if (p.backend.empty()) p.backend = c->backend;
+    }
   }
   bool all = !inst.parts.empty();
   for (std::size_t j = 0; j < proved.size(); ++j) {
@@ -183,7 +191,7 @@ Verdict with_uses(const FileClaim& f, Verdict v, const std::function<const Verdi
     } else if (store) {
       FormProof ignored;
       u.proved = proves_all(used_claim(f, id), *store, ignored);
-      u.by = store->shown();
+      u.by = store->shown() + (ignored.certified > 0 ? " and the certificates that need no solver" : "");
     }
     said += (said.empty() ? "" : ", ") + id + " (" + use_status(u) + ")";
     v.uses.push_back(std::move(u));

@@ -1,6 +1,7 @@
 // One verdict per claim and degree: the strongest evidence there is. A claim's own verdict
 // (its parts', or its sampled degrees) is merged with what its fixed-degree forms
-// (Claim::forms) have proved, by the proof store, at each degree: a proof there beats
+// (Claim::forms) have proved, by the proof store or by a certificate that needs no solver
+// (hermite.hpp: solver_free_certificate, redone here), at each degree: a proof there beats
 // exact instances and an argument in words; a refutation stands. The claim's strength is
 // then the weakest over the degrees it covers, and its reason says which degrees are
 // proved through which form.
@@ -19,8 +20,8 @@ namespace stabgeom::proofs {
 // Unchanged for a claim without forms.
 Verdict with_forms(const Claim& claim, Verdict own, const ProofStore& store);
 
-// Whether the store proves every part of every claim that `f` uses (FileClaim::uses), and of
-// every claim those use. True for a claim without uses.
+// Whether the store (or a certificate that needs no solver) proves every part of every claim
+// that `f` uses (FileClaim::uses), and of every claim those use. True for a claim without uses.
 bool uses_proved(const FileClaim& f, const ProofStore& store);
 
 // The verdict of a claim with uses = [...], with Verdict::uses set and its reason extended:

@@ -10,6 +10,7 @@
 #include "proofs/claim_file.hpp"
 #include "proofs/digest.hpp"
 #include "proofs/forms.hpp"
+#include "proofs/hermite.hpp"
 #include "proofs/proof_store.hpp"
 #include "proofs/search.hpp"
 #include "proofs/verdict_json.hpp"
@@ -50,6 +51,17 @@ std::vector<Json> jsons(const run::Result& r) {
   std::vector<Json> out;
   for (const auto& v : r.verdicts) out.push_back(proofs::to_json(*v.claim, v.verdict));
   return out;
+}
+
+
+// A claim's own verdict: exact instances at each degree lo ... hi, as the sampling gives it.
+proofs::Verdict sampled_degrees(const proofs::Claim& c, long lo, long hi) {
+  proofs::Verdict own;
+  own.id = c.id, own.verdict = proofs::Outcome::confirmed, own.strength = proofs::Strength::exact_instances;
+  own.reason = "sampled";
+  for (long n = lo; n <= hi; ++n)
+    own.degrees.push_back({n, proofs::Outcome::confirmed, proofs::Strength::exact_instances, "", 0, "", 5, ""});
+  return own;
 }
 
 }  // namespace
@@ -253,11 +265,7 @@ TEST_CASE("a store entry that is stale, malformed or missing its file is never a
 TEST_CASE("an every-n form argues the degrees that no proof covers, and only when all its lemmas are proved", "[run][store]") {
   const proofs::Claim* thm = proofs::find_claim("nik23.thm3_1");
   REQUIRE(thm);
-  proofs::Verdict own;
-  own.id = thm->id, own.verdict = proofs::Outcome::confirmed, own.strength = proofs::Strength::exact_instances;
-  own.reason = "sampled";
-  for (long n = 3; n <= 10; ++n)
-    own.degrees.push_back({n, proofs::Outcome::confirmed, proofs::Strength::exact_instances, "", 0, "", 5, ""});
+  proofs::Verdict own = sampled_degrees(*thm, 3, 10);
   own.degrees[4].verdict = proofs::Outcome::refuted;  // n = 7: a refutation stands
   own.degrees[5].strength = proofs::Strength::argued;  // n = 8: the claim's own argument stands
   const auto committed = proofs::ProofStore::load(STABGEOM_PROOFS, "reports/generated/proofs", "test");
@@ -330,4 +338,43 @@ TEST_CASE("an every-n form argues the degrees that no proof covers, and only whe
   CHECK(by_run.verdict == proofs::Outcome::confirmed);
   CHECK(by_run.reason.find("nik23.hb-phase.rate.every-n (not every part proved by this run)") != std::string::npos);
   CHECK(proofs::with_uses(*every_n->parts, mine, none, nullptr).uses[0].by.empty());
+}
+
+TEST_CASE("a form's degree that a certificate proves reads proved in the claim, with the store or without it", "[run][store]") {
+  // nik23.thm3_3.phase (n = 2 ... 9) through nik23.thm3_3.phase.fixed-degree (n = 2 ... 8): z3's
+  // stored proofs at n = 2 ... 5, the Hermite certificate at n = 6 ... 8, which nothing stores.
+  const proofs::Claim* phase = proofs::find_claim("nik23.thm3_3.phase");
+  REQUIRE(phase);
+  const proofs::Verdict own = sampled_degrees(*phase, 2, 9);
+  const auto committed = proofs::ProofStore::load(STABGEOM_PROOFS, "reports/generated/proofs", "test");
+  const proofs::Verdict v = proofs::with_forms(*phase, own, committed);
+  REQUIRE(v.degrees.size() == 8);
+  for (const auto& d : v.degrees) {
+    INFO("n = " << d.n);
+    if (d.n == 9) continue;  // argued through the every-n form, whose lemmas the store proves
+    CHECK(d.strength == proofs::Strength::proved);
+    CHECK(d.via == "nik23.thm3_3.phase.fixed-degree");
+    CHECK(d.backend == (d.n <= 5 ? std::string("z3 4.8.12") : proofs::kHermiteCertificate));
+  }
+  CHECK_THAT(v.reason, Catch::Contains("proved for n = 6 … 8 (Hermite certificate via nik23.thm3_3.phase.fixed-degree)"));
+
+  // A store without a proof: the certificate still proves every degree of the form (it needs
+  // none), and the every-n form's lemmas, which only solvers prove, argue nothing.
+  Scratch s("run_certified_forms");
+  Json store = Json::parse(slurp(std::string(STABGEOM_PROOFS) + "/store.json"));
+  store["proofs"] = Json::array();
+  spit(s / "store.json", store.dump());
+  const proofs::Verdict bare = proofs::with_forms(*phase, own, proofs::ProofStore::load(s.dir.string(), "store", "--store"));
+  REQUIRE(bare.degrees.size() == 8);
+  for (const auto& d : bare.degrees) {
+    INFO("n = " << d.n);
+    if (d.n == 9) {
+      CHECK(d.strength == proofs::Strength::exact_instances);
+      CHECK(d.via.empty());
+    } else {
+      CHECK(d.strength == proofs::Strength::proved);
+      CHECK(d.via == "nik23.thm3_3.phase.fixed-degree");
+      CHECK_THAT(d.backend, Catch::EndsWith("certificate"));
+    }
+  }
 }
