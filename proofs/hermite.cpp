@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <bit>
 #include <cctype>
+#include <map>
 #include <stdexcept>
+#include <tuple>
+#include <utility>
 
 #include "proofs/expansion.hpp"
 
@@ -16,6 +19,13 @@ constexpr std::size_t kMaxTerms = 20000;
 constexpr std::size_t kMaxWork = 50'000'000;  // products of terms in one matrix's minors: a bound on the time
 
 }  // namespace
+
+std::pair<std::vector<Poly>, std::vector<Poly>> hermite_biehler_parts(const std::vector<Poly>& a) {
+  std::pair<std::vector<Poly>, std::vector<Poly>> uv;
+  for (std::size_t k = 0; k < a.size(); ++k)
+    (k % 2 == 0 ? uv.first : uv.second).push_back((k / 2) % 2 == 0 ? a[k] : multivariate::plus({}, a[k], -1));
+  return uv;
+}
 
 std::optional<Q> multiple_of(const Poly& p, const Poly& q) {
   if (p.empty() || q.empty() || p.size() != q.size() || p.rbegin()->first != q.rbegin()->first) return std::nullopt;
@@ -91,7 +101,8 @@ std::vector<Poly> hurwitz_determinants(const std::vector<Poly>& a) {
   return leading_minors(h);
 }
 
-std::optional<std::string> definite_by_hurwitz(const Matrix& b, const std::vector<Poly>& hurwitz, std::string* why) {
+std::optional<std::string> definite_by_hurwitz(const Matrix& b, const std::vector<Poly>& hurwitz, std::string* why,
+                                               std::vector<std::size_t>* indices) {
   const std::size_t m = b.size();
   auto refuse = [&](const std::string& reason) -> std::optional<std::string> {
     if (why) *why = reason;
@@ -109,21 +120,57 @@ std::optional<std::string> definite_by_hurwitz(const Matrix& b, const std::vecto
         for (std::size_t k = 0; k < m; ++k) chain[i][k] = b[m - 1 - i][m - 1 - k];
     const std::vector<Poly> minors = leading_minors(chain);
     std::string words;
+    std::vector<std::size_t> chain_indices;
     std::size_t k = 0;
     for (; k < m; ++k) {
       std::optional<std::string> term;
       for (std::size_t j = 0; j < hurwitz.size() && !term; ++j)
-        if (const std::optional<Q> c = multiple_of(minors[k], hurwitz[j]); c && *c > 0)
+        if (const std::optional<Q> c = multiple_of(minors[k], hurwitz[j]); c && *c > 0) {
           term = (*c == 1 ? "" : to_string(*c) + " ") + "Delta(" + std::to_string(j + 1) + ")";
+          chain_indices.push_back(j + 1);
+        }
       if (!term) break;
       words += (words.empty() ? "" : ", ") + *term;
     }
-    if (k == m) return std::string(trailing ? "trailing" : "leading") + " principal minors " + words;
+    if (k == m) {
+      if (indices) *indices = chain_indices;
+      return std::string(trailing ? "trailing" : "leading") + " principal minors " + words;
+    }
     if (first.empty())
       first = "its " + std::string(trailing ? "trailing" : "leading") + " principal minor of order " + std::to_string(k + 1) +
               " is no positive multiple of a Hurwitz determinant";
   }
   return refuse(first);
+}
+
+
+std::optional<std::string> lienard_chipart_chain(std::size_t d, const Q& lead, std::string* why) {
+  auto refuse = [&](const std::string& reason) -> std::optional<std::string> {
+    if (why) *why = reason;
+    return std::nullopt;
+  };
+  if (d < 2 || lead <= 0) return refuse("no generic polynomial of degree " + std::to_string(d) + " with that leading coefficient");
+  std::vector<Poly> a;  // c0 ... c(d-1) the variables, cd = lead
+  for (std::size_t k = 0; k < d; ++k) {
+    multivariate::Monomial m(d, 0);
+    m[k] = 1;
+    a.push_back(Poly{{m, Q(1)}});
+  }
+  a.push_back(multivariate::constant(d, lead));
+  const auto [u, v] = hermite_biehler_parts(a);
+  std::vector<std::size_t> chain;
+  std::string reason;
+  const std::optional<std::string> words = definite_by_hurwitz(bezout(v, u), hurwitz_determinants(a), &reason, &chain);
+  if (!words) return refuse("the generic polynomial's Bezout matrix: " + reason);
+  std::vector<std::size_t> expected;
+  for (std::size_t j = d - 1;; j -= 2) {
+    expected.push_back(j);
+    if (j < 3) break;
+  }
+  std::sort(chain.begin(), chain.end());
+  std::sort(expected.begin(), expected.end());
+  if (chain != expected) return refuse("the generic polynomial's chain is not Delta(d - 1), Delta(d - 3), ...");
+  return words;
 }
 
 }  // namespace hermite
@@ -159,6 +206,7 @@ struct Stable {
   std::vector<Poly> u, v;    // U(x) = a0 - a2 x + ..., V(x) = a1 - a3 x + ... (ascending)
   Form hermite;              // the Bezout matrix of V and U
   Form rate;                 // the Bezout matrix of x V and U: the even part of the rate in omega
+  std::vector<bool> a_free_of;  // per parameter: whether no coefficient involves it
 };
 
 // c with f == c g coefficient by coefficient (lists of polynomials in s, ascending), c != 0.
@@ -208,6 +256,9 @@ class Certifier {
   std::string roots_;        // the root predicates certified, as written
   std::string roots_of_;     // the first one's hypothesis and B's chain
   bool positive_roots_ = false, interlaced_ = false, shifted_ = false;  // which steps the predicates take
+  std::string segments_;     // the stable(R) certified as segments, as written
+  std::string segment_of_;   // the first one's polynomials, parameter and chains
+  std::map<std::pair<std::size_t, Q>, std::optional<std::string>> generic_;  // Lienard-Chipart chains by degree and lead
 
   // The quotient as a polynomial, where its denominator is a nonzero constant.
   static std::optional<Poly> polynomial(const Quot& q) {
@@ -257,14 +308,12 @@ class Certifier {
       s.a.push_back(*c);
     }
     if (s.a.size() < 3 || !multivariate::is_constant(s.a.back()) || s.a.back().empty() || s.a.back().begin()->second <= 0) return;
-    for (std::size_t k = 0; k < s.a.size(); ++k) {
-      const Poly term = (k / 2) % 2 == 0 ? s.a[k] : multivariate::plus({}, s.a[k], -1);
-      (k % 2 == 0 ? s.u : s.v).push_back(term);
-    }
+    std::tie(s.u, s.v) = hermite::hermite_biehler_parts(s.a);
     std::vector<Poly> xv{Poly{}};
     xv.insert(xv.end(), s.v.begin(), s.v.end());
     s.hermite = form_of(hermite::bezout(s.v, s.u));
     s.rate = form_of(hermite::bezout(xv, s.u));
+    s.a_free_of = form_of({s.a}).free_of;
     stable_.push_back(std::move(s));
   }
 
@@ -456,6 +505,7 @@ class Certifier {
         ok = is(args[0], s.u) || is(args[0], s.v);
       } else if (call.builtin == B::stable) {
         ok = positive = is(args[0], reflected(s.u)) || is(args[0], reflected(s.v));
+        if (!ok && segment(args[0], what, seen)) return;
       } else {
         const auto& f = args[0];
         const auto& g = args[1];
@@ -489,6 +539,73 @@ class Certifier {
                                      : seen};
   }
 
+  // stable(R) with R a nonzero multiple of t P + (1 - t) Q, for stable hypotheses P and Q of
+  // one degree and one constant leading coefficient, t a parameter in [0, 1] on the box that
+  // neither involves, and R's Bezout matrix identically t B_P + (1 - t) B_Q (a difference
+  // P - Q that moves a0 and a1 only): then B_R is positive definite, its chain of minors is
+  // (identically, for the generic polynomial of that degree) Delta(d - 1), Delta(d - 3), ...
+  // of R, and R's coefficients are convex combinations of positive ones, so R is stable
+  // (Lienard-Chipart's criterion).
+  bool segment(const std::vector<Poly>& r, const std::string& what, std::string& seen) {
+    const std::size_t vars = parameters_.size();
+    for (Stable& p : stable_)
+      for (Stable& q : stable_) {
+        if (&p == &q || p.a.size() != q.a.size() || p.a.back() != q.a.back()) continue;
+        for (std::size_t i = 0; i < vars; ++i) {
+          const Parameter& t = parameters_[i];
+          if (!p.a_free_of[i] || !q.a_free_of[i] || t.lo < 0 || t.hi > 1 || t.lo == t.hi) continue;
+          multivariate::Monomial m(vars, 0);
+          m[i] = 1;
+          const Poly tp{{m, Q(1)}}, rest = multivariate::plus(multivariate::constant(vars, 1), tp, -1);  // t, 1 - t
+          auto mix = [&](const Poly& x, const Poly& y) { return multivariate::plus(multivariate::times(tp, x), multivariate::times(rest, y), 1); };
+          std::vector<Poly> expected;
+          for (std::size_t k = 0; k < p.a.size(); ++k) expected.push_back(mix(p.a[k], q.a[k]));
+          if (!list_multiple(r, expected)) continue;
+          const auto [u, v] = hermite::hermite_biehler_parts(expected);
+          const Matrix b = hermite::bezout(v, u);
+          bool affine = b.size() == p.hermite.b.size() && b.size() == q.hermite.b.size();
+          for (std::size_t x = 0; affine && x < b.size(); ++x)
+            for (std::size_t y = 0; affine && y < b.size(); ++y) affine = b[x][y] == mix(p.hermite.b[x][y], q.hermite.b[x][y]);
+          if (!affine) {
+            seen = what + " is of t " + p.p + " + (1 - t) " + q.p + ", but its Bezout matrix is not t B_P + (1 - t) B_Q";
+            continue;
+          }
+          const std::optional<std::string>& cp = definite(p.hermite, p);
+          const std::optional<std::string>& cq = definite(q.hermite, q);
+          const std::size_t d = p.a.size() - 1;
+          const Q lead = p.a.back().begin()->second;
+          auto found = generic_.find({d, lead});
+          if (found == generic_.end()) {
+            std::string why;
+            std::optional<std::string> chain = hermite::lienard_chipart_chain(d, lead, &why);
+            found = generic_.emplace(std::make_pair(d, lead), chain ? chain : std::optional<std::string>{}).first;
+            if (!chain) seen = what + ": " + why;
+          }
+          if (!cp || !cq || !found->second) {
+            if (!cp || !cq) seen = what + " is of t " + p.p + " + (1 - t) " + q.p + ", but a Bezout matrix's " + (cp ? q : p).hermite.indefinite;
+            continue;
+          }
+          ++out_.predicates;
+          out_.order = std::max(out_.order, b.size());
+          segments_ += (segments_.empty() ? "" : ", ") + what;
+          if (segment_of_.empty()) {
+            segment_of_ = "R = t " + p.p + " + (1 - t) " + q.p + " up to a constant factor, t the parameter " + t.name +
+                          " in [0, 1] on the box, which neither involves: each coefficient of R is a convex combination of " +
+                          p.p + "'s and " + q.p + "'s, positive since they are stable (Stodola's condition), and R's Bezout matrix "
+                          "B_R of V and U is identically t B_P + (1 - t) B_Q, positive definite since B_P and B_Q are (their " + *cp +
+                          " of " + p.p + " and " + *cq + " of " + q.p + " are positive since both are stable: Hurwitz's and Sylvester's "
+                          "criteria), so B_R's principal minors are positive; and the Bezout matrix of every polynomial of degree " +
+                          std::to_string(d) + " with leading coefficient " + to_string(lead) + " has its " + *found->second +
+                          " of that polynomial, identically (checked on the generic one): exactly the determinants of "
+                          "Lienard-Chipart's criterion, so R, whose coefficients are positive, is stable";
+            if (stable_name_.empty()) stable_name_ = p.p + " and " + q.p;
+          }
+          return true;
+        }
+      }
+    return false;
+  }
+
   std::string text() const {
     const std::size_t others = rates_ + coefficients_ + out_.predicates;
     const std::string comparisons =
@@ -515,7 +632,7 @@ class Certifier {
       clauses.push_back(count(rates_, " is identically c (e(x)^T B0 e(x) + x e(x)^T B e(x)) (" + first_rate_ +
                                           "), so B0 and B are positive definite (Sylvester's criterion) and the gap is positive "
                                           "at every x >= 0"));
-    if (out_.predicates > 0) {
+    if (!roots_.empty()) {
       std::string r = "the root predicates " + roots_ + " are of nonzero multiples of U and V (U(-s), V(-s)" +
                       std::string(shifted_ ? ", s V" : "") + ") of " + roots_of_ +
                       ": a nonreal root z of U or of V would make v(z)^H B v(z) = (V(conj z) U(z) - V(z) U(conj z)) / (conj z - z) "
@@ -530,6 +647,7 @@ class Certifier {
              (shifted_ ? ", and at the first root t1 of V, V'(t1) < 0 < V(0) = a1, so U(t1) < 0 < U(0) = a0" : "");
       clauses.push_back(r);
     }
+    if (!segments_.empty()) clauses.push_back("the segment predicates " + segments_ + " are of " + segment_of_);
     std::string out;
     for (const std::string& c : clauses) out += (out.empty() ? "" : "; ") + c;
     return out + "; so the conclusion holds for every stable " + stable_name_ +

@@ -39,6 +39,14 @@
 // {c U, c' V}, and of {c U, c' s V} (at V's first root t1, V'(t1) < 0 < V(0), so
 // U(t1) < 0 < U(0)).
 //
+// And a segment: stable(R) with R (up to a constant factor) t P + (1 - t) Q for stable
+// hypotheses P, Q of one degree d and leading coefficient, t in [0, 1] on the box and in
+// neither, where R's Bezout matrix is identically t B_P + (1 - t) B_Q (a difference P - Q in
+// a0 and a1 only): B_R is then positive definite (B_P and B_Q are), so its principal minors
+// are positive, and they are, identically for the generic polynomial of degree d, the
+// determinants Delta(d - 1), Delta(d - 3), ... of Lienard-Chipart's criterion; R's
+// coefficients are convex combinations of positive ones (Stodola), so R is stable.
+//
 // Every step is an identity of polynomials over Q that is checked exactly; the two
 // criteria are the classical theorems on which the Lienard-Chipart encoding of stable()
 // rests too, and the root steps are the two-line arguments above, whose text the verdict
@@ -48,6 +56,7 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "proofs/claim_file.hpp"
@@ -62,7 +71,7 @@ inline constexpr const char* kHermiteCertificate = "Hermite certificate";
 
 struct HermiteCertificate {
   std::size_t gaps = 0;         // comparisons certified
-  std::size_t predicates = 0;   // root predicates certified (real_simple_roots, stable, interlaced)
+  std::size_t predicates = 0;   // predicates certified (real_simple_roots, stable, interlaced; segments)
   std::size_t inequations = 0;  // of them, L != R (scalars, or polynomials in s)
   std::size_t order = 0;        // the size of the largest Bezout matrix
   // "the gap of its comparison W(x) > 0, expanded exactly over Q, is identically
@@ -95,6 +104,10 @@ using Matrix = std::vector<std::vector<Poly>>;
 // The c with p == c q identically (nonzero), or nullopt.
 std::optional<Q> multiple_of(const Poly& p, const Poly& q);
 
+// U and V of P = a0 + a1 s + ... (ascending): P(j omega) = U(omega^2) + j omega V(omega^2),
+// U = a0 - a2 x + a4 x^2 - ..., V = a1 - a3 x + ....
+std::pair<std::vector<Poly>, std::vector<Poly>> hermite_biehler_parts(const std::vector<Poly>& a);
+
 // The Bezout matrix of f and g (ascending coefficients, polynomials in the parameters):
 // (f(x) g(y) - f(y) g(x)) / (x - y) = sum B[i][k] x^i y^k, of size max(deg f, deg g).
 Matrix bezout(const std::vector<Poly>& f, const std::vector<Poly>& g);
@@ -112,7 +125,16 @@ std::vector<Poly> hurwitz_determinants(const std::vector<Poly>& a);
 // `hurwitz` (Delta(1) first) is positive: its trailing principal minors, or else its leading
 // ones, each identically c Delta(j) for a rational c > 0. The chain in words ("trailing
 // principal minors Delta(7), Delta(5), Delta(3), Delta(1)"), or nullopt with `why`.
-std::optional<std::string> definite_by_hurwitz(const Matrix& b, const std::vector<Poly>& hurwitz, std::string* why = nullptr);
+// `indices`, where given, receives the j of each Delta(j) in the chain, in order.
+std::optional<std::string> definite_by_hurwitz(const Matrix& b, const std::vector<Poly>& hurwitz, std::string* why = nullptr,
+                                               std::vector<std::size_t>* indices = nullptr);
+
+// For the generic polynomial c0 + c1 s + ... + c(d-1) s^(d-1) + lead s^d (its coefficients
+// variables): the chain of its Bezout matrix's minors (definite_by_hurwitz) where it is,
+// identically, positive multiples of exactly Delta(d - 1), Delta(d - 3), ... (the determinants
+// of Lienard-Chipart's criterion), or nullopt with `why`. An identity of the generic
+// polynomial holds for every polynomial of that degree and leading coefficient.
+std::optional<std::string> lienard_chipart_chain(std::size_t d, const Q& lead, std::string* why = nullptr);
 
 }  // namespace hermite
 }  // namespace stabgeom::proofs

@@ -146,7 +146,9 @@ std::string degree_summary(const Verdict& v) {
     std::size_t j = i;
     auto same = [&](const DegreeVerdict& a, const DegreeVerdict& b) {
       const bool proof = a.strength == Strength::proved;
-      return a.verdict == b.verdict && a.strength == b.strength && (!proof || (a.backend == b.backend && a.via == b.via)) &&
+      // One run of degrees says one "via": an argued degree of the claim's own is not one
+      // argued through an every-n form.
+      return a.verdict == b.verdict && a.strength == b.strength && (!proof || a.backend == b.backend) && a.via == b.via &&
              b.n == a.n + 1;
     };
     while (j + 1 < d.size() && same(d[j], d[j + 1])) ++j;

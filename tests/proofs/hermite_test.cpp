@@ -305,3 +305,47 @@ TEST_CASE("Hermite-Biehler's necessity is certified: the roots of U and V, the c
   // Without stable(P), or with another polynomial stable, the roots are not U's.
   CHECK_FALSE(at6("hypotheses = [\"stable(P)\", \"x > 0\"]", "hypotheses = [\"stable(P + 1)\", \"x > 0\"]", &why));
 }
+
+TEST_CASE("a segment between two stable polynomials that differ in a0 and a1 is certified stable", "[proofs][hermite]") {
+  // The generic polynomial's chain is Lienard-Chipart's Delta(d - 1), Delta(d - 3), ...
+  std::string why;
+  CHECK(hermite::lienard_chipart_chain(8, Q(1), &why) == "trailing principal minors Delta(1), Delta(3), Delta(5), Delta(7)");
+  CHECK(hermite::lienard_chipart_chain(7, Q(1), &why) == "trailing principal minors Delta(2), Delta(4), Delta(6)");
+  for (std::size_t d = 2; d <= 8; ++d) CHECK(hermite::lienard_chipart_chain(d, Q(3), &why));
+  CHECK_FALSE(hermite::lienard_chipart_chain(4, Q(-1), &why));
+  CHECK_FALSE(hermite::lienard_chipart_chain(1, Q(1), &why));
+
+  // Theorem 3.1's fixed-degree form, n = 3 ... 8.
+  const std::string text = catalogue_text("nik23_thm3_1_fixed_degree.toml", "nik23.thm3_1.fixed-degree");
+  const proofs::FileClaim f = proofs::load_claim_text(text, "t.toml");
+  REQUIRE(f.instances.size() == 6);
+  for (const auto& inst : f.instances) {
+    const auto h = proofs::hermite_certificate(inst.parts.front(), &why);
+    INFO(inst.label << ": " << why);
+    REQUIRE(h);
+    CHECK(h->gaps == 0);
+    CHECK(h->predicates == 1);
+    CHECK_THAT(h->text, Catch::StartsWith("the segment predicates stable(t*P + (1 - t)*Q) are of R = t P + (1 - t) Q") &&
+                            Catch::Contains("identically t B_P + (1 - t) B_Q") && Catch::Contains("Lienard-Chipart's criterion") &&
+                            !Catch::Contains("root predicates"));
+  }
+  // Teeth, at n = 6, without the [scaling] block (mutants that change the weights fail at load).
+  const std::string unscaled = edited(
+      edited(text, "weights = { \"a[k]\" = \"n - k\", x0 = \"n\", x1 = \"n - 1\", y0 = \"n\", y1 = \"n - 1\" }\nfix = \"a[n - 1]\"\n", ""),
+      "[scaling]\n", "");
+  auto at6 = [&](const std::string& edit, const std::string& by) {
+    const proofs::FileClaim g = proofs::load_claim_text(edited(unscaled, edit, by), "t.toml");
+    for (const auto& inst : g.instances)
+      if (inst.families.front().second == 6) return proofs::hermite_certificate(inst.parts.front(), &why);
+    FAIL("no n = 6");
+    return std::optional<proofs::HermiteCertificate>{};
+  };
+  CHECK(at6("conclusion = \"stable(t*P + (1 - t)*Q)\"", "conclusion = \"stable((1 - t)*Q + t*P)\""));
+  CHECK(at6("conclusion = \"stable(t*P + (1 - t)*Q)\"", "conclusion = \"stable(2*(t*P + (1 - t)*Q))\""));
+  // Beyond the segment (t up to 2), another polynomial, one hypothesis, a difference in a2: refused.
+  CHECK_FALSE(at6("t = { range = [0, 1], linear = true }", "t = { range = [0, 2], linear = true }"));
+  CHECK_FALSE(at6("conclusion = \"stable(t*P + (1 - t)*Q)\"", "conclusion = \"stable(t*P + (1 - t)*Q + s)\""));
+  CHECK_FALSE(at6("hypotheses = [\"stable(P)\", \"stable(Q)\"]", "hypotheses = [\"stable(P)\"]"));
+  CHECK_FALSE(at6("Q = \"A + y1*s + y0\"", "Q = \"A + y1*s + y0 + s^2/2\""));
+  CHECK_THAT(why, Catch::Contains("its Bezout matrix is not t B_P + (1 - t) B_Q"));
+}

@@ -267,23 +267,24 @@ TEST_CASE("an every-n form argues the degrees that no proof covers, and only whe
   REQUIRE(thm);
   proofs::Verdict own = sampled_degrees(*thm, 3, 10);
   own.degrees[4].verdict = proofs::Outcome::refuted;  // n = 7: a refutation stands
-  own.degrees[5].strength = proofs::Strength::argued;  // n = 8: the claim's own argument stands
+  own.degrees[6].strength = proofs::Strength::argued;  // n = 9: the claim's own argument stands
   const auto committed = proofs::ProofStore::load(STABGEOM_PROOFS, "reports/generated/proofs", "test");
   const proofs::Verdict v = proofs::with_forms(*thm, own, committed);
   REQUIRE(v.degrees.size() == 8);
   for (const auto& d : v.degrees) {
     INFO("n = " << d.n);
-    if (d.n <= 5) {  // the fixed-degree form's proofs beat the every-n form's argument
+    if (d.n == 7) {
+      CHECK(d.verdict == proofs::Outcome::refuted);
+    } else if (d.n <= 8) {  // the fixed-degree form's proofs (z3's, the Hermite certificate's) beat any argument
       CHECK(d.strength == proofs::Strength::proved);
       CHECK(d.via == "nik23.thm3_1.fixed-degree");
-    } else if (d.n == 7) {
-      CHECK(d.verdict == proofs::Outcome::refuted);
     } else {
       CHECK(d.strength == proofs::Strength::argued);
-      CHECK(d.via == (d.n == 8 ? "" : "nik23.thm3_1.every-n"));
+      CHECK(d.via == (d.n == 9 ? "" : "nik23.thm3_1.every-n"));
     }
   }
-  CHECK(v.reason.find("argued for n = 6 (via nik23.thm3_1.every-n)") != std::string::npos);
+  INFO(v.reason);
+  CHECK(v.reason.find("argued for n = 10 (via nik23.thm3_1.every-n)") != std::string::npos);
   CHECK(v.reason.find("every lemma of that form, and of the claims it uses, proved") != std::string::npos);
 
   // The same store without the proof of one lemma that the every-n form uses (conjunct 5 of
@@ -304,7 +305,7 @@ TEST_CASE("an every-n form argues the degrees that no proof covers, and only whe
   for (const auto& d : without.degrees) {
     INFO("n = " << d.n);
     CHECK(d.via != "nik23.thm3_1.every-n");
-    if (d.n == 6 || d.n >= 9) CHECK(d.strength == proofs::Strength::exact_instances);
+    if (d.n == 10) CHECK(d.strength == proofs::Strength::exact_instances);
   }
 
   // The claim that cites the lemmas says whether they are proved, by the run or by the store,
