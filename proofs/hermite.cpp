@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <bit>
 #include <cctype>
-#include <map>
 #include <stdexcept>
 #include <tuple>
 #include <utility>
@@ -162,13 +161,9 @@ std::optional<std::string> lienard_chipart_chain(std::size_t d, const Q& lead, s
   std::string reason;
   const std::optional<std::string> words = definite_by_hurwitz(bezout(v, u), hurwitz_determinants(a), &reason, &chain);
   if (!words) return refuse("the generic polynomial's Bezout matrix: " + reason);
-  std::vector<std::size_t> expected;
-  for (std::size_t j = d - 1;; j -= 2) {
-    expected.push_back(j);
-    if (j < 3) break;
-  }
+  std::vector<std::size_t> expected;  // ascending: ..., Delta(d - 3), Delta(d - 1)
+  for (std::size_t j = 2 - (d - 1) % 2; j < d; j += 2) expected.push_back(j);
   std::sort(chain.begin(), chain.end());
-  std::sort(expected.begin(), expected.end());
   if (chain != expected) return refuse("the generic polynomial's chain is not Delta(d - 1), Delta(d - 3), ...");
   return words;
 }
@@ -204,6 +199,7 @@ struct Stable {
   std::string p;             // its polynomial as written: "P", or "(P + s)"
   std::vector<Poly> a;       // its coefficients a0 ... ad in the parameters
   std::vector<Poly> u, v;    // U(x) = a0 - a2 x + ..., V(x) = a1 - a3 x + ... (ascending)
+  std::vector<Poly> xv;      // x V(x)
   Form hermite;              // the Bezout matrix of V and U
   Form rate;                 // the Bezout matrix of x V and U: the even part of the rate in omega
   std::vector<bool> a_free_of;  // per parameter: whether no coefficient involves it
@@ -258,7 +254,6 @@ class Certifier {
   bool positive_roots_ = false, interlaced_ = false, shifted_ = false;  // which steps the predicates take
   std::string segments_;     // the stable(R) certified as segments, as written
   std::string segment_of_;   // the first one's polynomials, parameter and chains
-  std::map<std::pair<std::size_t, Q>, std::optional<std::string>> generic_;  // Lienard-Chipart chains by degree and lead
 
   // The quotient as a polynomial, where its denominator is a nonzero constant.
   static std::optional<Poly> polynomial(const Quot& q) {
@@ -309,10 +304,10 @@ class Certifier {
     }
     if (s.a.size() < 3 || !multivariate::is_constant(s.a.back()) || s.a.back().empty() || s.a.back().begin()->second <= 0) return;
     std::tie(s.u, s.v) = hermite::hermite_biehler_parts(s.a);
-    std::vector<Poly> xv{Poly{}};
-    xv.insert(xv.end(), s.v.begin(), s.v.end());
+    s.xv.push_back(Poly{});
+    s.xv.insert(s.xv.end(), s.v.begin(), s.v.end());
     s.hermite = form_of(hermite::bezout(s.v, s.u));
-    s.rate = form_of(hermite::bezout(xv, s.u));
+    s.rate = form_of(hermite::bezout(s.xv, s.u));
     s.a_free_of = form_of({s.a}).free_of;
     stable_.push_back(std::move(s));
   }
@@ -498,8 +493,6 @@ class Certifier {
         for (std::size_t k = 1; k < f.size(); k += 2) f[k] = multivariate::plus({}, f[k], -1);
         return f;
       };
-      std::vector<Poly> sv{Poly{}};
-      sv.insert(sv.end(), s.v.begin(), s.v.end());
       bool ok = false, positive = false, interlaced = false, shifted = false;
       if (call.builtin == B::real_simple_roots) {
         ok = is(args[0], s.u) || is(args[0], s.v);
@@ -511,7 +504,7 @@ class Certifier {
         const auto& g = args[1];
         interlaced = true;
         if ((is(f, s.u) && is(g, s.v)) || (is(f, s.v) && is(g, s.u))) ok = true;
-        else if ((is(f, s.u) && is(g, sv)) || (is(f, sv) && is(g, s.u))) ok = positive = shifted = true;
+        else if ((is(f, s.u) && is(g, s.xv)) || (is(f, s.xv) && is(g, s.u))) ok = positive = shifted = true;
       }
       if (!ok) continue;
       const std::optional<std::string>& chain = definite(s.hermite, s);
@@ -572,17 +565,16 @@ class Certifier {
           }
           const std::optional<std::string>& cp = definite(p.hermite, p);
           const std::optional<std::string>& cq = definite(q.hermite, q);
+          if (!cp || !cq) {
+            seen = what + " is of t " + p.p + " + (1 - t) " + q.p + ", but a Bezout matrix's " + (cp ? q : p).hermite.indefinite;
+            continue;
+          }
           const std::size_t d = p.a.size() - 1;
           const Q lead = p.a.back().begin()->second;
-          auto found = generic_.find({d, lead});
-          if (found == generic_.end()) {
-            std::string why;
-            std::optional<std::string> chain = hermite::lienard_chipart_chain(d, lead, &why);
-            found = generic_.emplace(std::make_pair(d, lead), chain ? chain : std::optional<std::string>{}).first;
-            if (!chain) seen = what + ": " + why;
-          }
-          if (!cp || !cq || !found->second) {
-            if (!cp || !cq) seen = what + " is of t " + p.p + " + (1 - t) " + q.p + ", but a Bezout matrix's " + (cp ? q : p).hermite.indefinite;
+          std::string why;
+          const std::optional<std::string> generic = hermite::lienard_chipart_chain(d, lead, &why);
+          if (!generic) {
+            seen = what + ": " + why;
             continue;
           }
           ++out_.predicates;
@@ -595,7 +587,7 @@ class Certifier {
                           "B_R of V and U is identically t B_P + (1 - t) B_Q, positive definite since B_P and B_Q are (their " + *cp +
                           " of " + p.p + " and " + *cq + " of " + q.p + " are positive since both are stable: Hurwitz's and Sylvester's "
                           "criteria), so B_R's principal minors are positive; and the Bezout matrix of every polynomial of degree " +
-                          std::to_string(d) + " with leading coefficient " + to_string(lead) + " has its " + *found->second +
+                          std::to_string(d) + " with leading coefficient " + to_string(lead) + " has its " + *generic +
                           " of that polynomial, identically (checked on the generic one): exactly the determinants of "
                           "Lienard-Chipart's criterion, so R, whose coefficients are positive, is stable";
             if (stable_name_.empty()) stable_name_ = p.p + " and " + q.p;
