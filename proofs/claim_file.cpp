@@ -250,6 +250,9 @@ struct Model {
   std::size_t plot_polynomial = 0;
   std::vector<Text> hypotheses;
   Text conclusion;
+  // lemma = "..." in [claim]: an intermediate statement, proved as a part of its own
+  // (hypotheses => lemma) and then assumed (hypotheses and lemma => conclusion).
+  std::optional<Text> lemma;
   bool needs_region = false;
 };
 
@@ -461,6 +464,26 @@ void by_certificate(const FileClaim::Part& part, Verdict& v) {
   v.certificate.reset();
 }
 
+// A counterexample to a claim's lemma (lemma = "...": the part hypotheses => lemma) refutes
+// the lemma; it refutes the claim only where the claim itself fails at that point, which its
+// exact evaluation decides. Elsewhere the claim is not proved through its lemma: inconclusive.
+void by_lemma(const FileClaim::Instance& inst, const FileClaim::Part& part, Verdict& v) {
+  if (!part.lemma || v.verdict != Outcome::refuted || !v.certificate) return;
+  const Evaluation whole = inst.whole.evaluate(v.certificate->point);
+  const std::string lemma = formula::print(*part.statement.conclusion);
+  if (whole.violated()) {
+    v.reason = "the counterexample to the lemma " + lemma + " violates the claim too: " + v.reason;
+    return;
+  }
+  v.verdict = Outcome::inconclusive;
+  v.strength = Strength::none;
+  v.reason = "the lemma " + lemma + " is false at a point where the hypotheses hold, so the claim is not proved through it (the " +
+             "claim's conclusion there: " + std::string(to_string(whole.conclusion)) + ", decided exactly); the lemma's " +
+             "counterexample: " + v.reason;
+  v.certificate.reset();
+  v.found.reset();
+}
+
 }  // namespace
 
 Verdict judge_file_claim(const FileClaim& f, const std::function<Verdict(const Claim&)>& judge, const Claim*& worst) {
@@ -486,6 +509,7 @@ Verdict judge_file_parts(const FileClaim& f, const std::function<Verdict(const F
       vs.push_back(judge(part));
       if (vs.back().interrupted) break;
       by_certificate(part, vs.back());
+      by_lemma(inst, part, vs.back());
     }
     if (vs.size() == inst.parts.size()) by_symmetry(inst, vs);
     for (std::size_t i = 0; i < vs.size(); ++i) {
@@ -551,6 +575,7 @@ class ClaimFileReader {
     read_scaling();       // Step 9: [scaling], its weights resolved (checked per instance).
     read_symmetry();      //          [symmetry], its map resolved (checked per instance).
     check_split();        //          split = true: the conclusion must be a conjunction.
+    check_lemma();        //          lemma = "...": neither with an iff, a split nor a symmetry.
     build_instances();    // Step 10: an instance per degree combination, a part per direction
                           //          (or per conjunct, under a symmetry or a split), the scaling's
                           //          invariance and the symmetry checked exactly at each.
@@ -820,12 +845,16 @@ class ClaimFileReader {
     claim_node_ = &need(doc_, "claim", doc_, "a [claim] table with hypotheses and conclusion");
     const toml::table* claim = claim_node_->as_table();
     if (!claim) bad(at(*claim_node_), text_of(*claim_node_), "wrong type: not a table", "[claim]");
-    only_keys(*claim, path_, {"hypotheses", "conclusion", "split", "uses"}, "hypotheses, conclusion, split, uses");
+    only_keys(*claim, path_, {"hypotheses", "conclusion", "split", "uses", "lemma"}, "hypotheses, conclusion, split, uses, lemma");
     if (const toml::node* h = claim->get("hypotheses")) model_->hypotheses = formulas(*h);
     conclusions_ = formulas(need(*claim, "conclusion", *claim_node_, "conclusion = \"...\""));
     if (conclusions_.empty()) bad(at(*claim_node_), "", "an empty conclusion", "at least one term");
     if (flag_at(claim->get("split"), path_)) split_node_ = claim->get("split");
     if (const toml::node* u = claim->get("uses")) read_uses(*u);
+    if (const toml::node* l = claim->get("lemma")) {
+      lemma_node_ = l;
+      model_->lemma = parse_text(string_at(*l, "one formula, such as \"stable(H)\""), at(*l));
+    }
   }
 
   // uses = ["id", ...] in [claim]: the claims this one's argument rests on (its lemmas), each
@@ -863,6 +892,17 @@ class ClaimFileReader {
           "a conclusion all(..., k, lo, hi), or A and B and ... (a list of conclusions is one)");
   }
 
+  // lemma = "..." in [claim]: two parts, the lemma and the conclusion from it. An iff, a
+  // split or a symmetry makes parts of its own, and the two ways do not compose (yet).
+  void check_lemma() const {
+    if (!lemma_node_) return;
+    const std::string expected = "a lemma without split, [symmetry] or an iff conclusion (split the claim into files instead)";
+    if (model_->conclusion.tree.kind == F::Node::Kind::iff)
+      bad(at(*lemma_node_), F::print(model_->conclusion.tree), "a lemma with an iff, which is judged in its two directions already", expected);
+    if (split_node_) bad(at(*lemma_node_), model_->lemma->text, "a lemma with split = true", expected);
+    if (symmetry_node_) bad(at(*lemma_node_), model_->lemma->text, "a lemma with a [symmetry]", expected);
+  }
+
   // An integer parameter used where an integer is needed (an exponent, an index, a sum's
   // bounds, the indices of a parameter) is a degree: fixed per instance.
   void find_degrees() {
@@ -870,6 +910,7 @@ class ClaimFileReader {
     auto collect = [&](const Text& t) { F::integer_context_names(t.tree, in_integer_context); };
     for (const auto* group : {&lets_, &polys_, &model_->hypotheses, &conclusions_})
       for (const auto& t : *group) collect(t);
+    if (model_->lemma) collect(*model_->lemma);
     for (const auto& t : section_) collect(t);
     for (const auto& d : declared_)
       if (d.indexed)
@@ -971,6 +1012,7 @@ class ClaimFileReader {
     };
     for (auto& h : model_->hypotheses) formula_of(h);
     for (auto& c : conclusions_) formula_of(c);
+    if (model_->lemma) formula_of(*model_->lemma);
     for (auto& t : lets_)
       if (t.tree.type == F::Type::boolean) check_regions(t, t.tree, geometry);
     if (model_->needs_region && !geometry)
@@ -1224,11 +1266,15 @@ class ClaimFileReader {
     const bool iff = model_->conclusion.tree.kind == F::Node::Kind::iff && model_->conclusion.tree.args.size() == 2;
     if (symmetry_node_ || split_node_) {  // read_symmetry and check_split refused an iff
       conjunct_parts(inst, c, shared);
+    } else if (model_->lemma) {  // check_lemma refused an iff, a split and a symmetry
+      inst.parts.push_back(part(inst, c, shared, "", &model_->lemma->tree, "lemma"));
+      inst.parts.back().lemma = true;
+      inst.parts.push_back(part(inst, c, shared, "", nullptr, "from the lemma", nullptr, &model_->lemma->tree));
     } else {
       for (const std::string& direction : iff ? std::vector<std::string>{"=>", "<="} : std::vector<std::string>{""})
         inst.parts.push_back(part(inst, c, shared, direction));
     }
-    if (iff || symmetry_node_ || split_node_) {
+    if (iff || symmetry_node_ || split_node_ || model_->lemma) {
       const Goal g = goal_of(*model_, "");
       inst.whole.evaluate = [model = model_, shared, g](const Point& p) { return evaluate(*model, *shared, g, p); };
     } else {
@@ -1314,13 +1360,15 @@ class ClaimFileReader {
   }
 
   // One part: the instance's claim with the direction's goal (or one conjunct as its
-  // conclusion, labelled `suffix`, its node kept by `keep`), and its statement for the provers.
+  // conclusion, labelled `suffix`, its node kept by `keep`; `assumed`, a lemma, added to its
+  // hypotheses), and its statement for the provers.
   FileClaim::Part part(const FileClaim::Instance& inst, const Claim& c, const std::shared_ptr<F::Instance>& shared,
                        const std::string& direction, const F::Node* conjunct = nullptr, const std::string& suffix = "",
-                       std::shared_ptr<const void> keep = nullptr) {
+                       std::shared_ptr<const void> keep = nullptr, const F::Node* assumed = nullptr) {
     Claim part = c;
     Goal g = goal_of(*model_, direction);
     if (conjunct) g.conclusion = conjunct;
+    if (assumed) g.hypotheses.push_back(assumed);
     const std::shared_ptr<Model> model = model_;
     part.evaluate = [model, shared, g, keep](const Point& p) { return evaluate(*model, *shared, g, p); };
     if (!model->needs_region)  // every term has a floating view
@@ -1378,6 +1426,7 @@ class ClaimFileReader {
   // verdicts print it ("a[k] -> coeff(P, n - k)/coeff(P, 0)").
   const toml::node* symmetry_node_ = nullptr;
   const toml::node* split_node_ = nullptr;  // split = true in [claim]
+  const toml::node* lemma_node_ = nullptr;  // lemma = "..." in [claim]
   std::vector<Weight> images_;
   std::string symmetry_declared_;
 };

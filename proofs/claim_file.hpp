@@ -66,6 +66,9 @@ struct FileClaim {
     std::string direction;  // "", "=>" or "<="
     Claim claim;
     Statement statement;
+    // The part proves the claim's lemma (lemma = "..."): a counterexample to it refutes the
+    // lemma, not the claim, whose verdict is then inconclusive.
+    bool lemma = false;
   };
   struct Instance {
     std::string label;  // "n = 5", or "" for a claim without families

@@ -171,7 +171,7 @@ TEST_CASE("malformed claim files are errors with file:line:column, reason and ex
   CHECK(error_of(replaced(kBase, "id = \"t.x\"", "id = \"nik23.stodola\"")).find("the id of a built-in claim") !=
         std::string::npos);
   CHECK(error_of(kBase + "extra = 1\n") ==
-        "t.toml:9:9: unknown key (read \"extra\"; expected hypotheses, conclusion, split, uses) [bad-claim-file]");
+        "t.toml:9:9: unknown key (read \"extra\"; expected hypotheses, conclusion, split, uses, lemma) [bad-claim-file]");
   std::string big = "[";
   for (int i = 0; i < 70; ++i) big += "\"a\", ";
   big += "1]";
@@ -387,6 +387,68 @@ split = true
              Catch::Contains("t.toml:7:9: split judges the conclusion conjunct by conjunct, and this conclusion is no conjunction"));
   CHECK_THAT(error_of(replaced(text, "conclusion = [\"x > 0\", \"x < 3\", \"x*x > 3\"]", "conclusion = \"x > 0 iff x < 3\"")),
              Catch::Contains("t.toml:7:9: split = true with an iff, which is judged in its two directions already"));
+}
+
+TEST_CASE("lemma = \"...\" proves the lemma as a part, then the conclusion from it; a false lemma refutes only itself",
+          "[proofs][claim-files]") {
+  const std::string text = R"toml(id = "t.lemma"
+statement = "s"
+[parameters]
+x = ["1", "2"]
+[claim]
+hypotheses = "x > 0"
+conclusion = "x*x > 1/2"
+lemma = "x > 1/2"
+)toml";
+  const proofs::FileClaim f = proofs::load_claim_text(text, "t.toml");
+  REQUIRE(f.instances.size() == 1);
+  const auto& parts = f.instances.front().parts;
+  REQUIRE(parts.size() == 2);
+  CHECK(parts[0].label == "lemma");
+  CHECK(parts[0].lemma);
+  CHECK(parts[1].label == "from the lemma");
+  CHECK_FALSE(parts[1].lemma);
+  // The lemma part concludes the lemma; the other assumes it beside the hypotheses; the whole
+  // claim (what check --params evaluates) is the file's, without the lemma.
+  REQUIRE(parts[0].statement.conclusion);
+  CHECK(proofs::formula::print(*parts[0].statement.conclusion) == "x > 1/2");
+  CHECK(parts[0].statement.hypotheses.size() == 1);
+  REQUIRE(parts[1].statement.hypotheses.size() == 2);
+  CHECK(proofs::formula::print(*parts[1].statement.hypotheses[1]) == "x > 1/2");
+  CHECK(proofs::formula::print(*parts[1].statement.conclusion) == "x*x > 1/2");
+  const auto at = [](const proofs::Claim& c, const char* p) { return c.evaluate(proofs::parse_point(c, p, "t")); };
+  CHECK(at(f.instances.front().whole, "x=3/2").conclusion == stabgeom::Truth::yes);
+  CHECK(at(parts[0].claim, "x=3/2").conclusion == stabgeom::Truth::yes);
+  CHECK(judged(f).verdict == proofs::Outcome::confirmed);
+
+  // A lemma false in the box: its counterexample is no counterexample to the claim, which holds
+  // there, so the claim is inconclusive, never refuted.
+  const proofs::FileClaim weak = proofs::load_claim_text(replaced(text, "lemma = \"x > 1/2\"", "lemma = \"x > 3/2\""), "t.toml");
+  const proofs::Claim* worst = nullptr;
+  const proofs::Verdict v = judged(weak, 200, worst);
+  CHECK(v.verdict == proofs::Outcome::inconclusive);
+  CHECK_FALSE(v.certificate);
+  CHECK_THAT(v.reason, Catch::Contains("lemma: the lemma x > 3/2 is false at a point where the hypotheses hold, so the claim is "
+                                       "not proved through it (the claim's conclusion there: true, decided exactly)"));
+  REQUIRE(v.parts.size() == 2);
+  CHECK(v.parts[0].verdict == proofs::Outcome::inconclusive);
+  CHECK(v.parts[1].verdict == proofs::Outcome::confirmed);
+  // Where the lemma's counterexample violates the claim too, it refutes the claim.
+  const proofs::FileClaim wrong =
+      proofs::load_claim_text(replaced(replaced(text, "lemma = \"x > 1/2\"", "lemma = \"x > 3\""), "x*x > 1/2", "x > 5"), "t.toml");
+  const proofs::Verdict r = judged(wrong);
+  CHECK(r.verdict == proofs::Outcome::refuted);
+  REQUIRE(r.certificate);
+  CHECK(r.certificate->evaluation.violated());
+  CHECK_THAT(r.reason, Catch::Contains("the counterexample to the lemma x > 3 violates the claim too"));
+
+  // Refused: a lemma that is no formula, no string, and a lemma with an iff or a split.
+  CHECK_THAT(error_of(replaced(text, "lemma = \"x > 1/2\"", "lemma = \"x + 1\"")), Catch::Contains("t.toml:8:10: not a formula"));
+  CHECK_THAT(error_of(replaced(text, "lemma = \"x > 1/2\"", "lemma = [\"x > 1/2\"]")), Catch::Contains("t.toml:8:9: wrong type"));
+  CHECK_THAT(error_of(replaced(text, "x*x > 1/2\"", "x*x > 1/2 iff x > 1/2\"")),
+             Catch::Contains("t.toml:8:9: a lemma with an iff, which is judged in its two directions already"));
+  CHECK_THAT(error_of(replaced(text, "x*x > 1/2\"", "x*x > 1/2 and x < 3\"\nsplit = true")),
+             Catch::Contains("t.toml:9:9: a lemma with split = true"));
 }
 
 TEST_CASE("uses = [...] cites built-in claims stated in the claim language, and refuses anything else", "[proofs][claim-files]") {
