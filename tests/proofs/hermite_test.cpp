@@ -349,3 +349,37 @@ TEST_CASE("a segment between two stable polynomials that differ in a0 and a1 is 
   CHECK_FALSE(at6("Q = \"A + y1*s + y0\"", "Q = \"A + y1*s + y0 + s^2/2\""));
   CHECK_THAT(why, Catch::Contains("its Bezout matrix is not t B_P + (1 - t) B_Q"));
 }
+
+TEST_CASE("Statement 3.6 from its lemma: the roots of U-hat and V-hat are certified where P-hat is stable", "[proofs][hermite]") {
+  // lemma = "stable(H)" (Lemma 3.2's necessity, P-hat = H): the part "from the lemma" has H's
+  // stability among its hypotheses, and U-hat, V-hat are H's U and V, so the certificate reads
+  // Hermite's two lines on H's Bezout matrix at every degree; the lemma part itself (stable(P)
+  // => stable(H)) is the solvers' (no certificate of this kind shows a polynomial stable from
+  // another's stability, except a segment).
+  const std::string text = catalogue_text("nik23_stmt3_6_fixed_degree.toml", "nik23.stmt3_6.fixed-degree");
+  const proofs::FileClaim f = proofs::load_claim_text(text, "t.toml");
+  REQUIRE(f.instances.size() == 4);  // n = 4 ... 7
+  for (const auto& inst : f.instances) {
+    REQUIRE(inst.parts.size() == 2);
+    CHECK(inst.parts[0].label == inst.label + ", lemma");
+    CHECK_FALSE(proofs::hermite_certificate(inst.parts[0]));
+    std::string why;
+    const auto h = proofs::hermite_certificate(inst.parts[1], &why);
+    INFO(inst.label << ": " << why);
+    REQUIRE(h);
+    CHECK(h->predicates == 5);  // two real_simple_roots, two stable(...(-s)), interlaced
+    CHECK(h->gaps == 1);        // Uh(0) > 0: a coefficient of H
+    CHECK_THAT(h->text, Catch::Contains("of nonzero multiples of U and V (U(-s), V(-s)) of H"));
+  }
+  // Teeth: the lemma of another polynomial, or none, certifies nothing; the lemma part then
+  // asks the provers alone.
+  // (Without the [scaling] block, which H + 1 breaks: that is refused at load.)
+  std::string why;
+  const std::string unscaled = edited(text, "[scaling]\nweights = { \"a[k]\" = \"n - k\" }\nfix = \"a[n - 1]\"\n", "");
+  const proofs::FileClaim other = proofs::load_claim_text(edited(unscaled, "lemma = \"stable(H)\"", "lemma = \"stable(H + 1)\""), "t.toml");
+  CHECK_FALSE(proofs::hermite_certificate(other.instances.back().parts[1], &why));
+  CHECK_THAT(why, Catch::Contains("root predicate"));
+  const proofs::FileClaim none = proofs::load_claim_text(edited(text, "lemma = \"stable(H)\"\n", ""), "t.toml");
+  REQUIRE(none.instances.back().parts.size() == 1);
+  CHECK_FALSE(proofs::hermite_certificate(none.instances.back().parts[0]));
+}

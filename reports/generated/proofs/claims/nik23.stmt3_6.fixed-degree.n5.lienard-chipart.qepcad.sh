@@ -1,2 +1,0 @@
-# nik23.stmt3_6.fixed-degree (n = 5), scale-normalised: s -> lambda s: a[k] -> lambda^(n - k) a[k]; a[n - 1] = 1: QEPCAD B on the negation; FALSE is a proof.
-qepcad +N20000000 < nik23.stmt3_6.fixed-degree.n5.lienard-chipart.qepcad

@@ -1,2 +1,0 @@
-# nik23.stmt3_6.fixed-degree (n = 7), scale-normalised: s -> lambda s: a[k] -> lambda^(n - k) a[k]; a[n - 1] = 1: QEPCAD B on the negation; FALSE is a proof.
-qepcad +N20000000 < nik23.stmt3_6.fixed-degree.n7.lienard-chipart.qepcad

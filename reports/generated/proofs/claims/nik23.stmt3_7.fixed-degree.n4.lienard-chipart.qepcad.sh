@@ -1,2 +1,0 @@
-# nik23.stmt3_7.fixed-degree (n = 4): QEPCAD B on the negation; FALSE is a proof.
-qepcad +N20000000 < nik23.stmt3_7.fixed-degree.n4.lienard-chipart.qepcad

@@ -1,2 +1,0 @@
-# nik23.stmt3_7.fixed-degree (n = 6): QEPCAD B on the negation; FALSE is a proof.
-qepcad +N200000000 < nik23.stmt3_7.fixed-degree.n6.lienard-chipart.qepcad

@@ -1,2 +1,0 @@
-# nik23.stmt3_7.fixed-degree (n = 7): QEPCAD B on the negation; FALSE is a proof.
-qepcad +N20000000 < nik23.stmt3_7.fixed-degree.n7.lienard-chipart.qepcad
