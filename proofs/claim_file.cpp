@@ -477,9 +477,9 @@ void by_lemma(const FileClaim::Instance& inst, const FileClaim::Part& part, Verd
   }
   v.verdict = Outcome::inconclusive;
   v.strength = Strength::none;
-  v.reason = "the lemma " + lemma + " is false at a point where the hypotheses hold, so the claim is not proved through it (the " +
-             "claim's conclusion there: " + std::string(to_string(whole.conclusion)) + ", decided exactly); the lemma's " +
-             "counterexample: " + v.reason;
+  v.reason = "the lemma " + lemma + " is false at " + format_point(part.claim, v.certificate->point) +
+             ", where the hypotheses hold, so the claim is not proved through it (the claim's conclusion there: " +
+             std::string(to_string(whole.conclusion)) + ", decided exactly); the lemma's counterexample: " + v.reason;
   v.certificate.reset();
   v.found.reset();
 }

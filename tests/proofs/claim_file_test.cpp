@@ -428,8 +428,9 @@ lemma = "x > 1/2"
   const proofs::Verdict v = judged(weak, 200, worst);
   CHECK(v.verdict == proofs::Outcome::inconclusive);
   CHECK_FALSE(v.certificate);
-  CHECK_THAT(v.reason, Catch::Contains("lemma: the lemma x > 3/2 is false at a point where the hypotheses hold, so the claim is "
-                                       "not proved through it (the claim's conclusion there: true, decided exactly)"));
+  CHECK_THAT(v.reason, Catch::Contains("lemma: the lemma x > 3/2 is false at x=") &&
+                           Catch::Contains(", where the hypotheses hold, so the claim is not proved through it (the claim's "
+                                           "conclusion there: true, decided exactly)"));
   REQUIRE(v.parts.size() == 2);
   CHECK(v.parts[0].verdict == proofs::Outcome::inconclusive);
   CHECK(v.parts[1].verdict == proofs::Outcome::confirmed);
