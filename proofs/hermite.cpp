@@ -142,7 +142,6 @@ std::optional<std::string> definite_by_hurwitz(const Matrix& b, const std::vecto
   return refuse(first);
 }
 
-
 std::optional<std::string> lienard_chipart_chain(std::size_t d, const Q& lead, std::string* why) {
   auto refuse = [&](const std::string& reason) -> std::optional<std::string> {
     if (why) *why = reason;

@@ -195,8 +195,8 @@ def certify(form):
                 q[b][i][j] += e / w
                 if i != j:
                     q[b][j][i] += e / w
-            if not w:
-                rr[slack.index(next(m for m in index if index[m] == k))] += e
+            if not w:  # slack is index's keys in order: its k-th is coefficient k
+                rr[k] += e
         if all(v >= 0 for v in rr) and any(v > 0 for v in rr) and all(psd(m) for m in q):
             return "certified (exact, denominators %d, %d Gram rows in %d blocks)" % (den, sum(len(m) for m in q), len(q))
     small = sum(int((np.linalg.eigvalsh(m) < 1e-5).sum()) for m in x)

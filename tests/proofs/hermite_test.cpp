@@ -17,6 +17,7 @@ namespace proofs = stabgeom::proofs;
 namespace hermite = stabgeom::proofs::hermite;
 using stabgeom::Q;
 using stabgeom::test::edited;
+using stabgeom::test::without_scaling;
 
 namespace {
 
@@ -115,8 +116,7 @@ TEST_CASE("the rate of the Hermite-Biehler curve has a Hermite certificate at ev
 
 TEST_CASE("the certificate proves only Hermite's form of a polynomial that a hypothesis says is stable", "[proofs][hermite]") {
   // Without the frequency scale, which most of the mutants below do not keep.
-  const std::string kMonotone =
-      edited(monotone_text(), "[scaling]\nweights = { \"a[k]\" = \"n - k\", x = 2 }\nfix = \"a[n - 1]\"\n", "");
+  const std::string kMonotone = without_scaling(monotone_text());
   auto at7 = [](const std::string& text, std::string* why) {
     const proofs::FileClaim f = proofs::load_claim_text(text, "t.toml");
     for (const auto& inst : f.instances)
@@ -262,8 +262,7 @@ TEST_CASE("Hermite-Biehler's necessity is certified: the roots of U and V, the c
   }
   // Teeth, at n = 6: each mutant conjunct is refused with its reason (most of them are false).
   // Without the [scaling] block, which mutants that change the weights would fail at load.
-  const std::string unscaled =
-      edited(edited(phase, "weights = { \"a[k]\" = \"n - k\", x = 2 }\nfix = \"a[n - 1]\"\n", ""), "[scaling]\n", "");
+  const std::string unscaled = without_scaling(phase);
   const std::string conclusion =
       "conclusion = [\"U(0) > 0\", \"real_simple_roots(U)\", \"stable(U(-s))\", \"real_simple_roots(V)\", \"stable(V(-s))\", \"M(x) > 0\"]";
   REQUIRE(phase.find(conclusion) != std::string::npos);
@@ -330,9 +329,7 @@ TEST_CASE("a segment between two stable polynomials that differ in a0 and a1 is 
                             !Catch::Contains("root predicates"));
   }
   // Teeth, at n = 6, without the [scaling] block (mutants that change the weights fail at load).
-  const std::string unscaled = edited(
-      edited(text, "weights = { \"a[k]\" = \"n - k\", x0 = \"n\", x1 = \"n - 1\", y0 = \"n\", y1 = \"n - 1\" }\nfix = \"a[n - 1]\"\n", ""),
-      "[scaling]\n", "");
+  const std::string unscaled = without_scaling(text);
   auto at6 = [&](const std::string& edit, const std::string& by) {
     const proofs::FileClaim g = proofs::load_claim_text(edited(unscaled, edit, by), "t.toml");
     for (const auto& inst : g.instances)
@@ -375,7 +372,7 @@ TEST_CASE("Statement 3.6 from its lemma: the roots of U-hat and V-hat are certif
   // asks the provers alone.
   // (Without the [scaling] block, which H + 1 breaks: that is refused at load.)
   std::string why;
-  const std::string unscaled = edited(text, "[scaling]\nweights = { \"a[k]\" = \"n - k\" }\nfix = \"a[n - 1]\"\n", "");
+  const std::string unscaled = without_scaling(text);
   const proofs::FileClaim other = proofs::load_claim_text(edited(unscaled, "lemma = \"stable(H)\"", "lemma = \"stable(H + 1)\""), "t.toml");
   CHECK_FALSE(proofs::hermite_certificate(other.instances.back().parts[1], &why));
   CHECK_THAT(why, Catch::Contains("root predicate"));

@@ -16,6 +16,7 @@ namespace proofs = stabgeom::proofs;
 using stabgeom::Q;
 using stabgeom::test::edited;
 using stabgeom::test::refusal_of;
+using stabgeom::test::without_scaling;
 
 namespace {
 
@@ -173,7 +174,7 @@ TEST_CASE("a symmetry the claim does not have is refused, naming the place and t
   CHECK_THAT(refusal_of(edited(kReversed, "coeff(P, n - k) / coeff(P, 0)", "a[k] + 1")),
              Catch::Contains("not symmetric"));
   // Without the scaling, the proof's domain is the box, which the reversal leaves.
-  CHECK_THAT(refusal_of(edited(kReversed, "[scaling]\nweights = { \"a[k]\" = \"n - k\" }\nfix = \"a[n - 1]\"\n", "")),
+  CHECK_THAT(refusal_of(without_scaling(kReversed)),
              Catch::Contains("the image of a[0] is not shown to stay in its domain [1/64, 64]"));
   // Conjuncts that the map does not permute (k = n - 3 has no image among k = 0 ... n - 4).
   CHECK_THAT(refusal_of(edited(edited(kReversed, "k, 0, n - 3)", "k, 0, n - 4)"), "range = [3, 6]", "range = [4, 6]")),

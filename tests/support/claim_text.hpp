@@ -18,6 +18,20 @@ inline std::string edited(std::string s, const std::string& from, const std::str
   return s.replace(p, from.size(), to);
 }
 
+// `s` without its [scaling] table: the header and its key lines, up to a blank line or the
+// next table (the table must occur). For mutants that change the weights, which the declared
+// scaling would refuse at load.
+inline std::string without_scaling(std::string s) {
+  const auto p = s.find("[scaling]\n");
+  REQUIRE(p != std::string::npos);
+  std::size_t end = p + std::string("[scaling]\n").size();
+  while (end < s.size() && s[end] != '\n' && s[end] != '[') {
+    const auto eol = s.find('\n', end);
+    end = eol == std::string::npos ? s.size() : eol + 1;
+  }
+  return s.erase(p, end - p);
+}
+
 // The message of the bad-claim-file error that loading `text` (as t.toml) raises; the test
 // fails where it loads.
 inline std::string refusal_of(const std::string& text) {
