@@ -1095,20 +1095,62 @@ namespace {
 
 // The solver holding the box and the negation of one part, and its SMT-LIB text: what
 // `z3 FILE` reruns. Throws Unsupported where the part has no encoding.
-std::string smt2_of(const Encoder& enc, z3::solver& s) {
+// Whether the formula's only variables are the parameters and the planes' points.
+bool only_variables(const z3::expr& e, const Encoder& enc) {
+  std::set<unsigned> known, seen;
+  for (const auto& [i, x] : enc.free()) known.insert(x.id());
+  for (const z3::expr& v : enc.some_points()) known.insert(v.id());
+  for (const z3::expr& v : enc.every_points()) known.insert(v.id());
+  std::vector<z3::expr> stack{e};
+  while (!stack.empty()) {
+    const z3::expr x = stack.back();
+    stack.pop_back();
+    if (!seen.insert(x.id()).second) continue;
+    if (x.is_const() && !x.is_numeral() && !x.is_true() && !x.is_false() && !known.count(x.id())) return false;
+    if (x.is_app())
+      for (unsigned i = 0; i < x.num_args(); ++i) stack.push_back(x.arg(i));
+  }
+  return true;
+}
+
+// The procedure that decides the negation: nlsat where it is existential, NL-QSAT where a
+// region predicate puts a universal quantifier into it (every point of a plane unstable),
+// and z3's default strategy where a parameter is an integer.
+const char* procedure(const Encoder& enc, const z3::expr& negation) {
+  if (enc.has_integers()) return nullptr;
+  return mentioned(negation, enc.every_points()).empty() ? "qfnra-nlsat" : "nlqsat";
+}
+
+std::string smt2_of(const char* tactic, z3::solver& s) {
   std::string text = s.to_smt2();
   // A reader's plain `z3 FILE` should run the procedure that decided it, not z3's default
   // strategy (which can take minutes where nlsat takes milliseconds).
-  if (!enc.has_integers())
-    if (const auto at = text.rfind("(check-sat)"); at != std::string::npos) text.replace(at, 11, "(check-sat-using qfnra-nlsat)");
+  if (tactic)
+    if (const auto at = text.rfind("(check-sat)"); at != std::string::npos)
+      text.replace(at, 11, std::string("(check-sat-using ") + tactic + ")");
   return text;
 }
 
-z3::solver negation_solver(z3::context& ctx, Encoder& enc) {
+// The box and the negation; a universal plane's coordinates are bound where they occur
+// (Encoder::region_empty puts each only where its polarity is universal), so the
+// quantified formula is the negation itself, as in QEPCAD B's prenex input.
+z3::solver negation_solver(z3::context& ctx, Encoder& enc, const char*& tactic) {
   const z3::expr box = enc.box(nullptr);
-  const z3::expr negation = enc.negation();
-  require_existential(negation, enc.every_points());
-  z3::solver s = enc.has_integers() ? z3::solver(ctx) : z3::tactic(ctx, "qfnra-nlsat").mk_solver();
+  z3::expr negation = enc.negation();
+  tactic = procedure(enc, negation);
+  if (const std::vector<z3::expr> every = mentioned(negation, enc.every_points()); !every.empty()) {
+    if (!tactic) throw Unsupported{"a region predicate over integer parameters (a universal quantifier: NL-QSAT decides real ones only)"};
+    // Every other variable is quantified outside the universal plane: the parameters and the
+    // existential points may be, but an auxiliary variable defined from a universal point
+    // (the Routh table's entries) would then be one value for every point, and "every
+    // point unstable" would read as false for all but contrived tables.
+    if (!only_variables(negation, enc)) throw Unsupported{"a region predicate whose stability encoding has auxiliary variables (the routh "
+                                                         "table's entries would be quantified outside the plane's universal point)"};
+    z3::expr_vector bound(ctx);
+    for (const z3::expr& v : every) bound.push_back(v);
+    negation = z3::forall(bound, negation);
+  }
+  z3::solver s = tactic ? z3::tactic(ctx, tactic).mk_solver() : z3::solver(ctx);
   s.add(box);
   s.add(negation);
   return s;
@@ -1120,8 +1162,9 @@ std::string smt2_input(const FileClaim::Part& part, Encoding encoding, std::stri
   z3::context ctx;
   try {
     Encoder enc(ctx, part.statement, part.claim, encoding);
-    z3::solver s = negation_solver(ctx, enc);
-    return smt2_of(enc, s);
+    const char* tactic = nullptr;
+    z3::solver s = negation_solver(ctx, enc, tactic);
+    return smt2_of(tactic, s);
   } catch (const Unsupported& u) {
     why = u.what;
   } catch (const z3::exception& e) {
@@ -1148,8 +1191,9 @@ Attempt prove_part(const FileClaim::Part& part, Encoding encoding, double timeou
   z3::context ctx;
   try {
     Encoder enc(ctx, part.statement, part.claim, encoding);
-    z3::solver s = negation_solver(ctx, enc);
-    a.smt2 = (rlimit > 0 ? "(set-option :rlimit " + std::to_string(rlimit) + ")\n" : std::string()) + smt2_of(enc, s);
+    const char* tactic = nullptr;
+    z3::solver s = negation_solver(ctx, enc, tactic);
+    a.smt2 = (rlimit > 0 ? "(set-option :rlimit " + std::to_string(rlimit) + ")\n" : std::string()) + smt2_of(tactic, s);
     // What decides is the written file, run as the z3 binary runs it (its commands, in a
     // context of its own), not the encoder's terms: nlsat's course depends on how its input
     // came to be. A proof of the terms in 0.2 s once had a file that z3 could not rerun in

@@ -1050,21 +1050,26 @@ TEST_CASE("every part of the committed proofs report proved by a certificate is 
   CHECK(certified["Hermite certificate"] >= 10);
 }
 
-TEST_CASE("every proof that QEPCAD B gave alone reruns in plain qepcad", "[cli][prove][qepcad]") {
-  // The parts of reports/generated/proofs that no Z3 encoding could take (a universally quantified
-  // region predicate): their .qepcad.sh beside them answers FALSE, the proof.
+TEST_CASE("every proof with a universally quantified region reruns in plain qepcad", "[cli][prove][qepcad]") {
+  // The parts of reports/generated/proofs whose negation needs every point of a plane
+  // unstable (Z3 decides them with NL-QSAT, which the plain-z3 test reruns): the .qepcad.sh
+  // beside them, the second back-end, answers FALSE, the proof.
   const std::string dir = STABGEOM_PROOFS;
-  const int proofs = for_each_proved_part("qepcad ", [&](const std::string& stem, const nlohmann::json&) {
+  int universal = 0;
+  for_each_proved_part("", [&](const std::string& stem, const nlohmann::json&) {
     const std::string file = stem + ".lienard-chipart.qepcad.sh";
+    std::ifstream in(dir + "/claims/" + stem + ".lienard-chipart.qepcad");
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (text.find("(A k") == std::string::npos) return;
     INFO(file);
-    REQUIRE(std::filesystem::exists(dir + "/claims/" + file));
+    ++universal;
     const auto r = run("/bin/sh", {"-c", "cd '" + dir + "/claims' && sh '" + file + "'"});
     const auto at = r.out.find("An equivalent quantifier-free formula:");
     REQUIRE(at != std::string::npos);
     CHECK(r.out.find("FALSE", at) != std::string::npos);
     CHECK(r.out.find("TRUE", at) == std::string::npos);
   });
-  CHECK(proofs >= 2);  // nik23.example2.sufficient.fixed-degree and the "<=" of nik22.n5.a2a1...
+  CHECK(universal >= 2);  // nik23.example2.sufficient.fixed-degree and the "<=" of nik22.n5.a2a1...
 }
 
 TEST_CASE("the every-n lemmas have teeth: each mutant is refuted at a point that check reproduces", "[cli][prove]") {

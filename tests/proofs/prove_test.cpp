@@ -359,7 +359,7 @@ TEST_CASE("real_simple_roots and interlaced are existential both ways: proved, r
                              "hypotheses = \"real_simple_roots(Q)\"\nconclusion = \"stable(Q)\"\n"));
 }
 
-TEST_CASE("region_empty: non-empty is existential for both back-ends, empty universal for QEPCAD B only",
+TEST_CASE("region_empty: non-empty is existential for both back-ends, empty universal for NL-QSAT and QEPCAD B",
           "[proofs][prove][qepcad]") {
   const std::string box = "a2 = [\"1/64\", 64]\na3 = [\"-1\", 64]\n";
   // Lemma 3.2's necessity at n = 4: a non-empty region makes P-hat stable. The negation
@@ -370,28 +370,38 @@ TEST_CASE("region_empty: non-empty is existential for both back-ends, empty univ
   const auto z = solve::prove_part(part, solve::Encoding::lienard_chipart, 20);
   CHECK(z.answer == solve::Answer::unsat);
   CHECK(z.smt2.find("k1_some0") != std::string::npos);
+  CHECK(z.smt2.find("forall") == std::string::npos);
+  CHECK(z.smt2.find("(check-sat-using qfnra-nlsat)") != std::string::npos);
   const auto v = proved(necessity, 20, proofs::Backend::all);
   CHECK(v.strength == stabgeom::proofs::Strength::proved);
   CHECK(has_prefix(v.agreed, "z3 4.8.12 (routh)"));
   CHECK(has_prefix(v.agreed, "qepcad B 1.74 (lienard-chipart)"));
 
   // "The region is non-empty for every a2, a3 > 0": the negation needs every point of the
-  // plane unstable. Z3 says why it cannot; QEPCAD B quantifies the coordinates universally.
+  // plane unstable. Z3 binds the plane's coordinates by a forall and runs NL-QSAT; QEPCAD B
+  // quantifies them universally. The Routh table's auxiliary variables would sit outside
+  // that forall (one table for every point): that encoding says why it cannot.
   const std::string positive = "a2 = [\"1/64\", 64]\na3 = [\"1/64\", 64]\n";
   const auto nonempty = quartic_plane(positive, "s^4 + a3*s^3 + a2*s^2", "conclusion = \"not region_empty(P)\"\n");
   const auto& all = nonempty.instances.front().parts.front();
   const auto u = solve::prove_part(all, solve::Encoding::routh, 20);
   CHECK(u.answer == solve::Answer::unsupported);
-  CHECK(u.note.find("QEPCAD B decides it") != std::string::npos);
+  CHECK(u.note.find("auxiliary variables") != std::string::npos);
+  const auto l = solve::prove_part(all, solve::Encoding::lienard_chipart, 20);
+  CHECK(l.answer == solve::Answer::unsat);
+  CHECK(l.smt2.find("(forall ((k1_every0 Real) (k2_every0 Real)") != std::string::npos);
+  CHECK(l.smt2.find("(check-sat-using nlqsat)") != std::string::npos);
   const auto q = solve::qepcad_part(all, 20);
   CHECK(q.answer == solve::Answer::unsat);
   CHECK(q.qepcad.find("(E a2)(E a3)(A k1every0)(A k2every0)") != std::string::npos);
   const auto w = proved(nonempty, 20, proofs::Backend::all);
   CHECK(w.strength == stabgeom::proofs::Strength::proved);
-  CHECK(w.backend.rfind("qepcad B ", 0) == 0);
+  CHECK(w.backend.rfind("z3 ", 0) == 0);
+  CHECK(has_prefix(w.agreed, "qepcad B 1.74 (lienard-chipart)"));
 
-  // The same at n = 5 is false (Example 2: empty where a2 >= a3 a4): QEPCAD B finds that a
-  // counterexample exists, and the sampling refutes it with a certificate.
+  // The same at n = 5 is false (Example 2: empty where a2 >= a3 a4): NL-QSAT's model is a
+  // point where every (a0, a1) is unstable, certified by the exact evaluator (QEPCAD B, asked
+  // on its own, finds that a counterexample exists; after a model the plan does not ask it).
   const auto quintic = proofs::load_claim_text(
       "id = \"t.region5\"\nstatement = \"s\"\n[parameters]\na2 = [\"1/4\", 4]\na3 = [\"1/4\", 4]\na4 = [\"1/4\", 4]\n"
       "[polynomials]\nP = \"s^5 + a4*s^4 + a3*s^3 + a2*s^2\"\n[plane]\naxes = [0, 1]\n[claim]\n"
@@ -399,10 +409,12 @@ TEST_CASE("region_empty: non-empty is existential for both back-ends, empty univ
       "t5.toml");
   const auto& false_part = quintic.instances.front().parts.front();
   CHECK(solve::qepcad_part(false_part, 20).answer == solve::Answer::exists);
+  CHECK(solve::prove_part(false_part, solve::Encoding::lienard_chipart, 20).answer == solve::Answer::sat);
   const auto r = proofs::prove_part(false_part, options(20, 50, proofs::Backend::all));
   CHECK(r.verdict == stabgeom::proofs::Outcome::refuted);
   REQUIRE(r.certificate);
-  CHECK(r.reason.find("qepcad B 1.74 (lienard-chipart): exists after") != std::string::npos);
+  CHECK(r.certificate->evaluation.violated());
+  CHECK(r.reason.find("a model of z3 4.8.12 (lienard-chipart") != std::string::npos);
 
   // Where the degree can change in the plane, or along another root region, no encoding.
   const auto top = proofs::load_claim_text(
