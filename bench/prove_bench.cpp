@@ -91,7 +91,8 @@ void register_certificates() {
   // The Hermite certificate, against z3 on the same part: of the Hermite-Biehler curve's rate
   // (n = 6: z3 proves it; n = 8: z3 leaves it undecided at the catalogue's effort), and of
   // Theorem 3.3's phase form, the roots of U and V among its conjuncts (n = 5: z3 proves its
-  // scale-normalised form; n = 8: undecided), and of Theorem 3.1's segment (the same degrees).
+  // scale-normalised form; n = 8: undecided), of Theorem 3.1's segment (the same degrees), and
+  // of Lemma 3.2's necessity over P's root gaps.
   auto hermite_against_z3 = [](const char* file, const std::string& stem, std::vector<long> degrees) {
     std::ifstream file_in(std::string(STABGEOM_CATALOGUE "/") + file);
     const std::string claim((std::istreambuf_iterator<char>(file_in)), std::istreambuf_iterator<char>());
@@ -116,6 +117,8 @@ void register_certificates() {
   hermite_against_z3("nik23_hb_phase_monotone_fixed_degree.toml", "hb-phase.monotone", {6, 8});
   hermite_against_z3("nik23_thm3_3_phase_fixed_degree.toml", "thm3_3.phase", {5, 8});
   hermite_against_z3("nik23_thm3_1_fixed_degree.toml", "thm3_1", {5, 8});  // the segment
+  // Over the root gaps: Lemma 3.2's necessity (n = 6: z3 proves it; n = 8: undecided).
+  hermite_against_z3("nik23_lemma3_2_necessary_fixed_degree.toml", "lemma3_2", {6, 8});
 }
 
 void register_claim(const proofs::FileClaim& f) {

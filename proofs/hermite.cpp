@@ -87,17 +87,48 @@ std::vector<Poly> leading_minors(const Matrix& a) {
   return out;
 }
 
-std::vector<Poly> hurwitz_determinants(const std::vector<Poly>& a) {
+std::vector<Poly> hurwitz_determinants(const std::vector<Poly>& a, std::size_t up_to) {
   const std::size_t d = a.empty() ? 0 : a.size() - 1;
+  const std::size_t order = std::min(d, up_to);
   // H[i][k] = a(d - 2k + i - 1) (0-based i, k; zero outside 0 ... d): the rows
   // a(d-1) a(d-3) ..., ad a(d-2) ..., 0 a(d-1) ..., ...
-  Matrix h(d, std::vector<Poly>(d));
-  for (std::size_t i = 0; i < d; ++i)
-    for (std::size_t k = 0; k < d; ++k) {
+  Matrix h(order, std::vector<Poly>(order));
+  for (std::size_t i = 0; i < order; ++i)
+    for (std::size_t k = 0; k < order; ++k) {
       const long index = static_cast<long>(d) - 2 * static_cast<long>(k) + static_cast<long>(i) - 1;
       if (index >= 0 && index <= static_cast<long>(d)) h[i][k] = a[static_cast<std::size_t>(index)];
     }
   return leading_minors(h);
+}
+
+std::vector<Poly> hermite_biehler_roots(std::size_t d, const Poly& lead, const Poly& next, std::size_t vars) {
+  std::vector<Poly> root;  // r_1 < r_2 < ... < r_(d-1)
+  Poly sum;
+  for (std::size_t j = 0; j + 1 < d; ++j) {
+    multivariate::Monomial m(vars, 0);
+    m[j] = 1;
+    sum = multivariate::plus(sum, Poly{{m, Q(1)}}, 1);
+    root.push_back(sum);
+  }
+  // c prod (x + r) over every other root from `first` (ascending coefficients).
+  auto product = [&](std::size_t first, const Poly& c) {
+    std::vector<Poly> p{c};
+    for (std::size_t j = first; j < root.size(); j += 2) {
+      std::vector<Poly> q(p.size() + 1);
+      for (std::size_t k = 0; k < p.size(); ++k) {
+        q[k + 1] = multivariate::plus(q[k + 1], p[k], 1);
+        q[k] = multivariate::plus(q[k], multivariate::times(root[j], p[k]), 1);
+      }
+      p = std::move(q);
+    }
+    return p;
+  };
+  const bool even = d % 2 == 0;  // E leads with s^d where d is even, O where it is odd
+  const std::vector<Poly> e = product(0, even ? lead : next), o = product(1, even ? next : lead);
+  std::vector<Poly> a(d + 1);
+  for (std::size_t k = 0; k < e.size(); ++k) a[2 * k] = e[k];
+  for (std::size_t k = 0; k < o.size(); ++k) a[2 * k + 1] = o[k];
+  return a;
 }
 
 std::optional<std::string> definite_by_hurwitz(const Matrix& b, const std::vector<Poly>& hurwitz, std::string* why,
@@ -202,6 +233,8 @@ struct Stable {
   Form hermite;              // the Bezout matrix of V and U
   Form rate;                 // the Bezout matrix of x V and U: the even part of the rate in omega
   std::vector<bool> a_free_of;  // per parameter: whether no coefficient involves it
+  bool region = false;       // not region_empty(P): P at some stable point of its plane, whose two
+                             // coordinates are variables after the parameters (over_roots only)
 };
 
 // c with f == c g coefficient by coefficient (lists of polynomials in s, ascending), c != 0.
@@ -227,7 +260,8 @@ class Certifier {
 
   HermiteCertificate certify() {
     for (const Node* h : statement_.hypotheses) hypothesis(*h);
-    if (stable_.empty()) throw NoCertificate{"no hypothesis says stable(P) of a polynomial P of degree 2 or more with a positive constant leading coefficient"};
+    if (stable_.empty() && regions_.empty())
+      throw NoCertificate{"no hypothesis says stable(P) of a polynomial P of degree 2 or more with a positive constant leading coefficient"};
     expansion::for_each_comparison(
         *statement_.conclusion, *statement_.scope, expander_,
         [this](const Node& low, const Node& high, bool, const Node& chain) { gap(low, high, chain); },
@@ -243,6 +277,7 @@ class Certifier {
   const std::vector<Parameter>& parameters_;
   Expander expander_;
   std::vector<Stable> stable_;
+  std::vector<Stable> regions_;  // over_roots' only: their coefficients have two more variables
   HermiteCertificate out_;
   std::size_t forms_ = 0, rates_ = 0, coefficients_ = 0;  // comparisons certified, by kind
   std::string first_;        // the first form's certificate in words
@@ -253,6 +288,10 @@ class Certifier {
   bool positive_roots_ = false, interlaced_ = false, shifted_ = false;  // which steps the predicates take
   std::string segments_;     // the stable(R) certified as segments, as written
   std::string segment_of_;   // the first one's polynomials, parameter and chains
+  std::string roots_gaps_;   // the conjuncts certified over Hermite-Biehler's root gaps, as written
+  std::string roots_gaps_of_;  // the first one's stable hypothesis and what was positive
+  std::size_t roots_gaps_terms_ = 0;  // the most terms of one polynomial shown positive there
+  std::size_t roots_gaps_predicates_ = 0, roots_gaps_comparisons_ = 0;
 
   // The quotient as a polynomial, where its denominator is a nonzero constant.
   static std::optional<Poly> polynomial(const Quot& q) {
@@ -275,7 +314,48 @@ class Certifier {
       } catch (const expansion::Unexpandable&) {
         // a hypothesis that does not expand gives no B; the conclusion may still use another
       }
+    } else if (n.kind == K::logic_not && n.args.size() == 1 && n.args[0].kind == K::call && n.args[0].builtin == B::region_empty &&
+               n.args[0].args.size() == 1 && n.args[0].args[0].type == Type::polynomial && !formula::gamma_argument(n.args[0])) {
+      try {
+        add_region(n, expander_.polynomial(n.args[0].args[0]));
+      } catch (const expansion::Unexpandable&) {
+      }
     }
+  }
+
+  // not region_empty(P) on a [plane] of P's coefficients (i, j): some (k1, k2) makes P, with
+  // those two coefficients replaced by them, stable. Its coefficients, with k1 and k2 as two
+  // variables after the parameters, are a stable polynomial's at every point where the
+  // hypothesis holds (for some value of k1, k2), which is all that over_roots needs.
+  void add_region(const Node& n, const expansion::PolyS& p) {
+    if (!statement_.plane || !statement_.plane->axes) return;
+    const auto [i, j] = *statement_.plane->axes;
+    Stable s;
+    s.name = formula::print(n);
+    s.p = printed(n.args[0].args[0]);
+    s.region = true;
+    const std::size_t vars = parameters_.size();
+    for (const Quot& q : p) {
+      const std::optional<Poly> c = polynomial(q);
+      if (!c) return;
+      Poly wide;  // in the parameters and k1, k2
+      for (const auto& [m, x] : *c) {
+        multivariate::Monomial w = m;
+        w.resize(vars + 2, 0);
+        wide.emplace(w, x);
+      }
+      s.a.push_back(std::move(wide));
+    }
+    while (!s.a.empty() && s.a.back().empty()) s.a.pop_back();
+    if (i < 0 || j < 0 || static_cast<std::size_t>(std::max(i, j)) + 1 >= s.a.size() || s.a.size() < 3 ||
+        !multivariate::is_constant(s.a.back()) || s.a.back().begin()->second <= 0)
+      return;
+    for (const auto& [axis, slot] : {std::pair{i, vars}, std::pair{j, vars + 1}}) {
+      multivariate::Monomial m(vars + 2, 0);
+      m[slot] = 1;
+      s.a[static_cast<std::size_t>(axis)] = Poly{{m, Q(1)}};
+    }
+    regions_.push_back(std::move(s));
   }
 
   Form form_of(Matrix b) const {
@@ -293,9 +373,7 @@ class Certifier {
   void add_stable(const Node& n, const expansion::PolyS& p) {
     Stable s;
     s.name = formula::print(n);
-    s.p = formula::print(n.args[0]);
-    if (!std::all_of(s.p.begin(), s.p.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }))
-      s.p = "(" + s.p + ")";
+    s.p = printed(n.args[0]);
     for (const Quot& q : p) {
       const std::optional<Poly> c = polynomial(q);
       if (!c) return;
@@ -454,11 +532,28 @@ class Certifier {
           return;
         }
     }
+    if (!in_s)  // a gap that is positive over a stable hypothesis's root gaps
+      for (const Stable* source : root_sources()) {
+        const Stable& s = *source;
+        std::string why;
+        const std::optional<std::vector<Poly>> over = over_roots(s, {g}, why);
+        if (!over || !positive(over->front())) continue;
+        certified(any_sign, 0);
+        ++roots_gaps_comparisons_;
+        roots_gaps_certified(s, formula::print(where), "the gap R - L", over->front().size());
+        return;
+      }
     throw NoCertificate{seen.empty() ? "the gap of " + formula::print(where) + ", expanded, is no " +
                                            (any_sign ? "nonzero" : "positive") +
                                            " multiple of Hermite's form v(x)^T B v(x) of a stable hypothesis's polynomial in " +
                                            (in_s ? "s" : "one of the parameters")
                                      : "the gap of " + formula::print(where) + ": " + seen};
+  }
+
+  // A polynomial argument as written, parenthesised unless it is a name.
+  static std::string printed(const Node& n) {
+    const std::string p = formula::print(n);
+    return std::all_of(p.begin(), p.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }) ? p : "(" + p + ")";
   }
 
   // A polynomial argument in s as coefficients in the parameters.
@@ -485,7 +580,7 @@ class Certifier {
       if (a.type != Type::polynomial) throw NoCertificate{"not a root predicate of polynomials: " + what};
     std::vector<std::vector<Poly>> args;
     for (const Node& a : call.args) args.push_back(in_s(a));
-    std::string seen;
+    std::string seen, over_roots_seen;
     for (Stable& s : stable_) {
       auto is = [](const std::vector<Poly>& f, const std::vector<Poly>& g) { return list_multiple(f, g).has_value(); };
       auto reflected = [](std::vector<Poly> f) {  // f(-s)
@@ -524,11 +619,150 @@ class Certifier {
       }
       return;
     }
-    throw NoCertificate{seen.empty() ? what +
-                                           " is no root predicate that the Hermite certificate shows: real_simple_roots or stable "
-                                           "of a multiple of U or V (of U(-s) or V(-s)), or interlaced of {U, V} or {U, s V}, "
-                                           "of a stable hypothesis"
-                                     : seen};
+    if (call.builtin == B::stable && stable_over_roots(args[0], what, printed(call.args[0]), over_roots_seen)) return;
+    throw NoCertificate{(seen.empty() ? what +
+                                            " is no root predicate that the Hermite certificate shows: real_simple_roots or stable "
+                                            "of a multiple of U or V (of U(-s) or V(-s)), or interlaced of {U, V} or {U, s V}, "
+                                            "of a stable hypothesis"
+                                      : seen) +
+                        (over_roots_seen.empty() ? "" : "; nor is it stable by its terms: " + over_roots_seen)};
+  }
+
+  // Polynomials in the parameters over Hermite-Biehler's root gaps of the stable hypothesis
+  // p (hermite::hermite_biehler_roots): each parameter they involve must be, up to a rational
+  // factor q, a coefficient a_k = q x of p, and is replaced by that coefficient's expression in
+  // the gaps over q; a(d-1), where it is such a parameter, is a variable of its own (positive,
+  // as every coefficient of a stable polynomial is), after the d - 1 gaps. At every point of
+  // the box where p is stable, some gaps g > 0 give p's coefficients, so each polynomial's
+  // value there is its value over the roots at those gaps. Nullopt with `why`.
+  std::optional<std::vector<Poly>> over_roots(const Stable& p, const std::vector<Poly>& polys, std::string& why) const {
+    const std::size_t d = p.a.size() - 1, vars = parameters_.size();
+    const bool free_next = !multivariate::is_constant(p.a[d - 1]);
+    const std::size_t gaps = d - 1 + (free_next ? 1 : 0);
+    std::vector<std::optional<std::pair<std::size_t, Q>>> coefficient(vars);  // per parameter: a_k = q x
+    for (std::size_t k = 0; k < d; ++k) {
+      if (p.a[k].size() != 1) continue;
+      const auto& [m, q] = *p.a[k].begin();
+      std::size_t x = vars, degree = 0;
+      for (std::size_t i = 0; i < vars; ++i)
+        if (m[i] != 0) x = i, degree += m[i];
+      if (degree == 1 && !coefficient[x]) coefficient[x] = std::make_pair(k, q);
+    }
+    if (free_next && !(p.a[d - 1].size() == 1 && coefficient_is(coefficient, d - 1))) {
+      why = "a(" + std::to_string(d - 1) + ") of " + p.p + " is neither a number nor a multiple of one parameter";
+      return std::nullopt;
+    }
+    Poly next = free_next ? Poly{} : multivariate::constant(gaps, p.a[d - 1].empty() ? Q(0) : p.a[d - 1].begin()->second);
+    if (free_next) {
+      multivariate::Monomial m(gaps, 0);
+      m[d - 1] = 1;
+      next = Poly{{m, Q(1)}};
+    }
+    const std::vector<Poly> a = hermite::hermite_biehler_roots(d, multivariate::constant(gaps, p.a[d].begin()->second), next, gaps);
+    std::vector<std::optional<Poly>> value(vars);  // each parameter's expression in the gaps
+    for (std::size_t i = 0; i < vars; ++i)
+      if (coefficient[i]) value[i] = multivariate::times(a[coefficient[i]->first], multivariate::constant(gaps, 1 / coefficient[i]->second));
+    std::vector<Poly> out;
+    for (const Poly& f : polys) {
+      Poly g;
+      for (const auto& [m, c] : f) {
+        Poly term = multivariate::constant(gaps, c);
+        for (std::size_t i = 0; i < vars; ++i) {
+          if (m[i] == 0) continue;
+          if (!value[i]) {
+            why = "it involves " + parameters_[i].name + ", which is no coefficient of " + p.p;
+            return std::nullopt;
+          }
+          for (unsigned e = 0; e < m[i]; ++e) term = multivariate::times(term, *value[i]);
+        }
+        g = multivariate::plus(g, term, 1);
+      }
+      out.push_back(std::move(g));
+    }
+    return out;
+  }
+  static bool coefficient_is(const std::vector<std::optional<std::pair<std::size_t, Q>>>& coefficient, std::size_t k) {
+    return std::any_of(coefficient.begin(), coefficient.end(), [k](const auto& c) { return c && c->first == k; });
+  }
+  // Nonzero with every coefficient positive: positive wherever every variable is.
+  static bool positive(const Poly& p) {
+    return !p.empty() && std::all_of(p.begin(), p.end(), [](const auto& t) { return t.second > 0; });
+  }
+  void roots_gaps_certified(const Stable& p, const std::string& what, const std::string& shown, std::size_t terms) {
+    roots_gaps_ += (roots_gaps_.empty() ? "" : ", ") + what;
+    roots_gaps_terms_ = std::max(roots_gaps_terms_, terms);
+    if (!roots_gaps_of_.empty()) return;
+    const std::size_t d = p.a.size() - 1;
+    const std::string lead = "a" + std::to_string(d), next = "a" + std::to_string(d - 1);
+    roots_gaps_of_ = "of " + p.p + (p.region ? " at a stable point of its plane (" + p.name + ")" : std::string()) + ", of degree " +
+                     std::to_string(d) + ": " + p.p + "(s) = E(s^2) + s O(s^2) with E(x) = " + (d % 2 == 0 ? lead : next) +
+                     " prod (x + t_i) and O(x) = " + (d % 2 == 0 ? next : lead) + " prod (x + s_j), 0 < t_1 < s_1 < t_2 < ..., for every stable " +
+                     p.p + " (the zeros of the real and the imaginary part of " + p.p +
+                     "(j omega) alternate, the imaginary part's at omega = 0 first: Hermite-Biehler), the roots written as sums g_1, "
+                     "g_1 + g_2, ... of " + std::to_string(d - 1) + " gaps g > 0" +
+                     (multivariate::is_constant(p.a[d - 1]) ? std::string() : " and " + next + " > 0 a variable too") + "; " + shown;
+    if (stable_name_.empty()) stable_name_ = p.region ? p.p + " at some point of its plane" : p.p;
+  }
+
+  // stable(R) whose coefficients are polynomials in a stable hypothesis P's: over P's root
+  // gaps, R's coefficients and its determinants Delta(d - 1), Delta(d - 3), ... (Lienard-
+  // Chipart's criterion, d R's degree), expanded exactly, have only positive terms, so they
+  // are positive for every stable P and R is stable.
+  // The hypotheses whose root gaps over_roots may take: stable(P), then not region_empty(P).
+  std::vector<const Stable*> root_sources() const {
+    std::vector<const Stable*> out;
+    for (const Stable& s : stable_) out.push_back(&s);
+    for (const Stable& s : regions_) out.push_back(&s);
+    return out;
+  }
+
+  bool stable_over_roots(const std::vector<Poly>& r, const std::string& what, const std::string& name, std::string& seen) {
+    for (const Stable* source : root_sources()) {
+      const Stable& p = *source;
+      std::string why;
+      std::optional<std::vector<Poly>> c = over_roots(p, r, why);
+      if (!c) {
+        seen = what + " over the root gaps of " + p.name + ": " + why;
+        continue;
+      }
+      while (!c->empty() && c->back().empty()) c->pop_back();
+      const std::size_t d = c->size() < 2 ? 0 : c->size() - 1;
+      if (d == 0) {
+        seen = what + ": of degree 0 over the root gaps of " + p.name;
+        continue;
+      }
+      std::size_t terms = 0, k = 0;
+      for (; k <= d && positive((*c)[k]); ++k) terms = std::max(terms, (*c)[k].size());
+      if (k <= d) {
+        seen = what + " over the root gaps of " + p.name + ": its coefficient of s^" + std::to_string(k) + " has a term that is not positive";
+        continue;
+      }
+      std::vector<Poly> delta;
+      try {
+        delta = hermite::hurwitz_determinants(*c, d - 1);
+      } catch (const std::length_error& e) {
+        seen = what + " over the root gaps of " + p.name + ": " + e.what();
+        continue;
+      }
+      std::string determinants, failed;
+      for (std::size_t j = d - 1; j >= 1 && j < d && failed.empty(); j -= 2) {
+        if (!positive(delta[j - 1])) failed = "Delta(" + std::to_string(j) + ")";
+        terms = std::max(terms, delta[j - 1].size());
+        determinants += (determinants.empty() ? "" : ", ") + ("Delta(" + std::to_string(j) + ")");
+      }
+      if (!failed.empty()) {
+        seen = what + " over the root gaps of " + p.name + ": its " + failed + " has a term that is not positive";
+        continue;
+      }
+      ++out_.predicates;
+      ++roots_gaps_predicates_;
+      roots_gaps_certified(p, what, name + "'s coefficients" +
+                                        (determinants.empty() ? std::string() : " and its determinants " + determinants +
+                                                                                    " of Lienard-Chipart's criterion") +
+                                        " (" + name + " of degree " + std::to_string(d) + ")", terms);
+      return true;
+    }
+    return false;
   }
 
   // stable(R) with R a nonzero multiple of t P + (1 - t) Q, for stable hypotheses P and Q of
@@ -598,7 +832,7 @@ class Certifier {
   }
 
   std::string text() const {
-    const std::size_t others = rates_ + coefficients_ + out_.predicates;
+    const std::size_t others = rates_ + coefficients_ + out_.predicates + roots_gaps_comparisons_;
     const std::string comparisons =
         out_.inequations == 0 ? " L < R (or L <= R)" : " L < R, L <= R or L != R (of polynomials in s: coefficient by coefficient)";
     const std::string form = comparisons + ", expanded exactly over Q, is identically c v(x)^T B v(x) for a rational c " +
@@ -639,6 +873,14 @@ class Certifier {
       clauses.push_back(r);
     }
     if (!segments_.empty()) clauses.push_back("the segment predicates " + segments_ + " are of " + segment_of_);
+    if (!roots_gaps_.empty())
+      clauses.push_back(roots_gaps_ + " over Hermite-Biehler's root parametrisation " + roots_gaps_of_ +
+                        ", expanded exactly over Q, have only positive terms (at most " + std::to_string(roots_gaps_terms_) +
+                        "), so they are positive at every value of those variables, that is, for every stable polynomial of that degree" +
+                        (roots_gaps_predicates_ > 0 ? std::string(", and a polynomial of positive coefficients whose determinants "
+                                                                  "Delta(d - 1), Delta(d - 3), ... are positive is stable "
+                                                                  "(Lienard-Chipart's criterion)")
+                                                    : ""));
     std::string out;
     for (const std::string& c : clauses) out += (out.empty() ? "" : "; ") + c;
     return out + "; so the conclusion holds for every stable " + stable_name_ +

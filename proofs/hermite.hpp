@@ -47,6 +47,20 @@
 // determinants Delta(d - 1), Delta(d - 3), ... of Lienard-Chipart's criterion; R's
 // coefficients are convex combinations of positive ones (Stodola), so R is stable.
 //
+// And the root gaps: a comparison, or stable(R), in a stable hypothesis P's coefficients.
+// Every stable P of degree d (ad > 0) is E(s^2) + s O(s^2) with E, O their leading
+// coefficients times prod (x + r) over roots 0 < t_1 < s_1 < t_2 < ... that alternate
+// (Hermite-Biehler: the zeros of P(j omega)'s real and imaginary parts alternate), so with the
+// roots written r_1 = g_1, r_2 = g_1 + g_2, ..., P's coefficients are polynomials of positive
+// terms in d - 1 gaps g > 0 (hermite_biehler_roots). Each parameter the conclusion involves
+// must be a coefficient of P (up to a rational factor); substituted, a gap R - L that has only
+// positive terms is positive for every stable P, and so are R's coefficients and its
+// determinants Delta(d - 1), Delta(d - 3), ... where those have only positive terms: R is then
+// stable (Lienard-Chipart's criterion). not region_empty(P) on a [plane] gives such a P too,
+// its two plane coordinates variables of their own. This proves Lemma 3.2's necessity
+// (P-hat stable) and Kuznetsov-Nikolaev's inequalities over the coefficients at every n that
+// the catalogue states, where nlsat and Routh's parameters both stop.
+//
 // Every step is an identity of polynomials over Q that is checked exactly; the two
 // criteria are the classical theorems on which the Lienard-Chipart encoding of stable()
 // rests too, and the root steps are the two-line arguments above, whose text the verdict
@@ -54,6 +68,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <utility>
@@ -118,8 +133,19 @@ Matrix bezout(const std::vector<Poly>& f, const std::vector<Poly>& g);
 // (a bound on its time), or for a matrix larger than 16.
 std::vector<Poly> leading_minors(const Matrix& a);
 
-// The Hurwitz determinants Delta(1) ... Delta(d) of a0 + a1 s + ... + ad s^d (ascending).
-std::vector<Poly> hurwitz_determinants(const std::vector<Poly>& a);
+// The Hurwitz determinants Delta(1) ... Delta(d) of a0 + a1 s + ... + ad s^d (ascending), or
+// Delta(1) ... Delta(up_to) only (the leading minors of the matrix's top left corner).
+std::vector<Poly> hurwitz_determinants(const std::vector<Poly>& a, std::size_t up_to = SIZE_MAX);
+
+// Hermite-Biehler's root parametrisation of degree d >= 2: the coefficients a0 ... ad, in the
+// gaps g_1 ... g_(d-1) (variables 0 ... d - 2 of `vars`), of E(s^2) + s O(s^2) with
+// E(x) = e prod (x + t_i), O(x) = o prod (x + s_j) and 0 < t_1 < s_1 < t_2 < s_2 < ..., the
+// roots written r_1 = g_1, r_2 = g_1 + g_2, ... in that order; e and o are the two given
+// leading coefficients, `lead` of s^d and `next` of s^(d-1). Every stable P of degree d is
+// of this form for some gaps g > 0, with lead = ad > 0 and next = a(d-1) > 0: the roots of
+// P(j omega)'s real part E(-omega^2) and of its imaginary part omega O(-omega^2) are real,
+// simple and alternate, the imaginary part's at omega = 0 first (Hermite-Biehler).
+std::vector<Poly> hermite_biehler_roots(std::size_t d, const Poly& lead, const Poly& next, std::size_t vars);
 
 // Whether the symmetric matrix b is positive definite wherever every Hurwitz determinant in
 // `hurwitz` (Delta(1) first) is positive: its trailing principal minors, or else its leading

@@ -901,10 +901,12 @@ TEST_CASE("stabgeom prove: the JSON contract, the solver inputs in --out, bad us
   CHECK(rh["seconds"].is_number());
   CHECK(rh["parts"].size() == 2);
   for (const auto& part : rh["parts"]) {  // each re-checked by the other encoding and by QEPCAD B
-    REQUIRE(part["agreed_by"].size() == 2);
+    REQUIRE(part["agreed_by"].size() == (part["label"] == "=>" ? 3u : 2u));
     CHECK(part["agreed_by"][0].get<std::string>().find("(routh)") != std::string::npos);
     CHECK(part["agreed_by"][1].get<std::string>().rfind("qepcad B 1.74", 0) == 0);
   }
+  // "=>" (stable => a0 < a1 a2) also by the Hermite certificate, over P's root gaps.
+  CHECK(rh["parts"][0]["agreed_by"][2] == "Hermite certificate");
   const auto& mid = j["claims"][1];
   CHECK(mid["verdict"] == "refuted");
   CHECK(mid["certificate"]["violated"] == true);

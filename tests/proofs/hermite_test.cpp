@@ -6,6 +6,7 @@
 #include <string>
 
 #include "geom/error.hpp"
+#include "geom/hurwitz.hpp"
 #include "proofs/catalogue/data_files.hpp"
 #include "proofs/claim_file.hpp"
 #include "proofs/hermite.hpp"
@@ -351,15 +352,16 @@ TEST_CASE("Statement 3.6 from its lemma: the roots of U-hat and V-hat are certif
   // lemma = "stable(H)" (Lemma 3.2's necessity, P-hat = H): the part "from the lemma" has H's
   // stability among its hypotheses, and U-hat, V-hat are H's U and V, so the certificate reads
   // Hermite's two lines on H's Bezout matrix at every degree; the lemma part itself (stable(P)
-  // => stable(H)) is the solvers' (no certificate of this kind shows a polynomial stable from
-  // another's stability, except a segment).
+  // => stable(H)) is certified over P's root gaps (the next test case).
   const std::string text = catalogue_text("nik23_stmt3_6_fixed_degree.toml", "nik23.stmt3_6.fixed-degree");
   const proofs::FileClaim f = proofs::load_claim_text(text, "t.toml");
-  REQUIRE(f.instances.size() == 4);  // n = 4 ... 7
+  REQUIRE(f.instances.size() == 6);  // n = 4 ... 9
   for (const auto& inst : f.instances) {
     REQUIRE(inst.parts.size() == 2);
     CHECK(inst.parts[0].label == inst.label + ", lemma");
-    CHECK_FALSE(proofs::hermite_certificate(inst.parts[0]));
+    const auto lemma = proofs::hermite_certificate(inst.parts[0]);
+    REQUIRE(lemma);
+    CHECK_THAT(lemma->text, Catch::Contains("stable(H) over Hermite-Biehler's root parametrisation of P"));
     std::string why;
     const auto h = proofs::hermite_certificate(inst.parts[1], &why);
     INFO(inst.label << ": " << why);
@@ -379,4 +381,158 @@ TEST_CASE("Statement 3.6 from its lemma: the roots of U-hat and V-hat are certif
   const proofs::FileClaim none = proofs::load_claim_text(edited(text, "lemma = \"stable(H)\"\n", ""), "t.toml");
   REQUIRE(none.instances.back().parts.size() == 1);
   CHECK_FALSE(proofs::hermite_certificate(none.instances.back().parts[0]));
+}
+
+namespace {
+
+// The value of a polynomial in the gaps at rational gaps.
+Q at(const hermite::Poly& p, const std::vector<Q>& x) {
+  Q sum(0);
+  for (const auto& [m, c] : p) {
+    Q term = c;
+    for (std::size_t i = 0; i < m.size(); ++i)
+      for (unsigned e = 0; e < m[i]; ++e) term *= x[i];
+    sum += term;
+  }
+  return sum;
+}
+
+std::vector<Q> coefficients_at(const std::vector<hermite::Poly>& a, const std::vector<Q>& x) {
+  std::vector<Q> out;
+  for (const auto& p : a) out.push_back(at(p, x));
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("Hermite-Biehler's root parametrisation: E and O from alternating roots, stable at every gap", "[proofs][hermite]") {
+  namespace mv = stabgeom::proofs::multivariate;
+  // d = 4, gaps 1, 1, 1, a3 = 2: roots 1 < 2 < 3, E = (x + 1)(x + 3), O = 2 (x + 2).
+  CHECK(coefficients_at(hermite::hermite_biehler_roots(4, mv::constant(3, Q(1)), mv::constant(3, Q(2)), 3), {Q(1), Q(1), Q(1)}) ==
+        std::vector<Q>{Q(3), Q(4), Q(4), Q(2), Q(1)});
+  // d = 5, gaps 1, 1, 1, 1, a4 = 3: roots 1 < 2 < 3 < 4, E = 3 (x + 1)(x + 3), O = (x + 2)(x + 4).
+  CHECK(coefficients_at(hermite::hermite_biehler_roots(5, mv::constant(4, Q(1)), mv::constant(4, Q(3)), 4),
+                        {Q(1), Q(1), Q(1), Q(1)}) == std::vector<Q>{Q(9), Q(8), Q(12), Q(6), Q(3), Q(1)});
+  // At every positive gap the polynomial is stable (Hermite-Biehler's sufficiency, the exact
+  // root count), and a gap that reorders the roots makes it unstable.
+  for (std::size_t d = 2; d <= 8; ++d) {
+    const std::vector<hermite::Poly> a = hermite::hermite_biehler_roots(d, mv::constant(d - 1, Q(1)), mv::constant(d - 1, Q(5, 2)), d - 1);
+    REQUIRE(a.size() == d + 1);
+    for (int trial = 0; trial < 5; ++trial) {
+      std::vector<Q> g;
+      for (std::size_t j = 0; j + 1 < d; ++j) g.push_back(Q(static_cast<long>(1 + (7 * j + 3 * static_cast<std::size_t>(trial)) % 11), 1 + trial));
+      INFO("d = " << d << ", trial " << trial);
+      CHECK(stabgeom::geom::count_roots_rational(stabgeom::geom::Polynomial(coefficients_at(a, g))).is_hurwitz());
+      if (d >= 3) {
+        g[1] = Q(-1, 2) - g[0];  // s_1 = t_1 - 1/2 < t_1: out of order
+        CHECK_FALSE(stabgeom::geom::count_roots_rational(stabgeom::geom::Polynomial(coefficients_at(a, g))).is_hurwitz());
+      }
+    }
+  }
+}
+
+TEST_CASE("a polynomial inequality or stable(R) in a stable P's coefficients is certified over P's root gaps", "[proofs][hermite]") {
+  // Lemma 3.2's necessity (P stable => P-hat stable) at n = 3 ... 9: over the gaps, P-hat's
+  // coefficients and Lienard-Chipart's determinants have only positive terms.
+  const proofs::FileClaim lemma = proofs::load_claim_text(
+      catalogue_text("nik23_lemma3_2_necessary_fixed_degree.toml", "nik23.lemma3_2.necessary.fixed-degree"), "t.toml");
+  REQUIRE(lemma.instances.size() == 7);  // n = 3 ... 9
+  for (const auto& inst : lemma.instances) {
+    std::string why;
+    const auto h = proofs::hermite_certificate(inst.parts.front(), &why);
+    INFO(inst.label << ": " << why);
+    REQUIRE(h);
+    CHECK(h->predicates == 1);
+    CHECK_THAT(h->text, Catch::Contains("stable(H) over Hermite-Biehler's root parametrisation of P"));
+  }
+  const auto n8 = proofs::hermite_certificate(lemma.instances[5].parts.front());
+  CHECK_THAT(n8->text, Catch::Contains("of degree 8") && Catch::Contains("of 7 gaps g > 0") &&
+                           Catch::Contains("H's coefficients and its determinants Delta(5), Delta(3), Delta(1)") &&
+                           Catch::Contains("(at most 233)") && Catch::Contains("of 7 gaps g > 0 and a7 > 0 a variable too"));
+
+  // Statement 3.7's lemma has the region for its hypothesis (some (a0, a1) makes P stable):
+  // P there, with a0 and a1 as two more variables, is a stable polynomial, and H involves
+  // neither.
+  const proofs::FileClaim s37 =
+      proofs::load_claim_text(catalogue_text("nik23_stmt3_7_fixed_degree.toml", "nik23.stmt3_7.fixed-degree"), "t.toml");
+  REQUIRE(s37.instances.size() == 6);  // n = 4 ... 9
+  for (const auto& inst : s37.instances) {
+    REQUIRE(inst.parts.size() == 2);
+    const auto h = proofs::hermite_certificate(inst.parts.front());
+    INFO(inst.parts.front().label);
+    REQUIRE(h);
+    CHECK_THAT(h->text, Catch::Contains("root parametrisation of P at a stable point of its plane (not region_empty(P))"));
+  }
+  // Teeth: the truncation of P again (stable at n = 4, 5, not at n = 6), from the region.
+  const std::string region_text = edited(
+      edited(edited(catalogue_text("nik23_stmt3_7_fixed_degree.toml", "nik23.stmt3_7.fixed-degree"), "lemma = \"stable(H)\"\n", ""),
+             "conclusion = [\"real_simple_roots(Uh)\", \"stable(Uh(-s))\", \"real_simple_roots(Vh)\", \"stable(Vh(-s))\"]",
+             "conclusion = \"stable(T)\""),
+      "[plane]", "T = \"s^(n - 2) + sum(a[k]*s^(k - 2), k, 2, n - 1)\"\n\n[plane]");
+  const proofs::FileClaim truncated = proofs::load_claim_text(region_text, "t.toml");
+  CHECK(proofs::hermite_certificate(truncated.instances[0].parts.front()));  // n = 4
+  CHECK(proofs::hermite_certificate(truncated.instances[1].parts.front()));  // n = 5
+  CHECK_FALSE(proofs::hermite_certificate(truncated.instances[2].parts.front()));  // n = 6
+
+  // Kuznetsov-Nikolaev's inequalities over the coefficients, at every n of the form.
+  const proofs::FileClaim kn = proofs::load_claim_text(
+      catalogue_text("nik23_kuznetsov_nikolaev_fixed_degree.toml", "nik23.kuznetsov-nikolaev.fixed-degree"), "t.toml");
+  std::size_t certified = 0;
+  for (const auto& inst : kn.instances)
+    for (const auto& part : inst.parts) {
+      const auto h = proofs::hermite_certificate(part);
+      INFO(part.label);
+      REQUIRE(h);
+      CHECK(h->gaps == 1);
+      CHECK_THAT(h->text, Catch::Contains("over Hermite-Biehler's root parametrisation of P") && Catch::Contains("the gap R - L"));
+      ++certified;
+    }
+  CHECK(certified == 21);  // n = 3 ... 8, k = 0 ... n - 3
+
+  // Teeth: what is false is not certified. P's truncation sum a_k s^(k - 2) is stable at
+  // n = 4, 5 and not at n = 6 (the exact evaluator's counterexample below).
+  const std::string truncation = R"toml(id = "t.truncation"
+statement = "s"
+[parameters]
+n = { range = [4, 6], integer = true }
+a = { range = ["1/64", 64], indices = [0, "n - 1"] }
+[polynomials]
+P = "s^n + sum(a[k]*s^k, k, 0, n - 1)"
+H = "s^(n - 2) + sum(a[k]*s^(k - 2), k, 2, n - 1)"
+[claim]
+hypotheses = "stable(P)"
+conclusion = "stable(H)"
+)toml";
+  const proofs::FileClaim t = proofs::load_claim_text(truncation, "t.toml");
+  REQUIRE(t.instances.size() == 3);
+  CHECK(proofs::hermite_certificate(t.instances[0].parts.front()));
+  CHECK(proofs::hermite_certificate(t.instances[1].parts.front()));
+  std::string why;
+  CHECK_FALSE(proofs::hermite_certificate(t.instances[2].parts.front(), &why));
+  CHECK_THAT(why, Catch::Contains("over the root gaps of stable(P)") && Catch::Contains("has a term that is not positive"));
+  const proofs::Claim& c6 = t.instances[2].parts.front().claim;
+  const proofs::Evaluation e = c6.evaluate(proofs::parse_point(c6, "n=6,a[0]=2,a[1]=14,a[2]=39,a[3]=50,a[4]=27/2,a[5]=16/3", "test"));
+  CHECK(e.violated());
+  // A cubic is stable iff a0 < a1 a2 (Hurwitz), so a0 comes as close to a1 a2 as one likes:
+  // 4 a0 < a1 a2 is false and not certified. Nor is a gap in a parameter that is no
+  // coefficient of P, or in a coefficient that is no multiple of one parameter.
+  const std::string kn_text = R"toml(id = "t.kn"
+statement = "s"
+[parameters]
+a = { range = ["1/64", 64], indices = [0, 2] }
+w = [1, 2]
+[polynomials]
+P = "s^3 + a[2]*s^2 + a[1]*s + a[0]"
+[claim]
+hypotheses = "stable(P)"
+conclusion = "a[0] < a[1]*a[2]"
+)toml";
+  CHECK(proofs::hermite_certificate(proofs::load_claim_text(kn_text, "t.toml").instances.front().parts.front()));
+  CHECK_FALSE(proofs::hermite_certificate(
+      proofs::load_claim_text(edited(kn_text, "a[0] < a[1]*a[2]", "4*a[0] < a[1]*a[2]"), "t.toml").instances.front().parts.front()));
+  CHECK_FALSE(proofs::hermite_certificate(
+      proofs::load_claim_text(edited(kn_text, "a[0] < a[1]*a[2]", "w*a[0] < a[1]*a[2]"), "t.toml").instances.front().parts.front(), &why));
+  CHECK_THAT(why, Catch::Contains("w"));
+  CHECK_FALSE(proofs::hermite_certificate(
+      proofs::load_claim_text(edited(kn_text, "a[1]*s + a[0]", "(a[1] + 1)*s + a[0]"), "t.toml").instances.front().parts.front()));
 }

@@ -119,7 +119,13 @@ TEST_CASE("the checked symmetry agrees with the exact evaluator at random points
 }
 
 TEST_CASE("a conjunct left open is proved from its image's proof, and a counterexample to it is a bug", "[proofs][symmetry]") {
-  const proofs::FileClaim f = proofs::load_claim_text(kReversed, "t.toml");
+  // Each side times a parameter w > 0 that is no coefficient of P: the inequalities stay true
+  // and symmetric, and no certificate proves them (the Hermite certificate proves the plain
+  // ones over stable(P)'s root gaps), so every part is the judge's to decide.
+  const std::string weighted = edited(edited(kReversed, "a = { range", "w = [1, 2]\na = { range"),
+                                      "coeff(P, k)*coeff(P, k + 3) < coeff(P, k + 1)*coeff(P, k + 2)",
+                                      "w*coeff(P, k)*coeff(P, k + 3) < w*coeff(P, k + 1)*coeff(P, k + 2)");
+  const proofs::FileClaim f = proofs::load_claim_text(weighted, "t.toml");
   // A judge that proves only the conjuncts k >= n - 3 - k (as the provers do at n = 7, 8).
   auto judge = [](const proofs::FileClaim::Part& p) {
     const std::size_t j = p.statement.conjunct, mirror = p.statement.symmetry->image[j];
