@@ -652,12 +652,10 @@ class Certifier {
       why = "a(" + std::to_string(d - 1) + ") of " + p.p + " is neither a number nor a multiple of one parameter";
       return std::nullopt;
     }
-    Poly next = free_next ? Poly{} : multivariate::constant(gaps, p.a[d - 1].empty() ? Q(0) : p.a[d - 1].begin()->second);
-    if (free_next) {
-      multivariate::Monomial m(gaps, 0);
-      m[d - 1] = 1;
-      next = Poly{{m, Q(1)}};
-    }
+    multivariate::Monomial last(gaps, 0);  // the variable a(d-1), where it is one
+    if (free_next) last[d - 1] = 1;
+    const Poly next = free_next ? Poly{{last, Q(1)}}
+                                : multivariate::constant(gaps, p.a[d - 1].empty() ? Q(0) : p.a[d - 1].begin()->second);
     const std::vector<Poly> a = hermite::hermite_biehler_roots(d, multivariate::constant(gaps, p.a[d].begin()->second), next, gaps);
     std::vector<std::optional<Poly>> value(vars);  // each parameter's expression in the gaps
     for (std::size_t i = 0; i < vars; ++i)
@@ -704,10 +702,6 @@ class Certifier {
     if (stable_name_.empty()) stable_name_ = p.region ? p.p + " at some point of its plane" : p.p;
   }
 
-  // stable(R) whose coefficients are polynomials in a stable hypothesis P's: over P's root
-  // gaps, R's coefficients and its determinants Delta(d - 1), Delta(d - 3), ... (Lienard-
-  // Chipart's criterion, d R's degree), expanded exactly, have only positive terms, so they
-  // are positive for every stable P and R is stable.
   // The hypotheses whose root gaps over_roots may take: stable(P), then not region_empty(P).
   std::vector<const Stable*> root_sources() const {
     std::vector<const Stable*> out;
@@ -716,6 +710,10 @@ class Certifier {
     return out;
   }
 
+  // stable(R) whose coefficients are polynomials in a stable hypothesis P's: over P's root
+  // gaps, R's coefficients and its determinants Delta(d - 1), Delta(d - 3), ... (Lienard-
+  // Chipart's criterion, d R's degree), expanded exactly, have only positive terms, so they
+  // are positive for every stable P and R is stable.
   bool stable_over_roots(const std::vector<Poly>& r, const std::string& what, const std::string& name, std::string& seen) {
     for (const Stable* source : root_sources()) {
       const Stable& p = *source;

@@ -821,20 +821,24 @@ std::optional<Q> rational_of(const z3::expr& v) {
   }
 }
 
-// The variables among `vars` that the formula mentions.
-std::vector<z3::expr> mentioned(const z3::expr& e, const std::vector<z3::expr>& vars) {
-  std::set<unsigned> ids, seen;
-  for (const z3::expr& v : vars) ids.insert(v.id());
-  std::set<unsigned> found;
+// The ids of the variables (uninterpreted constants) that the formula mentions.
+std::set<unsigned> variables_of(const z3::expr& e) {
+  std::set<unsigned> seen, found;
   std::vector<z3::expr> stack{e};
   while (!stack.empty()) {
     const z3::expr x = stack.back();
     stack.pop_back();
     if (!seen.insert(x.id()).second) continue;
-    if (ids.count(x.id())) found.insert(x.id());
+    if (x.is_const() && !x.is_numeral() && !x.is_true() && !x.is_false()) found.insert(x.id());
     if (x.is_app())
       for (unsigned i = 0; i < x.num_args(); ++i) stack.push_back(x.arg(i));
   }
+  return found;
+}
+
+// The variables among `vars` that the formula mentions.
+std::vector<z3::expr> mentioned(const z3::expr& e, const std::vector<z3::expr>& vars) {
+  const std::set<unsigned> found = variables_of(e);
   std::vector<z3::expr> out;
   for (const z3::expr& v : vars)
     if (found.count(v.id())) out.push_back(v);
@@ -1093,34 +1097,18 @@ std::string z3_version() {
 
 namespace {
 
-// The solver holding the box and the negation of one part, and its SMT-LIB text: what
-// `z3 FILE` reruns. Throws Unsupported where the part has no encoding.
 // Whether the formula's only variables are the parameters and the planes' points.
 bool only_variables(const z3::expr& e, const Encoder& enc) {
-  std::set<unsigned> known, seen;
+  std::set<unsigned> known;
   for (const auto& [i, x] : enc.free()) known.insert(x.id());
   for (const z3::expr& v : enc.some_points()) known.insert(v.id());
   for (const z3::expr& v : enc.every_points()) known.insert(v.id());
-  std::vector<z3::expr> stack{e};
-  while (!stack.empty()) {
-    const z3::expr x = stack.back();
-    stack.pop_back();
-    if (!seen.insert(x.id()).second) continue;
-    if (x.is_const() && !x.is_numeral() && !x.is_true() && !x.is_false() && !known.count(x.id())) return false;
-    if (x.is_app())
-      for (unsigned i = 0; i < x.num_args(); ++i) stack.push_back(x.arg(i));
-  }
-  return true;
+  const std::set<unsigned> used = variables_of(e);
+  return std::includes(known.begin(), known.end(), used.begin(), used.end());
 }
 
-// The procedure that decides the negation: nlsat where it is existential, NL-QSAT where a
-// region predicate puts a universal quantifier into it (every point of a plane unstable),
-// and z3's default strategy where a parameter is an integer.
-const char* procedure(const Encoder& enc, const z3::expr& negation) {
-  if (enc.has_integers()) return nullptr;
-  return mentioned(negation, enc.every_points()).empty() ? "qfnra-nlsat" : "nlqsat";
-}
-
+// The solver holding the box and the negation of one part, and its SMT-LIB text: what
+// `z3 FILE` reruns. Throws Unsupported where the part has no encoding.
 std::string smt2_of(const char* tactic, z3::solver& s) {
   std::string text = s.to_smt2();
   // A reader's plain `z3 FILE` should run the procedure that decided it, not z3's default
@@ -1134,11 +1122,15 @@ std::string smt2_of(const char* tactic, z3::solver& s) {
 // The box and the negation; a universal plane's coordinates are bound where they occur
 // (Encoder::region_empty puts each only where its polarity is universal), so the
 // quantified formula is the negation itself, as in QEPCAD B's prenex input.
+// `tactic` receives the procedure that decides it: nlsat where it is existential, NL-QSAT
+// where a region predicate puts a universal quantifier into it (every point of a plane
+// unstable), and none (z3's default strategy) where a parameter is an integer.
 z3::solver negation_solver(z3::context& ctx, Encoder& enc, const char*& tactic) {
   const z3::expr box = enc.box(nullptr);
   z3::expr negation = enc.negation();
-  tactic = procedure(enc, negation);
-  if (const std::vector<z3::expr> every = mentioned(negation, enc.every_points()); !every.empty()) {
+  const std::vector<z3::expr> every = mentioned(negation, enc.every_points());
+  tactic = enc.has_integers() ? nullptr : every.empty() ? "qfnra-nlsat" : "nlqsat";
+  if (!every.empty()) {
     if (!tactic) throw Unsupported{"a region predicate over integer parameters (a universal quantifier: NL-QSAT decides real ones only)"};
     // Every other variable is quantified outside the universal plane: the parameters and the
     // existential points may be, but an auxiliary variable defined from a universal point
